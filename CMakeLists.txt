@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(pourlab VERSION 0.1.0 LANGUAGES C CXX)
+
+# Pourlab: a cooking and lab training game on a particle-and-volume liquid model.
+# Layout and data flow: docs/architecture.md. Every part has its own CMakeLists.txt.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Executables land in DIR/bin (the README promises DIR/bin/pourlab).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(POURLAB_TESTS "Build the unit tests" ON)
+option(POURLAB_BENCHMARKS "Build the Google Benchmark suites" ON)
+option(POURLAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+# Determinism is a feature (docs/determinism.md): the same binary and inputs give the same
+# state hash, so no fused multiply-add contraction and no fast-math anywhere.
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+
+# The version and the source tree root are known to the code (replays record the version;
+# tests find scripts/ and assets/).
+configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/pourlab/version.hpp @ONLY)
+
+add_library(pourlab_common INTERFACE)
+target_include_directories(pourlab_common INTERFACE
+  ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR}/game ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(pourlab_common INTERFACE Eigen3::Eigen)
+
+if(POURLAB_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(POURLAB_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_subdirectory(engine)
+add_subdirectory(game)
+if(POURLAB_TESTS)
+  add_subdirectory(tests)
+endif()

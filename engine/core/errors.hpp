@@ -1,0 +1,21 @@
+#pragma once
+// Errors that reach a user. Every bad input -- a script, a mesh, a replay file, a tracker
+// byte, a command-line argument -- becomes an InputError whose message names what and where
+// ("scripts/tasks/catch.lua:42: ...", "session.replay: byte 1032: ..."). The command line
+// turns it into one line on stderr and exit code 2 (docs/conventions.md).
+#include <stdexcept>
+#include <string>
+
+namespace pourlab {
+
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// "where: what" -- the one shape every message takes.
+inline std::string at(const std::string& where, const std::string& what) {
+  return where.empty() ? what : where + ": " + what;
+}
+
+}  // namespace pourlab

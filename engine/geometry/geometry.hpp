@@ -1,0 +1,118 @@
+#pragma once
+// The public face of engine/geometry: vessel shapes and the four functions of MODEL.md
+// section 2 -- F = f(theta, phi, psi) (2), H = h(theta, phi, V) (3), V = v(theta, phi, H) (4)
+// and V+ = v+(theta, phi, H) (5) -- for any orientation.
+//
+// Conventions (docs/conventions.md; users and tests rely on them):
+// * Vessel frame: y up, origin at C, the centre of the vessel's bounding sphere (box centre,
+//   cylinder centre, hemisphere rim centre). Units cm and cc.
+// * Orientation R = Rz(theta) Rx(phi) Ry(psi) acting on vessel coordinates; radians here,
+//   degrees only at the command line.
+// * Level H: height of the liquid surface above C, along world y. depth: height of the
+//   surface above the lowest point of the cavity at that orientation.
+// * v of a level below the cavity is 0; of a level at or above the pour point is Vm.
+//   h of a volume <= 0 is the lowest point; of a volume >= Vm is F.y.
+// * No input produces NaN, infinity or a hang: out-of-range input is clamped, non-finite
+//   input throws GeometryError.
+#include <Eigen/Core>
+
+#include <array>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace pourlab::geometry {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+struct Orientation {
+  double theta = 0;  // about world z, applied last
+  double phi = 0;    // about x, applied after psi
+  double psi = 0;    // spin about the vessel's own y axis; does not change what it holds
+};
+
+/// R = Rz(theta) Rx(phi) Ry(psi): maps vessel coordinates to world axes.
+Mat3 rotation(const Orientation& o);
+
+/// Angle between the vessel's up axis and world up, in [0, pi].
+double tilt_angle(const Orientation& o);
+
+/// A shape string or mesh that is not what it claims, or a non-finite argument. The message
+/// names the problem and, for a mesh, the file (and line where there is one).
+class GeometryError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// An indexed triangle mesh in the vessel frame (cm), outward-facing counter-clockwise.
+struct Mesh {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+/// A vessel's shape: its cavity (what it holds), its mouth (the open rim) and, with wall
+/// thickness, its outer body. Immutable after construction; safe to share between threads.
+class Shape {
+ public:
+  virtual ~Shape() = default;
+
+  /// Canonical shape string, e.g. "cylinder:r=4,h=12" (parse_shape(describe()) is equal).
+  virtual std::string describe() const = 0;
+  /// Radius r of the bounding sphere about C (encloses the outer body too).
+  virtual double radius() const = 0;
+
+  /// v (4): liquid volume below world level H (cc), clamped to [0, Vm].
+  virtual double volume(const Orientation& o, double H) const = 0;
+  /// h (3): the level H of volume V; monotone in V; V is clamped to [0, Vm].
+  virtual double level(const Orientation& o, double V) const = 0;
+  /// dV/dH: area of the liquid surface at level H (0 outside the cavity).
+  virtual double surface_area(const Orientation& o, double H) const = 0;
+  /// Vm: most the vessel holds at this orientation (0 with the mouth sideways or down).
+  virtual double capacity(const Orientation& o) const = 0;
+  /// F (2): where liquid leaves, the lowest point of the rim, relative to C in world axes.
+  virtual Vec3 pour_point(const Orientation& o) const = 0;
+  /// World y (relative to C) of the cavity's lowest point; depth = H - lowest.
+  virtual double lowest(const Orientation& o) const = 0;
+
+  /// v+ (5): volume below level H of the cavity plus the vessel's own body (what it
+  /// displaces when dipped up to level H). Equals v where the vessel has no wall.
+  virtual double volume_outer(const Orientation& o, double H) const = 0;
+  /// Vm+: v+ at the level of the pour point.
+  virtual double capacity_outer(const Orientation& o) const = 0;
+  /// World y (relative to C) of the outer body's lowest point.
+  virtual double lowest_outer(const Orientation& o) const = 0;
+
+  /// Width of the mouth opening cut by a horizontal line dz above the pour point (world
+  /// axes), i.e. the length of the weir crest at head dz: a circle's chord, a box's edge.
+  /// 0 for dz <= 0. Used by the weir pour model (flow over the lip).
+  virtual double lip_width(const Orientation& o, double dz) const = 0;
+
+  /// The rim: a closed planar polygon in the vessel frame (the mouth), counter-clockwise
+  /// seen from above (+y). For round shapes, a fine tessellation of the circle.
+  virtual const std::vector<Vec3>& rim() const = 0;
+  /// Inside the cavity (vessel frame, strictly inside or on the wall).
+  virtual bool inside_cavity(const Vec3& p) const = 0;
+  /// Inside the outer body (cavity plus wall) -- what a falling particle cannot enter
+  /// except through the mouth.
+  virtual bool inside_outer(const Vec3& p) const = 0;
+
+  /// Meshes for drawing: the cavity's walls (without the mouth) and the outer body.
+  virtual const Mesh& cavity_mesh() const = 0;
+  virtual const Mesh& outer_mesh() const = 0;
+};
+
+/// Parses a shape string (docs/conventions.md): `hemisphere:r=5`, `box:w=30,h=30,d=30`,
+/// `cylinder:r=4,h=12`, `frustum:r0=3,r1=4,h=10`, each with an optional `,wall=0.2`; or a
+/// path to an OBJ file (a convex cavity, or several objects = a composite vessel).
+/// Throws GeometryError naming what is wrong.
+std::shared_ptr<const Shape> parse_shape(std::string_view spec);
+
+/// A shape whose v, h and surface_area are served from tables built now over tilt and level
+/// (the paper's plan) and interpolated, to within `tolerance` x capacity of the exact values;
+/// everything else forwards to `exact`. Returns `exact` itself when tables would not pay.
+std::shared_ptr<const Shape> tabled(std::shared_ptr<const Shape> exact, double tolerance);
+
+}  // namespace pourlab::geometry

@@ -1,0 +1,27 @@
+// Orientation of a vessel: R = Rz(theta) Rx(phi) Ry(psi) (MODEL.md section 2).
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/geometry.hpp"
+
+namespace pourlab::geometry {
+
+Mat3 rotation(const Orientation& o) {
+  const double ct = std::cos(o.theta), st = std::sin(o.theta);
+  const double cp = std::cos(o.phi), sp = std::sin(o.phi);
+  const double cs = std::cos(o.psi), ss = std::sin(o.psi);
+  Mat3 rz, rx, ry;
+  rz << ct, -st, 0, st, ct, 0, 0, 0, 1;
+  rx << 1, 0, 0, 0, cp, -sp, 0, sp, cp;
+  ry << cs, 0, ss, 0, 1, 0, -ss, 0, cs;
+  return rz * rx * ry;
+}
+
+double tilt_angle(const Orientation& o) {
+  // The vessel's up axis in world coordinates is R * (0, 1, 0); its y component is
+  // cos(theta) cos(phi) (psi spins about that axis and does not move it).
+  const double c = std::clamp(std::cos(o.theta) * std::cos(o.phi), -1.0, 1.0);
+  return std::acos(c);
+}
+
+}  // namespace pourlab::geometry

@@ -1,0 +1,1 @@
+# engine/liquid: filled in by its issue.

@@ -1,0 +1,1 @@
+# engine/render: filled in by its issue.

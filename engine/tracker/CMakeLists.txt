@@ -1,0 +1,1 @@
+# engine/tracker: filled in by its issue.

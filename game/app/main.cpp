@@ -1,0 +1,43 @@
+// pourlab: the command-line entry point. Parses, runs one subcommand, maps errors to exit
+// codes (0 ok, 1 failed, 2 bad usage or input) and never lets an exception escape.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "app/commands.hpp"
+#include "core/errors.hpp"
+#include "pourlab/version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace pourlab;
+  CLI::App app{"pourlab: a cooking and lab training game on a particle-and-volume liquid model.\n"
+               "Units are cm and cc; angles at the command line are degrees.",
+               "pourlab"};
+  app.set_version_flag("--version", kVersion);
+  app.require_subcommand(1);
+  app::Selected selected;
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "pourlab: %s (see pourlab --help)\n", e.what());
+    return 2;
+  }
+  if (!selected.run) return 2;
+  try {
+    return selected.run();
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "pourlab: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    // Anything else is our bug, not the user's; say so rather than crash.
+    std::fprintf(stderr, "pourlab: internal error: %s\n", e.what());
+    return 1;
+  }
+}

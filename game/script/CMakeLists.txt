@@ -1,0 +1,1 @@
+# game/script: filled in by its issue.

@@ -1,0 +1,1 @@
+# game/task: filled in by its issue.

@@ -1,0 +1,12 @@
+# One folder of tests per part; benchmarks in bench/ (built, not run by ctest).
+add_subdirectory(geometry)
+add_subdirectory(liquid)
+add_subdirectory(tracker)
+add_subdirectory(render)
+add_subdirectory(script)
+add_subdirectory(task)
+add_subdirectory(replays)
+add_subdirectory(app)
+if(POURLAB_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

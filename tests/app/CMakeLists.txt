@@ -1,0 +1,1 @@
+# tests/app: filled in by its issue.

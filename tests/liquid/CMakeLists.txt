@@ -1,0 +1,1 @@
+# tests/liquid: filled in by its issue.

@@ -1,0 +1,1 @@
+# tests/render: filled in by its issue.

@@ -1,0 +1,1 @@
+# tests/replays: filled in by its issue.

@@ -1,0 +1,1 @@
+# tests/script: filled in by its issue.

@@ -1,0 +1,1 @@
+# tests/task: filled in by its issue.

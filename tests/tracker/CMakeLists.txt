@@ -1,0 +1,1 @@
+# tests/tracker: filled in by its issue.
