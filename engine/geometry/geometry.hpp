@@ -34,6 +34,12 @@ struct Orientation {
   double psi = 0;    // spin about the vessel's own y axis; does not change what it holds
 };
 
+/// Where a vessel is: C in world coordinates (cm) and its orientation.
+struct Pose {
+  Vec3 position = Vec3::Zero();
+  Orientation orientation;
+};
+
 /// R = Rz(theta) Rx(phi) Ry(psi): maps vessel coordinates to world axes.
 Mat3 rotation(const Orientation& o);
 

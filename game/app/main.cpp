@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", kVersion);
   app.require_subcommand(1);
   app::Selected selected;
+#define POURLAB_COMMAND(name) app::register_##name(app, selected);
+#include "pourlab/command_list.inc"
+#undef POURLAB_COMMAND
 
   try {
     app.parse(argc, argv);
