@@ -16,7 +16,7 @@ file(GLOB app_support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/supp
 add_executable(pourlab main.cpp ${command_sources} ${app_support_sources})
 target_link_libraries(pourlab PRIVATE pourlab_common CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 # Every part's library the command may use, as the parts appear.
-foreach(part pourlab_geometry pourlab_liquid pourlab_tracker pourlab_render pourlab_script pourlab_task)
+foreach(part pourlab_geometry pourlab_liquid pourlab_tracker pourlab_render pourlab_script pourlab_task pourlab_scenes pourlab_view)
   if(TARGET ${part})
     target_link_libraries(pourlab PRIVATE ${part})
   endif()

@@ -1,0 +1,1 @@
+# game/scenes: built-in scenes of pourlab sim (issue 3); filled in by its owner.
