@@ -1,0 +1,139 @@
+#pragma once
+// The public face of game/view: from the liquid world and the task's HUD information to a
+// picture, in a window or offscreen, plus the `mouse` and `gamepad` pose inputs of the window.
+//
+// How the task runtime uses it (pourlab play / replay):
+//
+//   view::DisplayOptions opts;             // filled by add_display_options on the subcommand
+//   auto display = view::Display::open(opts);          // throws InputError on bad options
+//   auto input = display->make_input("mouse");         // when the user chose --input mouse
+//   loop:
+//     step the world k fixed steps (k from the wall clock in a window, 1 offscreen)
+//     if (display->wants_frame()) {                    // cheap: false when headless
+//       view::Overlay hud = ...;                       // title, time, marks, frame times
+//       auto c = display->present(world, hud);         // draws, writes frames, polls events
+//       if (c.quit) break; if (c.restart) ...; if (c.pause_toggled) ...;
+//     }
+//   display->close(world, final_hud);                  // writes --snapshot, ends --video
+//
+// Drawing never slows the fixed step: the runtime steps the world by simulation time and
+// calls present() at most once per batch of steps; a slow frame means more steps before the
+// next present (frames are dropped, never steps). present() only reads the world.
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "task/input.hpp"
+
+namespace pourlab::liquid {
+class World;
+}
+
+namespace pourlab::view {
+
+enum class DisplayMode {
+  automatic,  // a window when $DISPLAY (or $WAYLAND_DISPLAY) is set, otherwise offscreen
+  window,     // an SDL2 window; fails with a clear message when there is no display
+  offscreen,  // OSMesa (or EGL surfaceless); draws only what --snapshot/--frames-dir/--video need
+};
+
+/// What the display options of `pourlab play` and `pourlab replay` ask for.
+struct DisplayOptions {
+  DisplayMode mode = DisplayMode::automatic;
+  std::string snapshot;    // --snapshot FILE.png: the last frame; empty = none
+  std::string frames_dir;  // --frames-dir DIR: frame_000000.png, ... (created if missing)
+  int every = 1;           // --every K: keep every K-th presented frame (>= 1)
+  int width = 1280;        // --size WxH (16..8192 each)
+  int height = 720;
+  std::string video;       // --video FILE.mp4: raw frames piped to ffmpeg; empty = none
+
+  /// True when something asks for pictures offscreen (a snapshot, frames or a video).
+  bool wants_pictures() const { return !snapshot.empty() || !frames_dir.empty() || !video.empty(); }
+};
+
+/// Adds --display, --snapshot, --frames-dir, --every, --size and --video to `command`, all
+/// validated by CLI11 (a bad value is a one-line message and exit code 2).
+void add_display_options(CLI::App& command, DisplayOptions& options);
+
+/// Parses "WxH" (e.g. "1280x720"); throws InputError naming the value otherwise.
+void parse_size(std::string_view text, int& width, int& height);
+
+/// A mark on a vessel's wall: a line at the level that holds `volume` cc when the vessel is
+/// upright (the view converts volume to height with the vessel's shape), with a label.
+struct Mark {
+  int vessel = 0;  // index of the vessel in the world
+  double volume = 0;
+  std::string label;  // e.g. "150 ml"; empty = no label
+};
+
+/// Where the frame's wall-clock time went, in milliseconds (the paper's split). The runtime
+/// measures input, simulation and script; the display fills `drawing` of the previous frame
+/// through Display::last_drawing_ms().
+struct FrameTimes {
+  double input = 0;
+  double simulation = 0;
+  double script = 0;
+  double drawing = 0;
+};
+
+/// What the task runtime tells the trainee this frame.
+struct Overlay {
+  std::string title;        // task title
+  std::string instruction;  // the brief / current instruction
+  double time = 0;          // simulation time (s)
+  double time_limit = 0;    // 0 = no limit
+  std::vector<std::string> messages;  // messages from the task to the trainee (newest last)
+  std::vector<std::string> lines;     // extra HUD lines (volumes, hints)
+  std::vector<Mark> marks;
+  std::string score;        // shown large when non-empty (the end of the task)
+  int held = -1;            // index of the held vessel in the world; -1 = none
+  FrameTimes times;
+  bool paused = false;
+  std::string input_message;  // e.g. "tracker lost" while the input is invalid
+};
+
+/// What the user did in the window since the last present().
+struct Controls {
+  bool quit = false;           // esc or the window closed
+  bool restart = false;        // r
+  bool pause_toggled = false;  // space
+};
+
+class Display {
+ public:
+  virtual ~Display() = default;
+
+  /// Opens the display the options ask for. Headless (offscreen with no snapshot, frames or
+  /// video): nothing is drawn and no GL context is made. Throws InputError with a clear
+  /// message (no display for --display window, no ffmpeg for --video, an unwritable path).
+  static std::unique_ptr<Display> open(const DisplayOptions& options);
+
+  /// "window", "offscreen (OSMesa)", "offscreen (EGL surfaceless)", "headless".
+  virtual std::string describe() const = 0;
+
+  /// Whether the next present() will draw (window, frames, video); false when headless or
+  /// when only a snapshot is asked for (close() draws that). Lets the runtime skip the HUD.
+  virtual bool wants_frame() const = 0;
+
+  /// Draws the world and HUD (when wants_frame()), writes a PNG every K-th frame and a video
+  /// frame, and in a window polls events. Never steps or changes the world.
+  virtual Controls present(const liquid::World& world, const Overlay& overlay) = 0;
+
+  /// The wall-clock time of the last draw (ms), for the HUD's frame-time split.
+  virtual double last_drawing_ms() const = 0;
+
+  /// The `mouse` and `gamepad` inputs, fed by the window's events ("mouse": move in the
+  /// horizontal plane, wheel for height, right-drag or arrow keys to tilt; "gamepad": left
+  /// stick moves, right stick tilts, triggers for height). Throws InputError when the name is
+  /// unknown or the display has no window to take events from.
+  virtual std::unique_ptr<task::PoseInput> make_input(std::string_view name) = 0;
+
+  /// Draws the final frame for --snapshot (if asked for), writes it, and ends the video.
+  /// Safe to call once; the destructor closes without a snapshot if close was never called.
+  virtual void close(const liquid::World& world, const Overlay& overlay) = 0;
+};
+
+}  // namespace pourlab::view
