@@ -1,0 +1,282 @@
+#pragma once
+// The public face of engine/liquid: the paper's world (MODEL.md sections 1 and 3). Liquid is
+// either falling particles (position Verlet (1)) or volume at rest in a vessel; taps emit
+// particles, vessels catch them (6)-(7), dip into each other (8)-(16) and pour out what
+// exceeds their capacity (17)-(18).
+//
+// Guarantees (docs/liquid.md derives and measures them):
+// * Exact ledger. Every amount of liquid is an integer number of quanta (1 quantum =
+//   1e-9 cc); particles carry quanta, vessels hold quanta per liquid kind, and every
+//   transfer moves quanta from one account to another. So
+//     initial + emitted == in_vessels + in_flight + drained + spilled
+//   holds exactly, per kind, after every step. Fractional particles are carried (a tap or a
+//   vessel keeps the sub-particle remainder until it makes a whole particle).
+// * Determinism. Nothing here reads a clock, a file or a device; random numbers come from the
+//   world's own seeded generator (splitmix64, the same on every platform). Same inputs, same
+//   seed, same binary => same state_hash().
+// * No tunnelling. Catching is a swept test of each particle's path in the vessel's moving
+//   frame, so a cup at 10 m/s still catches the stream and never lets it through its wall;
+//   particles that hit a vessel's outside run off it.
+// * The world is a value: copy it to snapshot it.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "geometry/geometry.hpp"
+
+namespace pourlab::liquid {
+
+using Vec3 = geometry::Vec3;
+using Pose = geometry::Pose;
+
+/// Amount of liquid in fixed point: 1 quantum = 1e-9 cc. int64 holds 9.2e9 cc.
+using Quanta = std::int64_t;
+inline constexpr Quanta kQuantaPerCc = 1'000'000'000;
+inline constexpr double to_cc(Quanta q) { return static_cast<double>(q) * 1e-9; }
+/// Rounds to the nearest quantum (only for inputs: initial contents, rates).
+Quanta to_quanta(double cc);
+
+/// A liquid error that is the caller's fault (a bad definition, a stale id, an unknown
+/// name). An InputError, so the command line reports it as bad input (exit 2).
+class LiquidError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+/// Opaque handles. index is the slot; generation catches a handle from another world or a
+/// stale one (a default-constructed id is invalid).
+struct VesselId {
+  std::uint32_t index = 0;
+  std::uint32_t generation = 0;
+  bool valid() const { return generation != 0; }
+  friend bool operator==(VesselId, VesselId) = default;
+};
+struct TapId {
+  std::uint32_t index = 0;
+  std::uint32_t generation = 0;
+  bool valid() const { return generation != 0; }
+  friend bool operator==(TapId, TapId) = default;
+};
+/// Liquid kinds are small indices in the order they were added (0 = the first kind).
+using KindId = std::uint8_t;
+inline constexpr int kMaxKinds = 255;
+
+struct LiquidKind {
+  std::string name = "water";
+  std::array<float, 3> colour{0.35f, 0.55f, 0.95f};  // linear RGB in [0, 1], for drawing
+};
+
+struct WorldDef {
+  double dt = 1.0 / 120.0;           // fixed simulation step (s)
+  int max_catch_up_steps = 8;        // advance() never takes more steps than this per call
+  Vec3 gravity{0.0, -981.0, 0.0};    // cm/s^2
+  double particles_per_cc = 10.0;    // N; each particle carries round(1e9 / N) quanta
+  double kill_height = -100.0;       // world y (cm): particles below are removed as drained
+  bool has_floor = false;            // a table top at floor_height: particles reaching it
+  double floor_height = 0.0;         //   outside every vessel land there and count as spilled
+  std::uint64_t seed = 1;
+  double spread = 0.0;               // R: each step adds a uniform random offset in
+                                     //   [-spread, spread]^3 cm to each falling particle
+  std::vector<LiquidKind> kinds{LiquidKind{}};  // at least one
+  bool audit_every_step = false;     // recount the ledger from the particles and vessels
+                                     //   after every step; throws std::logic_error on a drift
+};
+/// The defaults above: 1/120 s, 981 cm/s^2 down, N = 10, one kind "water".
+WorldDef default_world_def();
+
+/// How a vessel pours what it holds above its capacity (17)-(18).
+enum class PourModel {
+  instant,  // the paper: the whole excess leaves in one step
+  weir,     // a finite rate from the head above the pour point (sharp-crested weir law)
+};
+/// "instant" / "weir"; throws LiquidError naming the valid values otherwise.
+PourModel parse_pour_model(const std::string& name);
+const char* pour_model_name(PourModel m);
+
+struct VesselDef {
+  std::string name = "vessel";
+  std::shared_ptr<const geometry::Shape> shape;  // required
+  Pose pose;
+  bool held = false;                        // moved by the hand (input); informational
+  std::vector<double> contents_cc;          // initial liquid per kind (index = KindId)
+  PourModel pour = PourModel::instant;
+  double discharge_coefficient = 0.6;       // Cd of the weir law, 0.58-0.62 in practice
+};
+VesselDef default_vessel_def();
+
+struct TapDef {
+  std::string name = "tap";
+  Vec3 position{0.0, 30.0, 0.0};   // centre of the nozzle (world, cm)
+  Vec3 direction{0.0, -1.0, 0.0};  // normalised when added
+  double radius = 0.5;             // particles start uniformly over this disc (cm)
+  double speed = 0.0;              // initial speed along direction (cm/s)
+  double rate_cc_s = 10.0;         // volume per second while on
+  KindId kind = 0;
+  bool on = true;
+};
+TapDef default_tap_def();
+
+/// What happened during one step, aggregated per vessel and kind of event.
+enum class EventType {
+  caught,      // vessel caught volume_cc from falling particles
+  poured,      // vessel emitted volume_cc as particles at its pour point
+  overflowed,  // vessel's contents rose above its capacity (once per crossing)
+  spilled,     // volume_cc landed on the floor outside every vessel (vessel invalid)
+  drained,     // volume_cc fell below the kill height (vessel invalid)
+  dipped,      // vessel started to touch the liquid of `other`
+  undipped,    // vessel left the liquid of `other`
+  inflow,      // volume_cc flowed from `other` into the dipped vessel
+  submerged,   // vessel went fully under the liquid of `other` (filled)
+};
+const char* event_name(EventType t);
+
+struct Event {
+  EventType type = EventType::caught;
+  VesselId vessel;
+  VesselId other;
+  double volume_cc = 0.0;
+  double time_s = 0.0;  // simulation time at the end of the step
+  std::uint64_t step = 0;
+};
+
+struct VesselState {
+  std::string name;
+  bool held = false;
+  Pose pose;
+  Vec3 velocity = Vec3::Zero();     // of C, from the last two poses (cm/s)
+  double volume_cc = 0.0;           // total liquid held
+  std::vector<double> volume_by_kind_cc;
+  double level = 0.0;               // H above C (cm), of the liquid plus what others displace
+  double capacity_cc = 0.0;         // Vm at this orientation
+  double displaced_cc = 0.0;        // U: volume vessels dipped into this one displace
+  Vec3 pour_point = Vec3::Zero();   // F in world coordinates (C + F)
+  bool dipped = false;              // touching another vessel's liquid
+  bool submerged = false;           // filled under another vessel's surface (not drawn)
+  VesselId dipped_into;             // invalid unless dipped
+  PourModel pour = PourModel::instant;
+};
+
+/// Structure-of-arrays view of the falling particles, valid until the next mutation.
+struct ParticleView {
+  std::span<const float> x, y, z;      // current positions (world, cm)
+  std::span<const KindId> kind;
+  std::span<const Quanta> quanta;      // liquid each particle carries
+  std::size_t size() const { return x.size(); }
+};
+
+/// One column set of the ledger, in quanta (exact) with cc helpers.
+struct LedgerAccount {
+  Quanta initial = 0;     // in vessels at the start
+  Quanta emitted = 0;     // by taps
+  Quanta in_vessels = 0;
+  Quanta in_flight = 0;   // in particles
+  Quanta drained = 0;
+  Quanta spilled = 0;
+  /// (initial + emitted) - (in_vessels + in_flight + drained + spilled): zero by construction.
+  Quanta error() const { return initial + emitted - (in_vessels + in_flight + drained + spilled); }
+  /// |error| / max(1, initial + emitted).
+  double relative_error() const;
+};
+
+struct VesselFlow {
+  Quanta caught = 0;      // from particles, over the world's life
+  Quanta poured_out = 0;  // as particles at the pour point
+  Quanta inflow = 0;      // from the vessel it was dipped into
+};
+
+/// Recounted from the particles and vessels themselves (not from running totals), so a
+/// drift would show.
+struct Ledger {
+  std::vector<LedgerAccount> kinds;  // index = KindId
+  LedgerAccount total;
+  std::vector<VesselFlow> vessels;   // index = VesselId::index
+};
+
+/// The named stages of one step, in order (DESIGN.md: data flow of one frame).
+enum class Stage { move, catch_particles, dip, overflow, taps };
+inline constexpr int kStageCount = 5;
+const char* stage_name(Stage s);  // "move", "catch", "dip", "overflow", "taps"
+
+/// Timing hook: the world calls begin/end around each stage; the caller reads its clock
+/// (the world never does).
+class StageObserver {
+ public:
+  virtual ~StageObserver() = default;
+  virtual void begin(Stage s) = 0;
+  virtual void end(Stage s) = 0;
+};
+
+/// Counters of the last step (no timing: that is the observer's business).
+struct StepStats {
+  std::size_t particles = 0;         // falling at the end of the step
+  std::size_t broad_candidates = 0;  // particle-vessel pairs given the detailed test
+  std::size_t caught = 0, ran_off = 0, emitted = 0, removed = 0;
+  int dip_solver_evaluations = 0;    // v/v+ evaluations of the dip solver this step
+};
+
+struct WorldData;  // the state; a value (copyable)
+
+class World {
+ public:
+  /// Checks def (dt > 0, N > 0, 1..255 kinds, finite numbers) and throws LiquidError.
+  explicit World(WorldDef def = default_world_def());
+  World(const World&);
+  World& operator=(const World&);
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+  ~World();
+
+  // --- building ------------------------------------------------------------------------
+  KindId add_kind(const LiquidKind& kind);
+  VesselId add_vessel(const VesselDef& def);
+  TapId add_tap(const TapDef& def);
+  /// Id by name; invalid id if there is none.
+  VesselId find_vessel(const std::string& name) const;
+  TapId find_tap(const std::string& name) const;
+
+  // --- driving -------------------------------------------------------------------------
+  /// The pose the vessel reaches at the end of the next step (step) or of the next
+  /// advance (interpolated over its steps). Its velocity follows from successive poses.
+  void set_pose(VesselId v, const Pose& pose);
+  void set_tap(TapId t, bool on);
+  void set_tap_rate(TapId t, double rate_cc_s);
+  void set_pour_model(VesselId v, PourModel m);
+
+  /// One fixed step of def().dt.
+  void step(StageObserver* observer = nullptr);
+  /// Adds frame_dt to the time owed and takes the whole steps due, at most
+  /// max_catch_up_steps (the rest of a hitch is dropped, not owed). Vessel poses set since
+  /// the last call are interpolated over the steps. Returns the steps taken.
+  int advance(double frame_dt, StageObserver* observer = nullptr);
+
+  // --- queries -------------------------------------------------------------------------
+  const WorldDef& def() const;
+  double time() const;                // simulation time (s) = steps * dt
+  std::uint64_t step_count() const;
+  Quanta quanta_per_particle() const;
+  std::size_t vessel_count() const;
+  std::size_t tap_count() const;
+  VesselId vessel_id(std::size_t index) const;
+  TapId tap_id(std::size_t index) const;
+  VesselState vessel(VesselId v) const;
+  const geometry::Shape& shape(VesselId v) const;
+  TapDef tap(TapId t) const;
+  Quanta vessel_quanta(VesselId v, KindId k) const;
+  const std::vector<LiquidKind>& kinds() const;
+  ParticleView particles() const;
+  Ledger ledger() const;
+  /// Events since the last call (cleared by it), in the order they happened.
+  std::vector<Event> take_events();
+  const StepStats& last_step_stats() const;
+  /// FNV-1a over everything that evolves: time, particles, vessels, taps, generator state.
+  std::uint64_t state_hash() const;
+
+ private:
+  std::unique_ptr<WorldData> d_;
+};
+
+}  // namespace pourlab::liquid
