@@ -1,0 +1,457 @@
+// The replay file's layout: magic line, JSON header, sample lines, checksummed blocks
+// (docs/replay-format.md is the reference; replay_values.hpp the value tokens).
+#include "task/replay_file.hpp"
+
+#include <array>
+#include <bit>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/errors.hpp"
+#include "core/hash.hpp"
+#include "task/replay_values.hpp"
+
+namespace pourlab::task {
+namespace {
+
+constexpr std::string_view kMagic = "pourlab-replay ";
+constexpr int kColumns = 6;
+constexpr std::array<const char*, kColumns> kColumnNames{"x", "y", "z", "theta", "phi", "psi"};
+
+std::array<double, kColumns> columns_of(const geometry::Pose& p) {
+  return {p.position.x(), p.position.y(), p.position.z(),
+          p.orientation.theta, p.orientation.phi, p.orientation.psi};
+}
+
+geometry::Pose pose_of(const std::array<double, kColumns>& v) {
+  geometry::Pose p;
+  p.position = geometry::Vec3(v[0], v[1], v[2]);
+  p.orientation = {v[3], v[4], v[5]};
+  return p;
+}
+
+std::string check_line(long count, std::string_view block) {
+  Hasher h;
+  h.bytes(block.data(), block.size());
+  return "check " + std::to_string(count) + " " + hex64(h.value()) + "\n";
+}
+
+// ---- reading ---------------------------------------------------------------------------
+
+struct Line {
+  std::string_view text;  // without the newline
+  long number = 0;        // 1-based
+  std::size_t offset = 0; // byte offset of its first character
+};
+
+// Hands out the file's lines one by one, refusing a last line without its newline (a
+// writer always ends the file with one, so a missing one means the file was cut short).
+class Lines {
+ public:
+  Lines(std::string_view text, const std::string& name) : text_(text), name_(name) {}
+  bool at_end() const { return pos_ >= text_.size(); }
+  std::size_t offset() const { return pos_; }
+  long number() const { return number_; }
+  Line next() {
+    const auto nl = text_.find('\n', pos_);
+    Line line{{}, number_ + 1, pos_};
+    if (nl == std::string_view::npos) {
+      throw InputError(at(name_, "line " + std::to_string(line.number) + " (byte " +
+                                     std::to_string(pos_) +
+                                     "): the file ends in the middle of a line: truncated"));
+    }
+    line.text = text_.substr(pos_, nl - pos_);
+    pos_ = nl + 1;
+    ++number_;
+    return line;
+  }
+
+ private:
+  std::string_view text_;
+  const std::string& name_;
+  std::size_t pos_ = 0;
+  long number_ = 0;
+};
+
+std::string where(const Line& l, std::size_t column = 0) {
+  return "line " + std::to_string(l.number) + " (byte " + std::to_string(l.offset + column) + ")";
+}
+
+struct Block {
+  std::vector<Line> lines;
+  long count = 0;  // what its check line says: samples so far
+};
+
+// Reads lines up to and including the next check line and verifies the checksum before
+// anything in the block is interpreted, so a corrupt byte is reported as corruption (with
+// the lines it lies in) rather than as whatever nonsense it happens to make of a line.
+class BlockReader {
+ public:
+  BlockReader(std::string_view text, const std::string& name) : text_(text), name_(name), lines_(text, name) {}
+  bool at_end() const { return lines_.at_end(); }
+  std::size_t offset() const { return lines_.offset(); }
+  long line_number() const { return lines_.number(); }
+
+  Block next(std::size_t max_lines, const char* what) {
+    Block block;
+    const std::size_t start = lines_.offset();
+    const long first_line = lines_.number() + 1;
+    for (;;) {
+      if (lines_.at_end()) {
+        throw InputError(at(name_, "byte " + std::to_string(lines_.offset()) + " (after line " +
+                                       std::to_string(lines_.number()) + "): the file ends inside " +
+                                       what + " that began on line " + std::to_string(first_line) +
+                                       ", before its check line: truncated"));
+      }
+      const Line line = lines_.next();
+      if (line.text.starts_with("check ")) {
+        verify(block, line, start, first_line);
+        return block;
+      }
+      if (block.lines.size() == max_lines) {
+        throw InputError(at(name_, where(line) + ": " + std::to_string(max_lines) +
+                                       " lines since line " + std::to_string(first_line) +
+                                       " without a check line: corrupt (a check line is damaged) "
+                                       "or not a pourlab replay"));
+      }
+      block.lines.push_back(line);
+    }
+  }
+
+ private:
+  void verify(Block& block, const Line& check, std::size_t start, long first_line) {
+    // "check COUNT HASH": COUNT decimal, HASH 16 lowercase hex digits.
+    const std::string_view rest = check.text.substr(6);
+    const auto space = rest.find(' ');
+    bool ok = space != std::string_view::npos && rest.size() - space - 1 == 16;
+    long count = 0;
+    std::uint64_t hash = 0;
+    if (ok) {
+      const auto rc = std::from_chars(rest.data(), rest.data() + space, count);
+      ok = rc.ec == std::errc{} && rc.ptr == rest.data() + space && count >= 0;
+      const auto hex = rest.substr(space + 1);
+      const auto rh = std::from_chars(hex.data(), hex.data() + hex.size(), hash, 16);
+      ok = ok && rh.ec == std::errc{} && rh.ptr == hex.data() + hex.size() &&
+           hex.find_first_of("ABCDEF+-") == std::string_view::npos;
+    }
+    if (!ok) {
+      throw InputError(at(name_, where(check) + ": bad check line '" + std::string(check.text) +
+                                     "' (expected 'check COUNT HASH', HASH 16 hex digits): corrupt"));
+    }
+    Hasher h;
+    h.bytes(text_.data() + start, check.offset - start);
+    if (h.value() != hash) {
+      throw InputError(at(name_, "lines " + std::to_string(first_line) + "-" +
+                                     std::to_string(check.number - 1) + " (bytes " +
+                                     std::to_string(start) + "-" + std::to_string(check.offset) +
+                                     "): checksum mismatch (line " + std::to_string(check.number) +
+                                     " says " + hex64(hash) + ", the bytes hash to " +
+                                     hex64(h.value()) + "): the file is corrupt in these lines"));
+    }
+    block.count = count;
+  }
+
+  std::string_view text_;
+  const std::string& name_;
+  Lines lines_;
+};
+
+int parse_magic(const Line& line, const std::string& name) {
+  const std::string expected = std::string(kMagic) + std::to_string(kReplayFormat);
+  if (!line.text.starts_with(kMagic)) {
+    throw InputError(at(name, where(line) + ": not a pourlab replay (the first line should be '" +
+                                  expected + "')"));
+  }
+  const auto v = line.text.substr(kMagic.size());
+  int version = 0;
+  const auto r = std::from_chars(v.data(), v.data() + v.size(), version);
+  if (r.ec != std::errc{} || r.ptr != v.data() + v.size() || version < 1) {
+    throw InputError(at(name, where(line, kMagic.size()) + ": bad format version '" +
+                                  std::string(v) + "' (expected '" + expected + "')"));
+  }
+  if (version > kReplayFormat) {
+    throw InputError(at(name, where(line, kMagic.size()) + ": format version " +
+                                  std::to_string(version) + " is newer than this pourlab reads (" +
+                                  std::to_string(kReplayFormat) +
+                                  "): replay it with a newer pourlab"));
+  }
+  return version;
+}
+
+struct HeaderCounts {
+  long samples = 0;
+  long steps = 0;
+};
+
+ReplayHeader parse_header(const Line& line, int version, const std::string& name, HeaderCounts& counts) {
+  const std::string loc = where(line);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(line.text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is 1-based within the line.
+    const std::size_t col = e.byte > 0 ? e.byte - 1 : 0;
+    throw InputError(at(name, where(line, col) + ": the header is not valid JSON"));
+  }
+  if (!j.is_object()) throw InputError(at(name, loc + ": the header is not a JSON object"));
+  auto field = [&](const char* key) -> const nlohmann::json& {
+    const auto it = j.find(key);
+    if (it == j.end()) throw InputError(at(name, loc + ": the header lacks '" + std::string(key) + "'"));
+    return *it;
+  };
+  auto bad = [&](const std::string& key, const char* want) {
+    return InputError(at(name, loc + ": header field '" + key + "' must be " + want));
+  };
+  auto string_field = [&](const nlohmann::json& parent, const char* key, const std::string& path) {
+    const auto it = parent.find(key);
+    if (it == parent.end()) throw InputError(at(name, loc + ": the header lacks '" + path + "'"));
+    if (!it->is_string()) throw bad(path, "a string");
+    return it->get<std::string>();
+  };
+  auto count_field = [&](const char* key) {
+    const auto& f = field(key);
+    if (!f.is_number_integer() || f.get<long long>() < 0) throw bad(key, "a non-negative integer");
+    return static_cast<long>(f.get<long long>());
+  };
+
+  ReplayHeader h;
+  const auto& fmt = field("format");
+  if (!fmt.is_number_integer() || fmt.get<long long>() != version) {
+    throw bad("format", ("the version of line 1 (" + std::to_string(version) + ")").c_str());
+  }
+  h.format = version;
+  h.engine = string_field(j, "engine", "engine");
+  const auto& task = field("task");
+  if (!task.is_object()) throw bad("task", "an object {\"file\": ..., \"hash\": ...}");
+  h.task_file = string_field(task, "file", "task.file");
+  const std::string hash = string_field(task, "hash", "task.hash");
+  {
+    const auto r = std::from_chars(hash.data(), hash.data() + hash.size(), h.task_hash, 16);
+    if (hash.size() != 16 || r.ec != std::errc{} || r.ptr != hash.data() + hash.size() ||
+        hash.find_first_of("ABCDEF+-") != std::string::npos) {
+      throw bad("task.hash", "16 lowercase hex digits");
+    }
+  }
+  const auto& seed = field("seed");
+  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0)) {
+    throw bad("seed", "a non-negative integer");
+  }
+  h.seed = seed.get<std::uint64_t>();
+  h.input = string_field(j, "input", "input");
+  const auto& dt = field("dt");
+  if (!dt.is_number() || !(dt.get<double>() > 0) || !std::isfinite(dt.get<double>())) {
+    throw bad("dt", "a positive number (seconds)");
+  }
+  h.dt = dt.get<double>();
+  counts.samples = count_field("samples");
+  counts.steps = count_field("steps");
+  if (counts.steps > counts.samples) throw bad("steps", "at most 'samples'");
+  const auto& result = field("result");
+  if (!result.is_object()) throw bad("result", "an object");
+  h.result = result;
+  return h;
+}
+
+InputSample parse_sample(const Line& line, std::array<replay_values::Column, kColumns>& cols,
+                         const std::string& name) {
+  InputSample s;
+  if (line.text.starts_with("! ")) {
+    nlohmann::json msg;
+    try {
+      msg = nlohmann::json::parse(line.text.substr(2));
+    } catch (const nlohmann::json::parse_error&) {
+    }
+    if (!msg.is_string()) {
+      throw InputError(at(name, where(line, 2) + ": an invalid sample's message must be one JSON "
+                                                 "string, as in: ! \"tracker lost\""));
+    }
+    s.valid = false;
+    s.message = msg.get<std::string>();
+    return s;
+  }
+  std::array<double, kColumns> v{};
+  std::size_t pos = 0;
+  for (int c = 0; c < kColumns; ++c) {
+    const auto space = line.text.find(' ', pos);
+    const bool last = c == kColumns - 1;
+    if ((space == std::string_view::npos) != last) {
+      // Count the tokens for the message.
+      int n = 1;
+      for (char ch : line.text) n += ch == ' ';
+      throw InputError(at(name, where(line) + ": expected " + std::to_string(kColumns) +
+                                    " values 'x y z theta phi psi' or '! \"message\"', found " +
+                                    std::to_string(line.text.empty() ? 0 : n) + " tokens"));
+    }
+    const auto token = line.text.substr(pos, last ? std::string_view::npos : space - pos);
+    const auto value = replay_values::decode(token, cols[c]);
+    if (!value) {
+      throw InputError(at(name, where(line, pos) + ": " + kColumnNames[c] + " '" + std::string(token) +
+                                    "' is not a finite number, '=', '~D' or '^D' (D base 36)"));
+    }
+    v[c] = *value;
+    pos = space + 1;
+  }
+  s.pose = pose_of(v);
+  return s;
+}
+
+}  // namespace
+
+long Replay::steps() const {
+  long n = 0;
+  for (const auto& s : samples) n += s.valid ? 1 : 0;
+  return n;
+}
+
+std::uint64_t content_hash(std::string_view bytes) {
+  Hasher h;
+  h.bytes(bytes.data(), bytes.size());
+  return h.value();
+}
+
+std::string hex64(std::uint64_t value) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(value));
+  return buf;
+}
+
+std::string encode_replay(const Replay& r) {
+  const auto& h = r.header;
+  if (!(h.dt > 0) || !std::isfinite(h.dt)) throw std::invalid_argument("replay: dt must be positive");
+  if (!h.result.is_object()) throw std::invalid_argument("replay: result must be a JSON object");
+  // ordered_json keeps the fields in the order a person reads them.
+  nlohmann::ordered_json j;
+  j["format"] = kReplayFormat;
+  j["engine"] = h.engine;
+  j["task"] = {{"file", h.task_file}, {"hash", hex64(h.task_hash)}};
+  j["seed"] = h.seed;
+  j["input"] = h.input;
+  j["dt"] = h.dt;
+  j["samples"] = r.samples.size();
+  j["steps"] = r.steps();
+  j["result"] = nlohmann::ordered_json::parse(h.result.dump());
+
+  std::string out;
+  out.reserve(64 + r.samples.size() * 48);
+  std::size_t block_start = 0;
+  out += kMagic;
+  out += std::to_string(kReplayFormat) + "\n";
+  out += j.dump() + "\n";
+  out += check_line(0, out);
+
+  std::array<replay_values::Column, kColumns> cols{};
+  long count = 0;
+  block_start = out.size();
+  for (const auto& s : r.samples) {
+    if (s.valid) {
+      const auto v = columns_of(s.pose);
+      for (int c = 0; c < kColumns; ++c) {
+        if (!std::isfinite(v[c])) throw std::invalid_argument("replay: non-finite pose in sample " + std::to_string(count));
+        if (c > 0) out += ' ';
+        replay_values::encode(v[c], cols[c], out);
+      }
+    } else {
+      out += "! " + nlohmann::json(s.message).dump();
+    }
+    out += '\n';
+    ++count;
+    if (count % kReplayBlock == 0 || count == static_cast<long>(r.samples.size())) {
+      const std::string check = check_line(count, std::string_view(out).substr(block_start));
+      out += check;
+      block_start = out.size();
+    }
+  }
+  return out;
+}
+
+Replay decode_replay(std::string_view text, const std::string& name) {
+  if (text.empty()) throw InputError(at(name, "byte 0: the file is empty: not a pourlab replay"));
+  // The magic line is looked at before its block's checksum, so that a file of some other
+  // kind is called that, not "corrupt".
+  {
+    Lines probe(text, name);
+    const auto nl = text.find('\n');
+    if (nl == std::string_view::npos && !text.starts_with(kMagic)) {
+      throw InputError(at(name, "line 1 (byte 0): not a pourlab replay (the first line should be 'pourlab-replay " +
+                                    std::to_string(kReplayFormat) + "')"));
+    }
+    parse_magic(probe.next(), name);
+  }
+  BlockReader blocks(text, name);
+  const Block head = blocks.next(2, "the header");
+  if (head.lines.size() != 2 || head.count != 0) {
+    throw InputError(at(name, "line " + std::to_string(head.lines.size() + 1) +
+                                  ": expected the magic line, one header line, then 'check 0 HASH'"));
+  }
+  const int version = parse_magic(head.lines[0], name);
+  HeaderCounts counts;
+  Replay r;
+  r.header = parse_header(head.lines[1], version, name, counts);
+  r.samples.reserve(static_cast<std::size_t>(counts.samples));
+
+  std::array<replay_values::Column, kColumns> cols{};
+  while (!blocks.at_end()) {
+    const Block b = blocks.next(kReplayBlock, "a block of samples");
+    for (const auto& line : b.lines) {
+      if (static_cast<long>(r.samples.size()) == counts.samples) {
+        throw InputError(at(name, where(line) + ": more samples than the header's " +
+                                      std::to_string(counts.samples)));
+      }
+      r.samples.push_back(parse_sample(line, cols, name));
+    }
+    if (b.count != static_cast<long>(r.samples.size())) {
+      throw InputError(at(name, "line " + std::to_string(blocks.line_number()) + ": the check line counts " +
+                                    std::to_string(b.count) + " samples so far, the file has " +
+                                    std::to_string(r.samples.size()) + ": corrupt"));
+    }
+  }
+  if (static_cast<long>(r.samples.size()) != counts.samples) {
+    throw InputError(at(name, "byte " + std::to_string(text.size()) + " (after line " +
+                                  std::to_string(blocks.line_number()) + "): the file ends after " +
+                                  std::to_string(r.samples.size()) + " of the header's " +
+                                  std::to_string(counts.samples) + " samples: truncated"));
+  }
+  if (r.steps() != counts.steps) {
+    throw InputError(at(name, "line 2: the header says " + std::to_string(counts.steps) +
+                                  " steps, the file has " + std::to_string(r.steps()) +
+                                  " valid samples: corrupt"));
+  }
+  return r;
+}
+
+Replay load_replay(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(at(path, std::string("cannot open the replay: ") + std::strerror(errno)));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(at(path, "cannot read the replay"));
+  return decode_replay(ss.str(), path);
+}
+
+void save_replay(const Replay& replay, const std::string& path) {
+  const std::string text = encode_replay(replay);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(at(path, std::string("cannot write the replay: ") + std::strerror(errno)));
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.close();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw InputError(at(path, "cannot write the replay (disk full?)"));
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp.c_str());
+    throw InputError(at(path, "cannot write the replay: " + why));
+  }
+}
+
+}  // namespace pourlab::task

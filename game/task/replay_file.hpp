@@ -1,0 +1,72 @@
+#pragma once
+// The replay file: a recorded session (docs/replay-format.md). A text file: a magic line with
+// the format version, one line of JSON metadata (engine version, task file and content hash,
+// seed, input, dt, the result the session ended with), then the input samples, one per line,
+// in blocks of at most kReplayBlock lines each followed by a `check` line (sample count so far
+// and an FNV-1a 64 checksum of the block's bytes) so corruption is detected and located.
+//
+// Poses are stored exactly: every double round-trips bit for bit (a shortest decimal, or a
+// delta of its IEEE 754 bit pattern from the previous sample's, whichever is shorter), because
+// replaying a session bit for bit needs the very doubles the world was given.
+//
+// Reading never trusts the file: anything wrong -- truncated, corrupt, a future version, a bad
+// line -- throws pourlab::InputError naming the file and the line and byte offset.
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "task/input.hpp"
+
+namespace pourlab::task {
+
+/// The format version this build writes and the newest it reads.
+inline constexpr int kReplayFormat = 1;
+/// Sample lines per checksummed block: a corrupt byte is located to within this many lines.
+inline constexpr int kReplayBlock = 256;
+
+/// Everything a replay knows besides the samples: enough to rebuild the session (task,
+/// seed, dt) and to tell whether the replay reproduced it (result).
+struct ReplayHeader {
+  int format = kReplayFormat;
+  std::string engine;          // pourlab version that recorded it (kVersion)
+  std::string task_file;       // the task file as the session named it
+  std::uint64_t task_hash = 0; // FNV-1a 64 of the task file's bytes (core/hash.hpp)
+  std::uint64_t seed = 0;      // the world's seed
+  std::string input;           // what was at the controls: "demo", "mouse", "tracker:..."
+  double dt = 0;               // the fixed simulation step (s); > 0
+  /// What the session ended with: the object `pourlab play --json` prints (score, passed,
+  /// ledger, state_hash, ...). Must be a JSON object.
+  nlohmann::json result = nlohmann::json::object();
+};
+
+/// A recorded session: the header and every sample the input gave, in order. Invalid samples
+/// (tracker lost) are kept: the session paused on them, so a replay must pause there too.
+struct Replay {
+  ReplayHeader header;
+  std::vector<InputSample> samples;
+
+  /// The number of valid samples: the simulation steps the session ran.
+  long steps() const;
+};
+
+/// FNV-1a 64 of a file's bytes, as the header's task_hash stores it.
+std::uint64_t content_hash(std::string_view bytes);
+/// 16 lowercase hex digits.
+std::string hex64(std::uint64_t value);
+
+/// The file's text. Throws std::invalid_argument for what no session can produce (a
+/// non-finite pose, dt <= 0, a result that is not an object): that is a bug in the caller.
+std::string encode_replay(const Replay& replay);
+/// Parses a replay's text; `name` is the file name used in messages. Throws InputError.
+Replay decode_replay(std::string_view text, const std::string& name);
+
+/// Reads and decodes a file. Throws InputError (missing, unreadable, or bad content).
+Replay load_replay(const std::string& path);
+/// Encodes and writes atomically (a temporary file renamed over `path`), so a reader never
+/// sees half a replay. Throws InputError when the file cannot be written.
+void save_replay(const Replay& replay, const std::string& path);
+
+}  // namespace pourlab::task
