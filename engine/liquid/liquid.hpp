@@ -82,6 +82,9 @@ struct WorldDef {
   double spread = 0.0;               // R: each step adds a uniform random offset in
                                      //   [-spread, spread]^3 cm to each falling particle
   std::vector<LiquidKind> kinds{LiquidKind{}};  // at least one
+  bool swept_catch = true;           // false: the paper's point test (caught if it ends
+                                     //   inside the cavity; walls do not stop particles),
+                                     //   kept only to measure what the swept test saves
   bool audit_every_step = false;     // recount the ledger from the particles and vessels
                                      //   after every step; throws std::logic_error on a drift
 };
@@ -245,6 +248,9 @@ class World {
   void set_tap(TapId t, bool on);
   void set_tap_rate(TapId t, double rate_cc_s);
   void set_pour_model(VesselId v, PourModel m);
+  /// Emits one particle (one particle's worth of quanta) now, counted as emitted like a
+  /// tap's: scenes and tests use it to start with liquid already in flight.
+  void emit_particle(const Vec3& position, const Vec3& velocity, KindId kind = 0);
 
   /// One fixed step of def().dt.
   void step(StageObserver* observer = nullptr);

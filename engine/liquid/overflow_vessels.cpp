@@ -1,0 +1,90 @@
+// Stage "overflow" (MODEL.md 3.3, (17)-(18)): what a vessel holds above its capacity
+// (counting what others displace in it, U) leaves as particles at its pour point F, moving
+// with the rim. How much per step is the pour model's business (pour_model.hpp).
+#include <algorithm>
+#include <cmath>
+
+#include "liquid/pour_model.hpp"
+#include "liquid/world_data.hpp"
+
+namespace pourlab::liquid {
+
+namespace {
+
+constexpr double kVolumeEps = 1e-9;  // cc: one quantum
+
+/// Where poured particles start: just past the lip, outside the vessel's body, found by
+/// stepping out from F along the mouth's outward radius until outside the wall.
+Vec3 spawn_point(const VesselSlot& v, Vec3& out_dir) {
+  const geometry::Shape& s = *v.def.shape;
+  const geometry::Mat3& r = v.cache.rot;
+  const Vec3 f_local = r.transpose() * v.cache.pour_point;
+  Vec3 d = f_local - v.catch_shape->mouth_centre;
+  d -= d.dot(v.catch_shape->mouth_normal) * v.catch_shape->mouth_normal;
+  if (d.squaredNorm() < 1e-18) d = v.catch_shape->mouth_u;
+  d.normalize();
+  Vec3 q = f_local + 0.02 * d;
+  for (int i = 0; i < 100 && (s.inside_outer(q) || s.inside_cavity(q)); ++i) q += 0.02 * d;
+  out_dir = r * d;
+  return v.pose.position + r * q;
+}
+
+}  // namespace
+
+void overflow_vessels(WorldData& w) {
+  const double g = w.def.gravity.norm();
+  for (std::size_t i = 0; i < w.vessels.size(); ++i) {
+    auto& v = w.vessels[i];
+    const double held = to_cc(v.total);
+    const double excess = held + v.displaced - v.cache.capacity;
+    if (!(excess > kVolumeEps) || v.total == 0) {
+      v.over_capacity = false;
+      continue;
+    }
+    if (!v.over_capacity) record_event(w, EventType::overflowed, static_cast<int>(i), -1, to_quanta(excess));
+    v.over_capacity = true;
+    PourInput in;
+    in.shape = v.def.shape.get();
+    in.orientation = v.pose.orientation;
+    in.excess_cc = excess;
+    in.gravity = g;
+    in.dt = w.def.dt;
+    in.discharge_coefficient = v.def.discharge_coefficient;
+    const PourOutput out = pour_outflow(v.def.pour, in);
+    const Quanta amount = std::clamp<Quanta>(to_quanta(std::min(out.volume_cc, held)), 0, v.total);
+    if (amount == 0) continue;
+    // Sub-particle remainders stay in the vessel (carried to a later step), unless the
+    // vessel can no longer hold even one particle's worth: then they leave as a smaller
+    // particle, so an upturned cup ends empty.
+    const bool flush = v.cache.capacity - v.displaced < to_cc(w.qpp);
+    const std::vector<Quanta> share = proportional_split(v, amount);
+    Vec3 out_dir;
+    const Vec3 start = spawn_point(v, out_dir);
+    const Vec3 local_f = v.cache.rot.transpose() * v.cache.pour_point;
+    const Vec3 vel = point_velocity(w, v, local_f) + out_dir * out.lip_speed;
+    const Vec3 tangent = out_dir.cross(Vec3::UnitY()).squaredNorm() > 1e-12
+                             ? Vec3(out_dir.cross(Vec3::UnitY()).normalized())
+                             : Vec3(Vec3::UnitX());
+    const double lip = std::max(0.1, v.def.shape->lip_width(v.pose.orientation, std::max(out.head_cm, 0.05)));
+    Quanta poured = 0;
+    for (std::size_t k = 0; k < share.size(); ++k) {
+      Quanta left = share[k];
+      while (left >= w.qpp || (flush && left > 0)) {
+        const Quanta q = std::min(left, w.qpp);
+        // Spread along the lip and over the step so a pour is a sheet, not a column.
+        const Vec3 pos = start + tangent * (lip * (w.rng.uniform() - 0.5)) + vel * (w.def.dt * w.rng.uniform());
+        w.particles.push(pos, pos - vel * w.def.dt, static_cast<KindId>(k), q);
+        v.contents[k] -= q;
+        v.total -= q;
+        left -= q;
+        poured += q;
+        ++w.stats.emitted;
+      }
+    }
+    v.flow.poured_out += poured;
+    v.step_poured += poured;
+  }
+  for (auto& v : w.vessels) v.level = v.def.shape->level(v.pose.orientation, to_cc(v.total) + v.displaced);
+}
+
+}  // namespace pourlab::liquid

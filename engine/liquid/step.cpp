@@ -1,0 +1,164 @@
+// One fixed step of the world as a list of named stages (DESIGN.md, data flow of a frame):
+// move particles -> catch -> dip and inflow -> overflow -> taps; and advance(), which turns
+// frame time into fixed steps with a cap on catch-up after a hitch.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "liquid/liquid.hpp"
+#include "liquid/vessel_cache.hpp"
+#include "liquid/world_data.hpp"
+
+namespace pourlab::liquid {
+
+namespace {
+
+/// Shortest way from angle a to b, so interpolating 179 deg -> -179 deg turns 2 degrees.
+double angle_lerp(double a, double b, double f) {
+  double d = std::remainder(b - a, 2.0 * M_PI);
+  return a + f * d;
+}
+
+Pose lerp(const Pose& a, const Pose& b, double f) {
+  if (f >= 1.0) return b;
+  Pose p;
+  p.position = a.position + f * (b.position - a.position);
+  p.orientation.theta = angle_lerp(a.orientation.theta, b.orientation.theta, f);
+  p.orientation.phi = angle_lerp(a.orientation.phi, b.orientation.phi, f);
+  p.orientation.psi = angle_lerp(a.orientation.psi, b.orientation.psi, f);
+  return p;
+}
+
+/// Moves every vessel to its pose for this step: a fraction `f` of the way from where its
+/// pending target was set to the target (f = 1 reaches it).
+void place_vessels(WorldData& w, double f) {
+  for (auto& v : w.vessels) {
+    v.prev_pose = v.pose;
+    if (v.has_target) {
+      v.pose = lerp(v.frame_start, v.target, f);
+      if (f >= 1.0) v.has_target = false;
+    }
+    refresh_cache(w, v);
+  }
+}
+
+template <class F>
+void timed(StageObserver* obs, Stage s, F&& f) {
+  if (obs) obs->begin(s);
+  f();
+  if (obs) obs->end(s);
+}
+
+void push_event(WorldData& w, EventType t, int vessel, int other, Quanta q) {
+  Event e;
+  e.type = t;
+  if (vessel >= 0) e.vessel = VesselId{static_cast<std::uint32_t>(vessel), 1};
+  if (other >= 0) e.other = VesselId{static_cast<std::uint32_t>(other), 1};
+  e.volume_cc = to_cc(q);
+  e.step = w.steps;
+  e.time_s = static_cast<double>(w.steps) * w.def.dt;
+  w.events.push_back(e);
+}
+
+void audit(const World& world) {
+  const Ledger l = world.ledger();
+  for (std::size_t k = 0; k < l.kinds.size(); ++k)
+    if (l.kinds[k].error() != 0)
+      throw std::logic_error("liquid ledger drifted by " + std::to_string(l.kinds[k].error()) +
+                             " quanta of kind " + std::to_string(k) + " at step " +
+                             std::to_string(world.step_count()));
+}
+
+void run_step(World& world, WorldData& w, StageObserver* obs) {
+  w.stats = StepStats{};
+  w.step_spilled = w.step_drained = 0;
+  for (auto& v : w.vessels) v.step_caught = v.step_poured = v.step_inflow = 0;
+  ++w.steps;  // events of this step carry the time at its end
+  timed(obs, Stage::move, [&] { move_particles(w); });
+  timed(obs, Stage::catch_particles, [&] { catch_particles(w); });
+  timed(obs, Stage::dip, [&] { dip_vessels(w); });
+  timed(obs, Stage::overflow, [&] { overflow_vessels(w); });
+  timed(obs, Stage::taps, [&] { run_taps(w); });
+  // Amounts are reported once per vessel and step, after the events of state changes.
+  for (std::size_t i = 0; i < w.vessels.size(); ++i) {
+    const auto& v = w.vessels[i];
+    const int id = static_cast<int>(i);
+    if (v.step_caught > 0) push_event(w, EventType::caught, id, -1, v.step_caught);
+    if (v.step_inflow > 0) push_event(w, EventType::inflow, id, v.dipped_into, v.step_inflow);
+    if (v.step_poured > 0) push_event(w, EventType::poured, id, -1, v.step_poured);
+  }
+  if (w.step_spilled > 0) push_event(w, EventType::spilled, -1, -1, w.step_spilled);
+  if (w.step_drained > 0) push_event(w, EventType::drained, -1, -1, w.step_drained);
+  w.stats.particles = w.particles.size();
+  if (w.def.audit_every_step) audit(world);
+}
+
+}  // namespace
+
+void record_event(WorldData& w, EventType t, int vessel, int other, Quanta q) {
+  push_event(w, t, vessel, other, q);
+}
+
+void World::step(StageObserver* observer) {
+  place_vessels(*d_, 1.0);
+  run_step(*this, *d_, observer);
+}
+
+int World::advance(double frame_dt, StageObserver* observer) {
+  if (!(std::isfinite(frame_dt) && frame_dt >= 0.0))
+    throw LiquidError("advance: frame time must be a finite number >= 0, got " + std::to_string(frame_dt));
+  WorldData& w = *d_;
+  w.time_owed += frame_dt;
+  // A relative tolerance so that 1/60 s frames at a 1/120 s step give exactly two steps.
+  long due = static_cast<long>(std::floor(w.time_owed / w.def.dt + 1e-9));
+  const long cap = w.def.max_catch_up_steps;
+  if (due > cap) {
+    // A hitch: take the capped number of steps and drop the rest rather than owe it (a
+    // debt would make every later frame slow too: the spiral of death).
+    due = cap;
+    w.time_owed = 0.0;
+  } else {
+    w.time_owed = std::max(0.0, w.time_owed - static_cast<double>(due) * w.def.dt);
+  }
+  for (long s = 1; s <= due; ++s) {
+    place_vessels(w, static_cast<double>(s) / static_cast<double>(due));
+    run_step(*this, w, observer);
+  }
+  return static_cast<int>(due);
+}
+
+const char* stage_name(Stage s) {
+  switch (s) {
+    case Stage::move: return "move";
+    case Stage::catch_particles: return "catch";
+    case Stage::dip: return "dip";
+    case Stage::overflow: return "overflow";
+    case Stage::taps: return "taps";
+  }
+  return "?";
+}
+
+const char* event_name(EventType t) {
+  switch (t) {
+    case EventType::caught: return "caught";
+    case EventType::poured: return "poured";
+    case EventType::overflowed: return "overflowed";
+    case EventType::spilled: return "spilled";
+    case EventType::drained: return "drained";
+    case EventType::dipped: return "dipped";
+    case EventType::undipped: return "undipped";
+    case EventType::inflow: return "inflow";
+    case EventType::submerged: return "submerged";
+  }
+  return "?";
+}
+
+PourModel parse_pour_model(const std::string& name) {
+  if (name == "instant") return PourModel::instant;
+  if (name == "weir") return PourModel::weir;
+  throw LiquidError("invalid pour model '" + name + "', expected one of: instant, weir");
+}
+
+const char* pour_model_name(PourModel m) { return m == PourModel::weir ? "weir" : "instant"; }
+
+}  // namespace pourlab::liquid

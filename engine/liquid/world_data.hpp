@@ -1,0 +1,99 @@
+#pragma once
+// The world's state, private to engine/liquid. A plain value: copying it snapshots the world
+// (shapes and their derived catch geometry are immutable and shared).
+#include <memory>
+#include <vector>
+
+#include "liquid/broad_phase.hpp"
+#include "liquid/catch_shape.hpp"
+#include "liquid/liquid.hpp"
+#include "liquid/particles.hpp"
+#include "liquid/random.hpp"
+
+namespace pourlab::liquid {
+
+/// Per-step values of a vessel at its current pose (recomputed every step).
+struct VesselPoseCache {
+  geometry::Mat3 rot = geometry::Mat3::Identity();       // at the end of the step
+  geometry::Mat3 prev_rot = geometry::Mat3::Identity();  // at its start
+  double capacity = 0;       // Vm (cc)
+  Vec3 pour_point = Vec3::Zero();  // F relative to C (world axes)
+  double lowest_outer = 0;   // world y of the outer body's lowest point, relative to C
+};
+
+struct VesselSlot {
+  VesselDef def;
+  std::shared_ptr<const CatchShape> catch_shape;
+  Pose pose, prev_pose;
+  Pose frame_start;          // pose when the pending target was set (for advance)
+  Pose target;
+  bool has_target = false;
+  std::vector<Quanta> contents;  // per kind; invariant: sum == total
+  Quanta total = 0;
+  VesselPoseCache cache;
+  // Dipping: what vessels dipped into this one displace, and this one's relation.
+  double displaced = 0;      // U (cc)
+  double level = 0;          // H (cc) of contents + U
+  int dipped_into = -1;      // index of the vessel whose liquid this one touches
+  bool submerged = false;
+  bool over_capacity = false;
+  VesselFlow flow;
+  // This step's amounts, turned into events at the end of the step.
+  Quanta step_caught = 0, step_poured = 0, step_inflow = 0;
+};
+
+struct TapSlot {
+  TapDef def;
+  Quanta per_step = 0;  // quanta owed per step at the current rate
+  Quanta carry = 0;     // owed but not yet a whole particle; not yet emitted
+};
+
+/// Running totals of the ledger's flows per kind (the stocks are recounted).
+struct FlowTotals {
+  Quanta initial = 0, emitted = 0, drained = 0, spilled = 0;
+};
+
+struct WorldData {
+  WorldDef def;
+  Quanta qpp = 0;          // quanta per particle
+  double dt2 = 0;          // dt^2
+  double time_owed = 0;    // advance(): simulated time due but not yet stepped
+  std::uint64_t steps = 0;
+  Rng rng;
+  Particles particles;
+  std::vector<VesselSlot> vessels;
+  std::vector<TapSlot> taps;
+  std::vector<FlowTotals> flows;  // per kind
+  std::vector<Event> events;
+  StepStats stats;
+  BroadPhase broad;         // scratch, rebuilt every step
+  Quanta step_spilled = 0, step_drained = 0;
+};
+
+// The stages (one file each).
+void move_particles(WorldData& w);
+void catch_particles(WorldData& w);
+void dip_vessels(WorldData& w);
+void overflow_vessels(WorldData& w);
+void run_taps(WorldData& w);
+
+/// Adds q quanta of kind k to a vessel (keeps the total invariant).
+inline void vessel_add(VesselSlot& v, KindId k, Quanta q) {
+  v.contents[k] += q;
+  v.total += q;
+}
+
+/// Splits `amount` (<= v.total) of a vessel's contents among its kinds in proportion,
+/// exactly: floor shares, then the remainder quanta to the largest remainders (ties to the
+/// lower kind). With one kind this is just {amount}.
+std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount);
+
+/// Velocity (world, cm/s) of the vessel-fixed point at `local` (vessel frame) over the step.
+Vec3 point_velocity(const WorldData& w, const VesselSlot& v, const Vec3& local);
+
+}  // namespace pourlab::liquid
+
+namespace pourlab::liquid {
+/// Appends an event stamped with the current step (vessel/other -1 = none).
+void record_event(WorldData& w, EventType t, int vessel, int other, Quanta q);
+}  // namespace pourlab::liquid
