@@ -55,9 +55,10 @@ struct Limits {
   std::size_t memory_bytes = 64u << 20;
   /// VM instructions per call into the script (call()/protect()); nested calls share it.
   std::uint64_t instructions = 10'000'000;
-  /// Safety net only: a call still running after this much wall time is stopped. Never
-  /// reached by a script that stays in its instruction budget on any sane machine.
-  std::chrono::milliseconds wall_clock{1500};
+  /// Safety net only: a call still running after this much wall time is stopped. Far above
+  /// what a full instruction budget takes (about 0.1 s of CPU), so that a loaded machine
+  /// never turns a good script into an error; it exists for work the count cannot see.
+  std::chrono::milliseconds wall_clock{5000};
   /// Largest string string.rep, table.concat and string.format may produce.
   std::size_t string_bytes = 16u << 20;
   /// Largest worst-case step count of one pattern call (find/match/gmatch/gsub), estimated
@@ -111,9 +112,12 @@ class Sandbox {
 
   /// Runs C++ code that touches script values (reads fields of a script's table, calls its
   /// functions with lua_call, uses luaL_check*) in a protected call under the budget; a Lua
-  /// error becomes a ScriptError, a C++ exception thrown by fn is rethrown unchanged. fn
-  /// must leave the stack as it found it.
-  void protect(const std::function<void(lua_State*)>& fn, std::string_view context);
+  /// error becomes a ScriptError, a C++ exception thrown by fn is rethrown unchanged.
+  /// fn runs in a C function's own frame: the top `nargs` values of the stack are moved
+  /// there and are fn's indices 1..nargs (reach anything else through a LuaRef); whatever
+  /// fn leaves on its stack is dropped, so copy results into C++ variables.
+  void protect(const std::function<void(lua_State*)>& fn, std::string_view context,
+               int nargs = 0);
 
   /// Pops the top value into the global `name` (raw set: bindings and the task API).
   void set_global(const char* name);
@@ -156,7 +160,8 @@ class Sandbox {
   int run_chunk(std::string_view source, const std::string& chunk_name, int nresults);
   void begin_call(std::optional<std::uint64_t> instructions);
   void end_call();
-  [[noreturn]] void throw_error(int status, std::string_view context);
+  [[noreturn]] void throw_error(int status, std::string_view context,
+                                std::string_view fallback_file);
   std::string chunk_name_for(const std::filesystem::path& path) const;
 
   SandboxOptions options_;
@@ -171,10 +176,13 @@ class Sandbox {
   std::uint64_t used_ = 0;
   std::uint64_t budget_ = 0;
   std::chrono::steady_clock::time_point deadline_{};
-  unsigned hooks_since_clock_ = 0;
+  int hook_every_ = 0;  // the count hook's current interval (1 once the call must stop)
   // The first broken rule of this call; set, it makes the hook and pcall re-raise.
   std::optional<Violation> violation_;
+  // Where the last error was raised and the stack then (the message handler fills them).
   std::string last_traceback_;
+  std::string last_file_;
+  int last_line_ = 0;
   std::uint64_t private_rng_state_ = 0;
   // The C++ exception thrown inside protect()'s fn, rethrown after the protected call.
   std::exception_ptr pending_exception_;

@@ -1,0 +1,3 @@
+-- Bad input: the debug library (line 2).
+debug.sethook()
+return {}

@@ -1,0 +1,3 @@
+-- Bad input: dofile (line 2).
+dofile("/etc/passwd")
+return {}

@@ -1,0 +1,3 @@
+-- Bad input: loadfile (line 2).
+local f = loadfile("scripts/lib/util.lua")
+return {}

@@ -1,0 +1,3 @@
+-- Bad input: runs a program (line 2).
+os.execute("touch /tmp/pourlab-sandbox-escaped")
+return {}
