@@ -1,1 +1,20 @@
-# engine/tracker: filled in by its issue.
+# engine/tracker: the Polhemus ISOTRAK II on a serial line -- record parser, serial line
+# (libserialport), protocol, the reader thread with its watchdog, calibration -- and the
+# device simulator on a pseudo terminal (tools/fake-isotrak, the tests, the benchmarks).
+pkg_check_modules(LIBSERIALPORT REQUIRED IMPORTED_TARGET libserialport)
+
+add_library(pourlab_tracker STATIC
+  record_format.cpp
+  record_parser.cpp
+  record_encoder.cpp
+  serial_line.cpp
+  protocol.cpp
+  tracker.cpp
+  fake_isotrak.cpp
+)
+target_link_libraries(pourlab_tracker PUBLIC pourlab_common pourlab_geometry Threads::Threads
+  PRIVATE PkgConfig::LIBSERIALPORT nlohmann_json::nlohmann_json)
+
+# The device simulator (tools/fake-isotrak builds and runs it).
+add_executable(fake-isotrak fake_isotrak_main.cpp)
+target_link_libraries(fake-isotrak PRIVATE pourlab_tracker CLI11::CLI11)

@@ -1,1 +1,34 @@
-# tests/tracker: filled in by its issue.
+# Tests of engine/tracker: the parser on its own, and the driver against the device
+# simulator on a pseudo terminal.
+add_executable(tracker_tests
+  record_parser_test.cpp
+  driver_test.cpp
+)
+target_link_libraries(tracker_tests PRIVATE pourlab_tracker GTest::gtest_main)
+gtest_discover_tests(tracker_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracker)
+
+# The parser's libFuzzer target: built with clang when clang is there (g++ builds the rest),
+# run for POURLAB_TRACKER_FUZZ_SECONDS by ctest. Longer on demand:
+#   build/bin/tracker_parser_fuzz -max_total_time=600 build/tracker_fuzz_corpus tests/tracker/fuzz_corpus
+find_program(POURLAB_CLANGXX NAMES clang++ clang++-14)
+set(POURLAB_TRACKER_FUZZ_SECONDS 10 CACHE STRING "Seconds the tracker parser fuzz test runs under ctest")
+if(POURLAB_CLANGXX)
+  set(fuzz_bin ${CMAKE_BINARY_DIR}/bin/tracker_parser_fuzz)
+  set(tracker_src ${CMAKE_SOURCE_DIR}/engine/tracker)
+  set(fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/record_parser_fuzz.cpp ${tracker_src}/record_parser.cpp
+    ${tracker_src}/record_format.cpp)
+  add_custom_command(OUTPUT ${fuzz_bin}
+    COMMAND ${POURLAB_CLANGXX} -std=c++20 -O1 -g -ffp-contract=off
+      -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+      -I${CMAKE_SOURCE_DIR}/engine -I${EIGEN3_INCLUDE_DIR} ${fuzz_sources} -o ${fuzz_bin}
+    DEPENDS ${fuzz_sources} ${tracker_src}/tracker.hpp ${tracker_src}/record_layout.hpp
+    COMMENT "Building the tracker parser's libFuzzer target with clang"
+    VERBATIM)
+  add_custom_target(tracker_parser_fuzz ALL DEPENDS ${fuzz_bin})
+  add_test(NAME tracker.parser_fuzz
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+      ${fuzz_bin} -max_total_time=${POURLAB_TRACKER_FUZZ_SECONDS} -seed=1 -timeout=10 -rss_limit_mb=1024
+      ${CMAKE_BINARY_DIR}/tracker_fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus)
+  set_tests_properties(tracker.parser_fuzz PROPERTIES LABELS tracker TIMEOUT 120)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/tracker_fuzz_corpus)
+endif()

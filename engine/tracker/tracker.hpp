@@ -1,0 +1,267 @@
+#pragma once
+// The public face of engine/tracker: the Polhemus 3SPACE ISOTRAK II on a serial line.
+//
+//   RecordParser  bytes -> records: finds records by their header, checks every field and
+//                 the terminator, resynchronises after garbage, never yields a record that
+//                 failed a check (protocol facts: /work/shared/TRACKER.md, docs/tracker.md).
+//   Tracker       the driver: a reader thread that opens the port (libserialport), brings
+//                 the device out of an unknown state, configures it, and hands the newest
+//                 record to the simulation without ever making it wait (a seqlock); a
+//                 watchdog declares the tracker lost after 2 s and reconnects by itself.
+//   Calibration   tracker frame (z down, cm) -> scene (y up, cm) and the vessel's
+//                 theta, phi, psi; saved and loaded as JSON.
+//
+// Units: everything that leaves this header is in cm; angles in radians except the Euler
+// angles of a record, which are the device's degrees. The device simulator has its own
+// header (tracker/fake_isotrak.hpp).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geometry/geometry.hpp"
+
+namespace pourlab::tracker {
+
+using Clock = std::chrono::steady_clock;
+
+// ---------------------------------------------------------------------------------------
+// Records
+
+enum class Encoding { ascii, binary };
+enum class Units { inches, centimetres };
+
+/// What the device sends: its output list (ISOTRAK II items 0 = one space, 1 = CR LF,
+/// 2 = position, 4 = Euler angles, 5-7 = direction cosines, 11 = quaternion), the encoding
+/// and the units of ASCII positions. Binary records exist only for the list 2,11 (the one
+/// layout a public source documents) and are always scaled to cm.
+struct RecordFormat {
+  Encoding encoding = Encoding::ascii;
+  std::vector<int> items = {2, 11, 1};
+  Units units = Units::centimetres;
+  /// Station characters a header may carry ('1', '2' on an ISOTRAK II).
+  std::string stations = "12";
+};
+
+/// The three layouts the driver configures: position + Euler angles (2,4,1), position +
+/// quaternion (2,11,1) in ASCII, and 2,11 in binary.
+RecordFormat euler_ascii();
+RecordFormat quaternion_ascii();
+RecordFormat quaternion_binary();
+
+/// Throws pourlab::InputError naming the problem (unknown item, binary with another list,
+/// no position item, an empty station set).
+void validate(const RecordFormat& format);
+/// Bytes in one record on the wire (47 for 2,4,1 ASCII; 20 for binary 2,11).
+std::size_t record_length(const RecordFormat& format);
+/// The output-list command for `format`, e.g. "O2,11,1\r".
+std::string output_list_command(const RecordFormat& format);
+
+/// One valid record, in the tracker's own frame (source frame, +z down). Plain data, so it
+/// can pass through the lock-free hand-off.
+struct Record {
+  int station = 0;          // 1 or 2
+  char status = ' ';        // stylus state: '@' pressed, '*' released, or ' '
+  std::array<double, 3> position{};     // cm
+  /// Receiver attitude, scalar first (w, x, y, z): the rotation whose columns are the
+  /// receiver's axes in the source frame. From item 11, 4 or 5-7, whichever came first.
+  std::array<double, 4> quaternion{1, 0, 0, 0};
+  bool has_euler = false;
+  std::array<double, 3> euler_deg{};    // azimuth, elevation, roll (item 4), degrees
+
+  Eigen::Vector3d position_cm() const { return {position[0], position[1], position[2]}; }
+  Eigen::Quaterniond attitude() const {
+    return Eigen::Quaterniond(quaternion[0], quaternion[1], quaternion[2], quaternion[3]);
+  }
+};
+
+/// R = Rz(az) Ry(el) Rx(roll), angles in degrees (the ISOTRAK's Euler convention).
+Eigen::Quaterniond from_euler_deg(double azimuth, double elevation, double roll);
+
+/// Why a candidate record was dropped (counted per kind; the first byte of the candidate
+/// is then dropped and the search for the next header goes on).
+enum class Reject : int {
+  bad_field,       // a 7-character field that is not a right-aligned number
+  out_of_range,    // a value outside what the device can send (|angle| > 180, |q| > 1, ...)
+  bad_quaternion,  // a quaternion far from unit length
+  bad_terminator,  // item 0 or 1 not a space or CR LF
+  bad_bit7,        // binary: a byte other than the first with bit 7 set, or a bad mask byte
+  bad_header,      // binary: the header bytes inside the record are not 0, station, status
+  count_
+};
+std::string_view describe(Reject r);
+
+struct ParserStats {
+  std::uint64_t bytes = 0;       // bytes fed
+  std::uint64_t records = 0;     // valid records yielded
+  std::uint64_t skipped = 0;     // bytes dropped while looking for a header
+  std::array<std::uint64_t, static_cast<int>(Reject::count_)> rejected{};
+  std::uint64_t rejected_total() const;
+};
+
+/// The record parser: push bytes as they come, pull records. Never throws on bad bytes.
+class RecordParser {
+ public:
+  explicit RecordParser(RecordFormat format);  // validates the format
+  ~RecordParser();
+  RecordParser(RecordParser&&) noexcept;
+  RecordParser& operator=(RecordParser&&) noexcept;
+
+  void push(const std::uint8_t* data, std::size_t n);
+  void push(std::string_view bytes) {
+    push(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  }
+  /// The next valid record, if the bytes pushed so far hold one.
+  std::optional<Record> next();
+  /// Forget buffered bytes (after a flush of the line); statistics stay.
+  void clear();
+  const ParserStats& stats() const;
+  const RecordFormat& format() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// ---------------------------------------------------------------------------------------
+// The driver
+
+/// The serial line could not be used: the message names the port and what to check.
+class SerialError : public std::runtime_error {
+ public:
+  enum class Kind { missing, busy, not_serial, io };
+  SerialError(Kind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
+  Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_;
+};
+
+struct TrackerConfig {
+  std::string port;                 // e.g. /dev/ttyUSB0
+  int baud = 19200;                 // VRPN's default; 115200 is the other common rate
+  bool flow_control = false;        // hardware RTS/CTS (drivers disagree; off by default)
+  RecordFormat format = quaternion_ascii();
+  bool continuous = true;           // false: polled, one `P` per record
+  int station = 1;                  // records of other stations are ignored; 0 = any
+  bool boresight = false;           // send `B<station>` (the device's own boresight)
+  using ms = std::chrono::milliseconds;
+  ms stop_wait{200};                // after `c`, before the flush
+  ms status_timeout{1000};          // for the 21-byte status reply to `S`
+  ms reinit_wait{15000};            // after CR + Ctrl-Y (VRPN waits 20 s, others 10-15 s)
+  ms watchdog{2000};                // no valid record for this long = lost
+  ms reconnect_interval{500};       // between attempts to reopen a lost tracker
+  ms poll_interval{15};             // polled mode: the longest wait before asking again
+  /// Keep every record (not only the newest) for take_all(), up to this many; 0 = off.
+  /// For consumers that must see each record (the `pourlab tracker` command), not the game.
+  std::size_t queue_capacity = 0;
+};
+/// Throws InputError for a bad baud rate, station, format or a zero watchdog.
+void validate(const TrackerConfig& config);
+
+/// A record as handed to the simulation.
+struct Sample {
+  Record record;
+  Clock::time_point arrival;   // when the read that completed the record returned
+  std::uint64_t sequence = 0;  // 1, 2, ...: valid records since the driver started
+};
+
+enum class LinkState { connecting, streaming, lost };
+
+struct TrackerStatus {
+  LinkState state = LinkState::connecting;
+  std::string message;             // what is happening / what went wrong, for the user
+  bool port_opened = false;        // the port has been opened at least once
+  std::uint64_t bytes = 0;         // every byte read from the line
+  std::uint64_t records = 0;       // valid records of the selected station
+  std::uint64_t rejected = 0;      // candidate records that failed a check
+  int connects = 0;                // successful start-ups (1 + reconnections)
+};
+
+class Tracker {
+ public:
+  /// Validates `config` and starts the reader thread; never blocks on the device.
+  explicit Tracker(TrackerConfig config);
+  ~Tracker();  // stops the thread (within about one read timeout) and closes the port
+  Tracker(const Tracker&) = delete;
+  Tracker& operator=(const Tracker&) = delete;
+
+  /// The newest record, or nothing before the first. Lock-free, wait-free for practical
+  /// purposes (a reader retries only while the writer is mid-copy of ~150 bytes).
+  std::optional<Sample> latest() const;
+  /// Moves the queued records (queue_capacity > 0) into `out`; returns how many.
+  std::size_t take_all(std::vector<Sample>& out);
+  TrackerStatus status() const;
+  const TrackerConfig& config() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// ---------------------------------------------------------------------------------------
+// Calibration: tracker frame -> scene frame
+
+/// scene position = scene_origin + gain * S (p - tracker_origin), S = Ry(yaw) * axes;
+/// vessel rotation = S * A * L^T * S^T where A is the receiver attitude and L the attitude
+/// recorded with the cup held level (so holding it level gives the identity, and a turn
+/// of the real cup about any axis turns the vessel about the same axis in the scene).
+struct Calibration {
+  /// Rows: scene axes in tracker coordinates. Default: tracker x (forward, away from the
+  /// trainee) -> scene -z, tracker y (right) -> scene +x, tracker z (down) -> scene -y.
+  Eigen::Matrix3d axes = (Eigen::Matrix3d() << 0, 1, 0, 0, 0, -1, -1, 0, 0).finished();
+  double yaw = 0;                                        // radians, about scene y
+  double gain = 1;                                       // scene cm per tracker cm
+  Eigen::Vector3d tracker_origin = Eigen::Vector3d(25, 0, 0);  // cm, tracker frame
+  Eigen::Vector3d scene_origin = Eigen::Vector3d(0, 12, 0);    // cm, scene frame
+  Eigen::Quaterniond level = Eigen::Quaterniond::Identity();   // receiver attitude, level cup
+
+  /// S = Ry(yaw) * axes: tracker axes to scene axes.
+  Eigen::Matrix3d to_scene() const;
+  Eigen::Vector3d scene_position(const Eigen::Vector3d& tracker_cm) const;
+  Eigen::Matrix3d vessel_rotation(const Eigen::Quaterniond& attitude) const;
+  /// The vessel's pose for a record. `previous` picks theta (and so psi) where the
+  /// decomposition is singular and keeps the angles continuous.
+  geometry::Pose vessel_pose(const Record& r, const geometry::Orientation& previous = {}) const;
+};
+
+/// Throws InputError unless the calibration is usable (orthonormal right-handed axes,
+/// finite numbers, gain > 0, unit quaternion).
+void validate(const Calibration& c);
+
+/// R = Rz(theta) Rx(phi) Ry(psi) -> (theta, phi, psi), phi in [-pi/2, pi/2]. At phi = +-pi/2
+/// (the vessel's axis along world z) only theta + psi is defined: theta is kept from
+/// `previous` and psi takes the rest. Angles are unwrapped towards `previous`.
+geometry::Orientation decompose(const Eigen::Matrix3d& R, const geometry::Orientation& previous = {});
+
+/// What the terminal or in-game procedure measured, all in the tracker frame (cm).
+struct CalibrationMarks {
+  Eigen::Quaterniond level;      // attitude with the cup held level
+  Eigen::Vector3d mark_a;        // receiver position at the first mark
+  Eigen::Vector3d mark_b;        // ... at the second mark
+  Eigen::Vector3d scene_a{-10, 12, 0};  // where the marks are in the scene (cm)
+  Eigen::Vector3d scene_b{10, 12, 0};
+};
+/// Builds a calibration from the marks: the yaw turns the marks' direction onto the scene
+/// marks' (in the horizontal plane), the gain matches their distance (unless `fixed_gain`
+/// > 0), mark a maps onto scene a. Throws InputError when the marks are too close (< 2 cm)
+/// or one above the other.
+Calibration calibrate(const CalibrationMarks& marks, const Eigen::Matrix3d& axes,
+                      double fixed_gain = 0);
+
+std::string to_json(const Calibration& c);
+/// Parses a calibration file's text; `where` names it in errors.
+Calibration calibration_from_json(std::string_view text, const std::string& where);
+Calibration load_calibration(const std::string& path);
+void save_calibration(const Calibration& c, const std::string& path);
+
+}  // namespace pourlab::tracker
