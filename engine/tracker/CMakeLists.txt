@@ -11,6 +11,7 @@ add_library(pourlab_tracker STATIC
   protocol.cpp
   tracker.cpp
   fake_isotrak.cpp
+  calibration.cpp
 )
 target_link_libraries(pourlab_tracker PUBLIC pourlab_common pourlab_geometry Threads::Threads
   PRIVATE PkgConfig::LIBSERIALPORT nlohmann_json::nlohmann_json)
