@@ -46,6 +46,7 @@ void overflow_vessels(WorldData& w) {
     PourInput in;
     in.shape = v.def.shape.get();
     in.orientation = v.pose.orientation;
+    in.previous_orientation = v.prev_pose.orientation;
     in.excess_cc = excess;
     in.gravity = g;
     in.dt = w.def.dt;
