@@ -12,7 +12,7 @@
 namespace pourlab::script {
 
 // The count hook fires every kHookEvery VM instructions; each firing adds that many to the
-// budget. A small interval stops a runaway sooner; a large one costs less (about 1% here).
+// budget. A small interval stops a runaway sooner; a large one costs less.
 inline constexpr int kHookEvery = 1000;
 // Every byte a call allocates also costs 1/kBytesPerInstruction of an instruction, so that
 // work done inside C functions and VM string operations (which allocate as they go) counts

@@ -48,6 +48,15 @@ TEST(PatternCost, EverydayPatternsAreCheapAndBombsAreNot) {
             cap);
 }
 
+// The three examples docs/sandbox.md quotes.
+TEST(PatternCost, DocumentedExamples) {
+  EXPECT_DOUBLE_EQ(pattern_cost("%s+", 10000, true, false).steps, 20001);
+  // anchored, q = 2: 3 * C(202, 2) + 200
+  EXPECT_DOUBLE_EQ(pattern_cost("^(%a+):(.*)$", 200, true, false).steps, 3 * 20301 + 200);
+  // anchored, q = 3: 4 * C(103, 3) + 100
+  EXPECT_DOUBLE_EQ(pattern_cost("^%s*(.-)%s*$", 100, true, false).steps, 4 * 176851 + 100);
+}
+
 TEST(PatternCost, MalformedPatternsDoNotCrashTheEstimate) {
   for (const char* p : {"[", "[^", "%", "%b", "%f", "(", "[%", "%bx"})
     EXPECT_GE(pattern_cost(p, 10, true, false).steps, 0) << p;

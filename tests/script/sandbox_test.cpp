@@ -1,6 +1,8 @@
 // The sandbox's good behaviour: what scripts can use, that the budget is a deterministic
 // instruction count, math.random from the engine's generator, pairs in a fixed order,
 // require of modules, print to a callback, calls and protect() from C++.
+#include <chrono>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -156,10 +158,11 @@ TEST(Sandbox, TheBudgetIsAnInstructionCountThatIsTheSameEveryRun) {
 
 TEST(Sandbox, EachCallGetsAFreshBudget) {
   SandboxOptions o = test_options();
-  o.limits.instructions = 1'000'000;
+  o.limits.instructions = 500'000;
   Sandbox box(o);
   lua_State* L = box.state();
-  // About 400,000 instructions per call: three calls in a row fit only with a fresh budget.
+  // About 200,000 instructions per call (an add and a loop step per iteration): three calls
+  // in a row fit only with a fresh budget.
   box.run_string("function work() local s = 0 for i = 1, 100000 do s = s + i end return s end",
                  "test", 0);
   for (int i = 0; i < 3; ++i) {
@@ -277,6 +280,60 @@ TEST(Sandbox, ASmallerMemoryCapIsHonoured) {
   EXPECT_EQ(e->rule(), Rule::memory_cap);
   EXPECT_STREQ(e->what(), "test:1: memory cap of 4 MB exceeded");
   EXPECT_LE(box.memory_peak(), (4u << 20) + (1u << 20));
+}
+
+// A binding that calls back into the script (events from inside the engine step) uses
+// call() too; the nested call shares the outer call's budget instead of resetting it.
+int l_call_back(lua_State* L) {
+  Sandbox& box = Sandbox::from(L);
+  lua_pushvalue(L, 1);
+  box.call(0, 0, "callback()");
+  return 0;
+}
+
+TEST(Sandbox, NestedCallsShareTheOuterBudget) {
+  SandboxOptions o = test_options();
+  o.limits.instructions = 1'000'000;
+  Sandbox box(o);
+  lua_pushcfunction(box.state(), l_call_back);
+  box.set_global("call_back");
+  // Each callback costs about 200,000 instructions: two fit in one budget, six do not.
+  const char* code =
+      "local function work() local s = 0 for i = 1, 100000 do s = s + i end end "
+      "for i = 1, %d do call_back(work) end";
+  char buf[256];
+  std::snprintf(buf, sizeof buf, code, 2);
+  EXPECT_FALSE(error_of(box, buf).has_value());
+  std::snprintf(buf, sizeof buf, code, 6);
+  auto e = error_of(box, buf);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->rule(), Rule::time_budget) << e->what();
+}
+
+TEST(Sandbox, TheWallClockNetStopsWhatTheCountMisses) {
+  SandboxOptions o = test_options();
+  o.limits.instructions = std::uint64_t{1} << 62;  // a budget that never runs out
+  o.limits.wall_clock = std::chrono::milliseconds(50);
+  Sandbox box(o);
+  auto e = error_of(box, "while true do end");
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->rule(), Rule::wall_clock);
+  EXPECT_STREQ(e->what(),
+               "test:1: wall-clock safety net of 50 ms exceeded before the instruction budget ran out");
+}
+
+TEST(Sandbox, AnUnprotectedErrorThrowsInsteadOfAborting) {
+  Sandbox box(test_options());
+  lua_State* L = box.state();
+  box.run_string("return setmetatable({}, {__index = function() error('boom') end})", "test", 1);
+  // Wrong on purpose: a metamethod run outside call()/protect(). It must not abort.
+  try {
+    lua_getfield(L, -1, "x");
+    FAIL() << "no error";
+  } catch (const ScriptError& e) {
+    EXPECT_EQ(e.rule(), Rule::internal);
+    EXPECT_NE(std::string(e.what()).find("outside a protected call"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
