@@ -312,14 +312,18 @@ void Sandbox::begin_call(std::optional<std::uint64_t> instructions) {
     last_traceback_.clear();
     last_file_.clear();
     last_line_ = 0;
-    pending_exception_ = nullptr;
     hook_every_ = kHookEvery;
     lua_sethook(L_, &Hooks::count_hook, LUA_MASKCOUNT, kHookEvery);  // restarts the count
   }
   ++depth_;
 }
 
-void Sandbox::end_call() { --depth_; }
+void Sandbox::end_call() {
+  if (--depth_ == 0 && hook_every_ != kHookEvery) {  // back from "stop at once"
+    hook_every_ = kHookEvery;
+    lua_sethook(L_, &Hooks::count_hook, LUA_MASKCOUNT, kHookEvery);
+  }
+}
 
 void Sandbox::charge(std::uint64_t cost) {
   used_ = cost > std::numeric_limits<std::uint64_t>::max() - used_
@@ -432,11 +436,6 @@ void Sandbox::throw_error(int status, std::string_view context, std::string_view
                          ? std::string(lua_tostring(L_, -1))
                          : std::string("(error object is not a string)");
   lua_pop(L_, 1);
-  if (pending_exception_) {
-    std::exception_ptr e = pending_exception_;
-    pending_exception_ = nullptr;
-    std::rethrow_exception(e);
-  }
   if (violation_) {
     Violation v = *violation_;
     if (v.file.empty()) v.file = std::string(fallback_file);

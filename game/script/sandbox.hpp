@@ -184,8 +184,6 @@ class Sandbox {
   std::string last_file_;
   int last_line_ = 0;
   std::uint64_t private_rng_state_ = 0;
-  // The C++ exception thrown inside protect()'s fn, rethrown after the protected call.
-  std::exception_ptr pending_exception_;
 };
 
 }  // namespace pourlab::script

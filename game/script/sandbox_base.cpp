@@ -100,9 +100,23 @@ int sandbox_pcall(lua_State* L) {
   return lua_gettop(L);
 }
 
+// The script's message handler, called through this so that it never runs for a broken
+// rule: such an error is raised from the count hook, and Lua calls the message handler
+// before it leaves the hook, with hooks off -- a handler that loops would never be stopped.
+int script_message_handler(lua_State* L) {
+  if (Sandbox::Hooks::aborting(Sandbox::from(L))) return 1;  // the error as it is
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, 1);
+  return 1;
+}
+
 int sandbox_xpcall(lua_State* L) {
   const int n = lua_gettop(L);
   luaL_checktype(L, 2, LUA_TFUNCTION);  //  [f h args...]
+  lua_pushvalue(L, 2);
+  lua_pushcclosure(L, script_message_handler, 1);
+  lua_replace(L, 2);
   lua_pushvalue(L, 1);
   lua_rotate(L, 3, 1);  //                   [f h f args...]
   const int status = lua_pcall(L, n - 2, LUA_MULTRET, 2);

@@ -158,6 +158,12 @@ TEST(BadInput, LongCLoopsRunOutOfBudget) {
       "local t = setmetatable({}, {__len = function() return 2^40 end}) table.concat(t)",
       "while true do collectgarbage() end",
       "local s = ('x'):rep(1 << 20) while true do local t = s .. 'y' end",
+      // A message handler that never returns, after a broken rule (Lua would run it with
+      // hooks off) and after an ordinary error (hooks on).
+      "xpcall(function() while true do end end, function() while true do end end)",
+      "xpcall(function() error('x') end, function() while true do end end)",
+      "error(setmetatable({}, {__tostring = function() while true do end end}))",
+      "local function f() return f() end return f()",
   };
   for (const char* code : cases) {
     Sandbox box(test_options());
