@@ -39,6 +39,7 @@ void overflow_vessels(WorldData& w) {
     const double excess = held + v.displaced - v.cache.capacity;
     if (!(excess > kVolumeEps) || v.total == 0) {
       v.over_capacity = false;
+      v.pour_owed = 0;
       continue;
     }
     if (!v.over_capacity) record_event(w, EventType::overflowed, static_cast<int>(i), -1, to_quanta(excess));
@@ -52,7 +53,12 @@ void overflow_vessels(WorldData& w) {
     in.dt = w.def.dt;
     in.discharge_coefficient = v.def.discharge_coefficient;
     const PourOutput out = pour_outflow(v.def.pour, in);
-    const Quanta amount = std::clamp<Quanta>(to_quanta(std::min(out.volume_cc, held)), 0, v.total);
+    // What a rate model poured in earlier steps but short of a whole particle is owed and
+    // goes with this step's amount; else a slow weir flow (under one particle per step)
+    // would never leave and the excess would hang over the lip (issue 8).
+    const Quanta amount = std::clamp<Quanta>(to_quanta(std::min(out.volume_cc, held)) + v.pour_owed, 0,
+                                             std::min(v.total, to_quanta(excess)));
+    v.pour_owed = 0;
     if (amount == 0) continue;
     // Sub-particle remainders stay in the vessel (carried to a later step), unless the
     // vessel can no longer hold even one particle's worth: then they leave as a smaller
@@ -82,6 +88,7 @@ void overflow_vessels(WorldData& w) {
         ++w.stats.emitted;
       }
     }
+    v.pour_owed = amount - poured;
     v.flow.poured_out += poured;
     v.step_poured += poured;
   }

@@ -270,6 +270,7 @@ std::uint64_t World::state_hash() const {
     h.add(v.dipped_into);
     h.add(static_cast<int>(v.submerged));
     h.add(static_cast<int>(v.def.pour));
+    h.add(v.pour_owed);
   }
   for (const auto& t : d_->taps) {
     h.add(t.carry);

@@ -267,6 +267,46 @@ TEST(LipPour, OtherShapesPourSensibly) {
   }
 }
 
+/// The pour schedule in a world: a held cylinder pivoting about its rim centre.
+struct PourWorld {
+  World world{testing::audited()};
+  VesselId cup;
+  Vec3 pivot{0, 20, 0};
+  explicit PourWorld(const char* spec, double fill) {
+    VesselDef d;
+    d.name = "cup";
+    d.shape = parse_shape(spec);
+    d.contents_cc = {fill};
+    d.pour = PourModel::weir;
+    d.discharge_coefficient = kLipDischargeCoefficient;
+    d.held = true;
+    d.pose = pose_at(0);
+    cup = world.add_vessel(d);
+  }
+  Pose pose_at(double deg) const {
+    // Pivot at the rim centre, (0, 5, 0) in the vessel frame: C = pivot - R (0, 5, 0).
+    Pose p;
+    p.orientation = tilt(deg);
+    p.position = pivot - geometry::rotation(p.orientation) * Vec3(0, 5, 0);
+    return p;
+  }
+};
+
+TEST(LipWorld, ASlowFlowDoesNotHangOverTheLip) {
+  // Held at 60 deg the weir flow falls under one particle per step (12 cc/s at N = 10 and
+  // 120 steps/s) while 30-40 cc still stand over the lip; the world must keep pouring them.
+  PourWorld p("cylinder:r=4,h=10", 300);
+  const double dt = p.world.def().dt;
+  for (int i = 1; i <= static_cast<int>(12.0 / dt); ++i) {
+    p.world.set_pose(p.cup, p.pose_at(ramp(0.2, 180, 60)(i * dt)));
+    p.world.step();
+  }
+  const VesselState s = p.world.vessel(p.cup);
+  EXPECT_GE(s.volume_cc, s.capacity_cc - 1e-6);
+  EXPECT_LT(s.volume_cc - s.capacity_cc, 20.0);
+  testing::expect_exact_ledger(p.world);
+}
+
 TEST(LipWorld, WeirPourInTheWorldKeepsTheLedgerExact) {
   // Everything that leaves the cup becomes particles: poured_out equals what the cup lost,
   // and the ledger balances to the quantum after every step.
