@@ -1,1 +1,32 @@
-# engine/render: filled in by its issue.
+# engine/render: one OpenGL 3.3 core renderer over small context backends (render.hpp).
+# GL itself is never linked: entry points come from the context (gl_api.hpp says why).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)   # headers only; dlopen'ed
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+pkg_check_modules(EGL IMPORTED_TARGET egl)
+find_path(STB_INCLUDE_DIR stb/stb_truetype.h REQUIRED)
+find_path(GLCOREARB_INCLUDE_DIR GL/glcorearb.h REQUIRED)
+
+add_library(pourlab_render STATIC
+  context_choice.cpp
+  context_egl.cpp
+  context_osmesa.cpp
+  context_sdl.cpp
+  font.cpp
+  gl_api.cpp
+  hud_build.cpp
+  image_io.cpp
+  mesh_build.cpp
+  renderer.cpp
+  shaders.cpp
+)
+target_link_libraries(pourlab_render PUBLIC pourlab_common pourlab_geometry
+                      PRIVATE PkgConfig::SDL2 ${CMAKE_DL_LIBS})
+target_include_directories(pourlab_render PRIVATE ${OSMESA_INCLUDE_DIRS} ${STB_INCLUDE_DIR}
+                           ${GLCOREARB_INCLUDE_DIR})
+find_path(EGLEXT_INCLUDE_DIR EGL/eglext.h HINTS ${EGL_INCLUDE_DIRS})
+if(EGL_FOUND AND EGLEXT_INCLUDE_DIR)
+  target_compile_definitions(pourlab_render PRIVATE POURLAB_HAVE_EGL)
+  target_link_libraries(pourlab_render PRIVATE PkgConfig::EGL)
+endif()
+# stb headers trip -Wextra in their own code; they are not ours to fix.
+set_source_files_properties(font.cpp image_io.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-unused-function;-Wno-sign-compare")

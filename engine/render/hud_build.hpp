@@ -1,0 +1,32 @@
+#pragma once
+// The 2D layer of a frame in window pixels: text panels, the bubble level of the held
+// vessel, labels beside marks and the banner. Pure CPU (testable without GL). Private.
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "render/font.hpp"
+#include "render/render.hpp"
+
+namespace pourlab::render {
+
+/// A label at a window position (pixels, origin top left), e.g. beside a mark.
+struct ScreenLabel {
+  float x = 0, y = 0;
+  std::string text;
+};
+
+/// Appends the whole 2D layer for `scene` at width x height.
+void build_hud(const Scene& scene, int width, int height, const Font& font,
+               const std::vector<ScreenLabel>& labels, std::vector<Vertex2D>& out);
+
+/// Where the bubble sits, as a fraction of the indicator's radius (x right, y down on the
+/// screen): opposite the lean of the vessel's up axis, i.e. towards the rim's high side,
+/// full scale at kBubbleFullScaleDeg of tilt and clamped to the rim.
+Eigen::Vector2d bubble_offset(const geometry::Orientation& o);
+constexpr double kBubbleFullScaleDeg = 15.0;
+/// Tilt (degrees) under which the indicator shows "level" (green).
+constexpr double kLevelToleranceDeg = 2.0;
+
+}  // namespace pourlab::render

@@ -1,0 +1,171 @@
+// CPU geometry for a frame (mesh_build.hpp).
+#include "render/mesh_build.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace pourlab::render {
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+void push(Triangles& out, const Vec3& p, const Vec3& n) {
+  out.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
+                 static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z())});
+}
+
+void push_triangle(Triangles& out, const Vec3& a, const Vec3& b, const Vec3& c) {
+  Vec3 n = (b - a).cross(c - a);
+  const double len = n.norm();
+  if (!(len > 1e-12)) return;  // degenerate: nothing to see, and no NaN normal
+  n /= len;
+  push(out, a, n);
+  push(out, b, n);
+  push(out, c, n);
+}
+
+std::vector<Vec3> posed_vertices(const geometry::Mesh& mesh, const geometry::Pose& pose) {
+  const geometry::Mat3 r = geometry::rotation(pose.orientation);
+  std::vector<Vec3> w;
+  w.reserve(mesh.vertices.size());
+  for (const auto& v : mesh.vertices) w.push_back(r * v + pose.position);
+  return w;
+}
+
+// Clips one triangle (a, b, c) to the half-space d <= 0 where d = signed distance; returns
+// the kept polygon (0, 3 or 4 vertices) and, when the plane cuts it, the cut segment.
+struct Clip {
+  std::vector<Vec3> kept;
+  bool cut = false;
+  Segment segment;
+};
+
+Clip clip_triangle(const std::array<Vec3, 3>& p, const std::array<double, 3>& d) {
+  Clip out;
+  std::vector<Vec3> cut_points;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    if (d[i] <= 0) out.kept.push_back(p[i]);
+    if ((d[i] < 0 && d[j] > 0) || (d[i] > 0 && d[j] < 0)) {
+      // The edge crosses the plane where the interpolated distance is zero.
+      const double t = d[i] / (d[i] - d[j]);
+      const Vec3 x = p[i] + t * (p[j] - p[i]);
+      out.kept.push_back(x);
+      cut_points.push_back(x);
+    } else if (d[i] == 0 && d[j] > 0) {
+      cut_points.push_back(p[i]);
+    } else if (d[j] == 0 && d[i] > 0) {
+      cut_points.push_back(p[j]);
+    }
+  }
+  if (cut_points.size() == 2) {
+    out.cut = true;
+    out.segment = {cut_points[0], cut_points[1]};
+  }
+  return out;
+}
+
+std::vector<Segment> slice(const std::vector<Vec3>& pts, const geometry::Mesh& mesh,
+                           const std::vector<double>& d) {
+  std::vector<Segment> segs;
+  for (const auto& t : mesh.triangles) {
+    const auto c = clip_triangle({pts[t[0]], pts[t[1]], pts[t[2]]}, {d[t[0]], d[t[1]], d[t[2]]});
+    if (c.cut) segs.push_back(c.segment);
+  }
+  return segs;
+}
+
+}  // namespace
+
+void add_posed_mesh(const geometry::Mesh& mesh, const geometry::Pose& pose, Triangles& out) {
+  const auto w = posed_vertices(mesh, pose);
+  for (const auto& t : mesh.triangles) push_triangle(out, w[t[0]], w[t[1]], w[t[2]]);
+}
+
+void add_section(const std::vector<Segment>& segments, double y, Triangles& out) {
+  if (segments.empty()) return;
+  Vec3 c = Vec3::Zero();
+  for (const auto& s : segments) c += s[0] + s[1];
+  c /= 2.0 * static_cast<double>(segments.size());
+  c.y() = y;
+  const Vec3 up = Vec3::UnitY();
+  for (const auto& s : segments) {
+    // Wind each fan triangle counter-clockwise seen from above, whatever the segment's order.
+    const bool ccw = (s[0] - c).cross(s[1] - c).y() > 0;
+    const Vec3& a = ccw ? s[0] : s[1];
+    const Vec3& b = ccw ? s[1] : s[0];
+    if ((a - c).cross(b - c).norm() < 1e-12) continue;
+    push(out, c, up);
+    push(out, a, up);
+    push(out, b, up);
+  }
+}
+
+void add_clipped_below(const geometry::Mesh& mesh, const geometry::Pose& pose, double level,
+                       Triangles& body, Triangles& cap) {
+  const auto w = posed_vertices(mesh, pose);
+  std::vector<Segment> segs;
+  for (const auto& t : mesh.triangles) {
+    const std::array<Vec3, 3> p{w[t[0]], w[t[1]], w[t[2]]};
+    const auto c = clip_triangle(p, {p[0].y() - level, p[1].y() - level, p[2].y() - level});
+    for (std::size_t i = 1; i + 1 < c.kept.size(); ++i) {
+      push_triangle(body, c.kept[0], c.kept[i], c.kept[i + 1]);
+    }
+    if (c.cut) segs.push_back(c.segment);
+  }
+  add_section(segs, level, cap);
+}
+
+std::vector<Segment> slice_world(const geometry::Mesh& mesh, const geometry::Pose& pose,
+                                 double level) {
+  const auto w = posed_vertices(mesh, pose);
+  std::vector<double> d;
+  d.reserve(w.size());
+  for (const auto& p : w) d.push_back(p.y() - level);
+  return slice(w, mesh, d);
+}
+
+std::vector<Segment> slice_vessel(const geometry::Mesh& mesh, const geometry::Pose& pose,
+                                  double height) {
+  const auto w = posed_vertices(mesh, pose);
+  std::vector<double> d;
+  d.reserve(w.size());
+  for (const auto& v : mesh.vertices) d.push_back(v.y() - height);
+  return slice(w, mesh, d);
+}
+
+void add_tube(const Vec3& a, const Vec3& b, double radius, Triangles& out) {
+  const Vec3 axis = b - a;
+  const double len = axis.norm();
+  if (!(len > 1e-9)) return;
+  const Vec3 t = axis / len;
+  const Vec3 helper = std::abs(t.y()) < 0.9 ? Vec3::UnitY() : Vec3::UnitX();
+  const Vec3 u = t.cross(helper).normalized() * radius;
+  const Vec3 v = t.cross(u).normalized() * radius;
+  // Extend each end by the radius so consecutive pieces of a polyline overlap at joints.
+  const Vec3 a0 = a - t * radius, b0 = b + t * radius;
+  const std::array<Vec3, 4> ring{u + v, -u + v, -u - v, u - v};
+  for (int i = 0; i < 4; ++i) {
+    const Vec3& p = ring[i];
+    const Vec3& q = ring[(i + 1) % 4];
+    push_triangle(out, a0 + p, b0 + p, b0 + q);
+    push_triangle(out, a0 + p, b0 + q, a0 + q);
+  }
+  // End caps, so a short piece seen end-on is not hollow.
+  push_triangle(out, a0 + ring[0], a0 + ring[2], a0 + ring[1]);
+  push_triangle(out, a0 + ring[0], a0 + ring[3], a0 + ring[2]);
+  push_triangle(out, b0 + ring[0], b0 + ring[1], b0 + ring[2]);
+  push_triangle(out, b0 + ring[0], b0 + ring[2], b0 + ring[3]);
+}
+
+std::vector<Vec3> posed_points(const std::vector<Vec3>& points, const geometry::Pose& pose) {
+  const geometry::Mat3 r = geometry::rotation(pose.orientation);
+  std::vector<Vec3> w;
+  w.reserve(points.size());
+  for (const auto& p : points) w.push_back(r * p + pose.position);
+  return w;
+}
+
+}  // namespace pourlab::render

@@ -1,0 +1,50 @@
+#pragma once
+// CPU geometry for one frame, in world coordinates: meshes posed, the liquid body (a cavity
+// cut by its surface plane and capped), slices of a mesh by a plane (marks, cut-outs) and
+// thin tubes (rims, marks, taps). Private to engine/render.
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "geometry/geometry.hpp"
+
+namespace pourlab::render {
+
+/// One vertex as uploaded: world position and normal (float; GL wants floats).
+struct Vertex {
+  float px, py, pz;
+  float nx, ny, nz;
+};
+using Triangles = std::vector<Vertex>;  // three vertices per triangle
+using Segment = std::array<Eigen::Vector3d, 2>;
+
+/// The mesh's triangles posed in the world (flat normals), appended to `out`.
+void add_posed_mesh(const geometry::Mesh& mesh, const geometry::Pose& pose, Triangles& out);
+
+/// The part of the posed mesh below world y = level, appended to `body`, and the cap (the
+/// liquid surface) appended to `cap`: the cut's segments fanned from their centroid, facing
+/// up. The fan is exact for convex cavities and for any section that is star-shaped about
+/// its centroid (the cross-sections of the vessels we ship).
+void add_clipped_below(const geometry::Mesh& mesh, const geometry::Pose& pose, double level,
+                       Triangles& body, Triangles& cap);
+
+/// The segments where the posed mesh crosses world y = level.
+std::vector<Segment> slice_world(const geometry::Mesh& mesh, const geometry::Pose& pose,
+                                 double level);
+/// The segments where the mesh crosses its own plane y = height (vessel frame), posed.
+std::vector<Segment> slice_vessel(const geometry::Mesh& mesh, const geometry::Pose& pose,
+                                  double height);
+
+/// The polygon cut by a horizontal plane through the posed mesh, fanned from the centroid
+/// (the footprint of a dipped vessel on the surface it is dipped into).
+void add_section(const std::vector<Segment>& segments, double y, Triangles& out);
+
+/// A square tube of half-width `radius` from a to b (a line that stays visible at any width
+/// the core profile allows, which is only 1 px).
+void add_tube(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, Triangles& out);
+
+/// World points of a closed rim polygon (vessel frame) under `pose`.
+std::vector<Eigen::Vector3d> posed_points(const std::vector<Eigen::Vector3d>& points,
+                                          const geometry::Pose& pose);
+
+}  // namespace pourlab::render

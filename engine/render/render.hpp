@@ -1,0 +1,185 @@
+#pragma once
+// The public face of engine/render: one OpenGL 3.3 core renderer that draws a plain
+// description of a frame (render::Scene) into pixels, over any of a few GL contexts:
+//   * OSMesa        -- offscreen, software; Debian's libosmesa6 (gone from Mesa >= 25.1)
+//   * EGL surfaceless -- offscreen where OSMesa is gone (EGL_MESA_platform_surfaceless)
+//   * SDL2 window   -- on screen; the view polls its events
+//   * null          -- headless: makes nothing, draws nothing
+// The renderer always draws into its own framebuffer object, so every context produces the
+// same pixels for the same scene; a window then gets a copy of them.
+//
+// The renderer knows nothing of the liquid world, Lua or tasks: game/view builds the Scene.
+// Units cm, world frame y up (docs/conventions.md).
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "geometry/geometry.hpp"
+
+namespace pourlab::render {
+
+/// A context or renderer that cannot work here (no OSMesa, no display, a GL too old); the
+/// message says what was tried and what to do instead.
+class RenderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Rgb {
+  float r = 0, g = 0, b = 0;
+};
+
+/// One vessel as drawn.
+struct VesselDraw {
+  const geometry::Shape* shape = nullptr;  // meshes and rim (vessel frame); not owned,
+                                           // must outlive the draw
+  geometry::Pose pose;
+  /// Liquid surface: level H above C along world y (geometry's convention). Drawn when
+  /// `volume > 0`; the liquid body is the cavity cut by the plane y = C.y + level.
+  double level = 0;
+  double volume = 0;
+  /// Proportion of each liquid kind (index into Scene::kind_colours); need not sum to 1.
+  std::vector<double> mix;
+  /// MODEL.md 3.2.2: a submerged vessel is full and its surface is not drawn.
+  bool submerged = false;
+  /// Vessels (indices into Scene::vessels) dipped into this one's liquid: cut out of its
+  /// surface (MODEL.md 3.4).
+  std::vector<int> dipped;
+  bool held = false;
+};
+
+/// A mark on a vessel's wall: a ring at height `height` along the vessel's own y axis
+/// (vessel frame, relative to C) with a label beside it.
+struct MarkDraw {
+  int vessel = 0;
+  double height = 0;
+  std::string label;
+};
+
+struct TapDraw {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();   // the nozzle's mouth
+  Eigen::Vector3d direction = -Eigen::Vector3d::UnitY();  // initial velocity direction
+  double radius = 1;
+  int kind = 0;
+};
+
+struct Camera {
+  Eigen::Vector3d eye{0, 30, 60};
+  Eigen::Vector3d target{0, 0, 0};
+  double fov_y_deg = 45;
+};
+
+struct Floor {
+  double y = 0;
+  Eigen::Vector2d centre{0, 0};  // x, z
+  double half_size = 60;        // the floor square's half side (cm)
+};
+
+/// The level indicator of the held vessel (a bubble level in the HUD).
+struct LevelIndicator {
+  bool shown = false;
+  geometry::Orientation orientation;
+};
+
+/// A whole frame, as plain data.
+struct Scene {
+  std::vector<VesselDraw> vessels;
+  /// Falling particles (world, cm) and their kinds; `kinds` is empty or as long as positions.
+  std::vector<Eigen::Vector3f> particles;
+  std::vector<std::uint8_t> kinds;
+  /// Radius drawn for one particle: a droplet of 1/N cc, r = (3 / (4 pi N))^(1/3).
+  double particle_radius = 0.29;
+  std::vector<TapDraw> taps;
+  std::vector<MarkDraw> marks;
+  std::vector<Rgb> kind_colours{{0.25f, 0.5f, 0.95f}};
+  Floor floor;
+  Camera camera;
+  /// Direction the light travels (towards the floor); shadows fall along it.
+  Eigen::Vector3d light_direction{-0.25, -1.0, -0.2};
+  LevelIndicator level;
+  /// HUD text (top left, top right, centre bottom large); plain ASCII, one line each.
+  std::vector<std::string> hud_left;
+  std::vector<std::string> hud_right;
+  std::string banner;
+};
+
+/// A picture, rows top first, RGBA 8-bit.
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;
+  std::array<std::uint8_t, 4> at(int x, int y) const {
+    const auto* p = &rgba[(static_cast<std::size_t>(y) * width + x) * 4];
+    return {p[0], p[1], p[2], p[3]};
+  }
+};
+
+/// Writes PNG; throws RenderError naming the file when it cannot be written.
+void write_png(const std::string& path, const Image& image);
+/// Reads PNG (any channel count, converted to RGBA); throws RenderError naming the file.
+Image read_png(const std::string& path);
+
+/// A GL context (one small interface per backend).
+class Context {
+ public:
+  virtual ~Context() = default;
+  /// "OSMesa", "EGL surfaceless", "SDL2 window", "null".
+  virtual std::string name() const = 0;
+  /// False for the null context: nothing can be drawn.
+  virtual bool can_draw() const = 0;
+  virtual void make_current() = 0;
+  virtual void* proc(const char* name) const = 0;
+  /// A window's drawable size in pixels; an offscreen context reports 0 x 0.
+  virtual void drawable_size(int& width, int& height) const = 0;
+  /// Shows the default framebuffer (window only; a no-op offscreen).
+  virtual void swap() = 0;
+};
+
+std::unique_ptr<Context> make_osmesa_context();   // throws RenderError when unavailable
+std::unique_ptr<Context> make_egl_context();      // throws RenderError when unavailable
+/// OSMesa first, then EGL surfaceless; the error lists why each failed.
+std::unique_ptr<Context> make_offscreen_context();
+/// An SDL2 window (resizable) with a GL 3.3 core context; throws RenderError without a display.
+std::unique_ptr<Context> make_window_context(const std::string& title, int width, int height);
+std::unique_ptr<Context> make_null_context();
+/// True when the EGL backend was built (the headers existed).
+bool egl_built();
+
+/// Where the time of one draw went (ms, wall clock).
+struct DrawStats {
+  double geometry_ms = 0;  // CPU: clipping, meshes, uploads
+  double gpu_ms = 0;       // GL calls up to glFinish
+  double readback_ms = 0;  // glReadPixels (offscreen pictures)
+};
+
+class Renderer {
+ public:
+  /// Loads GL through `context` (which must outlive the renderer) and builds shaders, the
+  /// font atlas (DejaVu Sans from fonts-dejavu-core) and buffers.
+  explicit Renderer(Context& context);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Draws `scene` into the renderer's framebuffer at width x height.
+  void draw(const Scene& scene, int width, int height);
+  /// The pixels of the last draw.
+  Image read();
+  /// Copies the last draw to the context's default framebuffer (scaled to fit) and swaps.
+  void present_to_window();
+  const DrawStats& stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Radius of a droplet of 1/N cc: (3 / (4 pi N))^(1/3) cm.
+double droplet_radius(double particles_per_cc);
+
+}  // namespace pourlab::render

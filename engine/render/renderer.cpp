@@ -1,0 +1,578 @@
+// The renderer (render.hpp): one frame = shadow mask -> blur -> floor -> opaque things
+// (taps, liquid, particles, rims, marks) -> translucent vessel walls -> HUD. Always into
+// our own framebuffer object, so every context yields the same pixels.
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "render/font.hpp"
+#include "render/gl_api.hpp"
+#include "render/hud_build.hpp"
+#include "render/mesh_build.hpp"
+#include "render/render.hpp"
+#include "render/shaders.hpp"
+
+namespace pourlab::render {
+
+double droplet_radius(double particles_per_cc) {
+  // A droplet of volume 1/N: (4/3) pi r^3 = 1/N.
+  if (!(particles_per_cc > 0)) return 0;
+  return std::cbrt(3.0 / (4.0 * std::numbers::pi * particles_per_cc));
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+constexpr int kMask = 512;  // shadow mask texels per side
+constexpr int kMaxKinds = 16;
+
+struct Range {
+  GLint first = 0;
+  GLsizei count = 0;
+};
+
+Range append(Triangles& all, const Triangles& part) {
+  Range r{static_cast<GLint>(all.size()), static_cast<GLsizei>(part.size())};
+  all.insert(all.end(), part.begin(), part.end());
+  return r;
+}
+
+Eigen::Matrix4f look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& target) {
+  Eigen::Vector3f f = (target - eye).normalized();
+  Eigen::Vector3f up = std::abs(f.y()) > 0.999f ? Eigen::Vector3f::UnitZ() : Eigen::Vector3f::UnitY();
+  const Eigen::Vector3f s = f.cross(up).normalized();
+  const Eigen::Vector3f u = s.cross(f);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
+}
+
+Eigen::Matrix4f perspective(float fov_y, float aspect, float znear, float zfar) {
+  const float t = 1.0f / std::tan(fov_y * 0.5f);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Zero();
+  m(0, 0) = t / aspect;
+  m(1, 1) = t;
+  m(2, 2) = (zfar + znear) / (znear - zfar);
+  m(2, 3) = 2.0f * zfar * znear / (znear - zfar);
+  m(3, 2) = -1.0f;
+  return m;
+}
+
+Rgb liquid_colour(const VesselDraw& v, const std::vector<Rgb>& kinds) {
+  // Mixes blend by proportion: sum_k p_k c_k / sum_k p_k.
+  double r = 0, g = 0, b = 0, total = 0;
+  for (std::size_t k = 0; k < v.mix.size() && k < kinds.size(); ++k) {
+    const double p = std::max(0.0, v.mix[k]);
+    r += p * kinds[k].r;
+    g += p * kinds[k].g;
+    b += p * kinds[k].b;
+    total += p;
+  }
+  if (!(total > 0)) return kinds.empty() ? Rgb{0.25f, 0.5f, 0.95f} : kinds[0];
+  return {static_cast<float>(r / total), static_cast<float>(g / total),
+          static_cast<float>(b / total)};
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  Context& ctx;
+  bool active;
+  Gl gl;
+  GLuint lit = 0, floor = 0, shadow = 0, blur = 0, particle = 0, hud = 0;
+  GLuint vao_tri = 0, vbo_tri = 0, vao_pts = 0, vbo_pts = 0, vao_hud = 0, vbo_hud = 0;
+  GLuint vao_empty = 0;
+  GLuint fbo = 0, rb_color = 0, rb_depth = 0;
+  GLuint mask_fbo[2] = {0, 0}, mask_tex[2] = {0, 0};
+  GLuint atlas = 0;
+  int fb_w = 0, fb_h = 0;
+  std::unique_ptr<Font> font;
+  DrawStats stats;
+
+  explicit Impl(Context& c) : ctx(c), active(c.can_draw()) {
+    if (!active) return;
+    ctx.make_current();
+    gl = load_gl([this](const char* n) { return ctx.proc(n); });
+    lit = build_program(gl, "lit", kLitVertex, kLitFragment, {"a_pos", "a_normal"});
+    floor = build_program(gl, "floor", kFloorVertex, kFloorFragment, {"a_pos"});
+    shadow = build_program(gl, "shadow", kShadowVertex, kShadowFragment, {"a_pos"});
+    blur = build_program(gl, "blur", kBlurVertex, kBlurFragment, {});
+    particle = build_program(gl, "particle", kParticleVertex, kParticleFragment,
+                             {"a_pos", "a_kind"});
+    hud = build_program(gl, "hud", kHudVertex, kHudFragment, {"a_pos", "a_uv", "a_color"});
+
+    gl.GenVertexArrays(1, &vao_tri);
+    gl.GenBuffers(1, &vbo_tri);
+    gl.BindVertexArray(vao_tri);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo_tri);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                           reinterpret_cast<void*>(3 * sizeof(float)));
+
+    gl.GenVertexArrays(1, &vao_pts);
+    gl.GenBuffers(1, &vbo_pts);
+    gl.BindVertexArray(vao_pts);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo_pts);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
+                           reinterpret_cast<void*>(3 * sizeof(float)));
+
+    gl.GenVertexArrays(1, &vao_hud);
+    gl.GenBuffers(1, &vbo_hud);
+    gl.BindVertexArray(vao_hud);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo_hud);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex2D), nullptr);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex2D),
+                           reinterpret_cast<void*>(2 * sizeof(float)));
+    gl.EnableVertexAttribArray(2);
+    gl.VertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex2D),
+                           reinterpret_cast<void*>(4 * sizeof(float)));
+    gl.GenVertexArrays(1, &vao_empty);
+    gl.BindVertexArray(0);
+
+    for (int i = 0; i < 2; ++i) {
+      gl.GenTextures(1, &mask_tex[i]);
+      gl.BindTexture(GL_TEXTURE_2D, mask_tex[i]);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, kMask, kMask, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      gl.GenFramebuffers(1, &mask_fbo[i]);
+      gl.BindFramebuffer(GL_FRAMEBUFFER, mask_fbo[i]);
+      gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, mask_tex[i], 0);
+      if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        throw RenderError("renderer: the shadow mask framebuffer is incomplete");
+      }
+    }
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+
+    font = std::make_unique<Font>(default_font_path(), 18.0f, 40.0f);
+    gl.GenTextures(1, &atlas);
+    gl.BindTexture(GL_TEXTURE_2D, atlas);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, font->atlas_width(), font->atlas_height(), 0, GL_RED,
+                  GL_UNSIGNED_BYTE, font->atlas().data());
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  }
+
+  ~Impl() {
+    if (!active) return;
+    ctx.make_current();
+    for (GLuint p : {lit, floor, shadow, blur, particle, hud}) gl.DeleteProgram(p);
+    GLuint vaos[] = {vao_tri, vao_pts, vao_hud, vao_empty};
+    gl.DeleteVertexArrays(4, vaos);
+    GLuint vbos[] = {vbo_tri, vbo_pts, vbo_hud};
+    gl.DeleteBuffers(3, vbos);
+    gl.DeleteFramebuffers(2, mask_fbo);
+    gl.DeleteTextures(2, mask_tex);
+    gl.DeleteTextures(1, &atlas);
+    release_fbo();
+  }
+
+  void release_fbo() {
+    if (fbo != 0) gl.DeleteFramebuffers(1, &fbo);
+    if (rb_color != 0) gl.DeleteRenderbuffers(1, &rb_color);
+    if (rb_depth != 0) gl.DeleteRenderbuffers(1, &rb_depth);
+    fbo = rb_color = rb_depth = 0;
+  }
+
+  void ensure_fbo(int w, int h) {
+    if (fbo != 0 && w == fb_w && h == fb_h) return;
+    release_fbo();
+    gl.GenRenderbuffers(1, &rb_color);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, rb_color);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    gl.GenRenderbuffers(1, &rb_depth);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, rb_depth);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+    gl.GenFramebuffers(1, &fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb_color);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                               rb_depth);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw RenderError("renderer: cannot make a " + std::to_string(w) + "x" + std::to_string(h) +
+                        " framebuffer (too large for this GL?)");
+    }
+    fb_w = w;
+    fb_h = h;
+  }
+
+  GLint loc(GLuint p, const char* n) const { return gl.GetUniformLocation(p, n); }
+
+  void draw(const Scene& scene, int w, int h);
+};
+
+void Renderer::Impl::draw(const Scene& scene, int w, int h) {
+  if (w < 1 || h < 1) throw RenderError("renderer: picture size must be positive");
+  const auto t0 = Clock::now();
+  const std::size_t nv = scene.vessels.size();
+
+  // ---- CPU: everything in world coordinates, one buffer, a range per draw.
+  Triangles all, part;
+  std::vector<Range> walls(nv), bodies(nv), caps(nv), cuts(nv), rims(nv);
+  for (std::size_t i = 0; i < nv; ++i) {
+    const auto& v = scene.vessels[i];
+    if (!v.shape) continue;
+    part.clear();
+    add_posed_mesh(v.shape->outer_mesh(), v.pose, part);
+    walls[i] = append(all, part);
+    // The rim: a thin tube along the mouth polygon, so the opening reads at any angle.
+    part.clear();
+    const auto rim = posed_points(v.shape->rim(), v.pose);
+    const double rim_r = std::clamp(v.shape->radius() * 0.015, 0.06, 0.4);
+    for (std::size_t k = 0; k < rim.size(); ++k) add_tube(rim[k], rim[(k + 1) % rim.size()], rim_r, part);
+    rims[i] = append(all, part);
+    if (v.volume > 0) {
+      Triangles body, cap;
+      const double y = v.pose.position.y() + v.level;
+      add_clipped_below(v.shape->cavity_mesh(), v.pose, y, body, cap);
+      bodies[i] = append(all, body);
+      if (!v.submerged) caps[i] = append(all, cap);
+      // Footprints of the vessels dipped into this liquid, cut out of its surface.
+      part.clear();
+      for (int j : v.dipped) {
+        if (j < 0 || static_cast<std::size_t>(j) >= nv || !scene.vessels[j].shape) continue;
+        const auto& d = scene.vessels[j];
+        add_section(slice_world(d.shape->outer_mesh(), d.pose, y), y, part);
+      }
+      cuts[i] = append(all, part);
+    }
+  }
+  part.clear();
+  for (const auto& t : scene.taps) {
+    const Eigen::Vector3d dir = t.direction.norm() > 0 ? t.direction.normalized() : Eigen::Vector3d(0, -1, 0);
+    add_tube(t.position - dir * std::max(3.0, 2.0 * t.radius), t.position, t.radius, part);
+  }
+  const Range taps = append(all, part);
+
+  // Marks: rings on the cavity wall at their height, labels beside the ring's rightmost point.
+  const Eigen::Vector3f eye = scene.camera.eye.cast<float>();
+  const Eigen::Matrix4f view = look_at(eye, scene.camera.target.cast<float>());
+  const float fov = static_cast<float>(scene.camera.fov_y_deg * std::numbers::pi / 180.0);
+  const Eigen::Matrix4f proj = perspective(fov, static_cast<float>(w) / h, 0.5f, 2000.0f);
+  const Eigen::Matrix4f vp = proj * view;
+  std::vector<ScreenLabel> labels;
+  part.clear();
+  for (const auto& m : scene.marks) {
+    if (m.vessel < 0 || static_cast<std::size_t>(m.vessel) >= nv || !scene.vessels[m.vessel].shape) continue;
+    const auto& v = scene.vessels[m.vessel];
+    const auto segs = slice_vessel(v.shape->cavity_mesh(), v.pose, m.height);
+    const double mr = std::clamp(v.shape->radius() * 0.012, 0.08, 0.3);
+    float best_x = -1e30f, best_y = 0;
+    for (const auto& s : segs) {
+      add_tube(s[0], s[1], mr, part);
+      for (const auto& p : s) {
+        const Eigen::Vector4f c = vp * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+        if (!(c.w() > 0)) continue;
+        const float sx = (c.x() / c.w() * 0.5f + 0.5f) * w;
+        const float sy = (0.5f - c.y() / c.w() * 0.5f) * h;
+        if (sx > best_x) {
+          best_x = sx;
+          best_y = sy;
+        }
+      }
+    }
+    if (!segs.empty() && !m.label.empty()) labels.push_back({best_x, best_y, m.label});
+  }
+  const Range marks = append(all, part);
+
+  // The floor square.
+  part.clear();
+  {
+    const double fy = scene.floor.y, hs = scene.floor.half_size;
+    const double cx = scene.floor.centre.x(), cz = scene.floor.centre.y();
+    const Eigen::Vector3f n(0, 1, 0);
+    auto P = [&](double x, double z) {
+      return Vertex{static_cast<float>(x), static_cast<float>(fy), static_cast<float>(z), 0, 1, 0};
+    };
+    part = {P(cx - hs, cz - hs), P(cx - hs, cz + hs), P(cx + hs, cz + hs),
+            P(cx - hs, cz - hs), P(cx + hs, cz + hs), P(cx + hs, cz - hs)};
+  }
+  const Range floor_range = append(all, part);
+
+  std::vector<float> pts;
+  pts.reserve(scene.particles.size() * 4);
+  for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+    const auto& p = scene.particles[i];
+    pts.insert(pts.end(), {p.x(), p.y(), p.z(),
+                           static_cast<float>(i < scene.kinds.size() ? scene.kinds[i] : 0)});
+  }
+  const GLsizei npts = static_cast<GLsizei>(scene.particles.size());
+
+  std::vector<Vertex2D> hud2d;
+  build_hud(scene, w, h, *font, labels, hud2d);
+  stats.geometry_ms = ms_since(t0);
+
+  // ---- GPU.
+  const auto t1 = Clock::now();
+  ctx.make_current();
+  ensure_fbo(w, h);
+  gl.BindBuffer(GL_ARRAY_BUFFER, vbo_tri);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(all.size() * sizeof(Vertex)), all.data(),
+                GL_STREAM_DRAW);
+  gl.BindBuffer(GL_ARRAY_BUFFER, vbo_pts);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(pts.size() * sizeof(float)), pts.data(),
+                GL_STREAM_DRAW);
+  gl.BindBuffer(GL_ARRAY_BUFFER, vbo_hud);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(hud2d.size() * sizeof(Vertex2D)),
+                hud2d.data(), GL_STREAM_DRAW);
+
+  Eigen::Vector3f light = scene.light_direction.cast<float>();
+  if (!(light.y() < -0.05f)) light = Eigen::Vector3f(-0.25f, -1.0f, -0.2f);
+  light.normalize();
+  const Eigen::Vector3f to_light = -light;
+  const float fcx = static_cast<float>(scene.floor.centre.x());
+  const float fcz = static_cast<float>(scene.floor.centre.y());
+  const float fhalf = static_cast<float>(scene.floor.half_size);
+  const float fy = static_cast<float>(scene.floor.y);
+
+  // 1. Shadow mask: every caster projected along the light onto the floor square.
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Disable(GL_CULL_FACE);
+  gl.Disable(GL_STENCIL_TEST);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, mask_fbo[0]);
+  gl.Viewport(0, 0, kMask, kMask);
+  gl.ClearColor(0, 0, 0, 0);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.UseProgram(shadow);
+  gl.Uniform3f(loc(shadow, "u_light"), light.x(), light.y(), light.z());
+  gl.Uniform1f(loc(shadow, "u_floor_y"), fy);
+  gl.Uniform2f(loc(shadow, "u_centre"), fcx, fcz);
+  gl.Uniform1f(loc(shadow, "u_half"), fhalf);
+  gl.Uniform1f(loc(shadow, "u_opacity"), 1.0f);
+  gl.BindVertexArray(vao_tri);
+  for (std::size_t i = 0; i < nv; ++i) gl.DrawArrays(GL_TRIANGLES, walls[i].first, walls[i].count);
+  gl.DrawArrays(GL_TRIANGLES, taps.first, taps.count);
+  if (npts > 0) {
+    // A droplet's shadow is about its diameter; at least 2 texels so a thin stream survives
+    // the blur. Overlapping droplets add up, so a dense stream casts a darker shadow.
+    gl.Enable(GL_BLEND);
+    gl.BlendFunc(GL_ONE, GL_ONE);
+    gl.Enable(GL_PROGRAM_POINT_SIZE);
+    const float texel_cm = 2.0f * fhalf / kMask;
+    gl.Uniform1f(loc(shadow, "u_point_size"),
+                 std::max(2.0f, 2.0f * static_cast<float>(scene.particle_radius) / texel_cm));
+    gl.Uniform1f(loc(shadow, "u_opacity"), 0.5f);
+    gl.BindVertexArray(vao_pts);
+    gl.DrawArrays(GL_POINTS, 0, npts);
+    gl.Disable(GL_BLEND);
+  }
+  // 2. Blur: horizontal into mask 1, vertical back into mask 0 (soft edges, a penumbra).
+  gl.UseProgram(blur);
+  gl.BindVertexArray(vao_empty);
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.Uniform1i(loc(blur, "u_src"), 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, mask_fbo[1 - pass]);
+    gl.BindTexture(GL_TEXTURE_2D, mask_tex[pass]);
+    gl.Uniform2f(loc(blur, "u_step"), pass == 0 ? 1.0f / kMask : 0.0f, pass == 0 ? 0.0f : 1.0f / kMask);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  }
+
+  // 3. The frame.
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl.Viewport(0, 0, w, h);
+  gl.ClearColor(0.17f, 0.19f, 0.23f, 1.0f);
+  gl.ClearStencil(0);
+  gl.DepthMask(GL_TRUE);
+  gl.StencilMask(0xff);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LEQUAL);
+
+  gl.UseProgram(floor);
+  gl.UniformMatrix4fv(loc(floor, "u_viewproj"), 1, GL_FALSE, vp.data());
+  gl.BindTexture(GL_TEXTURE_2D, mask_tex[0]);
+  gl.Uniform1i(loc(floor, "u_mask"), 0);
+  gl.Uniform2f(loc(floor, "u_centre"), fcx, fcz);
+  gl.Uniform1f(loc(floor, "u_half"), fhalf);
+  gl.Uniform1f(loc(floor, "u_strength"), 0.6f);
+  gl.BindVertexArray(vao_tri);
+  gl.DrawArrays(GL_TRIANGLES, floor_range.first, floor_range.count);
+
+  gl.UseProgram(lit);
+  gl.UniformMatrix4fv(loc(lit, "u_viewproj"), 1, GL_FALSE, vp.data());
+  gl.Uniform3f(loc(lit, "u_to_light"), to_light.x(), to_light.y(), to_light.z());
+  gl.Uniform3f(loc(lit, "u_eye"), eye.x(), eye.y(), eye.z());
+  const GLint u_color = loc(lit, "u_color"), u_glass = loc(lit, "u_glass"),
+              u_spec = loc(lit, "u_specular"), u_ambient = loc(lit, "u_ambient");
+  auto colour = [&](float r, float g, float b, float a, float glass, float spec,
+                    float ambient = 0.38f) {
+    gl.Uniform4f(u_color, r, g, b, a);
+    gl.Uniform1f(u_glass, glass);
+    gl.Uniform1f(u_spec, spec);
+    gl.Uniform1f(u_ambient, ambient);
+  };
+  colour(0.55f, 0.56f, 0.6f, 1, 0, 0.3f);
+  gl.DrawArrays(GL_TRIANGLES, taps.first, taps.count);
+
+  for (std::size_t i = 0; i < nv; ++i) {
+    const auto& v = scene.vessels[i];
+    if (!(v.volume > 0)) continue;
+    const Rgb c = liquid_colour(v, scene.kind_colours);
+    // Liquid glows a little (high ambient) so its sides read through the glass.
+    colour(c.r * 0.9f, c.g * 0.9f, c.b * 0.9f, 1, 0, 0.15f, 0.62f);
+    gl.DrawArrays(GL_TRIANGLES, bodies[i].first, bodies[i].count);
+    if (caps[i].count == 0) continue;
+    if (cuts[i].count > 0) {
+      // Stencil the dipped vessels' footprints, then draw the surface where they are not.
+      gl.Clear(GL_STENCIL_BUFFER_BIT);
+      gl.Enable(GL_STENCIL_TEST);
+      gl.StencilFunc(GL_ALWAYS, 1, 0xff);
+      gl.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+      gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      gl.DepthMask(GL_FALSE);
+      gl.Disable(GL_DEPTH_TEST);
+      gl.DrawArrays(GL_TRIANGLES, cuts[i].first, cuts[i].count);
+      gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      gl.DepthMask(GL_TRUE);
+      gl.Enable(GL_DEPTH_TEST);
+      gl.StencilFunc(GL_NOTEQUAL, 1, 0xff);
+      gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    }
+    colour(std::min(1.0f, c.r * 1.05f + 0.05f), std::min(1.0f, c.g * 1.05f + 0.05f),
+           std::min(1.0f, c.b * 1.05f + 0.05f), 1, 0, 0.6f, 0.55f);
+    gl.DrawArrays(GL_TRIANGLES, caps[i].first, caps[i].count);
+    gl.Disable(GL_STENCIL_TEST);
+  }
+
+  for (std::size_t i = 0; i < nv; ++i) {
+    if (scene.vessels[i].held) colour(1.0f, 0.82f, 0.35f, 1, 0, 0.4f);
+    else colour(0.92f, 0.93f, 0.96f, 1, 0, 0.4f);
+    gl.DrawArrays(GL_TRIANGLES, rims[i].first, rims[i].count);
+  }
+
+  if (npts > 0) {
+    gl.UseProgram(particle);
+    gl.UniformMatrix4fv(loc(particle, "u_viewproj"), 1, GL_FALSE, vp.data());
+    gl.Uniform1f(loc(particle, "u_radius_px"),
+                 static_cast<float>(scene.particle_radius) * proj(1, 1) * 0.5f * h);
+    float kinds[kMaxKinds * 3];
+    for (int k = 0; k < kMaxKinds; ++k) {
+      const Rgb c = k < static_cast<int>(scene.kind_colours.size()) ? scene.kind_colours[k]
+                                                                     : Rgb{0.6f, 0.6f, 0.6f};
+      kinds[3 * k] = c.r;
+      kinds[3 * k + 1] = c.g;
+      kinds[3 * k + 2] = c.b;
+    }
+    // glUniform3fv is not in our table; set the array element by element.
+    for (int k = 0; k < kMaxKinds; ++k) {
+      const std::string name = "u_kinds[" + std::to_string(k) + "]";
+      gl.Uniform3f(loc(particle, name.c_str()), kinds[3 * k], kinds[3 * k + 1], kinds[3 * k + 2]);
+    }
+    gl.Enable(GL_PROGRAM_POINT_SIZE);
+    gl.BindVertexArray(vao_pts);
+    gl.DrawArrays(GL_POINTS, 0, npts);
+  }
+
+  // 4. Glass walls: translucent, no depth writes, back faces first then front faces, so the
+  // far wall is seen through the near one and the liquid shows through both.
+  gl.UseProgram(lit);
+  gl.BindVertexArray(vao_tri);
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl.DepthMask(GL_FALSE);
+  gl.Enable(GL_CULL_FACE);
+  for (GLenum face : {GL_FRONT, GL_BACK}) {
+    gl.CullFace(face);
+    for (std::size_t i = 0; i < nv; ++i) {
+      if (scene.vessels[i].held) colour(0.95f, 0.9f, 0.8f, 0.14f, 1, 0.5f);
+      else colour(0.82f, 0.88f, 0.95f, 0.12f, 1, 0.5f);
+      gl.DrawArrays(GL_TRIANGLES, walls[i].first, walls[i].count);
+    }
+  }
+  gl.Disable(GL_CULL_FACE);
+  gl.DepthMask(GL_TRUE);
+  gl.Disable(GL_BLEND);
+  // Marks after the glass (which writes no depth), so the glass does not dim them.
+  colour(0.85f, 0.12f, 0.08f, 1, 0, 0.2f, 0.6f);
+  gl.DrawArrays(GL_TRIANGLES, marks.first, marks.count);
+  gl.Enable(GL_BLEND);
+
+  // 5. HUD.
+  gl.Disable(GL_DEPTH_TEST);
+  gl.UseProgram(hud);
+  gl.Uniform2f(loc(hud, "u_size"), static_cast<float>(w), static_cast<float>(h));
+  gl.BindTexture(GL_TEXTURE_2D, atlas);
+  gl.Uniform1i(loc(hud, "u_atlas"), 0);
+  gl.BindVertexArray(vao_hud);
+  gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(hud2d.size()));
+  gl.Disable(GL_BLEND);
+  gl.BindVertexArray(0);
+  gl.Finish();
+  stats.gpu_ms = ms_since(t1);
+}
+
+Renderer::Renderer(Context& context) : impl_(std::make_unique<Impl>(context)) {}
+Renderer::~Renderer() = default;
+
+void Renderer::draw(const Scene& scene, int width, int height) {
+  if (!impl_->active) {
+    impl_->fb_w = width;
+    impl_->fb_h = height;
+    return;
+  }
+  impl_->draw(scene, width, height);
+}
+
+Image Renderer::read() {
+  Impl& m = *impl_;
+  Image img;
+  img.width = m.fb_w;
+  img.height = m.fb_h;
+  img.rgba.assign(static_cast<std::size_t>(m.fb_w) * m.fb_h * 4, 0);
+  if (!m.active || m.fbo == 0) return img;
+  const auto t0 = Clock::now();
+  m.ctx.make_current();
+  m.gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
+  m.gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  m.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  std::vector<std::uint8_t> flipped(img.rgba.size());
+  m.gl.ReadPixels(0, 0, m.fb_w, m.fb_h, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
+  // GL's rows go bottom up; pictures go top down.
+  const std::size_t row = static_cast<std::size_t>(m.fb_w) * 4;
+  for (int y = 0; y < m.fb_h; ++y) {
+    std::copy_n(flipped.data() + (m.fb_h - 1 - y) * row, row, img.rgba.data() + y * row);
+  }
+  m.stats.readback_ms = ms_since(t0);
+  return img;
+}
+
+void Renderer::present_to_window() {
+  Impl& m = *impl_;
+  if (!m.active || m.fbo == 0) return;
+  int ww = 0, wh = 0;
+  m.ctx.drawable_size(ww, wh);
+  if (ww <= 0 || wh <= 0) return;
+  m.ctx.make_current();
+  m.gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
+  m.gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  m.gl.BlitFramebuffer(0, 0, m.fb_w, m.fb_h, 0, 0, ww, wh, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  m.gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  m.ctx.swap();
+}
+
+const DrawStats& Renderer::stats() const { return impl_->stats; }
+
+}  // namespace pourlab::render

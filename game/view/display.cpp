@@ -1,0 +1,194 @@
+// The Display (view.hpp): chooses the context, draws frames, writes pictures, polls the
+// window. One class: a headless display is simply one without a renderer.
+#include <SDL2/SDL.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+
+#include "core/errors.hpp"
+#include "view/scene_builder.hpp"
+#include "view/video_writer.hpp"
+#include "view/window_input.hpp"
+
+namespace pourlab::view {
+
+namespace {
+
+bool has_display_env() {
+  const char* x = std::getenv("DISPLAY");
+  const char* w = std::getenv("WAYLAND_DISPLAY");
+  return (x != nullptr && *x != '\0') || (w != nullptr && *w != '\0');
+}
+
+void check_writable_parent(const std::string& option, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent)) {
+    throw InputError(option + " " + path + ": folder " + parent.string() + " does not exist");
+  }
+}
+
+constexpr int kVideoFps = 60;
+
+class GlDisplay final : public Display {
+ public:
+  explicit GlDisplay(const DisplayOptions& o) : opts_(o) {
+    if (!o.snapshot.empty()) check_writable_parent("--snapshot", o.snapshot);
+    if (!o.video.empty()) check_writable_parent("--video", o.video);
+    if (!o.frames_dir.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(o.frames_dir, ec);
+      if (ec || !std::filesystem::is_directory(o.frames_dir)) {
+        throw InputError("--frames-dir " + o.frames_dir + ": cannot create the folder (" + ec.message() + ")");
+      }
+    }
+    const bool window = o.mode == DisplayMode::window ||
+                        (o.mode == DisplayMode::automatic && has_display_env());
+    try {
+      if (window) {
+        if (!has_display_env()) {
+          throw InputError("--display window: no display ($DISPLAY is not set); use "
+                           "--display offscreen, or run under xvfb-run");
+        }
+        try {
+          context_ = render::make_window_context("pourlab", o.width, o.height);
+          window_ = true;
+        } catch (const render::RenderError& e) {
+          if (o.mode == DisplayMode::window) throw InputError(std::string("--display window: ") + e.what());
+          // auto: a display that does not answer; fall back to offscreen and say so.
+          std::fprintf(stderr, "pourlab: no window (%s); drawing offscreen\n", e.what());
+        }
+      }
+      if (!window_ && o.wants_pictures()) context_ = render::make_offscreen_context();
+      if (context_) renderer_ = std::make_unique<render::Renderer>(*context_);
+    } catch (const render::RenderError& e) {
+      throw InputError(std::string("display: ") + e.what());
+    }
+    if (!o.video.empty()) video_ = std::make_unique<VideoWriter>(o.video, o.width, o.height, kVideoFps);
+    hand_ = std::make_shared<HandState>();
+    if (window_) {
+      // Controllers already plugged in announce themselves as SDL_CONTROLLERDEVICEADDED.
+      SDL_GameControllerEventState(SDL_ENABLE);
+    }
+  }
+
+  ~GlDisplay() override {
+    pads_.reset();
+    renderer_.reset();
+    context_.reset();
+  }
+
+  std::string describe() const override {
+    if (!context_) return "headless";
+    return window_ ? "window" : "offscreen (" + context_->name() + ")";
+  }
+
+  bool wants_frame() const override {
+    return window_ || !opts_.frames_dir.empty() || video_ != nullptr;
+  }
+
+  Controls present(const liquid::World& world, const Overlay& overlay) override {
+    Controls c;
+    if (window_) poll(c);
+    if (!renderer_ || !wants_frame()) return c;
+    draw(world, overlay);
+    if (window_) renderer_->present_to_window();
+    const bool keep_frame = !opts_.frames_dir.empty() && frame_ % opts_.every == 0;
+    if (keep_frame || video_) {
+      const render::Image img = renderer_->read();
+      if (keep_frame) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%06ld.png", written_++);
+        write(opts_.frames_dir + "/" + name, img);
+      }
+      if (video_) video_->write(img);
+    }
+    ++frame_;
+    return c;
+  }
+
+  double last_drawing_ms() const override { return drawing_ms_; }
+
+  std::unique_ptr<task::PoseInput> make_input(std::string_view name) override {
+    if (name != "mouse" && name != "gamepad") {
+      throw InputError("--input " + std::string(name) + ": the display offers only mouse and gamepad");
+    }
+    if (!window_) {
+      throw InputError("--input " + std::string(name) + ": needs a window (a display, or "
+                       "--display window); offscreen there is no mouse or gamepad");
+    }
+    if (name == "mouse") return make_mouse_input(hand_);
+    return make_gamepad_input(hand_, HandGains{});
+  }
+
+  void close(const liquid::World& world, const Overlay& overlay) override {
+    if (closed_) return;
+    closed_ = true;
+    if (renderer_ && !opts_.snapshot.empty()) {
+      draw(world, overlay);
+      write(opts_.snapshot, renderer_->read());
+    }
+    if (video_) {
+      video_->finish();
+      video_.reset();
+    }
+  }
+
+ private:
+  void poll(Controls& c) {
+    SDL_Event e;
+    while (SDL_PollEvent(&e)) {
+      pads_->on_event(e);
+      handle_event(e, *hand_, gains_, c);
+    }
+    pads_->read(*hand_);
+  }
+
+  void draw(const liquid::World& world, const Overlay& overlay) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!camera_) {
+      camera_ = frame_camera(world);
+      floor_ = frame_floor(world);
+    }
+    int w = opts_.width, h = opts_.height;
+    // In a window without frames or video to keep at --size, draw at the window's size.
+    if (window_ && opts_.frames_dir.empty() && !video_) context_->drawable_size(w, h);
+    w = std::max(w, 16);
+    h = std::max(h, 16);
+    renderer_->draw(build_scene(world, overlay, *camera_, floor_, drawing_ms_), w, h);
+    drawing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  static void write(const std::string& path, const render::Image& img) {
+    try {
+      render::write_png(path, img);
+    } catch (const render::RenderError& e) {
+      throw InputError(e.what());
+    }
+  }
+
+  DisplayOptions opts_;
+  std::unique_ptr<render::Context> context_;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<VideoWriter> video_;
+  std::unique_ptr<Gamepads> pads_ = std::make_unique<Gamepads>();
+  std::shared_ptr<HandState> hand_;
+  HandGains gains_;
+  bool window_ = false;
+  bool closed_ = false;
+  long frame_ = 0, written_ = 0;
+  double drawing_ms_ = 0;
+  std::optional<render::Camera> camera_;
+  render::Floor floor_;
+};
+
+}  // namespace
+
+std::unique_ptr<Display> Display::open(const DisplayOptions& options) {
+  return std::make_unique<GlDisplay>(options);
+}
+
+}  // namespace pourlab::view

@@ -1,0 +1,180 @@
+// Building render::Scene from the world (scene_builder.hpp).
+#include "view/scene_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace pourlab::view {
+
+namespace {
+
+std::string format(const char* fmt, double a, double b = 0) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, fmt, a, b);
+  return buf;
+}
+
+// Greedy word wrap, so a long instruction stays inside its panel.
+std::vector<std::string> wrap(const std::string& text, std::size_t width) {
+  std::vector<std::string> out;
+  std::string line, word;
+  auto flush_word = [&] {
+    if (word.empty()) return;
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      out.push_back(line);
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    word.clear();
+  };
+  for (char c : text) {
+    if (c == ' ' || c == '\n') {
+      flush_word();
+      if (c == '\n' && !line.empty()) {
+        out.push_back(line);
+        line.clear();
+      }
+    } else {
+      word += c;
+    }
+  }
+  flush_word();
+  if (!line.empty()) out.push_back(line);
+  return out;
+}
+
+struct Bounds {
+  Eigen::Vector3d lo{1e30, 1e30, 1e30}, hi{-1e30, -1e30, -1e30};
+  void add(const Eigen::Vector3d& p, double r) {
+    lo = lo.cwiseMin(p - Eigen::Vector3d::Constant(r));
+    hi = hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
+  }
+  bool empty() const { return lo.x() > hi.x(); }
+};
+
+Bounds scene_bounds(const liquid::World& world) {
+  Bounds b;
+  for (std::size_t i = 0; i < world.vessel_count(); ++i) {
+    const auto id = world.vessel_id(i);
+    b.add(world.vessel(id).pose.position, world.shape(id).radius());
+  }
+  for (std::size_t i = 0; i < world.tap_count(); ++i) b.add(world.tap(world.tap_id(i)).position, 1.0);
+  if (b.empty()) b.add(Eigen::Vector3d::Zero(), 10.0);
+  return b;
+}
+
+}  // namespace
+
+render::Camera frame_camera(const liquid::World& world) {
+  const Bounds b = scene_bounds(world);
+  const Eigen::Vector3d centre = 0.5 * (b.lo + b.hi);
+  const double radius = std::max(5.0, 0.5 * (b.hi - b.lo).norm());
+  render::Camera cam;
+  cam.fov_y_deg = 40;
+  // Far enough that the bounding sphere fits the vertical field of view, from the front
+  // and about 30 degrees above: shadows and levels read best from there.
+  const double dist = radius / std::sin(cam.fov_y_deg * 0.5 * std::numbers::pi / 180.0) * 0.85;
+  const Eigen::Vector3d dir = Eigen::Vector3d(0.1, 0.55, 1.0).normalized();
+  cam.target = centre - Eigen::Vector3d(0, radius * 0.1, 0);
+  cam.eye = cam.target + dir * dist;
+  return cam;
+}
+
+render::Floor frame_floor(const liquid::World& world) {
+  const Bounds b = scene_bounds(world);
+  render::Floor f;
+  if (world.def().has_floor) {
+    f.y = world.def().floor_height;
+  } else {
+    double lowest = 1e30;
+    for (std::size_t i = 0; i < world.vessel_count(); ++i) {
+      const auto id = world.vessel_id(i);
+      const auto st = world.vessel(id);
+      lowest = std::min(lowest, st.pose.position.y() + world.shape(id).lowest_outer(st.pose.orientation));
+    }
+    f.y = lowest < 1e29 ? lowest - 0.05 : b.lo.y();
+  }
+  f.centre = {0.5 * (b.lo.x() + b.hi.x()), 0.5 * (b.lo.z() + b.hi.z())};
+  f.half_size = std::max(40.0, 1.2 * std::max(b.hi.x() - b.lo.x(), b.hi.z() - b.lo.z()));
+  return f;
+}
+
+double mark_height(const geometry::Shape& shape, double volume) {
+  return shape.level(geometry::Orientation{}, volume);
+}
+
+void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, render::Scene& s) {
+  if (!o.title.empty()) s.hud_left.push_back(o.title);
+  for (auto& l : wrap(o.instruction, 64)) s.hud_left.push_back(std::move(l));
+  if (o.time_limit > 0) s.hud_left.push_back(format("time %.1f / %.0f s", o.time, o.time_limit));
+  else s.hud_left.push_back(format("time %.1f s", o.time));
+  for (const auto& l : o.lines) s.hud_left.push_back(l);
+  const std::size_t first = o.messages.size() > 4 ? o.messages.size() - 4 : 0;
+  for (std::size_t i = first; i < o.messages.size(); ++i) s.hud_left.push_back("> " + o.messages[i]);
+  if (!o.input_message.empty()) s.hud_left.push_back("! " + o.input_message);
+
+  const double draw = o.times.drawing > 0 ? o.times.drawing : drawing_ms;
+  s.hud_right = {format("input %.2f ms", o.times.input),
+                 format("simulation %.2f ms", o.times.simulation),
+                 format("script %.2f ms", o.times.script), format("drawing %.2f ms", draw),
+                 format("particles %.0f", static_cast<double>(particles))};
+  if (!o.score.empty()) s.banner = o.score;
+  else if (o.paused) s.banner = "PAUSED (space to go on)";
+}
+
+render::Scene build_scene(const liquid::World& world, const Overlay& overlay,
+                          const render::Camera& camera, const render::Floor& floor,
+                          double drawing_ms) {
+  render::Scene s;
+  s.camera = camera;
+  s.floor = floor;
+  s.kind_colours.clear();
+  for (const auto& k : world.kinds()) s.kind_colours.push_back({k.colour[0], k.colour[1], k.colour[2]});
+
+  const std::size_t n = world.vessel_count();
+  std::vector<liquid::VesselState> states;
+  states.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) states.push_back(world.vessel(world.vessel_id(i)));
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& st = states[i];
+    render::VesselDraw v;
+    v.shape = &world.shape(world.vessel_id(i));
+    v.pose = st.pose;
+    v.level = st.level;
+    v.volume = st.volume_cc;
+    v.mix = st.volume_by_kind_cc;
+    v.submerged = st.submerged;
+    v.held = overlay.held == static_cast<int>(i) || (overlay.held < 0 && st.held);
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j != i && states[j].dipped && states[j].dipped_into == world.vessel_id(i)) {
+        v.dipped.push_back(static_cast<int>(j));
+      }
+    }
+    if (v.held) {
+      s.level.shown = true;
+      s.level.orientation = st.pose.orientation;
+    }
+    s.vessels.push_back(std::move(v));
+  }
+
+  const auto p = world.particles();
+  s.particles.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) s.particles.emplace_back(p.x[i], p.y[i], p.z[i]);
+  s.kinds.assign(p.kind.begin(), p.kind.end());
+  s.particle_radius = render::droplet_radius(world.def().particles_per_cc);
+
+  for (std::size_t i = 0; i < world.tap_count(); ++i) {
+    const auto t = world.tap(world.tap_id(i));
+    s.taps.push_back({t.position, t.direction, std::max(0.3, t.radius), t.kind});
+  }
+  for (const auto& m : overlay.marks) {
+    if (m.vessel < 0 || static_cast<std::size_t>(m.vessel) >= n) continue;
+    s.marks.push_back({m.vessel, mark_height(*s.vessels[m.vessel].shape, m.volume), m.label});
+  }
+  hud_lines(overlay, drawing_ms, p.size(), s);
+  return s;
+}
+
+}  // namespace pourlab::view

@@ -1,0 +1,67 @@
+#pragma once
+// The window's events and the `mouse` and `gamepad` pose inputs they feed. The Display polls
+// SDL on its own thread (the one that draws) and writes a small shared state under a mutex;
+// the inputs read it in sample() on the simulation thread and never wait for events.
+//
+// mouse:   left-drag moves the held vessel in the horizontal plane (x right, z towards the
+//          viewer), the wheel raises and lowers it, right-drag or the arrow keys tilt it
+//          (theta about z, phi about x), l levels it.
+// gamepad: the left stick moves it in the horizontal plane, the right stick tilts it, the
+//          triggers raise and lower it, A levels it.
+#include <SDL2/SDL.h>
+
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "task/input.hpp"
+#include "view/view.hpp"
+
+namespace pourlab::view {
+
+/// Accumulated hand motion: offsets from the pose the vessel had when the input started,
+/// plus the gamepad's current rates (integrated over simulation time by the input).
+struct HandState {
+  std::mutex mutex;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // cm
+  double theta = 0, phi = 0;                          // radians, absolute tilt
+  bool level_requested = false;
+  // Gamepad rates, in [-1, 1] per axis (already dead-zoned).
+  double move_x = 0, move_z = 0, lift = 0, tilt_theta = 0, tilt_phi = 0;
+  bool gamepad_connected = false;
+};
+
+/// Gains of the controls (cm per pixel, radians per pixel, ...).
+struct HandGains {
+  double cm_per_pixel = 0.05;
+  double cm_per_wheel_notch = 0.5;
+  double rad_per_pixel = 0.004;
+  double rad_per_key = 2.0 * 3.14159265358979 / 180.0;
+  double gamepad_cm_per_s = 20.0;
+  double gamepad_rad_per_s = 1.0;
+};
+
+/// Applies one SDL event to the hand state and the controls (quit, restart, pause).
+void handle_event(const SDL_Event& event, HandState& hand, const HandGains& gains,
+                  Controls& controls);
+
+/// Opens and closes game controllers as they come and go, and reads their sticks into the
+/// hand state. Owns the SDL_GameController handles.
+class Gamepads {
+ public:
+  Gamepads() = default;
+  ~Gamepads();
+  Gamepads(const Gamepads&) = delete;
+  Gamepads& operator=(const Gamepads&) = delete;
+  void on_event(const SDL_Event& event);
+  void read(HandState& hand) const;
+
+ private:
+  std::vector<SDL_GameController*> pads_;
+};
+
+std::unique_ptr<task::PoseInput> make_mouse_input(std::shared_ptr<HandState> hand);
+std::unique_ptr<task::PoseInput> make_gamepad_input(std::shared_ptr<HandState> hand,
+                                                    HandGains gains);
+
+}  // namespace pourlab::view

@@ -1,0 +1,101 @@
+// The window path (run under xvfb-run by ctest): an SDL2 window opens, draws the same
+// pixels as the offscreen context, takes scripted input (SDL_PushEvent) for the mouse
+// input and the controls, and closes.
+#include <gtest/gtest.h>
+
+#include <SDL2/SDL.h>
+
+#include "image_compare.hpp"
+#include "liquid/liquid.hpp"
+#include "render/render.hpp"
+#include "test_scenes.hpp"
+#include "view/view.hpp"
+
+namespace pourlab {
+namespace {
+
+TEST(WindowPath, SameFrameAsOffscreen) {
+  render::testing::Shapes shapes;
+  const auto scene = render::testing::catch_scene(shapes, 1500);
+  render::Image offscreen;
+  {
+    auto ctx = render::make_offscreen_context();
+    render::Renderer r(*ctx);
+    r.draw(scene, 320, 240);
+    offscreen = r.read();
+  }
+  auto win = render::make_window_context("pourlab test", 320, 240);
+  render::Renderer r(*win);
+  r.draw(scene, 320, 240);
+  r.present_to_window();
+  const auto windowed = r.read();
+  const auto d = render::testing::compare(windowed, offscreen, 16);
+  EXPECT_LT(d.mean_abs, 1.0);
+  EXPECT_LT(d.fraction_over, 0.005);
+}
+
+void push_key(SDL_Keycode key) {
+  SDL_Event e{};
+  e.type = SDL_KEYDOWN;
+  e.key.keysym.sym = key;
+  ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+}
+
+TEST(WindowPath, DisplayTakesScriptedInputAndCloses) {
+  liquid::World world;
+  liquid::VesselDef cup = liquid::default_vessel_def();
+  cup.shape = geometry::parse_shape("cylinder:r=4,h=12");
+  cup.pose.position = {0, 8, 0};
+  cup.contents_cc = {150};
+  world.add_vessel(cup);
+
+  view::DisplayOptions o;
+  o.mode = view::DisplayMode::window;
+  o.width = 320;
+  o.height = 240;
+  auto display = view::Display::open(o);
+  EXPECT_EQ(display->describe(), "window");
+  EXPECT_TRUE(display->wants_frame());
+  auto mouse = display->make_input("mouse");
+  auto pad = display->make_input("gamepad");
+  geometry::Pose start;
+  start.position = {0, 8, 0};
+  EXPECT_NEAR((mouse->sample(0, start).pose.position - start.position).norm(), 0, 1e-12);
+
+  // Left-drag 40 px right, one wheel notch up, one arrow key: moves and tilts the cup.
+  SDL_Event drag{};
+  drag.type = SDL_MOUSEMOTION;
+  drag.motion.state = SDL_BUTTON_LMASK;
+  drag.motion.xrel = 40;
+  ASSERT_EQ(SDL_PushEvent(&drag), 1);
+  SDL_Event wheel{};
+  wheel.type = SDL_MOUSEWHEEL;
+  wheel.wheel.y = 1;
+  ASSERT_EQ(SDL_PushEvent(&wheel), 1);
+  push_key(SDLK_LEFT);
+  push_key(SDLK_SPACE);
+  push_key(SDLK_r);
+  view::Overlay hud;
+  hud.title = "window test";
+  auto c = display->present(world, hud);
+  EXPECT_TRUE(c.pause_toggled);
+  EXPECT_TRUE(c.restart);
+  EXPECT_FALSE(c.quit);
+  const auto s = mouse->sample(1.0 / 120, start);
+  EXPECT_TRUE(s.valid);
+  EXPECT_NEAR(s.pose.position.x(), 40 * 0.05, 1e-9);
+  EXPECT_NEAR(s.pose.position.y(), 8 + 0.5, 1e-9);
+  EXPECT_GT(s.pose.orientation.theta, 0.0);
+
+  // No controller on a virtual X server: the gamepad says so rather than move anything.
+  const auto g = pad->sample(0.1, start);
+  EXPECT_FALSE(g.valid);
+  EXPECT_NE(g.message.find("gamepad"), std::string::npos);
+
+  push_key(SDLK_ESCAPE);
+  EXPECT_TRUE(display->present(world, hud).quit);
+  display->close(world, hud);
+}
+
+}  // namespace
+}  // namespace pourlab
