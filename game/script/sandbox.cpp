@@ -158,6 +158,16 @@ void wrap_function(lua_State* L, int table, const char* name, lua_CFunction wrap
   lua_setfield(L, table, name);
 }
 
+void lock_with_index(lua_State* L, int table, lua_CFunction missing) {
+  table = lua_absindex(L, table);
+  lua_createtable(L, 0, 2);
+  lua_pushcfunction(L, missing);
+  lua_setfield(L, -2, "__index");
+  lua_pushliteral(L, "sandbox");
+  lua_setfield(L, -2, "__metatable");
+  lua_setmetatable(L, table);
+}
+
 // ---------------------------------------------------------------------------------------
 // Hooks.
 

@@ -188,12 +188,7 @@ void install_base(lua_State* L) {
   wrap_function(L, g, "setmetatable", sandbox_setmetatable);
   // _G's metatable: names the rule for forbidden globals; locked so a script cannot remove
   // it (getmetatable(_G) gives the string, setmetatable(_G, ...) fails).
-  lua_createtable(L, 0, 2);
-  lua_pushcfunction(L, missing_global);
-  lua_setfield(L, -2, "__index");
-  lua_pushliteral(L, "sandbox");
-  lua_setfield(L, -2, "__metatable");
-  lua_setmetatable(L, g);
+  lock_with_index(L, g, missing_global);
   lua_pop(L, 1);
 }
 

@@ -57,6 +57,11 @@ inline lua_CFunction original(lua_State* L) {
 /// upvalue 1.
 void wrap_function(lua_State* L, int table, const char* name, lua_CFunction wrapper);
 
+/// Gives the table at `table` a locked metatable whose __index is `missing` (consulted only
+/// for absent keys: it names the rule when a forbidden name is asked for). Locked means
+/// getmetatable returns "sandbox" and setmetatable on the table fails.
+void lock_with_index(lua_State* L, int table, lua_CFunction missing);
+
 void install_base(lua_State* L);
 void install_random(lua_State* L);
 void install_require(lua_State* L);

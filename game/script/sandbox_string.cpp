@@ -132,12 +132,7 @@ void install_string(lua_State* L) {
   wrap_function(L, s, "gsub", guarded_gsub);
   wrap_function(L, s, "rep", guarded_rep);
   wrap_function(L, s, "format", guarded_format);
-  lua_createtable(L, 0, 2);
-  lua_pushcfunction(L, missing_string_function);
-  lua_setfield(L, -2, "__index");
-  lua_pushliteral(L, "sandbox");
-  lua_setfield(L, -2, "__metatable");
-  lua_setmetatable(L, s);
+  lock_with_index(L, s, missing_string_function);
   // The strings' own metatable ({__index = string}) is locked too, so that
   // getmetatable("").__index cannot be swapped for something else.
   lua_pushliteral(L, "");

@@ -3,6 +3,7 @@
 // -- no crash, no hang (the ctest timeout is the backstop), no file touched.
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -148,6 +149,16 @@ TEST(BadInput, TheSandboxIsUsableAfterEachError) {
   }
 }
 
+// Each snippet, in a fresh sandbox, must end in an error breaking `rule`.
+void expect_rule(std::span<const char* const> snippets, Rule rule) {
+  for (const char* code : snippets) {
+    Sandbox box(test_options());
+    auto e = test::error_of(box, code);
+    ASSERT_TRUE(e.has_value()) << code;
+    EXPECT_EQ(e->rule(), rule) << code << ": " << e->what();
+  }
+}
+
 // Each of these loops inside C in proportion to a number the script chooses; the
 // instruction charges turn them into budget errors.
 TEST(BadInput, LongCLoopsRunOutOfBudget) {
@@ -165,12 +176,7 @@ TEST(BadInput, LongCLoopsRunOutOfBudget) {
       "error(setmetatable({}, {__tostring = function() while true do end end}))",
       "local function f() return f() end return f()",
   };
-  for (const char* code : cases) {
-    Sandbox box(test_options());
-    auto e = test::error_of(box, code);
-    ASSERT_TRUE(e.has_value()) << code;
-    EXPECT_EQ(e->rule(), Rule::time_budget) << code << ": " << e->what();
-  }
+  expect_rule(cases, Rule::time_budget);
 }
 
 TEST(BadInput, HugeResultsHitTheSizeCap) {
@@ -178,12 +184,7 @@ TEST(BadInput, HugeResultsHitTheSizeCap) {
       "local t = {} for i = 1, 40 do t[i] = ('x'):rep(1 << 19) end return table.concat(t)",
       "local s = ('x'):rep(10 << 20) return string.format('%s%s', s, s)",
   };
-  for (const char* code : cases) {
-    Sandbox box(test_options());
-    auto e = test::error_of(box, code);
-    ASSERT_TRUE(e.has_value()) << code;
-    EXPECT_EQ(e->rule(), Rule::size_cap) << code << ": " << e->what();
-  }
+  expect_rule(cases, Rule::size_cap);
 }
 
 TEST(BadInput, DeepRecursionIsAnOrdinaryError) {

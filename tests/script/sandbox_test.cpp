@@ -3,6 +3,7 @@
 // require of modules, print to a callback, calls and protect() from C++.
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -334,6 +335,21 @@ TEST(Sandbox, AnUnprotectedErrorThrowsInsteadOfAborting) {
     EXPECT_EQ(e.rule(), Rule::internal);
     EXPECT_NE(std::string(e.what()).find("outside a protected call"), std::string::npos) << e.what();
   }
+}
+
+// A binding that forgets guarded(): its C++ exception is caught by Lua's own catch (Lua is
+// C++ here) and the call ends as an internal error -- a bug report, not a crash.
+int l_unguarded(lua_State*) { throw std::runtime_error("engine failure"); }
+
+TEST(Sandbox, AnUnguardedBindingIsAnInternalErrorNotACrash) {
+  Sandbox box(test_options());
+  lua_pushcfunction(box.state(), l_unguarded);
+  box.set_global("unguarded");
+  auto e = error_of(box, "local x = 1\nunguarded()");
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->rule(), Rule::internal) << e->what();
+  EXPECT_NE(e->message().find("guarded()"), std::string::npos) << e->what();
+  EXPECT_EQ(box.run_string("return 1 + 1", "ok", 1), 1) << "the state is still usable";
 }
 
 }  // namespace
