@@ -58,7 +58,7 @@ TEST(LipHead, MatchesTheClosedCylinderAboveThePourPoint) {
 }
 
 TEST(LipHead, HeadInvertsVolumeAndIsMonotone) {
-  for (const char* spec : {"cylinder:r=4,h=10", "box:w=8,h=10,d=6", "frustum:r0=3,r1=4.5,h=9"}) {
+  for (const char* spec : {"cylinder:r=4,h=10", "box:w=8,h=10,d=6", "frustum:r0=3,r1=4.5,h=9", "hemisphere:r=5"}) {
     const auto shape = parse_shape(spec);
     for (double deg : {0.0, 20.0, 60.0, 90.0, 120.0}) {
       const LipHead head(*shape, tilt(deg));
@@ -110,7 +110,7 @@ TEST(Weir, RoundLipAtSmallHeadGoesLikeHeadSquared) {
 }
 
 TEST(Weir, ZeroWithoutHeadAndIncreasingInHead) {
-  for (const char* spec : {"cylinder:r=4,h=10", "box:w=8,h=10,d=6", "frustum:r0=3,r1=4.5,h=9"}) {
+  for (const char* spec : {"cylinder:r=4,h=10", "box:w=8,h=10,d=6", "frustum:r0=3,r1=4.5,h=9", "hemisphere:r=5"}) {
     const auto shape = parse_shape(spec);
     for (double deg : {10.0, 45.0, 80.0, 90.0}) {
       EXPECT_EQ(weir_discharge(*shape, tilt(deg), 0.0, {}), 0.0);
