@@ -277,6 +277,11 @@ bool Sandbox::Hooks::random_seed(Sandbox& box, std::uint64_t seed) {
 // Sandbox.
 
 Sandbox::Sandbox(SandboxOptions options) : options_(std::move(options)) {
+  // "scripts/" and "scripts" are the same folder: chunk names and module names are made
+  // from its last component and its parent.
+  auto& dir = options_.scripts_dir;
+  dir = dir.lexically_normal();
+  if (!dir.has_filename() && dir.has_parent_path()) dir = dir.parent_path();
   private_rng_state_ = options_.seed;
   L_ = lua_newstate(&alloc_trampoline, this);
   if (L_ == nullptr) throw std::bad_alloc();

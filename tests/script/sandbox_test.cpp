@@ -197,6 +197,20 @@ TEST(Sandbox, ChunkNamesAreRelativeToTheScriptsFolder) {
     EXPECT_NE(e.traceback().find("scripts/tasks/runtime_error.lua:6: in "), std::string::npos)
         << e.traceback();
   }
+  SandboxOptions slash = test_options();
+  slash.scripts_dir = slash.scripts_dir.string() + "/";
+  Sandbox box2(slash);
+  auto e = error_of(box2, "require('broken')");
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->file(), "scripts/lib/broken.lua") << "a trailing slash changes nothing";
+  try {
+    box2.run_file(test::task("runtime_error"), 1);
+    lua_getfield(box2.state(), -1, "update");
+    box2.call(0, 0, "update()");
+    FAIL();
+  } catch (const ScriptError& e) {
+    EXPECT_EQ(e.file(), "scripts/tasks/runtime_error.lua");
+  }
   try {
     box.run_file(test::task("runtime_error"), 1, "custom/name.lua");
     lua_getfield(box.state(), -1, "update");
