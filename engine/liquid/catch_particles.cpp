@@ -56,6 +56,7 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
     const double t = s0 / (s0 - s1);
     if (cs.in_mouth(q0 + t * (q1 - q0))) t_mouth = t;
   }
+  const geometry::Shape& shape = *v.def.shape;
   double t_wall = 2.0;
   Vec3 normal;
   const bool wall = cs.first_hit(q0, q1, t_wall, normal);
@@ -64,7 +65,6 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
     hit.t = t_mouth;
     return hit;
   }
-  const geometry::Shape& shape = *v.def.shape;
   if (wall) {
     // Run off: keep the motion along the surface, drop the part into it, and add a drift
     // away from the vessel's axis so nothing rests on a level face.
@@ -76,7 +76,10 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
     radial -= radial.dot(normal) * normal;
     if (radial.squaredNorm() < 1e-12) radial = Vec3::UnitX() - normal.x() * normal;
     if (radial.squaredNorm() > 1e-12) vl += kRunOffSpeed * radial.normalized();
-    const Vec3 q = qh + kSkin * normal;
+    // The mesh is a tessellation of the analytic body: where its faces lie inside the true
+    // surface, step on out along the normal until the body's own test agrees.
+    Vec3 q = qh + kSkin * normal;
+    for (int k = 0; k < 64 && shape.inside_outer(q); ++k) q += (kSkin + 0.01 * k) * normal;
     const Vec3 pos = v.pose.position + v.cache.rot * q;
     const Vec3 vel = point_velocity(w, v, q) + v.cache.rot * vl;
     hit.outcome = Outcome::ran_off;

@@ -26,17 +26,36 @@ DipSolution solve_dip(const DipProblem& p, double tolerance) {
     s.full = true;
     return s;
   }
-  double fhi = f(hi);
-  if (fhi <= 0.0) {
-    s.level = hi;
-    s.displaced = displaced_volume(p, hi);
-    s.full = true;
-    return s;
-  }
+  // f is increasing wherever the dipped bodies fit inside the pot (A_pot >= sum A_j). When a
+  // user pushes one through the pot's wall they overlap and f can turn down again; the
+  // physical level is then the lowest root (liquid fills from the bottom), so bracket the
+  // first sign change on a coarse scan rather than trusting the ends alone.
   double flo = f(lo);
   if (flo >= 0.0) {  // nothing in it and nothing displaced
     s.level = lo;
     s.displaced = displaced_volume(p, lo);
+    return s;
+  }
+  constexpr int kScan = 16;
+  double fhi = 0.0;
+  bool bracketed = false;
+  const double bottom = lo, span = hi - lo;
+  for (int i = 1; i <= kScan; ++i) {
+    const double h = i == kScan ? hi : bottom + span * static_cast<double>(i) / kScan;
+    const double fh = f(h);
+    if (fh >= 0.0) {
+      hi = h;
+      fhi = fh;
+      bracketed = true;
+      break;
+    }
+    lo = h;
+    flo = fh;
+  }
+  if (!bracketed) {  // below zero up to the pour point: full, and overflowing
+    s.level = hi;
+    s.displaced = displaced_volume(p, hi);
+    s.full = true;
     return s;
   }
   // Volumes are relative to the pot's size: stop when f is within rounding of zero too.

@@ -8,13 +8,15 @@
 // full and overflows (17). Otherwise there is a root in between, and a bracketing method
 // finds it whatever the shapes: Illinois (regula falsi that halves the weight of a stale
 // end), falling back to bisection when a step does not shrink the bracket enough, so it
-// converges in at most about 60 evaluations and usually in 5-10.
+// converges in at most about 80 evaluations and usually in 20-25.
 //
 // The paper's iteration (21), H <- h_pot(V + U(H)), is a fixed-point map whose slope is
-// A_j / A_pot (the dipped vessel's cross-section over the pot's): as the dipped vessel
-// grows nearly as wide as the pot it converges ever more slowly, and once the slope
-// exceeds 1 (bodies overlapping, which nothing in this model forbids) it diverges.
-// paper_iteration() is kept to show that in a test and in docs/liquid.md.
+// a / A (the dipped body's cross-section at the surface over the pot's). It converges only
+// linearly, at that rate: as the dipped vessel grows nearly as wide as the pot the rate goes
+// to 1 and the "few iterations" become thousands (w / W = 0.99995: a thousand iterations
+// leave the level centimetres off); with the rate above 1 (bodies overlapping, which
+// nothing in this model forbids) the root repels it. paper_iteration() is kept to show this
+// in a test and in docs/liquid.md.
 #include <vector>
 
 #include "geometry/geometry.hpp"

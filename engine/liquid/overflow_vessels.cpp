@@ -39,7 +39,7 @@ void overflow_vessels(WorldData& w) {
     const double excess = held + v.displaced - v.cache.capacity;
     if (!(excess > kVolumeEps) || v.total == 0) {
       v.over_capacity = false;
-      v.pour_owed = 0;
+      std::fill(v.pour_owed.begin(), v.pour_owed.end(), 0);
       continue;
     }
     if (!v.over_capacity) record_event(w, EventType::overflowed, static_cast<int>(i), -1, to_quanta(excess));
@@ -53,18 +53,20 @@ void overflow_vessels(WorldData& w) {
     in.dt = w.def.dt;
     in.discharge_coefficient = v.def.discharge_coefficient;
     const PourOutput out = pour_outflow(v.def.pour, in);
-    // What a rate model poured in earlier steps but short of a whole particle is owed and
-    // goes with this step's amount; else a slow weir flow (under one particle per step)
-    // would never leave and the excess would hang over the lip (issue 8).
-    const Quanta amount = std::clamp<Quanta>(to_quanta(std::min(out.volume_cc, held)) + v.pour_owed, 0,
-                                             std::min(v.total, to_quanta(excess)));
-    v.pour_owed = 0;
-    if (amount == 0) continue;
-    // Sub-particle remainders stay in the vessel (carried to a later step), unless the
-    // vessel can no longer hold even one particle's worth: then they leave as a smaller
-    // particle, so an upturned cup ends empty.
-    const bool flush = v.cache.capacity - v.displaced < to_cc(w.qpp);
+    // This step's amount, split among the kinds in proportion, adds to what each kind is
+    // owed: a rate model's flow under one particle per step is carried (issue 8) rather than
+    // lost or hung over the lip, and each particle goes to the kind owed most, so a mixture
+    // pours in its proportions to within one particle per kind.
+    const Quanta excess_q = std::min(v.total, to_quanta(excess));
+    const Quanta amount = std::clamp<Quanta>(to_quanta(std::min(out.volume_cc, held)), 0, excess_q);
+    if (v.pour_owed.size() != v.contents.size()) v.pour_owed.assign(v.contents.size(), 0);
     const std::vector<Quanta> share = proportional_split(v, amount);
+    for (std::size_t k = 0; k < share.size(); ++k)
+      v.pour_owed[k] = std::min(v.pour_owed[k] + share[k], v.contents[k]);
+    // Sub-particle remainders stay in the vessel (owed to a later step), unless the vessel
+    // can no longer hold even one particle's worth: then they leave as a smaller particle,
+    // so an upturned cup ends empty. Never pour below capacity (the budget).
+    const bool flush = v.cache.capacity - v.displaced < to_cc(w.qpp);
     Vec3 out_dir;
     const Vec3 start = spawn_point(v, out_dir);
     const Vec3 local_f = v.cache.rot.transpose() * v.cache.pour_point;
@@ -74,21 +76,22 @@ void overflow_vessels(WorldData& w) {
                              : Vec3(Vec3::UnitX());
     const double lip = std::max(0.1, v.def.shape->lip_width(v.pose.orientation, std::max(out.head_cm, 0.05)));
     Quanta poured = 0;
-    for (std::size_t k = 0; k < share.size(); ++k) {
-      Quanta left = share[k];
-      while (left >= w.qpp || (flush && left > 0)) {
-        const Quanta q = std::min(left, w.qpp);
-        // Spread along the lip and over the step so a pour is a sheet, not a column.
-        const Vec3 pos = start + tangent * (lip * (w.rng.uniform() - 0.5)) + vel * (w.def.dt * w.rng.uniform());
-        w.particles.push(pos, pos - vel * w.def.dt, static_cast<KindId>(k), q);
-        v.contents[k] -= q;
-        v.total -= q;
-        left -= q;
-        poured += q;
-        ++w.stats.emitted;
-      }
+    for (;;) {
+      std::size_t k = 0;
+      for (std::size_t j = 1; j < v.pour_owed.size(); ++j)
+        if (v.pour_owed[j] > v.pour_owed[k]) k = j;
+      const Quanta owed = v.pour_owed[k];
+      const Quanta q = std::min(owed, w.qpp);
+      if (q <= 0 || (!flush && (owed < w.qpp || poured + q > excess_q))) break;
+      // Spread along the lip and over the step so a pour is a sheet, not a column.
+      const Vec3 pos = start + tangent * (lip * (w.rng.uniform() - 0.5)) + vel * (w.def.dt * w.rng.uniform());
+      w.particles.push(pos, pos - vel * w.def.dt, static_cast<KindId>(k), q);
+      v.contents[k] -= q;
+      v.total -= q;
+      v.pour_owed[k] -= q;
+      poured += q;
+      ++w.stats.emitted;
     }
-    v.pour_owed = amount - poured;
     v.flow.poured_out += poured;
     v.step_poured += poured;
   }

@@ -17,16 +17,21 @@ void run_taps(WorldData& w) {
     const Vec3 u = dir.cross(helper).normalized();
     const Vec3 v = dir.cross(u);
     const Vec3 vel = dir * t.def.speed;
+    const Vec3 g = w.def.gravity;
     while (t.carry >= w.qpp) {
       // A uniform point of the nozzle's disc by rejection (exact, and the same draws on
-      // every platform), started somewhere along this step's travel so the stream is even.
+      // every platform).
       double a, b;
       do {
         a = w.rng.uniform(-1.0, 1.0);
         b = w.rng.uniform(-1.0, 1.0);
       } while (a * a + b * b > 1.0);
-      const Vec3 pos = t.def.position + t.def.radius * (a * u + b * v) + vel * (w.def.dt * w.rng.uniform());
-      w.particles.push(pos, pos - vel * w.def.dt, t.def.kind, w.qpp);
+      // Born at a random moment tau of this step: it has flown for tau already, so the
+      // stream is even rather than a stack of sheets one step apart.
+      const double tau = w.def.dt * w.rng.uniform();
+      const Vec3 pos = t.def.position + t.def.radius * (a * u + b * v) + vel * tau + 0.5 * tau * tau * g;
+      const Vec3 now = vel + g * tau;
+      w.particles.push(pos, pos - now * w.def.dt, t.def.kind, w.qpp);
       w.flows[t.def.kind].emitted += w.qpp;
       t.carry -= w.qpp;
       ++w.stats.emitted;

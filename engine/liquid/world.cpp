@@ -74,7 +74,10 @@ KindId World::add_kind(const LiquidKind& kind) {
     if (k.name == kind.name) throw LiquidError("liquid kind '" + kind.name + "' exists already");
   d_->def.kinds.push_back(kind);
   d_->flows.emplace_back();
-  for (auto& v : d_->vessels) v.contents.push_back(0);
+  for (auto& v : d_->vessels) {
+    v.contents.push_back(0);
+    v.pour_owed.assign(v.contents.size(), 0);
+  }
   return static_cast<KindId>(d_->def.kinds.size() - 1);
 }
 
@@ -93,6 +96,7 @@ VesselId World::add_vessel(const VesselDef& def) {
   v.catch_shape = make_catch_shape(*def.shape);
   v.pose = v.prev_pose = v.frame_start = v.target = def.pose;
   v.contents.assign(d_->def.kinds.size(), 0);
+  v.pour_owed.assign(d_->def.kinds.size(), 0);
   for (std::size_t k = 0; k < def.contents_cc.size(); ++k) {
     if (!(def.contents_cc[k] >= 0.0)) throw LiquidError(where + ": contents must be >= 0 cc");
     const Quanta q = to_quanta(def.contents_cc[k]);
@@ -270,7 +274,7 @@ std::uint64_t World::state_hash() const {
     h.add(v.dipped_into);
     h.add(static_cast<int>(v.submerged));
     h.add(static_cast<int>(v.def.pour));
-    h.add(v.pour_owed);
+    for (Quanta q : v.pour_owed) h.add(q);
   }
   for (const auto& t : d_->taps) {
     h.add(t.carry);

@@ -37,7 +37,8 @@ struct VesselSlot {
   int dipped_into = -1;      // index of the vessel whose liquid this one touches
   bool submerged = false;
   bool over_capacity = false;
-  Quanta pour_owed = 0;      // poured by the pour model, not yet a whole particle (< qpp)
+  std::vector<Quanta> pour_owed;  // per kind: poured by the pour model but not yet a whole
+                                 //   particle; invariant pour_owed[k] <= contents[k]
   VesselFlow flow;
   // This step's amounts, turned into events at the end of the step.
   Quanta step_caught = 0, step_poured = 0, step_inflow = 0;

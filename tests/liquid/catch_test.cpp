@@ -1,0 +1,187 @@
+// Catching (6)-(7): swept in the vessel's moving frame, so a cup at 1 or 10 m/s neither
+// lets the stream through its wall nor misses what crosses its mouth; particles that hit the
+// outside run off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry/geometry.hpp"
+#include "liquid/liquid.hpp"
+#include "world_helpers.hpp"
+
+namespace pourlab::liquid {
+namespace {
+
+using testing::at;
+
+struct Sweep {
+  double caught_cc = 0;
+  int inside_wall = 0;   // particle-steps found inside the cup's body (should be 0)
+  int in_wake = 0;       // particle-steps found where the body just passed (tunnelled)
+};
+
+/// A cylinder cup sweeps along x under a thin stream at `speed` cm/s.
+Sweep sweep(double speed, bool swept) {
+  WorldDef d = testing::audited();
+  d.swept_catch = swept;
+  d.has_floor = true;
+  d.floor_height = -20;
+  World w(d);
+  VesselDef cup;
+  cup.name = "cup";
+  cup.shape = geometry::parse_shape("cylinder:r=2.5,h=12,wall=0.3");  // 5.6 cm across
+  // At 10 m/s the cup stands at x = -4.2 and +4.1 on the steps either side of the stream.
+  const double x0 = -55.85;
+  cup.pose = at(x0, 0, 0);
+  const VesselId id = w.add_vessel(cup);
+  TapDef tap;
+  tap.position = Vec3(0, 40, 0);
+  tap.radius = 0.5;
+  tap.rate_cc_s = 120;
+  w.add_tap(tap);
+  // Let the stream reach the floor before the cup arrives.
+  for (int i = 0; i < 60; ++i) w.step();
+  Sweep s;
+  const geometry::Shape& shape = w.shape(id);
+  const int steps = static_cast<int>(std::ceil(120.0 / speed / d.dt));
+  for (int i = 1; i <= steps; ++i) {
+    const double x = x0 + speed * d.dt * i;
+    w.set_pose(id, at(x, 0, 0));
+    w.step();
+    const ParticleView p = w.particles();
+    const geometry::Mat3 rt = geometry::rotation(w.vessel(id).pose.orientation).transpose();
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const Vec3 q = rt * (Vec3(p.x[k], p.y[k], p.z[k]) - Vec3(x, 0, 0));
+      if (shape.inside_outer(q)) ++s.inside_wall;
+      // The wake: what the body swept through this step, behind its trailing wall, below
+      // where falling liquid could have entered it from above during the step. Particles
+      // there went through the cup.
+      if (q.x() < -3.1 && q.x() > -2.8 - speed * d.dt && std::abs(q.z()) < 2 && q.y() > -5 && q.y() < 3)
+        ++s.in_wake;
+    }
+  }
+  s.caught_cc = w.vessel(id).volume_cc;
+  testing::expect_exact_ledger(w);
+  return s;
+}
+
+TEST(Catch, CupAtOneMetrePerSecondCatchesTheStream) {
+  const Sweep s = sweep(100, true);
+  EXPECT_EQ(s.inside_wall, 0);
+  EXPECT_EQ(s.in_wake, 0);
+  // The mouth (r = 2.5) covers the thin stream for about 4.5 cm of travel at 100 cm/s,
+  // ~0.045 s of 120 cc/s = 5.4 cc; the stream's own fall adds a little.
+  EXPECT_GT(s.caught_cc, 3.0);
+  EXPECT_LT(s.caught_cc, 10.0);
+}
+
+TEST(Catch, CupAtTenMetresPerSecondNeverTunnels) {
+  const Sweep s = sweep(1000, true);
+  EXPECT_EQ(s.inside_wall, 0);
+  EXPECT_EQ(s.in_wake, 0);
+  EXPECT_GT(s.caught_cc, 0.0);
+}
+
+TEST(Catch, PointTestLetsTheFastStreamThrough) {
+  // The paper's point test, kept for comparison: at 10 m/s the cup moves 8.3 cm a step,
+  // more than its width, so it jumps over the stream and leaves it standing in its wake.
+  const Sweep s = sweep(1000, false);
+  EXPECT_GT(s.in_wake, 0);
+}
+
+TEST(Catch, ParticlesOnTheOutsideRunOffAndAreNotCaught) {
+  WorldDef d = testing::audited();
+  d.has_floor = true;
+  d.floor_height = -10;
+  World w(d);
+  VesselDef cup;
+  cup.name = "upturned";
+  cup.shape = geometry::parse_shape("cylinder:r=4,h=12,wall=0.3");
+  cup.pose = at(0, 0, 0, 0, M_PI);  // upside down: the stream lands on its bottom
+  const VesselId id = w.add_vessel(cup);
+  TapDef tap;
+  tap.position = Vec3(0.5, 30, 0);
+  tap.radius = 1;
+  tap.rate_cc_s = 60;
+  w.add_tap(tap);
+  const geometry::Shape& shape = w.shape(id);
+  const geometry::Mat3 rt = geometry::rotation(cup.pose.orientation).transpose();
+  for (int i = 0; i < 480; ++i) {
+    w.step();
+    const ParticleView p = w.particles();
+    for (std::size_t k = 0; k < p.size(); ++k)
+      ASSERT_FALSE(shape.inside_outer(rt * Vec3(p.x[k], p.y[k], p.z[k]))) << "step " << i;
+  }
+  EXPECT_EQ(w.vessel(id).volume_cc, 0.0);
+  EXPECT_GT(w.last_step_stats().ran_off, 0u);
+  const Ledger l = w.ledger();
+  EXPECT_GT(l.total.spilled, 0);  // it ran off the sides onto the floor
+  testing::expect_exact_ledger(w);
+}
+
+TEST(Catch, TapInsideAVesselIsAllCaught) {
+  World w(testing::audited());
+  VesselDef pot;
+  pot.shape = geometry::parse_shape("box:w=20,h=20,d=20");
+  pot.pose = at(0, 10, 0);
+  const VesselId id = w.add_vessel(pot);
+  TapDef tap;
+  tap.position = Vec3(0, 8, 0);  // inside the box
+  tap.rate_cc_s = 30;
+  w.add_tap(tap);
+  for (int i = 0; i < 240; ++i) w.step();
+  const Ledger l = w.ledger();
+  // All but the particles born in the last step (caught in the next) are in the box.
+  EXPECT_LE(l.total.in_flight, 3 * w.quanta_per_particle());
+  EXPECT_EQ(l.total.in_vessels + l.total.in_flight, l.total.emitted);
+  EXPECT_NEAR(w.vessel(id).volume_cc + to_cc(l.total.in_flight), 60.0, 1e-9);
+}
+
+TEST(Catch, VesselAtTheKillHeightStillCatches) {
+  WorldDef d = testing::audited();
+  d.kill_height = 0;
+  World w(d);
+  VesselDef pot;
+  pot.shape = geometry::parse_shape("box:w=20,h=10,d=20");
+  pot.pose = at(0, 0, 0);  // its bottom 5 cm below the kill height, mouth 5 cm above
+  w.add_vessel(pot);
+  TapDef tap;
+  tap.position = Vec3(0, 30, 0);
+  tap.rate_cc_s = 30;
+  w.add_tap(tap);
+  for (int i = 0; i < 240; ++i) w.step();
+  const Ledger l = w.ledger();
+  EXPECT_EQ(l.total.drained, 0);
+  EXPECT_GT(l.total.in_vessels, 0);
+  testing::expect_exact_ledger(w);
+}
+
+TEST(Catch, ManyVesselsUseTheGridAndCatchTheirShare) {
+  // 100 cups in a grid under a wide tap: each catches something, and the total caught plus
+  // what fell between them is all there is.
+  WorldDef d = testing::audited();
+  d.has_floor = true;
+  World w(d);
+  for (int i = 0; i < 10; ++i)
+    for (int k = 0; k < 10; ++k) {
+      VesselDef cup;
+      cup.name = "cup" + std::to_string(i * 10 + k);
+      cup.shape = geometry::parse_shape("cylinder:r=3,h=6");
+      cup.pose = at(-45 + 10 * i, 3, -45 + 10 * k);
+      w.add_vessel(cup);
+    }
+  TapDef tap;
+  tap.position = Vec3(0, 40, 0);
+  tap.radius = 70;  // covers the corner cups too
+  tap.rate_cc_s = 5000;
+  w.add_tap(tap);
+  for (int i = 0; i < 120; ++i) w.step();
+  int with_liquid = 0;
+  for (std::size_t v = 0; v < w.vessel_count(); ++v)
+    if (w.vessel(w.vessel_id(v)).volume_cc > 0) ++with_liquid;
+  EXPECT_EQ(with_liquid, 100);
+  testing::expect_exact_ledger(w);
+}
+
+}  // namespace
+}  // namespace pourlab::liquid

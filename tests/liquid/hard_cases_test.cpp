@@ -1,0 +1,119 @@
+// The remaining hard cases: a frame hitch, a million particles, bad definitions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry/geometry.hpp"
+#include "liquid/liquid.hpp"
+#include "world_helpers.hpp"
+
+namespace pourlab::liquid {
+namespace {
+
+using testing::at;
+
+TEST(HardCases, HalfSecondHitchTakesTheCappedStepsAndLosesNothing) {
+  WorldDef d = testing::audited();
+  d.max_catch_up_steps = 8;
+  World w(d);
+  VesselDef cup;
+  cup.name = "cup";
+  cup.shape = geometry::parse_shape("cylinder:r=4,h=10");
+  cup.pose = at(0, 5, 0);
+  const VesselId id = w.add_vessel(cup);
+  TapDef tap;
+  tap.position = Vec3(0, 30, 0);
+  tap.rate_cc_s = 40;
+  w.add_tap(tap);
+  for (int i = 0; i < 60; ++i) EXPECT_EQ(w.advance(1.0 / 60.0), 2);
+  // The hand jumps 20 cm during the hitch: the steps interpolate the way there.
+  w.set_pose(id, at(20, 5, 0));
+  const double before = w.time();
+  EXPECT_EQ(w.advance(0.5), 8);
+  EXPECT_NEAR(w.time() - before, 8 * d.dt, 1e-12);
+  EXPECT_NEAR(w.vessel(id).pose.position.x(), 20.0, 1e-12);
+  EXPECT_NEAR(w.vessel(id).velocity.x(), 20.0 / 8 / d.dt, 1e-6);  // not 20 cm in one step
+  EXPECT_EQ(w.advance(1.0 / 60.0), 2);  // and no debt afterwards
+  testing::expect_exact_ledger(w);
+}
+
+TEST(HardCases, AdvanceSplitsFramesIntoFixedSteps) {
+  World w;
+  int steps = 0;
+  for (int i = 0; i < 100; ++i) steps += w.advance(1.0 / 144.0);  // 144 Hz display
+  EXPECT_EQ(steps, static_cast<int>(std::floor(100.0 / 144.0 * 120.0 + 1e-9)));
+  EXPECT_THROW(w.advance(std::nan("")), LiquidError);
+  EXPECT_THROW(w.advance(-1.0), LiquidError);
+}
+
+TEST(HardCases, AMillionParticlesInFlight) {
+  WorldDef d = default_world_def();
+  d.kill_height = -1e6;
+  World w(d);
+  VesselDef cup;
+  cup.shape = geometry::parse_shape("cylinder:r=4,h=10");
+  cup.pose = at(0, 5, 0);
+  w.add_vessel(cup);
+  for (int i = 0; i < 1000; ++i)
+    for (int k = 0; k < 1000; ++k) w.emit_particle(Vec3(0.1 * i - 50, 100 + 0.01 * k, 0.1 * k - 50), Vec3(0, 0, 0));
+  ASSERT_EQ(w.particles().size(), 1000000u);
+  for (int s = 0; s < 30; ++s) w.step();
+  testing::expect_exact_ledger(w);
+  EXPECT_GT(w.ledger().total.in_flight, 0);
+}
+
+TEST(HardCases, BadDefinitionsAreRejectedWithAMessage) {
+  WorldDef d;
+  d.dt = 0;
+  EXPECT_THROW(World{d}, LiquidError);
+  d = WorldDef{};
+  d.particles_per_cc = std::nan("");
+  EXPECT_THROW(World{d}, LiquidError);
+  d = WorldDef{};
+  d.kinds.clear();
+  EXPECT_THROW(World{d}, LiquidError);
+  World w;
+  VesselDef v;
+  EXPECT_THROW(w.add_vessel(v), LiquidError);  // no shape
+  v.shape = geometry::parse_shape("cylinder:r=4,h=10");
+  v.contents_cc = {-1};
+  EXPECT_THROW(w.add_vessel(v), LiquidError);
+  v.contents_cc = {1, 2};  // two kinds, the world has one
+  EXPECT_THROW(w.add_vessel(v), LiquidError);
+  v.contents_cc = {};
+  const VesselId id = w.add_vessel(v);
+  EXPECT_THROW(w.add_vessel(v), LiquidError);  // same name
+  Pose bad;
+  bad.position.x() = std::nan("");
+  EXPECT_THROW(w.set_pose(id, bad), LiquidError);
+  EXPECT_THROW(w.vessel(VesselId{}), LiquidError);
+  EXPECT_THROW(w.vessel(VesselId{5, 1}), LiquidError);
+  TapDef t;
+  t.direction = Vec3::Zero();
+  EXPECT_THROW(w.add_tap(t), LiquidError);
+  t = TapDef{};
+  t.kind = 3;
+  EXPECT_THROW(w.add_tap(t), LiquidError);
+  EXPECT_THROW(parse_pour_model("drip"), LiquidError);
+  try {
+    parse_pour_model("drip");
+  } catch (const LiquidError& e) {
+    EXPECT_NE(std::string(e.what()).find("instant, weir"), std::string::npos);
+  }
+}
+
+TEST(HardCases, StageObserverSeesEveryStageInOrder) {
+  struct Recorder : StageObserver {
+    std::vector<std::string> seen;
+    void begin(Stage s) override { seen.push_back(std::string("+") + stage_name(s)); }
+    void end(Stage s) override { seen.push_back(std::string("-") + stage_name(s)); }
+  } rec;
+  World w;
+  w.step(&rec);
+  const std::vector<std::string> want = {"+move", "-move", "+catch", "-catch", "+dip", "-dip",
+                                         "+overflow", "-overflow", "+taps", "-taps"};
+  EXPECT_EQ(rec.seen, want);
+}
+
+}  // namespace
+}  // namespace pourlab::liquid
