@@ -307,6 +307,18 @@ TEST(LipWorld, ASlowFlowDoesNotHangOverTheLip) {
   testing::expect_exact_ledger(p.world);
 }
 
+TEST(LipWorld, SlowTiltToFortyFiveSpillsNothing) {
+  PourWorld p("cylinder:r=4,h=10", 300);
+  const double dt = p.world.def().dt;
+  for (int i = 1; i <= static_cast<int>(12.0 / dt); ++i) {
+    p.world.set_pose(p.cup, p.pose_at(ramp(0.5, 5, 45)(i * dt)));
+    p.world.step();
+  }
+  EXPECT_EQ(p.world.ledger().vessels[p.cup.index].poured_out, 0);
+  EXPECT_EQ(p.world.vessel_quanta(p.cup, 0), to_quanta(300));
+  testing::expect_exact_ledger(p.world);
+}
+
 TEST(LipWorld, WeirPourInTheWorldKeepsTheLedgerExact) {
   // Everything that leaves the cup becomes particles: poured_out equals what the cup lost,
   // and the ledger balances to the quantum after every step.
