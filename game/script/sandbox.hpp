@@ -16,7 +16,8 @@
 //   box.run_file("scripts/tasks/catch.lua", 1);          // leaves the task table on the stack
 //   lua_State* L = box.state();
 //   // ... check it is a table, keep it with LuaRef (lua_ref.hpp) ...
-//   lua_getfield(L, -1, "update"); push scene; lua_pushnumber(L, dt);
+//   lua_pushliteral(L, "update"); lua_rawget(L, -2);     // raw: no metamethod runs here
+//   push scene; lua_pushnumber(L, dt);
 //   box.call(2, 0, "update()");                          // throws ScriptError
 //
 // Rules for C++ code that touches script values (why: an error outside a protected call
