@@ -3,6 +3,7 @@
 // generator). Same contract as Lua 5.4's math.random.
 #include <string>
 
+#include "script/lua_checks.hpp"
 #include "script/sandbox_internal.hpp"
 
 namespace pourlab::script {
@@ -20,7 +21,7 @@ std::uint64_t project(Sandbox& box, std::uint64_t lim) {
   return r;
 }
 
-int sandbox_random(lua_State* L) {
+int random_impl(lua_State* L) {
   Sandbox& box = Sandbox::from(L);
   lua_Integer low = 0;
   lua_Integer up = 0;
@@ -53,6 +54,11 @@ int sandbox_random(lua_State* L) {
   return 1;
 }
 
+// The engine's generator is C++ and may throw: guarded() makes that a script error.
+int sandbox_random(lua_State* L) {
+  return guarded(L, "math.random", [&] { return random_impl(L); });
+}
+
 int sandbox_randomseed(lua_State* L) {
   Sandbox& box = Sandbox::from(L);
   if (lua_isnone(L, 1))
@@ -61,7 +67,12 @@ int sandbox_randomseed(lua_State* L) {
   const lua_Integer n = lua_type(L, 1) == LUA_TNUMBER && lua_isinteger(L, 1)
                             ? lua_tointeger(L, 1)
                             : static_cast<lua_Integer>(luaL_checknumber(L, 1));
-  if (!Sandbox::Hooks::random_seed(box, static_cast<std::uint64_t>(n)))
+  bool seeded = false;
+  guarded(L, "math.randomseed", [&] {
+    seeded = Sandbox::Hooks::random_seed(box, static_cast<std::uint64_t>(n));
+    return 0;
+  });
+  if (!seeded)
     box.violation(Rule::sandbox,
                   "math.randomseed is not available here: the engine seeds the generator (sandbox)");
   return 0;

@@ -105,6 +105,15 @@ TEST(Sandbox, RandomComesFromTheEngineGenerator) {
   EXPECT_EQ(run_to_string(box, "return math.random(1, 4)"), "1");
 }
 
+TEST(Sandbox, AThrowingEngineGeneratorIsAScriptError) {
+  SandboxOptions o = test_options();
+  o.random_bits = []() -> std::uint64_t { throw InputError("no world yet"); };
+  Sandbox box(o);
+  auto e = error_of(box, "local x = 1\nreturn math.random()");
+  ASSERT_TRUE(e.has_value());
+  EXPECT_STREQ(e->what(), "test:2: math.random: no world yet");
+}
+
 TEST(Sandbox, ThePrivateGeneratorIsSeededAndInRange) {
   const char* code =
       "local t = {} for i = 1, 200 do local r = math.random(3, 9) "
