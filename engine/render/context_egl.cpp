@@ -30,7 +30,9 @@ class EglContext final : public Context {
       throw RenderError("EGL: cannot initialise the surfaceless display");
     }
     if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API)");
-    const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    // EGL_SURFACE_TYPE defaults to EGL_WINDOW_BIT, which no surfaceless config offers.
+    const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
     if (!eglChooseConfig(display_, config_attribs, &config, 1, &count) || count < 1) {

@@ -3,6 +3,8 @@
 // reached only through SDL_GL_GetProcAddress. The view polls the window's events.
 #include <SDL2/SDL.h>
 
+#include <cstdlib>
+
 #include "render/render.hpp"
 
 namespace pourlab::render {
@@ -12,6 +14,12 @@ namespace {
 class SdlWindowContext final : public Context {
  public:
   SdlWindowContext(const std::string& title, int width, int height) {
+    // Without X11 or Wayland, SDL may pick a driver that shows nothing (offscreen, a
+    // console); a window nobody sees is a mistake, unless SDL_VIDEODRIVER asks for it.
+    auto set = [](const char* v) { const char* s = std::getenv(v); return s != nullptr && *s != '\0'; };
+    if (!set("DISPLAY") && !set("WAYLAND_DISPLAY") && !set("SDL_VIDEODRIVER")) {
+      throw RenderError("window: no display ($DISPLAY is not set); use --display offscreen");
+    }
     if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_GAMECONTROLLER) != 0) {
       throw RenderError(std::string("window: SDL cannot open a display (") + SDL_GetError() +
                         "); use --display offscreen");

@@ -30,7 +30,7 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-constexpr int kMask = 512;  // shadow mask texels per side
+constexpr int kMask = 256;  // shadow mask texels per side (0.35 cm at a 45 cm half floor)
 constexpr int kMaxKinds = 16;
 
 struct Range {

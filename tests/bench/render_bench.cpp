@@ -1,0 +1,48 @@
+// Frames per second offscreen (OSMesa/llvmpipe) at 1280x720 with 1e3, 1e4 and 1e5 falling
+// particles, in the catch scene of the rendering tests, and where the time goes:
+// geometry (CPU: clipping, meshes, uploads), gpu (GL until glFinish) and readback
+// (glReadPixels, paid only for --snapshot/--frames-dir/--video). Target: 60 frames/s at 1e4
+// particles on the 2-core CI machine (docs/rendering.md has the numbers and the command).
+#include <benchmark/benchmark.h>
+
+#include "../render/test_scenes.hpp"
+#include "render/render.hpp"
+
+namespace {
+
+using namespace pourlab::render;
+
+void frame(benchmark::State& state, bool readback) {
+  const int particles = static_cast<int>(state.range(0));
+  testing::Shapes shapes;
+  const Scene scene = testing::catch_scene(shapes, particles);
+  auto ctx = make_offscreen_context();
+  Renderer r(*ctx);
+  r.draw(scene, 1280, 720);  // warm up: framebuffer, shader variants
+  double geometry = 0, gpu = 0, read = 0;
+  for (auto _ : state) {
+    r.draw(scene, 1280, 720);
+    geometry += r.stats().geometry_ms;
+    gpu += r.stats().gpu_ms;
+    if (readback) {
+      benchmark::DoNotOptimize(r.read());
+      read += r.stats().readback_ms;
+    }
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+  state.counters["geometry_ms"] = geometry / n;
+  state.counters["gpu_ms"] = gpu / n;
+  state.counters["readback_ms"] = read / n;
+  state.SetLabel(ctx->name());
+}
+
+void BM_Frame(benchmark::State& state) { frame(state, false); }
+void BM_FrameWithReadback(benchmark::State& state) { frame(state, true); }
+
+BENCHMARK(BM_Frame)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameWithReadback)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
