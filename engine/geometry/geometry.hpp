@@ -15,6 +15,7 @@
 // * No input produces NaN, infinity or a hang: out-of-range input is clamped, non-finite
 //   input throws GeometryError.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // Vec3::cross for every user
 
 #include <array>
 #include <memory>
@@ -45,6 +46,14 @@ Mat3 rotation(const Orientation& o);
 
 /// Angle between the vessel's up axis and world up, in [0, pi].
 double tilt_angle(const Orientation& o);
+
+/// World up expressed in vessel coordinates, u = R^T (0, 1, 0): all that v, h, Vm, the
+/// surface area and the lowest point depend on (psi only turns u about the vessel's axis).
+/// u = (cos psi sin theta + sin psi cos theta sin phi, cos theta cos phi,
+///      sin psi sin theta - cos psi cos theta sin phi).
+Vec3 up_in_vessel(const Orientation& o);
+/// An orientation (psi = 0) whose up_in_vessel is the unit vector u.
+Orientation orientation_for_up(const Vec3& u);
 
 /// A shape string or mesh that is not what it claims, or a non-finite argument. The message
 /// names the problem and, for a mesh, the file (and line where there is one).
@@ -95,6 +104,19 @@ class Shape {
   /// axes), i.e. the length of the weir crest at head dz: a circle's chord, a box's edge.
   /// 0 for dz <= 0. Used by the weir pour model (flow over the lip).
   virtual double lip_width(const Orientation& o, double dz) const = 0;
+
+  /// The same functions keyed by u = up_in_vessel(o) instead of the orientation: a caller
+  /// that asks several questions per step computes u (six sines and cosines) once. The
+  /// defaults forward to the orientation forms; the engine's shapes implement them directly.
+  virtual double volume_up(const Vec3& u, double H) const {
+    return volume(orientation_for_up(u), H);
+  }
+  virtual double level_up(const Vec3& u, double V) const { return level(orientation_for_up(u), V); }
+  virtual double capacity_up(const Vec3& u) const { return capacity(orientation_for_up(u)); }
+  virtual double lowest_up(const Vec3& u) const { return lowest(orientation_for_up(u)); }
+  virtual double surface_area_up(const Vec3& u, double H) const {
+    return surface_area(orientation_for_up(u), H);
+  }
 
   /// The rim: a closed planar polygon in the vessel frame (the mouth), counter-clockwise
   /// seen from above (+y). For round shapes, a fine tessellation of the circle.

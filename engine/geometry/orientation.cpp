@@ -24,4 +24,21 @@ double tilt_angle(const Orientation& o) {
   return std::acos(c);
 }
 
+Vec3 up_in_vessel(const Orientation& o) {
+  // u = Ry(-psi) Rx(-phi) Rz(-theta) (0, 1, 0).
+  const double ct = std::cos(o.theta), st = std::sin(o.theta);
+  const double cp = std::cos(o.phi), sp = std::sin(o.phi);
+  const double cs = std::cos(o.psi), ss = std::sin(o.psi);
+  const double x = st, y = ct * cp, z = -ct * sp;
+  return {cs * x - ss * z, y, ss * x + cs * z};
+}
+
+Orientation orientation_for_up(const Vec3& u) {
+  // With psi = 0, u = (sin theta, cos theta cos phi, -cos theta sin phi).
+  Orientation o;
+  o.theta = std::asin(std::clamp(u.x(), -1.0, 1.0));
+  o.phi = std::atan2(-u.z(), u.y());
+  return o;
+}
+
 }  // namespace pourlab::geometry

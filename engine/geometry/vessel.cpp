@@ -1,0 +1,191 @@
+// The exact Shape over convex parts (see vessel.hpp).
+#include "geometry/vessel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "geometry/level_solver.hpp"
+
+namespace pourlab::geometry {
+namespace {
+
+void check_finite(const Orientation& o, const char* what) {
+  if (!std::isfinite(o.theta) || !std::isfinite(o.phi) || !std::isfinite(o.psi))
+    throw GeometryError(std::string(what) + ": orientation is not finite (NaN or infinity)");
+}
+void check_finite(double x, const char* what, const char* name) {
+  if (!std::isfinite(x))
+    throw GeometryError(std::string(what) + ": " + name + " is not finite (NaN or infinity)");
+}
+void check_up(const Vec3& u, const char* what) {
+  if (!u.allFinite() || std::abs(u.squaredNorm() - 1) > 1e-9)
+    throw GeometryError(std::string(what) + ": up vector is not a finite unit vector");
+}
+
+}  // namespace
+
+Vessel::Vessel(VesselParts parts)
+    : describe_(std::move(parts.describe)),
+      cavity_(std::move(parts.cavity)),
+      outer_(std::move(parts.outer)),
+      mouth_(std::move(parts.mouth)) {
+  for (const auto& p : cavity_) radius_ = std::max(radius_, p->reach());
+  for (const auto& p : outer_) radius_ = std::max(radius_, p->reach());
+  radius_ = std::max(radius_, mouth_.reach());
+  rim_ = mouth_.loop(128);
+  // Only the top part of a stack (or the one part) is open.
+  for (std::size_t i = 0; i < cavity_.size(); ++i)
+    cavity_[i]->append_mesh(cavity_mesh_, i + 1 == cavity_.size());
+  if (outer_.empty()) outer_mesh_ = cavity_mesh_;
+  for (std::size_t i = 0; i < outer_.size(); ++i)
+    outer_[i]->append_mesh(outer_mesh_, i + 1 == outer_.size());
+}
+
+Cut Vessel::cut_cavity(const Vec3& u, double H) const {
+  Cut sum;
+  for (const auto& p : cavity_) {
+    const Cut c = p->cut(u, H);
+    sum.volume += c.volume;
+    sum.area += c.area;
+  }
+  return sum;
+}
+
+double Vessel::below_outer(const Vec3& u, double H) const {
+  double v = 0;
+  for (const auto& p : outer_) v += p->cut(u, H).volume;
+  return v;
+}
+
+double Vessel::cavity_lowest(const Vec3& u) const {
+  double m = std::numeric_limits<double>::infinity();
+  for (const auto& p : cavity_) m = std::min(m, p->lowest(u));
+  return m;
+}
+
+// ---- keyed by world up in the vessel frame ------------------------------------------
+
+double Vessel::volume_up(const Vec3& u, double H) const {
+  check_up(u, "volume");
+  check_finite(H, "volume", "level H");
+  const double top = mouth_.lowest_height(u);
+  if (H <= cavity_lowest(u)) return 0;
+  return cut_cavity(u, std::min(H, top)).volume;
+}
+
+double Vessel::capacity_up(const Vec3& u) const {
+  check_up(u, "capacity");
+  const double top = mouth_.lowest_height(u);
+  if (top <= cavity_lowest(u)) return 0;
+  return cut_cavity(u, top).volume;
+}
+
+double Vessel::lowest_up(const Vec3& u) const {
+  check_up(u, "lowest");
+  return cavity_lowest(u);
+}
+
+double Vessel::surface_area_up(const Vec3& u, double H) const {
+  check_up(u, "surface_area");
+  check_finite(H, "surface_area", "level H");
+  // dV/dH from below: v is clamped at the pour point, so above it the slope is 0.
+  if (H > mouth_.lowest_height(u) || H <= cavity_lowest(u)) return 0;
+  return cut_cavity(u, H).area;
+}
+
+double Vessel::level_up(const Vec3& u, double V) const {
+  check_up(u, "level");
+  check_finite(V, "level", "volume V");
+  const double lo = cavity_lowest(u);
+  const double hi = mouth_.lowest_height(u);
+  if (V <= 0 || hi <= lo) return std::min(lo, hi);
+  const Cut full = cut_cavity(u, hi);
+  if (V >= full.volume) return hi;
+  return solve_level([&](double H) { return cut_cavity(u, H); }, V, lo, hi, full.volume, full.area);
+}
+
+// ---- keyed by orientation -------------------------------------------------------------
+
+double Vessel::volume(const Orientation& o, double H) const {
+  check_finite(o, "volume");
+  return volume_up(up_in_vessel(o), H);
+}
+
+double Vessel::level(const Orientation& o, double V) const {
+  check_finite(o, "level");
+  return level_up(up_in_vessel(o), V);
+}
+
+double Vessel::surface_area(const Orientation& o, double H) const {
+  check_finite(o, "surface_area");
+  return surface_area_up(up_in_vessel(o), H);
+}
+
+double Vessel::capacity(const Orientation& o) const {
+  check_finite(o, "capacity");
+  return capacity_up(up_in_vessel(o));
+}
+
+double Vessel::lowest(const Orientation& o) const {
+  check_finite(o, "lowest");
+  return lowest_up(up_in_vessel(o));
+}
+
+Vec3 Vessel::pour_point(const Orientation& o) const {
+  check_finite(o, "pour_point");
+  // Its height is the very value level() and capacity() use, so level(o, Vm) == F.y.
+  const Vec3 u = up_in_vessel(o);
+  Vec3 F = rotation(o) * mouth_.lowest_point(u);
+  F.y() = mouth_.lowest_height(u);
+  return F;
+}
+
+double Vessel::volume_outer(const Orientation& o, double H) const {
+  check_finite(o, "volume_outer");
+  check_finite(H, "volume_outer", "level H");
+  const Vec3 u = up_in_vessel(o);
+  if (outer_.empty()) return volume_up(u, H);
+  // The wall below H plus the liquid the cavity holds up to the pour point:
+  // outer(H) - cavity(H) + cavity(min(H, F.y)).
+  const double top = mouth_.lowest_height(u);
+  const double wall = below_outer(u, H) - cut_cavity(u, H).volume;
+  return std::max(0.0, wall) + (H <= cavity_lowest(u) ? 0.0 : cut_cavity(u, std::min(H, top)).volume);
+}
+
+double Vessel::capacity_outer(const Orientation& o) const {
+  check_finite(o, "capacity_outer");
+  const Vec3 u = up_in_vessel(o);
+  if (outer_.empty()) return capacity_up(u);
+  return below_outer(u, mouth_.lowest_height(u));
+}
+
+double Vessel::lowest_outer(const Orientation& o) const {
+  check_finite(o, "lowest_outer");
+  const Vec3 u = up_in_vessel(o);
+  if (outer_.empty()) return cavity_lowest(u);
+  double m = std::numeric_limits<double>::infinity();
+  for (const auto& p : outer_) m = std::min(m, p->lowest(u));
+  return m;
+}
+
+double Vessel::lip_width(const Orientation& o, double dz) const {
+  check_finite(o, "lip_width");
+  check_finite(dz, "lip_width", "head dz");
+  return mouth_.crest_width(up_in_vessel(o), dz);
+}
+
+bool Vessel::inside_cavity(const Vec3& p) const {
+  for (const auto& part : cavity_)
+    if (part->contains(p)) return true;
+  return false;
+}
+
+bool Vessel::inside_outer(const Vec3& p) const {
+  if (outer_.empty()) return inside_cavity(p);
+  for (const auto& part : outer_)
+    if (part->contains(p)) return true;
+  return false;
+}
+
+}  // namespace pourlab::geometry

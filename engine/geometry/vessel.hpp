@@ -1,0 +1,65 @@
+#pragma once
+// The exact Shape: a cavity made of convex parts with disjoint interiors (one part for a
+// convex vessel, several for a composite one), an optional outer body (cavity plus wall)
+// made the same way, and a mouth. Every function reduces to cutting the parts with the
+// horizontal plane at the vessel's orientation.
+#include <memory>
+#include <vector>
+
+#include "geometry/convex_part.hpp"
+#include "geometry/geometry.hpp"
+#include "geometry/mouth.hpp"
+
+namespace pourlab::geometry {
+
+struct VesselParts {
+  std::string describe;                              // canonical shape string
+  std::vector<std::unique_ptr<ConvexPart>> cavity;   // at least one
+  std::vector<std::unique_ptr<ConvexPart>> outer;    // empty: no wall
+  Mouth mouth;                                       // of the last cavity part
+  double bottom = 0, top = 0;                        // y extent of the cavity
+};
+
+class Vessel final : public Shape {
+ public:
+  explicit Vessel(VesselParts parts);
+
+  std::string describe() const override { return describe_; }
+  double radius() const override { return radius_; }
+  double volume(const Orientation& o, double H) const override;
+  double level(const Orientation& o, double V) const override;
+  double surface_area(const Orientation& o, double H) const override;
+  double capacity(const Orientation& o) const override;
+  Vec3 pour_point(const Orientation& o) const override;
+  double lowest(const Orientation& o) const override;
+  double volume_outer(const Orientation& o, double H) const override;
+  double capacity_outer(const Orientation& o) const override;
+  double lowest_outer(const Orientation& o) const override;
+  double lip_width(const Orientation& o, double dz) const override;
+  const std::vector<Vec3>& rim() const override { return rim_; }
+  bool inside_cavity(const Vec3& p) const override;
+  bool inside_outer(const Vec3& p) const override;
+  const Mesh& cavity_mesh() const override { return cavity_mesh_; }
+  const Mesh& outer_mesh() const override { return outer_mesh_; }
+
+  double volume_up(const Vec3& u, double H) const override;
+  double level_up(const Vec3& u, double V) const override;
+  double capacity_up(const Vec3& u) const override;
+  double lowest_up(const Vec3& u) const override;
+  double surface_area_up(const Vec3& u, double H) const override;
+
+ private:
+  Cut cut_cavity(const Vec3& u, double H) const;
+  double below_outer(const Vec3& u, double H) const;
+  double cavity_lowest(const Vec3& u) const;
+
+  std::string describe_;
+  std::vector<std::unique_ptr<ConvexPart>> cavity_;
+  std::vector<std::unique_ptr<ConvexPart>> outer_;
+  Mouth mouth_;
+  double radius_ = 0;
+  std::vector<Vec3> rim_;
+  Mesh cavity_mesh_, outer_mesh_;
+};
+
+}  // namespace pourlab::geometry
