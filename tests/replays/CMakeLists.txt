@@ -5,6 +5,7 @@ add_executable(replay_format_tests
   replay_file_test.cpp
   replay_input_test.cpp
   replay_dump_test.cpp
+  replay_outcome_test.cpp
 )
 target_link_libraries(replay_format_tests PRIVATE pourlab_replay GTest::gtest_main)
 gtest_discover_tests(replay_format_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS replays)
