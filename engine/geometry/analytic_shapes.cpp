@@ -14,6 +14,7 @@ VesselParts hemisphere_parts(double r, double wall, Placement at) {
   if (wall > 0)
     p.outer.push_back(std::make_unique<RevolvedPart>(RevolvedPart::bowl(at.dy, r + wall)));
   p.mouth = Mouth::circle(at.dy, r);
+  p.axisymmetric = true;
   p.bottom = at.dy - r;
   p.top = at.dy;
   return p;
@@ -59,6 +60,7 @@ VesselParts frustum_parts(double r0, double r1, double h, double wall, Placement
         RevolvedPart::frustum(y0 - drop, y1, r0 + e - k * drop, r1 + e)));
   }
   p.mouth = Mouth::circle(y1, r1);
+  p.axisymmetric = true;
   p.bottom = y0;
   p.top = y1;
   return p;

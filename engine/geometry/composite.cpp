@@ -40,6 +40,7 @@ VesselParts stack_parts(std::string_view spec) {
   const double mid = 0.5 * (first_bottom + y);
   VesselParts out;
   out.describe = "stack:";
+  out.axisymmetric = true;
   for (std::size_t i = 0; i < items.size(); ++i) {
     VesselParts p = analytic_parts(items[i], spec, Placement{dy[i] - mid, i == 0});
     if (i == 0) out.bottom = p.bottom;
@@ -48,6 +49,7 @@ VesselParts stack_parts(std::string_view spec) {
     for (auto& c : p.cavity) out.cavity.push_back(std::move(c));
     for (auto& c : p.outer) out.outer.push_back(std::move(c));
     out.mouth = std::move(p.mouth);
+    out.axisymmetric = out.axisymmetric && p.axisymmetric;
   }
   if (!out.outer.empty() && out.outer.size() != out.cavity.size())
     throw GeometryError(where + ": give every part of a stack a wall, or none");

@@ -143,4 +143,18 @@ std::shared_ptr<const Shape> parse_shape(std::string_view spec);
 /// everything else forwards to `exact`. Returns `exact` itself when tables would not pay.
 std::shared_ptr<const Shape> tabled(std::shared_ptr<const Shape> exact, double tolerance);
 
+/// Tables at a given resolution (orientation grid per axis, level nodes per table), for
+/// benchmarks and tests; `bytes` receives their memory. tabled() picks these itself.
+std::shared_ptr<const Shape> tabled_at(std::shared_ptr<const Shape> exact, int grid, int levels,
+                                       std::size_t* bytes = nullptr);
+
+/// Largest and mean error of a table against the exact shape over `samples` random
+/// orientations and volumes: |v(h_table(V)) - V|, |v_table(H) - v(H)| and the capacity's,
+/// as fractions of the upright capacity.
+struct TableError {
+  double max = 0;
+  double mean = 0;
+};
+TableError table_error(const Shape& table, const Shape& exact, int samples, unsigned seed);
+
 }  // namespace pourlab::geometry

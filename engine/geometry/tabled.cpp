@@ -1,12 +1,330 @@
-// tabled(): interpolated tables over tilt and level (in progress: until they land, every
-// tolerance is served by the exact shape, which is always within tolerance).
+// tabled(): v, h and the surface area from tables built at load time over orientation and
+// level, interpolated (the paper's plan). What is tabled is the cavity as a CLOSED body --
+// smooth in orientation -- while the mouth's clamp (the pour point F, a min over the rim
+// with kinks in orientation) is applied exactly at query time.
+//
+// Orientation enters only through u = world up in the vessel frame. Round vessels depend on
+// u.y alone (a 1-D grid over u.y in [-1, 1]); others on the whole unit vector, gridded by
+// the octahedral map (|x| + |y| + |z| = 1 unfolded onto the square [-1, 1]^2, no trig).
+// Per node, two 1-D tables with cubic Hermite interpolation (values and exact slopes):
+//   level  H(t) at t = sqrt(V / V_closed) uniform (the sqrt spreads the nodes where a
+//          pointed or round bottom makes H change fast), slope dH/dt = 2 t V_closed / A;
+//   volume V(s) at s = (H - lowest) / (highest - lowest) uniform, slope dV/ds = A x span.
+// Across nodes: bilinear (octahedral) or linear (u.y). The build measures the error against
+// the exact shape on a sample and doubles the resolution until within tolerance, or gives
+// the exact shape back when 16 MB would not do.
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
 #include "geometry/geometry.hpp"
+#include "geometry/level_solver.hpp"
+#include "geometry/vessel.hpp"
 
 namespace pourlab::geometry {
+namespace {
+
+constexpr std::size_t kMaxBytes = 16u << 20;
+
+struct Corner {
+  int node;
+  double weight;
+};
+struct Corners {
+  std::array<Corner, 4> c;
+  int n;
+};
+
+double hermite(double y0, double d0, double y1, double d1, double x) {
+  const double x2 = x * x, x3 = x2 * x;
+  return (2 * x3 - 3 * x2 + 1) * y0 + (x3 - 2 * x2 + x) * d0 + (-2 * x3 + 3 * x2) * y1 + (x3 - x2) * d1;
+}
+double hermite_slope(double y0, double d0, double y1, double d1, double x) {
+  const double x2 = x * x;
+  return (6 * x2 - 6 * x) * y0 + (3 * x2 - 4 * x + 1) * d0 + (-6 * x2 + 6 * x) * y1 + (3 * x2 - 2 * x) * d1;
+}
+
+class TabledShape final : public Shape {
+ public:
+  TabledShape(std::shared_ptr<const Vessel> exact, int grid, int levels)
+      : exact_(std::move(exact)), round_(exact_->axisymmetric()), grid_(grid), levels_(levels) {
+    total_ = exact_->closed_volume();
+    const int nodes = round_ ? grid_ : grid_ * grid_;
+    const int stride = 2 + 4 * (levels_ + 1);
+    data_.assign(static_cast<std::size_t>(nodes) * stride, 0.0f);
+    for (int k = 0; k < nodes; ++k) build_node(k, node_up(k), &data_[static_cast<std::size_t>(k) * stride]);
+  }
+
+  std::size_t bytes() const { return data_.size() * sizeof(float) + sizeof(*this); }
+  int grid() const { return grid_; }
+  int levels() const { return levels_; }
+
+  std::string describe() const override { return exact_->describe(); }
+  double radius() const override { return exact_->radius(); }
+  double volume(const Orientation& o, double H) const override {
+    check(o);
+    return volume_up(up_in_vessel(o), H);
+  }
+  double level(const Orientation& o, double V) const override {
+    check(o);
+    return level_up(up_in_vessel(o), V);
+  }
+  double surface_area(const Orientation& o, double H) const override {
+    check(o);
+    return surface_area_up(up_in_vessel(o), H);
+  }
+  double capacity(const Orientation& o) const override {
+    check(o);
+    return capacity_up(up_in_vessel(o));
+  }
+  Vec3 pour_point(const Orientation& o) const override { return exact_->pour_point(o); }
+  double lowest(const Orientation& o) const override { return exact_->lowest(o); }
+  double volume_outer(const Orientation& o, double H) const override { return exact_->volume_outer(o, H); }
+  double capacity_outer(const Orientation& o) const override { return exact_->capacity_outer(o); }
+  double lowest_outer(const Orientation& o) const override { return exact_->lowest_outer(o); }
+  double lip_width(const Orientation& o, double dz) const override { return exact_->lip_width(o, dz); }
+  const std::vector<Vec3>& rim() const override { return exact_->rim(); }
+  bool inside_cavity(const Vec3& p) const override { return exact_->inside_cavity(p); }
+  bool inside_outer(const Vec3& p) const override { return exact_->inside_outer(p); }
+  const Mesh& cavity_mesh() const override { return exact_->cavity_mesh(); }
+  const Mesh& outer_mesh() const override { return exact_->outer_mesh(); }
+
+  double volume_up(const Vec3& u, double H) const override {
+    check_up(u, H);
+    const Corners c = corners(u);
+    const double top = exact_->pour_height(u);
+    return below(u, c, std::min(H, top));
+  }
+  double capacity_up(const Vec3& u) const override {
+    check_up(u, 0);
+    return below(u, corners(u), exact_->pour_height(u));
+  }
+  double lowest_up(const Vec3& u) const override { return exact_->lowest_up(u); }
+  double surface_area_up(const Vec3& u, double H) const override {
+    check_up(u, H);
+    const Corners c = corners(u);
+    if (H > exact_->pour_height(u)) return 0;
+    double area = 0;
+    closed_volume(c, H, &area);
+    return std::max(0.0, area);
+  }
+  double level_up(const Vec3& u, double V) const override {
+    check_up(u, V);
+    const Corners c = corners(u);
+    const double top = exact_->pour_height(u);
+    const double vm = below(u, c, top);
+    double lo = 0;
+    for (int i = 0; i < c.n; ++i) lo += c.c[i].weight * node(c.c[i].node)[0];
+    if (V <= 0 || vm <= 0) return std::min(lo, top);
+    if (V >= vm) return top;
+    // Level table at t = sqrt(V / V_closed).
+    const double t = std::sqrt(V / total_) * levels_;
+    const int k = std::min(static_cast<int>(t), levels_ - 1);
+    const double x = t - k;
+    double H = 0;
+    for (int i = 0; i < c.n; ++i) {
+      const float* d = node(c.c[i].node) + 2 + 2 * k;
+      H += c.c[i].weight * hermite(d[0], d[1], d[2], d[3], x);
+    }
+    return std::clamp(H, lo, top);
+  }
+
+ private:
+  static void check(const Orientation& o) {
+    if (!std::isfinite(o.theta) || !std::isfinite(o.phi) || !std::isfinite(o.psi))
+      throw GeometryError("orientation is not finite (NaN or infinity)");
+  }
+  static void check_up(const Vec3& u, double x) {
+    if (!u.allFinite() || !std::isfinite(x) || std::abs(u.squaredNorm() - 1) > 1e-9)
+      throw GeometryError("tabled shape: argument is not finite, or up is not a unit vector");
+  }
+  // The tabled volume below H, and exactly 0 where H is at or below the cavity's lowest
+  // point (a mouth sideways or down holds nothing, not an interpolation's crumb). The exact
+  // lowest point is only looked up when the tables say the volume is small.
+  double below(const Vec3& u, const Corners& c, double H) const {
+    const double v = std::clamp(closed_volume(c, H, nullptr), 0.0, total_);
+    if (v < 0.05 * total_ && H <= exact_->lowest_closed(u) + 1e-9 * exact_->radius()) return 0;
+    return v;
+  }
+  const float* node(int k) const {
+    return &data_[static_cast<std::size_t>(k) * (2 + 4 * (levels_ + 1))];
+  }
+
+  // Node layout: [lowest, highest, (H, dH/dt) x (levels+1), (V, dV/ds) x (levels+1)].
+  void build_node(int k, const Vec3& u, float* out) const {
+    (void)k;
+    const double lo = exact_->lowest_closed(u), hi = exact_->highest_closed(u);
+    const double span = hi - lo;
+    out[0] = static_cast<float>(lo);
+    out[1] = static_cast<float>(hi);
+    float* lv = out + 2;
+    float* vv = out + 2 + 2 * (levels_ + 1);
+    // Volume table.
+    for (int i = 0; i <= levels_; ++i) {
+      const double s = static_cast<double>(i) / levels_;
+      const double H = lo + s * span;
+      const Cut c = exact_->cut_closed(u, H);
+      // One-sided slopes at the ends (a flat bottom's area jumps there).
+      const double h_area = i == 0 ? lo + 1e-9 * span : i == levels_ ? hi - 1e-9 * span : H;
+      const double area = exact_->cut_closed(u, h_area).area;
+      vv[2 * i] = static_cast<float>(i == levels_ ? total_ : c.volume);
+      vv[2 * i + 1] = static_cast<float>(area * span / levels_);  // per unit of table step
+    }
+    // Level table by the exact bracketed solver on the closed body.
+    std::vector<double> H(levels_ + 1), slope(levels_ + 1);
+    for (int i = 0; i <= levels_; ++i) {
+      const double t = static_cast<double>(i) / levels_;
+      const double V = t * t * total_;
+      if (i == 0) H[i] = lo;
+      else if (i == levels_) H[i] = hi;
+      else H[i] = solve(u, V, lo, hi);
+      const double area = i == 0 || i == levels_ ? 0 : exact_->cut_closed(u, H[i]).area;
+      slope[i] = area > 0 ? 2 * t * total_ / area / levels_ : 0;
+    }
+    // Where the slope is unbounded (a pointed bottom, the ends) use the secant instead.
+    for (int i = 0; i <= levels_; ++i) {
+      const double secant = i < levels_ ? H[i + 1] - H[i] : H[i] - H[i - 1];
+      if (slope[i] <= 0 || slope[i] > 4 * std::abs(secant) + 1e-300) slope[i] = secant;
+      lv[2 * i] = static_cast<float>(H[i]);
+      lv[2 * i + 1] = static_cast<float>(slope[i]);
+    }
+  }
+
+  double solve(const Vec3& u, double V, double lo, double hi) const {
+    return solve_level([&](double H) { return exact_->cut_closed(u, H); }, V, lo, hi, total_, 0.0);
+  }
+
+  // Interpolated closed-body volume at level H (and its slope dV/dH when asked).
+  double closed_volume(const Corners& c, double H, double* area) const {
+    double v = 0, a = 0;
+    for (int i = 0; i < c.n; ++i) {
+      const float* d = node(c.c[i].node);
+      const double lo = d[0], hi = d[1];
+      const double w = c.c[i].weight;
+      if (H <= lo) continue;
+      if (H >= hi) {
+        v += w * total_;
+        continue;
+      }
+      const double s = (H - lo) / (hi - lo) * levels_;
+      const int k = std::min(static_cast<int>(s), levels_ - 1);
+      const double x = s - k;
+      const float* t = d + 2 + 2 * (levels_ + 1) + 2 * k;
+      v += w * hermite(t[0], t[1], t[2], t[3], x);
+      if (area) a += w * hermite_slope(t[0], t[1], t[2], t[3], x) * levels_ / (hi - lo);
+    }
+    if (area) *area = a;
+    return v;
+  }
+
+  Vec3 node_up(int k) const {
+    if (round_) {
+      const double y = -1 + 2.0 * k / (grid_ - 1);
+      return {std::sqrt(std::max(0.0, 1 - y * y)), y, 0};
+    }
+    double px = -1 + 2.0 * (k % grid_) / (grid_ - 1), pz = -1 + 2.0 * (k / grid_) / (grid_ - 1);
+    double py = 1 - std::abs(px) - std::abs(pz);
+    if (py < 0) {
+      const double fx = (1 - std::abs(pz)) * (px < 0 ? -1 : 1);
+      const double fz = (1 - std::abs(px)) * (pz < 0 ? -1 : 1);
+      px = fx, pz = fz;
+    }
+    return Vec3(px, py, pz).normalized();
+  }
+
+  Corners corners(const Vec3& u) const {
+    Corners out{};
+    if (round_) {
+      const double g = (std::clamp(u.y(), -1.0, 1.0) + 1) * 0.5 * (grid_ - 1);
+      const int i = std::min(static_cast<int>(g), grid_ - 2);
+      const double x = g - i;
+      out.c[0] = {i, 1 - x};
+      out.c[1] = {i + 1, x};
+      out.n = 2;
+      return out;
+    }
+    const double l1 = std::abs(u.x()) + std::abs(u.y()) + std::abs(u.z());
+    double px = u.x() / l1, pz = u.z() / l1;
+    if (u.y() < 0) {
+      const double fx = (1 - std::abs(pz)) * (px < 0 ? -1 : 1);
+      const double fz = (1 - std::abs(px)) * (pz < 0 ? -1 : 1);
+      px = fx, pz = fz;
+    }
+    const double gx = (std::clamp(px, -1.0, 1.0) + 1) * 0.5 * (grid_ - 1);
+    const double gz = (std::clamp(pz, -1.0, 1.0) + 1) * 0.5 * (grid_ - 1);
+    const int i = std::min(static_cast<int>(gx), grid_ - 2);
+    const int j = std::min(static_cast<int>(gz), grid_ - 2);
+    const double x = gx - i, z = gz - j;
+    out.c[0] = {j * grid_ + i, (1 - x) * (1 - z)};
+    out.c[1] = {j * grid_ + i + 1, x * (1 - z)};
+    out.c[2] = {(j + 1) * grid_ + i, (1 - x) * z};
+    out.c[3] = {(j + 1) * grid_ + i + 1, x * z};
+    out.n = 4;
+    return out;
+  }
+
+  std::shared_ptr<const Vessel> exact_;
+  bool round_;
+  int grid_, levels_;
+  double total_ = 0;
+  std::vector<float> data_;
+};
+
+}  // namespace
+
+TableError table_error(const Shape& table, const Shape& exact, int samples, unsigned seed) {
+  // Random orientations and volumes; the level's error is measured as the volume it puts
+  // under the surface, relative to the capacity at that orientation's upright (the scale
+  // liquid is counted in); the volume's error directly.
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> angle(-3.1416, 3.1416), unit(0, 1);
+  const double scale = exact.capacity({});
+  TableError e;
+  double sum = 0;
+  for (int i = 0; i < samples; ++i) {
+    const Orientation o{angle(rng), angle(rng), angle(rng)};
+    const double vm = exact.capacity(o);
+    const double V = unit(rng) * vm;
+    const double err_h = std::abs(exact.volume(o, table.level(o, V)) - V) / scale;
+    const double lo = exact.lowest(o), top = exact.pour_point(o).y();
+    const double H = lo + unit(rng) * (top - lo);
+    const double err_v = std::abs(table.volume(o, H) - exact.volume(o, H)) / scale;
+    const double err_c = std::abs(table.capacity(o) - vm) / scale;
+    e.max = std::max({e.max, err_h, err_v, err_c});
+    sum += err_h + err_v;
+  }
+  e.mean = samples > 0 ? sum / (2.0 * samples) : 0;
+  return e;
+}
+
+std::shared_ptr<const Shape> tabled_at(std::shared_ptr<const Shape> exact, int grid, int levels,
+                                       std::size_t* bytes) {
+  auto vessel = std::dynamic_pointer_cast<const Vessel>(exact);
+  if (!vessel) throw GeometryError("tabled: only the engine's exact shapes can be tabled");
+  if (grid < 2 || levels < 1) throw GeometryError("tabled: grid must be >= 2 and levels >= 1");
+  auto t = std::make_shared<TabledShape>(vessel, grid, levels);
+  if (bytes) *bytes = t->bytes();
+  return t;
+}
 
 std::shared_ptr<const Shape> tabled(std::shared_ptr<const Shape> exact, double tolerance) {
-  if (!(tolerance >= 0)) throw GeometryError("tabled: tolerance must be a number >= 0");
-  return exact;
+  if (!(tolerance >= 0) || !std::isfinite(tolerance))
+    throw GeometryError("tabled: tolerance must be a finite number >= 0");
+  auto vessel = std::dynamic_pointer_cast<const Vessel>(exact);
+  // Below 1e-7 the tables' float storage alone would not do; exact is then the answer.
+  if (!vessel || tolerance < 1e-7) return exact;
+  const bool round = vessel->axisymmetric();
+  int grid = round ? 64 : 16, levels = 16;
+  while (true) {
+    const int nodes = round ? grid : grid * grid;
+    const std::size_t bytes = static_cast<std::size_t>(nodes) * (2 + 4 * (levels + 1)) * sizeof(float);
+    if (bytes > kMaxBytes) return exact;  // tables would not pay
+    auto t = tabled_at(exact, grid, levels, nullptr);
+    if (table_error(*t, *exact, 400, 1).max <= tolerance) return t;
+    grid *= 2;
+    levels *= 2;
+  }
 }
 
 }  // namespace pourlab::geometry

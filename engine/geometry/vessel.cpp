@@ -29,7 +29,8 @@ Vessel::Vessel(VesselParts parts)
     : describe_(std::move(parts.describe)),
       cavity_(std::move(parts.cavity)),
       outer_(std::move(parts.outer)),
-      mouth_(std::move(parts.mouth)) {
+      mouth_(std::move(parts.mouth)),
+      axisymmetric_(parts.axisymmetric) {
   for (const auto& p : cavity_) radius_ = std::max(radius_, p->reach());
   for (const auto& p : outer_) radius_ = std::max(radius_, p->reach());
   radius_ = std::max(radius_, mouth_.reach());
@@ -62,6 +63,18 @@ double Vessel::cavity_lowest(const Vec3& u) const {
   double m = std::numeric_limits<double>::infinity();
   for (const auto& p : cavity_) m = std::min(m, p->lowest(u));
   return m;
+}
+
+double Vessel::highest_closed(const Vec3& u) const {
+  double m = -std::numeric_limits<double>::infinity();
+  for (const auto& p : cavity_) m = std::max(m, p->highest(u));
+  return m;
+}
+
+double Vessel::closed_volume() const {
+  double v = 0;
+  for (const auto& p : cavity_) v += p->volume();
+  return v;
 }
 
 // ---- keyed by world up in the vessel frame ------------------------------------------

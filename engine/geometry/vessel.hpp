@@ -17,6 +17,7 @@ struct VesselParts {
   std::vector<std::unique_ptr<ConvexPart>> cavity;   // at least one
   std::vector<std::unique_ptr<ConvexPart>> outer;    // empty: no wall
   Mouth mouth;                                       // of the last cavity part
+  bool axisymmetric = false;                         // all parts round about y
   double bottom = 0, top = 0;                        // y extent of the cavity
 };
 
@@ -48,6 +49,16 @@ class Vessel final : public Shape {
   double lowest_up(const Vec3& u) const override;
   double surface_area_up(const Vec3& u, double H) const override;
 
+  // For the tables (tabled.cpp): the cavity as a closed body, not clamped at the mouth.
+  Cut cut_closed(const Vec3& u, double H) const { return cut_cavity(u, H); }
+  double lowest_closed(const Vec3& u) const { return cavity_lowest(u); }
+  double highest_closed(const Vec3& u) const;
+  double closed_volume() const;
+  double pour_height(const Vec3& u) const { return mouth_.lowest_height(u); }
+  /// True when every part is a solid of revolution about y and the mouth a circle, so that
+  /// only u.y matters.
+  bool axisymmetric() const { return axisymmetric_; }
+
  private:
   Cut cut_cavity(const Vec3& u, double H) const;
   double below_outer(const Vec3& u, double H) const;
@@ -59,6 +70,7 @@ class Vessel final : public Shape {
   Mouth mouth_;
   double radius_ = 0;
   std::vector<Vec3> rim_;
+  bool axisymmetric_ = false;
   Mesh cavity_mesh_, outer_mesh_;
 };
 
