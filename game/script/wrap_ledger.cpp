@@ -1,0 +1,37 @@
+// The ledger as a task script sees it: a table of cc, recounted by the world from its
+// particles and vessels (liquid.hpp: exact, in quanta). caught and poured are summed over
+// the vessels' flows.
+#include <lua.hpp>
+
+#include "script/lua_checks.hpp"
+#include "script/wrap_scene.hpp"
+
+namespace pourlab::script {
+
+void push_ledger(lua_State* L, const SceneBinding& scene, std::optional<liquid::KindId> kind) {
+  const liquid::Ledger led = scene.world->ledger();
+  const liquid::LedgerAccount& a = kind ? led.kinds.at(*kind) : led.total;
+  liquid::Quanta caught = 0, poured = 0;
+  // Per-vessel flows are not split by kind: a kind's ledger leaves them out rather than
+  // report the total under a kind's name.
+  for (const auto& f : led.vessels) {
+    caught += f.caught;
+    poured += f.poured_out;
+  }
+  lua_createtable(L, 0, 9);
+  const int t = lua_gettop(L);
+  set_field(L, t, "initial", liquid::to_cc(a.initial));
+  set_field(L, t, "emitted", liquid::to_cc(a.emitted));
+  set_field(L, t, "in_vessels", liquid::to_cc(a.in_vessels));
+  set_field(L, t, "in_flight", liquid::to_cc(a.in_flight));
+  set_field(L, t, "drained", liquid::to_cc(a.drained));
+  set_field(L, t, "spilled", liquid::to_cc(a.spilled));
+  set_field(L, t, "error", liquid::to_cc(a.error()));
+  if (!kind) {
+    set_field(L, t, "caught", liquid::to_cc(caught));
+    set_field(L, t, "poured", liquid::to_cc(poured));
+  }
+  // Stack: +1 (the ledger table)
+}
+
+}  // namespace pourlab::script

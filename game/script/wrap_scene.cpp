@@ -1,0 +1,430 @@
+// The `scene` value of a task script: building the scene in setup (settings, kinds,
+// vessels, taps, which vessel is held) and, at any time, time, the ledger, the HUD and
+// messages. Thin functions: check arguments, call the world, push results. Each notes the
+// stack it leaves; lua_checks raises errors that name the function and the argument.
+#include "script/wrap_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <lua.hpp>
+#include <set>
+
+#include "script/lua_checks.hpp"
+#include "script/lua_userdata.hpp"
+#include "script/sandbox.hpp"
+
+namespace pourlab::script {
+
+// --- SceneBinding -------------------------------------------------------------------------
+
+liquid::World& SceneBinding::ensure_world() {
+  if (!world) world = std::make_unique<liquid::World>(def);
+  return *world;
+}
+
+std::optional<liquid::KindId> SceneBinding::find_kind(const std::string& name) const {
+  const auto& kinds = world ? world->kinds() : def.kinds;
+  for (std::size_t i = 0; i < kinds.size(); ++i)
+    if (kinds[i].name == name) return static_cast<liquid::KindId>(i);
+  return std::nullopt;
+}
+
+namespace {
+
+// Colours of the kinds exercises use; any other name gets one from its hash, so the same
+// name is always drawn alike.
+std::array<float, 3> colour_for(const std::string& name) {
+  if (name == "water") return {0.35f, 0.55f, 0.95f};
+  if (name == "stock") return {0.80f, 0.55f, 0.20f};
+  if (name == "concentrate") return {0.85f, 0.15f, 0.30f};
+  if (name == "oil") return {0.95f, 0.85f, 0.25f};
+  if (name == "milk") return {0.95f, 0.95f, 0.92f};
+  std::uint32_t h = 2166136261u;
+  for (unsigned char c : name) h = (h ^ c) * 16777619u;
+  return {0.3f + 0.6f * static_cast<float>(h & 0xff) / 255.f, 0.3f + 0.6f * static_cast<float>((h >> 8) & 0xff) / 255.f,
+          0.3f + 0.6f * static_cast<float>((h >> 16) & 0xff) / 255.f};
+}
+
+}  // namespace
+
+liquid::KindId SceneBinding::kind(const std::string& name) {
+  if (auto k = find_kind(name)) return *k;
+  liquid::LiquidKind kind{name, colour_for(name)};
+  if (world) return world->add_kind(kind);
+  if (def.kinds.size() >= static_cast<std::size_t>(liquid::kMaxKinds))
+    throw InputError("too many liquid kinds (at most 255)");
+  def.kinds.push_back(kind);
+  return static_cast<liquid::KindId>(def.kinds.size() - 1);
+}
+
+liquid::VesselId SceneBinding::vessel_id(int index) const { return world->vessel_id(static_cast<std::size_t>(index)); }
+
+// --- helpers -------------------------------------------------------------------------------
+
+namespace {
+
+SceneBinding& self(lua_State* L, const char* fn) { return *check_udata<SceneHandle>(L, fn, 1, kSceneType).scene; }
+
+void require_setup(lua_State* L, SceneBinding& s, const char* fn) {
+  if (!s.in_setup) raise(L, fn, "only in setup(scene): the scene is built before the task starts");
+}
+
+/// Fails on a key of the table at `arg` that is not in `known`: a typo ("postion") must not
+/// silently leave a default in place.
+void check_fields(lua_State* L, const char* fn, int arg, std::initializer_list<const char*> known) {
+  lua_pushnil(L);
+  while (lua_next(L, arg) != 0) {  // Stack: key, value
+    bool ok = false;
+    std::string key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : std::string("(") + luaL_typename(L, -2) + ")";
+    for (const char* k : known) ok = ok || key == k;
+    if (!ok) {
+      std::string list;
+      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      raise(L, fn, "unknown field '" + key + "' in argument " + std::to_string(arg) + "; the fields are: " + list);
+    }
+    lua_pop(L, 1);  // Stack: key
+  }
+}
+
+/// A field {x, y, z} of the table at `table` (or `fallback` when absent).
+liquid::Vec3 field_vec3(lua_State* L, const char* fn, int table, const char* key, const liquid::Vec3& fallback) {
+  const int type = push_field(L, table, key);  // Stack: +1
+  liquid::Vec3 v = fallback;
+  if (type != LUA_TNIL) {
+    const auto a = check_number_array(L, fn, lua_gettop(L), key, 3);
+    v = {a[0], a[1], a[2]};
+  }
+  lua_pop(L, 1);
+  return v;
+}
+
+/// The vessel's shape: a shape string (contains ':') or an OBJ mesh under the assets folder
+/// beside scripts/ -- a task may not name any other file (sandbox: scripts touch no files).
+std::shared_ptr<const geometry::Shape> shape_from(lua_State* L, const char* fn, const std::string& spec) {
+  if (spec.find(':') != std::string::npos) return geometry::parse_shape(spec);
+  const std::filesystem::path p(spec);
+  for (const auto& part : p)
+    if (part == "..") raise(L, fn, "field 'shape': a mesh path may not contain '..' (meshes live under assets/)");
+  if (p.is_absolute()) raise(L, fn, "field 'shape': a mesh path must be relative to assets/, e.g. meshes/cup.obj");
+  const auto assets = Sandbox::from(L).scripts_dir().parent_path() / "assets";
+  return geometry::parse_shape((assets / p).string());
+}
+
+// --- scene:settings{gravity = 981, particles_per_cc = 10, kill_height = -100, spread = 0,
+//                    floor = y} --------------------------------------------------------
+int l_settings(lua_State* L) {
+  const char* fn = "scene:settings";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    require_setup(L, s, fn);
+    check_table(L, fn, 2, "settings");
+    check_fields(L, fn, 2, {"gravity", "particles_per_cc", "kill_height", "spread", "floor"});
+    liquid::WorldDef def = s.def;  // checked whole, then taken: a bad field changes nothing
+    const double g = field_number(L, fn, 2, "gravity", -def.gravity.y());
+    if (!(g >= 0 && g <= 1e5)) raise(L, fn, "field 'gravity' must be between 0 and 100000 cm/s^2 (down)");
+    def.gravity = {0, -g, 0};
+    const double n = field_number(L, fn, 2, "particles_per_cc", def.particles_per_cc);
+    if (!(n >= 0.01 && n <= 1000)) raise(L, fn, "field 'particles_per_cc' must be between 0.01 and 1000");
+    def.particles_per_cc = n;
+    def.kill_height = field_number(L, fn, 2, "kill_height", def.kill_height);
+    const double spread = field_number(L, fn, 2, "spread", def.spread);
+    if (!(spread >= 0 && spread <= 10)) raise(L, fn, "field 'spread' must be between 0 and 10 cm");
+    def.spread = spread;
+    if (push_field(L, 2, "floor") != LUA_TNIL) {
+      def.has_floor = true;
+      def.floor_height = check_number(L, fn, lua_gettop(L), "floor");
+    }
+    lua_pop(L, 1);
+    // Gravity, N and the kill height are fixed when the world is made.
+    if (s.world) raise(L, fn, "must come before the first add_vessel / add_tap / add_kind");
+    s.def = def;
+    return 0;  // Stack: unchanged
+  });
+}
+
+// --- scene:add_kind{name = "acid", colour = {r, g, b}} -> name ------------------------------
+int l_add_kind(lua_State* L) {
+  const char* fn = "scene:add_kind";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    require_setup(L, s, fn);
+    check_table(L, fn, 2, "kind");
+    check_fields(L, fn, 2, {"name", "colour"});
+    const std::string name = field_string(L, fn, 2, "name");
+    if (name.empty()) raise(L, fn, "field 'name' must not be empty");
+    if (s.find_kind(name)) raise(L, fn, "kind '" + name + "' exists already");
+    liquid::LiquidKind kind{name, colour_for(name)};
+    if (push_field(L, 2, "colour") != LUA_TNIL) {
+      const auto c = check_number_array(L, fn, lua_gettop(L), "colour", 3);
+      for (int i = 0; i < 3; ++i) {
+        if (!(c[i] >= 0 && c[i] <= 1)) raise(L, fn, "field 'colour' needs three numbers between 0 and 1");
+        kind.colour[i] = static_cast<float>(c[i]);
+      }
+    }
+    lua_pop(L, 1);
+    s.ensure_world().add_kind(kind);
+    lua_pushstring(L, name.c_str());
+    return 1;  // Stack: +1 (the name)
+  });
+}
+
+// --- scene:add_vessel{name, shape, position = {x, y, z}, theta, phi, psi, held,
+//                      contents = {kind = cc, ...}, pour_model = "instant"|"weir"} -> vessel
+int l_add_vessel(lua_State* L) {
+  const char* fn = "scene:add_vessel";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    require_setup(L, s, fn);
+    check_table(L, fn, 2, "vessel");
+    check_fields(L, fn, 2, {"name", "shape", "position", "theta", "phi", "psi", "held", "contents", "pour_model"});
+    liquid::VesselDef def = liquid::default_vessel_def();
+    def.name = field_string(L, fn, 2, "name");
+    if (def.name.empty()) raise(L, fn, "field 'name' must not be empty");
+    liquid::World& w = s.ensure_world();
+    if (w.find_vessel(def.name).valid()) raise(L, fn, "a vessel named '" + def.name + "' exists already");
+    const std::string spec = field_string(L, fn, 2, "shape");
+    try {
+      def.shape = shape_from(L, fn, spec);
+    } catch (const geometry::GeometryError& e) {
+      throw InputError(std::string("field 'shape': ") + e.what());
+    }
+    def.pose.position = field_vec3(L, fn, 2, "position", liquid::Vec3::Zero());
+    def.pose.orientation.theta = field_number(L, fn, 2, "theta", 0) * kDegree;
+    def.pose.orientation.phi = field_number(L, fn, 2, "phi", 0) * kDegree;
+    def.pose.orientation.psi = field_number(L, fn, 2, "psi", 0) * kDegree;
+    def.held = field_boolean(L, fn, 2, "held", false);
+    if (def.held && s.held >= 0) raise(L, fn, "only one vessel can be held ('" + w.vessel(s.vessel_id(s.held)).name + "' is)");
+    if (push_field(L, 2, "pour_model") != LUA_TNIL)
+      def.pour = check_choice(L, fn, lua_gettop(L), "pour model", {"instant", "weir"}) == 0 ? liquid::PourModel::instant
+                                                                                           : liquid::PourModel::weir;
+    lua_pop(L, 1);
+    if (push_field(L, 2, "contents") != LUA_TNIL) {  // Stack: contents
+      const int c = lua_gettop(L);
+      check_table(L, fn, c, "contents");
+      lua_pushnil(L);
+      while (lua_next(L, c) != 0) {  // Stack: contents, kind, cc
+        if (lua_type(L, -2) != LUA_TSTRING) raise(L, fn, "field 'contents' must map kind names to cc, e.g. {water = 100}");
+        const std::string kind = lua_tostring(L, -2);
+        const double cc = check_number(L, fn, lua_gettop(L), "contents");
+        if (cc < 0) raise(L, fn, "field 'contents': " + kind + " must be >= 0 cc");
+        const auto k = s.kind(kind);
+        if (def.contents_cc.size() <= k) def.contents_cc.resize(k + 1, 0.0);
+        def.contents_cc[k] += cc;
+        lua_pop(L, 1);  // Stack: contents, kind
+      }
+    }
+    lua_pop(L, 1);  // Stack: as on entry
+    double total = 0;
+    for (double cc : def.contents_cc) total += cc;
+    const double cap = def.shape->capacity(def.pose.orientation);
+    if (total > cap + 1e-9)
+      raise(L, fn, "field 'contents': " + std::to_string(total) + " cc does not fit; '" + def.name + "' holds " +
+                       std::to_string(cap) + " cc as placed");
+    w.add_vessel(def);
+    const int index = static_cast<int>(w.vessel_count()) - 1;
+    if (def.held) s.held = index;
+    push_vessel(L, s, index);
+    return 1;  // Stack: +1 (the vessel)
+  });
+}
+
+// --- scene:add_tap{name, position, direction, radius, speed, rate, kind, on,
+//                   schedule = {{start, stop}, ...}} -> tap -----------------------------------
+int l_add_tap(lua_State* L) {
+  const char* fn = "scene:add_tap";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    require_setup(L, s, fn);
+    check_table(L, fn, 2, "tap");
+    check_fields(L, fn, 2, {"name", "position", "direction", "radius", "speed", "rate", "kind", "on", "schedule"});
+    liquid::TapDef def = liquid::default_tap_def();
+    def.name = field_string(L, fn, 2, "name");
+    if (def.name.empty()) raise(L, fn, "field 'name' must not be empty");
+    liquid::World& w = s.ensure_world();
+    if (w.find_tap(def.name).valid()) raise(L, fn, "a tap named '" + def.name + "' exists already");
+    def.position = field_vec3(L, fn, 2, "position", def.position);
+    def.direction = field_vec3(L, fn, 2, "direction", def.direction);
+    if (!(def.direction.norm() > 1e-9)) raise(L, fn, "field 'direction' must not be {0, 0, 0}");
+    def.radius = field_number(L, fn, 2, "radius", def.radius);
+    if (!(def.radius >= 0 && def.radius <= 100)) raise(L, fn, "field 'radius' must be between 0 and 100 cm");
+    def.speed = field_number(L, fn, 2, "speed", def.speed);
+    if (!(def.speed >= 0 && def.speed <= 10000)) raise(L, fn, "field 'speed' must be between 0 and 10000 cm/s");
+    def.rate_cc_s = field_number(L, fn, 2, "rate", def.rate_cc_s);
+    if (!(def.rate_cc_s >= 0 && def.rate_cc_s <= 1e5)) raise(L, fn, "field 'rate' must be between 0 and 100000 cc/s");
+    def.kind = s.kind(field_string(L, fn, 2, "kind", "water"));
+    def.on = field_boolean(L, fn, 2, "on", true);
+    TapSchedule sched;
+    if (push_field(L, 2, "schedule") != LUA_TNIL) {  // Stack: schedule
+      const int t = lua_gettop(L);
+      check_table(L, fn, t, "schedule");
+      const auto n = lua_rawlen(L, t);
+      for (lua_Unsigned i = 1; i <= n; ++i) {
+        lua_rawgeti(L, t, static_cast<lua_Integer>(i));  // Stack: schedule, interval
+        if (!lua_istable(L, -1)) raise(L, fn, "field 'schedule' must be a list of {start, stop} in seconds");
+        const auto iv = check_number_array(L, fn, lua_gettop(L), "schedule", 2);
+        if (!(iv[0] >= 0 && iv[1] > iv[0]))
+          raise(L, fn, "field 'schedule': interval " + std::to_string(i) + " must have 0 <= start < stop");
+        if (!sched.intervals.empty() && iv[0] < sched.intervals.back()[1])
+          raise(L, fn, "field 'schedule': intervals must be in order and not overlap");
+        sched.intervals.push_back({iv[0], iv[1]});
+        lua_pop(L, 1);  // Stack: schedule
+      }
+      if (sched.intervals.empty()) raise(L, fn, "field 'schedule' is empty; leave it out to switch the tap yourself");
+      def.on = sched.on_at(0.0);
+    }
+    lua_pop(L, 1);  // Stack: as on entry
+    w.add_tap(def);
+    s.schedules.push_back(std::move(sched));
+    push_tap(L, s, static_cast<int>(w.tap_count()) - 1);
+    return 1;  // Stack: +1 (the tap)
+  });
+}
+
+// --- scene:vessel(name) -> vessel; scene:tap(name) -> tap; scene:held() -> vessel|nil ------
+int l_vessel(lua_State* L) {
+  const char* fn = "scene:vessel";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    const std::string name = check_string(L, fn, 2, "name");
+    const auto id = s.world ? s.world->find_vessel(name) : liquid::VesselId{};
+    if (!id.valid()) {
+      std::string names;
+      for (std::size_t i = 0; s.world && i < s.world->vessel_count(); ++i)
+        names += (names.empty() ? "" : ", ") + s.world->vessel(s.world->vessel_id(i)).name;
+      raise(L, fn, "no vessel named '" + name + "'; the vessels are: " + (names.empty() ? "(none)" : names));
+    }
+    push_vessel(L, s, static_cast<int>(id.index));
+    return 1;  // Stack: +1
+  });
+}
+
+int l_tap(lua_State* L) {
+  const char* fn = "scene:tap";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    const std::string name = check_string(L, fn, 2, "name");
+    const auto id = s.world ? s.world->find_tap(name) : liquid::TapId{};
+    if (!id.valid()) {
+      std::string names;
+      for (std::size_t i = 0; s.world && i < s.world->tap_count(); ++i)
+        names += (names.empty() ? "" : ", ") + s.world->tap(s.world->tap_id(i)).name;
+      raise(L, fn, "no tap named '" + name + "'; the taps are: " + (names.empty() ? "(none)" : names));
+    }
+    push_tap(L, s, static_cast<int>(id.index));
+    return 1;  // Stack: +1
+  });
+}
+
+int l_held(lua_State* L) {
+  const char* fn = "scene:held";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    if (s.held < 0) lua_pushnil(L);
+    else push_vessel(L, s, s.held);
+    return 1;  // Stack: +1
+  });
+}
+
+// --- scene:hold(vessel): the input moves this vessel from now on ---------------------------
+int l_hold(lua_State* L) {
+  const char* fn = "scene:hold";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    const VesselHandle& v = check_udata<VesselHandle>(L, fn, 2, kVesselType, "vessel");
+    if (v.scene != &s) raise(L, fn, "argument 2 'vessel' belongs to another scene");
+    s.held = v.index;
+    return 0;  // Stack: unchanged
+  });
+}
+
+// --- scene:time() -> seconds; scene:ledger([kind]) -> table -----------------------------------
+int l_time(lua_State* L) {
+  const char* fn = "scene:time";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    lua_pushnumber(L, s.world ? s.world->time() : 0.0);
+    return 1;  // Stack: +1
+  });
+}
+
+int l_ledger(lua_State* L) {
+  const char* fn = "scene:ledger";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    std::optional<liquid::KindId> kind;
+    if (!lua_isnoneornil(L, 2)) {
+      const std::string name = check_string(L, fn, 2, "kind");
+      kind = s.find_kind(name);
+      if (!kind) raise(L, fn, "argument 2 'kind': no liquid kind '" + name + "' in this scene");
+    }
+    s.ensure_world();
+    push_ledger(L, s, kind);
+    return 1;  // Stack: +1
+  });
+}
+
+// --- scene:hud(line, ...): the HUD's lines, replaced by each call; scene:message(text);
+//     scene:finish([reason]) ----------------------------------------------------------------
+int l_hud(lua_State* L) {
+  const char* fn = "scene:hud";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    std::vector<std::string> lines;
+    const int n = lua_gettop(L);
+    if (n > 17) raise(L, fn, "at most 16 lines");
+    for (int i = 2; i <= n; ++i) {
+      std::string line = check_string(L, fn, i, "line");
+      if (line.size() > 200) line.resize(200);
+      lines.push_back(std::move(line));
+    }
+    s.hud = std::move(lines);
+    return 0;  // Stack: unchanged
+  });
+}
+
+int l_message(lua_State* L) {
+  const char* fn = "scene:message";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    std::string text = check_string(L, fn, 2, "text");
+    if (text.size() > 200) text.resize(200);
+    s.messages.push_back(std::move(text));
+    if (s.messages.size() > 100) s.messages.erase(s.messages.begin());  // the HUD shows the newest few
+    return 0;  // Stack: unchanged
+  });
+}
+
+int l_finish(lua_State* L) {
+  const char* fn = "scene:finish";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    if (s.in_setup) raise(L, fn, "not in setup(scene): the task has not started");
+    s.finish = opt_string(L, fn, 2, "reason", "task");
+    return 0;  // Stack: unchanged
+  });
+}
+
+int l_tostring(lua_State* L) {
+  lua_pushstring(L, "scene");
+  return 1;
+}
+
+}  // namespace
+
+void open_scene_bindings(lua_State* L) {
+  static const luaL_Reg methods[] = {
+      {"settings", l_settings}, {"add_kind", l_add_kind}, {"add_vessel", l_add_vessel},
+      {"add_tap", l_add_tap},   {"vessel", l_vessel},     {"tap", l_tap},
+      {"held", l_held},         {"hold", l_hold},         {"time", l_time},
+      {"ledger", l_ledger},     {"hud", l_hud},           {"message", l_message},
+      {"finish", l_finish},     {nullptr, nullptr}};
+  static const luaL_Reg meta[] = {{"__tostring", l_tostring}, {nullptr, nullptr}};
+  register_type<SceneHandle>(L, kSceneType, methods, meta);
+  register_vessel_type(L);
+  register_tap_type(L);
+}
+
+void push_scene(lua_State* L, SceneBinding& scene) { push_new<SceneHandle>(L, kSceneType, SceneHandle{&scene}); }
+
+}  // namespace pourlab::script

@@ -1,0 +1,121 @@
+#pragma once
+// The Lua face of a task's scene: what `scene`, `vessel` and `tap` values in a task script
+// are bound to (wrap_scene.cpp, wrap_vessel.cpp, wrap_tap.cpp, wrap_ledger.cpp). The task
+// runtime (game/task/session.*) owns a SceneBinding and the world in it; the bindings only
+// check arguments, call the world and push results (DESIGN.md, rules of the house).
+//
+// Units in Lua are cm, cc, seconds and degrees (docs/conventions.md); the world inside is
+// radians. Names are plain and consistent: scene:add_vessel / scene:vessel(name) /
+// vessel:volume(kind) / tap:turn_on() -- scripts/README.md documents every one.
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <lua.hpp>
+
+#include <stdexcept>
+
+#include "liquid/liquid.hpp"
+#include "script/lua_checks.hpp"
+
+namespace pourlab::script {
+
+/// A mark on a vessel's wall, drawn at the level that holds `volume_cc` upright.
+struct MarkSpec {
+  int vessel = 0;  // index in the world
+  double volume_cc = 0;
+  std::string label;
+};
+
+/// When a tap runs: [start, stop) intervals in seconds, in order. Empty = the script
+/// turns it on and off itself (tap:turn_on / tap:turn_off clear a schedule).
+struct TapSchedule {
+  std::vector<std::array<double, 2>> intervals;
+  bool on_at(double t) const {
+    for (const auto& iv : intervals)
+      if (t >= iv[0] && t < iv[1]) return true;
+    return false;
+  }
+};
+
+/// Everything a task script can see and change. The world is made by the first
+/// scene:add_vessel / add_tap / add_kind (scene:settings must come before it: gravity,
+/// N and the kill height are fixed when a world is made).
+struct SceneBinding {
+  liquid::WorldDef def = liquid::default_world_def();
+  std::unique_ptr<liquid::World> world;  // null until the first add_*
+  std::vector<TapSchedule> schedules;    // per tap index
+  std::vector<MarkSpec> marks;
+  int held = -1;                          // index of the held vessel; -1 = none
+  bool in_setup = true;                   // scene:settings and add_* only while true
+
+  // What the task tells the trainee.
+  std::vector<std::string> hud;           // HUD lines, replaced by each scene:hud(...)
+  std::vector<std::string> messages;      // messages so far, newest last
+  std::optional<std::string> finish;      // scene:finish(reason) asked the session to end
+
+  /// The world, made with `def` when there is none yet.
+  liquid::World& ensure_world();
+  /// A kind's id by name, adding it to the world (or the def) when new.
+  liquid::KindId kind(const std::string& name);
+  /// The kind's id by name, or nullopt (queries never add kinds).
+  std::optional<liquid::KindId> find_kind(const std::string& name) const;
+  /// The vessel's id by world index.
+  liquid::VesselId vessel_id(int index) const;
+};
+
+/// The handles script values hold: the binding and a world index (vessels and taps are
+/// never removed, so an index stays valid for the binding's life).
+struct SceneHandle {
+  SceneBinding* scene;
+};
+struct VesselHandle {
+  SceneBinding* scene;
+  int index;
+};
+struct TapHandle {
+  SceneBinding* scene;
+  int index;
+};
+inline constexpr const char* kSceneType = "Scene";
+inline constexpr const char* kVesselType = "Vessel";
+inline constexpr const char* kTapType = "Tap";
+
+/// Registers the metatables of scene, vessel and tap values. Once per state.
+void open_scene_bindings(lua_State* L);
+/// Pushes the `scene` value for `scene` (a full userdata pointing at it; the binding must
+/// outlive every use of the state). Stack: +1.
+void push_scene(lua_State* L, SceneBinding& scene);
+/// Pushes a vessel value (by world index) and a tap value. Stack: +1 each.
+void push_vessel(lua_State* L, SceneBinding& scene, int index);
+void push_tap(lua_State* L, SceneBinding& scene, int index);
+/// Pushes the ledger table (cc): emitted, initial, in_vessels, in_flight, drained, spilled,
+/// caught, poured, error -- of one kind, or of all when kind is nullopt. Stack: +1.
+void push_ledger(lua_State* L, const SceneBinding& scene, std::optional<liquid::KindId> kind);
+
+// One registration per wrap file (wrap_vessel.cpp, wrap_tap.cpp); open_scene_bindings
+// calls them.
+void register_vessel_type(lua_State* L);
+void register_tap_type(lua_State* L);
+
+/// Every binding's body runs through this: guarded() (a C++ exception becomes a Lua error
+/// at the script's line) plus the stack-balance guard -- the body returns how many results
+/// it pushed, and anything else left on or taken off the stack is a bug in the binding,
+/// reported as an error rather than left to corrupt the caller's stack.
+template <class Body>
+int bound(lua_State* L, const char* fn, Body&& body) {
+  const int base = lua_gettop(L);
+  return guarded(L, fn, [&] {
+    const int n = body();
+    if (lua_gettop(L) != base + n)
+      throw std::logic_error(std::string("stack unbalanced in the binding (a bug in pourlab, not the script)"));
+    return n;
+  });
+}
+
+/// Degrees in Lua, radians in the engine.
+inline constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+}  // namespace pourlab::script

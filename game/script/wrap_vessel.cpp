@@ -1,0 +1,233 @@
+// `vessel` values of a task script: queries of one vessel (volume per kind, level, tilt,
+// position, velocity, ...) and its marks. Degrees and cm/cc here; radians in the world.
+#include <cmath>
+#include <lua.hpp>
+
+#include "script/lua_checks.hpp"
+#include "script/lua_userdata.hpp"
+#include "script/wrap_scene.hpp"
+
+namespace pourlab::script {
+namespace {
+
+struct Bound {
+  SceneBinding& scene;
+  liquid::World& world;
+  liquid::VesselId id;
+};
+
+/// The vessel at argument 1 and its world. Queries work from the vessel's creation on.
+Bound self(lua_State* L, const char* fn) {
+  VesselHandle& v = check_udata<VesselHandle>(L, fn, 1, kVesselType);
+  return {*v.scene, *v.scene->world, v.scene->vessel_id(v.index)};
+}
+
+void push_vec3(lua_State* L, const liquid::Vec3& v) {
+  lua_pushnumber(L, v.x());
+  lua_pushnumber(L, v.y());
+  lua_pushnumber(L, v.z());
+}
+
+// vessel:name() -> string
+int l_name(lua_State* L) {
+  return bound(L, "vessel:name", [&] {
+    auto b = self(L, "vessel:name");
+    lua_pushstring(L, b.world.vessel(b.id).name.c_str());
+    return 1;  // Stack: +1
+  });
+}
+
+// vessel:volume([kind]) -> cc (all kinds, or one kind by name; 0 for a kind it never held)
+int l_volume(lua_State* L) {
+  const char* fn = "vessel:volume";
+  return bound(L, fn, [&] {
+    auto b = self(L, fn);
+    if (lua_isnoneornil(L, 2)) {
+      lua_pushnumber(L, b.world.vessel(b.id).volume_cc);
+      return 1;  // Stack: +1
+    }
+    const std::string name = check_string(L, fn, 2, "kind");
+    const auto k = b.scene.find_kind(name);
+    if (!k) raise(L, fn, "argument 2 'kind': no liquid kind '" + name + "' in this scene");
+    lua_pushnumber(L, liquid::to_cc(b.world.vessel_quanta(b.id, *k)));
+    return 1;  // Stack: +1
+  });
+}
+
+// vessel:kinds() -> {kind = cc, ...} of the kinds it holds now
+int l_kinds(lua_State* L) {
+  const char* fn = "vessel:kinds";
+  return bound(L, fn, [&] {
+    auto b = self(L, fn);
+    const auto& kinds = b.world.kinds();
+    lua_createtable(L, 0, static_cast<int>(kinds.size()));
+    for (std::size_t k = 0; k < kinds.size(); ++k) {
+      const auto q = b.world.vessel_quanta(b.id, static_cast<liquid::KindId>(k));
+      if (q > 0) set_field(L, lua_gettop(L), kinds[k].name.c_str(), liquid::to_cc(q));
+    }
+    return 1;  // Stack: +1
+  });
+}
+
+// vessel:level() -> H (cm above the vessel's centre C, may be negative)
+int l_level(lua_State* L) {
+  return bound(L, "vessel:level", [&] {
+    auto b = self(L, "vessel:level");
+    lua_pushnumber(L, b.world.vessel(b.id).level);
+    return 1;  // Stack: +1
+  });
+}
+
+// vessel:depth() -> cm of liquid above the cavity's lowest point (0 when empty)
+int l_depth(lua_State* L) {
+  return bound(L, "vessel:depth", [&] {
+    auto b = self(L, "vessel:depth");
+    const auto st = b.world.vessel(b.id);
+    const double lowest = b.world.shape(b.id).lowest(st.pose.orientation);
+    lua_pushnumber(L, st.volume_cc > 0 ? std::max(0.0, st.level - lowest) : 0.0);
+    return 1;  // Stack: +1
+  });
+}
+
+// vessel:capacity() -> cc it holds at its present tilt
+int l_capacity(lua_State* L) {
+  return bound(L, "vessel:capacity", [&] {
+    auto b = self(L, "vessel:capacity");
+    lua_pushnumber(L, b.world.vessel(b.id).capacity_cc);
+    return 1;  // Stack: +1
+  });
+}
+
+// vessel:tilt() -> degrees between its up axis and world up (0 upright)
+int l_tilt(lua_State* L) {
+  return bound(L, "vessel:tilt", [&] {
+    auto b = self(L, "vessel:tilt");
+    lua_pushnumber(L, geometry::tilt_angle(b.world.vessel(b.id).pose.orientation) / kDegree);
+    return 1;  // Stack: +1
+  });
+}
+
+// vessel:orientation() -> theta, phi, psi (degrees)
+int l_orientation(lua_State* L) {
+  return bound(L, "vessel:orientation", [&] {
+    auto b = self(L, "vessel:orientation");
+    const auto o = b.world.vessel(b.id).pose.orientation;
+    lua_pushnumber(L, o.theta / kDegree);
+    lua_pushnumber(L, o.phi / kDegree);
+    lua_pushnumber(L, o.psi / kDegree);
+    return 3;  // Stack: +3
+  });
+}
+
+// vessel:position() -> x, y, z (cm, its centre C)
+int l_position(lua_State* L) {
+  return bound(L, "vessel:position", [&] {
+    auto b = self(L, "vessel:position");
+    push_vec3(L, b.world.vessel(b.id).pose.position);
+    return 3;  // Stack: +3
+  });
+}
+
+// vessel:velocity() -> vx, vy, vz (cm/s)
+int l_velocity(lua_State* L) {
+  return bound(L, "vessel:velocity", [&] {
+    auto b = self(L, "vessel:velocity");
+    push_vec3(L, b.world.vessel(b.id).velocity);
+    return 3;  // Stack: +3
+  });
+}
+
+// vessel:pour_point() -> x, y, z (cm, world): where it pours from now
+int l_pour_point(lua_State* L) {
+  return bound(L, "vessel:pour_point", [&] {
+    auto b = self(L, "vessel:pour_point");
+    push_vec3(L, b.world.vessel(b.id).pour_point);
+    return 3;  // Stack: +3
+  });
+}
+
+// vessel:caught() / vessel:poured() -> cc over the session: caught from falling liquid,
+// poured out over its rim
+int l_caught(lua_State* L) {
+  return bound(L, "vessel:caught", [&] {
+    auto b = self(L, "vessel:caught");
+    lua_pushnumber(L, liquid::to_cc(b.world.ledger().vessels.at(b.id.index).caught));
+    return 1;  // Stack: +1
+  });
+}
+
+int l_poured(lua_State* L) {
+  return bound(L, "vessel:poured", [&] {
+    auto b = self(L, "vessel:poured");
+    lua_pushnumber(L, liquid::to_cc(b.world.ledger().vessels.at(b.id.index).poured_out));
+    return 1;  // Stack: +1
+  });
+}
+
+// vessel:is_held() / vessel:is_dipped() -> boolean
+int l_is_held(lua_State* L) {
+  return bound(L, "vessel:is_held", [&] {
+    VesselHandle& v = check_udata<VesselHandle>(L, "vessel:is_held", 1, kVesselType);
+    lua_pushboolean(L, v.scene->held == v.index);
+    return 1;  // Stack: +1
+  });
+}
+
+int l_is_dipped(lua_State* L) {
+  return bound(L, "vessel:is_dipped", [&] {
+    auto b = self(L, "vessel:is_dipped");
+    lua_pushboolean(L, b.world.vessel(b.id).dipped);
+    return 1;  // Stack: +1
+  });
+}
+
+// vessel:add_mark(volume_cc [, label]): a line on its wall at the level that holds
+// volume_cc upright
+int l_add_mark(lua_State* L) {
+  const char* fn = "vessel:add_mark";
+  return bound(L, fn, [&] {
+    auto b = self(L, fn);
+    const double cap = b.world.shape(b.id).capacity(geometry::Orientation{});
+    const double volume = check_number_in(L, fn, 2, "volume", 0, cap);
+    std::string label = opt_string(L, fn, 3, "label", "");
+    if (label.size() > 60) label.resize(60);
+    b.scene.marks.push_back({static_cast<int>(b.id.index), volume, std::move(label)});
+    return 0;  // Stack: unchanged
+  });
+}
+
+int l_tostring(lua_State* L) {
+  VesselHandle* v = test_udata<VesselHandle>(L, 1, kVesselType);
+  if (v && v->scene->world)
+    lua_pushfstring(L, "vessel '%s'", v->scene->world->vessel(v->scene->vessel_id(v->index)).name.c_str());
+  else
+    lua_pushstring(L, "vessel");
+  return 1;
+}
+
+int l_eq(lua_State* L) {
+  VesselHandle* a = test_udata<VesselHandle>(L, 1, kVesselType);
+  VesselHandle* b = test_udata<VesselHandle>(L, 2, kVesselType);
+  lua_pushboolean(L, a && b && a->scene == b->scene && a->index == b->index);
+  return 1;
+}
+
+}  // namespace
+
+void register_vessel_type(lua_State* L) {
+  static const luaL_Reg methods[] = {
+      {"name", l_name},         {"volume", l_volume},       {"kinds", l_kinds},
+      {"level", l_level},       {"depth", l_depth},         {"capacity", l_capacity},
+      {"tilt", l_tilt},         {"orientation", l_orientation}, {"position", l_position},
+      {"velocity", l_velocity}, {"pour_point", l_pour_point}, {"caught", l_caught},
+      {"poured", l_poured},     {"is_held", l_is_held},     {"is_dipped", l_is_dipped},
+      {"add_mark", l_add_mark}, {nullptr, nullptr}};
+  static const luaL_Reg meta[] = {{"__tostring", l_tostring}, {"__eq", l_eq}, {nullptr, nullptr}};
+  register_type<VesselHandle>(L, kVesselType, methods, meta);
+}
+
+void push_vessel(lua_State* L, SceneBinding& scene, int index) {
+  push_new<VesselHandle>(L, kVesselType, VesselHandle{&scene, index});
+}
+
+}  // namespace pourlab::script

@@ -1,0 +1,347 @@
+// The task file's table and the calls into it. Reading the table uses raw gets only (no
+// metamethods can run outside a protected call: sandbox.hpp's rules); every call into
+// script code goes through Sandbox::call with a context naming the callback.
+#include "task/task_script.hpp"
+
+#include <lua.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/hash.hpp"
+
+namespace pourlab::task {
+namespace {
+
+/// The chunk name a message shows: the path relative to the scripts folder's parent when
+/// the file lies inside it ("scripts/tasks/catch.lua"), else the path as given.
+std::string chunk_name_for(const std::filesystem::path& path, const std::filesystem::path& scripts_dir) {
+  std::error_code ec;
+  const auto file = std::filesystem::weakly_canonical(path, ec);
+  const auto dir = std::filesystem::weakly_canonical(scripts_dir, ec);
+  if (!ec) {
+    const auto rel = file.lexically_relative(dir);
+    if (!rel.empty() && *rel.begin() != "..")
+      return (dir.filename() / rel).generic_string();
+  }
+  return path.generic_string();
+}
+
+// Pose fields a demo returns: required position, optional angles (degrees).
+double pose_field(lua_State* L, int table, const char* name, bool required, bool& ok, std::string& problem) {
+  lua_pushstring(L, name);
+  lua_rawget(L, table);
+  double v = 0;
+  if (lua_isnil(L, -1)) {
+    if (required && ok) {
+      ok = false;
+      problem = std::string("the pose has no '") + name + "' (x, y, z in cm are required)";
+    }
+  } else if (lua_type(L, -1) != LUA_TNUMBER) {
+    if (ok) {
+      ok = false;
+      problem = std::string("the pose's '") + name + "' is a " + luaL_typename(L, -1) + ", not a number";
+    }
+  } else {
+    v = lua_tonumber(L, -1);
+    if (!std::isfinite(v) && ok) {
+      ok = false;
+      problem = std::string("the pose's '") + name + "' is not finite";
+    }
+  }
+  lua_pop(L, 1);
+  return v;
+}
+
+}  // namespace
+
+TaskSource read_task_source(const std::filesystem::path& path, const std::filesystem::path& scripts_dir) {
+  TaskSource src;
+  src.path = path;
+  src.chunk_name = chunk_name_for(path, scripts_dir);
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path))
+    throw InputError(at(path.generic_string(), "cannot read the task file (does it exist?)"));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  src.text = ss.str();
+  Hasher h;  // plain FNV-1a over the bytes, as replays store it
+  h.bytes(src.text.data(), src.text.size());
+  src.hash = h.value();
+  return src;
+}
+
+const std::vector<std::string>& handler_names() {
+  static const std::vector<std::string> names = {"caught",   "poured",  "spilled",   "overflowed",
+                                                 "dipped",   "undipped", "inflow",   "submerged",
+                                                 "drained",  "finished"};
+  return names;
+}
+
+TaskScript::TaskScript(const TaskSource& source, script::SandboxOptions options, script::SceneBinding& scene)
+    : file_(source.chunk_name), scene_(scene), box_(std::make_unique<script::Sandbox>(std::move(options))) {
+  lua_State* L = box_->state();
+  script::open_scene_bindings(L);
+  const int n = box_->run_string(source.text, file_, 1);
+  // Stack: task value (n == 1).
+  if (n < 1 || lua_isnil(L, -1)) {
+    lua_settop(L, 0);
+    throw script::ScriptError(script::Rule::task_api, file_, 0,
+                              "the task file returned nothing; it must end with `return task`, a "
+                              "table with title, brief, time_limit, setup and score");
+  }
+  if (!lua_istable(L, -1)) {
+    const std::string type = luaL_typename(L, -1);
+    lua_settop(L, 0);
+    throw script::ScriptError(script::Rule::task_api, file_, 0,
+                              "the task file returned a " + type + "; it must return a table");
+  }
+  task_ = script::LuaRef::pop(L);  // Stack: empty.
+  script::push_scene(L, scene_);
+  scene_value_ = script::LuaRef::pop(L);
+
+  auto need_string = [&](const char* key, std::string& out) {
+    push_field(key);
+    if (lua_type(L, -1) != LUA_TSTRING) {
+      const std::string type = luaL_typename(L, -1);
+      lua_pop(L, 1);
+      api_error(nullptr, std::string("the task table needs '") + key + "', a string (it is " + type + ")");
+    }
+    out = lua_tostring(L, -1);
+    lua_pop(L, 1);
+  };
+  need_string("title", title_);
+  need_string("brief", brief_);
+  push_field("time_limit");
+  if (lua_type(L, -1) != LUA_TNUMBER || !(lua_tonumber(L, -1) > 0) || !std::isfinite(lua_tonumber(L, -1))) {
+    lua_pop(L, 1);
+    api_error(nullptr, "the task table needs 'time_limit', a number of seconds > 0");
+  }
+  time_limit_ = lua_tonumber(L, -1);
+  lua_pop(L, 1);
+
+  auto function_field = [&](const char* key, bool required) {
+    push_field(key);
+    const int type = lua_type(L, -1);
+    const std::string tname = luaL_typename(L, -1);
+    lua_pop(L, 1);
+    if (type == LUA_TFUNCTION) return true;
+    if (type == LUA_TNIL && !required) return false;
+    api_error(nullptr, std::string("'") + key + "' in the task table must be a function" +
+                           (type == LUA_TNIL ? " (it is missing)" : " (it is a " + tname + ")"));
+  };
+  function_field("setup", true);
+  function_field("score", true);
+  has_update_ = function_field("update", false);
+  has_demo_ = function_field("demo", false);
+
+  // Every on_* key must be a known event handler: a typo (on_caugth) would otherwise be a
+  // handler that silently never runs.
+  task_.push(L);
+  lua_pushnil(L);
+  std::vector<std::string> unknown;
+  while (lua_next(L, -2) != 0) {  // Stack: task, key, value
+    if (lua_type(L, -2) == LUA_TSTRING) {
+      const std::string key = lua_tostring(L, -2);
+      if (key.rfind("on_", 0) == 0) {
+        const auto name = key.substr(3);
+        const auto& known = handler_names();
+        if (std::find(known.begin(), known.end(), name) == known.end()) unknown.push_back(key);
+        else if (lua_type(L, -1) != LUA_TFUNCTION) unknown.push_back(key + " (not a function)");
+        else handlers_.push_back(name);
+      }
+    }
+    lua_pop(L, 1);  // Stack: task, key
+  }
+  lua_pop(L, 1);  // Stack: empty
+  if (!unknown.empty()) {
+    std::string known;
+    for (const auto& k : handler_names()) known += (known.empty() ? "on_" : ", on_") + k;
+    api_error(nullptr, "unknown event handler '" + unknown.front() + "'; the handlers are " + known);
+  }
+}
+
+TaskScript::~TaskScript() = default;
+
+bool TaskScript::has_handler(const std::string& type) const {
+  return std::find(handlers_.begin(), handlers_.end(), type) != handlers_.end();
+}
+
+void TaskScript::push_field(const char* name) {
+  lua_State* L = box_->state();
+  task_.push(L);
+  lua_pushstring(L, name);
+  lua_rawget(L, -2);
+  lua_remove(L, -2);  // Stack: +1 (the field)
+}
+
+int TaskScript::line_of(const char* name) {
+  lua_State* L = box_->state();
+  push_field(name);
+  int line = 0;
+  if (lua_isfunction(L, -1)) {
+    lua_Debug ar;
+    lua_getinfo(L, ">S", &ar);  // pops the function
+    line = ar.linedefined > 0 ? ar.linedefined : 0;
+  } else {
+    lua_pop(L, 1);
+  }
+  return line;
+}
+
+void TaskScript::api_error(const char* function, const std::string& message) {
+  lua_settop(box_->state(), 0);
+  const int line = function ? line_of(function) : 0;
+  throw script::ScriptError(script::Rule::task_api, file_, line, message,
+                            function ? std::string(function) + "()" : std::string());
+}
+
+void TaskScript::setup() {
+  lua_State* L = box_->state();
+  push_field("setup");
+  scene_value_.push(L);
+  box_->call(1, 0, "setup()");
+}
+
+void TaskScript::update(double dt) {
+  if (!has_update_) return;
+  lua_State* L = box_->state();
+  push_field("update");
+  scene_value_.push(L);
+  lua_pushnumber(L, dt);
+  box_->call(2, 0, "update()");
+}
+
+void TaskScript::event(const TaskEvent& e) {
+  if (!has_handler(e.type)) return;
+  lua_State* L = box_->state();
+  const std::string key = "on_" + e.type;
+  push_field(key.c_str());
+  scene_value_.push(L);
+  // The event table: type, vessel, other (also as `into` for dipping), volume (cc), time (s).
+  lua_createtable(L, 0, 6);
+  lua_pushstring(L, e.type.c_str());
+  lua_setfield(L, -2, "type");
+  if (!e.vessel.empty()) {
+    lua_pushstring(L, e.vessel.c_str());
+    lua_setfield(L, -2, "vessel");
+  }
+  if (!e.other.empty()) {
+    lua_pushstring(L, e.other.c_str());
+    lua_setfield(L, -2, "into");
+  }
+  lua_pushnumber(L, e.volume_cc);
+  lua_setfield(L, -2, "volume");
+  lua_pushnumber(L, e.time);
+  lua_setfield(L, -2, "time");
+  if (!e.reason.empty()) {
+    lua_pushstring(L, e.reason.c_str());
+    lua_setfield(L, -2, "reason");
+  }
+  // Stack: handler, scene, event
+  box_->call(2, 0, key + "()");
+}
+
+TaskScore TaskScript::score() {
+  lua_State* L = box_->state();
+  push_field("score");
+  scene_value_.push(L);
+  box_->call(1, 1, "score()");
+  // Stack: result
+  if (!lua_istable(L, -1))
+    api_error("score", std::string("score() must return a table {score = 0..100, passed = true|false, "
+                                   "breakdown = {...}}; it returned a ") + luaL_typename(L, -1));
+  const int res = lua_gettop(L);
+  TaskScore out;
+  lua_pushstring(L, "score");
+  lua_rawget(L, res);
+  if (lua_type(L, -1) != LUA_TNUMBER)
+    api_error("score", std::string("score() returned no number 'score' (it is a ") + luaL_typename(L, -1) + ")");
+  out.score = lua_tonumber(L, -1);
+  lua_pop(L, 1);
+  if (!(out.score >= 0 && out.score <= 100)) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", out.score);
+    api_error("score", std::string("score() returned a score of ") + buf + "; it must be between 0 and 100");
+  }
+  lua_pushstring(L, "passed");
+  lua_rawget(L, res);
+  if (lua_type(L, -1) != LUA_TBOOLEAN)
+    api_error("score", std::string("score() returned no boolean 'passed' (it is a ") + luaL_typename(L, -1) + ")");
+  out.passed = lua_toboolean(L, -1);
+  lua_pop(L, 1);
+  lua_pushstring(L, "breakdown");
+  lua_rawget(L, res);
+  if (!lua_isnil(L, -1)) {
+    if (!lua_istable(L, -1)) api_error("score", "score()'s 'breakdown' must be a list of items");
+    const int bd = lua_gettop(L);
+    const lua_Integer n = static_cast<lua_Integer>(lua_rawlen(L, bd));
+    for (lua_Integer i = 1; i <= n && i <= 1000; ++i) {
+      lua_rawgeti(L, bd, i);
+      const int item = lua_gettop(L);
+      const std::string where = "breakdown item " + std::to_string(i);
+      if (!lua_istable(L, item)) api_error("score", where + " is not a table {what = ..., value = ..., unit = ...}");
+      BreakdownItem b;
+      auto str = [&](const char* key, std::string& dst, bool required) {
+        lua_pushstring(L, key);
+        lua_rawget(L, item);
+        if (lua_type(L, -1) == LUA_TSTRING) dst = lua_tostring(L, -1);
+        else if (!lua_isnil(L, -1) || required)
+          api_error("score", where + "'s '" + key + "' must be a string");
+        lua_pop(L, 1);
+      };
+      auto num = [&](const char* key, std::optional<double>& dst) {
+        lua_pushstring(L, key);
+        lua_rawget(L, item);
+        if (lua_type(L, -1) == LUA_TNUMBER) {
+          const double v = lua_tonumber(L, -1);
+          if (!std::isfinite(v)) api_error("score", where + "'s '" + key + "' is not finite");
+          dst = v;
+        } else if (!lua_isnil(L, -1)) {
+          api_error("score", where + "'s '" + key + "' must be a number");
+        }
+        lua_pop(L, 1);
+      };
+      str("what", b.what, true);
+      num("value", b.value);
+      str("unit", b.unit, false);
+      num("points", b.points);
+      num("max", b.max);
+      str("note", b.note, false);
+      out.breakdown.push_back(std::move(b));
+      lua_pop(L, 1);  // Stack: result, breakdown
+    }
+  }
+  lua_settop(L, res - 1);  // Stack: as before the call
+  return out;
+}
+
+geometry::Pose TaskScript::demo(double t) {
+  lua_State* L = box_->state();
+  if (!has_demo_) api_error(nullptr, "the task has no demo(scene, t) to play");
+  push_field("demo");
+  scene_value_.push(L);
+  lua_pushnumber(L, t);
+  box_->call(2, 1, "demo()");
+  // Stack: pose
+  if (!lua_istable(L, -1))
+    api_error("demo", std::string("demo() must return a pose {x =, y =, z = (cm), theta =, phi =, psi = "
+                                  "(degrees)}; it returned a ") + luaL_typename(L, -1));
+  const int p = lua_gettop(L);
+  bool ok = true;
+  std::string problem;
+  geometry::Pose pose;
+  pose.position.x() = pose_field(L, p, "x", true, ok, problem);
+  pose.position.y() = pose_field(L, p, "y", true, ok, problem);
+  pose.position.z() = pose_field(L, p, "z", true, ok, problem);
+  pose.orientation.theta = pose_field(L, p, "theta", false, ok, problem) * script::kDegree;
+  pose.orientation.phi = pose_field(L, p, "phi", false, ok, problem) * script::kDegree;
+  pose.orientation.psi = pose_field(L, p, "psi", false, ok, problem) * script::kDegree;
+  lua_settop(L, p - 1);
+  if (!ok) api_error("demo", "demo() at t = " + std::to_string(t) + " s: " + problem);
+  return pose;
+}
+
+}  // namespace pourlab::task

@@ -1,0 +1,98 @@
+-- pour_to_mark.lua: pour from the held cup into a beaker up to its 200 cc mark. Scored on
+-- how close the beaker ends to the mark, on overshoot and spill, and on slowing down near
+-- the mark the way a careful hand does (scripts/README.md, "The exercises").
+local scoring = require("scoring")
+local poses = require("poses")
+
+local MARK = 200       -- cc
+local TOLERANCE = 10   -- cc either side of the mark that still passes
+local NEAR = 30        -- cc below the mark where a careful pour slows down
+local BEAKER = { 0, 0, 0 }
+
+local task = {
+  title = "Pour to the mark",
+  brief = "Pour from your cup into the beaker up to the " .. MARK .. " cc mark. Slow down as "
+    .. "you get close; do not go over, do not spill.",
+  time_limit = 20,
+}
+
+-- What the score needs about the approach, measured from update(): the fastest inflow into
+-- the beaker over windows of a quarter second (a single step sees particles arrive in
+-- lumps), and the mean inflow over the last NEAR cc -- from the moment the beaker reached
+-- MARK - NEAR to the last moment it grew.
+local WINDOW = 0.25
+local peak_rate = 0                  -- cc/s
+local window_start, window_volume = 0, 0
+local near_t, near_v = nil, nil      -- when and at what volume the beaker got near the mark
+local grew_t, grew_v = nil, nil      -- the last time it grew, and to what
+local last_v = 0
+
+local function near_rate()
+  if not near_t or not grew_t or grew_t - near_t < 0.05 then return 0 end
+  return (grew_v - near_v) / (grew_t - near_t)
+end
+
+function task.setup(scene)
+  scene:settings { gravity = 981, particles_per_cc = 10, kill_height = -20, floor = -7.2 }
+  local beaker = scene:add_vessel {
+    name = "beaker", shape = "cylinder:r=4.5,h=14,wall=0.2", position = BEAKER,
+  }
+  beaker:add_mark(MARK, MARK .. " cc")
+  scene:add_vessel {
+    name = "cup", shape = "cylinder:r=4,h=10,wall=0.3", position = { -9, 14, 0 },
+    held = true, contents = { water = 260 }, pour_model = "weir",
+  }
+end
+
+function task.update(scene, dt)
+  local v = scene:vessel("beaker"):volume()
+  local t = scene:time()
+  if t - window_start >= WINDOW then
+    peak_rate = math.max(peak_rate, (v - window_volume) / (t - window_start))
+    window_start, window_volume = t, v
+  end
+  if not near_t and v >= MARK - NEAR then near_t, near_v = t, v end
+  if near_t and v > last_v then grew_t, grew_v = t, v end
+  last_v = v
+  scene:hud(string.format("Beaker: %.0f cc (mark %d cc)", v, MARK))
+end
+
+function task.on_overflowed(scene, e)
+  if e.vessel == "beaker" then scene:message("The beaker overflows!") end
+end
+
+function task.score(scene)
+  local v = scene:vessel("beaker"):volume()
+  local led = scene:ledger()
+  local miss = math.abs(v - MARK)
+  local over = math.max(0, v - MARK)
+  -- Slowing near the mark: the mean inflow over the last NEAR cc against the fastest inflow.
+  -- A pour that never got near the mark earns nothing here; one that came in at half its
+  -- peak pace or slower earns full credit, one at full pace none.
+  local near = near_rate()
+  local slow = 0
+  if peak_rate > 0 and near_t then slow = scoring.linear(near / peak_rate, 0.5, 1.0) end
+  local items = {
+    scoring.graded("distance from the mark", miss, "cc", 45, 2, 40,
+      scoring.describe_error(v, MARK) .. string.format(" the %d cc mark", MARK)),
+    scoring.graded("overshoot", over, "cc", 20, 0, 20,
+      string.format("%.0f cc above the mark", over)),
+    scoring.graded("spilled", led.spilled, "cc", 20, 0, 20,
+      string.format("%.0f cc missed the beaker", led.spilled)),
+    scoring.item("slowing near the mark", near, "cc/s", 15 * slow, 15,
+      string.format("%.0f cc/s over the last %d cc against a peak of %.0f cc/s", near, NEAR, peak_rate)),
+  }
+  return scoring.result(items, miss <= TOLERANCE and led.spilled <= 10)
+end
+
+-- The demo carries the cup over the beaker, pours fast, slows down for the last 30 cc and
+-- tips back once the cup has given 200 cc (scripts/lib/poses.lua, pourer).
+local pour = poses.pourer {
+  vessel = "cup", over = { BEAKER[1], BEAKER[3] }, y = 14, amount = MARK,
+  start = 0.5, travel = 1.5, from = { -9, 0 }, fast = 50, slow = 10, near = NEAR + 10,
+}
+function task.demo(scene, t)
+  return pour(scene, t)
+end
+
+return task

@@ -1,0 +1,84 @@
+-- share_stock.lua (cooking): share a saucepan of stock equally into three bowls. No marks
+-- on the bowls: the trainee judges by eye, as in a kitchen. Scored on how equal the shares
+-- are (the largest against the smallest, in cc), on how much of the stock was served, and
+-- on spill (scripts/README.md, "The exercises").
+local scoring = require("scoring")
+local poses = require("poses")
+
+local STOCK = 600          -- cc in the saucepan
+local SHARE = STOCK / 3    -- what each bowl should get
+local SPREAD_OK = 30       -- largest minus smallest share that still passes (cc)
+local BOWLS = { { "bowl 1", -14 }, { "bowl 2", 0 }, { "bowl 3", 14 } }
+local POUR_Y = 10          -- height of the saucepan's centre while pouring
+
+local task = {
+  title = "Share the stock",
+  brief = "Share the " .. STOCK .. " cc of stock in your saucepan equally between the three "
+    .. "bowls. Serve it all; spill none.",
+  time_limit = 30,
+}
+
+local function shares(scene)
+  local v = {}
+  for i, b in ipairs(BOWLS) do v[i] = scene:vessel(b[1]):volume() end
+  return v
+end
+
+function task.setup(scene)
+  scene:settings { gravity = 981, particles_per_cc = 10, kill_height = -20, floor = -6.3 }
+  for _, b in ipairs(BOWLS) do
+    scene:add_vessel { name = b[1], shape = "hemisphere:r=6,wall=0.3", position = { b[2], 0, 0 } }
+  end
+  scene:add_vessel {
+    name = "saucepan", shape = "cylinder:r=6,h=8,wall=0.3", position = { -24, POUR_Y, 0 },
+    held = true, contents = { stock = STOCK }, pour_model = "weir",
+  }
+end
+
+function task.update(scene, dt)
+  local v = shares(scene)
+  scene:hud(string.format("Bowls: %.0f / %.0f / %.0f cc (aim: %.0f each)", v[1], v[2], v[3], SHARE))
+end
+
+function task.score(scene)
+  local v = shares(scene)
+  local lo, hi, total = math.huge, -math.huge, 0
+  for _, x in ipairs(v) do
+    lo = math.min(lo, x)
+    hi = math.max(hi, x)
+    total = total + x
+  end
+  local spread = hi - lo
+  local spilled = scene:ledger().spilled
+  local items = {
+    scoring.graded("spread of the shares", spread, "cc", 50, 5, 100,
+      string.format("shares %.0f, %.0f and %.0f cc: %.0f cc between the largest and the smallest",
+        v[1], v[2], v[3], spread)),
+    scoring.graded("served", total, "cc", 30, STOCK - 10, STOCK / 2,
+      string.format("%.0f of %d cc served", total, STOCK)),
+    scoring.graded("spilled", spilled, "cc", 20, 0, 30, string.format("%.0f cc spilled", spilled)),
+  }
+  return scoring.result(items, spread <= SPREAD_OK and total >= STOCK - 30 and spilled <= 15)
+end
+
+-- The demo serves each bowl in turn with poses.pourer: the pan's lip over the bowl's
+-- centre, fast at first, slowly for the last 30 cc, tipping back when the pan has given a
+-- share; the last bowl gets what is left, so the pan is tipped right over.
+local bowl, pour, done = 0, nil, function() return true end
+local last = { x = -24, y = POUR_Y, z = 0 }
+function task.demo(scene, t)
+  if done() and bowl < #BOWLS then
+    bowl = bowl + 1
+    local last_bowl = bowl == #BOWLS
+    pour, done = poses.pourer {
+      vessel = "saucepan", over = { BOWLS[bowl][2], 0 }, y = POUR_Y, start = t, travel = 1.5,
+      from = { last.x, last.z },
+      amount = last_bowl and scene:vessel("saucepan"):volume() or SHARE,
+      fast = 60, slow = 12, near = 30, max_tilt = last_bowl and 150 or 110,
+    }
+  end
+  last = pour(scene, t)
+  return last
+end
+
+return task

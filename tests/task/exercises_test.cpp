@@ -1,0 +1,54 @@
+// The five exercises pass with their own demos, keep every drop accounted for, and their
+// breakdowns report measured quantities.
+#include <gtest/gtest.h>
+
+#include "task/session.hpp"
+#include "task_test_support.hpp"
+
+namespace pourlab::task {
+namespace {
+
+class Exercise : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Exercise, DemoPassesAndLedgerBalances) {
+  SessionOptions o;
+  o.task = testing::scripts_dir() / "tasks" / (std::string(GetParam()) + ".lua");
+  o.scripts_dir = testing::scripts_dir();
+  Session s(o);
+  ASSERT_TRUE(s.has_demo());
+  s.set_input(s.demo_input());
+  while (!s.finished()) s.run_steps(2);
+  EXPECT_EQ(s.finish_reason(), "time");
+  const TaskScore score = s.score();
+  std::string lines;
+  for (const auto& l : breakdown_lines(score.breakdown)) lines += l + "\n";
+  EXPECT_TRUE(score.passed) << GetParam() << " scored " << score.score << "\n" << lines;
+  EXPECT_GE(score.score, 0);
+  EXPECT_LE(score.score, 100);
+  ASSERT_FALSE(score.breakdown.empty());
+  for (const auto& item : score.breakdown) {
+    EXPECT_FALSE(item.what.empty());
+    EXPECT_TRUE(item.value.has_value()) << item.what;
+    EXPECT_FALSE(item.unit.empty()) << item.what;
+    EXPECT_FALSE(item.note.empty()) << item.what;
+  }
+  EXPECT_EQ(s.world().ledger().total.error(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tasks, Exercise,
+                         ::testing::Values("catch", "pour_to_mark", "skim", "share_stock", "dilution"));
+
+// A demo that does nothing fails catch: the scoring measures the pour, not attendance.
+TEST(Exercise, CatchFailsWithAStillCup) {
+  SessionOptions o;
+  o.task = testing::scripts_dir() / "tasks" / "catch.lua";
+  o.scripts_dir = testing::scripts_dir();
+  Session s(o);  // no input: the cup stays under the left tap only
+  while (!s.finished()) s.run_steps(2);
+  const TaskScore score = s.score();
+  EXPECT_FALSE(score.passed);
+  EXPECT_LT(score.score, 90);
+}
+
+}  // namespace
+}  // namespace pourlab::task

@@ -1,0 +1,104 @@
+// A bad task file is a ScriptError naming the file and the line: a task that returns
+// nothing or the wrong thing, missing fields, unknown handlers, a runtime error in each
+// callback, and bad results from score and demo.
+#include <gtest/gtest.h>
+
+#include "task_test_support.hpp"
+
+namespace pourlab::task {
+namespace {
+
+using testing::error_of;
+
+std::string head(const char* time_limit = "2") {
+  return std::string("local task = { title = 't', brief = 'b', time_limit = ") + time_limit + " }\n";
+}
+const char* kTail = "\nreturn task\n";
+
+void expect_error(const std::string& name, const std::string& source, const std::string& where,
+                  const std::string& what, double seconds = 0.5) {
+  const auto e = error_of(name, source, seconds);
+  ASSERT_TRUE(e.has_value()) << name << ": no error";
+  EXPECT_NE(e->find(name + ".lua" + where), std::string::npos) << *e;
+  EXPECT_NE(e->find(what), std::string::npos) << *e;
+}
+
+TEST(TaskApi, ReturningNothingOrNotATable) {
+  expect_error("nothing", "local task = {}\n", ": ", "returned nothing");
+  expect_error("number", "return 42\n", ": ", "returned a number");
+}
+
+TEST(TaskApi, SyntaxErrorNamesTheLine) {
+  expect_error("syntax", "local task = {\n  title = 't',\n  brief = = 'b' }\nreturn task\n", ":3:", "");
+}
+
+TEST(TaskApi, MissingOrMistypedFields) {
+  expect_error("no_title", "return { brief = 'b', time_limit = 1, setup = function() end, score = function() end }",
+               ": ", "'title'");
+  expect_error("bad_limit",
+               "return { title = 't', brief = 'b', time_limit = -1, setup = function() end, score = function() end }",
+               ": ", "time_limit");
+  expect_error("no_setup", head() + "function task.score() end" + kTail, ": ", "'setup'");
+  expect_error("no_score", head() + "function task.setup() end" + kTail, ": ", "'score'");
+  expect_error("update_string", head() + "function task.setup() end function task.score() end task.update = 'x'" + kTail,
+               ": ", "'update'");
+  expect_error("typo_handler",
+               head() + "function task.setup() end function task.score() end function task.on_caugth() end" + kTail,
+               ": ", "unknown event handler 'on_caugth'");
+}
+
+const char* kOkScore = "function task.score(scene) return { score = 1, passed = false } end\n";
+
+TEST(TaskApi, RuntimeErrorInEachCallbackNamesItsLine) {
+  expect_error("in_setup", head() + "function task.setup(scene)\n  error('boom')\nend\n" + kOkScore + kTail, ":3:",
+               "boom");
+  expect_error("in_update", head() + "function task.setup() end\nfunction task.update(scene, dt)\n  local x = nil + 1\nend\n" +
+                                kOkScore + kTail,
+               ":4:", "update()");
+  expect_error("in_score", head() + "function task.setup() end\nfunction task.score(scene)\n  error('bad score')\nend" +
+                               kTail,
+               ":4:", "bad score");
+  expect_error("in_demo", head() + "function task.setup(scene)\n" + testing::kBusySetup +
+                              "end\nfunction task.demo(scene, t)\n  return nil .. 'x'\nend\n" + kOkScore + kTail,
+               ":13:", "demo()");
+  expect_error("in_finished", head("0.1") + "function task.setup() end\nfunction task.on_finished(scene, e)\n  error('end')\nend\n" +
+                                  kOkScore + kTail,
+               ":4:", "end");
+  // Each event handler, in a scene where its event fires.
+  int line = 0;
+  for (const char* h : {"caught", "poured", "spilled", "overflowed", "dipped"}) {
+    const std::string src = head() + "function task.setup(scene)\n" + testing::kBusySetup + "end\nfunction task.on_" + h +
+                            "(scene, e)\n  error('handler " + h + "')\nend\n" + kOkScore + kTail;
+    line = 12;  // head (1) + setup line (2) + 8 lines of kBusySetup + end (11) + function (12)
+    expect_error(std::string("in_") + h, src, ":" + std::to_string(line + 1) + ":", std::string("handler ") + h, 2.0);
+  }
+}
+
+TEST(TaskApi, ScoreOutsideRangeOrMalformed) {
+  auto with_score = [](const std::string& body) {
+    return head() + "function task.setup() end\nfunction task.score(scene)\n  " + body + "\nend" + kTail;
+  };
+  expect_error("score_high", with_score("return { score = 120, passed = true }"), ":3:", "between 0 and 100");
+  expect_error("score_negative", with_score("return { score = -1, passed = true }"), ":3:", "between 0 and 100");
+  expect_error("score_nan", with_score("return { score = 0/0, passed = true }"), ":3:", "between 0 and 100");
+  expect_error("score_nil", with_score("return nil"), ":3:", "must return a table");
+  expect_error("score_no_passed", with_score("return { score = 10 }"), ":3:", "'passed'");
+  expect_error("score_bad_item", with_score("return { score = 10, passed = true, breakdown = { 5 } }"), ":3:",
+               "breakdown item 1");
+  expect_error("score_item_value", with_score("return { score = 10, passed = true, breakdown = {{what='a', value='x'}} }"),
+               ":3:", "'value'");
+}
+
+TEST(TaskApi, BadDemoPoses) {
+  auto with_demo = [](const std::string& body) {
+    return head() + "function task.setup(scene)\n" + testing::kBusySetup + "end\nfunction task.demo(scene, t)\n  " + body +
+           "\nend\n" + kOkScore + kTail;
+  };
+  expect_error("demo_nil", with_demo("return nil"), ":12:", "must return a pose");
+  expect_error("demo_no_x", with_demo("return { y = 1, z = 0 }"), ":12:", "'x'");
+  expect_error("demo_nan", with_demo("return { x = 0/0, y = 0, z = 0 }"), ":12:", "not finite");
+  expect_error("demo_string", with_demo("return { x = 0, y = 0, z = 0, theta = 'up' }"), ":12:", "'theta'");
+}
+
+}  // namespace
+}  // namespace pourlab::task
