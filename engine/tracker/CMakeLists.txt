@@ -12,6 +12,8 @@ add_library(pourlab_tracker STATIC
   tracker.cpp
   fake_isotrak.cpp
   calibration.cpp
+  calibration_file.cpp
+  silence.cpp
 )
 target_link_libraries(pourlab_tracker PUBLIC pourlab_common pourlab_geometry Threads::Threads
   PRIVATE PkgConfig::LIBSERIALPORT nlohmann_json::nlohmann_json)

@@ -13,11 +13,7 @@
 //   which is the identity at the level pose and turns about the same axis the real cup
 //   turns about. The mounting M never has to be known.
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "core/errors.hpp"
 #include "tracker/tracker.hpp"
@@ -114,83 +110,6 @@ Calibration calibrate(const CalibrationMarks& m, const Matrix3d& axes, double fi
   c.level = m.level.normalized();
   validate(c);
   return c;
-}
-
-std::string to_json(const Calibration& c) {
-  using nlohmann::json;
-  json j;
-  j["format"] = "pourlab-calibration";
-  j["version"] = 1;
-  json axes = json::array();
-  for (int r = 0; r < 3; ++r) axes.push_back({c.axes(r, 0), c.axes(r, 1), c.axes(r, 2)});
-  j["axes"] = axes;
-  j["yaw_deg"] = c.yaw * 180 / std::numbers::pi;
-  j["gain"] = c.gain;
-  j["tracker_origin_cm"] = {c.tracker_origin.x(), c.tracker_origin.y(), c.tracker_origin.z()};
-  j["scene_origin_cm"] = {c.scene_origin.x(), c.scene_origin.y(), c.scene_origin.z()};
-  j["level_quaternion"] = {c.level.w(), c.level.x(), c.level.y(), c.level.z()};
-  return j.dump(2) + "\n";
-}
-
-Calibration calibration_from_json(std::string_view text, const std::string& where) {
-  using nlohmann::json;
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(at(where, "not valid JSON (byte " + std::to_string(e.byte) + ")"));
-  }
-  if (!j.is_object() || j.value("format", "") != "pourlab-calibration")
-    throw InputError(at(where, "not a calibration file (expected \"format\": \"pourlab-calibration\")"));
-  if (j.value("version", 0) != 1) throw InputError(at(where, "unknown calibration version; expected 1"));
-  const auto number = [&](const json& v, const std::string& name) {
-    if (!v.is_number()) throw InputError(at(where, "'" + name + "' must be a number"));
-    return v.get<double>();
-  };
-  const auto field = [&](const std::string& name) -> const json& {
-    if (!j.contains(name)) throw InputError(at(where, "missing '" + name + "'"));
-    return j.at(name);
-  };
-  const auto vector = [&](const std::string& name, std::size_t n) {
-    const json& v = field(name);
-    if (!v.is_array() || v.size() != n)
-      throw InputError(at(where, "'" + name + "' must be an array of " + std::to_string(n) + " numbers"));
-    std::vector<double> out;
-    for (const auto& x : v) out.push_back(number(x, name));
-    return out;
-  };
-  Calibration c;
-  const json& axes = field("axes");
-  if (!axes.is_array() || axes.size() != 3) throw InputError(at(where, "'axes' must be 3 rows of 3 numbers"));
-  for (int r = 0; r < 3; ++r) {
-    if (!axes[r].is_array() || axes[r].size() != 3) throw InputError(at(where, "'axes' must be 3 rows of 3 numbers"));
-    for (int k = 0; k < 3; ++k) c.axes(r, k) = number(axes[r][k], "axes");
-  }
-  c.yaw = number(field("yaw_deg"), "yaw_deg") * std::numbers::pi / 180;
-  c.gain = number(field("gain"), "gain");
-  const auto t = vector("tracker_origin_cm", 3), s = vector("scene_origin_cm", 3), q = vector("level_quaternion", 4);
-  c.tracker_origin = {t[0], t[1], t[2]};
-  c.scene_origin = {s[0], s[1], s[2]};
-  c.level = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-  validate_at(c, where);
-  c.level.normalize();
-  return c;
-}
-
-Calibration load_calibration(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(at(path, "cannot read the calibration file"));
-  std::stringstream s;
-  s << in.rdbuf();
-  return calibration_from_json(s.str(), path);
-}
-
-void save_calibration(const Calibration& c, const std::string& path) {
-  validate(c);
-  std::ofstream out(path);
-  if (!out) throw InputError(at(path, "cannot write the calibration file"));
-  out << to_json(c);
-  if (!out) throw InputError(at(path, "writing the calibration file failed"));
 }
 
 }  // namespace pourlab::tracker

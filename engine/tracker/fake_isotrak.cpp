@@ -106,6 +106,10 @@ struct FakeIsotrak::Impl {
     wedged = config.wedged;
     wrong_baud = config.wrong_baud;
     noise = config.noise;
+    if (config.dead_after == 0) {  // dead from the start
+      dead = true;
+      if (config.dead_for.count() >= 0) revive_at = steady_clock::now() + config.dead_for;
+    }
     open_pty();
   }
 

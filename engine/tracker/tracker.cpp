@@ -37,6 +37,7 @@ struct Tracker::Impl {
   std::atomic<std::uint64_t> bytes{0};
   std::atomic<std::uint64_t> records{0};
   std::atomic<std::uint64_t> rejected{0};
+  std::atomic<LinkState> atomic_state{LinkState::connecting};  // = state, readable lock-free
   mutable std::mutex mutex;  // guards the fields below
   LinkState state = LinkState::connecting;
   std::string message = "connecting";
@@ -48,6 +49,7 @@ struct Tracker::Impl {
   void set(LinkState s, std::string m) {
     std::lock_guard lock(mutex);
     state = s;
+    atomic_state.store(s);
     message = std::move(m);
   }
 
@@ -101,6 +103,7 @@ struct Tracker::Impl {
         std::unique_lock lock(mutex);
         if (state != LinkState::streaming) {
           state = LinkState::streaming;
+          atomic_state.store(state);
           message = "streaming";
         }
       } else if (arrival - last_valid > config.watchdog) {
@@ -137,6 +140,7 @@ struct Tracker::Impl {
       } catch (const std::exception& e) {  // SerialError, ProtocolError
         std::unique_lock lock(mutex);
         if (state == LinkState::streaming) state = LinkState::lost;
+        atomic_state.store(state);
         message = (state == LinkState::lost ? "tracker lost: " : "") + std::string(e.what());
         lost_before = lost_before || state == LinkState::lost;
       }
@@ -178,6 +182,8 @@ TrackerStatus Tracker::status() const {
   s.connects = impl_->connects;
   return s;
 }
+
+LinkState Tracker::state() const { return impl_->atomic_state.load(); }
 
 const TrackerConfig& Tracker::config() const { return impl_->config; }
 

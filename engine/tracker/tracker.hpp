@@ -201,12 +201,25 @@ class Tracker {
   /// Moves the queued records (queue_capacity > 0) into `out`; returns how many.
   std::size_t take_all(std::vector<Sample>& out);
   TrackerStatus status() const;
+  /// The link state alone, lock-free (for the simulation's every step).
+  LinkState state() const;
   const TrackerConfig& config() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// Why no valid record has come during a silent spell, for the user, from the status at
+/// its start and now: nothing there (the port never opened), a dead line (open, but not a
+/// byte), or garbage (bytes, no valid record: the wrong baud rate or format). Says what to
+/// check; `kind` is "no_port", "dead_line" or "garbage".
+struct Silence {
+  std::string kind;
+  std::string message;
+};
+Silence diagnose_silence(const TrackerConfig& config, const TrackerStatus& at_start, const TrackerStatus& now,
+                         double seconds);
 
 // ---------------------------------------------------------------------------------------
 // Calibration: tracker frame -> scene frame
@@ -262,6 +275,15 @@ std::string to_json(const Calibration& c);
 /// Parses a calibration file's text; `where` names it in errors.
 Calibration calibration_from_json(std::string_view text, const std::string& where);
 Calibration load_calibration(const std::string& path);
+/// Writes the file (creating its folder).
 void save_calibration(const Calibration& c, const std::string& path);
+/// Where `pourlab calibrate` saves by default: $XDG_CONFIG_HOME/pourlab/calibration.json,
+/// else ~/.config/pourlab/calibration.json.
+std::string user_calibration_path();
+/// The default shipped with the source: assets/calibration/default.json under `root`.
+std::string shipped_calibration_path(const std::string& root);
+/// `path` if given; else the user's file if it exists; else the shipped default. Returns
+/// the calibration and, in `from`, the file it came from.
+Calibration load_calibration_or_default(const std::string& path, const std::string& root, std::string* from = nullptr);
 
 }  // namespace pourlab::tracker

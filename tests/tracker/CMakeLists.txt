@@ -33,3 +33,16 @@ if(POURLAB_CLANGXX)
   set_tests_properties(tracker.parser_fuzz PROPERTIES LABELS tracker TIMEOUT 120)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/tracker_fuzz_corpus)
 endif()
+
+# The tracker:PORT input lives in game/task (it joins pourlab_task there); compiled here
+# too so its test needs neither Lua nor the task runtime.
+add_executable(tracker_input_tests input_tracker_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../../game/task/input_tracker.cpp)
+target_link_libraries(tracker_input_tests PRIVATE pourlab_tracker GTest::gtest_main)
+gtest_discover_tests(tracker_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracker)
+
+# The commands end to end, with the simulator as a separate process.
+if(TARGET pourlab)
+  add_test(NAME tracker.commands
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/commands_test.sh $<TARGET_FILE:pourlab> $<TARGET_FILE:fake-isotrak>)
+  set_tests_properties(tracker.commands PROPERTIES LABELS tracker TIMEOUT 180)
+endif()

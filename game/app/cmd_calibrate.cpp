@@ -1,0 +1,152 @@
+// `pourlab calibrate PORT`: the calibration procedure at the terminal. Hold the cup level
+// and press Enter; put it on the first mark, Enter; on the second mark, Enter. From that it
+// computes the boresight (level attitude), the heading of the source against the scene
+// (yaw), the gain and the offset, and saves them where the tracker input finds them.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "core/errors.hpp"
+#include "tracker/tracker.hpp"
+
+namespace pourlab::app {
+namespace {
+
+struct CalibrateArgs {
+  std::string port;
+  int baud = 19200;
+  std::string out;
+  std::vector<double> scene_a{-10, 12, 0}, scene_b{10, 12, 0};
+  double gain = 0;
+  double measure = 0.5;
+  bool json = false;
+};
+
+constexpr const char* kHelp =
+    "Three steps, each confirmed with Enter: hold the cup level (upright) and still; put it on\n"
+    "mark A (left); put it on mark B (right). Each step averages the records of --measure\n"
+    "seconds. The marks' scene positions (--scene-a, --scene-b, cm, y up) set the offset and,\n"
+    "unless --gain is given, the gain: scene distance / real distance (more than 1 makes the\n"
+    "virtual cup move more than the real one). The file is JSON (docs/tracker.md); by default\n"
+    "it goes to $XDG_CONFIG_HOME/pourlab/calibration.json (~/.config/...), which\n"
+    "`pourlab play --input tracker:PORT` loads; without it the shipped default is used.";
+
+struct Measured {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();
+};
+
+/// Averages the records of `seconds`: positions by the mean, attitudes by the normalised
+/// sum of sign-aligned quaternions (exact enough for the small spread of a held cup).
+Measured measure(tracker::Tracker& device, double seconds) {
+  std::vector<tracker::Sample> all;
+  device.take_all(all);
+  all.clear();
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  device.take_all(all);
+  if (all.empty())
+    throw std::runtime_error("no record came while measuring (" + device.status().message + ")");
+  Measured m;
+  Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+  const Eigen::Vector4d first = all.front().record.attitude().coeffs();
+  for (const auto& s : all) {
+    m.position += s.record.position_cm();
+    Eigen::Vector4d q = s.record.attitude().coeffs();
+    if (q.dot(first) < 0) q = -q;
+    sum += q;
+  }
+  m.position /= static_cast<double>(all.size());
+  m.attitude.coeffs() = sum.normalized();
+  return m;
+}
+
+bool wait_enter(const char* prompt) {
+  std::fprintf(stderr, "%s, then press Enter: ", prompt);
+  std::string line;
+  const bool ok = static_cast<bool>(std::getline(std::cin, line));
+  std::fprintf(stderr, "\n");
+  return ok;
+}
+
+Eigen::Vector3d vec3(const std::vector<double>& v, const char* name) {
+  if (v.size() != 3) throw InputError(std::string("calibrate: ") + name + " takes three numbers X Y Z (cm)");
+  return {v[0], v[1], v[2]};
+}
+
+int run_calibrate(const CalibrateArgs& a) {
+  tracker::TrackerConfig config;
+  config.port = a.port;
+  config.baud = a.baud;
+  config.queue_capacity = 100000;
+  tracker::validate(config);
+  if (!(a.measure > 0 && a.measure <= 10)) throw InputError("calibrate: --measure must be in (0, 10] seconds");
+  tracker::CalibrationMarks marks;
+  marks.scene_a = vec3(a.scene_a, "--scene-a");
+  marks.scene_b = vec3(a.scene_b, "--scene-b");
+  if (a.gain < 0) throw InputError("calibrate: --gain must be positive");
+  const std::string out = a.out.empty() ? tracker::user_calibration_path() : a.out;
+
+  tracker::Tracker device(config);
+  std::fprintf(stderr, "calibrate: waiting for the tracker on %s ...\n", a.port.c_str());
+  const auto start = tracker::Clock::now();
+  const tracker::TrackerStatus at_start = device.status();
+  while (device.state() != tracker::LinkState::streaming) {
+    if (tracker::Clock::now() - start > std::chrono::seconds(20)) {
+      std::fprintf(stderr, "pourlab calibrate: %s\n",
+                   tracker::diagnose_silence(config, at_start, device.status(), 20).message.c_str());
+      return 1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  try {
+    if (!wait_enter("1/3: hold the cup level (upright) and still")) throw InputError("calibrate: input ended at step 1");
+    marks.level = measure(device, a.measure).attitude;
+    if (!wait_enter("2/3: put the cup on mark A (left)")) throw InputError("calibrate: input ended at step 2");
+    marks.mark_a = measure(device, a.measure).position;
+    if (!wait_enter("3/3: put the cup on mark B (right)")) throw InputError("calibrate: input ended at step 3");
+    marks.mark_b = measure(device, a.measure).position;
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const InputError*>(&e)) throw;
+    std::fprintf(stderr, "pourlab calibrate: %s\n", e.what());
+    return 1;
+  }
+  const tracker::Calibration c = tracker::calibrate(marks, tracker::Calibration{}.axes, a.gain);
+  tracker::save_calibration(c, out);
+  if (a.json) {
+    nlohmann::json j = nlohmann::json::parse(tracker::to_json(c));
+    j["file"] = out;
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("saved %s\n", out.c_str());
+    std::printf("gain   %.4g (scene cm per real cm)\n", c.gain);
+    std::printf("yaw    %.2f deg (source heading against the scene)\n", c.yaw * 180 / M_PI);
+    std::printf("marks  %.2f cm apart on the table\n", (marks.mark_b - marks.mark_a).norm());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_calibrate(CLI::App& app, Selected& selected) {
+  auto args = std::make_shared<CalibrateArgs>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "calibrate the tracker: level, then two marks (at the terminal)");
+  cmd->footer(kHelp);
+  cmd->add_option("PORT", args->port, "serial port, e.g. /dev/ttyUSB0")->required();
+  cmd->add_option("--baud", args->baud, "baud rate")->capture_default_str();
+  cmd->add_option("--out", args->out, "calibration file to write (default: the user's, see below)");
+  cmd->add_option("--scene-a", args->scene_a, "scene position of mark A, X Y Z cm")->expected(3)->capture_default_str();
+  cmd->add_option("--scene-b", args->scene_b, "scene position of mark B, X Y Z cm")->expected(3)->capture_default_str();
+  cmd->add_option("--gain", args->gain, "fixed gain instead of the marks' distance ratio");
+  cmd->add_option("--measure", args->measure, "seconds of records averaged per step")->capture_default_str();
+  cmd->add_flag("--json", args->json, "print the calibration as one JSON object");
+  cmd->callback([args, &selected] { selected.run = [args] { return run_calibrate(*args); }; });
+}
+
+}  // namespace pourlab::app
