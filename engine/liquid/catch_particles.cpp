@@ -41,6 +41,7 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
   const Vec3 q0 = v.cache.prev_rot.transpose() * (p0 - v.prev_pose.position);
   const Vec3 q1 = v.cache.rot.transpose() * (p1 - v.pose.position);
   Hit hit;
+  if (!cs.near(q0, q1)) return hit;  // within the sphere but nowhere near the body
   if (!w.def.swept_catch) {
     if (v.def.shape->inside_cavity(q1)) {
       hit.outcome = Outcome::caught;
@@ -127,9 +128,23 @@ void catch_particles(WorldData& w) {
   const float kill = static_cast<float>(w.def.kill_height);
   const float floor = w.def.has_floor ? static_cast<float>(w.def.floor_height)
                                       : -std::numeric_limits<float>::infinity();
+  const float low = std::max(kill, floor);
+  // Pass 1, a tight loop over two float arrays: which particles need a look at all (near a
+  // vessel's heights, or below the floor or the kill height). Most of a falling stream
+  // does not, and this pass costs about what the move does.
+  std::vector<std::uint32_t>& look = w.scratch_indices;
+  look.clear();
+  const float* ys = p.y.data();
+  const float* pys = p.py.data();
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!w.broad.reject(pys[i], ys[i]) || ys[i] < low) look.push_back(static_cast<std::uint32_t>(i));
+  }
+  // Pass 2, from the highest index down: removing i moves the last particle into slot i, and
+  // that one (index > i) has been dealt with already, so each particle is seen once.
   std::vector<int> candidates;
-  std::size_t i = 0;
-  while (i < p.size()) {
+  for (std::size_t li = look.size(); li-- > 0;) {
+    const std::size_t i = look[li];
     bool removed = false;
     if (!w.broad.reject(p.py[i], p.y[i])) {
       const Vec3 p0(p.px[i], p.py[i], p.pz[i]);
@@ -174,10 +189,8 @@ void catch_particles(WorldData& w) {
       }
     }
     if (removed) {
-      p.swap_remove(i);  // the particle moved into slot i has not been tested yet
+      p.swap_remove(i);
       ++w.stats.removed;
-    } else {
-      ++i;
     }
   }
 }

@@ -9,6 +9,9 @@ namespace pourlab::liquid {
 bool CatchShape::in_mouth(const Vec3& p) const {
   const Vec3 d = p - mouth_centre;
   const double u = d.dot(mouth_u), w = d.dot(mouth_w);
+  const double r2 = u * u + w * w;
+  if (r2 <= mouth_inner2) return true;
+  if (r2 > mouth_outer2) return false;
   // Crossing number: works for any simple polygon, convex or not.
   bool inside = false;
   const std::size_t n = mouth_polygon.size();
@@ -33,22 +36,27 @@ bool CatchShape::first_hit(const Vec3& q0, const Vec3& q1, double& t_out, Vec3& 
   // Moller-Trumbore, two-sided: a particle can meet a face from either side only from
   // outside (inside the cavity it is caught first), so the side does not matter; the normal
   // is flipped to face the particle.
-  for (const CatchTriangle& tri : outer) {
-    const Vec3 p = dir.cross(tri.e2);
-    const double det = tri.e1.dot(p);
-    if (std::abs(det) < 1e-14) continue;
-    const double inv = 1.0 / det;
-    const Vec3 s = q0 - tri.a;
-    const double u = s.dot(p) * inv;
-    if (u < 0.0 || u > 1.0) continue;
-    const Vec3 q = s.cross(tri.e1);
-    const double v = dir.dot(q) * inv;
-    if (v < 0.0 || u + v > 1.0) continue;
-    const double t = tri.e2.dot(q) * inv;
-    if (t < 0.0 || t > 1.0 || t >= best) continue;
-    best = t;
-    normal = tri.normal.dot(dir) > 0.0 ? Vec3(-tri.normal) : tri.normal;
-    hit = true;
+  for (std::size_t g = 0; g < group_box.size(); ++g) {
+    if ((hi.array() < group_box[g][0].array()).any() || (lo.array() > group_box[g][1].array()).any()) continue;
+    const std::size_t end = std::min(outer.size(), (g + 1) * kGroup);
+    for (std::size_t ti = g * kGroup; ti < end; ++ti) {
+      const CatchTriangle& tri = outer[ti];
+      const Vec3 p = dir.cross(tri.e2);
+      const double det = tri.e1.dot(p);
+      if (std::abs(det) < 1e-14) continue;
+      const double inv = 1.0 / det;
+      const Vec3 s = q0 - tri.a;
+      const double u = s.dot(p) * inv;
+      if (u < 0.0 || u > 1.0) continue;
+      const Vec3 q = s.cross(tri.e1);
+      const double v = dir.dot(q) * inv;
+      if (v < 0.0 || u + v > 1.0) continue;
+      const double t = tri.e2.dot(q) * inv;
+      if (t < 0.0 || t > 1.0 || t >= best) continue;
+      best = t;
+      normal = tri.normal.dot(dir) > 0.0 ? Vec3(-tri.normal) : tri.normal;
+      hit = true;
+    }
   }
   if (hit) t_out = best;
   return hit;
@@ -86,6 +94,30 @@ std::shared_ptr<const CatchShape> make_catch_shape(const geometry::Shape& shape)
     cs->mouth_polygon.push_back({d.dot(cs->mouth_u), d.dot(cs->mouth_w)});
   }
 
+  // The inner disc: the distance from the centre to the nearest edge line (exact for a
+  // convex polygon, and only used to accept, so a concave one just gets 0 when unsure).
+  double inner = 1e300, outer = 0;
+  const auto& poly = cs->mouth_polygon;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const auto& a = poly[i];
+    const auto& b = poly[(i + 1) % poly.size()];
+    outer = std::max(outer, a[0] * a[0] + a[1] * a[1]);
+    const double ex = b[0] - a[0], ey = b[1] - a[1];
+    const double len = std::sqrt(ex * ex + ey * ey);
+    if (len > 0) inner = std::min(inner, std::abs(a[0] * ey - a[1] * ex) / len);
+  }
+  bool convex = poly.size() >= 3;
+  for (std::size_t i = 0; convex && i < poly.size(); ++i) {
+    const auto& a = poly[i];
+    const auto& b = poly[(i + 1) % poly.size()];
+    const auto& c = poly[(i + 2) % poly.size()];
+    const double cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]);
+    const double first = (poly[1][0] - poly[0][0]) * (poly[2][1] - poly[1][1]) -
+                         (poly[1][1] - poly[0][1]) * (poly[2][0] - poly[1][0]);
+    if (cross * first < 0) convex = false;
+  }
+  cs->mouth_inner2 = convex ? inner * inner * (1.0 - 1e-12) : 0.0;
+  cs->mouth_outer2 = outer * (1.0 + 1e-12);
   const geometry::Mesh& mesh = shape.outer_mesh().triangles.empty() ? shape.cavity_mesh()
                                                                     : shape.outer_mesh();
   cs->outer_min = Vec3::Constant(1e300);
@@ -113,6 +145,18 @@ std::shared_ptr<const CatchShape> make_catch_shape(const geometry::Shape& shape)
     if (len < 1e-14) continue;
     tri.normal /= len;
     cs->outer.push_back(tri);
+  }
+  for (std::size_t start = 0; start < cs->outer.size(); start += CatchShape::kGroup) {
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    const std::size_t end = std::min(cs->outer.size(), start + CatchShape::kGroup);
+    for (std::size_t t = start; t < end; ++t) {
+      const CatchTriangle& tri = cs->outer[t];
+      for (const Vec3& p : {tri.a, Vec3(tri.a + tri.e1), Vec3(tri.a + tri.e2)}) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+    }
+    cs->group_box.push_back({lo, hi});
   }
   return cs;
 }

@@ -25,9 +25,22 @@ struct CatchShape {
   Vec3 mouth_normal;            // unit, pointing out of the cavity through the mouth
   Vec3 mouth_u, mouth_w;        // orthonormal basis of the mouth plane
   std::vector<std::array<double, 2>> mouth_polygon;  // rim in (u, w) coordinates
+  // Squared radii about the mouth's centre of a disc inside the polygon and one enclosing
+  // it: a round mouth (a 128-gon) answers in_mouth without walking its edges.
+  double mouth_inner2 = 0, mouth_outer2 = 0;
   std::vector<CatchTriangle> outer;  // outer body without the mouth's lid
   Vec3 outer_min, outer_max;         // box of the outer body
+  // Runs of kGroup consecutive triangles (tessellations list neighbours together) with
+  // their boxes: a segment tests the ~64 boxes of a round vessel, then a few runs' faces.
+  static constexpr std::size_t kGroup = 32;
+  std::vector<std::array<Vec3, 2>> group_box;
 
+  /// Could the segment q0 -> q1 (vessel frame) touch the vessel at all? Its box against the
+  /// outer body's box (which contains the mouth).
+  bool near(const Vec3& q0, const Vec3& q1) const {
+    const Vec3 lo = q0.cwiseMin(q1), hi = q0.cwiseMax(q1);
+    return !((hi.array() < outer_min.array() - 1e-6).any() || (lo.array() > outer_max.array() + 1e-6).any());
+  }
   /// Does the point (vessel frame) on the mouth plane lie inside the mouth polygon?
   bool in_mouth(const Vec3& p) const;
   /// First hit of the segment q0 -> q1 with the outer body: parameter in [0, 1] and the

@@ -1,0 +1,4 @@
+// The built-in scenes of `pourlab sim`, one line each (see scene.hpp).
+POURLAB_SCENE(paper)
+POURLAB_SCENE(rain)
+POURLAB_SCENE(pour)

@@ -1,0 +1,254 @@
+// Speed against error of the liquid world (issue 3; docs/liquid.md reads these numbers).
+//
+// Speed: ns per particle-step of the whole step (the `rain` scene: particles falling over
+// cups) against a bare position-Verlet loop over the same six float arrays -- the machine's
+// limit for moving particles at all. Sizes 1e3..1e6 particles (1e7 with
+// POURLAB_BENCH_LARGE=1), 1, 10 and 100 vessels.
+//
+// Error against cost (each a benchmark whose counters are the result):
+//  * CatchError/dt/N: fraction of a slanted stream caught by a cup whose mouth cuts the
+//    stream, against the same fraction from the stream's analytic parabolas.
+//  * FastCup/speed/swept: a cup swept through a stream; particles found inside its body
+//    after a step (the wall let them through) and volume caught, swept vs point test.
+//  * Ledger: relative error of the ledger after many steps of a busy scene.
+//  * DipSolver/tolerance and PaperIteration/ratio: evaluations to converge.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <vector>
+
+#include "geometry/geometry.hpp"
+#include "liquid/dip_solver.hpp"
+#include "liquid/liquid.hpp"
+#include "scenes/scene.hpp"
+
+namespace {
+
+using namespace pourlab;
+using liquid::Vec3;
+
+// --- speed --------------------------------------------------------------------------------
+
+void BM_BareVerlet(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<float> x(n), y(n), z(n), px(n), py(n), pz(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = px[i] = static_cast<float>(i % 1000) * 0.1f;
+    y[i] = py[i] = 50.0f;
+    z[i] = pz[i] = static_cast<float>(i / 1000) * 0.1f;
+  }
+  const float ay = static_cast<float>(-981.0 / 120.0 / 120.0);
+  const auto verlet = [n](float* __restrict c, float* __restrict p, float a) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const float cur = c[i];
+      c[i] = 2.0f * cur - p[i] + a;
+      p[i] = cur;
+    }
+  };
+  for (auto _ : state) {
+    verlet(x.data(), px.data(), 0.0f);
+    verlet(y.data(), py.data(), ay);
+    verlet(z.data(), pz.data(), 0.0f);
+    benchmark::DoNotOptimize(y.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["ns_per_particle_step"] =
+      benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+}
+
+void BM_WorldStep(benchmark::State& state) {
+  const long particles = state.range(0), vessels = state.range(1);
+  scenes::SceneOptions o("rain", 1, {{"particles", std::to_string(particles)}, {"vessels", std::to_string(vessels)}});
+  auto scene = scenes::make_scene("rain", o);
+  liquid::World& w = scene->world();
+  for (int i = 0; i < 30; ++i) w.step();  // into the steady state
+  double particle_steps = 0;
+  for (auto _ : state) {
+    particle_steps += static_cast<double>(w.particles().size());
+    w.step();
+  }
+  state.counters["ns_per_particle_step"] =
+      benchmark::Counter(particle_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
+                         benchmark::Counter::kIs1000);
+  state.counters["particles"] = static_cast<double>(w.particles().size());
+}
+
+void speed_sizes(benchmark::internal::Benchmark* b, bool with_vessels) {
+  std::vector<long> sizes = {1000, 10000, 100000, 1000000};
+  if (std::getenv("POURLAB_BENCH_LARGE")) sizes.push_back(10000000);
+  for (long n : sizes) {
+    if (with_vessels) {
+      for (long v : {1L, 10L, 100L}) b->Args({n, v});
+    } else {
+      b->Args({n});
+    }
+  }
+  b->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK(BM_BareVerlet)->Apply([](benchmark::internal::Benchmark* b) { speed_sizes(b, false); });
+BENCHMARK(BM_WorldStep)->Apply([](benchmark::internal::Benchmark* b) { speed_sizes(b, true); });
+
+// --- error against cost -------------------------------------------------------------------
+
+/// The slanted stream: tap at (0, 30, 0) aimed down and along +x at 45 degrees, 150 cm/s,
+/// radius 1; a hemisphere r = 5 whose mouth (y = 10) is centred 4 cm beyond where the
+/// stream's axis crosses y = 10, so it catches part of the stream.
+struct Stream {
+  Vec3 tap{0, 30, 0};
+  Vec3 dir = Vec3(1, -1, 0).normalized();
+  double speed = 150, radius = 1, g = 981, mouth_y = 10, mouth_r = 5;
+  double axis_x() const {
+    // 30 + vy t - g t^2 / 2 = mouth_y with vy = -speed / sqrt 2.
+    const double vy = speed * dir.y(), vx = speed * dir.x();
+    const double t = (vy + std::sqrt(vy * vy + 2 * g * (tap.y() - mouth_y))) / g;
+    return tap.x() + vx * t;
+  }
+  double cup_x() const { return axis_x() + 4.0; }
+  /// The analytic fraction caught: each point of the nozzle disc flies a parabola; the
+  /// fraction of the disc (uniform) whose parabola crosses the mouth plane inside the mouth.
+  double analytic_fraction() const {
+    const Vec3 helper = Vec3::UnitX();
+    const Vec3 u = dir.cross(helper).normalized(), v = dir.cross(u);
+    const int m = 1000;
+    long in = 0, total = 0;
+    for (int i = 0; i < m; ++i)
+      for (int k = 0; k < m; ++k) {
+        const double a = 2.0 * (i + 0.5) / m - 1.0, b = 2.0 * (k + 0.5) / m - 1.0;
+        if (a * a + b * b > 1.0) continue;
+        ++total;
+        const Vec3 p = tap + radius * (a * u + b * v);
+        const double vy = speed * dir.y(), vx = speed * dir.x();
+        const double t = (vy + std::sqrt(vy * vy + 2 * g * (p.y() - mouth_y))) / g;
+        const double x = p.x() + vx * t - cup_x(), z = p.z();
+        if (x * x + z * z < mouth_r * mouth_r) ++in;
+      }
+    return static_cast<double>(in) / static_cast<double>(total);
+  }
+};
+
+void BM_CatchError(benchmark::State& state) {
+  const double dt = 1.0 / static_cast<double>(state.range(0));
+  const double n = static_cast<double>(state.range(1));
+  const Stream st;
+  static const double analytic = Stream{}.analytic_fraction();
+  double fraction = 0;
+  for (auto _ : state) {
+    liquid::WorldDef d;
+    d.dt = dt;
+    d.particles_per_cc = n;
+    d.has_floor = true;
+    d.floor_height = 0;
+    liquid::World w(d);
+    liquid::VesselDef cup;
+    cup.shape = geometry::parse_shape("hemisphere:r=5");
+    cup.pose.position = Vec3(st.cup_x(), st.mouth_y, 0);
+    w.add_vessel(cup);
+    liquid::TapDef tap;
+    tap.position = st.tap;
+    tap.direction = st.dir;
+    tap.speed = st.speed;
+    tap.radius = st.radius;
+    tap.rate_cc_s = 100;
+    const liquid::TapId t = w.add_tap(tap);
+    const auto steps = static_cast<long>(std::lround(1.0 / dt));
+    for (long i = 0; i < steps; ++i) w.step();
+    w.set_tap(t, false);
+    while (w.particles().size() > 0) w.step();
+    const liquid::Ledger l = w.ledger();
+    fraction = static_cast<double>(l.total.in_vessels) / static_cast<double>(l.total.emitted);
+  }
+  state.counters["caught_fraction"] = fraction;
+  state.counters["analytic_fraction"] = analytic;
+  state.counters["abs_error"] = std::abs(fraction - analytic);
+}
+BENCHMARK(BM_CatchError)
+    ->ArgsProduct({{30, 60, 120, 240, 480}, {1, 10, 100}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+void BM_FastCup(benchmark::State& state) {
+  const double speed = static_cast<double>(state.range(0));  // cm/s
+  const bool swept = state.range(1) != 0;
+  long inside = 0;
+  double caught = 0;
+  for (auto _ : state) {
+    liquid::WorldDef d;
+    d.swept_catch = swept;
+    d.has_floor = true;
+    d.floor_height = -20;
+    liquid::World w(d);
+    liquid::VesselDef cup;
+    cup.shape = geometry::parse_shape("cylinder:r=2.5,h=12,wall=0.3");
+    cup.pose.position = Vec3(-60, 0, 0);
+    const liquid::VesselId id = w.add_vessel(cup);
+    liquid::TapDef tap;
+    tap.position = Vec3(0, 40, 0);
+    tap.radius = 0.5;
+    tap.rate_cc_s = 120;
+    w.add_tap(tap);
+    for (int i = 0; i < 60; ++i) w.step();
+    inside = 0;
+    const int steps = static_cast<int>(std::ceil(120.0 / speed / d.dt));
+    for (int i = 1; i <= steps; ++i) {
+      geometry::Pose pose;
+      pose.position = Vec3(-60 + speed * d.dt * i, 0, 0);
+      w.set_pose(id, pose);
+      w.step();
+      const liquid::ParticleView p = w.particles();
+      for (std::size_t k = 0; k < p.size(); ++k)
+        if (w.shape(id).inside_outer(Vec3(p.x[k], p.y[k], p.z[k]) - pose.position)) ++inside;
+    }
+    caught = w.vessel(id).volume_cc;
+  }
+  state.counters["inside_body"] = static_cast<double>(inside);
+  state.counters["caught_cc"] = caught;
+}
+BENCHMARK(BM_FastCup)->ArgsProduct({{100, 300, 1000, 3000}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_Ledger(benchmark::State& state) {
+  const long steps = state.range(0);
+  double rel = 0;
+  for (auto _ : state) {
+    scenes::SceneOptions o("paper", 1, {});
+    auto scene = scenes::make_scene("paper", o);
+    liquid::World& w = scene->world();
+    for (long i = 0; i < steps; ++i) {
+      scene->before_step(std::fmod(w.time() + w.def().dt, 18.0));  // the paper's script, looped
+      w.step();
+    }
+    rel = w.ledger().total.relative_error();
+  }
+  state.counters["relative_error"] = rel;
+}
+BENCHMARK(BM_Ledger)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+/// A cup in a pot, both boxes: the dipped box is `ratio` as wide (area ratio ratio^2).
+liquid::DipProblem dip_problem(double ratio, std::vector<std::shared_ptr<const geometry::Shape>>& keep) {
+  keep.push_back(geometry::parse_shape("box:w=20,h=40,d=20"));
+  keep.push_back(geometry::parse_shape("box:w=" + std::to_string(20 * ratio) + ",h=10,d=" + std::to_string(20 * ratio)));
+  liquid::DipProblem p;
+  p.pot = keep[keep.size() - 2].get();
+  p.volume = 400.0 * 8.0 - 400.0 * ratio * ratio * 5.0;  // settles at depth 8, cup bottom at 3
+  p.dipped.push_back({keep.back().get(), {}, 20.0 - (3.0 + 5.0)});
+  return p;
+}
+
+void BM_DipSolver(benchmark::State& state) {
+  const double tol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  const double ratio = static_cast<double>(state.range(1)) / 10000.0;
+  std::vector<std::shared_ptr<const geometry::Shape>> keep;
+  const liquid::DipProblem p = dip_problem(ratio, keep);
+  int evals = 0;
+  for (auto _ : state) evals = liquid::solve_dip(p, tol).evaluations;
+  state.counters["evaluations"] = evals;
+  const liquid::PaperIterationResult r = liquid::paper_iteration(p, tol, 100000);
+  state.counters["paper_iterations"] = r.converged ? r.iterations : -1;
+}
+BENCHMARK(BM_DipSolver)->ArgsProduct({{3, 6, 9, 12}, {5000, 9000, 9900, 9990}});
+
+}  // namespace
+
+BENCHMARK_MAIN();

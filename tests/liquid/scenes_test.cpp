@@ -1,0 +1,68 @@
+// The built-in scenes of `pourlab sim`: the paper's experiment does what the issue says
+// (catch, hold, pour into the cube, skim), rain balances, and both are deterministic.
+#include <gtest/gtest.h>
+
+#include "core/errors.hpp"
+#include "scenes/scene.hpp"
+#include "world_helpers.hpp"
+
+namespace pourlab::scenes {
+namespace {
+
+std::unique_ptr<Scene> make(const std::string& name, std::uint64_t seed,
+                            std::vector<std::pair<std::string, std::string>> set = {}) {
+  SceneOptions o(name, seed, std::move(set));
+  return make_scene(name, o);
+}
+
+std::uint64_t run(Scene& s, std::uint64_t steps) {
+  for (std::uint64_t i = 0; i < steps; ++i) {
+    s.before_step(s.world().time() + s.world().def().dt);
+    s.world().step();
+  }
+  return s.world().state_hash();
+}
+
+TEST(Scenes, PaperCatchesPoursAndSkims) {
+  auto s = make("paper", 1);
+  liquid::World& w = s->world();
+  const liquid::VesselId cup = w.find_vessel("hemisphere"), cube = w.find_vessel("cube");
+  run(*s, 5 * 120);  // caught and holding
+  const double caught = w.vessel(cup).volume_cc;
+  EXPECT_NEAR(caught, 24.0 * 3.5, 1.0);  // the tap ran 3.5 s at 24 cc/s, all into the cup
+  run(*s, 7 * 120);  // poured into the cube, upright again
+  EXPECT_LT(w.vessel(cup).volume_cc, 1.0);
+  EXPECT_NEAR(w.vessel(cube).volume_cc, 10800.0 + caught, 1.0);
+  run(*s, 6 * 120);  // dipped, filled, lifted out
+  EXPECT_NEAR(w.vessel(cup).volume_cc, w.shape(cup).capacity({}), 0.2);
+  EXPECT_FALSE(w.vessel(cup).dipped);
+  liquid::testing::expect_exact_ledger(w);
+}
+
+TEST(Scenes, SameSeedSameHash) {
+  auto a = make("paper", 5), b = make("paper", 5);
+  EXPECT_EQ(run(*a, 600), run(*b, 600));
+  auto r1 = make("rain", 2, {{"particles", "3000"}, {"vessels", "9"}});
+  auto r2 = make("rain", 2, {{"particles", "3000"}, {"vessels", "9"}});
+  auto r3 = make("rain", 3, {{"particles", "3000"}, {"vessels", "9"}});
+  EXPECT_EQ(run(*r1, 120), run(*r2, 120));
+  EXPECT_NE(r1->world().state_hash(), run(*r3, 120));
+  liquid::testing::expect_exact_ledger(r1->world());
+}
+
+TEST(Scenes, BadOptionsNameTheProblem) {
+  EXPECT_THROW(make("nope", 1), InputError);
+  EXPECT_THROW(make("rain", 1, {{"particles", "-5"}}), InputError);
+  EXPECT_THROW(make("rain", 1, {{"vessles", "5"}}), InputError);
+  EXPECT_THROW(make("paper", 1, {{"gravity", "nan"}}), InputError);
+  EXPECT_THROW(make("paper", 1, {{"pour", "drip"}}), InputError);
+  EXPECT_THROW(SceneOptions::parse_pair("novalue"), InputError);
+  try {
+    make("rain", 1, {{"vessles", "5"}});
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("vessels"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pourlab::scenes
