@@ -1,109 +1,82 @@
-// The `pour` scene (see pour_scene.hpp): the reference pour of issue 8 as a world.
-#include "scenes/pour_scene.hpp"
-
+// The `pour` scene (issue 8): one held vessel pivoting about the centre of its rim, upright
+// until `start`, then tilted at `rate` deg/s about world z up to `to` deg and held there until
+// `until` s -- the schedule of ../shared/reference/pour_sph_A.csv, so that its --trace can be
+// compared with a full fluid solver's pour (tools/pour-compare, docs/pour-realism.md).
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "liquid/lip_flow.hpp"
+#include "scenes/scene.hpp"
 
 namespace pourlab::scenes {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr const char* kKeys = "shape, fill, start, rate, to, until, pour, cd";
 
-double number(std::string_view key, std::string_view value) {
-  double x = 0;
-  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), x);
-  if (ec != std::errc() || end != value.data() + value.size() || !std::isfinite(x))
-    throw InputError("pour scene: --set " + std::string(key) + "=" + std::string(value) +
-                     ": not a finite number");
-  return x;
-}
-
-void require(bool ok, std::string_view key, double x, const char* range) {
-  if (!ok)
-    throw InputError("pour scene: --set " + std::string(key) + "=" + std::to_string(x) + ": must be " + range);
-}
-
-std::shared_ptr<const geometry::Shape> shape_of(const std::string& spec) {
-  try {
-    return geometry::parse_shape(spec);
-  } catch (const geometry::GeometryError& e) {
-    throw InputError("pour scene: --set shape=" + spec + ": " + e.what());
+class PourScene : public Scene {
+ public:
+  explicit PourScene(SceneOptions& o) {
+    const std::string spec = o.text("shape", "cylinder:r=4,h=10");
+    liquid::VesselDef cup = liquid::default_vessel_def();
+    cup.name = "cup";
+    try {
+      cup.shape = geometry::parse_shape(spec);
+    } catch (const geometry::GeometryError& e) {
+      throw InputError("pour scene: --set shape=" + spec + ": " + e.what());
+    }
+    const double upright = cup.shape->capacity(geometry::Orientation{});
+    const double fill = o.number("fill", 300.0, 0.0, upright);
+    start_ = o.number("start", 0.5, 0.0, 3600.0);
+    rate_ = o.number("rate", 30.0, 1e-3, 1e5);
+    to_ = o.number("to", 90.0, 0.0, 180.0);
+    until_ = o.number("until", 5.5, 0.0, 3600.0);
+    cup.pour = liquid::parse_pour_model(o.text("pour", "weir"));
+    cup.discharge_coefficient = o.number("cd", liquid::kLipDischargeCoefficient, 1e-3, 2.0);
+    // The pivot is the centre of the rim, which the reference cup turns about: the centroid
+    // of the mouth polygon in the vessel frame, kept 30 cm up so the stream has room to fall.
+    for (const auto& p : cup.shape->rim()) rim_centre_ += p;
+    if (!cup.shape->rim().empty()) rim_centre_ /= static_cast<double>(cup.shape->rim().size());
+    cup.held = true;
+    cup.contents_cc = {fill};
+    cup.pose = pose_at(0);
+    cup_ = world_.add_vessel(cup);
   }
-}
+
+  liquid::World& world() override { return world_; }
+  std::uint64_t default_steps() const override {
+    return static_cast<std::uint64_t>(std::llround(until_ / world_.def().dt));
+  }
+  liquid::VesselId held() const override { return cup_; }
+  void before_step(double t) override { world_.set_pose(cup_, pose_at(t)); }
+
+ private:
+  double tilt_deg(double t) const { return std::clamp((t - start_) * rate_, 0.0, to_); }
+  /// Rotated by tilt_deg(t) about world z (the mouth tips towards -x), the rim centre fixed.
+  geometry::Pose pose_at(double t) const {
+    geometry::Pose p;
+    p.orientation.theta = tilt_deg(t) * kDeg;
+    p.position = pivot_ - geometry::rotation(p.orientation) * rim_centre_;
+    return p;
+  }
+
+  liquid::World world_;
+  liquid::VesselId cup_;
+  geometry::Vec3 rim_centre_ = geometry::Vec3::Zero();  // vessel frame
+  geometry::Vec3 pivot_{0.0, 30.0, 0.0};               // world: where the rim centre stays
+  double start_ = 0.5, rate_ = 30, to_ = 90, until_ = 5.5;
+};
 
 }  // namespace
 
-void set_pour_option(PourSceneDef& def, std::string_view key, std::string_view value) {
-  if (key == "shape") {
-    def.shape = std::string(value);
-    return;
-  }
-  if (key == "pour") {
-    def.pour = liquid::parse_pour_model(std::string(value));
-    return;
-  }
-  if (key != "fill" && key != "start" && key != "rate" && key != "to" && key != "until" && key != "cd")
-    throw InputError("pour scene: unknown option '" + std::string(key) + "', expected one of: " +
-                     std::string(kPourSceneKeys));
-  const double x = number(key, value);
-  if (key == "fill") {
-    require(x >= 0, key, x, ">= 0 cc");
-    def.fill_cc = x;
-  } else if (key == "start") {
-    require(x >= 0, key, x, ">= 0 s");
-    def.start_s = x;
-  } else if (key == "rate") {
-    require(x > 0, key, x, "> 0 deg/s");
-    def.rate_deg_s = x;
-  } else if (key == "to") {
-    require(x >= 0 && x <= 180, key, x, "in [0, 180] deg");
-    def.to_deg = x;
-  } else if (key == "until") {
-    require(x > 0 && x <= 3600, key, x, "in (0, 3600] s");
-    def.until_s = x;
-  } else {
-    require(x > 0 && x <= 2, key, x, "in (0, 2]");
-    def.discharge_coefficient = x;
-  }
+SceneInfo pour_scene_info() {
+  return {"pour",
+          "a held vessel (default cylinder:r=4,h=10 with 300 cc) turned about its rim centre: upright until "
+          "start s, then rate deg/s up to to deg, held until until s; pour=weir|instant, cd = weir Cd "
+          "(docs/pour-realism.md)",
+          kKeys, [](SceneOptions& o) -> std::unique_ptr<Scene> { return std::make_unique<PourScene>(o); }};
 }
-
-PourScene::PourScene(const PourSceneDef& def) : def_(def) {
-  liquid::VesselDef cup = liquid::default_vessel_def();
-  cup.name = "cup";
-  cup.shape = shape_of(def.shape);
-  const double upright = cup.shape->capacity(geometry::Orientation{});
-  if (def.fill_cc > upright)
-    throw InputError("pour scene: --set fill=" + std::to_string(def.fill_cc) + ": more than " + cup.shape->describe() +
-                     " holds upright (" + std::to_string(upright) + " cc)");
-  // The pivot is the centre of the rim (the reference cup turns about it): the centroid of
-  // the mouth polygon, in the vessel frame. Put it 30 cm up so the poured stream has room.
-  rim_centre_ = geometry::Vec3::Zero();
-  for (const auto& p : cup.shape->rim()) rim_centre_ += p;
-  if (!cup.shape->rim().empty()) rim_centre_ /= static_cast<double>(cup.shape->rim().size());
-  pivot_ = geometry::Vec3(0, 30, 0);
-  cup.held = true;
-  cup.contents_cc = {def.fill_cc};
-  cup.pour = def.pour;
-  cup.discharge_coefficient = def.discharge_coefficient;
-  cup.pose = pose_at(0);
-  cup_ = world_.add_vessel(cup);
-}
-
-double PourScene::tilt_deg(double t) const {
-  return std::clamp((t - def_.start_s) * def_.rate_deg_s, 0.0, def_.to_deg);
-}
-
-geometry::Pose PourScene::pose_at(double t) const {
-  geometry::Pose p;
-  p.orientation.theta = tilt_deg(t) * kDeg;  // tips the mouth towards -x
-  p.position = pivot_ - geometry::rotation(p.orientation) * rim_centre_;
-  return p;
-}
-
-void PourScene::drive(double t) { world_.set_pose(cup_, pose_at(t)); }
 
 }  // namespace pourlab::scenes
