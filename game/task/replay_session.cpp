@@ -1,0 +1,49 @@
+// A recording and a session together (replay_session.hpp).
+#include "task/replay_session.hpp"
+
+#include <algorithm>
+
+#include "core/errors.hpp"
+#include "liquid/liquid.hpp"
+#include "pourlab/version.hpp"
+
+namespace pourlab::task {
+
+ReplayHeader replay_header(const Session& s) {
+  ReplayHeader h;
+  h.engine = kVersion;
+  h.task_file = s.task_file();
+  h.task_hash = s.task_hash();
+  h.seed = s.seed();
+  h.input = s.input() ? s.input()->name() : "none";
+  h.dt = s.world().def().dt;
+  return h;
+}
+
+std::filesystem::path locate_recorded_task(const ReplayHeader& h, const std::string& replay_name) {
+  const std::filesystem::path named(h.task_file);
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(named, ec)) return named;
+  if (named.is_relative()) {
+    const auto in_tree = std::filesystem::path(kSourceRoot) / named;
+    if (std::filesystem::is_regular_file(in_tree, ec)) return in_tree;
+  }
+  throw InputError(at(replay_name, "the recorded task '" + h.task_file +
+                                       "' is not found (looked in the working directory and in " +
+                                       kSourceRoot + "); name a task file with --task"));
+}
+
+long run_replay_slots(Session& s, const ReplayInput& input, long slots, const std::string& end_reason) {
+  long run = 0;
+  // In chunks, so the int of run_steps never overflows and the session's finish is seen.
+  while (run < slots && !s.finished() && !input.finished()) {
+    const long chunk = std::min<long>({slots - run, input.size() - input.position(), 1L << 20});
+    const long before = input.position();
+    s.run_steps(static_cast<int>(chunk));
+    run += input.position() - before;
+  }
+  if (input.finished() && !s.finished()) s.end(end_reason);
+  return run;
+}
+
+}  // namespace pourlab::task
