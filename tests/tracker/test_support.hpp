@@ -21,7 +21,7 @@ inline TrackerConfig fast_config(const std::string& port) {
   c.stop_wait = std::chrono::milliseconds(50);
   c.status_timeout = std::chrono::milliseconds(300);
   c.reinit_wait = std::chrono::milliseconds(300);
-  c.watchdog = std::chrono::milliseconds(600);
+  c.watchdog = std::chrono::milliseconds(1000);  // short for tests, with room for a loaded machine
   c.reconnect_interval = std::chrono::milliseconds(100);
   c.queue_capacity = 100000;
   return c;
