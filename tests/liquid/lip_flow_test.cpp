@@ -290,17 +290,23 @@ struct PourWorld {
     p.position = pivot - geometry::rotation(p.orientation) * Vec3(0, 5, 0);
     return p;
   }
+  /// Steps until `seconds` with the tilt schedule deg_at(t); after each step, then(t).
+  template <class Schedule, class Then>
+  void run(Schedule deg_at, double seconds, Then then) {
+    const double dt = world.def().dt;
+    for (int i = 1; i <= static_cast<int>(std::lround(seconds / dt)); ++i) {
+      world.set_pose(cup, pose_at(deg_at(i * dt)));
+      world.step();
+      then(i * dt);
+    }
+  }
 };
 
 TEST(LipWorld, ASlowFlowDoesNotHangOverTheLip) {
   // Held at 60 deg the weir flow falls under one particle per step (12 cc/s at N = 10 and
   // 120 steps/s) while 30-40 cc still stand over the lip; the world must keep pouring them.
   PourWorld p("cylinder:r=4,h=10", 300);
-  const double dt = p.world.def().dt;
-  for (int i = 1; i <= static_cast<int>(12.0 / dt); ++i) {
-    p.world.set_pose(p.cup, p.pose_at(ramp(0.2, 180, 60)(i * dt)));
-    p.world.step();
-  }
+  p.run(ramp(0.2, 180, 60), 12.0, [](double) {});
   const VesselState s = p.world.vessel(p.cup);
   EXPECT_GE(s.volume_cc, s.capacity_cc - 1e-6);
   EXPECT_LT(s.volume_cc - s.capacity_cc, 20.0);
@@ -309,11 +315,7 @@ TEST(LipWorld, ASlowFlowDoesNotHangOverTheLip) {
 
 TEST(LipWorld, SlowTiltToFortyFiveSpillsNothing) {
   PourWorld p("cylinder:r=4,h=10", 300);
-  const double dt = p.world.def().dt;
-  for (int i = 1; i <= static_cast<int>(12.0 / dt); ++i) {
-    p.world.set_pose(p.cup, p.pose_at(ramp(0.5, 5, 45)(i * dt)));
-    p.world.step();
-  }
+  p.run(ramp(0.5, 5, 45), 12.0, [](double) {});
   EXPECT_EQ(p.world.ledger().vessels[p.cup.index].poured_out, 0);
   EXPECT_EQ(p.world.vessel_quanta(p.cup, 0), to_quanta(300));
   testing::expect_exact_ledger(p.world);
@@ -321,35 +323,15 @@ TEST(LipWorld, SlowTiltToFortyFiveSpillsNothing) {
 
 TEST(LipWorld, WeirPourInTheWorldKeepsTheLedgerExact) {
   // Everything that leaves the cup becomes particles: poured_out equals what the cup lost,
-  // and the ledger balances to the quantum after every step.
-  World w(testing::audited());
-  VesselDef cup;
-  cup.name = "cup";
-  cup.shape = parse_shape("cylinder:r=4,h=10");
-  cup.contents_cc = {300};
-  cup.pour = PourModel::weir;
-  cup.discharge_coefficient = kLipDischargeCoefficient;
-  cup.held = true;
-  const Vec3 pivot(0, 20, 0);
-  auto pose_at = [&](double deg) {
-    // Pivot at the rim centre, (0, 5, 0) in the vessel frame: C = pivot - R (0, 5, 0).
-    Pose p;
-    p.orientation = tilt(deg);
-    p.position = pivot - geometry::rotation(p.orientation) * Vec3(0, 5, 0);
-    return p;
-  };
-  cup.pose = pose_at(0);
-  const VesselId id = w.add_vessel(cup);
-  const double dt = w.def().dt;
+  // and the ledger balances to the quantum after every step (audited world).
+  PourWorld p("cylinder:r=4,h=10", 300);
   double lost_at_90 = 0;
-  for (int i = 1; i <= static_cast<int>(5.5 / dt); ++i) {
-    w.set_pose(id, pose_at(ramp(0.5, 30, 90)(i * dt)));
-    w.step();
-    if (i == static_cast<int>(std::lround(3.5 / dt))) lost_at_90 = 300 - w.vessel(id).volume_cc;
-  }
-  testing::expect_exact_ledger(w);
-  const Ledger l = w.ledger();
-  EXPECT_EQ(l.vessels[id.index].poured_out, to_quanta(300) - l.total.in_vessels);
+  p.run(ramp(0.5, 30, 90), 5.5, [&](double t) {
+    if (std::abs(t - 3.5) < 1e-9) lost_at_90 = 300 - p.world.vessel(p.cup).volume_cc;
+  });
+  testing::expect_exact_ledger(p.world);
+  const Ledger l = p.world.ledger();
+  EXPECT_EQ(l.vessels[p.cup.index].poured_out, to_quanta(300) - l.total.in_vessels);
   EXPECT_NEAR(lost_at_90, 300 - 80.6, 10.0);
 }
 
