@@ -140,10 +140,11 @@ void catch_particles(WorldData& w) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!w.broad.reject(pys[i], ys[i]) || ys[i] < low) look.push_back(static_cast<std::uint32_t>(i));
   }
-  // Pass 2, from the highest index down: removing i moves the last particle into slot i, and
-  // that one (index > i) has been dealt with already, so each particle is seen once.
+  // Pass 2 over those, in order; removals are collected and done in one ordered compaction.
   std::vector<int> candidates;
-  for (std::size_t li = look.size(); li-- > 0;) {
+  std::vector<std::uint32_t>& gone = w.scratch_gone;
+  gone.clear();
+  for (std::size_t li = 0; li < look.size(); ++li) {
     const std::size_t i = look[li];
     bool removed = false;
     if (!w.broad.reject(p.py[i], p.y[i])) {
@@ -189,10 +190,11 @@ void catch_particles(WorldData& w) {
       }
     }
     if (removed) {
-      p.swap_remove(i);
+      gone.push_back(static_cast<std::uint32_t>(i));
       ++w.stats.removed;
     }
   }
+  p.remove_sorted(gone);
 }
 
 }  // namespace pourlab::liquid

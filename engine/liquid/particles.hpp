@@ -2,6 +2,7 @@
 // Falling particles in structure-of-arrays storage: the move loop streams six float arrays
 // and nothing else, so it runs at the machine's memory bandwidth (docs/liquid.md).
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "liquid/liquid.hpp"
@@ -25,16 +26,27 @@ struct Particles {
     kind.push_back(k);
     quanta.push_back(q);
   }
-  /// Removes particle i by moving the last one into its place (order changes, but the same
-  /// way on every run: deterministic).
-  void swap_remove(std::size_t i) {
-    const std::size_t last = size() - 1;
-    x[i] = x[last]; y[i] = y[last]; z[i] = z[last];
-    px[i] = px[last]; py[i] = py[last]; pz[i] = pz[last];
-    kind[i] = kind[last]; quanta[i] = quanta[last];
-    x.pop_back(); y.pop_back(); z.pop_back();
-    px.pop_back(); py.pop_back(); pz.pop_back();
-    kind.pop_back(); quanta.pop_back();
+  /// Removes the particles at `gone` (ascending, unique) keeping the others in order: one
+  /// streaming pass per array from the first removed slot. Kept in order, the particles stay
+  /// sorted by age, so those that land together sit together in memory and the catch stage
+  /// touches a few cache lines rather than one per array per particle (swap-remove would
+  /// scatter them).
+  void remove_sorted(const std::vector<std::uint32_t>& gone) {
+    if (gone.empty()) return;
+    const auto compact = [&gone](auto& a) {
+      std::size_t write = gone[0], next = 0;
+      for (std::size_t read = gone[0]; read < a.size(); ++read) {
+        if (next < gone.size() && gone[next] == read) {
+          ++next;
+          continue;
+        }
+        a[write++] = a[read];
+      }
+      a.resize(write);
+    };
+    compact(x); compact(y); compact(z);
+    compact(px); compact(py); compact(pz);
+    compact(kind); compact(quanta);
   }
   void reserve(std::size_t n) {
     for (auto* a : {&x, &y, &z, &px, &py, &pz}) a->reserve(n);

@@ -69,7 +69,7 @@ struct WorldData {
   std::vector<Event> events;
   StepStats stats;
   BroadPhase broad;         // scratch, rebuilt every step
-  std::vector<std::uint32_t> scratch_indices;  // scratch of the catch stage
+  std::vector<std::uint32_t> scratch_indices, scratch_gone;  // scratch of the catch stage
   Quanta step_spilled = 0, step_drained = 0;
 };
 
