@@ -1,0 +1,84 @@
+#include "app/support_play.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "core/errors.hpp"
+#include "pourlab/version.hpp"
+#include "task/input_replay.hpp"
+#include "task/input_tracker.hpp"
+
+namespace pourlab::app {
+
+std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Session& session, view::Display* display) {
+  if (spec == "demo") return session.demo_input();
+  if (spec == "mouse" || spec == "gamepad") {
+    if (display == nullptr)
+      throw InputError("--input " + spec + ": needs a window (run with a display, or --display window)");
+    return display->make_input(spec);
+  }
+  if (spec.rfind("replay:", 0) == 0 && spec.size() > 7) return task::ReplayInput::open(spec.substr(7));
+  if (spec.rfind("tracker:", 0) == 0 && spec.size() > 8) return task::make_tracker_input(spec, "", kSourceRoot);
+  throw InputError("--input: invalid input '" + spec +
+                   "', expected one of: demo, mouse, gamepad, tracker:PORT, replay:FILE");
+}
+
+view::Overlay overlay_for(const task::Session& s) {
+  view::Overlay o;
+  const auto& scene = s.scene();
+  o.title = s.title();
+  o.instruction = s.brief();
+  o.time = s.time();
+  o.time_limit = s.time_limit();
+  const std::size_t first = scene.messages.size() > 4 ? scene.messages.size() - 4 : 0;
+  o.messages.assign(scene.messages.begin() + static_cast<long>(first), scene.messages.end());
+  o.lines = scene.hud;
+  for (const auto& m : scene.marks) o.marks.push_back({m.vessel, m.volume_cc, m.label});
+  o.held = scene.held;
+  o.times.input = s.last_input_ms();
+  o.times.simulation = s.last_sim_ms();
+  o.times.script = s.last_script_ms();
+  o.input_message = s.input_message();
+  return o;
+}
+
+PlayOutcome run_session(task::Session& session, view::Display* display, long max_frames) {
+  PlayOutcome out;
+  const bool drawing = display != nullptr && display->wants_frame();
+  using Clock = std::chrono::steady_clock;
+  auto last = Clock::now();
+  bool paused = false;
+  while (!session.finished() && (max_frames <= 0 || out.frames < max_frames)) {
+    if (!drawing) {
+      session.run_steps(2);  // headless: 1/60 s of simulation per frame, no waiting
+    } else {
+      const auto now = Clock::now();
+      const double wall = std::chrono::duration<double>(now - last).count();
+      last = now;
+      if (!paused && session.run_for(wall) == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      auto overlay = overlay_for(session);
+      overlay.paused = paused;
+      overlay.times.drawing = display->last_drawing_ms();
+      const auto c = display->present(session.world(), overlay);
+      if (c.pause_toggled) paused = !paused;
+      if (c.quit) {
+        out.quit = true;
+        session.end("quit");
+        break;
+      }
+    }
+    ++out.frames;
+  }
+  out.score = session.score();
+  if (display != nullptr) {
+    auto overlay = overlay_for(session);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0f / 100 %s", out.score.score, out.score.passed ? "passed" : "not passed");
+    overlay.score = buf;
+    display->close(session.world(), overlay);
+  }
+  return out;
+}
+
+}  // namespace pourlab::app

@@ -1,0 +1,36 @@
+#pragma once
+// Playing a session to its end, shared by `pourlab play` and `pourlab replay`: headless
+// (a fixed two steps per frame, as fast as the machine goes, no sleeping) or through a
+// display (steps due by the wall clock, drawing once per batch). Also the input names of
+// --input and the HUD overlay of a session.
+#include <memory>
+#include <string>
+
+#include "task/input.hpp"
+#include "task/session.hpp"
+#include "task/task_score.hpp"
+#include "view/view.hpp"
+
+namespace pourlab::app {
+
+struct PlayOutcome {
+  task::TaskScore score;
+  long frames = 0;
+  bool quit = false;  // the trainee closed the window (esc) before the end
+};
+
+/// The input --input names: demo, mouse, gamepad, tracker:PORT, replay:FILE. Throws
+/// InputError naming the value and the choices otherwise (exit 2). `display` may be null
+/// (headless), in which case mouse and gamepad are refused with a clear message.
+std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Session& session, view::Display* display);
+
+/// Runs the session until it finishes (time limit, scene:finish), the display quits, or
+/// `max_frames` frames (0 = no cap) have run; then scores it. Headless when `display` is
+/// null or draws nothing per frame: each frame is two fixed steps (1/60 s of simulation).
+PlayOutcome run_session(task::Session& session, view::Display* display, long max_frames);
+
+/// What the HUD shows for the session now (title, brief, time, the task's HUD lines and
+/// messages, marks, the held vessel, the frame-time split).
+view::Overlay overlay_for(const task::Session& session);
+
+}  // namespace pourlab::app
