@@ -1,0 +1,236 @@
+// pourlab replay FILE: plays a recorded session again and says whether it reproduced the
+// recording -- the same score, ledger and state hash, bit for bit, on the same binary. With
+// --task it scores the same motion under another (revised) task file instead; with
+// --expected it compares with an expected result (the replay suite), and --bless rewrites
+// that file (tools/rebless). Exit 0 reproduced (or, with --task, passed; with --expected,
+// as expected), 1 not, 2 bad usage or input (a bad replay, a missing or changed task).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "app/commands.hpp"
+#include "app/support_play.hpp"
+#include "core/errors.hpp"
+#include "core/progress.hpp"
+#include "liquid/liquid.hpp"
+#include "script/script_error.hpp"
+#include "task/replay_outcome.hpp"
+#include "task/replay_session.hpp"
+#include "task/session_result.hpp"
+
+namespace pourlab::app {
+namespace {
+
+struct ReplayArgs {
+  std::string file;
+  std::string task;      // --task: rescore under this file
+  std::string expected;  // --expected: compare with this result file
+  bool bless = false;    // --bless: rewrite --expected with this result
+  bool json = false;
+  view::DisplayOptions display;
+};
+
+// The expected result of a suite entry, or an InputError naming the file.
+nlohmann::json read_expected(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(at(path, "cannot read the expected result (run tools/rebless to make it)"));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  try {
+    auto j = nlohmann::json::parse(ss.str());
+    if (!j.is_object()) throw InputError(at(path, "the expected result is not a JSON object"));
+    return j;
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(at(path, "byte " + std::to_string(e.byte) + ": the expected result is not valid JSON"));
+  }
+}
+
+void write_expected(const std::string& path, const nlohmann::json& outcome) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << outcome.dump(2) << "\n";
+    if (!out) throw InputError(at(path, "cannot write the expected result"));
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+// Plays the replay's samples: headless as fast as the machine goes (with progress on a
+// terminal); with pictures two slots a frame (1/60 s of simulation, as play does offscreen);
+// in a window paced by the wall clock. The result does not depend on which: the replay hands
+// out one sample per slot, in order, whatever the frame rate. Returns the frames.
+long play_replay(task::Session& session, const task::ReplayInput& input, view::Display* display,
+                 const std::string& end_reason) {
+  if (display == nullptr || !display->wants_frame()) {
+    Progress progress("replay", input.size());
+    while (!session.finished() && !input.finished()) {
+      task::run_replay_slots(session, input, 600, end_reason);
+      progress.update(input.position());
+    }
+    task::run_replay_slots(session, input, 0, end_reason);  // ends a session the samples outlast
+    return (input.position() + 1) / 2;
+  }
+  const bool paced = display->describe() == "window";
+  const double dt = session.world().def().dt;
+  const int cap = session.world().def().max_catch_up_steps;
+  using Clock = std::chrono::steady_clock;
+  auto last = Clock::now();
+  double owed = 0;
+  bool paused = false;
+  long frames = 0;
+  while (!session.finished()) {
+    long slots = 2;
+    if (paced) {
+      const auto now = Clock::now();
+      owed += paused ? 0.0 : std::chrono::duration<double>(now - last).count();
+      last = now;
+      slots = std::min<long>(static_cast<long>(std::floor(owed / dt)), cap);
+      owed = slots == cap ? 0.0 : owed - static_cast<double>(slots) * dt;
+      if (slots == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    if (!paused) task::run_replay_slots(session, input, slots, end_reason);
+    auto overlay = overlay_for(session);
+    overlay.paused = paused;
+    overlay.times.drawing = display->last_drawing_ms();
+    const auto c = display->present(session.world(), overlay);
+    ++frames;
+    if (c.pause_toggled) paused = !paused;
+    if (c.quit) {
+      session.end("quit");
+      break;
+    }
+  }
+  return frames;
+}
+
+int run_replay(const ReplayArgs& a) {
+  try {
+    // Everything that can be wrong with the input is found before anything is written.
+    const task::Replay recording = task::load_replay(a.file);
+    const auto& head = recording.header;
+    const bool rescore = !a.task.empty();
+    if (a.bless && a.expected.empty()) throw InputError("--bless: needs --expected FILE (the result to rewrite)");
+    const nlohmann::json expected =
+        a.expected.empty() || a.bless ? nlohmann::json() : read_expected(a.expected);
+
+    task::SessionOptions opts;
+    opts.task = rescore ? std::filesystem::path(a.task) : task::locate_recorded_task(head, a.file);
+    opts.seed = head.seed;
+    task::Session session(opts);
+    if (!rescore && session.task_hash() != head.task_hash) {
+      throw InputError(at(a.file, "the task '" + head.task_file + "' has changed since the recording (its hash is " +
+                                      task::hex64(session.task_hash()) + ", the recording's " +
+                                      task::hex64(head.task_hash) +
+                                      "): score the motion under the new file with --task " +
+                                      opts.task.generic_string()));
+    }
+    if (session.world().def().dt != head.dt) {
+      throw InputError(at(a.file, "recorded at dt = " + std::to_string(head.dt) + " s but the task steps at " +
+                                      std::to_string(session.world().def().dt) +
+                                      " s: the samples would not line up with the steps"));
+    }
+    auto input = std::make_unique<task::ReplayInput>(recording.samples, a.file);
+    const task::ReplayInput& in = *input;
+    std::unique_ptr<view::Display> display;
+    if (a.display.mode == view::DisplayMode::window || a.display.wants_pictures())
+      display = view::Display::open(a.display);
+    session.set_input(std::move(input));
+
+    // A recording stopped before the task's end (--frames, the window closed) stops there.
+    const std::string recorded_end = head.result.value("finished", std::string());
+    const std::string end_reason = recorded_end == "quit" ? "quit" : "frames";
+    const long frames = play_replay(session, in, display.get(), end_reason);
+    const task::TaskScore score = session.score();
+    if (display) {
+      auto overlay = overlay_for(session);
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.0f / 100 %s", score.score, score.passed ? "passed" : "not passed");
+      overlay.score = buf;
+      display->close(session.world(), overlay);
+    }
+
+    nlohmann::json result = task::session_json(session, score, frames);
+    const auto differences = task::outcome_differences(head.result, result);
+    result["recorded"] = head.result;
+    result["matches"] = differences.empty();
+    result["differences"] = differences;
+    if (rescore) {
+      result["rescored"] = {{"task", session.task_file()},
+                            {"task_hash", task::hex64(session.task_hash())},
+                            {"recorded_task", head.task_file},
+                            {"recorded_task_hash", task::hex64(head.task_hash)}};
+    }
+    std::vector<std::string> vs_expected;
+    if (!a.expected.empty()) {
+      const nlohmann::json old = a.bless ? (std::filesystem::exists(a.expected) ? read_expected(a.expected)
+                                                                                 : nlohmann::json::object())
+                                         : expected;
+      vs_expected = task::outcome_differences(old, result);
+      result["expected"] = {{"file", a.expected}, {"matches", vs_expected.empty()}, {"differences", vs_expected}};
+      if (a.bless) write_expected(a.expected, task::replay_outcome(result));
+    }
+
+    if (a.json) {
+      std::cout << result.dump(2) << "\n";
+    } else {
+      std::cout << "replay of " << a.file << ": " << recording.samples.size() << " samples, seed " << head.seed
+                << ", " << head.input << " input, recorded by pourlab " << head.engine << "\n";
+      if (rescore) {
+        std::cout << "rescored under " << session.task_file() << " (hash " << task::hex64(session.task_hash())
+                  << "); the recording was of " << head.task_file << " (hash " << task::hex64(head.task_hash)
+                  << ")\n";
+      }
+      std::cout << task::session_report(session, score, frames);
+      if (differences.empty()) {
+        std::cout << "matches the recording: same score, ledger and state hash " << result["state_hash"].get<std::string>()
+                  << "\n";
+      } else {
+        std::cout << "differs from the recording:\n";
+        for (const auto& d : differences) std::cout << "  " << d << "\n";
+      }
+      if (!a.expected.empty()) {
+        std::cout << (a.bless ? "blessed " : "expected ") << a.expected << ": "
+                  << (vs_expected.empty() ? "unchanged" : (a.bless ? "moved:" : "differs:")) << "\n";
+        for (const auto& d : vs_expected) std::cout << "  " << d << "\n";
+      }
+    }
+    if (!a.expected.empty()) return a.bless || vs_expected.empty() ? 0 : 1;
+    if (rescore) return score.passed ? 0 : 1;
+    return differences.empty() ? 0 : 1;
+  } catch (const script::ScriptError& e) {
+    std::fprintf(stderr, "%s\n", e.what());  // file:line: message, as authors expect
+    return 2;
+  }
+}
+
+}  // namespace
+
+void register_replay(CLI::App& app, Selected& selected) {
+  auto args = std::make_shared<ReplayArgs>();
+  auto* cmd = app.add_subcommand(
+      "replay",
+      "Play a recorded session (pourlab play --record FILE) again and check it reproduces the\n"
+      "recorded score, ledger and state hash. Exit 0 reproduced, 1 not, 2 bad input; with --task,\n"
+      "0 passed / 1 not passed; with --expected, 0 as expected / 1 not.");
+  cmd->add_option("file", args->file, "The replay file (docs/replay-format.md)")->required();
+  cmd->add_option("--task", args->task,
+                  "Score the recorded motion under this task file instead of the recorded one "
+                  "(e.g. a revised version of it)");
+  cmd->add_option("--expected", args->expected,
+                  "Compare with this expected result (JSON: score, passed, breakdown, ledger, state_hash, "
+                  "...) instead of exiting on the recording's");
+  cmd->add_flag("--bless", args->bless, "Rewrite --expected with this replay's result (tools/rebless)");
+  cmd->add_flag("--json", args->json,
+                "Print one JSON object: what pourlab play --json prints, plus recorded (the recording's "
+                "result) and matches");
+  view::add_display_options(*cmd, args->display);
+  cmd->callback([args, &selected] { selected.run = [args] { return run_replay(*args); }; });
+}
+
+}  // namespace pourlab::app
