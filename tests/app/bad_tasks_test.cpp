@@ -1,0 +1,69 @@
+// Every bad-input case of issue 4 through `pourlab check`: exit 2, one line on stderr that
+// starts with file:line (when there is a line) and says what is wrong, within 2 s, never a
+// crash.
+#include <gtest/gtest.h>
+
+#include "run_command.hpp"
+
+namespace pourlab {
+namespace {
+
+struct BadTask {
+  const char* name;
+  const char* body;      // Lua placed in setup (or the whole file when whole_file)
+  const char* expected;  // part of the message
+  int line;              // expected line (0: the message names only the file)
+  bool whole_file = false;
+};
+
+// Lines 1-2 are the header; the body starts on line 3.
+std::string source_for(const BadTask& t) {
+  if (t.whole_file) return t.body;
+  return std::string("local task = { title = 't', brief = 'b', time_limit = 2 }\n"
+                     "function task.setup(scene)\n") +
+         t.body +
+         "\nend\n"
+         "function task.score(scene) return { score = 0, passed = false } end\n"
+         "return task\n";
+}
+
+class BadTaskCheck : public ::testing::TestWithParam<BadTask> {};
+
+TEST_P(BadTaskCheck, ExitsTwoWithFileLineMessage) {
+  const BadTask& t = GetParam();
+  const auto path = testing::write_temp_task(t.name, source_for(t));
+  const auto r = testing::run_pourlab({"check", path});
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_LT(r.seconds, 2.0);
+  const std::string where = t.line > 0 ? path + ":" + std::to_string(t.line) + ":" : path + ":";
+  EXPECT_EQ(r.err.rfind(where, 0), 0u) << "stderr should start with " << where << ": " << r.err;
+  EXPECT_NE(r.err.find(t.expected), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
+const BadTask kBadTasks[] = {
+    {"syntax", "local x = = 1", "", 3},
+    {"returns_nothing", "local task = { title = 't' }\n", "returned nothing", 0, true},
+    {"runtime_setup", "error('no scene today')", "no scene today", 3},
+    {"unknown_shape", "scene:add_vessel { name = 'a', shape = 'teapot:r=3' }", "shape", 3},
+    {"wrong_type", "scene:add_vessel('cup')", "scene:add_vessel: argument 2 'vessel'", 3},
+    {"score_range",
+     "local task = { title = 't', brief = 'b', time_limit = 2 }\nfunction task.setup(scene) end\n"
+     "function task.score(scene) return { score = 101, passed = true } end\nreturn task\n",
+     "between 0 and 100", 3, true},
+    {"endless_loop", "while true do end", "budget", 3},
+    {"memory_bomb", "local t = {} for i = 1, 1e9 do t[i] = {i, i, i, i} end", "memory", 3},
+    {"backtracking", "string.find(string.rep('a', 30000), '(.-)(.-)(.-)(.-)b')", "pattern", 3},
+    {"io", "io.open('/etc/passwd')", "io", 3},
+    {"os", "os.execute('true')", "os", 3},
+    {"require", "require('os')", "require", 3},
+    {"require_path", "require('../../etc/passwd')", "require", 3},
+    {"dofile", "dofile('/etc/passwd')", "dofile", 3},
+    {"bytecode", "assert(load(string.char(27) .. 'LuaT'))", "", 3},
+};
+
+INSTANTIATE_TEST_SUITE_P(Issue4, BadTaskCheck, ::testing::ValuesIn(kBadTasks),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace pourlab
