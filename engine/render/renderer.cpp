@@ -373,7 +373,7 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
     const float texel_cm = 2.0f * fhalf / kMask;
     gl.Uniform1f(loc(shadow, "u_point_size"),
                  std::max(2.0f, 2.0f * static_cast<float>(scene.particle_radius) / texel_cm));
-    gl.Uniform1f(loc(shadow, "u_opacity"), 0.5f);
+    gl.Uniform1f(loc(shadow, "u_opacity"), 1.0f);
     gl.BindVertexArray(vao_pts);
     gl.DrawArrays(GL_POINTS, 0, npts);
     gl.Disable(GL_BLEND);

@@ -60,7 +60,12 @@ Bounds scene_bounds(const liquid::World& world) {
     const auto id = world.vessel_id(i);
     b.add(world.vessel(id).pose.position, world.shape(id).radius());
   }
-  for (std::size_t i = 0; i < world.tap_count(); ++i) b.add(world.tap(world.tap_id(i)).position, 1.0);
+  for (std::size_t i = 0; i < world.tap_count(); ++i) {
+    // The nozzle is drawn reaching back up to max(3, 2r) cm behind its mouth: frame it all.
+    const auto t = world.tap(world.tap_id(i));
+    b.add(t.position, 1.0);
+    b.add(t.position - t.direction.normalized() * std::max(3.0, 2.0 * t.radius), 1.0);
+  }
   if (b.empty()) b.add(Eigen::Vector3d::Zero(), 10.0);
   return b;
 }
@@ -75,9 +80,9 @@ render::Camera frame_camera(const liquid::World& world) {
   cam.fov_y_deg = 40;
   // Far enough that the bounding sphere fits the vertical field of view, from the front
   // and about 30 degrees above: shadows and levels read best from there.
-  const double dist = radius / std::sin(cam.fov_y_deg * 0.5 * std::numbers::pi / 180.0) * 0.85;
+  const double dist = radius / std::sin(cam.fov_y_deg * 0.5 * std::numbers::pi / 180.0) * 0.95;
   const Eigen::Vector3d dir = Eigen::Vector3d(0.1, 0.55, 1.0).normalized();
-  cam.target = centre - Eigen::Vector3d(0, radius * 0.1, 0);
+  cam.target = centre;
   cam.eye = cam.target + dir * dist;
   return cam;
 }
