@@ -7,9 +7,6 @@
 # Lua; the task runtime links it (below) so the pourlab command gets it through pourlab_task.
 add_library(pourlab_replay STATIC replay_file.cpp replay_values.cpp replay_outcome.cpp input_replay.cpp recorder.cpp)
 target_link_libraries(pourlab_replay PUBLIC pourlab_common pourlab_geometry nlohmann_json::nlohmann_json)
-if(TARGET pourlab_task)
-  target_link_libraries(pourlab_task PUBLIC pourlab_replay)
-endif()
 
 # The task runtime: every .cpp here that is not the replay library's (so input files others
 # add, such as input_tracker.cpp, join it without an edit here).

@@ -4,7 +4,7 @@
 // with one PNG written). The target: a 60 s session replays in under 1 s headless, i.e.
 // sim_s_per_wall_s above 60 (wall_s_per_60s reports the same as seconds).
 //
-//   build/bin/replay_bench --benchmark_min_time=2
+//   build/bin/replay_bench --benchmark_min_time=0.5   (rates per wall second: UseRealTime)
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -112,7 +112,7 @@ void BM_FormatTenMinutes(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_ReplayHeadless)->DenseRange(0, kTasks.size() - 1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ReplayRendered)->DenseRange(0, kTasks.size() - 1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReplayHeadless)->DenseRange(0, kTasks.size() - 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ReplayRendered)->DenseRange(0, kTasks.size() - 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FormatTenMinutes)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
