@@ -45,12 +45,13 @@ LipHead::LipHead(const geometry::Shape& shape, const geometry::Orientation& o)
   const geometry::Mesh& mesh = shape.cavity_mesh();
   const std::vector<Vec3>& rim = shape.rim();
   auto add = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
-    const double hi = std::max({up_.dot(a), up_.dot(b), up_.dot(c)});
+    const std::array<double, 3> height{up_.dot(a), up_.dot(b), up_.dot(c)};
+    const double hi = std::max({height[0], height[1], height[2]});
     if (hi <= pour_level_) {
       below_det_ += a.dot(b.cross(c));
       below_normals_ += a.cross(b) + b.cross(c) + c.cross(a);
     } else {
-      upper_.push_back({a, b, c});
+      upper_.push_back({{a, b, c}, height});
       top_ = std::max(top_, hi - pour_level_);
     }
   };
@@ -73,14 +74,15 @@ LipHead::LipHead(const geometry::Shape& shape, const geometry::Orientation& o)
   spill_area_ = std::max(std::abs(up_.dot(area_vector)), 1e-3 * area_vector.norm());
   if (!(spill_area_ > 0)) spill_area_ = 1e-6;
   base_volume_ = closed_volume_below(pour_level_);
+  top_volume_ = volume(top_);
 }
 
 double LipHead::closed_volume_below(double level) const {
   const Vec3 p = level * up_;  // a point on the plane u.x = level
   double sum = below_det_ - p.dot(below_normals_);
-  for (const auto& tri : upper_) {
+  for (const auto& [tri, height] : upper_) {
     double s[3];
-    for (int i = 0; i < 3; ++i) s[i] = up_.dot(tri[i]) - level;
+    for (int i = 0; i < 3; ++i) s[i] = height[i] - level;
     // Sutherland-Hodgman against s <= 0: at most four vertices survive.
     Vec3 poly[4];
     int n = 0;
@@ -103,7 +105,7 @@ double LipHead::volume(double dz) const {
 
 double LipHead::head(double excess_cc) const {
   if (!(excess_cc > 0)) return 0;
-  const double at_top = volume(top_);
+  const double at_top = top_volume_;
   if (excess_cc >= at_top) return top_ + (excess_cc - at_top) / spill_area_;
   // S is continuous and non-decreasing on [0, top]: regula falsi with the Illinois fix keeps
   // a bracket, so it always converges; stop at 1e-9 cm or 1e-12 relative in volume.

@@ -68,8 +68,16 @@ class LipHead {
   double spill_area_ = 0;         // horizontal projection of the mouth (cm^2), > 0
   double below_det_ = 0;          // sums over triangles wholly below F.y (see .cpp)
   geometry::Vec3 below_normals_ = geometry::Vec3::Zero();
-  std::vector<std::array<geometry::Vec3, 3>> upper_;  // triangles reaching above F.y
+  /// A triangle reaching above F.y, with its vertices' heights along up_ computed once
+  /// here rather than in every one of the head solver's volume evaluations (the hot loop of
+  /// a weir pour).
+  struct UpperTriangle {
+    std::array<geometry::Vec3, 3> vertex;
+    std::array<double, 3> height;  // up_.dot(vertex[i])
+  };
+  std::vector<UpperTriangle> upper_;
   double base_volume_ = 0;        // closed_volume_below(F.y)
+  double top_volume_ = 0;         // volume(top_), the bound of head()'s bracket
 };
 
 /// (W): the rate (cc/s) over the lip at head h (cm). 0 for h <= 0; non-decreasing in h.
