@@ -281,6 +281,17 @@ class World {
   /// FNV-1a over everything that evolves: time, particles, vessels, taps, generator state.
   std::uint64_t state_hash() const;
 
+  // --- the task script's random numbers -----------------------------------------------------
+  /// 64 random bits of the world's script stream (Lua's math.random draws here), seeded from
+  /// the world's seed by script_stream_seed (random.hpp) and kept apart from the particles'
+  /// stream, so a script's draws never move the liquid. Copied with the world; left out of
+  /// state_hash(), since a draw matters only through what the script then does, which the
+  /// hash sees.
+  std::uint64_t script_random_bits();
+  std::uint64_t script_random_state() const;
+  /// Continues a stream begun before the world was made (draws in setup before add_*).
+  void set_script_random_state(std::uint64_t state);
+
  private:
   std::unique_ptr<WorldData> d_;
 };

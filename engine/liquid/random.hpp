@@ -30,6 +30,11 @@ class Rng {
   std::uint64_t state_;
 };
 
+/// Seed of the task script's stream (Lua's math.random) for a world seeded with `seed`: a
+/// second splitmix64 stream, apart from the particles', so a script drawing numbers never
+/// moves the liquid, and the same seed always gives the script the same numbers.
+inline std::uint64_t script_stream_seed(std::uint64_t seed) { return mix64(seed ^ 0x5c1e7a3b9d2f4c61ULL); }
+
 /// Uniform in [-1, 1) from a 64-bit hash, using 24 bits (a float's precision).
 inline float signed_unit(std::uint64_t h) {
   return static_cast<float>(static_cast<std::int32_t>(h >> 40) - (1 << 23)) * (1.0f / (1 << 23));

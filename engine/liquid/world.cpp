@@ -57,6 +57,7 @@ World::World(WorldDef def) : d_(std::make_unique<WorldData>()) {
   d_->qpp = std::max<Quanta>(1, static_cast<Quanta>(std::llround(1e9 / d_->def.particles_per_cc)));
   d_->dt2 = d_->def.dt * d_->def.dt;
   d_->rng = Rng(mix64(d_->def.seed));
+  d_->script_rng = Rng(script_stream_seed(d_->def.seed));
   d_->flows.resize(d_->def.kinds.size());
 }
 World::World(const World& o) : d_(std::make_unique<WorldData>(*o.d_)) {}
@@ -250,6 +251,10 @@ std::vector<Event> World::take_events() {
   out.swap(d_->events);
   return out;
 }
+
+std::uint64_t World::script_random_bits() { return d_->script_rng.next(); }
+std::uint64_t World::script_random_state() const { return d_->script_rng.state(); }
+void World::set_script_random_state(std::uint64_t state) { d_->script_rng = Rng(state); }
 
 std::uint64_t World::state_hash() const {
   Hasher h;

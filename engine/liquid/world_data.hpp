@@ -62,6 +62,7 @@ struct WorldData {
   double time_owed = 0;    // advance(): simulated time due but not yet stepped
   std::uint64_t steps = 0;
   Rng rng;
+  Rng script_rng;  // Lua's math.random (World::script_random_bits); not in the hash
   Particles particles;
   std::vector<VesselSlot> vessels;
   std::vector<TapSlot> taps;

@@ -19,8 +19,17 @@ namespace pourlab::script {
 // --- SceneBinding -------------------------------------------------------------------------
 
 liquid::World& SceneBinding::ensure_world() {
-  if (!world) world = std::make_unique<liquid::World>(def);
+  if (!world) {
+    world = std::make_unique<liquid::World>(def);
+    if (script_rng_before_world_) world->set_script_random_state(script_rng_before_world_->state());
+  }
   return *world;
+}
+
+std::uint64_t SceneBinding::script_random_bits() {
+  if (world) return world->script_random_bits();
+  if (!script_rng_before_world_) script_rng_before_world_.emplace(liquid::script_stream_seed(def.seed));
+  return script_rng_before_world_->next();
 }
 
 std::optional<liquid::KindId> SceneBinding::find_kind(const std::string& name) const {

@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "liquid/liquid.hpp"
+#include "liquid/random.hpp"
 #include "script/lua_checks.hpp"
 
 namespace pourlab::script {
@@ -58,12 +59,19 @@ struct SceneBinding {
 
   /// The world, made with `def` when there is none yet.
   liquid::World& ensure_world();
+  /// 64 bits for Lua's math.random from the world's script stream. Before the world exists
+  /// (a draw in setup before the first add_*) the same stream is begun here from def.seed
+  /// and handed to the world when it is made, so where setup draws makes no difference.
+  std::uint64_t script_random_bits();
   /// A kind's id by name, adding it to the world (or the def) when new.
   liquid::KindId kind(const std::string& name);
   /// The kind's id by name, or nullopt (queries never add kinds).
   std::optional<liquid::KindId> find_kind(const std::string& name) const;
   /// The vessel's id by world index.
   liquid::VesselId vessel_id(int index) const;
+
+ private:
+  std::optional<liquid::Rng> script_rng_before_world_;
 };
 
 /// The handles script values hold: the binding and a world index (vessels and taps are

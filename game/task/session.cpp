@@ -41,10 +41,11 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   script::SandboxOptions box;
   box.scripts_dir = options_.scripts_dir;
   box.limits = options_.limits;
-  // math.random: a private splitmix64 stream seeded with the session's seed, so a script's
-  // random choices repeat with the seed (the world's own generator is not shared with it:
-  // a script drawing numbers must not change the particles' spread).
+  // math.random: the world's script stream (World::script_random_bits), seeded by the
+  // session's seed, so a script's random choices repeat with the seed and travel with the
+  // world; a stream apart from the particles', so drawing numbers never moves the liquid.
   box.seed = options_.seed;
+  box.random_bits = [this] { return scene_.script_random_bits(); };
   box.print = options_.print;
   scene_.def.seed = options_.seed;
   script_ = std::make_unique<TaskScript>(source, std::move(box), scene_);
