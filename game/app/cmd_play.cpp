@@ -1,13 +1,20 @@
-// pourlab play TASK.lua: plays an exercise -- headless with the task's demo by default, in a
-// window when a display is present and asked for -- and reports the score. Exit 0 passed,
-// 1 not passed, 2 bad usage or a bad task (file:line: message on stderr).
+// pourlab play [TASK.lua]: plays an exercise -- headless with the task's demo by default, in
+// a window when a display is present and asked for -- and reports the score. Exit 0 passed,
+// 1 not passed, 2 bad usage or a bad task (file:line: message on stderr). In a window (and
+// with no --frames cap) it is the game of support_game.hpp: restart, a result screen, a
+// script's error on screen, and with --menu (or without TASK) the menu of exercises.
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/support_game.hpp"
 #include "app/support_play.hpp"
+#include "core/errors.hpp"
+#include "pourlab/version.hpp"
 #include "script/script_error.hpp"
 #include "task/recorder.hpp"
 #include "task/replay_outcome.hpp"
@@ -24,22 +31,71 @@ struct PlayArgs {
   std::uint64_t seed = 1;
   bool json = false;
   std::string record;  // --record FILE (issue 7): write the session as a replay
+  bool menu = false;   // --menu: the menu of exercises after TASK (or at once without TASK)
+  std::string tasks;   // --tasks DIR: the menu's folder (default <source root>/scripts/tasks)
   view::DisplayOptions display;
 };
 
+// The session's result as the terminal shows it (human or --json).
+void print_result(const PlayArgs& a, const task::Session& session, const PlayOutcome& out) {
+  const nlohmann::json result = task::session_json(session, out.score, out.frames);
+  if (a.json)
+    std::cout << result.dump(2) << "\n";
+  else
+    std::cout << task::session_report(session, out.score, out.frames);
+}
+
+// In a window without a frame cap: the game (menu, restart, result and error screens).
+int run_windowed_game(const PlayArgs& a, view::Display& display) {
+  GameOptions g;
+  g.menu = a.menu || a.task.empty();
+  if (g.menu) {
+    g.tasks = tasks_in(a.tasks.empty() ? std::filesystem::path(kSourceRoot) / "scripts" / "tasks" : std::filesystem::path(a.tasks));
+  }
+  if (!a.task.empty()) {
+    const std::filesystem::path task = std::filesystem::absolute(a.task).lexically_normal();
+    auto same = [&](const std::filesystem::path& p) { return std::filesystem::absolute(p).lexically_normal() == task; };
+    auto it = std::find_if(g.tasks.begin(), g.tasks.end(), same);
+    if (it == g.tasks.end()) it = g.tasks.insert(g.tasks.begin(), a.task);
+    g.first = static_cast<int>(it - g.tasks.begin());
+  }
+  g.input = a.input;
+  g.seed = a.seed;
+  g.log = &std::cerr;
+  std::unique_ptr<task::Recorder> recorder;
+  g.on_start = [&](task::Session& s) {
+    if (a.record.empty()) return;
+    recorder = std::make_unique<task::Recorder>(task::replay_header(s));
+    s.set_step_hook([r = recorder.get()](long step, const task::InputSample& x) { r->record(step, x); });
+  };
+  int code = 0;
+  g.on_end = [&](task::Session& s, const PlayOutcome& out) {
+    if (recorder) recorder->save(a.record, task::recordable_result(task::session_json(s, out.score, out.frames)));
+    print_result(a, s, out);
+    code = out.score.passed ? 0 : 1;
+  };
+  const auto last = run_game(g, display);
+  // A trainee leaving the menu ends a game, not a failed test; one exercise keeps play's codes.
+  return g.menu || !last ? 0 : code;
+}
+
 int run_play(const PlayArgs& a) {
   try {
+    std::unique_ptr<view::Display> display;
+    // The demo plays headless unless a window or pictures are asked for; every other
+    // input needs the window's events or a device, and a window when there is a display.
+    const bool needs_window = a.input == "mouse" || a.input == "gamepad" || a.menu || a.task.empty();
+    if (needs_window || a.display.mode == view::DisplayMode::window || a.display.wants_pictures() ||
+        (a.display.mode == view::DisplayMode::automatic && a.input != "demo" && a.input.rfind("replay:", 0) != 0))
+      display = view::Display::open(a.display);
+    if (display && display->describe() == "window" && a.frames == 0) return run_windowed_game(a, *display);
+    if (a.task.empty() || a.menu)
+      throw InputError("pourlab play: the menu needs a window (a display, or --display window); "
+                       "give a TASK to play headless");
     task::SessionOptions opts;
     opts.task = a.task;
     opts.seed = a.seed;
     task::Session session(opts);
-    std::unique_ptr<view::Display> display;
-    // The demo plays headless unless a window or pictures are asked for; every other
-    // input needs the window's events or a device, and a window when there is a display.
-    const bool needs_window = a.input == "mouse" || a.input == "gamepad";
-    if (needs_window || a.display.mode == view::DisplayMode::window || a.display.wants_pictures() ||
-        (a.display.mode == view::DisplayMode::automatic && a.input != "demo" && a.input.rfind("replay:", 0) != 0))
-      display = view::Display::open(a.display);
     session.set_input(make_input(a.input, session, display.get()));
     // --record: every sample the session takes passes the step hook into the recorder; the
     // file is written once, with the result, when the session has ended.
@@ -49,12 +105,8 @@ int run_play(const PlayArgs& a) {
       session.set_step_hook([r = recorder.get()](long step, const task::InputSample& s) { r->record(step, s); });
     }
     const PlayOutcome out = run_session(session, display.get(), a.frames);
-    const nlohmann::json result = task::session_json(session, out.score, out.frames);
-    if (recorder) recorder->save(a.record, task::recordable_result(result));
-    if (a.json)
-      std::cout << result.dump(2) << "\n";
-    else
-      std::cout << task::session_report(session, out.score, out.frames);
+    if (recorder) recorder->save(a.record, task::recordable_result(task::session_json(session, out.score, out.frames)));
+    print_result(a, session, out);
     return out.score.passed ? 0 : 1;
   } catch (const script::ScriptError& e) {
     std::fprintf(stderr, "%s\n", e.what());  // file:line: message, as authors expect
@@ -68,12 +120,17 @@ void register_play(CLI::App& app, Selected& selected) {
   auto args = std::make_shared<PlayArgs>();
   auto* cmd = app.add_subcommand("play", "Play an exercise (a task script) and score it.\n"
                                          "Headless with the task's demo by default; exit 0 passed, 1 not passed, 2 bad input.");
-  cmd->add_option("task", args->task, "The task file, e.g. scripts/tasks/catch.lua")->required();
+  cmd->add_option("task", args->task,
+                  "The task file, e.g. scripts/tasks/catch.lua; without it, in a window, the menu");
+  cmd->add_flag("--menu", args->menu,
+                "In a window: go on to the menu of exercises after TASK (Enter on its result)");
+  cmd->add_option("--tasks", args->tasks, "The menu's folder of task files (default: scripts/tasks)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--input", args->input,
                   "Who moves the held vessel: demo (the task's own demonstration), mouse, gamepad "
                   "(the window), tracker:PORT (the serial tracker), replay:FILE (a recorded session)")
       ->capture_default_str();
-  cmd->add_option("--frames", args->frames, "Stop after N frames (0 = at the task's time limit)")
+  cmd->add_option("--frames", args->frames, "Stop after N frames (0 = at the task's time limit); in a window, N > 0 plays without the game's screens")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", args->seed, "Seed of the world's generator and of math.random")->capture_default_str();
   cmd->add_flag("--json", args->json,

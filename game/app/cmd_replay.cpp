@@ -101,7 +101,7 @@ long play_replay(task::Session& session, const task::ReplayInput& input, view::D
     const auto c = display->present(session.world(), overlay);
     ++frames;
     if (c.pause_toggled) paused = !paused;
-    if (c.quit) {
+    if (c.quit || c.back) {
       session.end("quit");
       break;
     }

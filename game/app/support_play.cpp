@@ -43,26 +43,29 @@ view::Overlay overlay_for(const task::Session& s) {
   return o;
 }
 
+view::Overlay WallClockFrames::frame(task::Session& session, const view::Display& display, bool paused) {
+  const auto now = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(now - last_).count();
+  last_ = now;
+  if (!paused && session.run_for(wall) == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  auto overlay = overlay_for(session);
+  overlay.paused = paused;
+  overlay.times.drawing = display.last_drawing_ms();
+  return overlay;
+}
+
 PlayOutcome run_session(task::Session& session, view::Display* display, long max_frames) {
   PlayOutcome out;
   const bool drawing = display != nullptr && display->wants_frame();
-  using Clock = std::chrono::steady_clock;
-  auto last = Clock::now();
+  WallClockFrames pace;
   bool paused = false;
   while (!session.finished() && (max_frames <= 0 || out.frames < max_frames)) {
     if (!drawing) {
       session.run_steps(2);  // headless: 1/60 s of simulation per frame, no waiting
     } else {
-      const auto now = Clock::now();
-      const double wall = std::chrono::duration<double>(now - last).count();
-      last = now;
-      if (!paused && session.run_for(wall) == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      auto overlay = overlay_for(session);
-      overlay.paused = paused;
-      overlay.times.drawing = display->last_drawing_ms();
-      const auto c = display->present(session.world(), overlay);
+      const auto c = display->present(session.world(), pace.frame(session, *display, paused));
       if (c.pause_toggled) paused = !paused;
-      if (c.quit) {
+      if (c.quit || c.back) {
         out.quit = true;
         session.end("quit");
         break;

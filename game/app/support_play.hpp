@@ -3,6 +3,7 @@
 // (a fixed two steps per frame, as fast as the machine goes, no sleeping) or through a
 // display (steps due by the wall clock, drawing once per batch). Also the input names of
 // --input and the HUD overlay of a session.
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -28,6 +29,17 @@ std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Sessi
 /// `max_frames` frames (0 = no cap) have run; then scores it. Headless when `display` is
 /// null or draws nothing per frame: each frame is two fixed steps (1/60 s of simulation).
 PlayOutcome run_session(task::Session& session, view::Display* display, long max_frames);
+
+/// Paces a session in a window by the wall clock: each frame() runs the steps due since the
+/// last (none while paused; a 1 ms nap when none was due, so a fast machine does not spin)
+/// and returns the HUD of the frame.
+class WallClockFrames {
+ public:
+  view::Overlay frame(task::Session& session, const view::Display& display, bool paused);
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 /// What the HUD shows for the session now (title, brief, time, the task's HUD lines and
 /// messages, marks, the held vessel, the frame-time split).

@@ -394,6 +394,7 @@ int Sandbox::run_chunk(std::string_view source, const std::string& chunk_name, i
     throw ScriptError(Rule::sandbox, shown, 0,
                       "precompiled (binary) chunks are not allowed: task scripts are Lua "
                       "source (sandbox)");
+  chunk_names_.push_back(shown);
   begin_call(std::nullopt);  // the cap holds while compiling, too
   const int status =
       luaL_loadbufferx(L_, source.data(), source.size(), chunk_name.c_str(), "t");
@@ -446,6 +447,19 @@ void Sandbox::set_random(std::function<std::uint64_t()> bits,
   options_.random_seed = std::move(seed);
 }
 
+std::string Sandbox::full_chunk_name(const std::string& shown) const {
+  constexpr std::size_t kCut = LUA_IDSIZE - 1;  // what luaO_chunkid keeps
+  for (const auto& name : chunk_names_) {
+    if (name == shown) return name;
+    if (name.size() <= kCut) continue;
+    if (shown == name.substr(0, kCut)) return name;  // '=': the start kept
+    if (shown.size() > 3 && shown.compare(0, 3, "...") == 0 && name.size() >= shown.size() - 3 &&
+        name.compare(name.size() - (shown.size() - 3), std::string::npos, shown, 3) == 0)
+      return name;  // '@': "..." and the end kept
+  }
+  return shown;
+}
+
 void Sandbox::throw_error(int status, std::string_view context, std::string_view fallback_file) {
   std::string text = lua_type(L_, -1) == LUA_TSTRING || lua_type(L_, -1) == LUA_TNUMBER
                          ? std::string(lua_tostring(L_, -1))
@@ -453,7 +467,7 @@ void Sandbox::throw_error(int status, std::string_view context, std::string_view
   lua_pop(L_, 1);
   if (violation_) {
     Violation v = *violation_;
-    if (v.file.empty()) v.file = std::string(fallback_file);
+    v.file = v.file.empty() ? std::string(fallback_file) : full_chunk_name(v.file);
     throw ScriptError(v.rule, v.file, v.line, v.message, std::string(context), v.traceback);
   }
   Rule rule = Rule::runtime;
@@ -472,6 +486,7 @@ void Sandbox::throw_error(int status, std::string_view context, std::string_view
     line = last_line_;
     message = text;
   }
+  file = full_chunk_name(file);
   throw ScriptError(rule, file, line, message, std::string(context), last_traceback_);
 }
 

@@ -43,6 +43,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 #include <string_view>
 
 #include "script/script_error.hpp"
@@ -164,6 +165,11 @@ class Sandbox {
   [[noreturn]] void throw_error(int status, std::string_view context,
                                 std::string_view fallback_file);
   std::string chunk_name_for(const std::filesystem::path& path) const;
+  /// Lua cuts a chunk's name in messages to LUA_IDSIZE - 1 (59) characters: the end of a
+  /// '='-name, the start of an '@'-name ("..." and the rest). A task under a long folder
+  /// would lose its file name. This gives back the whole name of a chunk loaded here
+  /// whose cut form `shown` is, or `shown` itself.
+  std::string full_chunk_name(const std::string& shown) const;
 
   SandboxOptions options_;
   lua_State* L_ = nullptr;
@@ -185,6 +191,7 @@ class Sandbox {
   std::string last_file_;
   int last_line_ = 0;
   std::uint64_t private_rng_state_ = 0;
+  std::vector<std::string> chunk_names_;  // every chunk loaded, as errors should name it
 };
 
 }  // namespace pourlab::script

@@ -33,6 +33,8 @@ struct Sandbox::Hooks {
   static std::uint64_t random_bits(Sandbox& box);
   /// False when the engine gave no seed hook.
   static bool random_seed(Sandbox& box, std::uint64_t seed);
+  /// Remembers a chunk's whole name (see full_chunk_name).
+  static void loaded(Sandbox& box, std::string name) { box.chunk_names_.push_back(std::move(name)); }
 };
 
 struct Location {

@@ -90,6 +90,7 @@ int sandbox_require(lua_State* L) {
   lua_pushlightuserdata(L, const_cast<char*>(kLoading));
   lua_setfield(L, modules, rel.c_str());
   const std::string chunk = "@" + shown;
+  Sandbox::Hooks::loaded(box, shown);
   if (luaL_loadbufferx(L, source.data(), source.size(), chunk.c_str(), "t") != LUA_OK) {
     lua_pushnil(L);
     lua_setfield(L, modules, rel.c_str());

@@ -110,6 +110,8 @@ class GlDisplay final : public Display {
     return c;
   }
 
+  void begin_scene() override { camera_.reset(); }
+
   double last_drawing_ms() const override { return drawing_ms_; }
 
   std::unique_ptr<task::PoseInput> make_input(std::string_view name) override {
@@ -119,6 +121,12 @@ class GlDisplay final : public Display {
     if (!window_) {
       throw InputError("--input " + std::string(name) + ": needs a window (a display, or "
                        "--display window); offscreen there is no mouse or gamepad");
+    }
+    {
+      std::lock_guard lock(hand_->mutex);
+      hand_->offset.setZero();
+      hand_->theta = hand_->phi = 0;
+      hand_->level_requested = false;
     }
     if (name == "mouse") return make_mouse_input(hand_);
     return make_gamepad_input(hand_, HandGains{});

@@ -113,8 +113,10 @@ double mark_height(const geometry::Shape& shape, double volume) {
 void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, render::Scene& s) {
   if (!o.title.empty()) s.hud_left.push_back(o.title);
   for (auto& l : wrap(o.instruction, 64)) s.hud_left.push_back(std::move(l));
-  if (o.time_limit > 0) s.hud_left.push_back(format("time %.1f / %.0f s", o.time, o.time_limit));
-  else s.hud_left.push_back(format("time %.1f s", o.time));
+  if (o.show_time) {
+    s.hud_left.push_back(o.time_limit > 0 ? format("time %.1f / %.0f s", o.time, o.time_limit)
+                                          : format("time %.1f s", o.time));
+  }
   for (const auto& l : o.lines) s.hud_left.push_back(l);
   const std::size_t first = o.messages.size() > 4 ? o.messages.size() - 4 : 0;
   for (std::size_t i = first; i < o.messages.size(); ++i) s.hud_left.push_back("> " + o.messages[i]);

@@ -12,7 +12,7 @@
 //     if (display->wants_frame()) {                    // cheap: false when headless
 //       view::Overlay hud = ...;                       // title, time, marks, frame times
 //       auto c = display->present(world, hud);         // draws, writes frames, polls events
-//       if (c.quit) break; if (c.restart) ...; if (c.pause_toggled) ...;
+//       if (c.quit || c.back) break; if (c.restart) ...; if (c.pause_toggled) ...;
 //     }
 //   display->close(world, final_hud);                  // writes --snapshot, ends --video
 //
@@ -85,6 +85,7 @@ struct Overlay {
   std::string instruction;  // the brief / current instruction
   double time = 0;          // simulation time (s)
   double time_limit = 0;    // 0 = no limit
+  bool show_time = true;    // false on screens where no time runs (the menu, an error)
   std::vector<std::string> messages;  // messages from the task to the trainee (newest last)
   std::vector<std::string> lines;     // extra HUD lines (volumes, hints)
   std::vector<Mark> marks;
@@ -97,9 +98,13 @@ struct Overlay {
 
 /// What the user did in the window since the last present().
 struct Controls {
-  bool quit = false;           // esc or the window closed
-  bool restart = false;        // r
-  bool pause_toggled = false;  // space
+  bool quit = false;           // the window closed: leave the game
+  bool back = false;           // esc (gamepad B): leave this screen (the menu: the game)
+  bool restart = false;        // r (gamepad back): play the exercise again from the start
+  bool pause_toggled = false;  // space (gamepad start)
+  bool up = false, down = false;  // arrow keys up and down (d-pad): the menu's choice
+  bool select = false;         // Enter (gamepad A): choose, go on
+  bool calibrate = false;      // c: the in-game tracker calibration
 };
 
 class Display {
@@ -122,13 +127,18 @@ class Display {
   /// frame, and in a window polls events. Never steps or changes the world.
   virtual Controls present(const liquid::World& world, const Overlay& overlay) = 0;
 
+  /// The next present() shows another world (a new session, the menu's backdrop): frame
+  /// the camera and the floor on it again instead of keeping the first world's.
+  virtual void begin_scene() = 0;
+
   /// The wall-clock time of the last draw (ms), for the HUD's frame-time split.
   virtual double last_drawing_ms() const = 0;
 
   /// The `mouse` and `gamepad` inputs, fed by the window's events ("mouse": move in the
   /// horizontal plane, wheel for height, right-drag or arrow keys to tilt; "gamepad": left
   /// stick moves, right stick tilts, triggers for height). Throws InputError when the name is
-  /// unknown or the display has no window to take events from.
+  /// unknown or the display has no window to take events from. Each call starts from a
+  /// still hand: what the keys did before (in a menu) does not carry into the new input.
   virtual std::unique_ptr<task::PoseInput> make_input(std::string_view name) = 0;
 
   /// Draws the final frame for --snapshot (if asked for), writes it, and ends the video.

@@ -18,13 +18,18 @@ void handle_event(const SDL_Event& e, HandState& hand, const HandGains& g, Contr
       break;
     case SDL_KEYDOWN:
       switch (e.key.keysym.sym) {
-        case SDLK_ESCAPE: c.quit = true; break;
+        case SDLK_ESCAPE: if (!e.key.repeat) c.back = true; break;
         case SDLK_r: if (!e.key.repeat) c.restart = true; break;
+        case SDLK_c: if (!e.key.repeat) c.calibrate = true; break;
+        case SDLK_RETURN:
+        case SDLK_KP_ENTER: if (!e.key.repeat) c.select = true; break;
         case SDLK_SPACE: if (!e.key.repeat) c.pause_toggled = !c.pause_toggled; break;
         case SDLK_LEFT: hand.theta += g.rad_per_key; break;
         case SDLK_RIGHT: hand.theta -= g.rad_per_key; break;
-        case SDLK_UP: hand.phi -= g.rad_per_key; break;
-        case SDLK_DOWN: hand.phi += g.rad_per_key; break;
+        // Up and down tilt the held vessel in play and move the choice in a menu; whoever
+        // reads the controls takes the meaning of its screen.
+        case SDLK_UP: hand.phi -= g.rad_per_key; c.up = true; break;
+        case SDLK_DOWN: hand.phi += g.rad_per_key; c.down = true; break;
         case SDLK_PAGEUP: hand.offset.y() += g.cm_per_wheel_notch; break;
         case SDLK_PAGEDOWN: hand.offset.y() -= g.cm_per_wheel_notch; break;
         case SDLK_l: hand.level_requested = true; break;
@@ -47,9 +52,15 @@ void handle_event(const SDL_Event& e, HandState& hand, const HandGains& g, Contr
       hand.offset.y() += g.cm_per_wheel_notch * e.wheel.y;
       break;
     case SDL_CONTROLLERBUTTONDOWN:
-      if (e.cbutton.button == SDL_CONTROLLER_BUTTON_A) hand.level_requested = true;
+      if (e.cbutton.button == SDL_CONTROLLER_BUTTON_A) {
+        hand.level_requested = true;
+        c.select = true;
+      }
+      if (e.cbutton.button == SDL_CONTROLLER_BUTTON_B) c.back = true;
       if (e.cbutton.button == SDL_CONTROLLER_BUTTON_START) c.pause_toggled = !c.pause_toggled;
       if (e.cbutton.button == SDL_CONTROLLER_BUTTON_BACK) c.restart = true;
+      if (e.cbutton.button == SDL_CONTROLLER_BUTTON_DPAD_UP) c.up = true;
+      if (e.cbutton.button == SDL_CONTROLLER_BUTTON_DPAD_DOWN) c.down = true;
       break;
     default:
       break;

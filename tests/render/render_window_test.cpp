@@ -92,8 +92,18 @@ TEST(WindowPath, DisplayTakesScriptedInputAndCloses) {
   EXPECT_FALSE(g.valid);
   EXPECT_NE(g.message.find("gamepad"), std::string::npos);
 
+  // The menu's keys: up, down, Enter, c; esc leaves the screen (back), it does not close
+  // the window.
+  push_key(SDLK_UP);
+  push_key(SDLK_RETURN);
+  push_key(SDLK_c);
+  c = display->present(world, hud);
+  EXPECT_TRUE(c.up && c.select && c.calibrate);
+  EXPECT_FALSE(c.down || c.back || c.quit);
   push_key(SDLK_ESCAPE);
-  EXPECT_TRUE(display->present(world, hud).quit);
+  c = display->present(world, hud);
+  EXPECT_TRUE(c.back);
+  EXPECT_FALSE(c.quit);
   display->close(world, hud);
 }
 

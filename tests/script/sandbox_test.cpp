@@ -193,6 +193,29 @@ TEST(Sandbox, EachCallGetsAFreshBudget) {
   EXPECT_EQ(lua_gettop(L), 0) << "the function and arguments are popped on error";
 }
 
+// Lua cuts names in its messages to 59 characters; a task deep in a folder must still be
+// named whole, at load time (syntax) and at run time (an error in a callback).
+TEST(Sandbox, LongChunkNamesAreNamedWhole) {
+  const std::string name = "/home/instructor/shared/exercises/2026/autumn/week-07/pouring/broken_task.lua";
+  ASSERT_GT(name.size(), 59u);
+  Sandbox box(test_options());
+  auto syntax = error_of(box, "local x = = 1", name);
+  ASSERT_TRUE(syntax.has_value());
+  EXPECT_EQ(syntax->file(), name);
+  EXPECT_EQ(syntax->line(), 1);
+  Sandbox box2(test_options());
+  box2.run_string("function f()\n  local t = nil\n  return t.x\nend", name, 0);
+  lua_getglobal(box2.state(), "f");
+  try {
+    box2.call(0, 0, "f()");
+    FAIL();
+  } catch (const ScriptError& e) {
+    EXPECT_EQ(e.file(), name);
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(std::string(e.what()).find(name + ":3:"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Sandbox, ChunkNamesAreRelativeToTheScriptsFolder) {
   Sandbox box(test_options());
   try {

@@ -23,10 +23,11 @@ inline SandboxOptions test_options() {
   return o;
 }
 
-/// Runs `code` as a chunk named "test"; returns the error it raised, if any.
-inline std::optional<ScriptError> error_of(Sandbox& box, const std::string& code) {
+/// Runs `code` as a chunk named `name`; returns the error it raised, if any.
+inline std::optional<ScriptError> error_of(Sandbox& box, const std::string& code,
+                                           const std::string& name = "test") {
   try {
-    box.run_string(code, "test", 0);
+    box.run_string(code, name, 0);
   } catch (const ScriptError& e) {
     return e;
   }

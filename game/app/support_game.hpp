@@ -1,0 +1,53 @@
+#pragma once
+// The game in a window: a menu of exercises, a session that can be paused (space),
+// restarted (r) and left (esc), its result on screen until the trainee goes on, and a
+// script's error on screen -- after which the game goes back to the menu rather than end
+// (issue 4: "the game shows it on screen and goes on"). Headless runs and `--frames` runs
+// keep the plain loop of support_play.hpp: nobody is there to press a key.
+//
+//   menu --Enter--> play --time limit / scene:finish--> result --Enter--> menu
+//    |  esc: leave   |  r: play again from the start      |  r: play again, esc: leave
+//    |               |  esc: stop, score, back to menu    |
+//    |               +--a script's error--> error --Enter / esc--> menu
+//
+// Without a menu (`pourlab play TASK` in a window) the same screens run, and leaving the
+// result or the error leaves the game. Closing the window leaves from any screen.
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "app/support_play.hpp"
+
+namespace pourlab::app {
+
+struct GameOptions {
+  std::vector<std::filesystem::path> tasks;  // the menu's exercises, in order
+  bool menu = true;           // false: there is no menu to go back to (see above)
+  int first = -1;             // index into tasks to play at once; -1 = start in the menu
+  std::string input = "mouse";  // as --input, made anew for every session
+  std::uint64_t seed = 1;
+  std::filesystem::path scripts_dir;  // empty = the task's default (SessionOptions)
+  /// The menu, result and error screens step nothing: one frame per this is plenty.
+  std::chrono::milliseconds screen_frame{16};
+  /// Called with every session made, after its input is set (the recorder hooks here).
+  std::function<void(task::Session&)> on_start;
+  /// Called once per session that ended (finished, or left with esc) with its outcome; not
+  /// for one abandoned by a restart or a script error.
+  std::function<void(task::Session&, const PlayOutcome&)> on_end;
+  /// One line per thing that happened ("menu", "play scripts/tasks/catch.lua", "result
+  /// 100 passed", "error scripts/x.lua:3: ...", "quit"): for the terminal and for tests.
+  std::ostream* log = nullptr;
+};
+
+/// Runs the game until the trainee leaves it. Returns the outcome of the last session that
+/// ended (nullopt when none did). Throws nothing for a bad task: its error is a screen.
+std::optional<PlayOutcome> run_game(const GameOptions& options, view::Display& display);
+
+/// The exercises of a folder: its *.lua files, sorted by name.
+std::vector<std::filesystem::path> tasks_in(const std::filesystem::path& folder);
+
+}  // namespace pourlab::app

@@ -1,0 +1,270 @@
+// The game's screens (support_game.hpp) driven by a scripted display: the menu, a script's
+// error on screen and back to the menu, restart, esc, the result screen, closing the window.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/support_game.hpp"
+#include "liquid/liquid.hpp"
+
+namespace pourlab::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Holds the vessel where it is: the "mouse" of a display nobody touches.
+class StillInput final : public task::PoseInput {
+ public:
+  std::string name() const override { return "mouse"; }
+  task::InputSample sample(double, const geometry::Pose& current) override { return {current, true, {}}; }
+};
+
+// One step of the script: when a presented overlay satisfies `when`, answer `press`.
+struct Step {
+  std::function<bool(const view::Overlay&)> when;
+  view::Controls press;
+};
+
+bool titled(const view::Overlay& o, const std::string& text) { return o.title.find(text) != std::string::npos; }
+bool banner(const view::Overlay& o) { return !o.score.empty(); }
+// The screen's lines joined again (a long path is broken over lines on screen).
+bool any_line(const view::Overlay& o, const std::string& text) {
+  std::string all;
+  for (const auto& l : o.lines) all += l;
+  return all.find(text) != std::string::npos;
+}
+
+view::Controls key(bool view::Controls::*which) {
+  view::Controls c;
+  c.*which = true;
+  return c;
+}
+
+// Answers each present() from the script; when the script is done (or after far too many
+// frames) it closes the window, so a broken game cannot hang the test.
+class ScriptedDisplay final : public view::Display {
+ public:
+  explicit ScriptedDisplay(std::vector<Step> steps) : steps_(std::move(steps)) {}
+  std::string describe() const override { return "window"; }
+  bool wants_frame() const override { return true; }
+  view::Controls present(const liquid::World&, const view::Overlay& o) override {
+    seen.push_back(o);
+    if (++frames > 200000 || next_ >= steps_.size()) return key(&view::Controls::quit);
+    if (steps_[next_].when(o)) return steps_[next_++].press;
+    return {};
+  }
+  void begin_scene() override { ++scenes; }
+  double last_drawing_ms() const override { return 0; }
+  std::unique_ptr<task::PoseInput> make_input(std::string_view) override { return std::make_unique<StillInput>(); }
+  void close(const liquid::World&, const view::Overlay&) override {}
+
+  std::vector<view::Overlay> seen;
+  long frames = 0;
+  int scenes = 0;
+  bool script_done() const { return next_ == steps_.size(); }
+
+ private:
+  std::vector<Step> steps_;
+  std::size_t next_ = 0;
+};
+
+// A folder of tasks: a short good one (0.2 s), one that does not load (error on line 3), and
+// one that fails in update after 0.1 s (line 5).
+struct TaskFolder {
+  fs::path dir;
+  TaskFolder() {
+    dir = fs::temp_directory_path() / ("pourlab_game_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                      "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir);
+    write("a_good.lua", R"(local task = { title = "Good task", brief = "Hold the cup.", time_limit = 0.2 }
+function task.setup(scene)
+  scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = { 0, 0, 0 }, held = true }
+end
+function task.score(scene) return { score = 80, passed = true, breakdown = {} } end
+return task
+)");
+    write("b_broken.lua", "local task = { title = 'Broken' }\n\nlocal x = nil + 1\nreturn task\n");
+    write("c_fails_later.lua", R"(local task = { title = "Fails later", brief = "b", time_limit = 5 }
+function task.setup(scene) scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = { 0, 0, 0 }, held = true } end
+function task.update(scene, dt)
+  if scene:time() > 0.1 then
+    error("the update gave up")
+  end
+end
+function task.score(scene) return { score = 0, passed = false, breakdown = {} } end
+return task
+)");
+  }
+  ~TaskFolder() { fs::remove_all(dir); }
+  void write(const std::string& name, const std::string& text) { std::ofstream(dir / name) << text; }
+  GameOptions options(std::ostringstream& log) const {
+    GameOptions g;
+    g.tasks = tasks_in(dir);
+    g.scripts_dir = fs::path(POURLAB_SOURCE_ROOT) / "scripts";
+    g.log = &log;
+    g.screen_frame = std::chrono::milliseconds(0);
+    return g;
+  }
+};
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l.substr(0, l.find(' ')));
+  return out;
+}
+
+TEST(Game, TheMenuListsTheTasksInOrderWithTheBrokenOneMarked) {
+  TaskFolder f;
+  std::ostringstream log;
+  ScriptedDisplay d({{[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::back)}});
+  run_game(f.options(log), d);
+  ASSERT_FALSE(d.seen.empty());
+  const auto& menu = d.seen.front();
+  ASSERT_EQ(menu.lines.size(), 3u);
+  EXPECT_EQ(menu.lines[0], "-> Good task");
+  EXPECT_NE(menu.lines[1].find("b_broken.lua (does not load"), std::string::npos);
+  EXPECT_EQ(menu.lines[2], "    Fails later");
+  EXPECT_EQ(menu.instruction, "Hold the cup.");
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "quit"}));
+}
+
+TEST(Game, ABrokenTaskShowsItsErrorOnScreenAndTheGameGoesBackToTheMenu) {
+  TaskFolder f;
+  std::ostringstream log;
+  ScriptedDisplay d({
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::down)},
+      {[](const view::Overlay& o) { return o.lines.size() > 1 && o.lines[1].rfind("-> ", 0) == 0; }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return titled(o, "error"); }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::back)},
+  });
+  run_game(f.options(log), d);
+  EXPECT_TRUE(d.script_done());
+  bool shown = false;
+  for (const auto& o : d.seen)
+    if (titled(o, "error") && any_line(o, "b_broken.lua:3:") && any_line(o, "arithmetic")) shown = true;
+  EXPECT_TRUE(shown) << "the error screen must name the file, the line and the problem";
+
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "error", "menu", "quit"}));
+}
+
+TEST(Game, AKeyThatMovesTheChoiceAndEnterInOneFrameSelectTheNewChoice) {
+  TaskFolder f;
+  std::ostringstream log;
+  view::Controls down_and_enter;
+  down_and_enter.down = down_and_enter.select = true;
+  ScriptedDisplay d({
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, down_and_enter},
+      {[](const view::Overlay& o) { return titled(o, "error"); }, key(&view::Controls::quit)},
+  });
+  run_game(f.options(log), d);
+  EXPECT_TRUE(d.script_done());
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "error", "quit"}));
+}
+
+TEST(Game, AnErrorDuringPlayIsAScreenThenTheMenu) {
+  TaskFolder f;
+  std::ostringstream log;
+  ScriptedDisplay d({
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::up)},
+      {[](const view::Overlay& o) { return o.lines.size() > 2 && o.lines[2].rfind("-> ", 0) == 0; }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return titled(o, "error") && any_line(o, "c_fails_later.lua:5:"); }, key(&view::Controls::back)},
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::back)},
+  });
+  run_game(f.options(log), d);
+  EXPECT_TRUE(d.script_done());
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "error", "menu", "quit"}));
+}
+
+TEST(Game, PlayToTheEndShowsTheResultThenRestartPlaysAgain) {
+  TaskFolder f;
+  std::ostringstream log;
+  int started = 0, ended = 0;
+  auto g = f.options(log);
+  g.on_start = [&](task::Session&) { ++started; };
+  g.on_end = [&](task::Session& s, const PlayOutcome& out) {
+    ++ended;
+    EXPECT_EQ(s.finish_reason(), "time");
+    EXPECT_FALSE(out.quit);
+    EXPECT_DOUBLE_EQ(out.score.score, 80);
+  };
+  ScriptedDisplay d({
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::select)},
+      {banner, key(&view::Controls::restart)},  // the result screen: play again
+      {banner, key(&view::Controls::select)},   // the second result: back to the menu
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::back)},
+  });
+  const auto last = run_game(g, d);
+  EXPECT_TRUE(d.script_done());
+  EXPECT_EQ(started, 2);
+  EXPECT_EQ(ended, 2);
+  ASSERT_TRUE(last.has_value());
+  EXPECT_TRUE(last->score.passed);
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "result", "play", "result", "menu", "quit"}));
+  for (const auto& o : d.seen)
+    if (banner(o)) EXPECT_EQ(o.score, "80 / 100 passed");
+}
+
+TEST(Game, RestartDuringPlayAbandonsTheAttemptAndEscStopsIt) {
+  TaskFolder f;
+  f.write("a_good.lua", R"(local task = { title = "Long task", brief = "b", time_limit = 60 }
+function task.setup(scene) scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = { 0, 0, 0 }, held = true } end
+function task.score(scene) return { score = 10, passed = false, breakdown = {} } end
+return task
+)");
+  std::ostringstream log;
+  int ended = 0;
+  auto g = f.options(log);
+  g.on_end = [&](task::Session& s, const PlayOutcome& out) {
+    ++ended;
+    EXPECT_EQ(s.finish_reason(), "quit");
+    EXPECT_TRUE(out.quit);
+  };
+  ScriptedDisplay d({
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return titled(o, "Long task"); }, key(&view::Controls::restart)},
+      {[](const view::Overlay& o) { return titled(o, "Long task"); }, key(&view::Controls::back)},
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::quit)},
+  });
+  run_game(g, d);
+  EXPECT_TRUE(d.script_done());
+  EXPECT_EQ(ended, 1);  // the restarted attempt is not a result
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "restart", "play", "result", "menu", "quit"}));
+}
+
+TEST(Game, WithoutAMenuTheResultLeavesTheGame) {
+  TaskFolder f;
+  std::ostringstream log;
+  GameOptions g;
+  g.tasks = {f.dir / "a_good.lua"};
+  g.menu = false;
+  g.first = 0;
+  g.scripts_dir = fs::path(POURLAB_SOURCE_ROOT) / "scripts";
+  g.log = &log;
+  g.screen_frame = std::chrono::milliseconds(0);
+  ScriptedDisplay d({{banner, key(&view::Controls::select)}});
+  const auto last = run_game(g, d);
+  EXPECT_TRUE(d.script_done());
+  ASSERT_TRUE(last.has_value());
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"play", "result", "quit"}));
+}
+
+TEST(Game, ClosingTheWindowLeavesFromPlay) {
+  TaskFolder f;
+  std::ostringstream log;
+  ScriptedDisplay d({
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return titled(o, "Good task"); }, key(&view::Controls::quit)},
+  });
+  run_game(f.options(log), d);
+  EXPECT_TRUE(d.script_done());
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "result", "quit"}));
+}
+
+}  // namespace
+}  // namespace pourlab::app
