@@ -12,6 +12,7 @@ add_library(pourlab_tracker STATIC
   tracker.cpp
   fake_isotrak.cpp
   calibration.cpp
+  pose_average.cpp
   calibration_file.cpp
   silence.cpp
 )

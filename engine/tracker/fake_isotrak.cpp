@@ -11,6 +11,7 @@
 #include <cmath>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -92,6 +93,7 @@ struct FakeIsotrak::Impl {
   bool dead = false;
   bool wrong_baud = false;
   LineNoise noise;
+  std::optional<DevicePose> held;  // hold(): still at this pose, whatever the motion
   steady_clock::time_point revive_at = steady_clock::time_point::max();
   steady_clock::time_point reinit_until{};
   std::string pending;  // a multi-byte command until its CR
@@ -159,7 +161,9 @@ struct FakeIsotrak::Impl {
   }
 
   DevicePose pose_of(long n) {
-    DevicePose p = motion.empty() ? built_in_motion(n, config.rate_hz) : motion[static_cast<std::size_t>(n) % motion.size()];
+    DevicePose p = held ? *held
+                   : motion.empty() ? built_in_motion(n, config.rate_hz)
+                                    : motion[static_cast<std::size_t>(n) % motion.size()];
     if (noise.jitter_cm > 0) {
       std::normal_distribution<double> d(0, noise.jitter_cm);
       for (int k = 0; k < 3; ++k) p.position_cm[k] += d(rng);
@@ -324,6 +328,11 @@ void FakeIsotrak::set_dead(bool dead) {
   std::lock_guard lock(impl_->mutex);
   impl_->dead = dead;
   impl_->revive_at = steady_clock::time_point::max();
+}
+
+void FakeIsotrak::hold(const DevicePose& pose) {
+  std::lock_guard lock(impl_->mutex);
+  impl_->held = pose;
 }
 
 void FakeIsotrak::set_wrong_baud(bool wrong) {

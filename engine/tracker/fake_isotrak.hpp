@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "tracker/tracker.hpp"
@@ -74,6 +75,9 @@ class FakeIsotrak {
   void set_dead(bool dead);  // the line dies (no bytes either way) / comes back
   void set_wrong_baud(bool wrong);
   void set_noise(const LineNoise& noise);
+  /// The receiver holds still at `pose` from the next record on (instead of its motion), as
+  /// a trainee holding the cup on a mark does; the in-game calibration's tests use it.
+  void hold(const DevicePose& pose);
   FakeIsotrakStats stats() const;
 
   /// Record n of the built-in motion at `rate_hz`: the receiver circling 25 cm in front

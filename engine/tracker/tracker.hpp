@@ -264,6 +264,23 @@ struct CalibrationMarks {
   Eigen::Vector3d scene_a{-10, 12, 0};  // where the marks are in the scene (cm)
   Eigen::Vector3d scene_b{10, 12, 0};
 };
+/// The mean pose of the records of a still cup, for the calibration's steps: positions by
+/// the mean, attitudes by the normalised sum of sign-aligned quaternions (q and -q are one
+/// attitude; exact enough for the small spread of a hand holding a cup still).
+class PoseAverage {
+ public:
+  void add(const Record& r);
+  long count() const { return count_; }
+  Eigen::Vector3d position() const;      // cm, tracker frame; zero when count() == 0
+  Eigen::Quaterniond attitude() const;   // identity when count() == 0
+
+ private:
+  long count_ = 0;
+  Eigen::Vector3d position_sum_ = Eigen::Vector3d::Zero();
+  Eigen::Vector4d attitude_sum_ = Eigen::Vector4d::Zero();
+  Eigen::Vector4d first_ = Eigen::Vector4d::Zero();
+};
+
 /// Builds a calibration from the marks: the yaw turns the marks' direction onto the scene
 /// marks' (in the horizontal plane), the gain matches their distance (unless `fixed_gain`
 /// > 0), mark a maps onto scene a. Throws InputError when the marks are too close (< 2 cm)

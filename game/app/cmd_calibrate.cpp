@@ -38,14 +38,8 @@ constexpr const char* kHelp =
     "it goes to $XDG_CONFIG_HOME/pourlab/calibration.json (~/.config/...), which\n"
     "`pourlab play --input tracker:PORT` loads; without it the shipped default is used.";
 
-struct Measured {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();
-};
-
-/// Averages the records of `seconds`: positions by the mean, attitudes by the normalised
-/// sum of sign-aligned quaternions (exact enough for the small spread of a held cup).
-Measured measure(tracker::Tracker& device, double seconds) {
+/// Averages the records of `seconds` (tracker::PoseAverage).
+tracker::PoseAverage measure(tracker::Tracker& device, double seconds) {
   std::vector<tracker::Sample> all;
   device.take_all(all);
   all.clear();
@@ -53,17 +47,8 @@ Measured measure(tracker::Tracker& device, double seconds) {
   device.take_all(all);
   if (all.empty())
     throw std::runtime_error("no record came while measuring (" + device.status().message + ")");
-  Measured m;
-  Eigen::Vector4d sum = Eigen::Vector4d::Zero();
-  const Eigen::Vector4d first = all.front().record.attitude().coeffs();
-  for (const auto& s : all) {
-    m.position += s.record.position_cm();
-    Eigen::Vector4d q = s.record.attitude().coeffs();
-    if (q.dot(first) < 0) q = -q;
-    sum += q;
-  }
-  m.position /= static_cast<double>(all.size());
-  m.attitude.coeffs() = sum.normalized();
+  tracker::PoseAverage m;
+  for (const auto& s : all) m.add(s.record);
   return m;
 }
 
@@ -107,11 +92,11 @@ int run_calibrate(const CalibrateArgs& a) {
   }
   try {
     if (!wait_enter("1/3: hold the cup level (upright) and still")) throw InputError("calibrate: input ended at step 1");
-    marks.level = measure(device, a.measure).attitude;
+    marks.level = measure(device, a.measure).attitude();
     if (!wait_enter("2/3: put the cup on mark A (left)")) throw InputError("calibrate: input ended at step 2");
-    marks.mark_a = measure(device, a.measure).position;
+    marks.mark_a = measure(device, a.measure).position();
     if (!wait_enter("3/3: put the cup on mark B (right)")) throw InputError("calibrate: input ended at step 3");
-    marks.mark_b = measure(device, a.measure).position;
+    marks.mark_b = measure(device, a.measure).position();
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const InputError*>(&e)) throw;
     std::fprintf(stderr, "pourlab calibrate: %s\n", e.what());

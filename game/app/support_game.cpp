@@ -11,7 +11,10 @@
 #include "core/errors.hpp"
 #include "liquid/liquid.hpp"
 #include "script/script_error.hpp"
+#include "task/calibration_step.hpp"
+#include "task/input_tracker.hpp"
 #include "task/session_result.hpp"
+#include "tracker/tracker.hpp"
 
 namespace pourlab::app {
 namespace {
@@ -144,7 +147,9 @@ class Game {
     std::unique_ptr<task::Session> session;
     try {
       session = std::make_unique<task::Session>(session_options(file));
-      session->set_input(make_input(o_.input, *session, &display_));
+      auto input = make_input(o_.input, *session, &display_);
+      tracker_ = dynamic_cast<task::TrackerInput*>(input.get());
+      session->set_input(std::move(input));
       if (o_.on_start) o_.on_start(*session);
       display_.begin_scene();
       return run_to_end(*session);
@@ -165,7 +170,8 @@ class Game {
     bool paused = false;
     while (!s.finished()) {
       auto hud = pace.frame(s, display_, paused);
-      hud.messages.push_back("space: pause   r: start again   esc: stop");
+      hud.messages.push_back(tracker_ ? "space: pause   r: start again   c: calibrate the tracker   esc: stop"
+                                      : "space: pause   r: start again   esc: stop");
       const auto c = display_.present(s.world(), hud);
       ++out.frames;
       if (c.quit) left_ = true;
@@ -179,6 +185,12 @@ class Game {
         return true;
       }
       if (c.pause_toggled) paused = !paused;
+      if (c.calibrate) calibrate_screen(s);
+      if (left_) {
+        out.quit = true;
+        s.end("quit");
+        break;
+      }
     }
     out.score = s.score();
     last_ = out;
@@ -204,6 +216,47 @@ class Game {
       if (c.quit || c.select || c.back) {
         if (c.back && !o_.menu) left_ = true;
         return false;
+      }
+      std::this_thread::sleep_for(o_.screen_frame);
+    }
+  }
+
+  // The in-game calibration of the tracker (task::CalibrationStep) over the paused session:
+  // Enter measures each step, esc cancels; the result is saved and used at once.
+  void calibrate_screen(task::Session& s) {
+    if (tracker_ == nullptr) {
+      say("calibrate: only the tracker input (--input tracker:PORT) is calibrated");
+      return;
+    }
+    say("calibrate");
+    task::CalibrationStep::Options opts;
+    opts.axes = tracker_->calibration().axes;
+    task::CalibrationStep step(tracker_->device(), opts);
+    while (true) {
+      step.update();
+      view::Overlay hud = overlay_for(s);
+      hud.title = "Calibrating the tracker";
+      hud.instruction = step.prompt();
+      hud.show_time = false;
+      hud.lines = {step.readout()};
+      hud.messages = {"Enter: measure this step   esc: cancel"};
+      const auto c = display_.present(s.world(), hud);
+      if (c.quit) left_ = true;
+      if (c.quit || c.back) {
+        say("calibration cancelled");
+        return;
+      }
+      if (c.select) step.confirm();
+      if (step.phase() == task::CalibrationStep::Phase::done) {
+        const std::string path = o_.calibration_path.empty() ? tracker::user_calibration_path() : o_.calibration_path;
+        try {
+          tracker::save_calibration(step.result(), path);
+          say("calibrated " + path + ": " + step.prompt());
+        } catch (const InputError& e) {  // the file could not be written: still use it now
+          say(std::string("calibrated, not saved: ") + e.what());
+        }
+        tracker_->set_calibration(step.result());
+        return;
       }
       std::this_thread::sleep_for(o_.screen_frame);
     }
@@ -236,6 +289,7 @@ class Game {
   int chosen_ = 0;
   bool left_ = false;
   std::optional<PlayOutcome> last_;
+  task::TrackerInput* tracker_ = nullptr;  // the session's input when it is the tracker
   liquid::World blank_;
 };
 

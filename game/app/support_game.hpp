@@ -8,6 +8,7 @@
 //   menu --Enter--> play --time limit / scene:finish--> result --Enter--> menu
 //    |  esc: leave   |  r: play again from the start      |  r: play again, esc: leave
 //    |               |  esc: stop, score, back to menu    |
+//    |               |  c (tracker input): calibrate      |
 //    |               +--a script's error--> error --Enter / esc--> menu
 //
 // Without a menu (`pourlab play TASK` in a window) the same screens run, and leaving the
@@ -33,6 +34,9 @@ struct GameOptions {
   std::filesystem::path scripts_dir;  // empty = the task's default (SessionOptions)
   /// The menu, result and error screens step nothing: one frame per this is plenty.
   std::chrono::milliseconds screen_frame{16};
+  /// Where the in-game tracker calibration (c, with a tracker:PORT input) is saved; empty =
+  /// the user's file (tracker::user_calibration_path), which the tracker input loads.
+  std::string calibration_path;
   /// Called with every session made, after its input is set (the recorder hooks here).
   std::function<void(task::Session&)> on_start;
   /// Called once per session that ended (finished, or left with esc) with its outcome; not

@@ -12,6 +12,11 @@ TrackerInput::TrackerInput(tracker::TrackerConfig config, tracker::Calibration c
   tracker::validate(calibration_);
 }
 
+void TrackerInput::set_calibration(tracker::Calibration calibration) {
+  tracker::validate(calibration);
+  calibration_ = std::move(calibration);
+}
+
 std::string TrackerInput::name() const { return "tracker:" + tracker_->config().port; }
 
 InputSample TrackerInput::sample(double, const geometry::Pose& current) {

@@ -18,6 +18,9 @@ class TrackerInput : public PoseInput {
   std::string name() const override;
   InputSample sample(double t, const geometry::Pose& current) override;
   const tracker::Tracker& device() const { return *tracker_; }
+  const tracker::Calibration& calibration() const { return calibration_; }
+  /// A new calibration (the in-game step's), used from the next sample on.
+  void set_calibration(tracker::Calibration calibration);
 
  private:
   std::unique_ptr<tracker::Tracker> tracker_;

@@ -5,12 +5,18 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <sstream>
+#include <thread>
 #include <string>
 #include <vector>
 
 #include "app/support_game.hpp"
+#include "task/calibration_step.hpp"
 #include "liquid/liquid.hpp"
+#include "tracker/fake_isotrak.hpp"
+#include "tracker/tracker.hpp"
 
 namespace pourlab::app {
 namespace {
@@ -52,8 +58,9 @@ class ScriptedDisplay final : public view::Display {
   explicit ScriptedDisplay(std::vector<Step> steps) : steps_(std::move(steps)) {}
   std::string describe() const override { return "window"; }
   bool wants_frame() const override { return true; }
-  view::Controls present(const liquid::World&, const view::Overlay& o) override {
+  view::Controls present(const liquid::World& w, const view::Overlay& o) override {
     seen.push_back(o);
+    if (on_present) on_present(w);
     if (++frames > 200000 || next_ >= steps_.size()) return key(&view::Controls::quit);
     if (steps_[next_].when(o)) return steps_[next_++].press;
     return {};
@@ -64,6 +71,7 @@ class ScriptedDisplay final : public view::Display {
   void close(const liquid::World&, const view::Overlay&) override {}
 
   std::vector<view::Overlay> seen;
+  std::function<void(const liquid::World&)> on_present;
   long frames = 0;
   int scenes = 0;
   bool script_done() const { return next_ == steps_.size(); }
@@ -268,3 +276,118 @@ TEST(Game, ClosingTheWindowLeavesFromPlay) {
 
 }  // namespace
 }  // namespace pourlab::app
+
+namespace pourlab::app {
+namespace {
+
+// The in-game calibration against the device simulator on a pseudo terminal: c during play,
+// the cup held level, then on mark A, then on mark B, each confirmed with Enter; the file is
+// saved and the input uses it at once (the held vessel at mark B's scene position).
+TEST(Game, TheTrackerIsCalibratedInGame) {
+  TaskFolder f;
+  f.write("a_good.lua", R"(local task = { title = "Held", brief = "b", time_limit = 120 }
+function task.setup(scene) scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = { 0, 12, 0 }, held = true } end
+function task.score(scene) return { score = 10, passed = false, breakdown = {} } end
+return task
+)");
+  tracker::FakeIsotrakConfig dc;
+  dc.rate_hz = 120;
+  tracker::FakeIsotrak device(dc);
+  // Level: the receiver's attitude with the cup upright; marks 8 cm apart along the
+  // tracker's y (scene x), so the gain is the scene marks' 20 cm / 8 cm = 2.5.
+  const tracker::DevicePose level{{30, 0, -5}, {10, 0, 0}}, at_a{{30, -4, -5}, {10, 0, 0}},
+      at_b{{30, 4, -5}, {10, 0, 0}};
+  device.hold(level);
+  std::ostringstream log;
+  GameOptions g;
+  g.tasks = {f.dir / "a_good.lua"};
+  g.menu = false;
+  g.first = 0;
+  g.input = "tracker:" + device.path();
+  g.scripts_dir = fs::path(POURLAB_SOURCE_ROOT) / "scripts";
+  g.calibration_path = (f.dir / "calibration.json").string();
+  g.log = &log;
+  g.screen_frame = std::chrono::milliseconds(2);
+  // Each step: put the cup where it should be, let a few records pass, then Enter.
+  auto put = [&](const std::string& step, const tracker::DevicePose& pose) {
+    auto since = std::make_shared<std::optional<std::chrono::steady_clock::time_point>>();
+    return Step{[&device, step, pose, since](const view::Overlay& o) {
+                  if (o.instruction.rfind(step, 0) != 0 || o.instruction.find("measuring") != std::string::npos) return false;
+                  if (!*since) {
+                    device.hold(pose);
+                    *since = std::chrono::steady_clock::now();
+                  }
+                  return std::chrono::steady_clock::now() - **since > std::chrono::milliseconds(200);
+                },
+                key(&view::Controls::select)};
+  };
+  geometry::Pose held_at_end;
+  bool seen_playing_after = false;
+  ScriptedDisplay d({
+      {[](const view::Overlay& o) { return titled(o, "Held") && o.input_message.empty(); }, key(&view::Controls::calibrate)},
+      put("1/3", level),
+      put("2/3", at_a),
+      put("3/3", at_b),
+      {[&](const view::Overlay& o) {
+         if (!titled(o, "Held")) return false;
+         seen_playing_after = true;
+         return o.time > 0.5;  // the session runs again, with the new calibration
+       },
+       key(&view::Controls::back)},
+  });
+  d.on_present = [&](const liquid::World& w) { held_at_end = w.vessel(w.vessel_id(0)).pose; };
+  run_game(g, d);
+  ASSERT_TRUE(d.script_done()) << log.str();
+  EXPECT_TRUE(seen_playing_after);
+  EXPECT_NE(log.str().find("calibrated " + g.calibration_path), std::string::npos) << log.str();
+  const tracker::Calibration c = tracker::load_calibration(g.calibration_path);
+  EXPECT_NEAR(c.gain, 20.0 / 8.0, 1e-6);
+  EXPECT_NEAR(c.yaw, 0.0, 1e-6);
+  // Held at mark B: the vessel is at the scene's mark B, upright.
+  EXPECT_NEAR(held_at_end.position.x(), 10, 0.05);
+  EXPECT_NEAR(held_at_end.position.y(), 12, 0.05);
+  EXPECT_NEAR(held_at_end.position.z(), 0, 0.05);
+  EXPECT_NEAR(held_at_end.orientation.phi, 0, 1e-3);
+}
+
+}  // namespace
+}  // namespace pourlab::app
+
+namespace pourlab::task {
+namespace {
+
+// Marks at one spot cannot give a heading or a gain: the step fails with the reason, and
+// Enter starts it again from the first step.
+TEST(CalibrationStep, MarksAtOneSpotFailWithTheReasonAndEnterStartsAgain) {
+  tracker::FakeIsotrakConfig dc;
+  dc.rate_hz = 200;
+  tracker::FakeIsotrak device(dc);
+  device.hold({{30, 0, -5}, {0, 0, 0}});
+  tracker::TrackerConfig tc;
+  tc.port = device.path();
+  tracker::Tracker link(tc);
+  CalibrationStep step(link, {});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  auto run_until = [&](auto done) {
+    while (!done() && std::chrono::steady_clock::now() < deadline) {
+      step.update();
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return done();
+  };
+  ASSERT_TRUE(run_until([&] { return step.readout().rfind("receiver at 30.0, 0.0, -5.0", 0) == 0; })) << step.readout();
+  EXPECT_EQ(step.prompt().rfind("1/3: hold the cup level", 0), 0u);
+  for (auto next : {CalibrationStep::Phase::mark_a, CalibrationStep::Phase::mark_b, CalibrationStep::Phase::failed}) {
+    step.confirm();
+    EXPECT_TRUE(step.measuring());
+    ASSERT_TRUE(run_until([&] { return step.phase() == next; })) << step.prompt();
+  }
+  EXPECT_NE(step.error().find("0.00 cm apart"), std::string::npos) << step.error();
+  EXPECT_NE(step.prompt().find("press Enter to start again"), std::string::npos);
+  step.confirm();
+  EXPECT_EQ(step.phase(), CalibrationStep::Phase::level);
+  EXPECT_FALSE(step.measuring());
+}
+
+}  // namespace
+}  // namespace pourlab::task
