@@ -48,8 +48,9 @@ Matrix3d Calibration::vessel_rotation(const Eigen::Quaterniond& attitude) const 
 
 geometry::Pose Calibration::vessel_pose(const Record& r, const geometry::Orientation& previous) const {
   geometry::Pose pose;
-  pose.position = scene_position(r.position_cm());
-  pose.orientation = decompose(vessel_rotation(r.attitude()), previous);
+  const Matrix3d R = vessel_rotation(r.attitude());
+  pose.position = scene_position(r.position_cm()) + R * receiver_offset;
+  pose.orientation = decompose(R, previous);
   return pose;
 }
 
@@ -82,6 +83,8 @@ void validate_at(const Calibration& c, const std::string& where) {
   if (!(c.gain > 0) || !std::isfinite(c.gain)) throw InputError(at(where, "'gain' must be a positive number"));
   if (!finite(c.tracker_origin) || !finite(c.scene_origin))
     throw InputError(at(where, "origins must be finite numbers"));
+  if (!finite(c.receiver_offset) || c.receiver_offset.norm() > 1000)
+    throw InputError(at(where, "'receiver_offset_cm' must be finite numbers within 10 m"));
   if (!c.level.coeffs().allFinite() || std::abs(c.level.norm() - 1) > 1e-3)
     throw InputError(at(where, "'level_quaternion' must be a unit quaternion [w, x, y, z]"));
 }
@@ -106,7 +109,9 @@ Calibration calibrate(const CalibrationMarks& m, const Matrix3d& axes, double fi
   c.yaw = unwrap(heading(d_scene) - heading(d_axes), 0);
   c.gain = fixed_gain > 0 ? fixed_gain : d_scene.norm() / d_tracker.norm();
   c.tracker_origin = m.mark_a;
-  c.scene_origin = m.scene_a;
+  // Level on mark A the vessel (at scene_origin + offset) must stand at scene A.
+  c.receiver_offset = m.receiver_offset;
+  c.scene_origin = m.scene_a - m.receiver_offset;
   c.level = m.level.normalized();
   validate(c);
   return c;

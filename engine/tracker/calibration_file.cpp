@@ -26,6 +26,7 @@ std::string to_json(const Calibration& c) {
   j["gain"] = c.gain;
   j["tracker_origin_cm"] = {c.tracker_origin.x(), c.tracker_origin.y(), c.tracker_origin.z()};
   j["scene_origin_cm"] = {c.scene_origin.x(), c.scene_origin.y(), c.scene_origin.z()};
+  j["receiver_offset_cm"] = {c.receiver_offset.x(), c.receiver_offset.y(), c.receiver_offset.z()};
   j["level_quaternion"] = {c.level.w(), c.level.x(), c.level.y(), c.level.z()};
   return j.dump(2) + "\n";
 }
@@ -70,6 +71,10 @@ Calibration calibration_from_json(std::string_view text, const std::string& wher
   c.tracker_origin = {t[0], t[1], t[2]};
   c.scene_origin = {s[0], s[1], s[2]};
   c.level = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  if (j.contains("receiver_offset_cm")) {  // optional: files from before it mean zero
+    const auto o = vector("receiver_offset_cm", 3);
+    c.receiver_offset = {o[0], o[1], o[2]};
+  }
   try {
     validate(c);
   } catch (const InputError& e) {

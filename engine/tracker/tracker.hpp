@@ -237,6 +237,11 @@ struct Calibration {
   Eigen::Vector3d tracker_origin = Eigen::Vector3d(25, 0, 0);  // cm, tracker frame
   Eigen::Vector3d scene_origin = Eigen::Vector3d(0, 12, 0);    // cm, scene frame
   Eigen::Quaterniond level = Eigen::Quaterniond::Identity();   // receiver attitude, level cup
+  /// The lever arm: from the receiver to the vessel's C, in the vessel's own frame (scene cm,
+  /// y up; not scaled by the gain -- it is a place on the virtual vessel). A receiver on the
+  /// cup's side or handle makes the cup turn about the receiver unless this is set: the
+  /// vessel is at scene_position(p) + R * receiver_offset. Zero: the receiver is at C.
+  Eigen::Vector3d receiver_offset = Eigen::Vector3d::Zero();
 
   /// S = Ry(yaw) * axes: tracker axes to scene axes.
   Eigen::Matrix3d to_scene() const;
@@ -258,11 +263,14 @@ geometry::Orientation decompose(const Eigen::Matrix3d& R, const geometry::Orient
 
 /// What the terminal or in-game procedure measured, all in the tracker frame (cm).
 struct CalibrationMarks {
-  Eigen::Quaterniond level;      // attitude with the cup held level
+  Eigen::Quaterniond level = Eigen::Quaterniond::Identity();  // attitude with the cup held level
   Eigen::Vector3d mark_a;        // receiver position at the first mark
   Eigen::Vector3d mark_b;        // ... at the second mark
   Eigen::Vector3d scene_a{-10, 12, 0};  // where the marks are in the scene (cm)
   Eigen::Vector3d scene_b{10, 12, 0};
+  /// Where the receiver sits on the cup (Calibration::receiver_offset). The marks are where
+  /// the vessel's C is when the cup stands level on them.
+  Eigen::Vector3d receiver_offset = Eigen::Vector3d::Zero();
 };
 /// The mean pose of the records of a still cup, for the calibration's steps: positions by
 /// the mean, attitudes by the normalised sum of sign-aligned quaternions (q and -q are one

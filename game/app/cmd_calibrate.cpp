@@ -24,6 +24,7 @@ struct CalibrateArgs {
   int baud = 19200;
   std::string out;
   std::vector<double> scene_a{-10, 12, 0}, scene_b{10, 12, 0};
+  std::vector<double> receiver_offset{0, 0, 0};
   double gain = 0;
   double measure = 0.5;
   bool json = false;
@@ -75,6 +76,9 @@ int run_calibrate(const CalibrateArgs& a) {
   tracker::CalibrationMarks marks;
   marks.scene_a = vec3(a.scene_a, "--scene-a");
   marks.scene_b = vec3(a.scene_b, "--scene-b");
+  marks.receiver_offset = vec3(a.receiver_offset, "--receiver-offset");
+  if (!marks.receiver_offset.allFinite() || marks.receiver_offset.norm() > 1000)
+    throw InputError("calibrate: --receiver-offset must be finite numbers within 10 m");
   if (a.gain < 0) throw InputError("calibrate: --gain must be positive");
   const std::string out = a.out.empty() ? tracker::user_calibration_path() : a.out;
 
@@ -128,6 +132,11 @@ void register_calibrate(CLI::App& app, Selected& selected) {
   cmd->add_option("--out", args->out, "calibration file to write (default: the user's, see below)");
   cmd->add_option("--scene-a", args->scene_a, "scene position of mark A, X Y Z cm")->expected(3)->capture_default_str();
   cmd->add_option("--scene-b", args->scene_b, "scene position of mark B, X Y Z cm")->expected(3)->capture_default_str();
+  cmd->add_option("--receiver-offset", args->receiver_offset,
+                  "from the receiver to the vessel's centre C, in the vessel's frame (X Y Z cm, y up): where the "
+                  "receiver sits on the cup, so the virtual cup turns about its own centre")
+      ->expected(3)
+      ->capture_default_str();
   cmd->add_option("--gain", args->gain, "fixed gain instead of the marks' distance ratio");
   cmd->add_option("--measure", args->measure, "seconds of records averaged per step")->capture_default_str();
   cmd->add_flag("--json", args->json, "print the calibration as one JSON object");

@@ -150,6 +150,36 @@ TEST(Calibrate, FromMarks) {
   EXPECT_NEAR(std::abs(c.yaw), deg(30), 1e-12);
 }
 
+// A receiver 6 cm above the cup's centre (on the handle's top, say): the cup turns about
+// its own centre, not about the receiver, and calibrating from marks puts the centre on them.
+TEST(Calibration, TheLeverArmTurnsTheCupAboutItsOwnCentre) {
+  Calibration c;
+  c.receiver_offset = {0, -6, 0};  // from the receiver down to C, in the vessel's frame
+  Record r;
+  r.position = {25, 0, 0};  // the calibration's origin: scene (0, 12, 0)
+  r.quaternion = {1, 0, 0, 0};
+  EXPECT_TRUE(c.vessel_pose(r).position.isApprox(Vector3d(0, 6, 0), 1e-12));
+  // Rolled 90 degrees about the tracker's forward axis (the scene's -z): the vessel's up
+  // axis points along scene -x... and C, 6 cm down that axis from the receiver, lies at +x.
+  const Eigen::Quaterniond q = turn(deg(90), Vector3d::UnitX());
+  r.quaternion = {q.w(), q.x(), q.y(), q.z()};
+  const auto pose = c.vessel_pose(r);
+  const Vector3d up = rotation(pose.orientation) * Vector3d::UnitY();
+  EXPECT_TRUE((pose.position - Vector3d(0, 12, 0)).isApprox(-6 * up, 1e-12)) << pose.position.transpose();
+  EXPECT_NEAR(std::abs(up.x()), 1, 1e-12);
+
+  CalibrationMarks m;
+  m.mark_a = {25, -10, 0};
+  m.mark_b = {25, 10, 0};
+  m.receiver_offset = {1, -6, 2};
+  const Calibration k = calibrate(m, Calibration{}.axes);
+  Record on_a;
+  on_a.position = {m.mark_a.x(), m.mark_a.y(), m.mark_a.z()};
+  on_a.quaternion = {1, 0, 0, 0};
+  EXPECT_TRUE(k.vessel_pose(on_a).position.isApprox(m.scene_a, 1e-12));
+  EXPECT_TRUE(calibration_from_json(to_json(k), "mem").receiver_offset.isApprox(m.receiver_offset));
+}
+
 TEST(Calibrate, RefusesMarksThatSayNothing) {
   CalibrationMarks m;
   m.level = Eigen::Quaterniond::Identity();
@@ -176,6 +206,7 @@ TEST(CalibrationFile, RoundTripsAndTheDefaultIsTheBuiltIn) {
   EXPECT_TRUE(d.axes.isApprox(builtin.axes));
   EXPECT_TRUE(d.tracker_origin.isApprox(builtin.tracker_origin));
   EXPECT_TRUE(d.scene_origin.isApprox(builtin.scene_origin));
+  EXPECT_TRUE(d.receiver_offset.isZero()) << "a file without receiver_offset_cm means zero";
   EXPECT_EQ(d.gain, builtin.gain);
   EXPECT_EQ(d.yaw, builtin.yaw);
 
