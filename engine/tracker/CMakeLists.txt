@@ -13,6 +13,7 @@ add_library(pourlab_tracker STATIC
   fake_isotrak.cpp
   calibration.cpp
   pose_average.cpp
+  hemisphere.cpp
   calibration_file.cpp
   silence.cpp
 )

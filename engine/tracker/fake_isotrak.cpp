@@ -94,6 +94,7 @@ struct FakeIsotrak::Impl {
   bool wrong_baud = false;
   LineNoise noise;
   std::optional<DevicePose> held;  // hold(): still at this pose, whatever the motion
+  std::optional<Eigen::Vector3d> hemisphere;  // set by H: reports are mirrored into it
   steady_clock::time_point revive_at = steady_clock::time_point::max();
   steady_clock::time_point reinit_until{};
   std::string pending;  // a multi-byte command until its CR
@@ -168,6 +169,7 @@ struct FakeIsotrak::Impl {
       std::normal_distribution<double> d(0, noise.jitter_cm);
       for (int k = 0; k < 3; ++k) p.position_cm[k] += d(rng);
     }
+    if (hemisphere && p.position_cm.dot(*hemisphere) < 0) p.position_cm = -p.position_cm;
     if (noise.jitter_deg > 0) {
       std::normal_distribution<double> d(0, noise.jitter_deg);
       p.euler_deg[0] = std::clamp(p.euler_deg[0] + d(rng), -180.0, 180.0);
@@ -230,8 +232,15 @@ struct FakeIsotrak::Impl {
       } catch (const InputError&) {
       }
     }
-    // B, b (boresight), H (hemisphere), x, v (filters), l (station state): accepted, and
-    // they do not change what the simulator sends.
+    // H<station>,x,y,z: the hemisphere. From then on a receiver on the other side is
+    // reported mirrored into it, as the real device does (it cannot tell p from -p).
+    if (cmd[0] == 'H') {
+      double x = 0, y = 0, z = 0;
+      int station = 0;
+      if (std::sscanf(cmd.c_str() + 1, "%d,%lf,%lf,%lf", &station, &x, &y, &z) == 4) hemisphere = Eigen::Vector3d(x, y, z);
+    }
+    // B, b (boresight), x, v (filters), l (station state): accepted, and they do not change
+    // what the simulator sends.
   }
 
   void command(char c) {

@@ -4,6 +4,7 @@
 // with each without assuming anything about the state it was left in.
 #include "tracker/protocol.hpp"
 
+#include <cstdio>
 #include <thread>
 
 namespace pourlab::tracker {
@@ -88,6 +89,12 @@ void configure(Link& link, const TrackerConfig& config) {
   s += config.boresight ? 'B' : 'b';
   s += std::to_string(station);
   s += '\r';
+  if (!config.hemisphere.isZero()) {
+    char h[96];
+    std::snprintf(h, sizeof h, "H%d,%g,%g,%g\r", station, config.hemisphere.x(), config.hemisphere.y(),
+                  config.hemisphere.z());
+    s += h;
+  }
   link.send(s);
   // Nothing should come back to these; whatever does (an old record in flight) goes.
   link.drain(milliseconds(20));

@@ -26,6 +26,8 @@ void validate(const TrackerConfig& c) {
                                    "; expected one of 1200, 2400, 4800, 9600, 19200, 38400, 57600, 115200, 230400"));
   validate(c.format);
   if (c.station < 0 || c.station > 4) throw InputError(at(where, "station must be 0 (any) or 1-4"));
+  if (!c.hemisphere.allFinite() || c.hemisphere.norm() > 1e6)
+    throw InputError(at(where, "the hemisphere must be a finite vector (0, 0, 0 = the device's own)"));
   if (c.watchdog.count() <= 0 || c.status_timeout.count() <= 0)
     throw InputError(at(where, "the watchdog and status timeout must be positive"));
 }
@@ -76,6 +78,9 @@ struct Tracker::Impl {
     auto last_poll = steady_clock::time_point{};
     bool awaiting = false;  // polled: a P is outstanding
     std::uint64_t rejected_seen = 0;
+    // One per station (records of two receivers interleave). A new connection starts on the
+    // configured side: after a re-initialisation the device reports there again.
+    std::vector<HemisphereUnfolder> sides(5, HemisphereUnfolder(config.hemisphere));  // stations 0-4
     while (true) {
       if (!config.continuous) {
         const auto now = steady_clock::now();
@@ -91,6 +96,8 @@ struct Tracker::Impl {
       bool any = false;
       while (auto r = parser.next()) {
         if (config.station != 0 && r->station != config.station) continue;
+        const Eigen::Vector3d p = sides[static_cast<std::size_t>(r->station) % sides.size()].unfold(r->position_cm());
+        r->position = {p.x(), p.y(), p.z()};
         publish(*r, arrival);
         any = true;
       }

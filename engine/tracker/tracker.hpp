@@ -84,6 +84,29 @@ struct Record {
   }
 };
 
+/// Follows the receiver across the hemisphere's boundary. The device reports r = s q for
+/// the true position q, s = sign(q . h): a receiver crossing the plane q . h = 0 makes the
+/// reports jump from r to about -r (TRACKER.md: "crossing into the other hemisphere flips
+/// signs"). Such a jump -- from a report near the plane (|r . h| < 1/4 |r|) to one closer
+/// to -r than to r, within `max_step_cm` of -r -- toggles the side, and reports on the far
+/// side are given back as -r. Attitudes are not affected. Zero h: nothing is unfolded.
+class HemisphereUnfolder {
+ public:
+  explicit HemisphereUnfolder(Eigen::Vector3d hemisphere, double max_step_cm = 5.0)
+      : h_(hemisphere.normalized()), on_(hemisphere.norm() > 0), max_step_(max_step_cm) {}
+  /// The true position for a reported one (cm); call once per record, in order.
+  Eigen::Vector3d unfold(const Eigen::Vector3d& reported);
+  bool crossed() const { return crossed_; }
+
+ private:
+  Eigen::Vector3d h_;
+  bool on_;
+  double max_step_;
+  bool has_last_ = false;
+  bool crossed_ = false;
+  Eigen::Vector3d last_ = Eigen::Vector3d::Zero();  // the last report as the device sent it
+};
+
 /// R = Rz(az) Ry(el) Rx(roll), angles in degrees (the ISOTRAK's Euler convention).
 Eigen::Quaterniond from_euler_deg(double azimuth, double elevation, double roll);
 
@@ -154,6 +177,11 @@ struct TrackerConfig {
   bool continuous = true;           // false: polled, one `P` per record
   int station = 1;                  // records of other stations are ignored; 0 = any
   bool boresight = false;           // send `B<station>` (the device's own boresight)
+  /// The half-space the receiver works in, sent as `H<station>,x,y,z` (the ISOTRAK cannot
+  /// tell p from -p and reports the point on this side). Default: forward (+x, where the
+  /// default calibration expects the cup). Zero: leave the device's own setting. The
+  /// driver also follows the receiver across the boundary (HemisphereUnfolder).
+  Eigen::Vector3d hemisphere = Eigen::Vector3d::UnitX();
   using ms = std::chrono::milliseconds;
   ms stop_wait{200};                // after `c`, before the flush
   ms status_timeout{1000};          // for the 21-byte status reply to `S`

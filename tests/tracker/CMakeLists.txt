@@ -4,6 +4,7 @@ add_executable(tracker_tests
   record_parser_test.cpp
   driver_test.cpp
   calibration_test.cpp
+  hemisphere_test.cpp
 )
 target_link_libraries(tracker_tests PRIVATE pourlab_tracker GTest::gtest_main)
 gtest_discover_tests(tracker_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracker)
