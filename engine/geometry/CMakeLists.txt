@@ -4,6 +4,9 @@ find_package(tinyobjloader REQUIRED)
 add_library(pourlab_geometry STATIC
   analytic_shapes.cpp
   composite.cpp
+  halfspace.cpp
+  mesh_wall.cpp
+  convex_part.cpp
   mouth.cpp
   obj_mesh.cpp
   orientation.cpp

@@ -22,6 +22,11 @@ class ConvexPart {
   /// Volume of {p in part : u.p < H} and the area of the part's section by u.p = H.
   /// u must be a unit vector. Never allocates (the liquid world calls it every step).
   virtual Cut cut(const Vec3& u, double H) const = 0;
+  /// h for this part alone: the level in [lo, hi] at which the volume below is `target`,
+  /// where V(lo) = 0 <= target <= V(hi) = v_hi and a_hi is the lid area at hi. The default is
+  /// the generic bracketed solver (level_solver.hpp); a part that knows more overrides it.
+  virtual double solve_level(const Vec3& u, double target, double lo, double hi, double v_hi,
+                             double a_hi) const;
   /// min and max of u.p over the part.
   virtual double lowest(const Vec3& u) const = 0;
   virtual double highest(const Vec3& u) const = 0;

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "geometry/mesh_wall.hpp"
 #include "geometry/polyhedron.hpp"
 
 namespace pourlab::geometry {
@@ -212,7 +213,7 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double tol) {
 
 }  // namespace
 
-VesselParts obj_parts(const std::string& path) {
+VesselParts obj_parts(const std::string& path, double wall) {
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
@@ -283,6 +284,8 @@ VesselParts obj_parts(const std::string& path) {
       if (overlap(*polys[i], *polys[j], tol))
         throw GeometryError(path + ": objects '" + raw[i].name + "' and '" + raw[j].name +
                             "' overlap; the parts of a composite vessel may only touch");
+  if (wall > 0)
+    add_mesh_walls(out, polys, static_cast<int>(polys.size()) - 1, raw.back().mouth_face, wall, path);
   return out;
 }
 

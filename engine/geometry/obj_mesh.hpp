@@ -10,7 +10,8 @@
 
 namespace pourlab::geometry {
 
-/// The mesh is moved so that C, the centre of its bounding box, is the origin.
-VesselParts obj_parts(const std::string& path);
+/// The mesh is moved so that C, the centre of its bounding box, is the origin. With
+/// wall > 0 the parts get outer bodies (mesh_wall.hpp).
+VesselParts obj_parts(const std::string& path, double wall = 0);
 
 }  // namespace pourlab::geometry

@@ -2,7 +2,11 @@
 #include "geometry/polyhedron.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+
+#include "geometry/level_solver.hpp"
 
 namespace pourlab::geometry {
 
@@ -32,6 +36,17 @@ ConvexPolyhedron::ConvexPolyhedron(std::vector<Vec3> vertices,
     f.first = static_cast<int>(loops_.size());
     f.count = static_cast<int>(loop.size());
     f.input = static_cast<int>(input);
+    f.area2 = len;
+    // The face's 2-D frame: e1 along its first edge, e2 = n x e1, so a loop
+    // counter-clockwise about n is counter-clockwise in (e1, e2) and its shoelace positive.
+    Vec3 e1 = vertices_[loop[1 % loop.size()]] - vertices_[loop[0]];
+    e1 -= f.normal.dot(e1) * f.normal;
+    e1 = e1.norm() > 0 ? e1.normalized() : f.normal.unitOrthogonal();
+    const Vec3 e2 = f.normal.cross(e1);
+    for (int i : loop) {
+      loop_xy_.push_back(e1.dot(vertices_[i]));
+      loop_xy_.push_back(e2.dot(vertices_[i]));
+    }
     loops_.insert(loops_.end(), loop.begin(), loop.end());
     faces_.push_back(f);
     volume_ += f.offset * 0.5 * len / 3.0;  // pyramid from the origin
@@ -54,82 +69,153 @@ ConvexPolyhedron ConvexPolyhedron::box(const Vec3& lo, const Vec3& hi) {
   return ConvexPolyhedron(std::move(v), faces);
 }
 
-Cut ConvexPolyhedron::cut(const Vec3& u, double H) const {
+int ConvexPolyhedron::lowest_vertex(const Vec3& u) const {
+  int low = 0;
+  double low_h = u.dot(vertices_[0]);
+  for (std::size_t i = 1; i < vertices_.size(); ++i) {
+    const double h = u.dot(vertices_[i]);
+    if (h < low_h) low_h = h, low = static_cast<int>(i);
+  }
+  return low;
+}
+
+int ConvexPolyhedron::fill_heights(const Vec3& u, double* h) const {
+  // Four running minima: one would make every comparison wait for the one before.
+  const std::size_t n = vertices_.size();
+  const double inf = std::numeric_limits<double>::infinity();
+  double m[4] = {inf, inf, inf, inf};
+  for (std::size_t i = 0; i < n; ++i) {
+    h[i] = u.dot(vertices_[i]);
+    m[i & 3] = std::min(m[i & 3], h[i]);
+  }
+  const double lowest = std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
+  for (std::size_t i = 0; i < n; ++i)
+    if (h[i] == lowest) return static_cast<int>(i);
+  return 0;  // unreachable: some height is the lowest
+}
+
+template <class Height>
+Cut ConvexPolyhedron::cut_heights(const Vec3& u, double H, const Height& height, int low) const {
   // Reference point on the cutting plane, so the lid's pyramid has zero height: the lowest
   // vertex projected onto the plane. Near the bottom the liquid is a small body there, and a
   // nearby apex keeps its pyramids small instead of large and cancelling (a cube on its
   // vertex holding 1e-12 of its capacity is then still exact to ~1e-13).
-  const Vec3* low = &vertices_[0];
-  double low_h = u.dot(*low);
-  for (const Vec3& v : vertices_) {
-    const double h = u.dot(v);
-    if (h < low_h) low_h = h, low = &v;
-  }
-  const Vec3 ref = *low + (H - low_h) * u;
-  double six_volume = 0;
-  // The clipped face runs ... exit -> entry ... along the plane; the lid (outward normal u)
-  // runs the same segment backwards, so twice its area is u . sum(entry x exit).
-  Vec3 lid = Vec3::Zero();
+  const Vec3& apex = vertices_[low];
+  const Vec3 ref = apex + ((H - height(low)) / u.squaredNorm()) * u;
+  // Inside means strictly below the plane: a face lying in the plane is then outside, and
+  // the area at a level equal to a face's height is the limit from below.
+  auto inside = [](double h) { return h < 0; };
+  double six_volume = 0, lid_area2 = 0;
   for (const Face& f : faces_) {
-    // Stream the face loop through a Sutherland-Hodgman clip against u.p < H and sum the
-    // cross products of consecutive output points (relative to ref) without storing them.
     const int* idx = loops_.data() + f.first;
-    Vec3 first_out, prev_out, exit_point, entry_point;
-    bool have_out = false, have_exit = false, have_entry = false;
-    Vec3 cross_sum = Vec3::Zero();
-    auto emit = [&](const Vec3& p) {
-      if (have_out) cross_sum += prev_out.cross(p);
-      else first_out = p, have_out = true;
-      prev_out = p;
-    };
-    Vec3 a = vertices_[idx[f.count - 1]] - ref;
-    double ha = u.dot(a);
-    for (int i = 0; i < f.count; ++i) {
-      const Vec3 b = vertices_[idx[i]] - ref;
-      const double hb = u.dot(b);
-      // Inside means strictly below the plane: a face lying in the plane is then outside,
-      // and the lid area at a level equal to a face's height is the limit from below.
-      if (ha < 0) {
-        if (hb < 0) {
-          emit(b);
-        } else {
-          const double t = ha / (ha - hb);  // ha < 0 <= hb: denominator < 0, t in (0, 1]
-          exit_point = a + t * (b - a);
-          have_exit = true;
-          emit(exit_point);
+    int in = 0;
+    for (int i = 0; i < f.count; ++i) in += inside(height(idx[i]) - H);
+    if (in == 0) continue;
+    double area2 = f.area2;
+    if (in < f.count) {
+      // Stream the loop through a Sutherland-Hodgman clip against the half-space below the
+      // plane, in the face's 2-D frame, summing the shoelace of the output points relative
+      // to the first of them, without storing them.
+      const double* xy = loop_xy_.data() + 2 * f.first;
+      double x0 = 0, y0 = 0, px = 0, py = 0, sum = 0;
+      bool have = false;
+      auto emit = [&](double x, double y) {
+        if (!have) {
+          x0 = x, y0 = y, have = true;
+          return;
         }
-      } else if (hb < 0) {
-        const double t = ha / (ha - hb);  // ha >= 0 > hb: t in [0, 1)
-        entry_point = a + t * (b - a);
-        have_entry = true;
-        emit(entry_point);
-        emit(b);
+        const double qx = x - x0, qy = y - y0;
+        sum += px * qy - py * qx;
+        px = qx, py = qy;
+      };
+      double ax = xy[2 * (f.count - 1)], ay = xy[2 * (f.count - 1) + 1];
+      double ha = height(idx[f.count - 1]) - H;
+      bool a_in = inside(ha);
+      for (int i = 0; i < f.count; ++i) {
+        const double bx = xy[2 * i], by = xy[2 * i + 1];
+        const double hb = height(idx[i]) - H;
+        const bool b_in = inside(hb);
+        if (a_in != b_in) {
+          // One end in, one out: ha and hb differ in sign (or one is 0 on the outside), so
+          // ha - hb != 0 and t lies in [0, 1].
+          const double t = ha / (ha - hb);
+          emit(ax + t * (bx - ax), ay + t * (by - ay));
+        }
+        if (b_in) emit(bx, by);
+        ax = bx, ay = by, ha = hb, a_in = b_in;
       }
-      a = b;
-      ha = hb;
+      area2 = sum;
     }
-    if (!have_out) continue;
-    cross_sum += prev_out.cross(first_out);
-    // Pyramid of apex ref over the clipped face: height (offset - n.ref), area n.S / 2.
-    six_volume += (f.offset - f.normal.dot(ref)) * f.normal.dot(cross_sum);
-    if (have_exit && have_entry) lid += entry_point.cross(exit_point);
+    // Pyramid of apex ref over the clipped face: height (offset - n.ref), area area2 / 2.
+    six_volume += (f.offset - f.normal.dot(ref)) * area2;
+    lid_area2 -= u.dot(f.normal) * area2;
   }
   Cut c;
   c.volume = std::clamp(six_volume / 6.0, 0.0, volume_);
-  c.area = std::max(0.0, 0.5 * u.dot(lid));
+  c.area = std::max(0.0, 0.5 * lid_area2);
   return c;
 }
 
+Cut ConvexPolyhedron::cut(const Vec3& u, double H) const {
+  if (vertices_.size() <= kStackVertices) {
+    std::array<double, kStackVertices> h;  // left uninitialised: every entry is written
+    const int low = fill_heights(u, h.data());
+    return cut_heights(u, H, [&](int i) { return h[i]; }, low);
+  }
+  return cut_heights(u, H, [&](int i) { return u.dot(vertices_[i]); }, lowest_vertex(u));
+}
+
+double ConvexPolyhedron::solve_level(const Vec3& u, double target, double lo, double hi,
+                                     double v_hi, double a_hi) const {
+  // Heights once per query, reused by every cut of the solve. The slope at lo is taken
+  // from above (a level bottom's full area, not the 0 below it), so that the cubic through
+  // the ends of a piece that starts at the bottom is exact (an upright box or cup).
+  auto solve = [&](const auto& height, int low) {
+    auto f = [&](double H) { return cut_heights(u, H, height, low); };
+    // Only faces lying in the plane at lo (all corners at the lowest height) have area there.
+    double a_lo = 0;
+    for (const Face& face : faces_) {
+      const int* idx = loops_.data() + face.first;
+      bool level = true;
+      for (int i = 0; i < face.count && level; ++i) level = height(idx[i]) <= lo;
+      if (level) a_lo -= 0.5 * u.dot(face.normal) * face.area2;
+    }
+    a_lo = std::max(0.0, a_lo);
+    // V is one cubic between consecutive vertex heights (MODEL.md section 5).
+    struct Pieces {
+      const ConvexPolyhedron& p;
+      const decltype(height)& h_of;
+      bool known() const { return true; }
+      double vertex_between(double a, double b) const {
+        const double lo = std::min(a, b), hi = std::max(a, b);
+        double best = std::numeric_limits<double>::quiet_NaN(), dist = hi - lo;
+        for (std::size_t i = 0; i < p.vertices_.size(); ++i) {
+          const double h = h_of(static_cast<int>(i));
+          if (h > lo && h < hi && std::abs(h - a) < dist) best = h, dist = std::abs(h - a);
+        }
+        return best;
+      }
+    };
+    return pourlab::geometry::solve_level(f, target, LevelEnd{lo, 0, a_lo}, LevelEnd{hi, v_hi, a_hi},
+                                          Pieces{*this, height});
+  };
+  if (vertices_.size() <= kStackVertices) {
+    std::array<double, kStackVertices> h;  // left uninitialised: every entry is written
+    return solve([&](int i) { return h[i]; }, fill_heights(u, h.data()));
+  }
+  return solve([&](int i) { return u.dot(vertices_[i]); }, lowest_vertex(u));
+}
+
 double ConvexPolyhedron::lowest(const Vec3& u) const {
-  double m = u.dot(vertices_[0]);
-  for (const Vec3& v : vertices_) m = std::min(m, u.dot(v));
-  return m;
+  // Four running minima, so that the comparisons do not wait for each other.
+  double m[4];
+  std::fill(m, m + 4, u.dot(vertices_[0]));
+  for (std::size_t i = 0; i < vertices_.size(); ++i) m[i & 3] = std::min(m[i & 3], u.dot(vertices_[i]));
+  return std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
 }
 
 double ConvexPolyhedron::highest(const Vec3& u) const {
-  double m = u.dot(vertices_[0]);
-  for (const Vec3& v : vertices_) m = std::max(m, u.dot(v));
-  return m;
+  return -lowest(-u);
 }
 
 bool ConvexPolyhedron::contains(const Vec3& p) const {

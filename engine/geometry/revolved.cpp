@@ -1,6 +1,8 @@
 // Exact tilted-plane cut of a frustum or bowl (method in revolved.hpp).
 #include "geometry/revolved.hpp"
 
+#include "geometry/level_solver.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -49,6 +51,13 @@ RevolvedPart::RevolvedPart(Kind kind, double y0, double y1, double r0, double r1
     offset_[i] = -0.5 * std::cos(kPi * g.node[i]);
     weight_[i] = g.weight[i] * 0.5 * kPi * std::sin(kPi * g.node[i]);
   }
+}
+
+double RevolvedPart::solve_level(const Vec3& u, double target, double lo, double hi,
+                                 double v_hi, double a_hi) const {
+  const double a_lo = kind_ == Kind::kBowl ? 0.0 : -1.0;  // -1: not known
+  return pourlab::geometry::solve_level([&](double H) { return cut(u, H); }, target,
+                                        LevelEnd{lo, 0, a_lo}, LevelEnd{hi, v_hi, a_hi});
 }
 
 RevolvedPart RevolvedPart::frustum(double y0, double y1, double r0, double r1) {

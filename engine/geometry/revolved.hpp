@@ -28,6 +28,11 @@ class RevolvedPart final : public ConvexPart {
   static RevolvedPart bowl(double yc, double R);
 
   Cut cut(const Vec3& u, double H) const override;
+  /// h: a bowl's lid area grows from 0 like the depth (a cap), so the Hermite steps know
+  /// the slope at the bottom; a frustum's grows like sqrt(depth) from a rim point, or jumps
+  /// to the bottom's area upright, so it starts with Newton's step from the top.
+  double solve_level(const Vec3& u, double target, double lo, double hi, double v_hi,
+                     double a_hi) const override;
   double lowest(const Vec3& u) const override;
   double highest(const Vec3& u) const override;
   double volume() const override;

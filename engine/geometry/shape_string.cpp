@@ -129,8 +129,18 @@ std::shared_ptr<const Shape> parse_shape(std::string_view spec) {
   if (spec.empty()) throw GeometryError("empty shape string (expected e.g. cylinder:r=4,h=12)");
   if (spec.starts_with("stack:")) return std::make_shared<Vessel>(stack_parts(spec));
   const bool is_path = spec.find(':') == std::string_view::npos || spec.ends_with(".obj") ||
+                       spec.find(".obj,") != std::string_view::npos ||
                        spec.find('/') != std::string_view::npos;
-  if (is_path) return std::make_shared<Vessel>(obj_parts(std::string(spec)));
+  if (is_path) {
+    // PATH or PATH,wall=T (docs/geometry.md): the options follow the last ".obj,".
+    const std::size_t obj = spec.rfind(".obj,");
+    if (obj == std::string_view::npos) return std::make_shared<Vessel>(obj_parts(std::string(spec)));
+    const std::string path(spec.substr(0, obj + 4));
+    const Params p = parse_params(spec, "mesh", spec.substr(obj + 5), {"wall"});
+    VesselParts v = obj_parts(path, p.wall());
+    v.describe = path + wall_suffix(p.wall());
+    return std::make_shared<Vessel>(std::move(v));
+  }
   return std::make_shared<Vessel>(analytic_parts(spec, spec));
 }
 

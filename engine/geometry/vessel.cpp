@@ -29,6 +29,7 @@ Vessel::Vessel(VesselParts parts)
     : describe_(std::move(parts.describe)),
       cavity_(std::move(parts.cavity)),
       outer_(std::move(parts.outer)),
+      outer_overlap_(std::move(parts.outer_overlap)),
       mouth_(std::move(parts.mouth)),
       axisymmetric_(parts.axisymmetric) {
   for (const auto& p : cavity_) radius_ = std::max(radius_, p->reach());
@@ -54,9 +55,11 @@ Cut Vessel::cut_cavity(const Vec3& u, double H) const {
 }
 
 double Vessel::below_outer(const Vec3& u, double H) const {
+  // The union of the outer parts: inclusion-exclusion over their pairwise overlaps.
   double v = 0;
   for (const auto& p : outer_) v += p->cut(u, H).volume;
-  return v;
+  for (const auto& p : outer_overlap_) v -= p->cut(u, H).volume;
+  return std::max(0.0, v);
 }
 
 double Vessel::cavity_lowest(const Vec3& u) const {
@@ -115,6 +118,8 @@ double Vessel::level_up(const Vec3& u, double V) const {
   if (V <= 0 || hi <= lo) return std::min(lo, hi);
   const Cut full = cut_cavity(u, hi);
   if (V >= full.volume) return hi;
+  // One part (a convex vessel) solves itself: a polyhedron knows its vertex heights.
+  if (cavity_.size() == 1) return cavity_[0]->solve_level(u, V, lo, hi, full.volume, full.area);
   return solve_level([&](double H) { return cut_cavity(u, H); }, V, lo, hi, full.volume, full.area);
 }
 

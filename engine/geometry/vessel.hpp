@@ -16,6 +16,9 @@ struct VesselParts {
   std::string describe;                              // canonical shape string
   std::vector<std::unique_ptr<ConvexPart>> cavity;   // at least one
   std::vector<std::unique_ptr<ConvexPart>> outer;    // empty: no wall
+  // Where two outer parts overlap (walled composites: each part's wall is its own faces
+  // pushed out, so neighbours' walls overlap at the joint): counted once by subtracting.
+  std::vector<std::unique_ptr<ConvexPart>> outer_overlap;
   Mouth mouth;                                       // of the last cavity part
   bool axisymmetric = false;                         // all parts round about y
   double bottom = 0, top = 0;                        // y extent of the cavity
@@ -67,6 +70,7 @@ class Vessel final : public Shape {
   std::string describe_;
   std::vector<std::unique_ptr<ConvexPart>> cavity_;
   std::vector<std::unique_ptr<ConvexPart>> outer_;
+  std::vector<std::unique_ptr<ConvexPart>> outer_overlap_;
   Mouth mouth_;
   double radius_ = 0;
   std::vector<Vec3> rim_;

@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <numbers>
+#include <string>
 
 #include "closed_forms.hpp"
 
@@ -12,8 +13,9 @@ using namespace pourlab::geometry;
 using namespace pourlab::geometry::testing;
 
 namespace {
-const char* const kShapes[] = {"hemisphere:r=5", "box:w=30,h=30,d=30", "cylinder:r=4,h=12",
-                               "frustum:r0=3,r1=4,h=10", "box:w=2,h=1,d=3,wall=0.1"};
+const std::string kShapes[] = {"hemisphere:r=5", "box:w=30,h=30,d=30", "cylinder:r=4,h=12",
+                               "frustum:r0=3,r1=4,h=10", "box:w=2,h=1,d=3,wall=0.1",
+                               std::string(POURLAB_MESHES) + "/cup64.obj"};
 // A level found for a volume is right when the volume is bracketed by the levels a few
 // ulps either side: the finest answer a double level can give.
 bool bracketed(const Shape& s, const Orientation& o, double h, double v) {
@@ -24,7 +26,7 @@ constexpr double kHalfPi = std::numbers::pi / 2;
 }  // namespace
 
 TEST(HardCases, MouthSidewaysOrDownHoldsNothing) {
-  for (const char* spec : kShapes) {
+  for (const std::string& spec : kShapes) {
     const auto s = parse_shape(spec);
     for (double t : {kHalfPi, kHalfPi + 1e-9, 2.0, 2.5, std::numbers::pi, 4.0}) {
       for (const Orientation o : {Orientation{t, 0, 0}, Orientation{0, t, 0}, Orientation{0, t, 1.0}}) {
@@ -68,7 +70,7 @@ TEST(HardCases, SurfaceCoincidentWithAFace) {
 }
 
 TEST(HardCases, ZeroFullAndTinyVolumes) {
-  for (const char* spec : kShapes) {
+  for (const std::string& spec : kShapes) {
     const auto s = parse_shape(spec);
     for (const Orientation o : {Orientation{}, Orientation{0.3, 0.4, 0.5}, Orientation{1.0, 0.2, 0}}) {
       const double vm = s->capacity(o);
@@ -136,7 +138,7 @@ TEST(HardCases, SizesFromAMillimetreToTenMetres) {
 TEST(HardCases, PosesNearTheSingularOnes) {
   // Near upright, near 90 degrees and near upside down, from both sides: finite, and the
   // capacity approaches its limit.
-  for (const char* spec : kShapes) {
+  for (const std::string& spec : kShapes) {
     const auto s = parse_shape(spec);
     const double upright = s->capacity({});
     for (double e : {1e-15, 1e-12, 1e-9, 1e-6}) {

@@ -95,3 +95,53 @@ TEST(ObjMesh, BrokenMeshesSayWhatIsWrongAndWhere) {
   e = error_of(kData + "/missing.obj");
   EXPECT_TRUE(has(e, "missing.obj") && has(e, "cannot read")) << e;
 }
+
+TEST(ObjMesh, WallOfABoxMeshIsTheAnalyticBoxWithWall) {
+  // The unit box pushed out by 0.1 on every face but the mouth: 1.2 x 1.1 x 1.2 upright
+  // (by hand: the rim stays, the bottom drops by 0.1), the same body as box:...,wall=0.1.
+  const auto m = parse_shape(kData + "/open_box.obj,wall=0.1");
+  const auto b = parse_shape("box:w=1,h=1,d=1,wall=0.1");
+  EXPECT_EQ(m->describe(), kData + "/open_box.obj,wall=0.1");
+  EXPECT_NEAR(m->capacity_outer({}), 1.2 * 1.1 * 1.2, 1e-12);
+  for (const Orientation o : {Orientation{}, Orientation{0.3, 0.2, 0.1}, Orientation{-0.5, 0.7, 2.0}}) {
+    EXPECT_NEAR(m->capacity_outer(o), b->capacity_outer(o), 1e-12) << o.theta;
+    EXPECT_NEAR(m->lowest_outer(o), b->lowest_outer(o), 1e-12);
+    EXPECT_NEAR(m->capacity(o), b->capacity(o), 1e-12);
+    for (double f : {0.1, 0.5, 0.9, 1.3}) {
+      const double H = m->lowest_outer(o) + f * (m->pour_point(o).y() - m->lowest_outer(o));
+      EXPECT_NEAR(m->volume_outer(o, H), b->volume_outer(o, H), 1e-12) << f;
+      EXPECT_GE(m->volume_outer(o, H), m->volume(o, H));
+    }
+  }
+  EXPECT_TRUE(m->inside_outer({0, -0.55, 0}));   // in the bottom wall (C is the box centre)
+  EXPECT_FALSE(m->inside_outer({0, -0.65, 0}));  // below it
+  EXPECT_TRUE(m->inside_outer({0.55, 0, 0}));     // in a side wall
+  EXPECT_GT(m->outer_mesh().triangles.size(), 0u);
+}
+
+TEST(ObjMesh, WallOfACompositeCountsTheJointOnce) {
+  // Two unit boxes stacked, each pushed out by 0.1: their outer bodies overlap in a
+  // 1.2 x 0.2 x 1.2 slab at the joint, which v+ counts once -- the same body as the 1 x 2 x 1
+  // box with wall 0.1 at every orientation.
+  const auto m = parse_shape(kData + "/stacked.obj,wall=0.1");
+  const auto b = parse_shape("box:w=1,h=2,d=1,wall=0.1");
+  EXPECT_NEAR(m->capacity_outer({}), 1.2 * 2.1 * 1.2, 1e-12);
+  for (const Orientation o : {Orientation{0.3, 0.2, 0.1}, Orientation{-0.5, 0.7, 2.0}, Orientation{0, 2.5, 0}}) {
+    EXPECT_NEAR(m->capacity_outer(o), b->capacity_outer(o), 1e-12) << o.phi;
+    const double H = 0.5 * (m->lowest_outer(o) + m->pour_point(o).y());
+    EXPECT_NEAR(m->volume_outer(o, H), b->volume_outer(o, H), 1e-12);
+  }
+  // The cup: the wall adds volume and never takes liquid room.
+  const auto cup = parse_shape(kMeshes + "/cup64.obj,wall=0.2");
+  const auto bare = parse_shape(kMeshes + "/cup64.obj");
+  const Orientation o{0.2, 0.3, 0};
+  EXPECT_GT(cup->capacity_outer(o), bare->capacity_outer(o) + 0.1);
+  EXPECT_NEAR(cup->capacity(o), bare->capacity(o), 1e-12);
+  EXPECT_NEAR(cup->lowest_outer({}), bare->lowest({}) - 0.2, 1e-12);
+}
+
+TEST(ObjMesh, MeshWallOptionsAreChecked) {
+  EXPECT_TRUE(error_of(kData + "/open_box.obj,wall=-1").find("wall=-1 must be >= 0") != std::string::npos);
+  EXPECT_TRUE(error_of(kData + "/open_box.obj,wal=1").find("unknown parameter 'wal'") != std::string::npos);
+  EXPECT_TRUE(error_of(kData + "/open_box.obj,wall=x").find("is not a number") != std::string::npos);
+}

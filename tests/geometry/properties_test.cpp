@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 #include "geometry/geometry.hpp"
 
@@ -10,10 +11,12 @@ using namespace pourlab::geometry;
 
 namespace {
 
-const char* const kShapes[] = {
+const std::string kShapes[] = {
     "hemisphere:r=5", "box:w=30,h=30,d=30", "box:w=3,h=5,d=2", "cylinder:r=4,h=12",
     "frustum:r0=3,r1=4,h=10", "frustum:r0=4,r1=1,h=6", "cylinder:r=2,h=3,wall=0.3",
-    "stack:frustum:r0=5,r1=1.5,h=8;cylinder:r=1.5,h=6"};
+    "stack:frustum:r0=5,r1=1.5,h=8;cylinder:r=1.5,h=6",
+    // Meshes: the polyhedron's own level solver (a convex part) and the composite one.
+    std::string(POURLAB_MESHES) + "/cup64.obj", std::string(POURLAB_MESHES) + "/flask.obj"};
 
 Orientation random_orientation(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> a(-3.2, 3.2);
@@ -24,7 +27,7 @@ Orientation random_orientation(std::mt19937_64& rng) {
 
 TEST(Properties, VolumeIsMonotoneAndLevelInvertsIt) {
   std::mt19937_64 rng(7);
-  for (const char* spec : kShapes) {
+  for (const std::string& spec : kShapes) {
     const auto s = parse_shape(spec);
     for (int k = 0; k < 40; ++k) {
       const Orientation o = random_orientation(rng);
@@ -57,7 +60,7 @@ TEST(Properties, VolumeIsMonotoneAndLevelInvertsIt) {
 }
 
 TEST(Properties, CapacityIsContinuousInTilt) {
-  for (const char* spec : kShapes) {
+  for (const std::string& spec : kShapes) {
     const auto s = parse_shape(spec);
     double last = s->capacity({0, 0, 0.3});
     for (double phi = 0.001; phi <= 3.1416; phi += 0.001) {
@@ -85,7 +88,8 @@ TEST(Properties, PsiSpinsRoundShapesWithoutChangingThem) {
 TEST(Properties, MirrorSymmetricShapesGiveMirroredResults) {
   // Tilting by +phi or -phi (or +theta, -theta) mirrors the vessel: same capacity and level,
   // mirrored pour point.
-  for (const char* spec : kShapes) {
+  for (const std::string& spec : kShapes) {
+    if (spec.ends_with(".obj")) continue;  // a 63-gon is not mirror-symmetric in x
     const auto s = parse_shape(spec);
     for (double t : {0.2, 0.9, 1.4, 2.0}) {
       const Orientation a{0, t, 0}, b{0, -t, 0};
