@@ -6,6 +6,16 @@
 #include <numbers>
 
 namespace pourlab::geometry {
+namespace {
+
+// A pseudo-angle of (x, y) != 0 in [0, 4): monotone in the angle, without trigonometry.
+double pseudo_angle(double x, double y) {
+  const double s = std::abs(x) + std::abs(y);
+  const double t = y / s;  // in [-1, 1]
+  return x >= 0 ? (y >= 0 ? t : 4 + t) : 2 - t;
+}
+
+}  // namespace
 
 Mouth Mouth::circle(double y, double r) {
   Mouth m;
@@ -23,6 +33,28 @@ Mouth Mouth::polygon(std::vector<Vec3> loop) {
   for (const Vec3& p : loop) size = std::max(size, p.norm());
   m.polygon_ = std::move(loop);
   m.tolerance_ = 1e-12 * size;
+  // The rim's plane frame (Newell's normal; the loop is planar and convex).
+  const std::size_t n = m.polygon_.size();
+  Vec3 normal = Vec3::Zero();
+  for (std::size_t i = 0; i < n; ++i) normal += m.polygon_[i].cross(m.polygon_[(i + 1) % n]);
+  if (n >= 3 && normal.norm() > 0) {
+    normal.normalize();
+    m.e1_ = normal.unitOrthogonal();
+    m.e2_ = normal.cross(m.e1_);
+    // Eight buckets per vertex; each starts at the vertex lowest for its middle direction.
+    const int buckets = static_cast<int>(8 * n);
+    m.start_.resize(buckets);
+    for (int k = 0; k < buckets; ++k) {
+      const double p = 4.0 * (k + 0.5) / buckets;  // pseudo-angle of the direction (-a, -b)
+      const double t = p < 1 ? p : p < 3 ? 2 - p : p - 4;
+      const double x = p < 1 || p >= 3 ? 1 - std::abs(t) : -(1 - std::abs(t));
+      const Vec3 down = -(x * m.e1_ + t * m.e2_);  // u along the rim plane for (a, b) = -(x, t)
+      int best = 0;
+      for (std::size_t i = 1; i < n; ++i)
+        if (down.dot(m.polygon_[i]) < down.dot(m.polygon_[best])) best = static_cast<int>(i);
+      m.start_[k] = best;
+    }
+  }
   return m;
 }
 
@@ -46,11 +78,33 @@ Vec3 Mouth::lowest_point(const Vec3& u) const {
   return polygon_[best];
 }
 
-double Mouth::lowest_height(const Vec3& u) const {
-  if (round_) return u.y() * y_ - r_ * std::hypot(u.x(), u.z());
+double Mouth::lowest_by_scan(const Vec3& u) const {
   double m = u.dot(polygon_[0]);
   for (const Vec3& p : polygon_) m = std::min(m, u.dot(p));
   return m;
+}
+
+double Mouth::lowest_height(const Vec3& u) const {
+  if (round_) return u.y() * y_ - r_ * std::hypot(u.x(), u.z());
+  const double a = u.dot(e1_), b = u.dot(e2_);
+  // A level (or nearly level) rim, or a small one: every vertex is a candidate.
+  if (start_.empty() || !(std::abs(a) + std::abs(b) > 1e-9)) return lowest_by_scan(u);
+  const int n = static_cast<int>(polygon_.size());
+  const int buckets = static_cast<int>(start_.size());
+  const int k = std::min(buckets - 1, static_cast<int>(pseudo_angle(-a, -b) * buckets / 4));
+  int i = start_[k];
+  double h = u.dot(polygon_[i]);
+  // Walk downhill; heights around a convex loop are unimodal, so a local minimum is the
+  // lowest (up to rounding ties between vertices of a level edge, which have equal heights).
+  for (int step : {1, n - 1}) {
+    for (int moves = 0; moves < n; ++moves) {
+      const int j = (i + step) % n;
+      const double hj = u.dot(polygon_[j]);
+      if (!(hj < h)) break;
+      i = j, h = hj;
+    }
+  }
+  return h;
 }
 
 double Mouth::chord_at(const Vec3& u, double level) const {

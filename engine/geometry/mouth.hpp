@@ -35,7 +35,14 @@ class Mouth {
   double y_ = 0, r_ = 0;        // circle
   std::vector<Vec3> polygon_;   // polygon
   double tolerance_ = 0;        // heights this close count as level
+  // The lowest vertex of a polygon in O(1): the rim's heights u.p = u.c + a x + b y in its
+  // own plane (a, b = u along e1, e2) are unimodal around the convex loop, so a walk from
+  // the vertex lowest for the nearest of a few directions (a table by pseudo-angle) ends
+  // at the lowest in a step or two.
+  Vec3 e1_ = Vec3::UnitX(), e2_ = Vec3::UnitZ();
+  std::vector<int> start_;      // per pseudo-angle bucket of (-a, -b): a vertex to walk from
   double chord_at(const Vec3& u, double level) const;  // polygon chord at world height
+  double lowest_by_scan(const Vec3& u) const;
 };
 
 }  // namespace pourlab::geometry

@@ -3,13 +3,21 @@
 // smooth in orientation -- while the mouth's clamp (the pour point F, a min over the rim
 // with kinks in orientation) is applied exactly at query time.
 //
-// Orientation enters only through u = world up in the vessel frame. Round vessels depend on
-// u.y alone (a 1-D grid over u.y in [-1, 1]); others on the whole unit vector, gridded by
-// the octahedral map (|x| + |y| + |z| = 1 unfolded onto the square [-1, 1]^2, no trig).
-// Per node, two 1-D tables with cubic Hermite interpolation (values and exact slopes):
-//   level  H(t) at t = sqrt(V / V_closed) uniform (the sqrt spreads the nodes where a
-//          pointed or round bottom makes H change fast), slope dH/dt = 2 t V_closed / A;
-//   volume V(s) at s = (H - lowest) / (highest - lowest) uniform, slope dV/ds = A x span.
+// Orientation enters only through u = world up in the vessel frame.
+// * Round vessels depend on u.y alone: a 1-D grid over u.y in [-1, 1]. Per node, two 1-D
+//   tables with cubic Hermite interpolation on exact slopes: the level H(t) at
+//   t = sqrt(V / V_closed) uniform (the sqrt spreads the nodes where a pointed or round
+//   bottom makes H change fast), slope dH/dt = 2 t V_closed / A; and the volume V(s) at
+//   s = (H - lowest) / (highest - lowest) uniform, slope dV/ds = A x span. Linear in u.y.
+// * Other vessels depend on the whole unit vector, gridded by the octahedral map
+//   (|x| + |y| + |z| = 1 unfolded onto the square [-1, 1]^2, no trigonometry), GRADED
+//   towards the six axis directions (warp() below): flat faces make V(u, H) singular --
+//   conical in (u, H) -- where a face is level, and a box's or cup's bottom and mouth are
+//   level upright, a box's sides lying on a side; there the cells shrink to ~(2/grid)^2. Per node only the level table H(t); v inverts the interpolated H(t)
+//   (a binary search over t, then the cell's cubic), so v and h agree. Why not a volume
+//   table at a level normalised per node, as for round vessels: the lowest point's height
+//   is kinked in u wherever the lowest vertex changes, which put a first-order error (in
+//   the grid spacing) along those lines; H(t) at fixed t is smooth there.
 // Across nodes: bilinear (octahedral) or linear (u.y). The build measures the error against
 // the exact shape on a sample and doubles the resolution until within tolerance, or gives
 // the exact shape back when 16 MB would not do.
@@ -19,7 +27,7 @@
 #include <vector>
 
 #include "geometry/geometry.hpp"
-#include "geometry/level_solver.hpp"
+#include "geometry/level_solver.hpp"  // hermite_root
 #include "geometry/vessel.hpp"
 
 namespace pourlab::geometry {
@@ -50,12 +58,14 @@ class TabledShape final : public Shape {
   TabledShape(std::shared_ptr<const Vessel> exact, int grid, int levels)
       : exact_(std::move(exact)), round_(exact_->axisymmetric()), grid_(grid), levels_(levels) {
     total_ = exact_->closed_volume();
+    stride_ = node_floats(round_, levels_);
     const int nodes = round_ ? grid_ : grid_ * grid_;
-    const int stride = 2 + 4 * (levels_ + 1);
-    data_.assign(static_cast<std::size_t>(nodes) * stride, 0.0f);
-    for (int k = 0; k < nodes; ++k) build_node(k, node_up(k), &data_[static_cast<std::size_t>(k) * stride]);
+    data_.assign(static_cast<std::size_t>(nodes) * stride_, 0.0f);
+    for (int k = 0; k < nodes; ++k) build_node(node_up(k), &data_[static_cast<std::size_t>(k) * stride_]);
   }
 
+  /// Floats per node: lowest, highest, the level table and (round vessels) the volume table.
+  static int node_floats(bool round, int levels) { return 2 + (round ? 4 : 2) * (levels + 1); }
   std::size_t bytes() const { return data_.size() * sizeof(float) + sizeof(*this); }
   int grid() const { return grid_; }
   int levels() const { return levels_; }
@@ -113,13 +123,13 @@ class TabledShape final : public Shape {
     check_up(u, V);
     const Corners c = corners(u);
     const double top = exact_->pour_height(u);
-    const double vm = below(u, c, top);
     double lo = 0;
     for (int i = 0; i < c.n; ++i) lo += c.c[i].weight * node(c.c[i].node)[0];
-    if (V <= 0 || vm <= 0) return std::min(lo, top);
-    if (V >= vm) return top;
-    // Level table at t = sqrt(V / V_closed).
-    const double t = std::sqrt(V / total_) * levels_;
+    // Below the cavity's lowest point, or nothing held (the mouth at or below the bottom).
+    if (V <= 0 || top <= lo) return std::min(lo, top);
+    // Level table at t = sqrt(V / V_closed); V >= Vm comes out at or above the pour point,
+    // which clamps it (no capacity lookup needed).
+    const double t = std::sqrt(std::min(V / total_, 1.0)) * levels_;
     const int k = std::min(static_cast<int>(t), levels_ - 1);
     const double x = t - k;
     double H = 0;
@@ -127,7 +137,7 @@ class TabledShape final : public Shape {
       const float* d = node(c.c[i].node) + 2 + 2 * k;
       H += c.c[i].weight * hermite(d[0], d[1], d[2], d[3], x);
     }
-    return std::clamp(H, lo, top);
+    return std::min(std::max(H, lo), top);
   }
 
  private:
@@ -147,56 +157,59 @@ class TabledShape final : public Shape {
     if (v < 0.05 * total_ && H <= exact_->lowest_closed(u) + 1e-9 * exact_->radius()) return 0;
     return v;
   }
-  const float* node(int k) const {
-    return &data_[static_cast<std::size_t>(k) * (2 + 4 * (levels_ + 1))];
-  }
+  const float* node(int k) const { return &data_[static_cast<std::size_t>(k) * stride_]; }
 
-  // Node layout: [lowest, highest, (H, dH/dt) x (levels+1), (V, dV/ds) x (levels+1)].
-  void build_node(int k, const Vec3& u, float* out) const {
-    (void)k;
+  // Node layout: [lowest, highest, (H, dH/dt) x (levels+1)] and, for round vessels,
+  // (V, dV/ds) x (levels+1). Slopes are per table step.
+  void build_node(const Vec3& u, float* out) const {
     const double lo = exact_->lowest_closed(u), hi = exact_->highest_closed(u);
     const double span = hi - lo;
     out[0] = static_cast<float>(lo);
     out[1] = static_cast<float>(hi);
     float* lv = out + 2;
-    float* vv = out + 2 + 2 * (levels_ + 1);
-    // Volume table.
-    for (int i = 0; i <= levels_; ++i) {
-      const double s = static_cast<double>(i) / levels_;
-      const double H = lo + s * span;
-      const Cut c = exact_->cut_closed(u, H);
-      // One-sided slopes at the ends (a flat bottom's area jumps there).
-      const double h_area = i == 0 ? lo + 1e-9 * span : i == levels_ ? hi - 1e-9 * span : H;
-      const double area = exact_->cut_closed(u, h_area).area;
-      vv[2 * i] = static_cast<float>(i == levels_ ? total_ : c.volume);
-      vv[2 * i + 1] = static_cast<float>(area * span / levels_);  // per unit of table step
+    if (round_) {
+      float* vv = out + 2 + 2 * (levels_ + 1);
+      for (int i = 0; i <= levels_; ++i) {
+        const double s = static_cast<double>(i) / levels_;
+        const double H = lo + s * span;
+        const Cut c = exact_->cut_closed(u, H);
+        // One-sided slopes at the ends (a flat bottom's area jumps there).
+        const double h_area = i == 0 ? lo + 1e-9 * span : i == levels_ ? hi - 1e-9 * span : H;
+        const double area = exact_->cut_closed(u, h_area).area;
+        vv[2 * i] = static_cast<float>(i == levels_ ? total_ : c.volume);
+        vv[2 * i + 1] = static_cast<float>(area * span / levels_);
+      }
     }
     // Level table by the exact bracketed solver on the closed body.
     std::vector<double> H(levels_ + 1), slope(levels_ + 1);
     for (int i = 0; i <= levels_; ++i) {
       const double t = static_cast<double>(i) / levels_;
-      const double V = t * t * total_;
       if (i == 0) H[i] = lo;
       else if (i == levels_) H[i] = hi;
-      else H[i] = solve(u, V, lo, hi);
+      else H[i] = exact_->level_closed(u, t * t * total_);
       const double area = i == 0 || i == levels_ ? 0 : exact_->cut_closed(u, H[i]).area;
-      slope[i] = area > 0 ? 2 * t * total_ / area / levels_ : 0;
+      slope[i] = area > 0 ? 2 * t * total_ / area / levels_ : -1;
     }
-    // Where the slope is unbounded (a pointed bottom, the ends) use the secant instead.
+    // Fritsch-Carlson: slopes within [0, 3 x the smaller neighbouring secant] keep every
+    // cell's cubic monotone (so the interpolated H(t) is monotone and v can invert it);
+    // where the exact slope is unbounded (a pointed bottom, the ends) the secant is used.
     for (int i = 0; i <= levels_; ++i) {
-      const double secant = i < levels_ ? H[i + 1] - H[i] : H[i] - H[i - 1];
-      if (slope[i] <= 0 || slope[i] > 4 * std::abs(secant) + 1e-300) slope[i] = secant;
+      const double before = i > 0 ? H[i] - H[i - 1] : H[i + 1] - H[i];
+      const double after = i < levels_ ? H[i + 1] - H[i] : before;
+      const double limit = 3 * std::min(before, after);
+      if (!(slope[i] >= 0)) slope[i] = std::min(before, after);
+      slope[i] = std::min(slope[i], limit);
       lv[2 * i] = static_cast<float>(H[i]);
       lv[2 * i + 1] = static_cast<float>(slope[i]);
     }
   }
 
-  double solve(const Vec3& u, double V, double lo, double hi) const {
-    return solve_level([&](double H) { return exact_->cut_closed(u, H); }, V, lo, hi, total_, 0.0);
-  }
-
   // Interpolated closed-body volume at level H (and its slope dV/dH when asked).
   double closed_volume(const Corners& c, double H, double* area) const {
+    return round_ ? volume_from_volume_table(c, H, area) : volume_from_level_table(c, H, area);
+  }
+
+  double volume_from_volume_table(const Corners& c, double H, double* area) const {
     double v = 0, a = 0;
     for (int i = 0; i < c.n; ++i) {
       const float* d = node(c.c[i].node);
@@ -218,12 +231,59 @@ class TabledShape final : public Shape {
     return v;
   }
 
+  // The inverse of the interpolated level table: it is one piecewise cubic Hermite in t
+  // (the corners' knots weighted), monotone, so a binary search finds H's cell and the
+  // cell's cubic gives t; V = t^2 V_closed and dV/dH = 2 t V_closed / (dH/dt).
+  double volume_from_level_table(const Corners& c, double H, double* area) const {
+    auto knot = [&](int i, double* slope) {
+      double h = 0, d = 0;
+      for (int k = 0; k < c.n; ++k) {
+        const float* n = node(c.c[k].node) + 2 + 2 * i;
+        h += c.c[k].weight * n[0];
+        d += c.c[k].weight * n[1];
+      }
+      if (slope) *slope = d;
+      return h;
+    };
+    if (area) *area = 0;
+    if (H <= knot(0, nullptr)) return 0;
+    if (H >= knot(levels_, nullptr)) return total_;
+    int a = 0, b = levels_;  // knot(a) < H < knot(b)
+    while (b - a > 1) {
+      const int m = (a + b) / 2;
+      (knot(m, nullptr) <= H ? a : b) = m;
+    }
+    double d0 = 0, d1 = 0;
+    const double h0 = knot(a, &d0), h1 = knot(b, &d1);
+    const double x = hermite_root(h0, d0, h1, d1, H);
+    const double t = (a + x) / levels_;
+    if (area) {
+      const double dh_dt = hermite_slope(h0, d0, h1, d1, x) * levels_;
+      *area = dh_dt > 0 ? 2 * t * total_ / dh_dt : 0;
+    }
+    return t * t * total_;
+  }
+
+  // The octahedral square coordinate of grid coordinate q in [-1, 1] and back: graded
+  // quadratically towards 0 and +-1 (p = 2 q^2 for q <= 1/2, 1 - 2 (1 - q)^2 above, odd;
+  // C1), so that the cells are smallest at the six axis directions -- upright, upside
+  // down, and lying on each side -- where a box's (or an axis-aligned mesh's) faces are
+  // level and V(u, H) is conical.
+  static double warp(double q) {
+    const double a = std::abs(q);
+    return std::copysign(a <= 0.5 ? 2 * a * a : 1 - 2 * (1 - a) * (1 - a), q);
+  }
+  static double unwarp(double p) {
+    const double a = std::abs(p);
+    return std::copysign(a <= 0.5 ? std::sqrt(0.5 * a) : 1 - std::sqrt(0.5 * (1 - a)), p);
+  }
+
   Vec3 node_up(int k) const {
     if (round_) {
       const double y = -1 + 2.0 * k / (grid_ - 1);
       return {std::sqrt(std::max(0.0, 1 - y * y)), y, 0};
     }
-    double px = -1 + 2.0 * (k % grid_) / (grid_ - 1), pz = -1 + 2.0 * (k / grid_) / (grid_ - 1);
+    double px = warp(-1 + 2.0 * (k % grid_) / (grid_ - 1)), pz = warp(-1 + 2.0 * (k / grid_) / (grid_ - 1));
     double py = 1 - std::abs(px) - std::abs(pz);
     if (py < 0) {
       const double fx = (1 - std::abs(pz)) * (px < 0 ? -1 : 1);
@@ -251,8 +311,8 @@ class TabledShape final : public Shape {
       const double fz = (1 - std::abs(px)) * (pz < 0 ? -1 : 1);
       px = fx, pz = fz;
     }
-    const double gx = (std::clamp(px, -1.0, 1.0) + 1) * 0.5 * (grid_ - 1);
-    const double gz = (std::clamp(pz, -1.0, 1.0) + 1) * 0.5 * (grid_ - 1);
+    const double gx = (unwarp(std::clamp(px, -1.0, 1.0)) + 1) * 0.5 * (grid_ - 1);
+    const double gz = (unwarp(std::clamp(pz, -1.0, 1.0)) + 1) * 0.5 * (grid_ - 1);
     const int i = std::min(static_cast<int>(gx), grid_ - 2);
     const int j = std::min(static_cast<int>(gz), grid_ - 2);
     const double x = gx - i, z = gz - j;
@@ -267,6 +327,7 @@ class TabledShape final : public Shape {
   std::shared_ptr<const Vessel> exact_;
   bool round_;
   int grid_, levels_;
+  int stride_ = 0;  // floats per node
   double total_ = 0;
   std::vector<float> data_;
 };
@@ -315,15 +376,17 @@ std::shared_ptr<const Shape> tabled(std::shared_ptr<const Shape> exact, double t
   // Below 1e-7 the tables' float storage alone would not do; exact is then the answer.
   if (!vessel || tolerance < 1e-7) return exact;
   const bool round = vessel->axisymmetric();
-  int grid = round ? 64 : 16, levels = 16;
+  // Round: 64 nodes over u.y and 16 levels, doubling both. Otherwise an odd grid (upright is
+  // a node) from 17 x 17 and 32 levels, the grid doubling (and the levels up to 64).
+  int grid = round ? 64 : 17, levels = round ? 16 : 32;
   while (true) {
-    const int nodes = round ? grid : grid * grid;
-    const std::size_t bytes = static_cast<std::size_t>(nodes) * (2 + 4 * (levels + 1)) * sizeof(float);
+    const std::size_t nodes = round ? grid : static_cast<std::size_t>(grid) * grid;
+    const std::size_t bytes = nodes * TabledShape::node_floats(round, levels) * sizeof(float);
     if (bytes > kMaxBytes) return exact;  // tables would not pay
     auto t = tabled_at(exact, grid, levels, nullptr);
     if (table_error(*t, *exact, 400, 1).max <= tolerance) return t;
-    grid *= 2;
-    levels *= 2;
+    grid = round ? 2 * grid : 2 * grid - 1;
+    levels = round ? 2 * levels : std::min(2 * levels, 64);
   }
 }
 

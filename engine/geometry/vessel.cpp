@@ -80,6 +80,13 @@ double Vessel::closed_volume() const {
   return v;
 }
 
+double Vessel::level_closed(const Vec3& u, double V) const {
+  const double lo = cavity_lowest(u), hi = highest_closed(u), total = closed_volume();
+  const double a_hi = cut_cavity(u, hi).area;  // from below: a level top's whole area
+  if (cavity_.size() == 1) return cavity_[0]->solve_level(u, V, lo, hi, total, a_hi);
+  return solve_level([&](double H) { return cut_cavity(u, H); }, V, lo, hi, total, a_hi);
+}
+
 // ---- keyed by world up in the vessel frame ------------------------------------------
 
 double Vessel::volume_up(const Vec3& u, double H) const {

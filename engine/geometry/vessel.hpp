@@ -57,6 +57,8 @@ class Vessel final : public Shape {
   double lowest_closed(const Vec3& u) const { return cavity_lowest(u); }
   double highest_closed(const Vec3& u) const;
   double closed_volume() const;
+  /// h of the closed body: the level below which it holds V, 0 < V < closed_volume().
+  double level_closed(const Vec3& u, double V) const;
   double pour_height(const Vec3& u) const { return mouth_.lowest_height(u); }
   /// True when every part is a solid of revolution about y and the mouth a circle, so that
   /// only u.y matters.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <random>
 
 #include "closed_forms.hpp"
 
@@ -144,4 +145,19 @@ TEST(ObjMesh, MeshWallOptionsAreChecked) {
   EXPECT_TRUE(error_of(kData + "/open_box.obj,wall=-1").find("wall=-1 must be >= 0") != std::string::npos);
   EXPECT_TRUE(error_of(kData + "/open_box.obj,wal=1").find("unknown parameter 'wal'") != std::string::npos);
   EXPECT_TRUE(error_of(kData + "/open_box.obj,wall=x").find("is not a number") != std::string::npos);
+}
+
+TEST(ObjMesh, PourPointOfAPolygonRimIsItsLowestVertex) {
+  // The rim's lowest vertex is found by a short walk from a table by direction; it must be
+  // the very minimum a scan of every rim vertex finds, at every orientation (and level rims).
+  const auto m = parse_shape(kMeshes + "/cup64.obj");
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> a(-3.2, 3.2);
+  for (int i = 0; i < 2000; ++i) {
+    const Orientation o = i == 0 ? Orientation{} : Orientation{a(rng), a(rng), a(rng)};
+    const Vec3 u = up_in_vessel(o);
+    double lowest = u.dot(m->rim()[0]);
+    for (const Vec3& p : m->rim()) lowest = std::min(lowest, u.dot(p));
+    ASSERT_EQ(m->pour_point(o).y(), lowest) << i;
+  }
 }
