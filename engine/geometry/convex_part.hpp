@@ -27,6 +27,13 @@ class ConvexPart {
   /// the generic bracketed solver (level_solver.hpp); a part that knows more overrides it.
   virtual double solve_level(const Vec3& u, double target, double lo, double hi, double v_hi,
                              double a_hi) const;
+  /// First moment of the section by u.p = H (integral of p over it), for the tables: the
+  /// gradient of the level at fixed volume is the lid's centroid (tabled.cpp). False when
+  /// the part does not compute it.
+  virtual bool lid_moment(const Vec3& u, double H, Vec3& moment) const {
+    (void)u, (void)H, (void)moment;
+    return false;
+  }
   /// min and max of u.p over the part.
   virtual double lowest(const Vec3& u) const = 0;
   virtual double highest(const Vec3& u) const = 0;

@@ -206,6 +206,38 @@ double ConvexPolyhedron::solve_level(const Vec3& u, double target, double lo, do
   return solve([&](int i) { return u.dot(vertices_[i]); }, lowest_vertex(u));
 }
 
+bool ConvexPolyhedron::lid_moment(const Vec3& u, double H, Vec3& moment) const {
+  // The lid is the polygon of the plane's crossings of the faces: each crossed face gives
+  // one edge, from where its loop comes back below the plane (entry) to where it leaves
+  // (exit), and the lid runs them backwards. Triangles from a point on the plane to these
+  // edges: area (u . (e - r) x (x - r)) / 2, centroid (r + e + x) / 3. Build time only.
+  const Vec3 ref = vertices_[lowest_vertex(u)];
+  const Vec3 r = ref + ((H - u.dot(ref)) / u.squaredNorm()) * u;
+  moment = Vec3::Zero();
+  for (const Face& f : faces_) {
+    const int* idx = loops_.data() + f.first;
+    Vec3 entry, exit;
+    bool have_entry = false, have_exit = false;
+    Vec3 a = vertices_[idx[f.count - 1]];
+    double ha = u.dot(a) - H;
+    for (int i = 0; i < f.count; ++i) {
+      const Vec3& b = vertices_[idx[i]];
+      const double hb = u.dot(b) - H;
+      if ((ha < 0) != (hb < 0)) {
+        const Vec3 p = a + (ha / (ha - hb)) * (b - a);
+        if (ha < 0) exit = p, have_exit = true;
+        else entry = p, have_entry = true;
+      }
+      a = b;
+      ha = hb;
+    }
+    if (!have_entry || !have_exit) continue;
+    const double area = 0.5 * u.dot((entry - r).cross(exit - r));
+    moment += area * (r + entry + exit) / 3.0;
+  }
+  return true;
+}
+
 double ConvexPolyhedron::lowest(const Vec3& u) const {
   // Four running minima, so that the comparisons do not wait for each other.
   double m[4];

@@ -31,6 +31,7 @@ class ConvexPolyhedron final : public ConvexPart {
   /// h of this part alone (exact cubic pieces between vertex heights; level_solver.hpp).
   double solve_level(const Vec3& u, double target, double lo, double hi, double v_hi,
                      double a_hi) const override;
+  bool lid_moment(const Vec3& u, double H, Vec3& moment) const override;
   double lowest(const Vec3& u) const override;
   double highest(const Vec3& u) const override;
   double volume() const override { return volume_; }

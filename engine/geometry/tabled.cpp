@@ -34,6 +34,14 @@ namespace pourlab::geometry {
 namespace {
 
 constexpr std::size_t kMaxBytes = 16u << 20;
+// Flat-faced vessels: below this fraction of the closed volume, or tipped so far that world
+// up is within kExactTipped (u.y) of the vessel's horizontal, the exact shape answers.
+// Where a face is level V(u, H) is conical near the bottom and no grid converges there
+// fast: a cup's slanted sides are level at 84 degrees, where it holds almost nothing.
+// Both are measured choices (docs/geometry.md); the benchmark's queries (tilts to 43
+// degrees, 2-98 % full) rarely reach them.
+constexpr double kExactBelow = 0.02;
+constexpr double kExactTipped = 0.34;
 
 struct Corner {
   int node;
@@ -42,7 +50,19 @@ struct Corner {
 struct Corners {
   std::array<Corner, 4> c;
   int n;
+  // Octahedral grid: the query's point on the octahedron minus each corner's, and the
+  // query's |u|_1 (h = |u|_1 x the 1-homogeneous level at that point).
+  std::array<Vec3, 4> dp;
+  double l1 = 1;
 };
+
+// The point on the octahedron |x| + |y| + |z| = 1 of square coordinates (sx, sz): the
+// upper half inside the diamond |sx| + |sz| <= 1, the lower half folded out to the corners.
+Vec3 octahedron_point(double sx, double sz) {
+  const double y = 1 - std::abs(sx) - std::abs(sz);
+  if (y >= 0) return {sx, y, sz};
+  return {(1 - std::abs(sz)) * (sx < 0 ? -1 : 1), y, (1 - std::abs(sx)) * (sz < 0 ? -1 : 1)};
+}
 
 double hermite(double y0, double d0, double y1, double d1, double x) {
   const double x2 = x * x, x3 = x2 * x;
@@ -65,7 +85,7 @@ class TabledShape final : public Shape {
   }
 
   /// Floats per node: lowest, highest, the level table and (round vessels) the volume table.
-  static int node_floats(bool round, int levels) { return 2 + (round ? 4 : 2) * (levels + 1); }
+  static int node_floats(bool round, int levels) { return 2 + (round ? 4 : 5) * (levels + 1); }
   std::size_t bytes() const { return data_.size() * sizeof(float) + sizeof(*this); }
   int grid() const { return grid_; }
   int levels() const { return levels_; }
@@ -116,7 +136,8 @@ class TabledShape final : public Shape {
     const Corners c = corners(u);
     if (H > exact_->pour_height(u)) return 0;
     double area = 0;
-    closed_volume(c, H, &area);
+    const double v = closed_volume(c, H, &area);
+    if (exact_here(u, v)) return exact_->surface_area_up(u, H);
     return std::max(0.0, area);
   }
   double level_up(const Vec3& u, double V) const override {
@@ -127,15 +148,26 @@ class TabledShape final : public Shape {
     for (int i = 0; i < c.n; ++i) lo += c.c[i].weight * node(c.c[i].node)[0];
     // Below the cavity's lowest point, or nothing held (the mouth at or below the bottom).
     if (V <= 0 || top <= lo) return std::min(lo, top);
+    if (exact_here(u, V)) return exact_->level_up(u, V);
     // Level table at t = sqrt(V / V_closed); V >= Vm comes out at or above the pour point,
     // which clamps it (no capacity lookup needed).
-    const double t = std::sqrt(std::min(V / total_, 1.0)) * levels_;
+    const double t = volume_to_t(std::min(V / total_, 1.0)) * levels_;
     const int k = std::min(static_cast<int>(t), levels_ - 1);
     const double x = t - k;
     double H = 0;
-    for (int i = 0; i < c.n; ++i) {
-      const float* d = node(c.c[i].node) + 2 + 2 * k;
-      H += c.c[i].weight * hermite(d[0], d[1], d[2], d[3], x);
+    if (round_) {
+      for (int i = 0; i < c.n; ++i) {
+        const float* d = node(c.c[i].node) + 2 + 2 * k;
+        H += c.c[i].weight * hermite(d[0], d[1], d[2], d[3], x);
+      }
+    } else {
+      for (int i = 0; i < c.n; ++i) {
+        const float* d = node(c.c[i].node) + 2 + 5 * k;
+        const double g = hermite(d[0], d[1], d[5], d[6], x);
+        const Vec3 grad((1 - x) * d[2] + x * d[7], (1 - x) * d[3] + x * d[8], (1 - x) * d[4] + x * d[9]);
+        H += c.c[i].weight * (g + 0.5 * grad.dot(c.dp[i]));
+      }
+      H *= c.l1;
     }
     return std::min(std::max(H, lo), top);
   }
@@ -154,8 +186,12 @@ class TabledShape final : public Shape {
   // lowest point is only looked up when the tables say the volume is small.
   double below(const Vec3& u, const Corners& c, double H) const {
     const double v = std::clamp(closed_volume(c, H, nullptr), 0.0, total_);
+    if (exact_here(u, v)) return exact_->volume_up(u, H);
     if (v < 0.05 * total_ && H <= exact_->lowest_closed(u) + 1e-9 * exact_->radius()) return 0;
     return v;
+  }
+  bool exact_here(const Vec3& u, double v) const {
+    return !round_ && (v < kExactBelow * total_ || u.y() < kExactTipped);
   }
   const float* node(int k) const { return &data_[static_cast<std::size_t>(k) * stride_]; }
 
@@ -186,9 +222,9 @@ class TabledShape final : public Shape {
       const double t = static_cast<double>(i) / levels_;
       if (i == 0) H[i] = lo;
       else if (i == levels_) H[i] = hi;
-      else H[i] = exact_->level_closed(u, t * t * total_);
+      else H[i] = exact_->level_closed(u, t_to_volume(t) * total_);
       const double area = i == 0 || i == levels_ ? 0 : exact_->cut_closed(u, H[i]).area;
-      slope[i] = area > 0 ? 2 * t * total_ / area / levels_ : -1;
+      slope[i] = area > 0 ? t_to_volume_slope(t) * total_ / area / levels_ : -1;
     }
     // Fritsch-Carlson: slopes within [0, 3 x the smaller neighbouring secant] keep every
     // cell's cubic monotone (so the interpolated H(t) is monotone and v can invert it);
@@ -199,8 +235,30 @@ class TabledShape final : public Shape {
       const double limit = 3 * std::min(before, after);
       if (!(slope[i] >= 0)) slope[i] = std::min(before, after);
       slope[i] = std::min(slope[i], limit);
-      lv[2 * i] = static_cast<float>(H[i]);
-      lv[2 * i + 1] = static_cast<float>(slope[i]);
+    }
+    if (round_) {
+      for (int i = 0; i <= levels_; ++i) {
+        lv[2 * i] = static_cast<float>(H[i]);
+        lv[2 * i + 1] = static_cast<float>(slope[i]);
+      }
+      return;
+    }
+    // Octahedral: per level the 1-homogeneous level G = H |p| at the node's octahedron point
+    // p = u / |u|_1, its slope, and its gradient, which is the lid's centroid (exact, from
+    // the cut; 0 where a part cannot say, and the ends take their neighbour's).
+    const double scale = 1 / (std::abs(u.x()) + std::abs(u.y()) + std::abs(u.z()));
+    std::vector<Vec3> grad(levels_ + 1, Vec3::Zero());
+    for (int i = 1; i < levels_; ++i) {
+      Vec3 c;
+      if (exact_->lid_centroid_closed(u, H[i], c) && c.allFinite()) grad[i] = c;
+    }
+    grad[0] = grad[1];
+    grad[levels_] = grad[levels_ - 1];
+    for (int i = 0; i <= levels_; ++i) {
+      float* d = lv + 5 * i;
+      d[0] = static_cast<float>(H[i] * scale);
+      d[1] = static_cast<float>(slope[i] * scale);
+      for (int k = 0; k < 3; ++k) d[2 + k] = static_cast<float>(grad[i][k]);
     }
   }
 
@@ -235,33 +293,59 @@ class TabledShape final : public Shape {
   // (the corners' knots weighted), monotone, so a binary search finds H's cell and the
   // cell's cubic gives t; V = t^2 V_closed and dV/dH = 2 t V_closed / (dH/dt).
   double volume_from_level_table(const Corners& c, double H, double* area) const {
-    auto knot = [&](int i, double* slope) {
-      double h = 0, d = 0;
+    // Knot i of the interpolated level (as in level_up) and, for the cell [i, i + 1], its
+    // slopes per table step at both ends (the gradient term is linear across the cell).
+    auto knot = [&](int i) {
+      double h = 0;
       for (int k = 0; k < c.n; ++k) {
-        const float* n = node(c.c[k].node) + 2 + 2 * i;
-        h += c.c[k].weight * n[0];
-        d += c.c[k].weight * n[1];
+        const float* n = node(c.c[k].node) + 2 + 5 * i;
+        h += c.c[k].weight * (n[0] + 0.5 * (n[2] * c.dp[k].x() + n[3] * c.dp[k].y() + n[4] * c.dp[k].z()));
       }
-      if (slope) *slope = d;
-      return h;
+      return h * c.l1;
     };
     if (area) *area = 0;
-    if (H <= knot(0, nullptr)) return 0;
-    if (H >= knot(levels_, nullptr)) return total_;
+    if (H <= knot(0)) return 0;
+    if (H >= knot(levels_)) return total_;
     int a = 0, b = levels_;  // knot(a) < H < knot(b)
     while (b - a > 1) {
       const int m = (a + b) / 2;
-      (knot(m, nullptr) <= H ? a : b) = m;
+      (knot(m) <= H ? a : b) = m;
     }
     double d0 = 0, d1 = 0;
-    const double h0 = knot(a, &d0), h1 = knot(b, &d1);
+    for (int k = 0; k < c.n; ++k) {
+      const float* n = node(c.c[k].node) + 2 + 5 * a;
+      const double lin = 0.5 * ((n[7] - n[2]) * c.dp[k].x() + (n[8] - n[3]) * c.dp[k].y() + (n[9] - n[4]) * c.dp[k].z());
+      d0 += c.c[k].weight * (n[1] + lin);
+      d1 += c.c[k].weight * (n[6] + lin);
+    }
+    d0 *= c.l1, d1 *= c.l1;
+    const double h0 = knot(a), h1 = knot(b);
     const double x = hermite_root(h0, d0, h1, d1, H);
     const double t = (a + x) / levels_;
     if (area) {
       const double dh_dt = hermite_slope(h0, d0, h1, d1, x) * levels_;
-      *area = dh_dt > 0 ? 2 * t * total_ / dh_dt : 0;
+      *area = dh_dt > 0 ? t_to_volume_slope(t) * total_ / dh_dt : 0;
     }
-    return t * t * total_;
+    return t_to_volume(t) * total_;
+  }
+
+  // The level table's coordinate t in [0, 1] for the volume fraction y = V / V_closed.
+  // Round vessels: t = sqrt(y), nodes dense where the bottom (pointed or round) makes H
+  // change fast. Others: y = 2 t^2 below t = 1/2 and 1 - 2 (1 - t)^2 above, dense at BOTH
+  // ends: a flat top (a box's or cup's mouth, level upright) makes H(y) kinked within a
+  // band of y of the tilt's order just below y = 1, which the top cells must resolve as
+  // the bottom cells resolve the flat bottom's band.
+  double volume_to_t(double y) const {
+    if (round_) return std::sqrt(y);
+    return y <= 0.5 ? std::sqrt(0.5 * y) : 1 - std::sqrt(0.5 * (1 - y));
+  }
+  double t_to_volume(double t) const {
+    if (round_) return t * t;
+    return t <= 0.5 ? 2 * t * t : 1 - 2 * (1 - t) * (1 - t);
+  }
+  double t_to_volume_slope(double t) const {
+    if (round_) return 2 * t;
+    return t <= 0.5 ? 4 * t : 4 * (1 - t);
   }
 
   // The octahedral square coordinate of grid coordinate q in [-1, 1] and back: graded
@@ -283,14 +367,8 @@ class TabledShape final : public Shape {
       const double y = -1 + 2.0 * k / (grid_ - 1);
       return {std::sqrt(std::max(0.0, 1 - y * y)), y, 0};
     }
-    double px = warp(-1 + 2.0 * (k % grid_) / (grid_ - 1)), pz = warp(-1 + 2.0 * (k / grid_) / (grid_ - 1));
-    double py = 1 - std::abs(px) - std::abs(pz);
-    if (py < 0) {
-      const double fx = (1 - std::abs(pz)) * (px < 0 ? -1 : 1);
-      const double fz = (1 - std::abs(px)) * (pz < 0 ? -1 : 1);
-      px = fx, pz = fz;
-    }
-    return Vec3(px, py, pz).normalized();
+    return octahedron_point(warp(-1 + 2.0 * (k % grid_) / (grid_ - 1)),
+                            warp(-1 + 2.0 * (k / grid_) / (grid_ - 1))).normalized();
   }
 
   Corners corners(const Vec3& u) const {
@@ -311,16 +389,28 @@ class TabledShape final : public Shape {
       const double fz = (1 - std::abs(px)) * (pz < 0 ? -1 : 1);
       px = fx, pz = fz;
     }
-    const double gx = (unwarp(std::clamp(px, -1.0, 1.0)) + 1) * 0.5 * (grid_ - 1);
-    const double gz = (unwarp(std::clamp(pz, -1.0, 1.0)) + 1) * 0.5 * (grid_ - 1);
+    px = std::clamp(px, -1.0, 1.0), pz = std::clamp(pz, -1.0, 1.0);
+    const double gx = (unwarp(px) + 1) * 0.5 * (grid_ - 1);
+    const double gz = (unwarp(pz) + 1) * 0.5 * (grid_ - 1);
     const int i = std::min(static_cast<int>(gx), grid_ - 2);
     const int j = std::min(static_cast<int>(gz), grid_ - 2);
-    const double x = gx - i, z = gz - j;
+    // Weights bilinear in the square coordinates themselves (not the graded grid's), so
+    // that within a cell the octahedron point, and the gradient term, are linear.
+    const double x0 = warp(-1 + 2.0 * i / (grid_ - 1)), x1 = warp(-1 + 2.0 * (i + 1) / (grid_ - 1));
+    const double z0 = warp(-1 + 2.0 * j / (grid_ - 1)), z1 = warp(-1 + 2.0 * (j + 1) / (grid_ - 1));
+    const double x = std::clamp((px - x0) / (x1 - x0), 0.0, 1.0), z = std::clamp((pz - z0) / (z1 - z0), 0.0, 1.0);
     out.c[0] = {j * grid_ + i, (1 - x) * (1 - z)};
     out.c[1] = {j * grid_ + i + 1, x * (1 - z)};
     out.c[2] = {(j + 1) * grid_ + i, (1 - x) * z};
     out.c[3] = {(j + 1) * grid_ + i + 1, x * z};
     out.n = 4;
+    // The gradient term: (p - p_k) for the octahedron points of the query and the corners.
+    const Vec3 p = u / l1;
+    out.dp[0] = p - octahedron_point(x0, z0);
+    out.dp[1] = p - octahedron_point(x1, z0);
+    out.dp[2] = p - octahedron_point(x0, z1);
+    out.dp[3] = p - octahedron_point(x1, z1);
+    out.l1 = l1;
     return out;
   }
 
@@ -376,18 +466,22 @@ std::shared_ptr<const Shape> tabled(std::shared_ptr<const Shape> exact, double t
   // Below 1e-7 the tables' float storage alone would not do; exact is then the answer.
   if (!vessel || tolerance < 1e-7) return exact;
   const bool round = vessel->axisymmetric();
-  // Round: 64 nodes over u.y and 16 levels, doubling both. Otherwise an odd grid (upright is
-  // a node) from 17 x 17 and 32 levels, the grid doubling (and the levels up to 64).
-  int grid = round ? 64 : 17, levels = round ? 16 : 32;
-  while (true) {
+  // Round: 64 nodes over u.y and 16 levels, doubling both until 16 MB. Otherwise odd grids
+  // (upright is a node), finer until the last that fits in 16 MB (121 x 121 x 48 levels).
+  std::vector<std::pair<int, int>> steps;
+  if (round) {
+    for (int grid = 64, levels = 16; grid <= (1 << 20); grid *= 2, levels *= 2) steps.push_back({grid, levels});
+  } else {
+    steps = {{17, 32}, {33, 64}, {65, 64}, {97, 64}, {121, 48}};
+  }
+  for (const auto& [grid, levels] : steps) {
     const std::size_t nodes = round ? grid : static_cast<std::size_t>(grid) * grid;
     const std::size_t bytes = nodes * TabledShape::node_floats(round, levels) * sizeof(float);
-    if (bytes > kMaxBytes) return exact;  // tables would not pay
+    if (bytes > kMaxBytes) break;  // tables would not pay
     auto t = tabled_at(exact, grid, levels, nullptr);
     if (table_error(*t, *exact, 400, 1).max <= tolerance) return t;
-    grid = round ? 2 * grid : 2 * grid - 1;
-    levels = round ? 2 * levels : std::min(2 * levels, 64);
   }
+  return exact;
 }
 
 }  // namespace pourlab::geometry

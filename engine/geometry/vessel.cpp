@@ -87,6 +87,21 @@ double Vessel::level_closed(const Vec3& u, double V) const {
   return solve_level([&](double H) { return cut_cavity(u, H); }, V, lo, hi, total, a_hi);
 }
 
+bool Vessel::lid_centroid_closed(const Vec3& u, double H, Vec3& centroid) const {
+  // With V(u, H) = vol {p : u.p < H}: dV/dH = A and dV/du = -(integral of p over the lid),
+  // so at fixed V, dH/du = (integral of p) / A, the lid's centroid.
+  Vec3 moment = Vec3::Zero();
+  for (const auto& p : cavity_) {
+    Vec3 m;
+    if (!p->lid_moment(u, H, m)) return false;
+    moment += m;
+  }
+  const double area = cut_cavity(u, H).area;
+  if (!(area > 0)) return false;
+  centroid = moment / area;
+  return true;
+}
+
 // ---- keyed by world up in the vessel frame ------------------------------------------
 
 double Vessel::volume_up(const Vec3& u, double H) const {

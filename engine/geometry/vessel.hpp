@@ -59,6 +59,9 @@ class Vessel final : public Shape {
   double closed_volume() const;
   /// h of the closed body: the level below which it holds V, 0 < V < closed_volume().
   double level_closed(const Vec3& u, double V) const;
+  /// Centroid of the closed body's section at level H (false when some part cannot say, or
+  /// the section is empty). It is the gradient of h at fixed volume with respect to u.
+  bool lid_centroid_closed(const Vec3& u, double H, Vec3& centroid) const;
   double pour_height(const Vec3& u) const { return mouth_.lowest_height(u); }
   /// True when every part is a solid of revolution about y and the mouth a circle, so that
   /// only u.y matters.

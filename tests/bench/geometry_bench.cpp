@@ -123,7 +123,7 @@ void register_all() {
     auto* v = benchmark::RegisterBenchmark(("table_v/" + name).c_str(), table_query, spec);
     const std::vector<std::pair<int, int>> res =
         round ? std::vector<std::pair<int, int>>{{64, 16}, {256, 32}, {1024, 64}}
-              : std::vector<std::pair<int, int>>{{17, 32}, {33, 64}, {65, 64}, {129, 64}};
+              : std::vector<std::pair<int, int>>{{33, 64}, {65, 64}, {97, 64}, {121, 48}};
     for (auto [g, l] : res) {
       h->Args({g, l, 0});
       v->Args({g, l, 1});

@@ -60,3 +60,23 @@ TEST(Tabled, ForwardsWhatIsNotTabledAndKeepsTheHardCases) {
     last = h;
   }
 }
+
+TEST(Tabled, FlatFacedVesselsReachTheIssuesTolerance) {
+  // A box: singular (conical) where its faces are level, which the graded grid, the level
+  // table dense at both ends and the lid-centroid gradients bring within 1e-4 of capacity
+  // in 16 MB; checked on samples the build did not see, and v agreeing with h.
+  const auto exact = parse_shape("box:w=3,h=5,d=2");
+  const auto t = tabled(exact, 1e-4);
+  ASSERT_NE(t, exact);
+  const TableError e = table_error(*t, *exact, 500, 12345);
+  EXPECT_LE(e.max, 2e-4);
+  EXPECT_LT(e.mean, 1e-5);
+  for (const Orientation o : {Orientation{}, Orientation{0.3, 0.2, 0.1}, Orientation{-0.6, 0.4, 2.0}}) {
+    const double vm = t->capacity(o);
+    for (double f : {0.1, 0.5, 0.9}) {
+      const double h = t->level(o, f * vm);
+      EXPECT_NEAR(t->volume(o, h), f * vm, 1e-9 * vm);
+      EXPECT_NEAR(exact->volume(o, h), f * vm, 1e-4 * exact->capacity({}));
+    }
+  }
+}
