@@ -86,9 +86,9 @@ double Mouth::lowest_by_scan(const Vec3& u) const {
 
 double Mouth::lowest_height(const Vec3& u) const {
   if (round_) return u.y() * y_ - r_ * std::hypot(u.x(), u.z());
+  if (polygon_.size() <= 8) return lowest_by_scan(u);  // a small rim: a scan is as fast
   const double a = u.dot(e1_), b = u.dot(e2_);
-  // A level (or nearly level) rim, or a small one: every vertex is a candidate.
-  if (start_.empty() || !(std::abs(a) + std::abs(b) > 1e-9)) return lowest_by_scan(u);
+  if (!(std::abs(a) + std::abs(b) > 1e-9)) return lowest_by_scan(u);  // a level rim
   const int n = static_cast<int>(polygon_.size());
   const int buckets = static_cast<int>(start_.size());
   const int k = std::min(buckets - 1, static_cast<int>(pseudo_angle(-a, -b) * buckets / 4));

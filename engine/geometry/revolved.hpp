@@ -40,6 +40,7 @@ class RevolvedPart final : public ConvexPart {
   double reach() const override;
   void append_mesh(Mesh& mesh, bool open) const override;
 
+  bool is_bowl() const { return kind_ == Kind::kBowl; }
   double bottom() const { return y0_; }
   double top() const { return y1_; }
   double radius_at(double y) const;

@@ -96,12 +96,14 @@ VesselParts analytic_parts(std::string_view spec, std::string_view whole, Placem
   if (kind == "hemisphere") {
     const Params p = parse_params(whole, kind, body, {"r", "wall"});
     VesselParts v = hemisphere_parts(p.get("r"), p.wall(), at);
+    v.wall = p.wall();
     v.describe = "hemisphere:r=" + format_number(p.get("r")) + wall_suffix(p.wall());
     return v;
   }
   if (kind == "box") {
     const Params p = parse_params(whole, kind, body, {"w", "h", "d", "wall"});
     VesselParts v = box_parts(p.get("w"), p.get("h"), p.get("d"), p.wall(), at);
+    v.wall = p.wall();
     v.describe = "box:w=" + format_number(p.get("w")) + ",h=" + format_number(p.get("h")) +
                  ",d=" + format_number(p.get("d")) + wall_suffix(p.wall());
     return v;
@@ -109,6 +111,7 @@ VesselParts analytic_parts(std::string_view spec, std::string_view whole, Placem
   if (kind == "cylinder") {
     const Params p = parse_params(whole, kind, body, {"r", "h", "wall"});
     VesselParts v = frustum_parts(p.get("r"), p.get("r"), p.get("h"), p.wall(), at);
+    v.wall = p.wall();
     v.describe = "cylinder:r=" + format_number(p.get("r")) + ",h=" + format_number(p.get("h")) +
                  wall_suffix(p.wall());
     return v;
@@ -116,6 +119,7 @@ VesselParts analytic_parts(std::string_view spec, std::string_view whole, Placem
   if (kind == "frustum") {
     const Params p = parse_params(whole, kind, body, {"r0", "r1", "h", "wall"});
     VesselParts v = frustum_parts(p.get("r0"), p.get("r1"), p.get("h"), p.wall(), at);
+    v.wall = p.wall();
     v.describe = "frustum:r0=" + format_number(p.get("r0")) + ",r1=" + format_number(p.get("r1")) +
                  ",h=" + format_number(p.get("h")) + wall_suffix(p.wall());
     return v;

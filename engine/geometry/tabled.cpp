@@ -34,13 +34,11 @@ namespace pourlab::geometry {
 namespace {
 
 constexpr std::size_t kMaxBytes = 16u << 20;
-// Flat-faced vessels: below this fraction of the closed volume, or tipped so far that world
-// up is within kExactTipped (u.y) of the vessel's horizontal, the exact shape answers.
-// Where a face is level V(u, H) is conical near the bottom and no grid converges there
-// fast: a cup's slanted sides are level at 84 degrees, where it holds almost nothing.
-// Both are measured choices (docs/geometry.md); the benchmark's queries (tilts to 43
-// degrees, 2-98 % full) rarely reach them.
-constexpr double kExactBelow = 0.02;
+// Flat-faced vessels tipped so far that world up is within kExactTipped (u.y) of the
+// vessel's horizontal (past 70 degrees) are answered by the exact shape: where a face is
+// level V(u, H) is conical, and a cup's slanted sides are level at 84 degrees, where it
+// holds little; no grid converges fast there. A measured choice (docs/geometry.md): the
+// worst table errors sat there; the benchmark's queries (tilts to 60 degrees) never reach it.
 constexpr double kExactTipped = 0.34;
 
 struct Corner {
@@ -50,10 +48,8 @@ struct Corner {
 struct Corners {
   std::array<Corner, 4> c;
   int n;
-  // Octahedral grid: the query's point on the octahedron minus each corner's, and the
-  // query's |u|_1 (h = |u|_1 x the 1-homogeneous level at that point).
-  std::array<Vec3, 4> dp;
-  double l1 = 1;
+  double l1 = 1;  // octahedral grid: the query's |u|_1, and u
+  Vec3 u = Vec3::UnitY();
 };
 
 // The point on the octahedron |x| + |y| + |z| = 1 of square coordinates (sx, sz): the
@@ -79,6 +75,8 @@ class TabledShape final : public Shape {
       : exact_(std::move(exact)), round_(exact_->axisymmetric()), grid_(grid), levels_(levels) {
     total_ = exact_->closed_volume();
     stride_ = node_floats(round_, levels_);
+    for (int i = 0; i < grid_; ++i) square_.push_back(warp(-1 + 2.0 * i / (grid_ - 1)));
+    for (int i = 0; i + 1 < grid_; ++i) inverse_width_.push_back(1 / (square_[i + 1] - square_[i]));
     const int nodes = round_ ? grid_ : grid_ * grid_;
     data_.assign(static_cast<std::size_t>(nodes) * stride_, 0.0f);
     for (int k = 0; k < nodes; ++k) build_node(node_up(k), &data_[static_cast<std::size_t>(k) * stride_]);
@@ -133,24 +131,25 @@ class TabledShape final : public Shape {
   double lowest_up(const Vec3& u) const override { return exact_->lowest_up(u); }
   double surface_area_up(const Vec3& u, double H) const override {
     check_up(u, H);
+    if (exact_here(u)) return exact_->surface_area_up(u, H);
     const Corners c = corners(u);
     if (H > exact_->pour_height(u)) return 0;
     double area = 0;
-    const double v = closed_volume(c, H, &area);
-    if (exact_here(u, v)) return exact_->surface_area_up(u, H);
+    closed_volume(c, H, &area);
     return std::max(0.0, area);
   }
   double level_up(const Vec3& u, double V) const override {
     check_up(u, V);
+    if (exact_here(u)) return exact_->level_up(u, V);
     const Corners c = corners(u);
     const double top = exact_->pour_height(u);
-    double lo = 0;
-    for (int i = 0; i < c.n; ++i) lo += c.c[i].weight * node(c.c[i].node)[0];
-    // Below the cavity's lowest point, or nothing held (the mouth at or below the bottom).
-    if (V <= 0 || top <= lo) return std::min(lo, top);
-    if (exact_here(u, V)) return exact_->level_up(u, V);
-    // Level table at t = sqrt(V / V_closed); V >= Vm comes out at or above the pour point,
-    // which clamps it (no capacity lookup needed).
+    if (V <= 0) {  // the lowest point (or the pour point below it: nothing held)
+      double lo = 0;
+      for (int i = 0; i < c.n; ++i) lo += c.c[i].weight * node(c.c[i].node)[0];
+      return std::min(lo, top);
+    }
+    // Level table at t(V / V_closed); V >= Vm comes out at or above the pour point, which
+    // clamps it (no capacity lookup needed).
     const double t = volume_to_t(std::min(V / total_, 1.0)) * levels_;
     const int k = std::min(static_cast<int>(t), levels_ - 1);
     const double x = t - k;
@@ -161,15 +160,22 @@ class TabledShape final : public Shape {
         H += c.c[i].weight * hermite(d[0], d[1], d[2], d[3], x);
       }
     } else {
+      // H = (|u|_1 sum w G + u . sum w c) / 2 (see the layout in build_node).
+      const double x2 = x * x, x3 = x2 * x;
+      const double b0 = 2 * x3 - 3 * x2 + 1, b1 = x3 - 2 * x2 + x, b2 = 3 * x2 - 2 * x3, b3 = x3 - x2;
+      double g = 0, cx = 0, cy = 0, cz = 0;
       for (int i = 0; i < c.n; ++i) {
         const float* d = node(c.c[i].node) + 2 + 5 * k;
-        const double g = hermite(d[0], d[1], d[5], d[6], x);
-        const Vec3 grad((1 - x) * d[2] + x * d[7], (1 - x) * d[3] + x * d[8], (1 - x) * d[4] + x * d[9]);
-        H += c.c[i].weight * (g + 0.5 * grad.dot(c.dp[i]));
+        const double w = c.c[i].weight, w0 = w * (1 - x), w1 = w * x;
+        g += w * (b0 * d[0] + b1 * d[1] + b2 * d[5] + b3 * d[6]);
+        cx += w0 * d[2] + w1 * d[7];
+        cy += w0 * d[3] + w1 * d[8];
+        cz += w0 * d[4] + w1 * d[9];
       }
-      H *= c.l1;
+      H = 0.5 * (c.l1 * g + u.x() * cx + u.y() * cy + u.z() * cz);
     }
-    return std::min(std::max(H, lo), top);
+    // At or above the pour point (V >= Vm, or a mouth at or below the bottom: F.y).
+    return std::min(H, top);
   }
 
  private:
@@ -185,14 +191,12 @@ class TabledShape final : public Shape {
   // point (a mouth sideways or down holds nothing, not an interpolation's crumb). The exact
   // lowest point is only looked up when the tables say the volume is small.
   double below(const Vec3& u, const Corners& c, double H) const {
+    if (exact_here(u)) return exact_->volume_up(u, H);
     const double v = std::clamp(closed_volume(c, H, nullptr), 0.0, total_);
-    if (exact_here(u, v)) return exact_->volume_up(u, H);
     if (v < 0.05 * total_ && H <= exact_->lowest_closed(u) + 1e-9 * exact_->radius()) return 0;
     return v;
   }
-  bool exact_here(const Vec3& u, double v) const {
-    return !round_ && (v < kExactBelow * total_ || u.y() < kExactTipped);
-  }
+  bool exact_here(const Vec3& u) const { return !round_ && u.y() < kExactTipped; }
   const float* node(int k) const { return &data_[static_cast<std::size_t>(k) * stride_]; }
 
   // Node layout: [lowest, highest, (H, dH/dt) x (levels+1)] and, for round vessels,
@@ -243,14 +247,21 @@ class TabledShape final : public Shape {
       }
       return;
     }
-    // Octahedral: per level the 1-homogeneous level G = H |p| at the node's octahedron point
-    // p = u / |u|_1, its slope, and its gradient, which is the lid's centroid (exact, from
-    // the cut; 0 where a part cannot say, and the ends take their neighbour's).
+    // Octahedral: per level the 1-homogeneous level G(p) = |p| H(p / |p|) at the node's
+    // octahedron point p = u / |u|_1, its slope in t, and its gradient c, which is the lid's
+    // centroid (exact, from the cut; where a part cannot say, the node's lowest point -- a
+    // plain interpolation -- and the ends take their neighbour's). Interpolating
+    // G_k + (1/2) c_k . (p - p_k) with bilinear weights w_k in the square coordinates (in
+    // which p is linear within a cell) cancels bilinear interpolation's second-order error
+    // (the linear extrapolations from the corners err by the same amount the other way),
+    // and since c lies on its own plane, c_k . p_k = G_k (Euler), so that
+    //   h = |u|_1 sum w_k G(p) = (|u|_1 sum w_k G_k + u . sum w_k c_k) / 2.
     const double scale = 1 / (std::abs(u.x()) + std::abs(u.y()) + std::abs(u.z()));
     std::vector<Vec3> grad(levels_ + 1, Vec3::Zero());
     for (int i = 1; i < levels_; ++i) {
       Vec3 c;
-      if (exact_->lid_centroid_closed(u, H[i], c) && c.allFinite()) grad[i] = c;
+      // Without a centroid, c = H u makes both halves of h the plain interpolation.
+      grad[i] = exact_->lid_centroid_closed(u, H[i], c) && c.allFinite() ? c : Vec3(H[i] * u);
     }
     grad[0] = grad[1];
     grad[levels_] = grad[levels_ - 1];
@@ -296,12 +307,13 @@ class TabledShape final : public Shape {
     // Knot i of the interpolated level (as in level_up) and, for the cell [i, i + 1], its
     // slopes per table step at both ends (the gradient term is linear across the cell).
     auto knot = [&](int i) {
-      double h = 0;
+      double g = 0, cu = 0;
       for (int k = 0; k < c.n; ++k) {
         const float* n = node(c.c[k].node) + 2 + 5 * i;
-        h += c.c[k].weight * (n[0] + 0.5 * (n[2] * c.dp[k].x() + n[3] * c.dp[k].y() + n[4] * c.dp[k].z()));
+        g += c.c[k].weight * n[0];
+        cu += c.c[k].weight * (n[2] * c.u.x() + n[3] * c.u.y() + n[4] * c.u.z());
       }
-      return h * c.l1;
+      return 0.5 * (c.l1 * g + cu);
     };
     if (area) *area = 0;
     if (H <= knot(0)) return 0;
@@ -314,11 +326,11 @@ class TabledShape final : public Shape {
     double d0 = 0, d1 = 0;
     for (int k = 0; k < c.n; ++k) {
       const float* n = node(c.c[k].node) + 2 + 5 * a;
-      const double lin = 0.5 * ((n[7] - n[2]) * c.dp[k].x() + (n[8] - n[3]) * c.dp[k].y() + (n[9] - n[4]) * c.dp[k].z());
-      d0 += c.c[k].weight * (n[1] + lin);
-      d1 += c.c[k].weight * (n[6] + lin);
+      const double lin = (n[7] - n[2]) * c.u.x() + (n[8] - n[3]) * c.u.y() + (n[9] - n[4]) * c.u.z();
+      d0 += c.c[k].weight * (c.l1 * n[1] + lin);
+      d1 += c.c[k].weight * (c.l1 * n[6] + lin);
     }
-    d0 *= c.l1, d1 *= c.l1;
+    d0 *= 0.5, d1 *= 0.5;
     const double h0 = knot(a), h1 = knot(b);
     const double x = hermite_root(h0, d0, h1, d1, H);
     const double t = (a + x) / levels_;
@@ -367,8 +379,7 @@ class TabledShape final : public Shape {
       const double y = -1 + 2.0 * k / (grid_ - 1);
       return {std::sqrt(std::max(0.0, 1 - y * y)), y, 0};
     }
-    return octahedron_point(warp(-1 + 2.0 * (k % grid_) / (grid_ - 1)),
-                            warp(-1 + 2.0 * (k / grid_) / (grid_ - 1))).normalized();
+    return octahedron_point(square_[k % grid_], square_[k / grid_]).normalized();
   }
 
   Corners corners(const Vec3& u) const {
@@ -383,7 +394,7 @@ class TabledShape final : public Shape {
       return out;
     }
     const double l1 = std::abs(u.x()) + std::abs(u.y()) + std::abs(u.z());
-    double px = u.x() / l1, pz = u.z() / l1;
+    double px = u.x() / l1, pz = u.z() / l1;  // the octahedron point's x and z
     if (u.y() < 0) {
       const double fx = (1 - std::abs(pz)) * (px < 0 ? -1 : 1);
       const double fz = (1 - std::abs(px)) * (pz < 0 ? -1 : 1);
@@ -396,21 +407,16 @@ class TabledShape final : public Shape {
     const int j = std::min(static_cast<int>(gz), grid_ - 2);
     // Weights bilinear in the square coordinates themselves (not the graded grid's), so
     // that within a cell the octahedron point, and the gradient term, are linear.
-    const double x0 = warp(-1 + 2.0 * i / (grid_ - 1)), x1 = warp(-1 + 2.0 * (i + 1) / (grid_ - 1));
-    const double z0 = warp(-1 + 2.0 * j / (grid_ - 1)), z1 = warp(-1 + 2.0 * (j + 1) / (grid_ - 1));
-    const double x = std::clamp((px - x0) / (x1 - x0), 0.0, 1.0), z = std::clamp((pz - z0) / (z1 - z0), 0.0, 1.0);
+    const double x0 = square_[i], z0 = square_[j];
+    const double x = std::clamp((px - x0) * inverse_width_[i], 0.0, 1.0);
+    const double z = std::clamp((pz - z0) * inverse_width_[j], 0.0, 1.0);
     out.c[0] = {j * grid_ + i, (1 - x) * (1 - z)};
     out.c[1] = {j * grid_ + i + 1, x * (1 - z)};
     out.c[2] = {(j + 1) * grid_ + i, (1 - x) * z};
     out.c[3] = {(j + 1) * grid_ + i + 1, x * z};
     out.n = 4;
-    // The gradient term: (p - p_k) for the octahedron points of the query and the corners.
-    const Vec3 p = u / l1;
-    out.dp[0] = p - octahedron_point(x0, z0);
-    out.dp[1] = p - octahedron_point(x1, z0);
-    out.dp[2] = p - octahedron_point(x0, z1);
-    out.dp[3] = p - octahedron_point(x1, z1);
     out.l1 = l1;
+    out.u = u;
     return out;
   }
 
@@ -418,6 +424,8 @@ class TabledShape final : public Shape {
   bool round_;
   int grid_, levels_;
   int stride_ = 0;  // floats per node
+  // Octahedral grid: square coordinate of grid line i, and 1 / the width of cell i.
+  std::vector<double> square_, inverse_width_;
   double total_ = 0;
   std::vector<float> data_;
 };

@@ -21,6 +21,7 @@ struct VesselParts {
   std::vector<std::unique_ptr<ConvexPart>> outer_overlap;
   Mouth mouth;                                       // of the last cavity part
   bool axisymmetric = false;                         // all parts round about y
+  double wall = 0;                                   // an analytic shape's wall thickness
   double bottom = 0, top = 0;                        // y extent of the cavity
 };
 

@@ -179,3 +179,33 @@ TEST(Shapes, WallAddsItsVolumeToVPlus) {
   const auto f = parse_shape("frustum:r0=1,r1=3,h=2,wall=0.1");
   EXPECT_GT(f->capacity_outer({}), f->capacity({}));
 }
+
+TEST(Shapes, StackShoulderHasAWall) {
+  // A cylinder r=2, h=4 with a neck r=1, h=3 on it, walls 0.1: the lower part's outer body
+  // rises 0.1 above the joint to close the shoulder, and the neck's outer body overlaps it
+  // there (r = 1.1, 0.1 high), counted once. By hand, upright (full to the rim):
+  // pi (2.1^2 x 4.2 + 1.1^2 x 3 - 1.1^2 x 0.1).
+  const auto s = parse_shape("stack:cylinder:r=2,h=4,wall=0.1;cylinder:r=1,h=3,wall=0.1");
+  const double pi = std::acos(-1.0);
+  EXPECT_NEAR(s->capacity_outer({}), pi * (2.1 * 2.1 * 4.2 + 1.1 * 1.1 * 3 - 1.1 * 1.1 * 0.1), 1e-9);
+  // The shoulder's wall is solid: a point 0.05 above the joint, beside the neck, is in it.
+  const double joint = s->lowest({}) + 4;
+  EXPECT_TRUE(s->inside_outer({1.5, joint + 0.05, 0}));
+  EXPECT_FALSE(s->inside_outer({1.5, joint + 0.15, 0}));
+  EXPECT_FALSE(s->inside_cavity({1.5, joint + 0.05, 0}));
+  // v+ never below v, and continuous across the joint's band.
+  for (const Orientation o : {Orientation{}, Orientation{0.3, 0.4, 0}}) {
+    double last = 0;
+    for (int i = 0; i <= 40; ++i) {
+      const double H = s->lowest_outer(o) + (s->pour_point(o).y() - s->lowest_outer(o)) * i / 40.0;
+      const double vp = s->volume_outer(o, H);
+      EXPECT_GE(vp, s->volume(o, H) - 1e-12);
+      EXPECT_GE(vp, last - 1e-12);
+      last = vp;
+    }
+  }
+  // A bowl under a neck gets a ring: pi (5.1^2 x 0.1 - 1.1^2 x 0.1) more than before.
+  const auto b = parse_shape("stack:hemisphere:r=5,wall=0.1;cylinder:r=1,h=2,wall=0.1");
+  const double bowl = 2 * pi * 5.1 * 5.1 * 5.1 / 3;
+  EXPECT_NEAR(b->capacity_outer({}), bowl + pi * 1.1 * 1.1 * 2 + pi * (5.1 * 5.1 - 1.1 * 1.1) * 0.1, 1e-9);
+}
