@@ -78,13 +78,28 @@ class TabledShape final : public Shape {
     for (int i = 0; i < grid_; ++i) square_.push_back(warp(-1 + 2.0 * i / (grid_ - 1)));
     for (int i = 0; i + 1 < grid_; ++i) inverse_width_.push_back(1 / (square_[i + 1] - square_[i]));
     const int nodes = round_ ? grid_ : grid_ * grid_;
-    data_.assign(static_cast<std::size_t>(nodes) * stride_, 0.0f);
-    for (int k = 0; k < nodes; ++k) build_node(node_up(k), &data_[static_cast<std::size_t>(k) * stride_]);
+    nodes_ = nodes;
+    if (round_) {
+      data_.assign(static_cast<std::size_t>(nodes) * stride_, 0.0f);
+      for (int k = 0; k < nodes; ++k) build_node(node_up(k), &data_[static_cast<std::size_t>(k) * stride_]);
+    } else {
+      // Level-major: a query reads two levels of four neighbouring nodes, which then sit
+      // in a few cache lines (and pages) instead of four nodes' whole tables apart.
+      data_.assign(static_cast<std::size_t>(nodes) * 2, 0.0f);
+      levels_data_.assign(static_cast<std::size_t>(nodes) * 5 * (levels_ + 1), 0.0f);
+      std::vector<float> one(stride_);
+      for (int k = 0; k < nodes; ++k) {
+        build_node(node_up(k), one.data());
+        data_[2 * k] = one[0], data_[2 * k + 1] = one[1];
+        for (int i = 0; i <= levels_; ++i)
+          std::copy_n(one.data() + 2 + 5 * i, 5, &levels_data_[(static_cast<std::size_t>(i) * nodes + k) * 5]);
+      }
+    }
   }
 
   /// Floats per node: lowest, highest, the level table and (round vessels) the volume table.
   static int node_floats(bool round, int levels) { return 2 + (round ? 4 : 5) * (levels + 1); }
-  std::size_t bytes() const { return data_.size() * sizeof(float) + sizeof(*this); }
+  std::size_t bytes() const { return (data_.size() + levels_data_.size()) * sizeof(float) + sizeof(*this); }
   int grid() const { return grid_; }
   int levels() const { return levels_; }
 
@@ -160,19 +175,20 @@ class TabledShape final : public Shape {
         H += c.c[i].weight * hermite(d[0], d[1], d[2], d[3], x);
       }
     } else {
-      // H = (|u|_1 sum w G + u . sum w c) / 2 (see the layout in build_node).
+      // H = |u|_1 sum w (G - G_lin / 2) + u . sum w c / 2 (see build_node).
       const double x2 = x * x, x3 = x2 * x;
       const double b0 = 2 * x3 - 3 * x2 + 1, b1 = x3 - 2 * x2 + x, b2 = 3 * x2 - 2 * x3, b3 = x3 - x2;
       double g = 0, cx = 0, cy = 0, cz = 0;
       for (int i = 0; i < c.n; ++i) {
-        const float* d = node(c.c[i].node) + 2 + 5 * k;
+        const float* d = level_at(c.c[i].node, k);
+        const float* e = level_at(c.c[i].node, k + 1);
         const double w = c.c[i].weight, w0 = w * (1 - x), w1 = w * x;
-        g += w * (b0 * d[0] + b1 * d[1] + b2 * d[5] + b3 * d[6]);
-        cx += w0 * d[2] + w1 * d[7];
-        cy += w0 * d[3] + w1 * d[8];
-        cz += w0 * d[4] + w1 * d[9];
+        g += w * (b0 * d[0] + b1 * d[1] + b2 * e[0] + b3 * e[1]) - 0.5 * (w0 * d[0] + w1 * e[0]);
+        cx += w0 * d[2] + w1 * e[2];
+        cy += w0 * d[3] + w1 * e[3];
+        cz += w0 * d[4] + w1 * e[4];
       }
-      H = 0.5 * (c.l1 * g + u.x() * cx + u.y() * cy + u.z() * cz);
+      H = c.l1 * g + 0.5 * (u.x() * cx + u.y() * cy + u.z() * cz);
     }
     // At or above the pour point (V >= Vm, or a mouth at or below the bottom: F.y).
     return std::min(H, top);
@@ -197,7 +213,12 @@ class TabledShape final : public Shape {
     return v;
   }
   bool exact_here(const Vec3& u) const { return !round_ && u.y() < kExactTipped; }
-  const float* node(int k) const { return &data_[static_cast<std::size_t>(k) * stride_]; }
+  // Round: node k's whole record. Octahedral: node k's [lowest, highest]; level_at(k, i)
+  // its (G, dG/dt, c) at level i.
+  const float* node(int k) const { return &data_[static_cast<std::size_t>(k) * (round_ ? stride_ : 2)]; }
+  const float* level_at(int k, int i) const {
+    return &levels_data_[(static_cast<std::size_t>(i) * nodes_ + k) * 5];
+  }
 
   // Node layout: [lowest, highest, (H, dH/dt) x (levels+1)] and, for round vessels,
   // (V, dV/ds) x (levels+1). Slopes are per table step.
@@ -254,17 +275,21 @@ class TabledShape final : public Shape {
     // G_k + (1/2) c_k . (p - p_k) with bilinear weights w_k in the square coordinates (in
     // which p is linear within a cell) cancels bilinear interpolation's second-order error
     // (the linear extrapolations from the corners err by the same amount the other way),
-    // and since c lies on its own plane, c_k . p_k = G_k (Euler), so that
-    //   h = |u|_1 sum w_k G(p) = (|u|_1 sum w_k G_k + u . sum w_k c_k) / 2.
+    // and since c lies on its own plane, c_k . p_k = G_k at the levels (Euler), so that
+    // with G Hermite in t and c linear in t (whose c . p_k is then G's linear interpolant)
+    //   h = |u|_1 sum w_k G(p) = |u|_1 sum w_k (G_k - G_k,lin / 2) + u . sum w_k c_k / 2
+    // -- no corner points per query.
     const double scale = 1 / (std::abs(u.x()) + std::abs(u.y()) + std::abs(u.z()));
+    // At the ends the lid is a point or a level face: its centroid is the limit from inside.
+    // Each c is put exactly on its plane (u . c = H), which the Euler form relies on;
+    // without a centroid, c = H u makes both halves of h the plain interpolation.
     std::vector<Vec3> grad(levels_ + 1, Vec3::Zero());
-    for (int i = 1; i < levels_; ++i) {
+    for (int i = 0; i <= levels_; ++i) {
+      const double at = i == 0 ? lo + 1e-7 * span : i == levels_ ? hi - 1e-7 * span : H[i];
       Vec3 c;
-      // Without a centroid, c = H u makes both halves of h the plain interpolation.
-      grad[i] = exact_->lid_centroid_closed(u, H[i], c) && c.allFinite() ? c : Vec3(H[i] * u);
+      if (!exact_->lid_centroid_closed(u, at, c) || !c.allFinite()) c = H[i] * u;
+      grad[i] = c + (H[i] - u.dot(c)) * u;
     }
-    grad[0] = grad[1];
-    grad[levels_] = grad[levels_ - 1];
     for (int i = 0; i <= levels_; ++i) {
       float* d = lv + 5 * i;
       d[0] = static_cast<float>(H[i] * scale);
@@ -309,7 +334,7 @@ class TabledShape final : public Shape {
     auto knot = [&](int i) {
       double g = 0, cu = 0;
       for (int k = 0; k < c.n; ++k) {
-        const float* n = node(c.c[k].node) + 2 + 5 * i;
+        const float* n = level_at(c.c[k].node, i);
         g += c.c[k].weight * n[0];
         cu += c.c[k].weight * (n[2] * c.u.x() + n[3] * c.u.y() + n[4] * c.u.z());
       }
@@ -325,12 +350,14 @@ class TabledShape final : public Shape {
     }
     double d0 = 0, d1 = 0;
     for (int k = 0; k < c.n; ++k) {
-      const float* n = node(c.c[k].node) + 2 + 5 * a;
-      const double lin = (n[7] - n[2]) * c.u.x() + (n[8] - n[3]) * c.u.y() + (n[9] - n[4]) * c.u.z();
+      const float* n = level_at(c.c[k].node, a);
+      const float* m = level_at(c.c[k].node, a + 1);
+      // The linear parts' slope per cell: (u . dc - |u|_1 dG) / 2.
+      const double lin = 0.5 * ((m[2] - n[2]) * c.u.x() + (m[3] - n[3]) * c.u.y() + (m[4] - n[4]) * c.u.z() -
+                                c.l1 * (m[0] - n[0]));
       d0 += c.c[k].weight * (c.l1 * n[1] + lin);
-      d1 += c.c[k].weight * (c.l1 * n[6] + lin);
+      d1 += c.c[k].weight * (c.l1 * m[1] + lin);
     }
-    d0 *= 0.5, d1 *= 0.5;
     const double h0 = knot(a), h1 = knot(b);
     const double x = hermite_root(h0, d0, h1, d1, H);
     const double t = (a + x) / levels_;
@@ -424,6 +451,8 @@ class TabledShape final : public Shape {
   bool round_;
   int grid_, levels_;
   int stride_ = 0;  // floats per node
+  int nodes_ = 0;
+  std::vector<float> levels_data_;  // octahedral: level-major (G, dG/dt, c) records
   // Octahedral grid: square coordinate of grid line i, and 1 / the width of cell i.
   std::vector<double> square_, inverse_width_;
   double total_ = 0;
