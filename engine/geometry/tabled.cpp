@@ -77,6 +77,17 @@ class TabledShape final : public Shape {
     stride_ = node_floats(round_, levels_);
     for (int i = 0; i < grid_; ++i) square_.push_back(warp(-1 + 2.0 * i / (grid_ - 1)));
     for (int i = 0; i + 1 < grid_; ++i) inverse_width_.push_back(1 / (square_[i + 1] - square_[i]));
+    if (!round_) {
+      // Buckets no wider than the narrowest cell (8 / (grid - 1)^2 at the centre): each
+      // bucket knows the cell its start lies in, and a query steps at most once from it.
+      buckets_ = 2 * (grid_ - 1) * (grid_ - 1);
+      for (int b = 0, i = 0; b <= buckets_; ++b) {
+        const double p = -1 + 2.0 * b / buckets_;
+        while (i < grid_ - 2 && square_[i + 1] <= p) ++i;
+        bucket_cell_.push_back(i);
+      }
+    }
+    inverse_total_ = 1 / total_;
     const int nodes = round_ ? grid_ : grid_ * grid_;
     nodes_ = nodes;
     if (round_) {
@@ -99,7 +110,10 @@ class TabledShape final : public Shape {
 
   /// Floats per node: lowest, highest, the level table and (round vessels) the volume table.
   static int node_floats(bool round, int levels) { return 2 + (round ? 4 : 5) * (levels + 1); }
-  std::size_t bytes() const { return (data_.size() + levels_data_.size()) * sizeof(float) + sizeof(*this); }
+  std::size_t bytes() const {
+    return (data_.size() + levels_data_.size()) * sizeof(float) + bucket_cell_.size() * sizeof(int) +
+           (square_.size() + inverse_width_.size()) * sizeof(double) + sizeof(*this);
+  }
   int grid() const { return grid_; }
   int levels() const { return levels_; }
 
@@ -165,7 +179,7 @@ class TabledShape final : public Shape {
     }
     // Level table at t(V / V_closed); V >= Vm comes out at or above the pour point, which
     // clamps it (no capacity lookup needed).
-    const double t = volume_to_t(std::min(V / total_, 1.0)) * levels_;
+    const double t = volume_to_t(std::min(V * inverse_total_, 1.0)) * levels_;
     const int k = std::min(static_cast<int>(t), levels_ - 1);
     const double x = t - k;
     double H = 0;
@@ -387,7 +401,14 @@ class TabledShape final : public Shape {
     return t <= 0.5 ? 4 * t : 4 * (1 - t);
   }
 
-  // The octahedral square coordinate of grid coordinate q in [-1, 1] and back: graded
+  // The grid cell i with square_[i] <= p < square_[i + 1] (the last for p = 1).
+  int cell_of(double p) const {
+    int i = bucket_cell_[static_cast<std::size_t>((p + 1) * 0.5 * buckets_)];
+    while (i < grid_ - 2 && square_[i + 1] <= p) ++i;
+    return i;
+  }
+
+  // The octahedral square coordinate of grid coordinate q in [-1, 1]: graded
   // quadratically towards 0 and +-1 (p = 2 q^2 for q <= 1/2, 1 - 2 (1 - q)^2 above, odd;
   // C1), so that the cells are smallest at the six axis directions -- upright, upside
   // down, and lying on each side -- where a box's (or an axis-aligned mesh's) faces are
@@ -395,10 +416,6 @@ class TabledShape final : public Shape {
   static double warp(double q) {
     const double a = std::abs(q);
     return std::copysign(a <= 0.5 ? 2 * a * a : 1 - 2 * (1 - a) * (1 - a), q);
-  }
-  static double unwarp(double p) {
-    const double a = std::abs(p);
-    return std::copysign(a <= 0.5 ? std::sqrt(0.5 * a) : 1 - std::sqrt(0.5 * (1 - a)), p);
   }
 
   Vec3 node_up(int k) const {
@@ -421,17 +438,15 @@ class TabledShape final : public Shape {
       return out;
     }
     const double l1 = std::abs(u.x()) + std::abs(u.y()) + std::abs(u.z());
-    double px = u.x() / l1, pz = u.z() / l1;  // the octahedron point's x and z
+    const double r1 = 1 / l1;
+    double px = u.x() * r1, pz = u.z() * r1;  // the octahedron point's x and z
     if (u.y() < 0) {
       const double fx = (1 - std::abs(pz)) * (px < 0 ? -1 : 1);
       const double fz = (1 - std::abs(px)) * (pz < 0 ? -1 : 1);
       px = fx, pz = fz;
     }
     px = std::clamp(px, -1.0, 1.0), pz = std::clamp(pz, -1.0, 1.0);
-    const double gx = (unwarp(px) + 1) * 0.5 * (grid_ - 1);
-    const double gz = (unwarp(pz) + 1) * 0.5 * (grid_ - 1);
-    const int i = std::min(static_cast<int>(gx), grid_ - 2);
-    const int j = std::min(static_cast<int>(gz), grid_ - 2);
+    const int i = cell_of(px), j = cell_of(pz);
     // Weights bilinear in the square coordinates themselves (not the graded grid's), so
     // that within a cell the octahedron point, and the gradient term, are linear.
     const double x0 = square_[i], z0 = square_[j];
@@ -453,8 +468,12 @@ class TabledShape final : public Shape {
   int stride_ = 0;  // floats per node
   int nodes_ = 0;
   std::vector<float> levels_data_;  // octahedral: level-major (G, dG/dt, c) records
-  // Octahedral grid: square coordinate of grid line i, and 1 / the width of cell i.
+  // Octahedral grid: square coordinate of grid line i, and 1 / the width of cell i; the
+  // cell of each of `buckets_` equal buckets' start over [-1, 1].
   std::vector<double> square_, inverse_width_;
+  int buckets_ = 0;
+  std::vector<int> bucket_cell_;
+  double inverse_total_ = 1;
   double total_ = 0;
   std::vector<float> data_;
 };
