@@ -96,12 +96,14 @@ VesselParts analytic_parts(std::string_view spec, std::string_view whole, Placem
   if (kind == "hemisphere") {
     const Params p = parse_params(whole, kind, body, {"r", "wall"});
     VesselParts v = hemisphere_parts(p.get("r"), p.wall(), at);
+    v.wall = p.wall();
     v.describe = "hemisphere:r=" + format_number(p.get("r")) + wall_suffix(p.wall());
     return v;
   }
   if (kind == "box") {
     const Params p = parse_params(whole, kind, body, {"w", "h", "d", "wall"});
     VesselParts v = box_parts(p.get("w"), p.get("h"), p.get("d"), p.wall(), at);
+    v.wall = p.wall();
     v.describe = "box:w=" + format_number(p.get("w")) + ",h=" + format_number(p.get("h")) +
                  ",d=" + format_number(p.get("d")) + wall_suffix(p.wall());
     return v;
@@ -109,6 +111,7 @@ VesselParts analytic_parts(std::string_view spec, std::string_view whole, Placem
   if (kind == "cylinder") {
     const Params p = parse_params(whole, kind, body, {"r", "h", "wall"});
     VesselParts v = frustum_parts(p.get("r"), p.get("r"), p.get("h"), p.wall(), at);
+    v.wall = p.wall();
     v.describe = "cylinder:r=" + format_number(p.get("r")) + ",h=" + format_number(p.get("h")) +
                  wall_suffix(p.wall());
     return v;
@@ -116,6 +119,7 @@ VesselParts analytic_parts(std::string_view spec, std::string_view whole, Placem
   if (kind == "frustum") {
     const Params p = parse_params(whole, kind, body, {"r0", "r1", "h", "wall"});
     VesselParts v = frustum_parts(p.get("r0"), p.get("r1"), p.get("h"), p.wall(), at);
+    v.wall = p.wall();
     v.describe = "frustum:r0=" + format_number(p.get("r0")) + ",r1=" + format_number(p.get("r1")) +
                  ",h=" + format_number(p.get("h")) + wall_suffix(p.wall());
     return v;
@@ -129,8 +133,18 @@ std::shared_ptr<const Shape> parse_shape(std::string_view spec) {
   if (spec.empty()) throw GeometryError("empty shape string (expected e.g. cylinder:r=4,h=12)");
   if (spec.starts_with("stack:")) return std::make_shared<Vessel>(stack_parts(spec));
   const bool is_path = spec.find(':') == std::string_view::npos || spec.ends_with(".obj") ||
+                       spec.find(".obj,") != std::string_view::npos ||
                        spec.find('/') != std::string_view::npos;
-  if (is_path) return std::make_shared<Vessel>(obj_parts(std::string(spec)));
+  if (is_path) {
+    // PATH or PATH,wall=T (docs/geometry.md): the options follow the last ".obj,".
+    const std::size_t obj = spec.rfind(".obj,");
+    if (obj == std::string_view::npos) return std::make_shared<Vessel>(obj_parts(std::string(spec)));
+    const std::string path(spec.substr(0, obj + 4));
+    const Params p = parse_params(spec, "mesh", spec.substr(obj + 5), {"wall"});
+    VesselParts v = obj_parts(path, p.wall());
+    v.describe = path + wall_suffix(p.wall());
+    return std::make_shared<Vessel>(std::move(v));
+  }
   return std::make_shared<Vessel>(analytic_parts(spec, spec));
 }
 

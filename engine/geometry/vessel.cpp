@@ -29,6 +29,7 @@ Vessel::Vessel(VesselParts parts)
     : describe_(std::move(parts.describe)),
       cavity_(std::move(parts.cavity)),
       outer_(std::move(parts.outer)),
+      outer_overlap_(std::move(parts.outer_overlap)),
       mouth_(std::move(parts.mouth)),
       axisymmetric_(parts.axisymmetric) {
   for (const auto& p : cavity_) radius_ = std::max(radius_, p->reach());
@@ -54,9 +55,11 @@ Cut Vessel::cut_cavity(const Vec3& u, double H) const {
 }
 
 double Vessel::below_outer(const Vec3& u, double H) const {
+  // The union of the outer parts: inclusion-exclusion over their pairwise overlaps.
   double v = 0;
   for (const auto& p : outer_) v += p->cut(u, H).volume;
-  return v;
+  for (const auto& p : outer_overlap_) v -= p->cut(u, H).volume;
+  return std::max(0.0, v);
 }
 
 double Vessel::cavity_lowest(const Vec3& u) const {
@@ -75,6 +78,28 @@ double Vessel::closed_volume() const {
   double v = 0;
   for (const auto& p : cavity_) v += p->volume();
   return v;
+}
+
+double Vessel::level_closed(const Vec3& u, double V) const {
+  const double lo = cavity_lowest(u), hi = highest_closed(u), total = closed_volume();
+  const double a_hi = cut_cavity(u, hi).area;  // from below: a level top's whole area
+  if (cavity_.size() == 1) return cavity_[0]->solve_level(u, V, lo, hi, total, a_hi);
+  return solve_level([&](double H) { return cut_cavity(u, H); }, V, lo, hi, total, a_hi);
+}
+
+bool Vessel::lid_centroid_closed(const Vec3& u, double H, Vec3& centroid) const {
+  // With V(u, H) = vol {p : u.p < H}: dV/dH = A and dV/du = -(integral of p over the lid),
+  // so at fixed V, dH/du = (integral of p) / A, the lid's centroid.
+  Vec3 moment = Vec3::Zero();
+  for (const auto& p : cavity_) {
+    Vec3 m;
+    if (!p->lid_moment(u, H, m)) return false;
+    moment += m;
+  }
+  const double area = cut_cavity(u, H).area;
+  if (!(area > 0)) return false;
+  centroid = moment / area;
+  return true;
 }
 
 // ---- keyed by world up in the vessel frame ------------------------------------------
@@ -115,6 +140,8 @@ double Vessel::level_up(const Vec3& u, double V) const {
   if (V <= 0 || hi <= lo) return std::min(lo, hi);
   const Cut full = cut_cavity(u, hi);
   if (V >= full.volume) return hi;
+  // One part (a convex vessel) solves itself: a polyhedron knows its vertex heights.
+  if (cavity_.size() == 1) return cavity_[0]->solve_level(u, V, lo, hi, full.volume, full.area);
   return solve_level([&](double H) { return cut_cavity(u, H); }, V, lo, hi, full.volume, full.area);
 }
 

@@ -16,8 +16,12 @@ struct VesselParts {
   std::string describe;                              // canonical shape string
   std::vector<std::unique_ptr<ConvexPart>> cavity;   // at least one
   std::vector<std::unique_ptr<ConvexPart>> outer;    // empty: no wall
+  // Where two outer parts overlap (walled composites: each part's wall is its own faces
+  // pushed out, so neighbours' walls overlap at the joint): counted once by subtracting.
+  std::vector<std::unique_ptr<ConvexPart>> outer_overlap;
   Mouth mouth;                                       // of the last cavity part
   bool axisymmetric = false;                         // all parts round about y
+  double wall = 0;                                   // an analytic shape's wall thickness
   double bottom = 0, top = 0;                        // y extent of the cavity
 };
 
@@ -54,6 +58,11 @@ class Vessel final : public Shape {
   double lowest_closed(const Vec3& u) const { return cavity_lowest(u); }
   double highest_closed(const Vec3& u) const;
   double closed_volume() const;
+  /// h of the closed body: the level below which it holds V, 0 < V < closed_volume().
+  double level_closed(const Vec3& u, double V) const;
+  /// Centroid of the closed body's section at level H (false when some part cannot say, or
+  /// the section is empty). It is the gradient of h at fixed volume with respect to u.
+  bool lid_centroid_closed(const Vec3& u, double H, Vec3& centroid) const;
   double pour_height(const Vec3& u) const { return mouth_.lowest_height(u); }
   /// True when every part is a solid of revolution about y and the mouth a circle, so that
   /// only u.y matters.
@@ -67,6 +76,7 @@ class Vessel final : public Shape {
   std::string describe_;
   std::vector<std::unique_ptr<ConvexPart>> cavity_;
   std::vector<std::unique_ptr<ConvexPart>> outer_;
+  std::vector<std::unique_ptr<ConvexPart>> outer_overlap_;
   Mouth mouth_;
   double radius_ = 0;
   std::vector<Vec3> rim_;
