@@ -8,6 +8,7 @@ add_library(pourlab_liquid STATIC
   dip_vessels.cpp
   move_particles.cpp
   overflow_vessels.cpp
+  particle_pass.cpp
   lip_flow.cpp
   pour_model.cpp
   run_taps.cpp

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pourlab::liquid {
 
@@ -16,86 +17,128 @@ double segment_distance2(const Vec3& p0, const Vec3& p1, const Vec3& c) {
   return (p0 + t * d - c).squaredNorm();
 }
 
-void BroadPhase::build(const std::vector<SweptSphere>& spheres) {
-  spheres_ = spheres;
+namespace {
+
+/// The float nearest below / above a double (so a float box contains the double one).
+float down(double v) {
+  const float f = static_cast<float>(v);
+  return static_cast<double>(f) <= v ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
+float up(double v) {
+  const float f = static_cast<float>(v);
+  return static_cast<double>(f) >= v ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+}
+
+}  // namespace
+
+void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
+  bounds_ = bounds;
   items_.clear();
-  cell_start_.clear();
-  if (spheres.empty()) {
+  boxes_.clear();
+  cells_.clear();
+  if (bounds.empty()) {
     ymin_ = 1.0f;
     ymax_ = -1.0f;
     nx_ = nz_ = 0;
     return;
   }
-  double xmin = 1e300, xmax = -1e300, zmin = 1e300, zmax = -1e300, ylo = 1e300, yhi = -1e300;
-  double rmax = 0;
-  for (const auto& s : spheres) {
-    xmin = std::min(xmin, s.centre.x() - s.radius);
-    xmax = std::max(xmax, s.centre.x() + s.radius);
-    zmin = std::min(zmin, s.centre.z() - s.radius);
-    zmax = std::max(zmax, s.centre.z() + s.radius);
-    ylo = std::min(ylo, s.centre.y() - s.radius);
-    yhi = std::max(yhi, s.centre.y() + s.radius);
-    rmax = std::max(rmax, s.radius);
+  std::vector<Box> fbox(bounds.size());
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  std::vector<double> widths;
+  widths.reserve(bounds.size());
+  for (std::size_t v = 0; v < bounds.size(); ++v) {
+    const auto& b = bounds[v];
+    lo = lo.cwiseMin(b.lo);
+    hi = hi.cwiseMax(b.hi);
+    widths.push_back(std::max(b.hi.x() - b.lo.x(), b.hi.z() - b.lo.z()));
+    for (int a = 0; a < 3; ++a) {
+      fbox[v].lo[a] = down(b.lo[a]);
+      fbox[v].hi[a] = up(b.hi[a]);
+    }
   }
-  // Widen the slab by a float's rounding so a float particle on its edge is not rejected.
-  const double pad = 1e-4 * (1.0 + std::max(std::abs(ylo), std::abs(yhi)));
-  ymin_ = static_cast<float>(ylo - pad);
-  ymax_ = static_cast<float>(yhi + pad);
-  // Cells about one vessel across: a sphere overlaps at most four; capped at 256 x 256.
-  cell_ = std::max({2.0 * rmax, (xmax - xmin) / 256.0, (zmax - zmin) / 256.0, 1e-3});
-  x0_ = xmin;
-  z0_ = zmin;
-  nx_ = std::max(1, static_cast<int>(std::ceil((xmax - xmin) / cell_)));
-  nz_ = std::max(1, static_cast<int>(std::ceil((zmax - zmin) / cell_)));
-  const auto cell_range = [&](const SweptSphere& s, int& i0, int& i1, int& k0, int& k1) {
-    i0 = std::clamp(static_cast<int>(std::floor((s.centre.x() - s.radius - x0_) / cell_)), 0, nx_ - 1);
-    i1 = std::clamp(static_cast<int>(std::floor((s.centre.x() + s.radius - x0_) / cell_)), 0, nx_ - 1);
-    k0 = std::clamp(static_cast<int>(std::floor((s.centre.z() - s.radius - z0_) / cell_)), 0, nz_ - 1);
-    k1 = std::clamp(static_cast<int>(std::floor((s.centre.z() + s.radius - z0_) / cell_)), 0, nz_ - 1);
+  ymin_ = down(lo.y());
+  ymax_ = up(hi.y());
+  // Cells a quarter of a typical vessel across: a cup covers some 5 x 5 cells and the floor
+  // between cups standing a little apart is in cells of its own. At most 256 x 256 cells.
+  std::nth_element(widths.begin(), widths.begin() + static_cast<long>(widths.size() / 2), widths.end());
+  const double cell_size = std::max({0.25 * widths[widths.size() / 2], (hi.x() - lo.x()) / 256.0,
+                                     (hi.z() - lo.z()) / 256.0, 1e-3});
+  inv_cell_ = static_cast<float>(1.0 / cell_size);
+  x0_ = down(lo.x());
+  z0_ = down(lo.z());
+  nx_ = std::clamp(static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_size)) + 1, 1, 256);
+  nz_ = std::clamp(static_cast<int>(std::ceil((hi.z() - lo.z()) / cell_size)) + 1, 1, 256);
+  const auto cell_range = [&](const Box& b, int& i0, int& i1, int& k0, int& k1) {
+    i0 = cell(b.lo[0], x0_, nx_);
+    i1 = cell(b.hi[0], x0_, nx_);
+    k0 = cell(b.lo[2], z0_, nz_);
+    k1 = cell(b.hi[2], z0_, nz_);
   };
   // Counting sort into compressed rows: two passes, no per-cell allocations.
-  std::vector<int> count(static_cast<std::size_t>(nx_ * nz_) + 1, 0);
-  for (const auto& s : spheres) {
+  cells_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(nz_), Cell{});
+  std::vector<std::uint32_t> count(cells_.size() + 1, 0);
+  for (const Box& b : fbox) {
     int i0, i1, k0, k1;
-    cell_range(s, i0, i1, k0, k1);
+    cell_range(b, i0, i1, k0, k1);
     for (int k = k0; k <= k1; ++k)
-      for (int i = i0; i <= i1; ++i) ++count[static_cast<std::size_t>(k * nx_ + i) + 1];
+      for (int i = i0; i <= i1; ++i) {
+        const auto c = static_cast<std::size_t>(k * nx_ + i);
+        ++count[c + 1];
+        Cell& cl = cells_[c];
+        if (cl.ylo > cl.yhi) {
+          cl.ylo = b.lo[1];
+          cl.yhi = b.hi[1];
+        } else {
+          cl.ylo = std::min(cl.ylo, b.lo[1]);
+          cl.yhi = std::max(cl.yhi, b.hi[1]);
+        }
+      }
   }
   for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
-  cell_start_ = count;
-  items_.assign(static_cast<std::size_t>(count.back()), 0);
-  for (std::size_t v = 0; v < spheres.size(); ++v) {
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    cells_[c].begin = count[c];
+    cells_[c].end = count[c];
+  }
+  items_.assign(count.back(), 0);
+  boxes_.assign(count.back(), Box{});
+  for (std::size_t v = 0; v < fbox.size(); ++v) {
     int i0, i1, k0, k1;
-    cell_range(spheres[v], i0, i1, k0, k1);
+    cell_range(fbox[v], i0, i1, k0, k1);
     for (int k = k0; k <= k1; ++k)
-      for (int i = i0; i <= i1; ++i) items_[static_cast<std::size_t>(count[static_cast<std::size_t>(k * nx_ + i)]++)] = static_cast<int>(v);
+      for (int i = i0; i <= i1; ++i) {
+        const std::uint32_t e = cells_[static_cast<std::size_t>(k * nx_ + i)].end++;
+        items_[e] = static_cast<int>(v);
+        boxes_[e] = fbox[v];
+      }
   }
 }
 
 void BroadPhase::query(const Vec3& p0, const Vec3& p1, std::vector<int>& out) const {
   out.clear();
   if (nx_ == 0) return;
-  if (std::max(p0.x(), p1.x()) < x0_ || std::min(p0.x(), p1.x()) > x0_ + nx_ * cell_ ||
-      std::max(p0.z(), p1.z()) < z0_ || std::min(p0.z(), p1.z()) > z0_ + nz_ * cell_)
-    return;
-  const auto cell_of = [&](double v, double origin, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - origin) / cell_)), 0, n - 1);
-  };
-  const int i0 = cell_of(std::min(p0.x(), p1.x()), x0_, nx_);
-  const int i1 = cell_of(std::max(p0.x(), p1.x()), x0_, nx_);
-  const int k0 = cell_of(std::min(p0.z(), p1.z()), z0_, nz_);
-  const int k1 = cell_of(std::max(p0.z(), p1.z()), z0_, nz_);
+  // p0 and p1 hold float particle positions, so these casts are exact.
+  const float lx = static_cast<float>(std::min(p0.x(), p1.x())), hx = static_cast<float>(std::max(p0.x(), p1.x()));
+  const float ly = static_cast<float>(std::min(p0.y(), p1.y())), hy = static_cast<float>(std::max(p0.y(), p1.y()));
+  const float lz = static_cast<float>(std::min(p0.z(), p1.z())), hz = static_cast<float>(std::max(p0.z(), p1.z()));
+  const int i0 = cell(lx, x0_, nx_), i1 = cell(hx, x0_, nx_);
+  const int k0 = cell(lz, z0_, nz_), k1 = cell(hz, z0_, nz_);
+  const bool one_cell = i0 == i1 && k0 == k1;
   for (int k = k0; k <= k1; ++k) {
     for (int i = i0; i <= i1; ++i) {
-      const auto c = static_cast<std::size_t>(k * nx_ + i);
-      for (int e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
-        const int v = items_[static_cast<std::size_t>(e)];
-        if (std::find(out.begin(), out.end(), v) != out.end()) continue;
-        const auto& s = spheres_[static_cast<std::size_t>(v)];
-        if (segment_distance2(p0, p1, s.centre) <= s.radius * s.radius) out.push_back(v);
+      const Cell& c = cells_[static_cast<std::size_t>(k * nx_ + i)];
+      if (c.begin == c.end || hy < c.ylo || ly > c.yhi) continue;
+      for (std::uint32_t e = c.begin; e < c.end; ++e) {
+        const Box& b = boxes_[e];
+        if (hx < b.lo[0] || lx > b.hi[0] || hy < b.lo[1] || ly > b.hi[1] || hz < b.lo[2] || lz > b.hi[2]) continue;
+        const int v = items_[e];
+        const VesselBounds& vb = bounds_[static_cast<std::size_t>(v)];
+        if (vb.sphere && segment_distance2(p0, p1, vb.centre) > vb.radius * vb.radius) continue;
+        if (!one_cell && std::find(out.begin(), out.end(), v) != out.end()) continue;
+        out.push_back(v);
       }
     }
   }
+  // Ascending, so the nearest hit's ties go to the lower index whatever the cell order.
   std::sort(out.begin(), out.end());
 }
 

@@ -1,5 +1,6 @@
-// Stage "catch" (MODEL.md 3.1, equations (6)-(7)), plus removal below the kill height
-// (drained) and on the floor (spilled).
+// The catch test of the particle pass (MODEL.md 3.1, equations (6)-(7)), removal below the
+// kill height (drained) and on the floor (spilled), and the stage "catch", which hands what
+// the pass caught to the vessels.
 //
 // The test runs in each vessel's moving frame. A particle goes from p0 (at t - dt) to p1
 // (at t); the vessel from pose (C0, R0) to (C1, R1). In vessel coordinates the particle goes
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <limits>
 
+#include "liquid/catch_particles.hpp"
 #include "liquid/world_data.hpp"
 
 namespace pourlab::liquid {
@@ -33,7 +35,7 @@ enum class Outcome { none, caught, ran_off, pushed_out };
 struct Hit {
   Outcome outcome = Outcome::none;
   double t = 2.0;
-  Vec3 position, prev;  // new particle state (world) for ran_off / pushed_out
+  Vec3 position = Vec3::Zero(), prev = Vec3::Zero();  // new state (world): ran_off, pushed_out
 };
 
 Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const Vec3& p1) {
@@ -53,6 +55,23 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
   double t_mouth = std::numeric_limits<double>::infinity();
   const double s0 = cs.mouth_normal.dot(q0 - cs.mouth_centre);
   const double s1 = cs.mouth_normal.dot(q1 - cs.mouth_centre);
+  if (cs.below_mouth) {
+    // The body is below the mouth plane (s <= kPlaneTol). A path above it touches nothing.
+    constexpr double tol = 2.0 * CatchShape::kPlaneTol;
+    if (s0 > tol && s1 > tol) return hit;
+    // A path that comes down through the plane, not grazing it, and crosses it inside the
+    // mouth's inner disc: before the crossing it is above every wall, so it is caught there.
+    if (s0 > tol && s1 <= 0.0 && s0 - s1 >= 1e-3 * (q1 - q0).norm()) {
+      const double t = s0 / (s0 - s1);
+      const Vec3 d = q0 + t * (q1 - q0) - cs.mouth_centre;
+      const double u = d.dot(cs.mouth_u), v = d.dot(cs.mouth_w);
+      if (u * u + v * v <= cs.mouth_inner2 * (1.0 - 1e-6)) {
+        hit.outcome = Outcome::caught;
+        hit.t = t;
+        return hit;
+      }
+    }
+  }
   if (s0 > 0.0 && s1 <= 0.0) {  // crosses the mouth's plane inwards
     const double t = s0 / (s0 - s1);
     if (cs.in_mouth(q0 + t * (q1 - q0))) t_mouth = t;
@@ -113,88 +132,112 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
   return hit;
 }
 
+/// The bounds outside which test_vessel answers `none` (broad_phase.hpp).
+/// A vessel standing still this step: test_vessel answers only for a segment whose box meets
+/// the box B of the outer mesh (CatchShape::near), and everything it then finds -- a mouth
+/// crossing, a wall hit, an end inside the analytic body -- lies within B up to the
+/// tessellation's error, so B grown by more than that error, rotated and placed, bounds it.
+/// A moving one: its swept sphere (the bound derived at the top of this file).
+VesselBounds catch_bounds(const VesselSlot& v) {
+  const CatchShape& cs = *v.catch_shape;
+  VesselBounds b;
+  const Vec3 c0 = v.prev_pose.position, c1 = v.pose.position;
+  const auto& o0 = v.prev_pose.orientation;
+  const auto& o1 = v.pose.orientation;
+  const bool still = c0 == c1 && o0.theta == o1.theta && o0.phi == o1.phi && o0.psi == o1.psi;
+  if (still) {
+    const double pad = 0.01 + 1e-3 * cs.radius;
+    const Vec3 lo = cs.outer_min - Vec3::Constant(pad), hi = cs.outer_max + Vec3::Constant(pad);
+    b.lo = Vec3::Constant(1e300);
+    b.hi = Vec3::Constant(-1e300);
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 q((corner & 1) ? hi.x() : lo.x(), (corner & 2) ? hi.y() : lo.y(), (corner & 4) ? hi.z() : lo.z());
+      const Vec3 p = c1 + v.cache.rot * q;
+      b.lo = b.lo.cwiseMin(p);
+      b.hi = b.hi.cwiseMax(p);
+    }
+    return b;
+  }
+  b.sphere = true;
+  b.centre = 0.5 * (c0 + c1);
+  b.radius = cs.radius + 0.5 * (c1 - c0).norm() + 1e-3;
+  b.lo = b.centre - Vec3::Constant(b.radius);
+  b.hi = b.centre + Vec3::Constant(b.radius);
+  return b;
+}
+
 }  // namespace
 
-void catch_particles(WorldData& w) {
-  std::vector<SweptSphere> spheres;
-  spheres.reserve(w.vessels.size());
-  for (const auto& v : w.vessels) {
-    const Vec3 c0 = v.prev_pose.position, c1 = v.pose.position;
-    spheres.push_back({0.5 * (c0 + c1), v.catch_shape->radius + 0.5 * (c1 - c0).norm() + 1e-3});
-  }
-  w.broad.build(spheres);
-
-  auto& p = w.particles;
+void prepare_catch(WorldData& w) {
+  std::vector<VesselBounds> bounds;
+  bounds.reserve(w.vessels.size());
+  for (const auto& v : w.vessels) bounds.push_back(catch_bounds(v));
+  w.broad.build(bounds);
   const float kill = static_cast<float>(w.def.kill_height);
-  const float floor = w.def.has_floor ? static_cast<float>(w.def.floor_height)
-                                      : -std::numeric_limits<float>::infinity();
-  const float low = std::max(kill, floor);
-  // Pass 1, a tight loop over two float arrays: which particles need a look at all (near a
-  // vessel's heights, or below the floor or the kill height). Most of a falling stream
-  // does not, and this pass costs about what the move does.
-  std::vector<std::uint32_t>& look = w.scratch_indices;
-  look.clear();
-  const float* ys = p.y.data();
-  const float* pys = p.py.data();
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!w.broad.reject(pys[i], ys[i]) || ys[i] < low) look.push_back(static_cast<std::uint32_t>(i));
-  }
-  // Pass 2 over those, in order; removals are collected and done in one ordered compaction.
-  std::vector<int> candidates;
-  std::vector<std::uint32_t>& gone = w.scratch_gone;
-  gone.clear();
-  for (std::size_t li = 0; li < look.size(); ++li) {
-    const std::size_t i = look[li];
-    bool removed = false;
-    if (!w.broad.reject(p.py[i], p.y[i])) {
-      const Vec3 p0(p.px[i], p.py[i], p.pz[i]);
-      const Vec3 p1(p.x[i], p.y[i], p.z[i]);
-      w.broad.query(p0, p1, candidates);
-      w.stats.broad_candidates += candidates.size();
-      Hit best;
-      int best_vessel = -1;
-      for (int c : candidates) {
-        const Hit h = test_vessel(w, w.vessels[static_cast<std::size_t>(c)], p0, p1);
-        if (h.outcome != Outcome::none && h.t < best.t) {
-          best = h;
-          best_vessel = c;
-        }
-      }
-      if (best.outcome == Outcome::caught) {
-        auto& v = w.vessels[static_cast<std::size_t>(best_vessel)];
-        vessel_add(v, p.kind[i], p.quanta[i]);
-        v.flow.caught += p.quanta[i];
-        v.step_caught += p.quanta[i];
-        ++w.stats.caught;
-        removed = true;
-      } else if (best.outcome == Outcome::ran_off || best.outcome == Outcome::pushed_out) {
-        p.x[i] = static_cast<float>(best.position.x());
-        p.y[i] = static_cast<float>(best.position.y());
-        p.z[i] = static_cast<float>(best.position.z());
-        p.px[i] = static_cast<float>(best.prev.x());
-        p.py[i] = static_cast<float>(best.prev.y());
-        p.pz[i] = static_cast<float>(best.prev.z());
-        ++w.stats.ran_off;
+  w.catch_floor = w.def.has_floor ? static_cast<float>(w.def.floor_height)
+                                  : -std::numeric_limits<float>::infinity();
+  w.catch_low = std::max(kill, w.catch_floor);
+  w.step_catch.assign(w.vessels.size() * w.def.kinds.size(), 0);
+}
+
+bool catch_particle(WorldData& w, const ParticleRef& p) {
+  if (!w.broad.reject(p.py, p.y) && w.broad.may_touch(p.px, p.py, p.pz, p.x, p.y, p.z)) {
+    const Vec3 p0(p.px, p.py, p.pz);
+    const Vec3 p1(p.x, p.y, p.z);
+    std::vector<int>& candidates = w.scratch_candidates;
+    w.broad.query(p0, p1, candidates);
+    w.stats.broad_candidates += candidates.size();
+    Hit best;
+    int best_vessel = -1;
+    for (int c : candidates) {
+      const Hit h = test_vessel(w, w.vessels[static_cast<std::size_t>(c)], p0, p1);
+      if (h.outcome != Outcome::none && h.t < best.t) {
+        best = h;
+        best_vessel = c;
       }
     }
-    if (!removed) {
-      if (p.y[i] < kill) {
-        w.flows[p.kind[i]].drained += p.quanta[i];
-        w.step_drained += p.quanta[i];
-        removed = true;
-      } else if (p.y[i] < floor) {
-        w.flows[p.kind[i]].spilled += p.quanta[i];
-        w.step_spilled += p.quanta[i];
-        removed = true;
-      }
-    }
-    if (removed) {
-      gone.push_back(static_cast<std::uint32_t>(i));
+    if (best.outcome == Outcome::caught) {
+      // Handed to the vessel by the catch stage (settle_catches): the pass only counts.
+      w.step_catch[static_cast<std::size_t>(best_vessel) * w.def.kinds.size() + p.kind] += p.quanta;
+      ++w.stats.caught;
       ++w.stats.removed;
+      return true;
+    }
+    if (best.outcome == Outcome::ran_off || best.outcome == Outcome::pushed_out) {
+      p.x = static_cast<float>(best.position.x());
+      p.y = static_cast<float>(best.position.y());
+      p.z = static_cast<float>(best.position.z());
+      p.px = static_cast<float>(best.prev.x());
+      p.py = static_cast<float>(best.prev.y());
+      p.pz = static_cast<float>(best.prev.z());
+      ++w.stats.ran_off;
     }
   }
-  p.remove_sorted(gone);
+  if (p.y < static_cast<float>(w.def.kill_height)) {
+    w.flows[p.kind].drained += p.quanta;
+    w.step_drained += p.quanta;
+  } else if (p.y < w.catch_floor) {
+    w.flows[p.kind].spilled += p.quanta;
+    w.step_spilled += p.quanta;
+  } else {
+    return false;
+  }
+  ++w.stats.removed;
+  return true;
+}
+
+void settle_catches(WorldData& w) {
+  const std::size_t nk = w.def.kinds.size();
+  for (std::size_t i = 0; i < w.vessels.size(); ++i) {
+    auto& v = w.vessels[i];
+    for (std::size_t k = 0; k < nk; ++k) {
+      const Quanta q = w.step_catch[i * nk + k];
+      if (q == 0) continue;
+      vessel_add(v, static_cast<KindId>(k), q);
+      v.flow.caught += q;
+      v.step_caught += q;
+    }
+  }
 }
 
 }  // namespace pourlab::liquid

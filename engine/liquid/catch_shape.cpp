@@ -146,6 +146,9 @@ std::shared_ptr<const CatchShape> make_catch_shape(const geometry::Shape& shape)
     tri.normal /= len;
     cs->outer.push_back(tri);
   }
+  double max_s = -1e300;
+  for (const Vec3& v : mesh.vertices) max_s = std::max(max_s, (v - c).dot(n));
+  cs->below_mouth = !mesh.vertices.empty() && max_s <= CatchShape::kPlaneTol;
   for (std::size_t start = 0; start < cs->outer.size(); start += CatchShape::kGroup) {
     Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
     const std::size_t end = std::min(cs->outer.size(), start + CatchShape::kGroup);

@@ -28,6 +28,12 @@ struct CatchShape {
   // Squared radii about the mouth's centre of a disc inside the polygon and one enclosing
   // it: a round mouth (a 128-gon) answers in_mouth without walking its edges.
   double mouth_inner2 = 0, mouth_outer2 = 0;
+  // The outer body lies on the cavity's side of the mouth plane (an upright cup, a box, a
+  // flask: anything whose rim is its top), up to kPlaneTol: then a path above the plane
+  // touches nothing, and one that crosses the plane well inside the mouth is caught, both
+  // without the wall test (catch_particles.cpp).
+  static constexpr double kPlaneTol = 1e-9;
+  bool below_mouth = false;
   std::vector<CatchTriangle> outer;  // outer body without the mouth's lid
   Vec3 outer_min, outer_max;         // box of the outer body
   // Runs of kGroup consecutive triangles (tessellations list neighbours together) with

@@ -1,42 +1,41 @@
-// Stage "move": position Verlet (1), P(t) = 2 P(t-dt) - P(t-dt2) + g dt^2 (+ R(t)).
-// Six float arrays streamed once; nothing else is touched, so the compiler vectorises it and
-// it runs as fast as the bare loop of the benchmark (tests/bench/liquid_bench.cpp).
-#include "liquid/world_data.hpp"
+// The move of the particle pass: position Verlet (1), P(t) = 2 P(t-dt) - P(t-dt2) + g dt^2
+// (+ R(t)). Each call streams two float arrays of one block into two buffers and nothing
+// else, so the compiler vectorises it and it runs as fast as the bare loop of the benchmark
+// (tests/bench/liquid_bench.cpp).
+#include "liquid/move_particles.hpp"
+
+#include "liquid/random.hpp"
 
 namespace pourlab::liquid {
 
-namespace {
-
-void verlet(std::vector<float>& x, std::vector<float>& px, float a) {
-  float* __restrict xs = x.data();
-  float* __restrict ps = px.data();
-  const std::size_t n = x.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const float cur = xs[i];
-    xs[i] = 2.0f * cur - ps[i] + a;
-    ps[i] = cur;
+void verlet_block(const float* __restrict cur, const float* __restrict prev, float* __restrict next,
+                  float* __restrict now, std::size_t m, float a) {
+  for (std::size_t i = 0; i < m; ++i) {
+    const float c = cur[i];
+    next[i] = 2.0f * c - prev[i] + a;
+    now[i] = c;
   }
 }
 
-}  // namespace
+std::size_t count_near(const float* __restrict prev, const float* __restrict cur, std::size_t m, float lo,
+                       float hi, float low) {
+  unsigned n = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const float y0 = prev[i], y1 = cur[i];
+    const float top = y0 > y1 ? y0 : y1, bottom = y0 < y1 ? y0 : y1;
+    n += static_cast<unsigned>((bottom <= hi) & (top >= lo)) | static_cast<unsigned>(y1 < low);
+  }
+  return n;
+}
 
-void move_particles(WorldData& w) {
-  auto& p = w.particles;
-  const Vec3 a = w.def.gravity * w.dt2;
-  verlet(p.x, p.px, static_cast<float>(a.x()));
-  verlet(p.y, p.py, static_cast<float>(a.y()));
-  verlet(p.z, p.pz, static_cast<float>(a.z()));
-  if (w.def.spread > 0.0) {
-    // R(t): a counter-based hash of (seed, step, slot) instead of the sequential generator,
-    // so the spread costs no state and is the same on every platform.
-    const float r = static_cast<float>(w.def.spread);
-    const std::uint64_t base = mix64(w.def.seed ^ (w.steps * 0x9e3779b97f4a7c15ULL));
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const std::uint64_t h = mix64(base + i);
-      p.x[i] += r * signed_unit(h);
-      p.y[i] += r * signed_unit(h << 21);
-      p.z[i] += r * signed_unit(h << 42);
-    }
+void spread_block(float* x, float* y, float* z, std::size_t m, float spread, std::uint64_t seed,
+                  std::uint64_t step, std::size_t first) {
+  const std::uint64_t base = mix64(seed ^ (step * 0x9e3779b97f4a7c15ULL));
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::uint64_t h = mix64(base + first + i);
+    x[i] += spread * signed_unit(h);
+    y[i] += spread * signed_unit(h << 21);
+    z[i] += spread * signed_unit(h << 42);
   }
 }
 

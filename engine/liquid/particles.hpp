@@ -1,8 +1,16 @@
 #pragma once
-// Falling particles in structure-of-arrays storage: the move loop streams six float arrays
-// and nothing else, so it runs at the machine's memory bandwidth (docs/liquid.md).
+// Falling particles in structure-of-arrays storage: the move streams six float arrays and
+// nothing else, so it runs at the machine's memory bandwidth (docs/liquid.md).
+//
+// The live particles are the slots [head, end) of the arrays, oldest first (taps and pours
+// append). The oldest land first, so the particle pass (particle_pass.cpp) compacts the
+// survivors towards the end and moves only the slots before the last removal; the freed
+// front is given back by a rebase once it is as large as the live part (each slot moved once
+// per removal on average).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "liquid/liquid.hpp"
@@ -14,8 +22,9 @@ struct Particles {
   std::vector<float> x, y, z, px, py, pz;
   std::vector<KindId> kind;
   std::vector<Quanta> quanta;
+  std::size_t head = 0;  // first live slot
 
-  std::size_t size() const { return x.size(); }
+  std::size_t size() const { return x.size() - head; }
   void push(const Vec3& p, const Vec3& prev, KindId k, Quanta q) {
     x.push_back(static_cast<float>(p.x()));
     y.push_back(static_cast<float>(p.y()));
@@ -26,32 +35,23 @@ struct Particles {
     kind.push_back(k);
     quanta.push_back(q);
   }
-  /// Removes the particles at `gone` (ascending, unique) keeping the others in order: one
-  /// streaming pass per array from the first removed slot. Kept in order, the particles stay
-  /// sorted by age, so those that land together sit together in memory and the catch stage
-  /// touches a few cache lines rather than one per array per particle (swap-remove would
-  /// scatter them).
-  void remove_sorted(const std::vector<std::uint32_t>& gone) {
-    if (gone.empty()) return;
-    const auto compact = [&gone](auto& a) {
-      std::size_t write = gone[0], next = 0;
-      for (std::size_t read = gone[0]; read < a.size(); ++read) {
-        if (next < gone.size() && gone[next] == read) {
-          ++next;
-          continue;
-        }
-        a[write++] = a[read];
-      }
-      a.resize(write);
+  /// The live particles now start at slot `new_head` (the ones before it left the flight).
+  void set_head(std::size_t new_head) {
+    head = new_head;
+    if (head < 4096 || head < size()) return;
+    const auto rebase = [this](auto& a) {
+      std::memmove(a.data(), a.data() + head, (a.size() - head) * sizeof(a[0]));
+      a.resize(a.size() - head);
     };
-    compact(x); compact(y); compact(z);
-    compact(px); compact(py); compact(pz);
-    compact(kind); compact(quanta);
+    rebase(x); rebase(y); rebase(z);
+    rebase(px); rebase(py); rebase(pz);
+    rebase(kind); rebase(quanta);
+    head = 0;
   }
   void reserve(std::size_t n) {
-    for (auto* a : {&x, &y, &z, &px, &py, &pz}) a->reserve(n);
-    kind.reserve(n);
-    quanta.reserve(n);
+    for (auto* a : {&x, &y, &z, &px, &py, &pz}) a->reserve(head + n);
+    kind.reserve(head + n);
+    quanta.reserve(head + n);
   }
 };
 

@@ -74,8 +74,10 @@ void run_step(World& world, WorldData& w, StageObserver* obs) {
   w.step_spilled = w.step_drained = 0;
   for (auto& v : w.vessels) v.step_caught = v.step_poured = v.step_inflow = 0;
   ++w.steps;  // events of this step carry the time at its end
-  timed(obs, Stage::move, [&] { move_particles(w); });
-  timed(obs, Stage::catch_particles, [&] { catch_particles(w); });
+  // "move" is the particle pass: Verlet, the catch test and removals in one stream over the
+  // particles (particle_pass.cpp); "catch" hands what it caught to the vessels.
+  timed(obs, Stage::move, [&] { move_and_catch(w); });
+  timed(obs, Stage::catch_particles, [&] { settle_catches(w); });
   timed(obs, Stage::dip, [&] { dip_vessels(w); });
   timed(obs, Stage::overflow, [&] { overflow_vessels(w); });
   timed(obs, Stage::taps, [&] { run_taps(w); });

@@ -215,7 +215,8 @@ VesselState World::vessel(VesselId id) const {
 
 ParticleView World::particles() const {
   const auto& p = d_->particles;
-  return ParticleView{p.x, p.y, p.z, p.kind, p.quanta};
+  const auto live = [&p](const auto& a) { return std::span(a).subspan(p.head); };
+  return ParticleView{live(p.x), live(p.y), live(p.z), live(p.kind), live(p.quanta)};
 }
 
 Ledger World::ledger() const {
@@ -233,7 +234,7 @@ Ledger World::ledger() const {
     l.vessels.push_back(v.flow);
   }
   const auto& p = d_->particles;
-  for (std::size_t i = 0; i < p.size(); ++i) l.kinds[p.kind[i]].in_flight += p.quanta[i];
+  for (std::size_t i = p.head; i < p.kind.size(); ++i) l.kinds[p.kind[i]].in_flight += p.quanta[i];
   for (const auto& a : l.kinds) {
     l.total.initial += a.initial;
     l.total.emitted += a.emitted;
@@ -262,7 +263,7 @@ std::uint64_t World::state_hash() const {
   h.add(d_->rng.state());
   const auto& p = d_->particles;
   h.add(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = p.head; i < p.x.size(); ++i) {
     h.add(p.x[i]); h.add(p.y[i]); h.add(p.z[i]);
     h.add(p.px[i]); h.add(p.py[i]); h.add(p.pz[i]);
     h.add(p.kind[i]); h.add(p.quanta[i]);

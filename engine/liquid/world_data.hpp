@@ -68,14 +68,18 @@ struct WorldData {
   std::vector<FlowTotals> flows;  // per kind
   std::vector<Event> events;
   StepStats stats;
-  BroadPhase broad;         // scratch, rebuilt every step
-  std::vector<std::uint32_t> scratch_indices, scratch_gone;  // scratch of the catch stage
+  // The particle pass's per-step state (catch_particles.hpp): rebuilt every step.
+  BroadPhase broad;
+  float catch_low = 0, catch_floor = 0;  // below catch_low a particle is tested for removal
+  std::vector<Quanta> step_catch;        // caught this step, [vessel * kinds + kind]
+  std::vector<int> scratch_candidates;
   Quanta step_spilled = 0, step_drained = 0;
 };
 
-// The stages (one file each).
-void move_particles(WorldData& w);
-void catch_particles(WorldData& w);
+// The stages. The first two are one pass over the particles (particle_pass.cpp): each block
+// is moved and catch-tested while it is in cache, and the catch stage settles the result.
+void move_and_catch(WorldData& w);
+void settle_catches(WorldData& w);
 void dip_vessels(WorldData& w);
 void overflow_vessels(WorldData& w);
 void run_taps(WorldData& w);

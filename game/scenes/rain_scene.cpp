@@ -1,9 +1,10 @@
 // The `rain` scene: a benchmark (and a test) of the step at scale. `particles` particles
 // fall over `vessels` cups (cylinder r = 3, h = 6) standing on a grid 10 cm apart; a wide
 // tap 60 cm up keeps the count about steady. The world starts in flight: the particles are
-// spread over the fall with the speed of a drop released at the tap.
+// spread over the fall with the speed of a drop released at the tap, stored oldest first.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "scenes/scene.hpp"
@@ -57,16 +58,23 @@ class RainScene : public Scene {
       z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
       return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
     };
-    for (long i = 0; i < particles; ++i) {
-      double a, b;
+    struct Drop {
+      double a, b, tau;
+    };
+    std::vector<Drop> drops(static_cast<std::size_t>(particles));
+    for (Drop& d : drops) {
       do {
-        a = 2.0 * uniform() - 1.0;
-        b = 2.0 * uniform() - 1.0;
-      } while (a * a + b * b > 1.0);
-      const double tau = fall * uniform();
-      world_.emit_particle(liquid::Vec3(radius_ * a, kTop - 0.5 * g * tau * tau, radius_ * b),
-                           liquid::Vec3(0, -g * tau, 0));
+        d.a = 2.0 * uniform() - 1.0;
+        d.b = 2.0 * uniform() - 1.0;
+      } while (d.a * d.a + d.b * d.b > 1.0);
+      d.tau = fall * uniform();
     }
+    // Oldest first, as a tap would have stored them: the benchmark then measures the world
+    // as a running tap leaves it from the first step on.
+    std::stable_sort(drops.begin(), drops.end(), [](const Drop& x, const Drop& y) { return x.tau > y.tau; });
+    for (const Drop& d : drops)
+      world_.emit_particle(liquid::Vec3(radius_ * d.a, kTop - 0.5 * g * d.tau * d.tau, radius_ * d.b),
+                           liquid::Vec3(0, -g * d.tau, 0));
   }
 
   liquid::World& world() override { return world_; }

@@ -64,11 +64,22 @@ void BM_WorldStep(benchmark::State& state) {
   auto scene = scenes::make_scene("rain", o);
   liquid::World& w = scene->world();
   for (int i = 0; i < 30; ++i) w.step();  // into the steady state
-  double particle_steps = 0;
+  double particle_steps = 0, candidates = 0, removed = 0, caught = 0, ran_off = 0;
   for (auto _ : state) {
     particle_steps += static_cast<double>(w.particles().size());
     w.step();
+    const liquid::StepStats& s = w.last_step_stats();
+    candidates += static_cast<double>(s.broad_candidates);
+    removed += static_cast<double>(s.removed);
+    caught += static_cast<double>(s.caught);
+    ran_off += static_cast<double>(s.ran_off);
   }
+  // What the workload is, per particle-step: pairs given the detailed test, particles
+  // leaving the flight (caught or landed), caught, run off a wall.
+  state.counters["candidates"] = candidates / particle_steps;
+  state.counters["removed"] = removed / particle_steps;
+  state.counters["caught"] = caught / particle_steps;
+  state.counters["ran_off"] = ran_off / particle_steps;
   state.counters["ns_per_particle_step"] =
       benchmark::Counter(particle_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
                          benchmark::Counter::kIs1000);

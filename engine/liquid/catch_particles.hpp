@@ -1,0 +1,33 @@
+#pragma once
+// The catch test of the particle pass (particle_pass.cpp), one particle at a time, and the
+// stage "catch" that settles what the pass caught.
+#include "liquid/world_data.hpp"
+
+namespace pourlab::liquid {
+
+/// One particle's state in the pass's block buffers (modified in place by a run-off).
+struct ParticleRef {
+  float &x, &y, &z, &px, &py, &pz;
+  KindId kind;
+  Quanta quanta;
+};
+
+/// Once per step, before the pass: the broad phase over the vessels' bounds at this step's
+/// poses, the removal heights, and zeroed per-vessel catch counts.
+void prepare_catch(WorldData& w);
+
+/// Does the moved particle need the catch test at all? Its path may touch some vessel's
+/// bounds, or it is below the floor or the kill height.
+inline bool needs_catch_test(const WorldData& w, const ParticleRef& p) {
+  if (p.y < w.catch_low) return true;
+  return !w.broad.reject(p.py, p.y) && w.broad.may_touch(p.px, p.py, p.pz, p.x, p.y, p.z);
+}
+
+/// The catch test of one moved particle: caught (counted for its vessel), run off a wall
+/// (moved), drained or spilled. Returns true when the particle leaves the flight.
+bool catch_particle(WorldData& w, const ParticleRef& p);
+
+/// Stage "catch": adds what the pass caught to each vessel's contents and flows.
+void settle_catches(WorldData& w);
+
+}  // namespace pourlab::liquid
