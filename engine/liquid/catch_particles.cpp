@@ -72,14 +72,23 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
       }
     }
   }
-  if (s0 > 0.0 && s1 <= 0.0) {  // crosses the mouth's plane inwards
-    const double t = s0 / (s0 - s1);
-    if (cs.in_mouth(q0 + t * (q1 - q0))) t_mouth = t;
-  }
   const geometry::Shape& shape = *v.def.shape;
   double t_wall = 2.0;
   Vec3 normal;
-  const bool wall = cs.first_hit(q0, q1, t_wall, normal);
+  bool wall = cs.first_hit(q0, q1, t_wall, normal);
+  if (s0 > 0.0 && s1 <= 0.0) {  // crosses the mouth's plane inwards
+    const double t = s0 / (s0 - s1);
+    const Vec3 at = q0 + t * (q1 - q0);
+    if (cs.in_mouth(at)) {
+      t_mouth = t;
+    } else if (t < t_wall && shape.inside_outer(at - 1e-4 * cs.mouth_normal)) {
+      // On the rim's top, between the mouth and the outer edge: the outer meshes are open
+      // there, so this is the wall test for it (a thick rim is a flat face, normal up).
+      wall = true;
+      t_wall = t;
+      normal = cs.mouth_normal;
+    }
+  }
   if (t_mouth <= 1.0 && (!wall || t_mouth <= t_wall + 1e-12)) {
     hit.outcome = Outcome::caught;
     hit.t = t_mouth;
@@ -105,7 +114,7 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
     hit.outcome = Outcome::ran_off;
     hit.t = t_wall;
     hit.position = pos;
-    hit.prev = pos - vel * w.def.dt;
+    hit.prev = previous_position(w, pos, vel);
     return hit;
   }
   if (shape.inside_cavity(q1)) {
@@ -116,10 +125,16 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
     return hit;
   }
   if (shape.inside_outer(q1)) {
-    // In the wall itself (the vessel moved onto it): back to where it was relative to the
-    // vessel if that was outside, else out along the radius; it moves with the vessel.
-    Vec3 q = q0;
-    if (shape.inside_outer(q0)) {
+    // In the wall itself (the vessel moved onto it, or the wall test missed a grazing
+    // path): back to where it was relative to the vessel if that was outside, else out
+    // along the radius. It moves with the vessel plus the run-off drift away from the axis,
+    // so a particle put back again and again still gets kRunOffSpeed * dt further out each
+    // time and leaves: nothing stays on a vessel forever.
+    Vec3 radial(q0.x(), 0.0, q0.z());
+    radial = radial.squaredNorm() > 1e-12 ? Vec3(radial.normalized()) : Vec3(Vec3::UnitX());
+    Vec3 q = q0 + (kRunOffSpeed * w.def.dt) * radial;
+    if (shape.inside_outer(q)) q = q0;
+    if (shape.inside_outer(q)) {
       const double n = q1.norm();
       q = (n > 1e-12 ? Vec3(q1 / n) : Vec3(Vec3::UnitY())) * (cs.radius + kSkin);
     }
@@ -127,7 +142,7 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
     hit.outcome = Outcome::pushed_out;
     hit.t = 1.0;
     hit.position = pos;
-    hit.prev = pos - point_velocity(w, v, q) * w.def.dt;
+    hit.prev = previous_position(w, pos, point_velocity(w, v, q) + v.cache.rot * (kRunOffSpeed * radial));
   }
   return hit;
 }
@@ -216,7 +231,9 @@ bool catch_particle(WorldData& w, const ParticleRef& p) {
   if (p.y < static_cast<float>(w.def.kill_height)) {
     w.flows[p.kind].drained += p.quanta;
     w.step_drained += p.quanta;
-  } else if (p.y < w.catch_floor) {
+  } else if (p.y < w.catch_floor && p.py >= w.catch_floor) {
+    // Landed: crossed the floor from above this step. Liquid already below the floor (a
+    // vessel held under the table top poured it) falls on to the kill height: drained.
     w.flows[p.kind].spilled += p.quanta;
     w.step_spilled += p.quanta;
   } else {

@@ -53,6 +53,7 @@ bool CatchShape::first_hit(const Vec3& q0, const Vec3& q1, double& t_out, Vec3& 
       if (v < 0.0 || u + v > 1.0) continue;
       const double t = tri.e2.dot(q) * inv;
       if (t < 0.0 || t > 1.0 || t >= best) continue;
+      if (tri.lid && in_mouth(q0 + t * dir)) continue;  // through the open mouth
       best = t;
       normal = tri.normal.dot(dir) > 0.0 ? Vec3(-tri.normal) : tri.normal;
       hit = true;
@@ -135,12 +136,14 @@ std::shared_ptr<const CatchShape> make_catch_shape(const geometry::Shape& shape)
     const Vec3& a = mesh.vertices[static_cast<std::size_t>(t[0])];
     const Vec3& b = mesh.vertices[static_cast<std::size_t>(t[1])];
     const Vec3& d = mesh.vertices[static_cast<std::size_t>(t[2])];
-    const Vec3 centroid = (a + b + d) / 3.0;
-    // A lid over the mouth (a closed outer mesh) must not stop particles entering it.
+    // A closed outer mesh has a lid over the mouth, which must not stop particles entering,
+    // but a lid triangle (a fan from the centre, say) also covers the rim's top between the
+    // mouth and the outer edge, which must: so lid triangles stay, and first_hit ignores a
+    // hit on one inside the mouth. (Dropping them let liquid that landed on a thick rim
+    // fall into the wall and be put back, step after step: it never left.)
     const bool in_plane = std::abs((a - c).dot(n)) < eps && std::abs((b - c).dot(n)) < eps &&
                           std::abs((d - c).dot(n)) < eps;
-    if (in_plane && cs->in_mouth(centroid)) continue;
-    CatchTriangle tri{a, b - a, d - a, (b - a).cross(d - a)};
+    CatchTriangle tri{a, b - a, d - a, (b - a).cross(d - a), in_plane};
     const double len = tri.normal.norm();
     if (len < 1e-14) continue;
     tri.normal /= len;

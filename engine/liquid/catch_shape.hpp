@@ -17,6 +17,7 @@ using geometry::Vec3;
 struct CatchTriangle {
   Vec3 a, e1, e2;  // a, b - a, c - a
   Vec3 normal;     // outward unit normal
+  bool lid = false;  // in the mouth's plane: a wall only where it lies outside the mouth
 };
 
 struct CatchShape {
@@ -34,7 +35,7 @@ struct CatchShape {
   // without the wall test (catch_particles.cpp).
   static constexpr double kPlaneTol = 1e-9;
   bool below_mouth = false;
-  std::vector<CatchTriangle> outer;  // outer body without the mouth's lid
+  std::vector<CatchTriangle> outer;  // outer body; its lid over the mouth is open (`lid`)
   Vec3 outer_min, outer_max;         // box of the outer body
   // Runs of kGroup consecutive triangles (tessellations list neighbours together) with
   // their boxes: a segment tests the ~64 boxes of a round vessel, then a few runs' faces.

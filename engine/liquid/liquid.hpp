@@ -77,7 +77,9 @@ struct WorldDef {
   double particles_per_cc = 10.0;    // N; each particle carries round(1e9 / N) quanta
   double kill_height = -100.0;       // world y (cm): particles below are removed as drained
   bool has_floor = false;            // a table top at floor_height: particles reaching it
-  double floor_height = 0.0;         //   outside every vessel land there and count as spilled
+  double floor_height = 0.0;         //   from above outside every vessel land there and count
+                                     //   as spilled; liquid poured below it falls on to the
+                                     //   kill height (drained)
   std::uint64_t seed = 1;
   double spread = 0.0;               // R: each step adds a uniform random offset in
                                      //   [-spread, spread]^3 cm to each falling particle

@@ -85,7 +85,7 @@ void overflow_vessels(WorldData& w) {
       if (q <= 0 || (!flush && (owed < w.qpp || poured + q > excess_q))) break;
       // Spread along the lip and over the step so a pour is a sheet, not a column.
       const Vec3 pos = start + tangent * (lip * (w.rng.uniform() - 0.5)) + vel * (w.def.dt * w.rng.uniform());
-      w.particles.push(pos, pos - vel * w.def.dt, static_cast<KindId>(k), q);
+      w.particles.push(pos, previous_position(w, pos, vel), static_cast<KindId>(k), q);
       v.contents[k] -= q;
       v.total -= q;
       v.pour_owed[k] -= q;

@@ -31,7 +31,7 @@ void run_taps(WorldData& w) {
       const double tau = w.def.dt * w.rng.uniform();
       const Vec3 pos = t.def.position + t.def.radius * (a * u + b * v) + vel * tau + 0.5 * tau * tau * g;
       const Vec3 now = vel + g * tau;
-      w.particles.push(pos, pos - now * w.def.dt, t.def.kind, w.qpp);
+      w.particles.push(pos, previous_position(w, pos, now), t.def.kind, w.qpp);
       w.flows[t.def.kind].emitted += w.qpp;
       t.carry -= w.qpp;
       ++w.stats.emitted;

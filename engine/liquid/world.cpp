@@ -166,7 +166,7 @@ void World::set_pour_model(VesselId id, PourModel m) { slot(d_->vessels, id, "ve
 void World::emit_particle(const Vec3& position, const Vec3& velocity, KindId kind) {
   if (!finite(position) || !finite(velocity)) throw LiquidError("emit_particle: position and velocity must be finite");
   if (kind >= d_->def.kinds.size()) throw LiquidError("emit_particle: no liquid kind " + std::to_string(kind));
-  d_->particles.push(position, position - velocity * d_->def.dt, kind, d_->qpp);
+  d_->particles.push(position, previous_position(*d_, position, velocity), kind, d_->qpp);
   d_->flows[kind].emitted += d_->qpp;
 }
 

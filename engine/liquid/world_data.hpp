@@ -95,6 +95,15 @@ inline void vessel_add(VesselSlot& v, KindId k, Quanta q) {
 /// lower kind). With one kind this is just {amount}.
 std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount);
 
+/// Where a particle at `pos` moving at `vel` was one step ago under gravity: the exact
+/// parabola, x(t - dt) = x - v dt + g dt^2 / 2. Position Verlet (1) started from that pair
+/// follows the parabola exactly (its local error is zero for constant acceleration); the
+/// start pos - v dt it replaced gave the particle an extra v = g dt / 2, so a stream
+/// landed g dt t / 2 too far along gravity (1 cm after a 0.24 s fall at 1/120 s).
+inline Vec3 previous_position(const WorldData& w, const Vec3& pos, const Vec3& vel) {
+  return pos - vel * w.def.dt + (0.5 * w.dt2) * w.def.gravity;
+}
+
 /// Velocity (world, cm/s) of the vessel-fixed point at `local` (vessel frame) over the step.
 Vec3 point_velocity(const WorldData& w, const VesselSlot& v, const Vec3& local);
 

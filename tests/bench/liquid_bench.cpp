@@ -105,8 +105,10 @@ BENCHMARK(BM_WorldStep)->Apply([](benchmark::internal::Benchmark* b) { speed_siz
 // --- error against cost -------------------------------------------------------------------
 
 /// The slanted stream: tap at (0, 30, 0) aimed down and along +x at 45 degrees, 150 cm/s,
-/// radius 1; a hemisphere r = 5 whose mouth (y = 10) is centred 4 cm beyond where the
-/// stream's axis crosses y = 10, so it catches part of the stream.
+/// radius 1; a hemisphere r = 5 whose mouth (y = 10) is centred 5 cm beyond where the
+/// stream's axis crosses y = 10, so its rim cuts the stream through the axis and catches
+/// about half of it: a stream that lands off its true parabola by d cm changes the caught
+/// fraction by about 0.6 d.
 struct Stream {
   Vec3 tap{0, 30, 0};
   Vec3 dir = Vec3(1, -1, 0).normalized();
@@ -117,7 +119,7 @@ struct Stream {
     const double t = (vy + std::sqrt(vy * vy + 2 * g * (tap.y() - mouth_y))) / g;
     return tap.x() + vx * t;
   }
-  double cup_x() const { return axis_x() + 4.0; }
+  double cup_x() const { return axis_x() + 5.0; }
   /// The analytic fraction caught: each point of the nozzle disc flies a parabola; the
   /// fraction of the disc (uniform) whose parabola crosses the mouth plane inside the mouth.
   double analytic_fraction() const {
@@ -145,7 +147,7 @@ void BM_CatchError(benchmark::State& state) {
   const double n = static_cast<double>(state.range(1));
   const Stream st;
   static const double analytic = Stream{}.analytic_fraction();
-  double fraction = 0;
+  double fraction = 0, particles = 0;
   for (auto _ : state) {
     liquid::WorldDef d;
     d.dt = dt;
@@ -167,10 +169,14 @@ void BM_CatchError(benchmark::State& state) {
     const auto steps = static_cast<long>(std::lround(1.0 / dt));
     for (long i = 0; i < steps; ++i) w.step();
     w.set_tap(t, false);
-    while (w.particles().size() > 0) w.step();
+    // Everything ends caught or on the floor; the cap only keeps a regression from hanging.
+    for (long i = 0; i < 100 * steps && w.particles().size() > 0; ++i) w.step();
     const liquid::Ledger l = w.ledger();
     fraction = static_cast<double>(l.total.in_vessels) / static_cast<double>(l.total.emitted);
+    particles = static_cast<double>(l.total.emitted / w.quanta_per_particle());
+    if (w.particles().size() > 0) state.SkipWithError("particles still in flight");
   }
+  state.counters["particles"] = particles;
   state.counters["caught_fraction"] = fraction;
   state.counters["analytic_fraction"] = analytic;
   state.counters["abs_error"] = std::abs(fraction - analytic);
