@@ -117,14 +117,18 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
     hit.prev = previous_position(w, pos, vel);
     return hit;
   }
-  if (shape.inside_cavity(q1)) {
-    // Inside without crossing the mouth: born there (a tap inside a vessel, a pour from a
-    // vessel dipped in this one) or the mouth swept over it. Either way it is this vessel's.
+  // Inside without crossing the mouth: born there (a tap inside a vessel, a pour from a
+  // vessel dipped in this one), so it started inside too: this vessel's. One that started
+  // outside the body came through the wall where the tessellation lies inside the true
+  // surface (liquid running down a thin bowl's outside did, a little each step, so the
+  // smaller the step the more it "caught"): it is put back out like one found in the wall.
+  const bool started_outside = !shape.inside_outer(q0) && !shape.inside_cavity(q0);
+  if (shape.inside_cavity(q1) && !started_outside) {
     hit.outcome = Outcome::caught;
     hit.t = 1.0;
     return hit;
   }
-  if (shape.inside_outer(q1)) {
+  if (shape.inside_outer(q1) || shape.inside_cavity(q1)) {
     // In the wall itself (the vessel moved onto it, or the wall test missed a grazing
     // path): back to where it was relative to the vessel if that was outside, else out
     // along the radius. It moves with the vessel plus the run-off drift away from the axis,
@@ -251,7 +255,7 @@ void settle_catches(WorldData& w) {
       const Quanta q = w.step_catch[i * nk + k];
       if (q == 0) continue;
       vessel_add(v, static_cast<KindId>(k), q);
-      v.flow.caught += q;
+      v.flow.caught[k] += q;
       v.step_caught += q;
     }
   }

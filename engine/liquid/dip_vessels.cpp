@@ -44,7 +44,8 @@ DipProblem problem_for(const WorldData& w, std::size_t k, const std::vector<int>
   return p;
 }
 
-/// Moves `q` quanta from pot to vessel, kinds in proportion; returns what moved.
+/// Moves `q` quanta from pot to vessel, kinds in proportion, counted as the vessel's inflow;
+/// returns what moved.
 Quanta transfer(VesselSlot& from, VesselSlot& to, Quanta q) {
   q = std::min(q, from.total);
   if (q <= 0) return 0;
@@ -54,6 +55,7 @@ Quanta transfer(VesselSlot& from, VesselSlot& to, Quanta q) {
     from.contents[k] -= share[k];
     from.total -= share[k];
     vessel_add(to, static_cast<KindId>(k), share[k]);
+    to.flow.inflow[k] += share[k];
     moved += share[k];
   }
   return moved;
@@ -116,7 +118,6 @@ void dip_vessels(WorldData& w) {
       if (above <= kVolumeEps) break;
       const double room = vj.cache.capacity - to_cc(vj.total);
       const Quanta moved = transfer(vk, vj, to_quanta(std::min(above, room)));
-      vj.flow.inflow += moved;
       vj.step_inflow += moved;
       sol = solve_dip(problem_for(w, k, members));
       w.stats.dip_solver_evaluations += sol.evaluations;

@@ -191,6 +191,8 @@ struct VesselFlow {
   Quanta caught = 0;      // from particles, over the world's life
   Quanta poured_out = 0;  // as particles at the pour point
   Quanta inflow = 0;      // from the vessel it was dipped into
+  // The same per liquid kind (index = KindId); the totals above are their sums.
+  std::vector<Quanta> caught_by_kind, poured_out_by_kind, inflow_by_kind;
 };
 
 /// Recounted from the particles and vessels themselves (not from running totals), so a

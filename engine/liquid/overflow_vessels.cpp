@@ -89,10 +89,10 @@ void overflow_vessels(WorldData& w) {
       v.contents[k] -= q;
       v.total -= q;
       v.pour_owed[k] -= q;
+      v.flow.poured_out[k] += q;
       poured += q;
       ++w.stats.emitted;
     }
-    v.flow.poured_out += poured;
     v.step_poured += poured;
   }
   for (auto& v : w.vessels) v.level = v.def.shape->level(v.pose.orientation, to_cc(v.total) + v.displaced);

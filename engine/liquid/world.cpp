@@ -76,6 +76,7 @@ KindId World::add_kind(const LiquidKind& kind) {
   d_->flows.emplace_back();
   for (auto& v : d_->vessels) {
     v.contents.push_back(0);
+    v.flow.resize(v.contents.size());
     v.pour_owed.assign(v.contents.size(), 0);
   }
   return static_cast<KindId>(d_->def.kinds.size() - 1);
@@ -103,7 +104,8 @@ VesselId World::add_vessel(const VesselDef& def) {
     vessel_add(v, static_cast<KindId>(k), q);
     d_->flows[k].initial += q;
   }
-  v.flow = VesselFlow{};
+  v.flow = KindFlows{};
+  v.flow.resize(d_->def.kinds.size());
   refresh_cache(*d_, v);
   d_->vessels.push_back(std::move(v));
   return VesselId{static_cast<std::uint32_t>(d_->vessels.size() - 1), 1};
@@ -231,7 +233,17 @@ Ledger World::ledger() const {
   }
   for (const auto& v : d_->vessels) {
     for (std::size_t k = 0; k < nk; ++k) l.kinds[k].in_vessels += v.contents[k];
-    l.vessels.push_back(v.flow);
+    // Per kind as kept; the totals summed from them, so the two always agree.
+    VesselFlow f;
+    f.caught_by_kind = v.flow.caught;
+    f.poured_out_by_kind = v.flow.poured_out;
+    f.inflow_by_kind = v.flow.inflow;
+    for (std::size_t k = 0; k < nk; ++k) {
+      f.caught += v.flow.caught[k];
+      f.poured_out += v.flow.poured_out[k];
+      f.inflow += v.flow.inflow[k];
+    }
+    l.vessels.push_back(std::move(f));
   }
   const auto& p = d_->particles;
   for (std::size_t i = p.head; i < p.kind.size(); ++i) l.kinds[p.kind[i]].in_flight += p.quanta[i];

@@ -21,6 +21,17 @@ struct VesselPoseCache {
   double lowest_outer = 0;   // world y of the outer body's lowest point, relative to C
 };
 
+/// A vessel's flows over the world's life, per kind (index = KindId); the ledger's totals
+/// are their sums (World::ledger).
+struct KindFlows {
+  std::vector<Quanta> caught, poured_out, inflow;
+  void resize(std::size_t kinds) {
+    caught.resize(kinds, 0);
+    poured_out.resize(kinds, 0);
+    inflow.resize(kinds, 0);
+  }
+};
+
 struct VesselSlot {
   VesselDef def;
   std::shared_ptr<const CatchShape> catch_shape;
@@ -39,7 +50,7 @@ struct VesselSlot {
   bool over_capacity = false;
   std::vector<Quanta> pour_owed;  // per kind: poured by the pour model but not yet a whole
                                  //   particle; invariant pour_owed[k] <= contents[k]
-  VesselFlow flow;
+  KindFlows flow;
   // This step's amounts, turned into events at the end of the step.
   Quanta step_caught = 0, step_poured = 0, step_inflow = 0;
 };

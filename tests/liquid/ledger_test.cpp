@@ -2,6 +2,7 @@
 // fractional particles carried.
 #include <gtest/gtest.h>
 
+#include "geometry/geometry.hpp"
 #include "liquid/liquid.hpp"
 #include "test_box.hpp"
 #include "world_helpers.hpp"
@@ -109,6 +110,78 @@ TEST(Ledger, RelativeErrorIsZeroOverManySteps) {
   EXPECT_EQ(l.total.error(), 0);
   EXPECT_EQ(l.total.relative_error(), 0.0);
   EXPECT_GT(l.vessels[0].poured_out, 0);
+}
+
+TEST(Ledger, PerKindVesselFlowsAreExactAndSumToTheTotals) {
+  // Two kinds: a pot holds water and syrup; a cup under two taps (one of each) catches,
+  // fills and pours its mixture over the rim; a second cup dipped into the pot takes its
+  // inflow in the pot's proportions. Every vessel's contents of every kind is its initial
+  // amount plus what it caught and took in minus what it poured and gave away, exactly.
+  WorldDef d = testing::audited();
+  d.kinds.push_back(LiquidKind{"syrup", {0.8f, 0.5f, 0.1f}});
+  d.has_floor = true;
+  d.floor_height = -1;
+  World w(d);
+  VesselDef pot;
+  pot.name = "pot";
+  pot.shape = geometry::parse_shape("cylinder:r=10,h=20");
+  pot.pose = at(40, 10, 0);
+  pot.contents_cc = {3000, 1000};  // 12.7 cm deep
+  const VesselId pot_id = w.add_vessel(pot);
+  VesselDef cup;
+  cup.name = "cup";
+  cup.shape = geometry::parse_shape("cylinder:r=3,h=6");
+  cup.pose = at(0, 3, 0);
+  const VesselId cup_id = w.add_vessel(cup);
+  VesselDef dipper;
+  dipper.name = "dipper";
+  dipper.shape = geometry::parse_shape("cylinder:r=3,h=8");
+  dipper.pose = at(40, 40, 0);
+  const VesselId dip_id = w.add_vessel(dipper);
+  TapDef water;
+  water.position = Vec3(0, 20, 0);
+  water.radius = 1;
+  water.rate_cc_s = 120;
+  w.add_tap(water);
+  TapDef syrup = water;
+  syrup.name = "syrup";
+  syrup.kind = 1;
+  syrup.rate_cc_s = 40;
+  w.add_tap(syrup);
+  for (int i = 0; i < 240; ++i) {
+    if (i == 120) w.set_pose(dip_id, at(40, 6, 0));  // its rim (y = 10) under the surface
+    w.step();
+  }
+  const Ledger l = w.ledger();
+  for (const VesselId id : {pot_id, cup_id, dip_id}) {
+    const VesselFlow& f = l.vessels[id.index];
+    ASSERT_EQ(f.caught_by_kind.size(), 2u);
+    ASSERT_EQ(f.poured_out_by_kind.size(), 2u);
+    ASSERT_EQ(f.inflow_by_kind.size(), 2u);
+    EXPECT_EQ(f.caught, f.caught_by_kind[0] + f.caught_by_kind[1]);
+    EXPECT_EQ(f.poured_out, f.poured_out_by_kind[0] + f.poured_out_by_kind[1]);
+    EXPECT_EQ(f.inflow, f.inflow_by_kind[0] + f.inflow_by_kind[1]);
+  }
+  const VesselFlow& c = l.vessels[cup_id.index];
+  const VesselFlow& p = l.vessels[pot_id.index];
+  const VesselFlow& s = l.vessels[dip_id.index];
+  EXPECT_GT(c.caught_by_kind[0], 0);
+  EXPECT_GT(c.caught_by_kind[1], 0);
+  EXPECT_GT(c.poured_out_by_kind[0], 0);  // full: the mixture pours over the rim
+  EXPECT_GT(c.poured_out_by_kind[1], 0);
+  EXPECT_GT(s.inflow_by_kind[0], 0);
+  EXPECT_GT(s.inflow_by_kind[1], 0);
+  const Quanta initial_pot[2] = {to_quanta(3000), to_quanta(1000)};
+  for (KindId k = 0; k < 2; ++k) {
+    EXPECT_EQ(w.vessel_quanta(cup_id, k), c.caught_by_kind[k] + c.inflow_by_kind[k] - c.poured_out_by_kind[k]) << int(k);
+    EXPECT_EQ(w.vessel_quanta(dip_id, k), s.caught_by_kind[k] + s.inflow_by_kind[k] - s.poured_out_by_kind[k]) << int(k);
+    // The pot gave the dipper its inflow.
+    EXPECT_EQ(w.vessel_quanta(pot_id, k), initial_pot[k] + p.caught_by_kind[k] + p.inflow_by_kind[k] -
+                                              p.poured_out_by_kind[k] - s.inflow_by_kind[k]) << int(k);
+  }
+  // In the pot's proportions (3:1), to within one quantum per kind.
+  EXPECT_NEAR(static_cast<double>(s.inflow_by_kind[0]), 3.0 * static_cast<double>(s.inflow_by_kind[1]), 4.0);
+  testing::expect_exact_ledger(w);
 }
 
 }  // namespace
