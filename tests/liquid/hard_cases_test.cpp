@@ -1,6 +1,7 @@
 // The remaining hard cases: a frame hitch, a million particles, bad definitions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/geometry.hpp"
@@ -113,6 +114,43 @@ TEST(HardCases, StageObserverSeesEveryStageInOrder) {
   const std::vector<std::string> want = {"+move", "-move", "+catch", "-catch", "+dip", "-dip",
                                          "+overflow", "-overflow", "+taps", "-taps"};
   EXPECT_EQ(rec.seen, want);
+}
+
+TEST(HardCases, ACupNearlyAsWideAsThePotDipsFillsAndLiftsOut) {
+  // In the world, not just the solver: a wall-less cup of radius 9.99 lowered into a pot of
+  // radius 10 holding 1000 cc (3.2 cm deep), where the paper's iteration (21) would crawl at
+  // the rate 0.998 a step. The displaced liquid climbs far above the cup's rim (C + 4 = 10
+  // at C = 6), so it flows in (12)-(15) until the pot's surface is down at the rim: the pot
+  // keeps what fits below y = 10 around the cup's body, pi 10^2 10 - pi 9.99^2 8 cc, the cup
+  // takes the rest and keeps it when lifted out. Nothing is lost, nothing is NaN, and every
+  // step's solve stays bounded.
+  World w(testing::audited());
+  VesselDef pot;
+  pot.name = "pot";
+  pot.shape = geometry::parse_shape("cylinder:r=10,h=20");
+  pot.pose = at(0, 10, 0);
+  pot.contents_cc = {1000};
+  const VesselId pot_id = w.add_vessel(pot);
+  VesselDef cup;
+  cup.name = "cup";
+  cup.shape = geometry::parse_shape("cylinder:r=9.99,h=8");
+  cup.pose = at(0, 30, 0);
+  const VesselId cup_id = w.add_vessel(cup);
+  int most = 0;
+  for (int i = 1; i <= 240; ++i) {
+    const double y = i <= 120 ? 30.0 - 24.0 * i / 120 : 6.0 + 24.0 * (i - 120) / 120;  // down to C = 6, up again
+    w.set_pose(cup_id, at(0, y, 0));
+    w.step();
+    most = std::max(most, w.last_step_stats().dip_solver_evaluations);
+    ASSERT_TRUE(std::isfinite(w.vessel(pot_id).level)) << i;
+  }
+  const double kept = M_PI * 100.0 * 10.0 - M_PI * 9.99 * 9.99 * 8.0;
+  EXPECT_NEAR(w.vessel(cup_id).volume_cc, 1000.0 - kept, 1e-3);
+  EXPECT_NEAR(w.vessel(pot_id).volume_cc, kept, 1e-3);
+  EXPECT_LT(most, 1000);
+  for (int i = 0; i < 120; ++i) w.step();
+  EXPECT_EQ(w.particles().size(), 0u);
+  testing::expect_exact_ledger(w);
 }
 
 }  // namespace
