@@ -17,6 +17,7 @@ using geometry::Vec3;
 struct CatchTriangle {
   Vec3 a, e1, e2;  // a, b - a, c - a
   Vec3 normal;     // outward unit normal
+  bool lid = false;  // in the mouth's plane: a wall only where it lies outside the mouth
 };
 
 struct CatchShape {
@@ -28,7 +29,13 @@ struct CatchShape {
   // Squared radii about the mouth's centre of a disc inside the polygon and one enclosing
   // it: a round mouth (a 128-gon) answers in_mouth without walking its edges.
   double mouth_inner2 = 0, mouth_outer2 = 0;
-  std::vector<CatchTriangle> outer;  // outer body without the mouth's lid
+  // The outer body lies on the cavity's side of the mouth plane (an upright cup, a box, a
+  // flask: anything whose rim is its top), up to kPlaneTol: then a path above the plane
+  // touches nothing, and one that crosses the plane well inside the mouth is caught, both
+  // without the wall test (catch_particles.cpp).
+  static constexpr double kPlaneTol = 1e-9;
+  bool below_mouth = false;
+  std::vector<CatchTriangle> outer;  // outer body; its lid over the mouth is open (`lid`)
   Vec3 outer_min, outer_max;         // box of the outer body
   // Runs of kGroup consecutive triangles (tessellations list neighbours together) with
   // their boxes: a segment tests the ~64 boxes of a round vessel, then a few runs' faces.

@@ -85,14 +85,14 @@ void overflow_vessels(WorldData& w) {
       if (q <= 0 || (!flush && (owed < w.qpp || poured + q > excess_q))) break;
       // Spread along the lip and over the step so a pour is a sheet, not a column.
       const Vec3 pos = start + tangent * (lip * (w.rng.uniform() - 0.5)) + vel * (w.def.dt * w.rng.uniform());
-      w.particles.push(pos, pos - vel * w.def.dt, static_cast<KindId>(k), q);
+      w.particles.push(pos, previous_position(w, pos, vel), static_cast<KindId>(k), q);
       v.contents[k] -= q;
       v.total -= q;
       v.pour_owed[k] -= q;
+      v.flow.poured_out[k] += q;
       poured += q;
       ++w.stats.emitted;
     }
-    v.flow.poured_out += poured;
     v.step_poured += poured;
   }
   for (auto& v : w.vessels) v.level = v.def.shape->level(v.pose.orientation, to_cc(v.total) + v.displaced);

@@ -77,6 +77,7 @@ KindId World::add_kind(const LiquidKind& kind) {
   d_->flows.emplace_back();
   for (auto& v : d_->vessels) {
     v.contents.push_back(0);
+    v.flow.resize(v.contents.size());
     v.pour_owed.assign(v.contents.size(), 0);
   }
   return static_cast<KindId>(d_->def.kinds.size() - 1);
@@ -104,7 +105,8 @@ VesselId World::add_vessel(const VesselDef& def) {
     vessel_add(v, static_cast<KindId>(k), q);
     d_->flows[k].initial += q;
   }
-  v.flow = VesselFlow{};
+  v.flow = KindFlows{};
+  v.flow.resize(d_->def.kinds.size());
   refresh_cache(*d_, v);
   d_->vessels.push_back(std::move(v));
   return VesselId{static_cast<std::uint32_t>(d_->vessels.size() - 1), 1};
@@ -167,7 +169,7 @@ void World::set_pour_model(VesselId id, PourModel m) { slot(d_->vessels, id, "ve
 void World::emit_particle(const Vec3& position, const Vec3& velocity, KindId kind) {
   if (!finite(position) || !finite(velocity)) throw LiquidError("emit_particle: position and velocity must be finite");
   if (kind >= d_->def.kinds.size()) throw LiquidError("emit_particle: no liquid kind " + std::to_string(kind));
-  d_->particles.push(position, position - velocity * d_->def.dt, kind, d_->qpp);
+  d_->particles.push(position, previous_position(*d_, position, velocity), kind, d_->qpp);
   d_->flows[kind].emitted += d_->qpp;
 }
 
@@ -216,7 +218,8 @@ VesselState World::vessel(VesselId id) const {
 
 ParticleView World::particles() const {
   const auto& p = d_->particles;
-  return ParticleView{p.x, p.y, p.z, p.kind, p.quanta};
+  const auto live = [&p](const auto& a) { return std::span(a).subspan(p.head); };
+  return ParticleView{live(p.x), live(p.y), live(p.z), live(p.kind), live(p.quanta)};
 }
 
 Ledger World::ledger() const {
@@ -231,10 +234,20 @@ Ledger World::ledger() const {
   }
   for (const auto& v : d_->vessels) {
     for (std::size_t k = 0; k < nk; ++k) l.kinds[k].in_vessels += v.contents[k];
-    l.vessels.push_back(v.flow);
+    // Per kind as kept; the totals summed from them, so the two always agree.
+    VesselFlow f;
+    f.caught_by_kind = v.flow.caught;
+    f.poured_out_by_kind = v.flow.poured_out;
+    f.inflow_by_kind = v.flow.inflow;
+    for (std::size_t k = 0; k < nk; ++k) {
+      f.caught += v.flow.caught[k];
+      f.poured_out += v.flow.poured_out[k];
+      f.inflow += v.flow.inflow[k];
+    }
+    l.vessels.push_back(std::move(f));
   }
   const auto& p = d_->particles;
-  for (std::size_t i = 0; i < p.size(); ++i) l.kinds[p.kind[i]].in_flight += p.quanta[i];
+  for (std::size_t i = p.head; i < p.kind.size(); ++i) l.kinds[p.kind[i]].in_flight += p.quanta[i];
   for (const auto& a : l.kinds) {
     l.total.initial += a.initial;
     l.total.emitted += a.emitted;
@@ -267,7 +280,7 @@ std::uint64_t World::state_hash() const {
   h.add(d_->rng.state());
   const auto& p = d_->particles;
   h.add(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = p.head; i < p.x.size(); ++i) {
     h.add(p.x[i]); h.add(p.y[i]); h.add(p.z[i]);
     h.add(p.px[i]); h.add(p.py[i]); h.add(p.pz[i]);
     h.add(p.kind[i]); h.add(p.quanta[i]);

@@ -21,6 +21,17 @@ struct VesselPoseCache {
   double lowest_outer = 0;   // world y of the outer body's lowest point, relative to C
 };
 
+/// A vessel's flows over the world's life, per kind (index = KindId); the ledger's totals
+/// are their sums (World::ledger).
+struct KindFlows {
+  std::vector<Quanta> caught, poured_out, inflow;
+  void resize(std::size_t kinds) {
+    caught.resize(kinds, 0);
+    poured_out.resize(kinds, 0);
+    inflow.resize(kinds, 0);
+  }
+};
+
 struct VesselSlot {
   VesselDef def;
   std::shared_ptr<const CatchShape> catch_shape;
@@ -39,7 +50,7 @@ struct VesselSlot {
   bool over_capacity = false;
   std::vector<Quanta> pour_owed;  // per kind: poured by the pour model but not yet a whole
                                  //   particle; invariant pour_owed[k] <= contents[k]
-  VesselFlow flow;
+  KindFlows flow;
   // This step's amounts, turned into events at the end of the step.
   Quanta step_caught = 0, step_poured = 0, step_inflow = 0;
 };
@@ -69,14 +80,18 @@ struct WorldData {
   std::vector<FlowTotals> flows;  // per kind
   std::vector<Event> events;
   StepStats stats;
-  BroadPhase broad;         // scratch, rebuilt every step
-  std::vector<std::uint32_t> scratch_indices, scratch_gone;  // scratch of the catch stage
+  // The particle pass's per-step state (catch_particles.hpp): rebuilt every step.
+  BroadPhase broad;
+  float catch_low = 0, catch_floor = 0;  // below catch_low a particle is tested for removal
+  std::vector<Quanta> step_catch;        // caught this step, [vessel * kinds + kind]
+  std::vector<int> scratch_candidates;
   Quanta step_spilled = 0, step_drained = 0;
 };
 
-// The stages (one file each).
-void move_particles(WorldData& w);
-void catch_particles(WorldData& w);
+// The stages. The first two are one pass over the particles (particle_pass.cpp): each block
+// is moved and catch-tested while it is in cache, and the catch stage settles the result.
+void move_and_catch(WorldData& w);
+void settle_catches(WorldData& w);
 void dip_vessels(WorldData& w);
 void overflow_vessels(WorldData& w);
 void run_taps(WorldData& w);
@@ -91,6 +106,15 @@ inline void vessel_add(VesselSlot& v, KindId k, Quanta q) {
 /// exactly: floor shares, then the remainder quanta to the largest remainders (ties to the
 /// lower kind). With one kind this is just {amount}.
 std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount);
+
+/// Where a particle at `pos` moving at `vel` was one step ago under gravity: the exact
+/// parabola, x(t - dt) = x - v dt + g dt^2 / 2. Position Verlet (1) started from that pair
+/// follows the parabola exactly (its local error is zero for constant acceleration); the
+/// start pos - v dt it replaced gave the particle an extra v = g dt / 2, so a stream
+/// landed g dt t / 2 too far along gravity (1 cm after a 0.24 s fall at 1/120 s).
+inline Vec3 previous_position(const WorldData& w, const Vec3& pos, const Vec3& vel) {
+  return pos - vel * w.def.dt + (0.5 * w.dt2) * w.def.gravity;
+}
 
 /// Velocity (world, cm/s) of the vessel-fixed point at `local` (vessel frame) over the step.
 Vec3 point_velocity(const WorldData& w, const VesselSlot& v, const Vec3& local);

@@ -64,11 +64,22 @@ void BM_WorldStep(benchmark::State& state) {
   auto scene = scenes::make_scene("rain", o);
   liquid::World& w = scene->world();
   for (int i = 0; i < 30; ++i) w.step();  // into the steady state
-  double particle_steps = 0;
+  double particle_steps = 0, candidates = 0, removed = 0, caught = 0, ran_off = 0;
   for (auto _ : state) {
     particle_steps += static_cast<double>(w.particles().size());
     w.step();
+    const liquid::StepStats& s = w.last_step_stats();
+    candidates += static_cast<double>(s.broad_candidates);
+    removed += static_cast<double>(s.removed);
+    caught += static_cast<double>(s.caught);
+    ran_off += static_cast<double>(s.ran_off);
   }
+  // What the workload is, per particle-step: pairs given the detailed test, particles
+  // leaving the flight (caught or landed), caught, run off a wall.
+  state.counters["candidates"] = candidates / particle_steps;
+  state.counters["removed"] = removed / particle_steps;
+  state.counters["caught"] = caught / particle_steps;
+  state.counters["ran_off"] = ran_off / particle_steps;
   state.counters["ns_per_particle_step"] =
       benchmark::Counter(particle_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
                          benchmark::Counter::kIs1000);
@@ -94,8 +105,10 @@ BENCHMARK(BM_WorldStep)->Apply([](benchmark::internal::Benchmark* b) { speed_siz
 // --- error against cost -------------------------------------------------------------------
 
 /// The slanted stream: tap at (0, 30, 0) aimed down and along +x at 45 degrees, 150 cm/s,
-/// radius 1; a hemisphere r = 5 whose mouth (y = 10) is centred 4 cm beyond where the
-/// stream's axis crosses y = 10, so it catches part of the stream.
+/// radius 1; a hemisphere r = 5 whose mouth (y = 10) is centred 5 cm beyond where the
+/// stream's axis crosses y = 10, so its rim cuts the stream through the axis and catches
+/// about half of it: a stream that lands off its true parabola by d cm changes the caught
+/// fraction by about 0.6 d.
 struct Stream {
   Vec3 tap{0, 30, 0};
   Vec3 dir = Vec3(1, -1, 0).normalized();
@@ -106,7 +119,7 @@ struct Stream {
     const double t = (vy + std::sqrt(vy * vy + 2 * g * (tap.y() - mouth_y))) / g;
     return tap.x() + vx * t;
   }
-  double cup_x() const { return axis_x() + 4.0; }
+  double cup_x() const { return axis_x() + 5.0; }
   /// The analytic fraction caught: each point of the nozzle disc flies a parabola; the
   /// fraction of the disc (uniform) whose parabola crosses the mouth plane inside the mouth.
   double analytic_fraction() const {
@@ -134,7 +147,7 @@ void BM_CatchError(benchmark::State& state) {
   const double n = static_cast<double>(state.range(1));
   const Stream st;
   static const double analytic = Stream{}.analytic_fraction();
-  double fraction = 0;
+  double fraction = 0, particles = 0;
   for (auto _ : state) {
     liquid::WorldDef d;
     d.dt = dt;
@@ -156,10 +169,14 @@ void BM_CatchError(benchmark::State& state) {
     const auto steps = static_cast<long>(std::lround(1.0 / dt));
     for (long i = 0; i < steps; ++i) w.step();
     w.set_tap(t, false);
-    while (w.particles().size() > 0) w.step();
+    // Everything ends caught or on the floor; the cap only keeps a regression from hanging.
+    for (long i = 0; i < 100 * steps && w.particles().size() > 0; ++i) w.step();
     const liquid::Ledger l = w.ledger();
     fraction = static_cast<double>(l.total.in_vessels) / static_cast<double>(l.total.emitted);
+    particles = static_cast<double>(l.total.emitted / w.quanta_per_particle());
+    if (w.particles().size() > 0) state.SkipWithError("particles still in flight");
   }
+  state.counters["particles"] = particles;
   state.counters["caught_fraction"] = fraction;
   state.counters["analytic_fraction"] = analytic;
   state.counters["abs_error"] = std::abs(fraction - analytic);
