@@ -1,6 +1,6 @@
 // The ledger as a task script sees it: a table of cc, recounted by the world from its
 // particles and vessels (liquid.hpp: exact, in quanta). caught and poured are summed over
-// the vessels' flows.
+// the vessels' flows, per kind when a kind is asked for.
 #include <lua.hpp>
 
 #include "script/lua_checks.hpp"
@@ -12,11 +12,9 @@ void push_ledger(lua_State* L, const SceneBinding& scene, std::optional<liquid::
   const liquid::Ledger led = scene.world->ledger();
   const liquid::LedgerAccount& a = kind ? led.kinds.at(*kind) : led.total;
   liquid::Quanta caught = 0, poured = 0;
-  // Per-vessel flows are not split by kind: a kind's ledger leaves them out rather than
-  // report the total under a kind's name.
   for (const auto& f : led.vessels) {
-    caught += f.caught;
-    poured += f.poured_out;
+    caught += kind ? f.caught_by_kind.at(*kind) : f.caught;
+    poured += kind ? f.poured_out_by_kind.at(*kind) : f.poured_out;
   }
   lua_createtable(L, 0, 9);
   const int t = lua_gettop(L);
@@ -27,10 +25,8 @@ void push_ledger(lua_State* L, const SceneBinding& scene, std::optional<liquid::
   set_field(L, t, "drained", liquid::to_cc(a.drained));
   set_field(L, t, "spilled", liquid::to_cc(a.spilled));
   set_field(L, t, "error", liquid::to_cc(a.error()));
-  if (!kind) {
-    set_field(L, t, "caught", liquid::to_cc(caught));
-    set_field(L, t, "poured", liquid::to_cc(poured));
-  }
+  set_field(L, t, "caught", liquid::to_cc(caught));
+  set_field(L, t, "poured", liquid::to_cc(poured));
   // Stack: +1 (the ledger table)
 }
 

@@ -146,22 +146,31 @@ int l_pour_point(lua_State* L) {
   });
 }
 
-// vessel:caught() / vessel:poured() -> cc over the session: caught from falling liquid,
-// poured out over its rim
-int l_caught(lua_State* L) {
-  return bound(L, "vessel:caught", [&] {
-    auto b = self(L, "vessel:caught");
-    lua_pushnumber(L, liquid::to_cc(b.world.ledger().vessels.at(b.id.index).caught));
+// vessel:caught([kind]) / vessel:poured([kind]) -> cc over the session: caught from falling
+// liquid, poured out over its rim; of one kind when a kind is named
+int flow(lua_State* L, const char* fn, liquid::Quanta liquid::VesselFlow::*total,
+         std::vector<liquid::Quanta> liquid::VesselFlow::*by_kind) {
+  return bound(L, fn, [&] {
+    auto b = self(L, fn);
+    const liquid::VesselFlow f = b.world.ledger().vessels.at(b.id.index);
+    if (lua_isnoneornil(L, 2)) {
+      lua_pushnumber(L, liquid::to_cc(f.*total));
+      return 1;  // Stack: +1
+    }
+    const std::string name = check_string(L, fn, 2, "kind");
+    const auto k = b.scene.find_kind(name);
+    if (!k) raise(L, fn, "argument 2 'kind': no liquid kind '" + name + "' in this scene");
+    lua_pushnumber(L, liquid::to_cc((f.*by_kind).at(*k)));
     return 1;  // Stack: +1
   });
 }
 
+int l_caught(lua_State* L) {
+  return flow(L, "vessel:caught", &liquid::VesselFlow::caught, &liquid::VesselFlow::caught_by_kind);
+}
+
 int l_poured(lua_State* L) {
-  return bound(L, "vessel:poured", [&] {
-    auto b = self(L, "vessel:poured");
-    lua_pushnumber(L, liquid::to_cc(b.world.ledger().vessels.at(b.id.index).poured_out));
-    return 1;  // Stack: +1
-  });
+  return flow(L, "vessel:poured", &liquid::VesselFlow::poured_out, &liquid::VesselFlow::poured_out_by_kind);
 }
 
 // vessel:is_held() / vessel:is_dipped() -> boolean

@@ -27,7 +27,17 @@ nlohmann::json ledger_json(const liquid::World& world) {
   j["caught"] = liquid::to_cc(caught);
   j["poured"] = liquid::to_cc(poured);
   nlohmann::json kinds = nlohmann::json::object();
-  for (std::size_t k = 0; k < led.kinds.size(); ++k) kinds[world.kinds()[k].name] = account_json(led.kinds[k]);
+  for (std::size_t k = 0; k < led.kinds.size(); ++k) {
+    nlohmann::json one = account_json(led.kinds[k]);
+    liquid::Quanta kind_caught = 0, kind_poured = 0;
+    for (const auto& f : led.vessels) {
+      kind_caught += f.caught_by_kind.at(k);
+      kind_poured += f.poured_out_by_kind.at(k);
+    }
+    one["caught"] = liquid::to_cc(kind_caught);
+    one["poured"] = liquid::to_cc(kind_poured);
+    kinds[world.kinds()[k].name] = std::move(one);
+  }
   j["by_kind"] = std::move(kinds);
   return j;
 }

@@ -8,6 +8,7 @@ if(TARGET pourlab_task AND TARGET pourlab_liquid)
     task_api_errors_test.cpp
     bindings_errors_test.cpp
     script_random_test.cpp
+    kind_flows_test.cpp
     task_test_support.cpp
   )
   target_link_libraries(task_tests PRIVATE pourlab_task GTest::gtest_main)
