@@ -18,6 +18,7 @@ namespace pourlab::render {
   X(PFNGLGETINTEGERVPROC, GetIntegerv)                             \
   X(PFNGLGETERRORPROC, GetError)                                   \
   X(PFNGLVIEWPORTPROC, Viewport)                                   \
+  X(PFNGLSCISSORPROC, Scissor)                                     \
   X(PFNGLCLEARCOLORPROC, ClearColor)                               \
   X(PFNGLCLEARPROC, Clear)                                         \
   X(PFNGLCLEARSTENCILPROC, ClearStencil)                           \

@@ -100,7 +100,7 @@ struct Scene {
   Floor floor;
   Camera camera;
   /// Direction the light travels (towards the floor); shadows fall along it.
-  Eigen::Vector3d light_direction{-0.25, -1.0, -0.2};
+  Eigen::Vector3d light_direction{-0.5, -1.0, -0.3};
   LevelIndicator level;
   /// HUD text (top left, top right, centre bottom large); plain ASCII, one line each.
   std::vector<std::string> hud_left;
@@ -170,6 +170,10 @@ class Renderer {
   void draw(const Scene& scene, int width, int height);
   /// The pixels of the last draw.
   Image read();
+  /// The same into `out`, reusing its storage: a caller that keeps one Image for every
+  /// frame (a video, a frame sequence) saves the page faults of a fresh 3.7 MB buffer per
+  /// 1280x720 frame, which cost more than glReadPixels itself on this machine.
+  void read(Image& out);
   /// Copies the last draw to the context's default framebuffer (scaled to fit) and swaps.
   void present_to_window();
   const DrawStats& stats() const;

@@ -32,6 +32,14 @@ double ms_since(Clock::time_point t0) {
 
 constexpr int kMask = 256;  // shadow mask texels per side (0.35 cm at a 45 cm half floor)
 constexpr int kMaxKinds = 16;
+// The smallest side of a droplet's square in the shadow mask (texels; see drop_px).
+constexpr float kDropShadowTexels = 4.0f;
+// A full shadow darkens the floor by this fraction.
+constexpr float kShadowStrength = 0.6f;
+// The droplets' occlusion is scaled up by this before it darkens the floor: a stream 2-3
+// mask texels wide keeps only about half its peak after the blur (sigma 2 texels), and the
+// trainees need to see where it will land.
+constexpr float kStreamShadowGain = 2.0f;
 
 struct Range {
   GLint first = 0;
@@ -85,13 +93,48 @@ Rgb liquid_colour(const VesselDraw& v, const std::vector<Rgb>& kinds) {
           static_cast<float>(b / total)};
 }
 
+/// A rectangle of the floor, [x0, x1] x [z0, z1] in world x and z.
+struct FloorRect {
+  float x0 = 0, z0 = 0, x1 = 0, z1 = 0;
+  bool empty() const { return !(x0 < x1 && z0 < z1); }
+};
+
+/// The part of the floor square that shadows can darken: every caster point p above the
+/// floor moved along the light L to it, q = p - L (p.y - floor) / L.y, grown by `margin`
+/// (the blur's reach and a droplet's footprint) and cut to the square. Outside it the mask
+/// is zero, so neither the blur nor the floor's texture read is needed there.
+class ShadowBounds {
+ public:
+  ShadowBounds(const Eigen::Vector3f& light, const Floor& f) : light_(light), floor_(f) {}
+  void add(float x, float y, float z) {
+    const float above = y - static_cast<float>(floor_.y);
+    if (above < 0) return;
+    const float qx = x - light_.x() * above / light_.y(), qz = z - light_.z() * above / light_.y();
+    r_.x0 = std::min(r_.x0, qx);
+    r_.x1 = std::max(r_.x1, qx);
+    r_.z0 = std::min(r_.z0, qz);
+    r_.z1 = std::max(r_.z1, qz);
+  }
+  FloorRect rect(float margin) const {
+    const float cx = static_cast<float>(floor_.centre.x()), cz = static_cast<float>(floor_.centre.y());
+    const float hs = static_cast<float>(floor_.half_size);
+    return {std::max(r_.x0 - margin, cx - hs), std::max(r_.z0 - margin, cz - hs),
+            std::min(r_.x1 + margin, cx + hs), std::min(r_.z1 + margin, cz + hs)};
+  }
+
+ private:
+  Eigen::Vector3f light_;
+  Floor floor_;
+  FloorRect r_{1e30f, 1e30f, -1e30f, -1e30f};
+};
+
 }  // namespace
 
 struct Renderer::Impl {
   Context& ctx;
   bool active;
   Gl gl;
-  GLuint lit = 0, floor = 0, shadow = 0, blur = 0, particle = 0, hud = 0;
+  GLuint lit = 0, glass = 0, floor = 0, floor_plain = 0, shadow = 0, blur = 0, particle = 0, hud = 0;
   GLuint vao_tri = 0, vbo_tri = 0, vao_pts = 0, vbo_pts = 0, vao_hud = 0, vbo_hud = 0;
   GLuint vao_empty = 0;
   GLuint fbo = 0, rb_color = 0, rb_depth = 0;
@@ -100,13 +143,16 @@ struct Renderer::Impl {
   int fb_w = 0, fb_h = 0;
   std::unique_ptr<Font> font;
   DrawStats stats;
+  std::vector<std::uint8_t> row_scratch;  // one row, for flipping a read picture
 
   explicit Impl(Context& c) : ctx(c), active(c.can_draw()) {
     if (!active) return;
     ctx.make_current();
     gl = load_gl([this](const char* n) { return ctx.proc(n); });
     lit = build_program(gl, "lit", kLitVertex, kLitFragment, {"a_pos", "a_normal"});
-    floor = build_program(gl, "floor", kFloorVertex, kFloorFragment, {"a_pos"});
+    glass = build_program(gl, "glass", kGlassVertex, kGlassFragment, {"a_pos", "a_normal"});
+    floor = build_program(gl, "floor", kFloorVertex, floor_fragment(true).c_str(), {"a_pos"});
+    floor_plain = build_program(gl, "floor_plain", kFloorVertex, floor_fragment(false).c_str(), {"a_pos"});
     shadow = build_program(gl, "shadow", kShadowVertex, kShadowFragment, {"a_pos"});
     blur = build_program(gl, "blur", kBlurVertex, kBlurFragment, {});
     particle = build_program(gl, "particle", kParticleVertex, kParticleFragment,
@@ -151,7 +197,7 @@ struct Renderer::Impl {
     for (int i = 0; i < 2; ++i) {
       gl.GenTextures(1, &mask_tex[i]);
       gl.BindTexture(GL_TEXTURE_2D, mask_tex[i]);
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, kMask, kMask, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RG8, kMask, kMask, 0, GL_RG, GL_UNSIGNED_BYTE, nullptr);
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -178,7 +224,7 @@ struct Renderer::Impl {
   ~Impl() {
     if (!active) return;
     ctx.make_current();
-    for (GLuint p : {lit, floor, shadow, blur, particle, hud}) gl.DeleteProgram(p);
+    for (GLuint p : {lit, glass, floor, floor_plain, shadow, blur, particle, hud}) gl.DeleteProgram(p);
     GLuint vaos[] = {vao_tri, vao_pts, vao_hud, vao_empty};
     gl.DeleteVertexArrays(4, vaos);
     GLuint vbos[] = {vbo_tri, vbo_pts, vbo_hud};
@@ -297,19 +343,66 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   }
   const Range marks = append(all, part);
 
-  // The floor square.
-  part.clear();
-  {
-    const double fy = scene.floor.y, hs = scene.floor.half_size;
-    const double cx = scene.floor.centre.x(), cz = scene.floor.centre.y();
-    const Eigen::Vector3f n(0, 1, 0);
-    auto P = [&](double x, double z) {
-      return Vertex{static_cast<float>(x), static_cast<float>(fy), static_cast<float>(z), 0, 1, 0};
-    };
-    part = {P(cx - hs, cz - hs), P(cx - hs, cz + hs), P(cx + hs, cz + hs),
-            P(cx - hs, cz - hs), P(cx + hs, cz + hs), P(cx + hs, cz - hs)};
+  // The shadows' rectangle on the floor, from every caster: vessel walls, taps, droplets.
+  Eigen::Vector3f light = scene.light_direction.cast<float>();
+  if (!(light.y() < -0.05f)) light = Eigen::Vector3f(-0.25f, -1.0f, -0.2f);
+  light.normalize();
+  const float fcx = static_cast<float>(scene.floor.centre.x());
+  const float fcz = static_cast<float>(scene.floor.centre.y());
+  const float fhalf = static_cast<float>(scene.floor.half_size);
+  const float fy = static_cast<float>(scene.floor.y);
+  const float texel_cm = 2.0f * fhalf / kMask;
+  // A droplet's shadow in the mask: its diameter, but at least kDropShadowTexels. A real
+  // droplet's shadow (0.6 cm at N = 10) is washed out by the penumbra blur, and a stream of
+  // a few dozen droplets in flight then casts nothing a trainee can see; 4 texels (1.4 cm)
+  // keep about half their peak after the blur (erf(1 / sqrt 2)^2 = 0.47 for sigma 2), and
+  // droplets a few per cm apart along the stream's shadow merge into one streak.
+  const float drop_px = std::max(kDropShadowTexels, 2.0f * static_cast<float>(scene.particle_radius) / texel_cm);
+  ShadowBounds bounds(light, scene.floor);
+  for (std::size_t i = 0; i < nv; ++i)
+    for (GLint k = walls[i].first; k < walls[i].first + walls[i].count; ++k) bounds.add(all[k].px, all[k].py, all[k].pz);
+  for (GLint k = taps.first; k < taps.first + taps.count; ++k) bounds.add(all[k].px, all[k].py, all[k].pz);
+  for (const auto& p : scene.particles) bounds.add(p.x(), p.y(), p.z());
+  // The blur reaches 3.3 texels each way plus one of bilinear filtering; a droplet's point
+  // sprite half its size; one texel more for rounding to texel edges.
+  FloorRect shade = bounds.rect(texel_cm * (5.3f + 0.5f * drop_px));
+  int sx0 = 0, sz0 = 0, sx1 = 0, sz1 = 0;  // the same rectangle in mask texels
+  if (!shade.empty()) {
+    const float x_min = fcx - fhalf, z_min = fcz - fhalf;
+    sx0 = std::clamp(static_cast<int>(std::floor((shade.x0 - x_min) / texel_cm)), 0, kMask);
+    sz0 = std::clamp(static_cast<int>(std::floor((shade.z0 - z_min) / texel_cm)), 0, kMask);
+    sx1 = std::clamp(static_cast<int>(std::ceil((shade.x1 - x_min) / texel_cm)), 0, kMask);
+    sz1 = std::clamp(static_cast<int>(std::ceil((shade.z1 - z_min) / texel_cm)), 0, kMask);
+    shade = {x_min + sx0 * texel_cm, z_min + sz0 * texel_cm, x_min + sx1 * texel_cm, z_min + sz1 * texel_cm};
   }
-  const Range floor_range = append(all, part);
+
+  // The floor square as a 3 x 3 grid of cells around the shadows' rectangle (the grid
+  // shares all its edges, so no T-junction can leave a crack): the middle cell is drawn
+  // with the shadow mask, the eight others without.
+  part.clear();
+  Range floor_shaded, floor_bare;
+  {
+    const double hs = scene.floor.half_size;
+    const double cx = scene.floor.centre.x(), cz = scene.floor.centre.y();
+    const bool any = !shade.empty();
+    const double xs[4] = {cx - hs, any ? shade.x0 : cx, any ? shade.x1 : cx, cx + hs};
+    const double zs[4] = {cz - hs, any ? shade.z0 : cz, any ? shade.z1 : cz, cz + hs};
+    auto P = [&](double x, double z) {
+      return Vertex{static_cast<float>(x), fy, static_cast<float>(z), 0, 1, 0};
+    };
+    auto cell = [&](int i, int j) {
+      if (!(xs[i] < xs[i + 1] && zs[j] < zs[j + 1])) return;
+      part.insert(part.end(), {P(xs[i], zs[j]), P(xs[i], zs[j + 1]), P(xs[i + 1], zs[j + 1]),
+                               P(xs[i], zs[j]), P(xs[i + 1], zs[j + 1]), P(xs[i + 1], zs[j])});
+    };
+    cell(1, 1);
+    floor_shaded = append(all, part);
+    part.clear();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (i != 1 || j != 1) cell(i, j);
+    floor_bare = append(all, part);
+  }
 
   std::vector<float> pts;
   pts.reserve(scene.particles.size() * 4);
@@ -338,56 +431,55 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(hud2d.size() * sizeof(Vertex2D)),
                 hud2d.data(), GL_STREAM_DRAW);
 
-  Eigen::Vector3f light = scene.light_direction.cast<float>();
-  if (!(light.y() < -0.05f)) light = Eigen::Vector3f(-0.25f, -1.0f, -0.2f);
-  light.normalize();
   const Eigen::Vector3f to_light = -light;
-  const float fcx = static_cast<float>(scene.floor.centre.x());
-  const float fcz = static_cast<float>(scene.floor.centre.y());
-  const float fhalf = static_cast<float>(scene.floor.half_size);
-  const float fy = static_cast<float>(scene.floor.y);
 
-  // 1. Shadow mask: every caster projected along the light onto the floor square.
+  // 1. Shadow mask: every caster projected along the light onto the floor square. Both
+  // masks are cleared (cheap), the blur is limited to the shadows' rectangle.
   gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_CULL_FACE);
   gl.Disable(GL_STENCIL_TEST);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, mask_fbo[0]);
-  gl.Viewport(0, 0, kMask, kMask);
   gl.ClearColor(0, 0, 0, 0);
-  gl.Clear(GL_COLOR_BUFFER_BIT);
-  gl.UseProgram(shadow);
-  gl.Uniform3f(loc(shadow, "u_light"), light.x(), light.y(), light.z());
-  gl.Uniform1f(loc(shadow, "u_floor_y"), fy);
-  gl.Uniform2f(loc(shadow, "u_centre"), fcx, fcz);
-  gl.Uniform1f(loc(shadow, "u_half"), fhalf);
-  gl.Uniform1f(loc(shadow, "u_opacity"), 1.0f);
-  gl.BindVertexArray(vao_tri);
-  for (std::size_t i = 0; i < nv; ++i) gl.DrawArrays(GL_TRIANGLES, walls[i].first, walls[i].count);
-  gl.DrawArrays(GL_TRIANGLES, taps.first, taps.count);
-  if (npts > 0) {
-    // A droplet's shadow is about its diameter; at least 2 texels so a thin stream survives
-    // the blur. Overlapping droplets add up, so a dense stream casts a darker shadow.
-    gl.Enable(GL_BLEND);
-    gl.BlendFunc(GL_ONE, GL_ONE);
-    gl.Enable(GL_PROGRAM_POINT_SIZE);
-    const float texel_cm = 2.0f * fhalf / kMask;
-    gl.Uniform1f(loc(shadow, "u_point_size"),
-                 std::max(2.0f, 2.0f * static_cast<float>(scene.particle_radius) / texel_cm));
-    gl.Uniform1f(loc(shadow, "u_opacity"), 1.0f);
-    gl.BindVertexArray(vao_pts);
-    gl.DrawArrays(GL_POINTS, 0, npts);
-    gl.Disable(GL_BLEND);
+  for (GLuint m : {mask_fbo[1], mask_fbo[0]}) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, m);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
   }
-  // 2. Blur: horizontal into mask 1, vertical back into mask 0 (soft edges, a penumbra).
-  gl.UseProgram(blur);
-  gl.BindVertexArray(vao_empty);
-  gl.ActiveTexture(GL_TEXTURE0);
-  gl.Uniform1i(loc(blur, "u_src"), 0);
-  for (int pass = 0; pass < 2; ++pass) {
-    gl.BindFramebuffer(GL_FRAMEBUFFER, mask_fbo[1 - pass]);
-    gl.BindTexture(GL_TEXTURE_2D, mask_tex[pass]);
-    gl.Uniform2f(loc(blur, "u_step"), pass == 0 ? 1.0f / kMask : 0.0f, pass == 0 ? 0.0f : 1.0f / kMask);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  if (!shade.empty()) {
+    gl.Viewport(0, 0, kMask, kMask);
+    gl.UseProgram(shadow);
+    gl.Uniform3f(loc(shadow, "u_light"), light.x(), light.y(), light.z());
+    gl.Uniform1f(loc(shadow, "u_floor_y"), fy);
+    gl.Uniform2f(loc(shadow, "u_centre"), fcx, fcz);
+    gl.Uniform1f(loc(shadow, "u_half"), fhalf);
+    gl.Uniform2f(loc(shadow, "u_occlusion"), 1.0f, 0.0f);
+    gl.BindVertexArray(vao_tri);
+    for (std::size_t i = 0; i < nv; ++i) gl.DrawArrays(GL_TRIANGLES, walls[i].first, walls[i].count);
+    gl.DrawArrays(GL_TRIANGLES, taps.first, taps.count);
+    if (npts > 0) {
+      // Droplets add up in the green channel, so a dense stream casts a darker shadow.
+      gl.Enable(GL_BLEND);
+      gl.BlendFunc(GL_ONE, GL_ONE);
+      gl.Enable(GL_PROGRAM_POINT_SIZE);
+      gl.Uniform1f(loc(shadow, "u_point_size"), drop_px);
+      gl.Uniform2f(loc(shadow, "u_occlusion"), 0.0f, 1.0f);
+      gl.BindVertexArray(vao_pts);
+      gl.DrawArrays(GL_POINTS, 0, npts);
+      gl.Disable(GL_BLEND);
+    }
+    // 2. Blur: horizontal into mask 1, vertical back into mask 0 (soft edges, a penumbra),
+    // inside the shadows' rectangle only.
+    gl.Enable(GL_SCISSOR_TEST);
+    gl.Scissor(sx0, sz0, sx1 - sx0, sz1 - sz0);
+    gl.UseProgram(blur);
+    gl.BindVertexArray(vao_empty);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.Uniform1i(loc(blur, "u_src"), 0);
+    for (int pass = 0; pass < 2; ++pass) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, mask_fbo[1 - pass]);
+      gl.BindTexture(GL_TEXTURE_2D, mask_tex[pass]);
+      gl.Uniform2f(loc(blur, "u_step"), pass == 0 ? 1.0f / kMask : 0.0f, pass == 0 ? 0.0f : 1.0f / kMask);
+      gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    gl.Disable(GL_SCISSOR_TEST);
   }
 
   // 3. The frame.
@@ -401,30 +493,19 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LEQUAL);
 
-  gl.UseProgram(floor);
-  gl.UniformMatrix4fv(loc(floor, "u_viewproj"), 1, GL_FALSE, vp.data());
-  gl.BindTexture(GL_TEXTURE_2D, mask_tex[0]);
-  gl.Uniform1i(loc(floor, "u_mask"), 0);
-  gl.Uniform2f(loc(floor, "u_centre"), fcx, fcz);
-  gl.Uniform1f(loc(floor, "u_half"), fhalf);
-  gl.Uniform1f(loc(floor, "u_strength"), 0.6f);
-  gl.BindVertexArray(vao_tri);
-  gl.DrawArrays(GL_TRIANGLES, floor_range.first, floor_range.count);
-
   gl.UseProgram(lit);
   gl.UniformMatrix4fv(loc(lit, "u_viewproj"), 1, GL_FALSE, vp.data());
   gl.Uniform3f(loc(lit, "u_to_light"), to_light.x(), to_light.y(), to_light.z());
   gl.Uniform3f(loc(lit, "u_eye"), eye.x(), eye.y(), eye.z());
-  const GLint u_color = loc(lit, "u_color"), u_glass = loc(lit, "u_glass"),
-              u_spec = loc(lit, "u_specular"), u_ambient = loc(lit, "u_ambient");
-  auto colour = [&](float r, float g, float b, float a, float glass, float spec,
-                    float ambient = 0.38f) {
+  const GLint u_color = loc(lit, "u_color"), u_spec = loc(lit, "u_specular"),
+              u_ambient = loc(lit, "u_ambient");
+  auto colour = [&](float r, float g, float b, float a, float spec, float ambient = 0.38f) {
     gl.Uniform4f(u_color, r, g, b, a);
-    gl.Uniform1f(u_glass, glass);
     gl.Uniform1f(u_spec, spec);
     gl.Uniform1f(u_ambient, ambient);
   };
-  colour(0.55f, 0.56f, 0.6f, 1, 0, 0.3f);
+  gl.BindVertexArray(vao_tri);
+  colour(0.55f, 0.56f, 0.6f, 1, 0.3f);
   gl.DrawArrays(GL_TRIANGLES, taps.first, taps.count);
 
   for (std::size_t i = 0; i < nv; ++i) {
@@ -432,7 +513,7 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
     if (!(v.volume > 0)) continue;
     const Rgb c = liquid_colour(v, scene.kind_colours);
     // Liquid glows a little (high ambient) so its sides read through the glass.
-    colour(c.r * 0.9f, c.g * 0.9f, c.b * 0.9f, 1, 0, 0.15f, 0.62f);
+    colour(c.r * 0.9f, c.g * 0.9f, c.b * 0.9f, 1, 0.15f, 0.62f);
     gl.DrawArrays(GL_TRIANGLES, bodies[i].first, bodies[i].count);
     if (caps[i].count == 0) continue;
     if (cuts[i].count > 0) {
@@ -452,14 +533,14 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
       gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     }
     colour(std::min(1.0f, c.r * 1.05f + 0.05f), std::min(1.0f, c.g * 1.05f + 0.05f),
-           std::min(1.0f, c.b * 1.05f + 0.05f), 1, 0, 0.6f, 0.55f);
+           std::min(1.0f, c.b * 1.05f + 0.05f), 1, 0.6f, 0.55f);
     gl.DrawArrays(GL_TRIANGLES, caps[i].first, caps[i].count);
     gl.Disable(GL_STENCIL_TEST);
   }
 
   for (std::size_t i = 0; i < nv; ++i) {
-    if (scene.vessels[i].held) colour(1.0f, 0.82f, 0.35f, 1, 0, 0.4f);
-    else colour(0.92f, 0.93f, 0.96f, 1, 0, 0.4f);
+    if (scene.vessels[i].held) colour(1.0f, 0.82f, 0.35f, 1, 0.4f);
+    else colour(0.92f, 0.93f, 0.96f, 1, 0.4f);
     gl.DrawArrays(GL_TRIANGLES, rims[i].first, rims[i].count);
   }
 
@@ -486,9 +567,31 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
     gl.DrawArrays(GL_POINTS, 0, npts);
   }
 
+  // The floor after the opaque things, so that where they cover it the depth test rejects
+  // its pixels before shading (llvmpipe tests depth early for shaders without discard).
+  gl.BindVertexArray(vao_tri);
+  for (GLuint prog : {floor, floor_plain}) {
+    gl.UseProgram(prog);
+    gl.UniformMatrix4fv(loc(prog, "u_viewproj"), 1, GL_FALSE, vp.data());
+    gl.Uniform2f(loc(prog, "u_centre"), fcx, fcz);
+    gl.Uniform1f(loc(prog, "u_half"), fhalf);
+    if (prog == floor) {
+      gl.ActiveTexture(GL_TEXTURE0);
+      gl.BindTexture(GL_TEXTURE_2D, mask_tex[0]);
+      gl.Uniform1i(loc(prog, "u_mask"), 0);
+      gl.Uniform1f(loc(prog, "u_strength"), kShadowStrength);
+      gl.Uniform1f(loc(prog, "u_stream_gain"), kStreamShadowGain);
+    }
+    const Range r = prog == floor ? floor_shaded : floor_bare;
+    gl.DrawArrays(GL_TRIANGLES, r.first, r.count);
+  }
   // 4. Glass walls: translucent, no depth writes, back faces first then front faces, so the
   // far wall is seen through the near one and the liquid shows through both.
-  gl.UseProgram(lit);
+  gl.UseProgram(glass);
+  gl.UniformMatrix4fv(loc(glass, "u_viewproj"), 1, GL_FALSE, vp.data());
+  gl.Uniform3f(loc(glass, "u_to_light"), to_light.x(), to_light.y(), to_light.z());
+  gl.Uniform3f(loc(glass, "u_eye"), eye.x(), eye.y(), eye.z());
+  const GLint g_color = loc(glass, "u_color"), g_facing = loc(glass, "u_facing");
   gl.BindVertexArray(vao_tri);
   gl.Enable(GL_BLEND);
   gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -496,17 +599,19 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   gl.Enable(GL_CULL_FACE);
   for (GLenum face : {GL_FRONT, GL_BACK}) {
     gl.CullFace(face);
+    gl.Uniform1f(g_facing, face == GL_FRONT ? -1.0f : 1.0f);
     for (std::size_t i = 0; i < nv; ++i) {
-      if (scene.vessels[i].held) colour(0.95f, 0.9f, 0.8f, 0.14f, 1, 0.5f);
-      else colour(0.82f, 0.88f, 0.95f, 0.12f, 1, 0.5f);
+      if (scene.vessels[i].held) gl.Uniform4f(g_color, 0.95f, 0.9f, 0.8f, 0.14f);
+      else gl.Uniform4f(g_color, 0.82f, 0.88f, 0.95f, 0.12f);
       gl.DrawArrays(GL_TRIANGLES, walls[i].first, walls[i].count);
     }
   }
   gl.Disable(GL_CULL_FACE);
   gl.DepthMask(GL_TRUE);
   gl.Disable(GL_BLEND);
+  gl.UseProgram(lit);
   // Marks after the glass (which writes no depth), so the glass does not dim them.
-  colour(0.85f, 0.12f, 0.08f, 1, 0, 0.2f, 0.6f);
+  colour(0.85f, 0.12f, 0.08f, 1, 0.2f, 0.6f);
   gl.DrawArrays(GL_TRIANGLES, marks.first, marks.count);
   gl.Enable(GL_BLEND);
 
@@ -537,26 +642,38 @@ void Renderer::draw(const Scene& scene, int width, int height) {
 }
 
 Image Renderer::read() {
-  Impl& m = *impl_;
   Image img;
+  read(img);
+  return img;
+}
+
+void Renderer::read(Image& img) {
+  Impl& m = *impl_;
+  const auto t0 = Clock::now();
   img.width = m.fb_w;
   img.height = m.fb_h;
-  img.rgba.assign(static_cast<std::size_t>(m.fb_w) * m.fb_h * 4, 0);
-  if (!m.active || m.fbo == 0) return img;
-  const auto t0 = Clock::now();
+  const std::size_t row = static_cast<std::size_t>(m.fb_w) * 4;
+  img.rgba.resize(row * m.fb_h);
+  if (!m.active || m.fbo == 0) {
+    std::fill(img.rgba.begin(), img.rgba.end(), 0);
+    return;
+  }
   m.ctx.make_current();
   m.gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
   m.gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
   m.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  std::vector<std::uint8_t> flipped(img.rgba.size());
-  m.gl.ReadPixels(0, 0, m.fb_w, m.fb_h, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
-  // GL's rows go bottom up; pictures go top down.
-  const std::size_t row = static_cast<std::size_t>(m.fb_w) * 4;
-  for (int y = 0; y < m.fb_h; ++y) {
-    std::copy_n(flipped.data() + (m.fb_h - 1 - y) * row, row, img.rgba.data() + y * row);
+  // Straight into the picture (the renderbuffer is RGBA8, so this is a copy), then the rows
+  // swapped in place: GL's rows go bottom up, pictures' top down.
+  m.gl.ReadPixels(0, 0, m.fb_w, m.fb_h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  m.row_scratch.resize(row);
+  for (int y = 0; y < m.fb_h / 2; ++y) {
+    std::uint8_t* a = img.rgba.data() + y * row;
+    std::uint8_t* b = img.rgba.data() + (m.fb_h - 1 - y) * row;
+    std::copy_n(a, row, m.row_scratch.data());
+    std::copy_n(b, row, a);
+    std::copy_n(m.row_scratch.data(), row, b);
   }
   m.stats.readback_ms = ms_since(t0);
-  return img;
 }
 
 void Renderer::present_to_window() {

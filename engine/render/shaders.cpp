@@ -61,15 +61,14 @@ void main() {
 }
 )";
 
-// u_glass = 1: a thin glass wall -- transparent face-on, more opaque at grazing angles
-// (Fresnel-like), which is what makes a glass's outline readable.
+// Blinn-Phong with exponent 40: x^40 = x^32 x^8 by squaring, which llvmpipe runs much
+// faster than pow (an exp2/log2 pair per pixel).
 const char* const kLitFragment = R"(#version 330 core
 in vec3 v_pos;
 in vec3 v_normal;
 uniform vec4 u_color;
 uniform vec3 u_to_light;
 uniform vec3 u_eye;
-uniform float u_glass;
 uniform float u_specular;
 uniform float u_ambient;
 out vec4 o_color;
@@ -78,16 +77,45 @@ void main() {
   if (!gl_FrontFacing) n = -n;
   vec3 to_eye = normalize(u_eye - v_pos);
   float diffuse = max(dot(n, u_to_light), 0.0);
-  vec3 h = normalize(u_to_light + to_eye);
-  float spec = u_specular * pow(max(dot(n, h), 0.0), 40.0);
-  vec3 rgb = u_color.rgb * (u_ambient + (1.0 - u_ambient) * diffuse) + vec3(spec);
-  float alpha = u_color.a;
-  if (u_glass > 0.5) {
-    float edge = 1.0 - abs(dot(n, to_eye));
-    alpha = clamp(u_color.a + 0.55 * edge * edge, 0.0, 0.9);
-  }
-  o_color = vec4(rgb, alpha);
+  float x = max(dot(n, normalize(u_to_light + to_eye)), 0.0);
+  float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
+  float spec = u_specular * x16 * x16 * x8;
+  o_color = vec4(u_color.rgb * (u_ambient + (1.0 - u_ambient) * diffuse) + vec3(spec), u_color.a);
 }
+)";
+
+// Glass walls, lit per vertex: a thin glass wall is transparent face-on and more opaque at
+// grazing angles (Fresnel-like), which is what makes a glass's outline readable. The walls
+// are the largest translucent area of a frame and are drawn twice (back faces, then front
+// faces), so their colour and opacity are computed at the vertices and interpolated: on
+// meshes of 48+ segments the Fresnel term varies slowly enough for that, and the fragment
+// shader is a plain copy. u_facing is +1 for the front-face pass, -1 for the back faces
+// (whose normals point away from the eye).
+const char* const kGlassVertex = R"(#version 330 core
+in vec3 a_pos;
+in vec3 a_normal;
+uniform mat4 u_viewproj;
+uniform vec4 u_color;
+uniform vec3 u_to_light;
+uniform vec3 u_eye;
+uniform float u_facing;
+out vec4 v_color;
+void main() {
+  vec3 n = normalize(a_normal) * u_facing;
+  vec3 to_eye = normalize(u_eye - a_pos);
+  float diffuse = max(dot(n, u_to_light), 0.0);
+  float spec = 0.5 * pow(max(dot(n, normalize(u_to_light + to_eye)), 0.0), 24.0);
+  float edge = 1.0 - abs(dot(n, to_eye));
+  v_color = vec4(u_color.rgb * (0.38 + 0.62 * diffuse) + vec3(spec),
+                 clamp(u_color.a + 0.55 * edge * edge, 0.0, 0.9));
+  gl_Position = u_viewproj * vec4(a_pos, 1.0);
+}
+)";
+
+const char* const kGlassFragment = R"(#version 330 core
+in vec4 v_color;
+out vec4 o_color;
+void main() { o_color = v_color; }
 )";
 
 const char* const kFloorVertex = R"(#version 330 core
@@ -100,25 +128,36 @@ void main() {
 }
 )";
 
-// A 5 cm grid on the floor (a depth cue of its own), faded towards the edge, times the
-// blurred shadow mask.
-const char* const kFloorFragment = R"(#version 330 core
+// A 5 cm grid on the floor (a depth cue of its own), faded towards the edge, darkened by
+// the blurred shadow mask where there are shadows (FLOOR_SHADOW): the mask's red channel is
+// the solid casters' occlusion, its green the droplets', scaled by u_stream_gain (a thin
+// stream's streak loses most of its peak to the blur) -- two blockers transmit
+// (1 - a)(1 - b) of the light. Where the mask is known to be empty the program without
+// FLOOR_SHADOW draws the floor without the texture read, llvmpipe's dearest operation here.
+std::string floor_fragment(bool shadowed) {
+  return std::string("#version 330 core\n") + (shadowed ? "#define FLOOR_SHADOW\n" : "") + R"(
 in vec3 v_pos;
 uniform sampler2D u_mask;
 uniform vec2 u_centre;
 uniform float u_half;
 uniform float u_strength;
+uniform float u_stream_gain;
 out vec4 o_color;
 void main() {
   vec2 uv = (v_pos.xz - u_centre) / u_half * 0.5 + 0.5;
-  float shadow = texture(u_mask, uv).r;
   vec2 cell = abs(fract(v_pos.xz / 5.0 + 0.5) - 0.5) * 5.0;
   float line = 1.0 - smoothstep(0.04, 0.1, min(cell.x, cell.y));
   float fade = 1.0 - smoothstep(0.6, 1.0, length(uv * 2.0 - 1.0));
   vec3 base = mix(vec3(0.34, 0.35, 0.37), vec3(0.78, 0.76, 0.72) - 0.08 * line, fade);
-  o_color = vec4(base * (1.0 - u_strength * shadow), 1.0);
+#ifdef FLOOR_SHADOW
+  vec2 m = texture(u_mask, uv).rg;
+  float shadow = 1.0 - (1.0 - m.r) * (1.0 - min(1.0, u_stream_gain * m.g));
+  base *= 1.0 - u_strength * shadow;
+#endif
+  o_color = vec4(base, 1.0);
 }
 )";
+}
 
 // p is moved along the light direction L to the floor: q = p - L (p.y - floor) / L.y;
 // the mask covers the floor square [centre - half, centre + half]^2.
@@ -138,10 +177,11 @@ void main() {
 }
 )";
 
+// Solid casters write (1, 0); droplets add (0, 1) each, so a dense stream is darker.
 const char* const kShadowFragment = R"(#version 330 core
-uniform float u_opacity;
+uniform vec2 u_occlusion;
 out vec4 o_color;
-void main() { o_color = vec4(u_opacity); }
+void main() { o_color = vec4(u_occlusion, 0.0, 0.0); }
 )";
 
 const char* const kBlurVertex = R"(#version 330 core
@@ -153,20 +193,21 @@ void main() {
 }
 )";
 
-// 9 taps of a Gaussian with sigma = 2 texels along u_step.
+// A Gaussian with sigma = 2 texels along u_step, 9 taps (weights w_0..w_4 at offsets 0..4)
+// read as 5 bilinear samples: taps i and i+1 together weigh w_i + w_{i+1} and equal one
+// linear-filtered sample at i + w_{i+1} / (w_i + w_{i+1}). Texture samples are what
+// llvmpipe pays most for here, so this nearly halves the blur's cost for the same result.
 const char* const kBlurFragment = R"(#version 330 core
 in vec2 v_uv;
 uniform sampler2D u_src;
 uniform vec2 u_step;
 out vec4 o_color;
 void main() {
-  const float w[5] = float[5](0.2042, 0.1802, 0.1238, 0.0663, 0.0276);
-  float s = texture(u_src, v_uv).r * w[0];
-  for (int i = 1; i < 5; ++i) {
-    s += texture(u_src, v_uv + u_step * float(i)).r * w[i];
-    s += texture(u_src, v_uv - u_step * float(i)).r * w[i];
-  }
-  o_color = vec4(min(s, 1.0));
+  vec2 d1 = u_step * 1.4072, d2 = u_step * 3.2939;
+  vec2 s = texture(u_src, v_uv).rg * 0.2042
+         + (texture(u_src, v_uv + d1).rg + texture(u_src, v_uv - d1).rg) * 0.3040
+         + (texture(u_src, v_uv + d2).rg + texture(u_src, v_uv - d2).rg) * 0.0939;
+  o_color = vec4(min(s, vec2(1.0)), 0.0, 0.0);
 }
 )";
 
@@ -194,8 +235,10 @@ void main() {
   float rr = dot(d, d);
   if (rr > 1.0) discard;
   vec3 n = vec3(d.x, -d.y, sqrt(1.0 - rr));
-  float diffuse = max(dot(n, normalize(vec3(0.3, 0.7, 0.6))), 0.0);
-  o_color = vec4(v_color * (0.45 + 0.55 * diffuse) + 0.25 * pow(diffuse, 24.0), 1.0);
+  // The light (0.3, 0.7, 0.6) normalised; the highlight diffuse^24 = d^16 d^8 by squaring.
+  float diffuse = max(dot(n, vec3(0.3094, 0.7220, 0.6189)), 0.0);
+  float d2 = diffuse * diffuse, d4 = d2 * d2, d8 = d4 * d4;
+  o_color = vec4(v_color * (0.45 + 0.55 * diffuse) + 0.25 * d8 * d8 * d8, 1.0);
 }
 )";
 

@@ -11,12 +11,15 @@ namespace pourlab::render {
 GLuint build_program(const Gl& gl, const char* name, const char* vertex, const char* fragment,
                      std::initializer_list<const char*> attributes);
 
-// Lit triangles (floor excepted): vessel walls (glass), liquid, rims, marks, taps.
+// Lit opaque triangles: liquid, rims, marks, taps.
 extern const char* const kLitVertex;
 extern const char* const kLitFragment;
-// The floor, darkened by the blurred shadow mask.
+// Translucent vessel walls, lit per vertex.
+extern const char* const kGlassVertex;
+extern const char* const kGlassFragment;
+// The floor; darkened by the blurred shadow mask when `shadowed`.
 extern const char* const kFloorVertex;
-extern const char* const kFloorFragment;
+std::string floor_fragment(bool shadowed);
 // Shadow casters projected along the light onto the floor, into the mask's floor square.
 extern const char* const kShadowVertex;
 extern const char* const kShadowFragment;

@@ -5,12 +5,22 @@
 // particles on the 2-core CI machine (docs/rendering.md has the numbers and the command).
 #include <benchmark/benchmark.h>
 
+#include <ctime>
+
 #include "../render/test_scenes.hpp"
 #include "render/render.hpp"
 
 namespace {
 
 using namespace pourlab::render;
+
+// CPU time of the whole process (all of llvmpipe's threads), in ms: what a frame costs the
+// machine, which unlike wall time does not grow when other work competes for the cores.
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
 
 void frame(benchmark::State& state, bool readback) {
   const int particles = static_cast<int>(state.range(0));
@@ -20,16 +30,21 @@ void frame(benchmark::State& state, bool readback) {
   Renderer r(*ctx);
   r.draw(scene, 1280, 720);  // warm up: framebuffer, shader variants
   double geometry = 0, gpu = 0, read = 0;
+  Image picture;
+  const double cpu0 = process_cpu_ms();
   for (auto _ : state) {
     r.draw(scene, 1280, 720);
     geometry += r.stats().geometry_ms;
     gpu += r.stats().gpu_ms;
     if (readback) {
-      benchmark::DoNotOptimize(r.read());
+      r.read(picture);  // one Image for all frames, as a video or frame sequence keeps
+      benchmark::DoNotOptimize(picture.rgba.data());
       read += r.stats().readback_ms;
     }
   }
+  const double cpu = process_cpu_ms() - cpu0;
   const double n = static_cast<double>(state.iterations());
+  state.counters["process_cpu_ms"] = cpu / n;
   state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
   state.counters["geometry_ms"] = geometry / n;
   state.counters["gpu_ms"] = gpu / n;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "image_compare.hpp"
@@ -126,43 +127,55 @@ TEST_F(Offscreen, MarkLineSitsAtItsHeight) {
   EXPECT_GT(label_pixels, 50) << "no label panel beside the mark";
 }
 
-TEST_F(Offscreen, StreamShadowIsDarkerThanTheFloor) {
-  // A column of droplets at (0, y, 2.5), light along (-1, -2, 0): the shadow of the droplet
-  // at height y lands at x = -y / 2, z = 2.5 -- at y = 25, the 5 cm grid cell centre
-  // (-12.5, 2.5), clear of grid lines.
+// The darkest darkening a stream of `droplets` droplets (a column at (0, y, 2.5), y from
+// 10 to 40) makes on the left half of the picture, against the same scene without it. With
+// the light along (-1, -2, 0) the shadow of the droplet at height y lands at x = -y / 2,
+// z = 2.5 -- at y = 25, the 5 cm grid cell centre (-12.5, 2.5), clear of grid lines.
+struct StreamShadow {
+  double drop = 0;        // luminance lost at the darkest pixel (0..255)
+  double floor_lum = 0;   // the bare floor's luminance there
+  int x = -1, y = -1;     // where
+};
+
+StreamShadow stream_shadow(int droplets, const std::function<Image(const Scene&)>& draw) {
   Scene sc;
   sc.light_direction = {-1, -2, 0};
   sc.floor = {0, {0, 0}, 40};
   sc.camera = {{0, 30, 45}, {-6, 0, 0}, 45};
-  for (int i = 0; i < 3000; ++i) {
-    sc.particles.emplace_back(0.2f * std::cos(i * 2.4f), 10.0f + 30.0f * i / 3000.0f,
+  for (int i = 0; i < droplets; ++i) {
+    sc.particles.emplace_back(0.2f * std::cos(i * 2.4f), 10.0f + 30.0f * (i + 0.5f) / droplets,
                               2.5f + 0.2f * std::sin(i * 2.4f));
   }
   sc.particle_radius = droplet_radius(10);
-  const Image with = draw(sc, kW, kH);
+  const Image with = draw(sc);
   Scene without = sc;
   without.particles.clear();
-  const Image bare = draw(without, kW, kH);
-  // Project the shadow point with the camera above to find its pixel.
-  const Eigen::Vector3d p(-12.5, 0, 2.5);
-  int best = -1;
-  double best_drop = 0;
-  // Scan a small window around the expected pixel for the darkest drop (the projection
-  // here is done by eye-free search, so the test does not restate the renderer's maths).
+  const Image bare = draw(without);
+  // Search the picture for the darkest drop (no restating of the renderer's projection).
+  StreamShadow s;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW / 2; ++x) {
       const double drop = testing::luminance(bare.at(x, y)) - testing::luminance(with.at(x, y));
-      if (drop > best_drop) {
-        best_drop = drop;
-        best = y * kW + x;
-      }
+      if (drop > s.drop) s = {drop, testing::luminance(bare.at(x, y)), x, y};
     }
-  ASSERT_GE(best, 0) << "the stream changed nothing on the left half of the picture";
-  EXPECT_GT(best_drop, 25) << "the stream's shadow is too faint";
-  // The darkening lies on the floor along the shadow line, left of the stream, not on the
-  // stream itself (which is drawn near the centre column).
-  EXPECT_LT(best % kW, kW / 2 - 20);
-  (void)p;
+  return s;
+}
+
+TEST_F(Offscreen, StreamShadowIsDarkerThanTheFloor) {
+  // A dense stream (3000 droplets over 30 cm) and a sparse one like catch.lua's (45 in
+  // flight): both must darken the floor by a margin a trainee sees at a glance -- at least
+  // half the floor's luminance (the full shadow of a vessel darkens it by 60 %; before the
+  // droplets' shadows were enlarged, 45 droplets darkened it by 31 %).
+  for (int droplets : {3000, 45}) {
+    const StreamShadow s = stream_shadow(droplets, [](const Scene& sc) { return draw(sc, kW, kH); });
+    ASSERT_GE(s.x, 0) << droplets << " droplets changed nothing on the left half";
+    EXPECT_GT(s.drop, 0.5 * s.floor_lum)
+        << droplets << " droplets: the stream's shadow is too faint (" << s.drop << " of "
+        << s.floor_lum << ")";
+    // The darkening lies on the floor along the shadow line, left of the stream, not on the
+    // stream itself (which is drawn near the centre column).
+    EXPECT_LT(s.x, kW / 2 - 20) << droplets << " droplets";
+  }
 }
 
 TEST_F(Offscreen, MixBlendsKindColoursByProportion) {
