@@ -26,3 +26,10 @@ if(TARGET pourlab_view AND TARGET pourlab_liquid)
     set_tests_properties(render_window_under_xvfb PROPERTIES LABELS render TIMEOUT 120)
   endif()
 endif()
+
+# --video end to end (needs ffmpeg, which tools/packages.txt lists; skipped without it).
+if(TARGET pourlab_view)
+  add_test(NAME render_video_cli
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video_cli.sh $<TARGET_FILE:pourlab> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(render_video_cli PROPERTIES LABELS render TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

@@ -2,7 +2,11 @@
 // frames), and the scene built from a real liquid world.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include "core/errors.hpp"
 #include "liquid/liquid.hpp"
@@ -157,6 +161,124 @@ TEST(DisplayTest, BadPathsAndMissingToolsAreInputErrors) {
   DisplayOptions win;
   win.mode = DisplayMode::window;
   if (std::getenv("DISPLAY") == nullptr) EXPECT_THROW(Display::open(win), InputError);
+}
+
+// ffprobe beside ffmpeg (Debian's ffmpeg package installs both), or empty.
+std::string find_ffprobe() {
+  const std::string ffmpeg = find_ffmpeg();
+  if (ffmpeg.empty()) return {};
+  const std::string probe = fs::path(ffmpeg).parent_path() / "ffprobe";
+  return fs::exists(probe) ? probe : std::string();
+}
+
+// "width,height,frames" of the video stream of `file`, counted by decoding it.
+std::string probe(const std::string& file) {
+  const std::string cmd = find_ffprobe() + " -v error -count_frames -select_streams v:0 "
+                          "-show_entries stream=width,height,nb_read_frames -of csv=p=0 '" +
+                          file + "'";
+  std::FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return "popen failed";
+  char buf[256] = {0};
+  std::string out;
+  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+  pclose(p);
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+render::Image gradient(int w, int h, int frame) {
+  render::Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::uint8_t* px = img.rgba.data() + (static_cast<std::size_t>(y) * w + x) * 4;
+      px[0] = static_cast<std::uint8_t>((x * 4 + frame * 8) & 0xff);
+      px[1] = static_cast<std::uint8_t>(y * 4);
+      px[2] = 128;
+      px[3] = 255;
+    }
+  return img;
+}
+
+#define SKIP_WITHOUT_FFMPEG()                                                        \
+  if (find_ffmpeg().empty() || find_ffprobe().empty())                               \
+  GTEST_SKIP() << "ffmpeg/ffprobe not installed (tools/packages.txt lists ffmpeg)"
+
+TEST(VideoTest, WritesEveryFrameAtItsSize) {
+  SKIP_WITHOUT_FFMPEG();
+  const std::string out = ::testing::TempDir() + "/writer.mp4";
+  fs::remove(out);
+  {
+    VideoWriter v(out, 96, 64, 60);
+    for (int i = 0; i < 12; ++i) v.write(gradient(96, 64, i));
+    EXPECT_EQ(v.frames(), 12);
+    v.finish();
+  }
+  EXPECT_EQ(probe(out), "96,64,12");
+}
+
+TEST(VideoTest, OddSidesAreRoundedDownToEven) {
+  SKIP_WITHOUT_FFMPEG();
+  const std::string out = ::testing::TempDir() + "/odd.mp4";
+  VideoWriter v(out, 65, 33, 30);
+  for (int i = 0; i < 3; ++i) v.write(gradient(65, 33, i));
+  v.finish();
+  EXPECT_EQ(probe(out), "64,32,3");  // yuv420p needs even sides
+}
+
+TEST(VideoTest, TheDisplayWritesAVideoOfTheWorld) {
+  SKIP_WITHOUT_FFMPEG();
+  DisplayOptions o;
+  o.mode = DisplayMode::offscreen;
+  o.video = ::testing::TempDir() + "/display.mp4";
+  o.width = 160;
+  o.height = 90;
+  fs::remove(o.video);
+  const auto w = cup_world();
+  {
+    auto d = Display::open(o);
+    EXPECT_TRUE(d->wants_frame());
+    for (int i = 0; i < 20; ++i) d->present(w, Overlay{});
+    d->close(w, Overlay{});
+  }
+  EXPECT_EQ(probe(o.video), "160,90,20");
+}
+
+// ffmpeg that cannot write its output quits early; we must report that as an InputError
+// naming the file and ffmpeg's reason -- not die of SIGPIPE (which would end this test
+// binary) or hang.
+void expect_video_error(const std::string& out, const std::string& ffmpeg_says) {
+  try {
+    VideoWriter v(out, 320, 240, 60);
+    for (int i = 0; i < 200; ++i) v.write(gradient(320, 240, i));  // 61 MB: more than any buffer
+    v.finish();
+    FAIL() << out << ": no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("--video " + out), std::string::npos) << m;
+    EXPECT_NE(m.find(ffmpeg_says), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << "one line: " << m;
+  }
+}
+
+TEST(VideoTest, FfmpegFailingIsAnInputErrorNotADeath) {
+  SKIP_WITHOUT_FFMPEG();
+  expect_video_error("/proc/no-such-dir/out.mp4", "No such file or directory");
+  expect_video_error(::testing::TempDir() + "/out.not-a-container", "format");
+}
+
+TEST(VideoTest, BadFramesAndAMissingFfmpegAreInputErrors) {
+  EXPECT_THROW(VideoWriter("x.mp4", 64, 48, 60, "/nonexistent/ffmpeg"), InputError);
+  SKIP_WITHOUT_FFMPEG();
+  VideoWriter v(::testing::TempDir() + "/size.mp4", 64, 48, 60);
+  try {
+    v.write(gradient(32, 48, 0));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("32x48"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SceneBuilderTest, DrawsWhatTheWorldHolds) {
