@@ -44,6 +44,7 @@ namespace pourlab::render {
   X(PFNGLGENBUFFERSPROC, GenBuffers)                               \
   X(PFNGLBINDBUFFERPROC, BindBuffer)                               \
   X(PFNGLBUFFERDATAPROC, BufferData)                               \
+  X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                         \
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                         \
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)             \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)     \
@@ -84,6 +85,7 @@ namespace pourlab::render {
   X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)                   \
   X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                   \
   X(PFNGLRENDERBUFFERSTORAGEPROC, RenderbufferStorage)             \
+  X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample) \
   X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)             \
   X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)
 

@@ -160,6 +160,28 @@ void add_tube(const Vec3& a, const Vec3& b, double radius, Triangles& out) {
   push_triangle(out, b0 + ring[0], b0 + ring[2], b0 + ring[3]);
 }
 
+void add_ribbon(const Vec3& a, const Vec3& b, double radius, const Vec3& eye,
+                const std::function<double(const Vec3&)>& pad, Triangles& out) {
+  const Vec3 axis = b - a;
+  const double len = axis.norm();
+  if (!(len > 1e-9) || !(radius > 0)) return;
+  const Vec3 t = axis / len;
+  Vec3 side = t.cross(eye - 0.5 * (a + b));
+  if (!(side.norm() > 1e-9)) return;  // seen end-on: nothing of it shows
+  side.normalize();
+  const Vec3 a0 = a - t * radius, b0 = b + t * radius;
+  const double ra = radius + pad(a0), rb = radius + pad(b0);
+  auto put = [&](const Vec3& centre, double half, double sign) {
+    push(out, centre + side * (sign * half), side * (sign * half / radius));
+  };
+  put(a0, ra, -1);
+  put(b0, rb, -1);
+  put(b0, rb, 1);
+  put(a0, ra, -1);
+  put(b0, rb, 1);
+  put(a0, ra, 1);
+}
+
 std::vector<Vec3> posed_points(const std::vector<Vec3>& points, const geometry::Pose& pose) {
   const geometry::Mat3 r = geometry::rotation(pose.orientation);
   std::vector<Vec3> w;

@@ -4,6 +4,7 @@
 // thin tubes (rims, marks, taps). Private to engine/render.
 #include <Eigen/Core>
 
+#include <functional>
 #include <vector>
 
 #include "geometry/geometry.hpp"
@@ -42,6 +43,16 @@ void add_section(const std::vector<Segment>& segments, double y, Triangles& out)
 /// A square tube of half-width `radius` from a to b (a line that stays visible at any width
 /// the core profile allows, which is only 1 px).
 void add_tube(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, Triangles& out);
+/// A thin round tube from a to b drawn as a ribbon facing `eye` (two triangles; ends
+/// extended by the radius so a polyline's pieces overlap at the joints), `pad(p)` wider on
+/// each side than the tube (one pixel's width in world units at p) so that the edge pixels
+/// the tube partly covers are drawn too. Each vertex's normal slot holds s * side, side the
+/// unit vector across the ribbon and s = +-(radius + pad) / radius: interpolated, its length
+/// is the distance from the axis in radii, from which the line program shades a round tube
+/// and computes each pixel's coverage of it (analytic antialiasing).
+void add_ribbon(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius,
+                const Eigen::Vector3d& eye, const std::function<double(const Eigen::Vector3d&)>& pad,
+                Triangles& out);
 
 /// World points of a closed rim polygon (vessel frame) under `pose`.
 std::vector<Eigen::Vector3d> posed_points(const std::vector<Eigen::Vector3d>& points,

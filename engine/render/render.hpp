@@ -174,6 +174,12 @@ class Renderer {
   /// frame (a video, a frame sequence) saves the page faults of a fresh 3.7 MB buffer per
   /// 1280x720 frame, which cost more than glReadPixels itself on this machine.
   void read(Image& out);
+  /// Multisample antialiasing of edges (rims, marks, silhouettes): `samples` per pixel, 0 or
+  /// 1 = off (the default), otherwise rounded down to what the GL offers (llvmpipe: 4).
+  /// Costs frame time: see docs/rendering.md.
+  void set_samples(int samples);
+  /// The samples per pixel in use (1 = no antialiasing).
+  int samples() const;
   /// Copies the last draw to the context's default framebuffer (scaled to fit) and swaps.
   void present_to_window();
   const DrawStats& stats() const;

@@ -134,22 +134,46 @@ struct Renderer::Impl {
   Context& ctx;
   bool active;
   Gl gl;
-  GLuint lit = 0, glass = 0, floor = 0, floor_plain = 0, shadow = 0, blur = 0, particle = 0, hud = 0;
+  GLuint lit = 0, line = 0, glass = 0, floor = 0, floor_plain = 0, shadow = 0, blur = 0, particle = 0, hud = 0;
   GLuint vao_tri = 0, vbo_tri = 0, vao_pts = 0, vbo_pts = 0, vao_hud = 0, vbo_hud = 0;
   GLuint vao_empty = 0;
   GLuint fbo = 0, rb_color = 0, rb_depth = 0;
+  // With antialiasing: the frame is drawn into these multisampled buffers and resolved
+  // into fbo (which read and present_to_window use) by a blit.
+  GLuint ms_fbo = 0, ms_color = 0, ms_depth = 0;
+  int samples = 1, fb_samples = 1;
   GLuint mask_fbo[2] = {0, 0}, mask_tex[2] = {0, 0};
   GLuint atlas = 0;
   int fb_w = 0, fb_h = 0;
   std::unique_ptr<Font> font;
   DrawStats stats;
   std::vector<std::uint8_t> row_scratch;  // one row, for flipping a read picture
+  // Per-frame buffers kept between frames: a fresh multi-megabyte vector (or GL buffer
+  // store) each frame costs its page faults again, which at 1e5 particles took more time
+  // than everything else on the CPU side.
+  Triangles all_, part_;
+  std::vector<float> pts_;
+  std::vector<Vertex2D> hud_;
+  GLsizeiptr cap_tri = 0, cap_pts = 0, cap_hud = 0;  // bytes allocated in each GL buffer
+
+  // Uploads `bytes` into `vbo`, growing its store (to twice what is needed, so a growing
+  // scene does not reallocate every frame) only when it is too small.
+  void upload(GLuint vbo, GLsizeiptr& capacity, const void* data, std::size_t bytes) {
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    const auto n = static_cast<GLsizeiptr>(bytes);
+    if (n > capacity) {
+      capacity = std::max<GLsizeiptr>(2 * n, 4096);
+      gl.BufferData(GL_ARRAY_BUFFER, capacity, nullptr, GL_STREAM_DRAW);
+    }
+    if (n > 0) gl.BufferSubData(GL_ARRAY_BUFFER, 0, n, data);
+  }
 
   explicit Impl(Context& c) : ctx(c), active(c.can_draw()) {
     if (!active) return;
     ctx.make_current();
     gl = load_gl([this](const char* n) { return ctx.proc(n); });
     lit = build_program(gl, "lit", kLitVertex, kLitFragment, {"a_pos", "a_normal"});
+    line = build_program(gl, "line", kLitVertex, kLineFragment, {"a_pos", "a_normal"});
     glass = build_program(gl, "glass", kGlassVertex, kGlassFragment, {"a_pos", "a_normal"});
     floor = build_program(gl, "floor", kFloorVertex, floor_fragment(true).c_str(), {"a_pos"});
     floor_plain = build_program(gl, "floor_plain", kFloorVertex, floor_fragment(false).c_str(), {"a_pos"});
@@ -224,7 +248,7 @@ struct Renderer::Impl {
   ~Impl() {
     if (!active) return;
     ctx.make_current();
-    for (GLuint p : {lit, glass, floor, floor_plain, shadow, blur, particle, hud}) gl.DeleteProgram(p);
+    for (GLuint p : {lit, line, glass, floor, floor_plain, shadow, blur, particle, hud}) gl.DeleteProgram(p);
     GLuint vaos[] = {vao_tri, vao_pts, vao_hud, vao_empty};
     gl.DeleteVertexArrays(4, vaos);
     GLuint vbos[] = {vbo_tri, vbo_pts, vbo_hud};
@@ -236,32 +260,43 @@ struct Renderer::Impl {
   }
 
   void release_fbo() {
-    if (fbo != 0) gl.DeleteFramebuffers(1, &fbo);
-    if (rb_color != 0) gl.DeleteRenderbuffers(1, &rb_color);
-    if (rb_depth != 0) gl.DeleteRenderbuffers(1, &rb_depth);
-    fbo = rb_color = rb_depth = 0;
+    for (GLuint* f : {&fbo, &ms_fbo})
+      if (*f != 0) gl.DeleteFramebuffers(1, f);
+    for (GLuint* r : {&rb_color, &rb_depth, &ms_color, &ms_depth})
+      if (*r != 0) gl.DeleteRenderbuffers(1, r);
+    fbo = rb_color = rb_depth = ms_fbo = ms_color = ms_depth = 0;
+  }
+
+  // A framebuffer of colour and depth-stencil renderbuffers with `n` samples (1 = plain).
+  void make_fbo(int w, int h, int n, GLuint& f, GLuint& colour, GLuint& depth) {
+    auto storage = [&](GLenum format) {
+      if (n > 1) gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, format, w, h);
+      else gl.RenderbufferStorage(GL_RENDERBUFFER, format, w, h);
+    };
+    gl.GenRenderbuffers(1, &colour);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, colour);
+    storage(GL_RGBA8);
+    gl.GenRenderbuffers(1, &depth);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
+    storage(GL_DEPTH24_STENCIL8);
+    gl.GenFramebuffers(1, &f);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, f);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw RenderError("renderer: cannot make a " + std::to_string(w) + "x" + std::to_string(h) +
+                        " framebuffer with " + std::to_string(n) + " samples (too large for this GL?)");
+    }
   }
 
   void ensure_fbo(int w, int h) {
-    if (fbo != 0 && w == fb_w && h == fb_h) return;
+    if (fbo != 0 && w == fb_w && h == fb_h && samples == fb_samples) return;
     release_fbo();
-    gl.GenRenderbuffers(1, &rb_color);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, rb_color);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    gl.GenRenderbuffers(1, &rb_depth);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, rb_depth);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
-    gl.GenFramebuffers(1, &fbo);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb_color);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                               rb_depth);
-    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      throw RenderError("renderer: cannot make a " + std::to_string(w) + "x" + std::to_string(h) +
-                        " framebuffer (too large for this GL?)");
-    }
+    make_fbo(w, h, 1, fbo, rb_color, rb_depth);
+    if (samples > 1) make_fbo(w, h, samples, ms_fbo, ms_color, ms_depth);
     fb_w = w;
     fb_h = h;
+    fb_samples = samples;
   }
 
   GLint loc(GLuint p, const char* n) const { return gl.GetUniformLocation(p, n); }
@@ -274,8 +309,19 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   const auto t0 = Clock::now();
   const std::size_t nv = scene.vessels.size();
 
+  const Eigen::Vector3d eye_d = scene.camera.eye;
+  // One pixel's width in world units at p (for the ribbons' antialiased edges): the view
+  // depth of p times the frustum's height per unit depth, 2 tan(fov / 2), over h pixels.
+  const Eigen::Vector3d forward = (scene.camera.target - scene.camera.eye).normalized();
+  const double pixel_per_depth = 2.0 * std::tan(scene.camera.fov_y_deg * std::numbers::pi / 360.0) / h;
+  const auto pixel_at = [&](const Eigen::Vector3d& p) {
+    return std::max(0.0, forward.dot(p - eye_d)) * pixel_per_depth;
+  };
   // ---- CPU: everything in world coordinates, one buffer, a range per draw.
-  Triangles all, part;
+  Triangles& all = all_;
+  Triangles& part = part_;
+  all.clear();
+  part.clear();
   std::vector<Range> walls(nv), bodies(nv), caps(nv), cuts(nv), rims(nv);
   for (std::size_t i = 0; i < nv; ++i) {
     const auto& v = scene.vessels[i];
@@ -286,8 +332,10 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
     // The rim: a thin tube along the mouth polygon, so the opening reads at any angle.
     part.clear();
     const auto rim = posed_points(v.shape->rim(), v.pose);
-    const double rim_r = std::clamp(v.shape->radius() * 0.015, 0.06, 0.4);
-    for (std::size_t k = 0; k < rim.size(); ++k) add_tube(rim[k], rim[(k + 1) % rim.size()], rim_r, part);
+    // (Radii of the round ribbons: as wide on screen as the square tubes they replaced,
+    // which looked up to 2 sqrt 2 r wide.)
+    const double rim_r = std::clamp(v.shape->radius() * 0.022, 0.09, 0.6);
+    for (std::size_t k = 0; k < rim.size(); ++k) add_ribbon(rim[k], rim[(k + 1) % rim.size()], rim_r, eye_d, pixel_at, part);
     rims[i] = append(all, part);
     if (v.volume > 0) {
       Triangles body, cap;
@@ -324,10 +372,10 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
     if (m.vessel < 0 || static_cast<std::size_t>(m.vessel) >= nv || !scene.vessels[m.vessel].shape) continue;
     const auto& v = scene.vessels[m.vessel];
     const auto segs = slice_vessel(v.shape->cavity_mesh(), v.pose, m.height);
-    const double mr = std::clamp(v.shape->radius() * 0.012, 0.08, 0.3);
+    const double mr = std::clamp(v.shape->radius() * 0.018, 0.12, 0.45);
     float best_x = -1e30f, best_y = 0;
     for (const auto& s : segs) {
-      add_tube(s[0], s[1], mr, part);
+      add_ribbon(s[0], s[1], mr, eye_d, pixel_at, part);
       for (const auto& p : s) {
         const Eigen::Vector4f c = vp * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
         if (!(c.w() > 0)) continue;
@@ -404,7 +452,8 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
     floor_bare = append(all, part);
   }
 
-  std::vector<float> pts;
+  std::vector<float>& pts = pts_;
+  pts.clear();
   pts.reserve(scene.particles.size() * 4);
   for (std::size_t i = 0; i < scene.particles.size(); ++i) {
     const auto& p = scene.particles[i];
@@ -413,7 +462,8 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   }
   const GLsizei npts = static_cast<GLsizei>(scene.particles.size());
 
-  std::vector<Vertex2D> hud2d;
+  std::vector<Vertex2D>& hud2d = hud_;
+  hud2d.clear();
   build_hud(scene, w, h, *font, labels, hud2d);
   stats.geometry_ms = ms_since(t0);
 
@@ -421,15 +471,9 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   const auto t1 = Clock::now();
   ctx.make_current();
   ensure_fbo(w, h);
-  gl.BindBuffer(GL_ARRAY_BUFFER, vbo_tri);
-  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(all.size() * sizeof(Vertex)), all.data(),
-                GL_STREAM_DRAW);
-  gl.BindBuffer(GL_ARRAY_BUFFER, vbo_pts);
-  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(pts.size() * sizeof(float)), pts.data(),
-                GL_STREAM_DRAW);
-  gl.BindBuffer(GL_ARRAY_BUFFER, vbo_hud);
-  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(hud2d.size() * sizeof(Vertex2D)),
-                hud2d.data(), GL_STREAM_DRAW);
+  upload(vbo_tri, cap_tri, all.data(), all.size() * sizeof(Vertex));
+  upload(vbo_pts, cap_pts, pts.data(), pts.size() * sizeof(float));
+  upload(vbo_hud, cap_hud, hud2d.data(), hud2d.size() * sizeof(Vertex2D));
 
   const Eigen::Vector3f to_light = -light;
 
@@ -483,7 +527,7 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   }
 
   // 3. The frame.
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, ms_fbo != 0 ? ms_fbo : fbo);
   gl.Viewport(0, 0, w, h);
   gl.ClearColor(0.17f, 0.19f, 0.23f, 1.0f);
   gl.ClearStencil(0);
@@ -538,12 +582,6 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
     gl.Disable(GL_STENCIL_TEST);
   }
 
-  for (std::size_t i = 0; i < nv; ++i) {
-    if (scene.vessels[i].held) colour(1.0f, 0.82f, 0.35f, 1, 0.4f);
-    else colour(0.92f, 0.93f, 0.96f, 1, 0.4f);
-    gl.DrawArrays(GL_TRIANGLES, rims[i].first, rims[i].count);
-  }
-
   if (npts > 0) {
     gl.UseProgram(particle);
     gl.UniformMatrix4fv(loc(particle, "u_viewproj"), 1, GL_FALSE, vp.data());
@@ -585,6 +623,27 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
     const Range r = prog == floor ? floor_shaded : floor_bare;
     gl.DrawArrays(GL_TRIANGLES, r.first, r.count);
   }
+  // Rims (after the floor, so their antialiased edges blend over what is behind them).
+  gl.UseProgram(line);
+  gl.UniformMatrix4fv(loc(line, "u_viewproj"), 1, GL_FALSE, vp.data());
+  gl.Uniform3f(loc(line, "u_to_light"), to_light.x(), to_light.y(), to_light.z());
+  gl.Uniform3f(loc(line, "u_eye"), eye.x(), eye.y(), eye.z());
+  const GLint l_color = loc(line, "u_color"), l_spec = loc(line, "u_specular"),
+              l_ambient = loc(line, "u_ambient");
+  auto line_colour = [&](float r, float g, float b, float spec, float ambient) {
+    gl.Uniform4f(l_color, r, g, b, 1);
+    gl.Uniform1f(l_spec, spec);
+    gl.Uniform1f(l_ambient, ambient);
+  };
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  for (std::size_t i = 0; i < nv; ++i) {
+    if (scene.vessels[i].held) line_colour(1.0f, 0.82f, 0.35f, 0.4f, 0.38f);
+    else line_colour(0.92f, 0.93f, 0.96f, 0.4f, 0.38f);
+    gl.DrawArrays(GL_TRIANGLES, rims[i].first, rims[i].count);
+  }
+  gl.Disable(GL_BLEND);
+
   // 4. Glass walls: translucent, no depth writes, back faces first then front faces, so the
   // far wall is seen through the near one and the liquid shows through both.
   gl.UseProgram(glass);
@@ -608,12 +667,11 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   }
   gl.Disable(GL_CULL_FACE);
   gl.DepthMask(GL_TRUE);
-  gl.Disable(GL_BLEND);
-  gl.UseProgram(lit);
-  // Marks after the glass (which writes no depth), so the glass does not dim them.
-  colour(0.85f, 0.12f, 0.08f, 1, 0.2f, 0.6f);
+  // Marks after the glass (which writes no depth), so the glass does not dim them; blended
+  // (still on from the glass, and for the HUD after them), for their antialiased edges.
+  gl.UseProgram(line);
+  line_colour(0.85f, 0.12f, 0.08f, 0.2f, 0.6f);
   gl.DrawArrays(GL_TRIANGLES, marks.first, marks.count);
-  gl.Enable(GL_BLEND);
 
   // 5. HUD.
   gl.Disable(GL_DEPTH_TEST);
@@ -625,6 +683,13 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(hud2d.size()));
   gl.Disable(GL_BLEND);
   gl.BindVertexArray(0);
+  if (ms_fbo != 0) {
+    // Resolve: each pixel becomes the mean of its samples.
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+    gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  }
   gl.Finish();
   stats.gpu_ms = ms_since(t1);
 }
@@ -689,6 +754,20 @@ void Renderer::present_to_window() {
   m.gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
   m.ctx.swap();
 }
+
+void Renderer::set_samples(int n) {
+  Impl& m = *impl_;
+  n = std::max(1, n);
+  if (m.active && n > 1) {
+    m.ctx.make_current();
+    GLint most = 1;
+    m.gl.GetIntegerv(GL_MAX_SAMPLES, &most);
+    n = std::min(n, static_cast<int>(most));
+  }
+  m.samples = n;
+}
+
+int Renderer::samples() const { return impl_->samples; }
 
 const DrawStats& Renderer::stats() const { return impl_->stats; }
 

@@ -14,6 +14,8 @@ GLuint build_program(const Gl& gl, const char* name, const char* vertex, const c
 // Lit opaque triangles: liquid, rims, marks, taps.
 extern const char* const kLitVertex;
 extern const char* const kLitFragment;
+// Rims and marks: eye-facing ribbons shaded as tubes, edges antialiased (kLitVertex).
+extern const char* const kLineFragment;
 // Translucent vessel walls, lit per vertex.
 extern const char* const kGlassVertex;
 extern const char* const kGlassFragment;

@@ -22,12 +22,13 @@ double process_cpu_ms() {
   return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
-void frame(benchmark::State& state, bool readback) {
+void frame(benchmark::State& state, bool readback, int samples = 1) {
   const int particles = static_cast<int>(state.range(0));
   testing::Shapes shapes;
   const Scene scene = testing::catch_scene(shapes, particles);
   auto ctx = make_offscreen_context();
   Renderer r(*ctx);
+  r.set_samples(samples);
   r.draw(scene, 1280, 720);  // warm up: framebuffer, shader variants
   double geometry = 0, gpu = 0, read = 0;
   Image picture;
@@ -49,14 +50,17 @@ void frame(benchmark::State& state, bool readback) {
   state.counters["geometry_ms"] = geometry / n;
   state.counters["gpu_ms"] = gpu / n;
   state.counters["readback_ms"] = read / n;
-  state.SetLabel(ctx->name());
+  state.SetLabel(ctx->name() + (r.samples() > 1 ? " MSAA x" + std::to_string(r.samples()) : ""));
 }
 
 void BM_Frame(benchmark::State& state) { frame(state, false); }
 void BM_FrameWithReadback(benchmark::State& state) { frame(state, true); }
+// Multisample antialiasing (Renderer::set_samples(4)), the option docs/rendering.md weighs.
+void BM_FrameMsaa4(benchmark::State& state) { frame(state, false, 4); }
 
 BENCHMARK(BM_Frame)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameWithReadback)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameMsaa4)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 // render_demo: draws the catch scene offscreen to a PNG (a quick look for developers and
-// the source of the committed golden images). Usage: render_demo OUT.png [particles] [WxH]
+// the source of the committed golden images).
+// Usage: render_demo OUT.png [particles] [WxH] [samples]   (samples 4 = MSAA x4)
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -10,7 +11,7 @@
 int main(int argc, char** argv) {
   using namespace pourlab::render;
   if (argc < 2) {
-    std::fprintf(stderr, "usage: render_demo OUT.png [particles] [WIDTHxHEIGHT]\n");
+    std::fprintf(stderr, "usage: render_demo OUT.png [particles] [WIDTHxHEIGHT] [samples]\n");
     return 2;
   }
   const int n = argc > 2 ? std::atoi(argv[2]) : 2000;
@@ -23,9 +24,11 @@ int main(int argc, char** argv) {
     testing::Shapes shapes;
     auto ctx = make_offscreen_context();
     Renderer r(*ctx);
+    if (argc > 4) r.set_samples(std::atoi(argv[4]));
     r.draw(testing::catch_scene(shapes, n), w, h);
     write_png(argv[1], r.read());
-    std::printf("%s: %dx%d via %s\n", argv[1], w, h, ctx->name().c_str());
+    std::printf("%s: %dx%d via %s, %d sample(s) per pixel\n", argv[1], w, h, ctx->name().c_str(),
+                r.samples());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_demo: %s\n", e.what());
     return 1;

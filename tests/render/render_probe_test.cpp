@@ -178,6 +178,63 @@ TEST_F(Offscreen, StreamShadowIsDarkerThanTheFloor) {
   }
 }
 
+// The mark's line seen edge-on: its vertical profile at the centre column, as the fraction
+// of the way from the bare wall (the same picture without the mark) to the line's core
+// colour. An aliased line is a step (each pixel 0 or 1); the antialiased ribbon has a pixel
+// of partial coverage on each side of its core.
+TEST_F(Offscreen, MarkLineEdgesAreAntialiased) {
+  Shapes s;
+  const double mark = s.cup.level({}, 400);
+  const double eye_y = 10 + mark + 3;  // a little above: the ring is a thin ellipse
+  Scene sc = side_view(s, 0, eye_y);
+  const Image bare = draw(sc, kW, kH);
+  sc.marks.push_back({0, mark, ""});
+  const Image with = draw(sc, kW, kH);
+  const int x = kW / 2;
+  int core = -1;
+  double best = 0;
+  for (int y = 0; y < kH; ++y) {
+    const double d = std::abs(double(with.at(x, y)[1]) - bare.at(x, y)[1]);  // green drops most
+    if (d > best) best = d, core = y;
+  }
+  ASSERT_GT(best, 30) << "no mark line in the centre column";
+  auto fraction = [&](int y) {
+    double num = 0, den = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double b = bare.at(x, y)[c], m = with.at(x, core)[c], p = with.at(x, y)[c];
+      num += (p - b) * (m - b);
+      den += (m - b) * (m - b);
+    }
+    return num / den;
+  };
+  for (int dir : {-1, 1}) {
+    bool partial = false;
+    for (int k = 1; k <= 6; ++k) {
+      const double f = fraction(core + dir * k);
+      partial = partial || (f > 0.12 && f < 0.88);
+    }
+    EXPECT_TRUE(partial) << "no partly covered pixel on the " << (dir < 0 ? "upper" : "lower")
+                         << " edge of the mark line (row " << core << ")";
+  }
+}
+
+TEST_F(Offscreen, MultisamplingChangesOnlyTheEdges) {
+  Shapes s;
+  const Scene sc = testing::catch_scene(s, 500);
+  const Image plain = draw(sc, 320, 180);
+  renderer_->set_samples(4);
+  const int samples = renderer_->samples();
+  const Image smooth = draw(sc, 320, 180);
+  renderer_->set_samples(1);
+  EXPECT_EQ(renderer_->samples(), 1);
+  ASSERT_GT(samples, 1) << "this GL offers no multisampling";
+  const auto d = testing::compare(plain, smooth, 8);
+  EXPECT_GT(d.fraction_over, 0.002) << "multisampling changed nothing";
+  EXPECT_LT(d.fraction_over, 0.15) << "multisampling changed more than edges";
+  EXPECT_LT(d.mean_abs, 3.0);
+  EXPECT_EQ(draw(sc, 320, 180).rgba, plain.rgba) << "switching it off restores the plain frame";
+}
+
 TEST_F(Offscreen, MixBlendsKindColoursByProportion) {
   Shapes s;
   Scene sc = top_view(s, 400);
