@@ -144,6 +144,7 @@ struct Renderer::Impl {
   int samples = 1, fb_samples = 1;
   GLuint mask_fbo[2] = {0, 0}, mask_tex[2] = {0, 0};
   GLuint atlas = 0;
+  GLint kind_loc[kMaxKinds] = {};  // the particle program's u_kinds[k], looked up once
   int fb_w = 0, fb_h = 0;
   std::unique_ptr<Font> font;
   DrawStats stats;
@@ -182,6 +183,10 @@ struct Renderer::Impl {
     particle = build_program(gl, "particle", kParticleVertex, kParticleFragment,
                              {"a_pos", "a_kind"});
     hud = build_program(gl, "hud", kHudVertex, kHudFragment, {"a_pos", "a_uv", "a_color"});
+    for (int k = 0; k < kMaxKinds; ++k) {
+      const std::string name = "u_kinds[" + std::to_string(k) + "]";
+      kind_loc[k] = gl.GetUniformLocation(particle, name.c_str());
+    }
 
     gl.GenVertexArrays(1, &vao_tri);
     gl.GenBuffers(1, &vbo_tri);
@@ -596,10 +601,7 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
       kinds[3 * k + 2] = c.b;
     }
     // glUniform3fv is not in our table; set the array element by element.
-    for (int k = 0; k < kMaxKinds; ++k) {
-      const std::string name = "u_kinds[" + std::to_string(k) + "]";
-      gl.Uniform3f(loc(particle, name.c_str()), kinds[3 * k], kinds[3 * k + 1], kinds[3 * k + 2]);
-    }
+    for (int k = 0; k < kMaxKinds; ++k) gl.Uniform3f(kind_loc[k], kinds[3 * k], kinds[3 * k + 1], kinds[3 * k + 2]);
     gl.Enable(GL_PROGRAM_POINT_SIZE);
     gl.BindVertexArray(vao_pts);
     gl.DrawArrays(GL_POINTS, 0, npts);
