@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <vector>
 #include <numbers>
 
 #include "image_compare.hpp"
@@ -135,6 +136,8 @@ struct StreamShadow {
   double drop = 0;        // luminance lost at the darkest pixel (0..255)
   double floor_lum = 0;   // the bare floor's luminance there
   int x = -1, y = -1;     // where
+  int pieces = 0;         // connected pieces of pixels darkened by 30 % or more
+  int width = 0;          // columns the largest piece spans
 };
 
 StreamShadow stream_shadow(int droplets, const std::function<Image(const Scene&)>& draw) {
@@ -158,6 +161,33 @@ StreamShadow stream_shadow(int droplets, const std::function<Image(const Scene&)
       const double drop = testing::luminance(bare.at(x, y)) - testing::luminance(with.at(x, y));
       if (drop > s.drop) s = {drop, testing::luminance(bare.at(x, y)), x, y};
     }
+  // A streak, not a row of dots: flood-fill the clearly darkened pixels (4-neighbours).
+  std::vector<int> seen(static_cast<std::size_t>(kW) * kH, 0);
+  auto dark = [&](int x, int y) {
+    const double b = testing::luminance(bare.at(x, y));
+    return b - testing::luminance(with.at(x, y)) >= 0.3 * b;
+  };
+  for (int y0 = 0; y0 < kH; ++y0)
+    for (int x0 = 0; x0 < kW / 2; ++x0) {
+      if (seen[y0 * kW + x0] || !dark(x0, y0)) continue;
+      ++s.pieces;
+      int lo = x0, hi = x0;
+      std::vector<std::pair<int, int>> todo{{x0, y0}};
+      seen[y0 * kW + x0] = 1;
+      while (!todo.empty()) {
+        const auto [x, y] = todo.back();
+        todo.pop_back();
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+        const std::pair<int, int> next[4] = {{x + 1, y}, {x - 1, y}, {x, y + 1}, {x, y - 1}};
+        for (const auto& [nx, ny] : next) {
+          if (nx < 0 || nx >= kW / 2 || ny < 0 || ny >= kH || seen[ny * kW + nx] || !dark(nx, ny)) continue;
+          seen[ny * kW + nx] = 1;
+          todo.push_back({nx, ny});
+        }
+      }
+      s.width = std::max(s.width, hi - lo + 1);
+    }
   return s;
 }
 
@@ -173,8 +203,12 @@ TEST_F(Offscreen, StreamShadowIsDarkerThanTheFloor) {
         << droplets << " droplets: the stream's shadow is too faint (" << s.drop << " of "
         << s.floor_lum << ")";
     // The darkening lies on the floor along the shadow line, left of the stream, not on the
-    // stream itself (which is drawn near the centre column).
+    // stream itself (which is drawn near the centre column)...
     EXPECT_LT(s.x, kW / 2 - 20) << droplets << " droplets";
+    // ...as one streak (the shadows of droplets at 10..40 cm land 15 cm along the floor),
+    // not a dotted line a trainee must join up.
+    EXPECT_EQ(s.pieces, 1) << droplets << " droplets";
+    EXPECT_GT(s.width, 40) << droplets << " droplets: the streak spans only " << s.width << " columns";
   }
 }
 
