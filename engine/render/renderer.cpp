@@ -34,6 +34,8 @@ constexpr int kMask = 256;  // shadow mask texels per side (0.35 cm at a 45 cm h
 constexpr int kMaxKinds = 16;
 // The smallest side of a droplet's square in the shadow mask (texels; see drop_px).
 constexpr float kDropShadowTexels = 4.0f;
+// The most droplets drawn into the shadow mask (see the mask pass).
+constexpr GLsizei kMaskDroplets = 2000;
 // A full shadow darkens the floor by this fraction.
 constexpr float kShadowStrength = 0.6f;
 // The droplets' occlusion is scaled up by this before it darkens the floor: a stream 2-3
@@ -136,6 +138,7 @@ struct Renderer::Impl {
   Gl gl;
   GLuint lit = 0, line = 0, glass = 0, floor = 0, floor_plain = 0, shadow = 0, blur = 0, particle = 0, hud = 0;
   GLuint vao_tri = 0, vbo_tri = 0, vao_pts = 0, vbo_pts = 0, vao_hud = 0, vbo_hud = 0;
+  GLuint vao_mask_pts = 0;  // every k-th particle, for the shadow mask
   GLuint vao_empty = 0;
   GLuint fbo = 0, rb_color = 0, rb_depth = 0;
   // With antialiasing: the frame is drawn into these multisampled buffers and resolved
@@ -208,6 +211,10 @@ struct Renderer::Impl {
     gl.VertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
                            reinterpret_cast<void*>(3 * sizeof(float)));
 
+    gl.GenVertexArrays(1, &vao_mask_pts);
+    gl.BindVertexArray(vao_mask_pts);
+    gl.EnableVertexAttribArray(0);
+
     gl.GenVertexArrays(1, &vao_hud);
     gl.GenBuffers(1, &vbo_hud);
     gl.BindVertexArray(vao_hud);
@@ -254,8 +261,8 @@ struct Renderer::Impl {
     if (!active) return;
     ctx.make_current();
     for (GLuint p : {lit, line, glass, floor, floor_plain, shadow, blur, particle, hud}) gl.DeleteProgram(p);
-    GLuint vaos[] = {vao_tri, vao_pts, vao_hud, vao_empty};
-    gl.DeleteVertexArrays(4, vaos);
+    GLuint vaos[] = {vao_tri, vao_pts, vao_mask_pts, vao_hud, vao_empty};
+    gl.DeleteVertexArrays(5, vaos);
     GLuint vbos[] = {vbo_tri, vbo_pts, vbo_hud};
     gl.DeleteBuffers(3, vbos);
     gl.DeleteFramebuffers(2, mask_fbo);
@@ -510,8 +517,15 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
       gl.Enable(GL_PROGRAM_POINT_SIZE);
       gl.Uniform1f(loc(shadow, "u_point_size"), drop_px);
       gl.Uniform2f(loc(shadow, "u_occlusion"), 0.0f, 1.0f);
-      gl.BindVertexArray(vao_pts);
-      gl.DrawArrays(GL_POINTS, 0, npts);
+      // A texel of the mask saturates at one droplet, so beyond a few thousand droplets more
+      // of them only cost time (llvmpipe's per-point work): every k-th droplet is drawn, k
+      // chosen to keep at most kMaskDroplets. A stream that dense covers its streak many
+      // times over with them; a sparse one (k = 1) is drawn whole.
+      const GLsizei k = (npts + kMaskDroplets - 1) / kMaskDroplets;
+      gl.BindVertexArray(vao_mask_pts);
+      gl.BindBuffer(GL_ARRAY_BUFFER, vbo_pts);
+      gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, static_cast<GLsizei>(k * 4 * sizeof(float)), nullptr);
+      gl.DrawArrays(GL_POINTS, 0, (npts + k - 1) / k);
       gl.Disable(GL_BLEND);
     }
     // 2. Blur: horizontal into mask 1, vertical back into mask 0 (soft edges, a penumbra),
