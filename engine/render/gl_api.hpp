@@ -18,6 +18,7 @@ namespace pourlab::render {
   X(PFNGLGETINTEGERVPROC, GetIntegerv)                             \
   X(PFNGLGETERRORPROC, GetError)                                   \
   X(PFNGLVIEWPORTPROC, Viewport)                                   \
+  X(PFNGLSCISSORPROC, Scissor)                                     \
   X(PFNGLCLEARCOLORPROC, ClearColor)                               \
   X(PFNGLCLEARPROC, Clear)                                         \
   X(PFNGLCLEARSTENCILPROC, ClearStencil)                           \
@@ -43,6 +44,7 @@ namespace pourlab::render {
   X(PFNGLGENBUFFERSPROC, GenBuffers)                               \
   X(PFNGLBINDBUFFERPROC, BindBuffer)                               \
   X(PFNGLBUFFERDATAPROC, BufferData)                               \
+  X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                         \
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                         \
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)             \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)     \
@@ -83,6 +85,7 @@ namespace pourlab::render {
   X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)                   \
   X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                   \
   X(PFNGLRENDERBUFFERSTORAGEPROC, RenderbufferStorage)             \
+  X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample) \
   X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)             \
   X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)
 

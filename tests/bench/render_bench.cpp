@@ -5,6 +5,8 @@
 // particles on the 2-core CI machine (docs/rendering.md has the numbers and the command).
 #include <benchmark/benchmark.h>
 
+#include <ctime>
+
 #include "../render/test_scenes.hpp"
 #include "render/render.hpp"
 
@@ -12,36 +14,53 @@ namespace {
 
 using namespace pourlab::render;
 
-void frame(benchmark::State& state, bool readback) {
+// CPU time of the whole process (all of llvmpipe's threads), in ms: what a frame costs the
+// machine, which unlike wall time does not grow when other work competes for the cores.
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+void frame(benchmark::State& state, bool readback, int samples = 1) {
   const int particles = static_cast<int>(state.range(0));
   testing::Shapes shapes;
   const Scene scene = testing::catch_scene(shapes, particles);
   auto ctx = make_offscreen_context();
   Renderer r(*ctx);
+  r.set_samples(samples);
   r.draw(scene, 1280, 720);  // warm up: framebuffer, shader variants
   double geometry = 0, gpu = 0, read = 0;
+  Image picture;
+  const double cpu0 = process_cpu_ms();
   for (auto _ : state) {
     r.draw(scene, 1280, 720);
     geometry += r.stats().geometry_ms;
     gpu += r.stats().gpu_ms;
     if (readback) {
-      benchmark::DoNotOptimize(r.read());
+      r.read(picture);  // one Image for all frames, as a video or frame sequence keeps
+      benchmark::DoNotOptimize(picture.rgba.data());
       read += r.stats().readback_ms;
     }
   }
+  const double cpu = process_cpu_ms() - cpu0;
   const double n = static_cast<double>(state.iterations());
+  state.counters["process_cpu_ms"] = cpu / n;
   state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
   state.counters["geometry_ms"] = geometry / n;
   state.counters["gpu_ms"] = gpu / n;
   state.counters["readback_ms"] = read / n;
-  state.SetLabel(ctx->name());
+  state.SetLabel(ctx->name() + (r.samples() > 1 ? " MSAA x" + std::to_string(r.samples()) : ""));
 }
 
 void BM_Frame(benchmark::State& state) { frame(state, false); }
 void BM_FrameWithReadback(benchmark::State& state) { frame(state, true); }
+// Multisample antialiasing (Renderer::set_samples(4)), the option docs/rendering.md weighs.
+void BM_FrameMsaa4(benchmark::State& state) { frame(state, false, 4); }
 
 BENCHMARK(BM_Frame)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameWithReadback)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameMsaa4)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <vector>
 #include <numbers>
 
 #include "image_compare.hpp"
@@ -126,43 +128,145 @@ TEST_F(Offscreen, MarkLineSitsAtItsHeight) {
   EXPECT_GT(label_pixels, 50) << "no label panel beside the mark";
 }
 
-TEST_F(Offscreen, StreamShadowIsDarkerThanTheFloor) {
-  // A column of droplets at (0, y, 2.5), light along (-1, -2, 0): the shadow of the droplet
-  // at height y lands at x = -y / 2, z = 2.5 -- at y = 25, the 5 cm grid cell centre
-  // (-12.5, 2.5), clear of grid lines.
+// The darkest darkening a stream of `droplets` droplets (a column at (0, y, 2.5), y from
+// 10 to 40) makes on the left half of the picture, against the same scene without it. With
+// the light along (-1, -2, 0) the shadow of the droplet at height y lands at x = -y / 2,
+// z = 2.5 -- at y = 25, the 5 cm grid cell centre (-12.5, 2.5), clear of grid lines.
+struct StreamShadow {
+  double drop = 0;        // luminance lost at the darkest pixel (0..255)
+  double floor_lum = 0;   // the bare floor's luminance there
+  int x = -1, y = -1;     // where
+  int pieces = 0;         // connected pieces of pixels darkened by 30 % or more
+  int width = 0;          // columns the largest piece spans
+};
+
+StreamShadow stream_shadow(int droplets, const std::function<Image(const Scene&)>& draw) {
   Scene sc;
   sc.light_direction = {-1, -2, 0};
   sc.floor = {0, {0, 0}, 40};
   sc.camera = {{0, 30, 45}, {-6, 0, 0}, 45};
-  for (int i = 0; i < 3000; ++i) {
-    sc.particles.emplace_back(0.2f * std::cos(i * 2.4f), 10.0f + 30.0f * i / 3000.0f,
+  for (int i = 0; i < droplets; ++i) {
+    sc.particles.emplace_back(0.2f * std::cos(i * 2.4f), 10.0f + 30.0f * (i + 0.5f) / droplets,
                               2.5f + 0.2f * std::sin(i * 2.4f));
   }
   sc.particle_radius = droplet_radius(10);
-  const Image with = draw(sc, kW, kH);
+  const Image with = draw(sc);
   Scene without = sc;
   without.particles.clear();
-  const Image bare = draw(without, kW, kH);
-  // Project the shadow point with the camera above to find its pixel.
-  const Eigen::Vector3d p(-12.5, 0, 2.5);
-  int best = -1;
-  double best_drop = 0;
-  // Scan a small window around the expected pixel for the darkest drop (the projection
-  // here is done by eye-free search, so the test does not restate the renderer's maths).
+  const Image bare = draw(without);
+  // Search the picture for the darkest drop (no restating of the renderer's projection).
+  StreamShadow s;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW / 2; ++x) {
       const double drop = testing::luminance(bare.at(x, y)) - testing::luminance(with.at(x, y));
-      if (drop > best_drop) {
-        best_drop = drop;
-        best = y * kW + x;
-      }
+      if (drop > s.drop) s = {drop, testing::luminance(bare.at(x, y)), x, y};
     }
-  ASSERT_GE(best, 0) << "the stream changed nothing on the left half of the picture";
-  EXPECT_GT(best_drop, 25) << "the stream's shadow is too faint";
-  // The darkening lies on the floor along the shadow line, left of the stream, not on the
-  // stream itself (which is drawn near the centre column).
-  EXPECT_LT(best % kW, kW / 2 - 20);
-  (void)p;
+  // A streak, not a row of dots: flood-fill the clearly darkened pixels (4-neighbours).
+  std::vector<int> seen(static_cast<std::size_t>(kW) * kH, 0);
+  auto dark = [&](int x, int y) {
+    const double b = testing::luminance(bare.at(x, y));
+    return b - testing::luminance(with.at(x, y)) >= 0.3 * b;
+  };
+  for (int y0 = 0; y0 < kH; ++y0)
+    for (int x0 = 0; x0 < kW / 2; ++x0) {
+      if (seen[y0 * kW + x0] || !dark(x0, y0)) continue;
+      ++s.pieces;
+      int lo = x0, hi = x0;
+      std::vector<std::pair<int, int>> todo{{x0, y0}};
+      seen[y0 * kW + x0] = 1;
+      while (!todo.empty()) {
+        const auto [x, y] = todo.back();
+        todo.pop_back();
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+        const std::pair<int, int> next[4] = {{x + 1, y}, {x - 1, y}, {x, y + 1}, {x, y - 1}};
+        for (const auto& [nx, ny] : next) {
+          if (nx < 0 || nx >= kW / 2 || ny < 0 || ny >= kH || seen[ny * kW + nx] || !dark(nx, ny)) continue;
+          seen[ny * kW + nx] = 1;
+          todo.push_back({nx, ny});
+        }
+      }
+      s.width = std::max(s.width, hi - lo + 1);
+    }
+  return s;
+}
+
+TEST_F(Offscreen, StreamShadowIsDarkerThanTheFloor) {
+  // A dense stream (3000 droplets over 30 cm) and a sparse one like catch.lua's (45 in
+  // flight): both must darken the floor by a margin a trainee sees at a glance -- at least
+  // half the floor's luminance (the full shadow of a vessel darkens it by 60 %; before the
+  // droplets' shadows were enlarged, 45 droplets darkened it by 31 %).
+  for (int droplets : {3000, 45}) {
+    const StreamShadow s = stream_shadow(droplets, [](const Scene& sc) { return draw(sc, kW, kH); });
+    ASSERT_GE(s.x, 0) << droplets << " droplets changed nothing on the left half";
+    EXPECT_GT(s.drop, 0.5 * s.floor_lum)
+        << droplets << " droplets: the stream's shadow is too faint (" << s.drop << " of "
+        << s.floor_lum << ")";
+    // The darkening lies on the floor along the shadow line, left of the stream, not on the
+    // stream itself (which is drawn near the centre column)...
+    EXPECT_LT(s.x, kW / 2 - 20) << droplets << " droplets";
+    // ...as one streak (the shadows of droplets at 10..40 cm land 15 cm along the floor),
+    // not a dotted line a trainee must join up.
+    EXPECT_EQ(s.pieces, 1) << droplets << " droplets";
+    EXPECT_GT(s.width, 40) << droplets << " droplets: the streak spans only " << s.width << " columns";
+  }
+}
+
+// The mark's line seen edge-on: its vertical profile at the centre column, as the fraction
+// of the way from the bare wall (the same picture without the mark) to the line's core
+// colour. An aliased line is a step (each pixel 0 or 1); the antialiased ribbon has a pixel
+// of partial coverage on each side of its core.
+TEST_F(Offscreen, MarkLineEdgesAreAntialiased) {
+  Shapes s;
+  const double mark = s.cup.level({}, 400);
+  const double eye_y = 10 + mark + 3;  // a little above: the ring is a thin ellipse
+  Scene sc = side_view(s, 0, eye_y);
+  const Image bare = draw(sc, kW, kH);
+  sc.marks.push_back({0, mark, ""});
+  const Image with = draw(sc, kW, kH);
+  const int x = kW / 2;
+  int core = -1;
+  double best = 0;
+  for (int y = 0; y < kH; ++y) {
+    const double d = std::abs(double(with.at(x, y)[1]) - bare.at(x, y)[1]);  // green drops most
+    if (d > best) best = d, core = y;
+  }
+  ASSERT_GT(best, 30) << "no mark line in the centre column";
+  auto fraction = [&](int y) {
+    double num = 0, den = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double b = bare.at(x, y)[c], m = with.at(x, core)[c], p = with.at(x, y)[c];
+      num += (p - b) * (m - b);
+      den += (m - b) * (m - b);
+    }
+    return num / den;
+  };
+  for (int dir : {-1, 1}) {
+    bool partial = false;
+    for (int k = 1; k <= 6; ++k) {
+      const double f = fraction(core + dir * k);
+      partial = partial || (f > 0.12 && f < 0.88);
+    }
+    EXPECT_TRUE(partial) << "no partly covered pixel on the " << (dir < 0 ? "upper" : "lower")
+                         << " edge of the mark line (row " << core << ")";
+  }
+}
+
+TEST_F(Offscreen, MultisamplingChangesOnlyTheEdges) {
+  Shapes s;
+  const Scene sc = testing::catch_scene(s, 500);
+  const Image plain = draw(sc, 320, 180);
+  renderer_->set_samples(4);
+  const int samples = renderer_->samples();
+  const Image smooth = draw(sc, 320, 180);
+  renderer_->set_samples(1);
+  EXPECT_EQ(renderer_->samples(), 1);
+  ASSERT_GT(samples, 1) << "this GL offers no multisampling";
+  const auto d = testing::compare(plain, smooth, 8);
+  EXPECT_GT(d.fraction_over, 0.002) << "multisampling changed nothing";
+  EXPECT_LT(d.fraction_over, 0.15) << "multisampling changed more than edges";
+  EXPECT_LT(d.mean_abs, 3.0);
+  EXPECT_EQ(draw(sc, 320, 180).rgba, plain.rgba) << "switching it off restores the plain frame";
 }
 
 TEST_F(Offscreen, MixBlendsKindColoursByProportion) {
