@@ -62,6 +62,9 @@ void add_display_options(CLI::App& command, DisplayOptions& options) {
       ->type_name("WxH");
   command.add_option("--video", options.video,
                      "write the frames to FILE.mp4 through ffmpeg (must be installed)");
+  command.add_flag("--antialias", options.antialias,
+                   "smooth every edge (4x multisampling; about 3x the drawing time, so off by default: rims "
+                   "and marks are smooth without it)");
 }
 
 }  // namespace pourlab::view

@@ -49,6 +49,7 @@ struct DisplayOptions {
   int width = 1280;        // --size WxH (16..8192 each)
   int height = 720;
   std::string video;       // --video FILE.mp4: raw frames piped to ffmpeg; empty = none
+  bool antialias = false;  // --antialias: 4x multisampling of every edge (docs/rendering.md)
 
   /// True when something asks for pictures offscreen (a snapshot, frames or a video).
   bool wants_pictures() const { return !snapshot.empty() || !frames_dir.empty() || !video.empty(); }

@@ -117,6 +117,42 @@ TEST(DisplayTest, SnapshotIsTheFinalFrameAtTheRequestedSize) {
   EXPECT_GT(blue, 300) << "the cup's liquid and the stream should be in the picture";
 }
 
+// --antialias multisamples every edge: the same frame, drawn with it, has the same content
+// but softer silhouettes -- more pixels between the floor and the glass' colours.
+TEST(DisplayTest, AntialiasSoftensEdgesOfTheSameFrame) {
+  EXPECT_TRUE(parse({"--antialias"}).antialias);
+  EXPECT_FALSE(parse({}).antialias);
+  const auto w = cup_world();
+  Overlay hud;
+  auto snap = [&](bool aa) {
+    DisplayOptions o;
+    o.mode = DisplayMode::offscreen;
+    o.antialias = aa;
+    o.snapshot = ::testing::TempDir() + (aa ? "/view_aa.png" : "/view_plain.png");
+    o.width = 320;
+    o.height = 240;
+    Display::open(o)->close(w, hud);
+    return render::read_png(o.snapshot);
+  };
+  const auto plain = snap(false), smooth = snap(true);
+  ASSERT_EQ(plain.width, smooth.width);
+  long differ = 0, total = 0;
+  double mean_plain = 0, mean_smooth = 0;
+  for (int y = 0; y < plain.height; ++y)
+    for (int x = 0; x < plain.width; ++x) {
+      const auto a = plain.at(x, y), b = smooth.at(x, y);
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a[c]) - int(b[c])));
+      differ += d > 8;
+      mean_plain += a[0] + a[1] + a[2];
+      mean_smooth += b[0] + b[1] + b[2];
+      ++total;
+    }
+  EXPECT_GT(differ, 50) << "multisampling must change the edges";
+  EXPECT_LT(differ, total / 10) << "... and only the edges";
+  EXPECT_NEAR(mean_plain / total, mean_smooth / total, 3.0) << "the same picture on the whole";
+}
+
 TEST(DisplayTest, FramesDirKeepsEveryKthFrame) {
   DisplayOptions o;
   o.mode = DisplayMode::offscreen;
