@@ -122,7 +122,7 @@ void register_all() {
     auto* h = benchmark::RegisterBenchmark(("table_h/" + name).c_str(), table_query, spec);
     auto* v = benchmark::RegisterBenchmark(("table_v/" + name).c_str(), table_query, spec);
     const std::vector<std::pair<int, int>> res =
-        round ? std::vector<std::pair<int, int>>{{64, 16}, {256, 32}, {1024, 64}}
+        round ? std::vector<std::pair<int, int>>{{64, 16}, {256, 32}, {1024, 64}, {2048, 96}}
               : std::vector<std::pair<int, int>>{{33, 64}, {65, 64}, {97, 64}, {121, 48}};
     for (auto [g, l] : res) {
       h->Args({g, l, 0});
