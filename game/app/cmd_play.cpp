@@ -90,7 +90,7 @@ int run_play(const PlayArgs& a) {
       display = view::Display::open(a.display);
     if (display && display->describe() == "window" && a.frames == 0) return run_windowed_game(a, *display);
     if (a.task.empty() || a.menu)
-      throw InputError("pourlab play: the menu needs a window (a display, or --display window); "
+      throw InputError("play: the menu needs a window (a display, or --display window); "
                        "give a TASK to play headless");
     task::SessionOptions opts;
     opts.task = a.task;

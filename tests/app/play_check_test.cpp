@@ -65,6 +65,14 @@ TEST(Play, BadArgumentsExitTwo) {
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("/nonexistent/task.lua"), std::string::npos) << missing.err;
   EXPECT_EQ(run_pourlab({"play", task_path("catch"), "--input", "replay:/nonexistent.replay"}).exit_code, 2);
+  // The menu is a window's: headless it is bad usage, with the way out in the message.
+  for (const auto& args : {std::vector<std::string>{"play"}, std::vector<std::string>{"play", task_path("catch"), "--menu"}}) {
+    const auto menu = run_pourlab(args);
+    EXPECT_EQ(menu.exit_code, 2);
+    EXPECT_NE(menu.err.find("the menu needs a window"), std::string::npos) << menu.err;
+    EXPECT_NE(menu.err.find("give a TASK to play headless"), std::string::npos) << menu.err;
+  }
+  EXPECT_EQ(run_pourlab({"play", "--tasks", "/nonexistent-folder"}).exit_code, 2);
 }
 
 TEST(Check, ExercisesPassTheCheck) {
