@@ -35,6 +35,26 @@ struct Particles {
     kind.push_back(k);
     quanta.push_back(q);
   }
+  /// Appends `k` slots (zeroed) and returns the first: a tap's births of one step are
+  /// written into them with set(), one resize per array instead of eight push_backs each.
+  std::size_t grow(std::size_t k) {
+    const std::size_t first = x.size();
+    for (auto* a : {&x, &y, &z, &px, &py, &pz}) a->resize(first + k);
+    kind.resize(first + k);
+    quanta.resize(first + k);
+    return first;
+  }
+  /// Writes slot `i` (from grow()) as push() would have.
+  void set(std::size_t i, const Vec3& p, const Vec3& prev, KindId k, Quanta q) {
+    x[i] = static_cast<float>(p.x());
+    y[i] = static_cast<float>(p.y());
+    z[i] = static_cast<float>(p.z());
+    px[i] = static_cast<float>(prev.x());
+    py[i] = static_cast<float>(prev.y());
+    pz[i] = static_cast<float>(prev.z());
+    kind[i] = k;
+    quanta[i] = q;
+  }
   /// The live particles now start at slot `new_head` (the ones before it left the flight).
   void set_head(std::size_t new_head) {
     head = new_head;

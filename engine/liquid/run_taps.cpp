@@ -18,7 +18,12 @@ void run_taps(WorldData& w) {
     const Vec3 v = dir.cross(u);
     const Vec3 vel = dir * t.def.speed;
     const Vec3 g = w.def.gravity;
-    while (t.carry >= w.qpp) {
+    // How many whole particles the tap owes, by the same subtractions as one at a time (so
+    // the carried remainder is the same bit for bit); their slots are appended at once.
+    std::size_t births = 0;
+    for (Quanta c = t.carry; c >= w.qpp; c -= w.qpp) ++births;
+    std::size_t slot = w.particles.grow(births);
+    for (std::size_t i = 0; i < births; ++i, ++slot) {
       // A uniform point of the nozzle's disc by rejection (exact, and the same draws on
       // every platform).
       double a, b;
@@ -31,11 +36,11 @@ void run_taps(WorldData& w) {
       const double tau = w.def.dt * w.rng.uniform();
       const Vec3 pos = t.def.position + t.def.radius * (a * u + b * v) + vel * tau + 0.5 * tau * tau * g;
       const Vec3 now = vel + g * tau;
-      w.particles.push(pos, previous_position(w, pos, now), t.def.kind, w.qpp);
+      w.particles.set(slot, pos, previous_position(w, pos, now), t.def.kind, w.qpp);
       w.flows[t.def.kind].emitted += w.qpp;
       t.carry -= w.qpp;
-      ++w.stats.emitted;
     }
+    w.stats.emitted += births;
   }
 }
 
