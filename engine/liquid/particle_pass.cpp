@@ -27,11 +27,12 @@ namespace pourlab::liquid {
 
 namespace {
 
-// Blocks of 2048 (6 float buffers of 8 KB, inside L1 and L2), looked at in chunks of 64:
-// long enough runs for the prefetcher, short enough that the particles near a vessel (the
-// oldest, landing, and a pour's, which are born together and so sit together) flag few
-// chunks.
-constexpr std::size_t kBlock = 2048, kChunk = 64;
+// Blocks of 8192 (6 float buffers of 32 KB, 192 KB on the stack: inside L2), looked at in
+// chunks of 64: long enough runs for the prefetcher and few per-block overheads (at 1e6
+// particles and 10 cups, 8192 took 12 % less time per step than 2048; 16384 and 32768 no
+// less than 8192), short chunks so the particles near a vessel (the oldest, landing, and a
+// pour's, which are born together and so sit together) flag few of them.
+constexpr std::size_t kBlock = 8192, kChunk = 64;
 
 }  // namespace
 
