@@ -45,7 +45,7 @@ void move_and_catch(WorldData& w) {
   const float spread = static_cast<float>(w.def.spread);
   const float slab_lo = w.broad.slab_min(), slab_hi = w.broad.slab_max(), low = w.catch_low;
   alignas(64) std::array<float, kBlock> bx, by, bz, bpx, bpy, bpz;
-  std::array<bool, kBlock> gone;
+  std::array<unsigned char, kBlock> gone;  // 1: the slot leaves the flight (if any_gone)
   std::size_t write = base + n;  // survivors so far occupy [write, base + n)
   for (std::size_t e = n; e > 0;) {
     const std::size_t m = std::min(kBlock, e), b = e - m;
@@ -61,12 +61,12 @@ void move_and_catch(WorldData& w) {
     for (std::size_t c = 0; c < m; c += kChunk) {
       const std::size_t ce = std::min(m, c + kChunk);
       if (count_near(bpy.data() + c, by.data() + c, ce - c, slab_lo, slab_hi, low) == 0) continue;
-      if (!cleared) std::fill(gone.begin(), gone.begin() + static_cast<long>(m), false);
+      if (!cleared) std::memset(gone.data(), 0, m);
       cleared = true;
       for (std::size_t j = c; j < ce; ++j) {
         const ParticleRef one{bx[j], by[j], bz[j], bpx[j], bpy[j], bpz[j], p.kind[s + j], p.quanta[s + j]};
         if (needs_catch_test(w, one) && catch_particle(w, one)) {
-          gone[j] = true;
+          gone[j] = 1;
           any_gone = true;
         }
       }
@@ -90,8 +90,13 @@ void move_and_catch(WorldData& w) {
         --j;
         continue;
       }
-      std::size_t r = j;  // the run is [r, j)
-      while (r > 0 && !(any_gone && gone[r - 1])) --r;
+      // The run is [r, j): r is just after the last removal before j, found by memrchr (a
+      // vectorised scan; a byte at a time it cost about 5 % of the step at 1e6 particles).
+      std::size_t r = 0;
+      if (any_gone) {
+        const void* last = memrchr(gone.data(), 1, j);
+        if (last != nullptr) r = static_cast<std::size_t>(static_cast<const unsigned char*>(last) - gone.data()) + 1;
+      }
       const std::size_t len = j - r;
       write -= len;
       std::memcpy(p.x.data() + write, bx.data() + r, len * bytes);
