@@ -5,7 +5,7 @@
 
 namespace pourlab::liquid {
 
-/// One particle's state in the pass's block buffers (modified in place by a run-off).
+/// One particle's state in the particle arrays (modified in place by a run-off).
 struct ParticleRef {
   float &x, &y, &z, &px, &py, &pz;
   KindId kind;

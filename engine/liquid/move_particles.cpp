@@ -1,5 +1,5 @@
 // The move of the particle pass: position Verlet (1), P(t) = 2 P(t-dt) - P(t-dt2) + g dt^2
-// (+ R(t)). Each call streams two float arrays of one block into two buffers and nothing
+// (+ R(t)). Each call updates two float arrays of one block in place and nothing
 // else, so the compiler vectorises it and it runs as fast as the bare loop of the benchmark
 // (tests/bench/liquid_bench.cpp).
 #include "liquid/move_particles.hpp"
@@ -8,12 +8,11 @@
 
 namespace pourlab::liquid {
 
-void verlet_block(const float* __restrict cur, const float* __restrict prev, float* __restrict next,
-                  float* __restrict now, std::size_t m, float a) {
+void verlet_block(float* __restrict cur, float* __restrict prev, std::size_t m, float a) {
   for (std::size_t i = 0; i < m; ++i) {
     const float c = cur[i];
-    next[i] = 2.0f * c - prev[i] + a;
-    now[i] = c;
+    cur[i] = 2.0f * c - prev[i] + a;
+    prev[i] = c;
   }
 }
 

@@ -1,14 +1,14 @@
 #pragma once
 // The move of the particle pass (particle_pass.cpp), one block at a time: position Verlet
-// (1) from the particle arrays into a block's buffers, then the spread R(t).
+// (1) in place in the particle arrays, then the spread R(t).
 #include <cstddef>
 #include <cstdint>
 
 namespace pourlab::liquid {
 
-/// P(t) = 2 P(t-dt) - P(t-2dt) + a, one axis: reads cur/prev[0, m), writes next/now[0, m)
-/// (next = the new position, now = the old one, which becomes the previous).
-void verlet_block(const float* cur, const float* prev, float* next, float* now, std::size_t m, float a);
+/// P(t) = 2 P(t-dt) - P(t-2dt) + a, one axis, in place over [0, m): cur becomes the new
+/// position and prev the old one.
+void verlet_block(float* cur, float* prev, std::size_t m, float a);
 
 /// How many of the block's particles go from height prev[j] to cur[j] through [lo, hi] or
 /// end below `low`: a superset of those that need the catch test (zero for most blocks of a

@@ -4,14 +4,17 @@
 // done as separate stages, catching and removing the ~2.5 % of particles that land each step
 // cost several more passes over the same arrays (a filter over the heights, then an ordered
 // compaction of eight arrays from the first removed slot on). Here the arrays are walked
-// once, a block of kBlock particles at a time: the block is moved into buffers that stay in
-// L1, a vectorised compare says whether any of it is near a vessel or the floor, the few
-// that are get the catch test, and the block goes back in place.
+// once, a block of kBlock particles at a time: the block is moved in place (it is then in
+// cache for what follows), a vectorised compare says whether any of it is near a vessel or
+// the floor, the few that are get the catch test, and only blocks with a removal at or
+// after them move.
+// (Moving into L1 buffers and copying them back cost about 7 % more at 1e6 particles.)
 //
 // Removal. Particles are stored oldest first and the oldest land first, so the pass walks
 // from the youngest end and compacts the survivors towards it: blocks after the last
-// removal are written back where they were and only the slots before it move (in the
-// `rain` benchmark, about the oldest 7 %). The live range then starts later
+// removal stay where they are and only the slots before it move (in the `rain` benchmark at
+// 1e6 particles and 10 cups about 63 %: the pours' particles that land a few steps after
+// birth put the youngest removal there). The live range then starts later
 // (Particles::set_head). Order is kept, so the particles stay sorted by age, and every
 // particle sees the same operations as in separate stages: the result is the same bit for
 // bit, and so is the spread's hash of each particle's slot (numbered from the oldest).
@@ -27,7 +30,7 @@ namespace pourlab::liquid {
 
 namespace {
 
-// Blocks of 8192 (6 float buffers of 32 KB, 192 KB on the stack: inside L2), looked at in
+// Blocks of 8192 (six floats of 32 KB each, inside L2), looked at in
 // chunks of 64: long enough runs for the prefetcher and few per-block overheads (at 1e6
 // particles and 10 cups, 8192 took 12 % less time per step than 2048; 16384 and 32768 no
 // less than 8192), short chunks so the particles near a vessel (the oldest, landing, and a
@@ -44,47 +47,46 @@ void move_and_catch(WorldData& w) {
   const float ax = static_cast<float>(a.x()), ay = static_cast<float>(a.y()), az = static_cast<float>(a.z());
   const float spread = static_cast<float>(w.def.spread);
   const float slab_lo = w.broad.slab_min(), slab_hi = w.broad.slab_max(), low = w.catch_low;
-  alignas(64) std::array<float, kBlock> bx, by, bz, bpx, bpy, bpz;
   std::array<unsigned char, kBlock> gone;  // 1: the slot leaves the flight (if any_gone)
   std::size_t write = base + n;  // survivors so far occupy [write, base + n)
   for (std::size_t e = n; e > 0;) {
     const std::size_t m = std::min(kBlock, e), b = e - m;
     e = b;
     const std::size_t s = base + b;  // the block's first slot
-    verlet_block(p.x.data() + s, p.px.data() + s, bx.data(), bpx.data(), m, ax);
-    verlet_block(p.y.data() + s, p.py.data() + s, by.data(), bpy.data(), m, ay);
-    verlet_block(p.z.data() + s, p.pz.data() + s, bz.data(), bpz.data(), m, az);
-    if (spread > 0.0f) spread_block(bx.data(), by.data(), bz.data(), m, spread, w.def.seed, w.steps, b);
+    float *const x = p.x.data() + s, *const y = p.y.data() + s, *const z = p.z.data() + s;
+    float *const px = p.px.data() + s, *const py = p.py.data() + s, *const pz = p.pz.data() + s;
+    verlet_block(x, px, m, ax);
+    verlet_block(y, py, m, ay);
+    verlet_block(z, pz, m, az);
+    if (spread > 0.0f) spread_block(x, y, z, m, spread, w.def.seed, w.steps, b);
     // Is any of the block inside the vessels' slab of heights or below the floor? One
     // vectorised count; most blocks of a falling stream are not.
     bool any_gone = false, cleared = false;
     for (std::size_t c = 0; c < m; c += kChunk) {
       const std::size_t ce = std::min(m, c + kChunk);
-      if (count_near(bpy.data() + c, by.data() + c, ce - c, slab_lo, slab_hi, low) == 0) continue;
+      if (count_near(py + c, y + c, ce - c, slab_lo, slab_hi, low) == 0) continue;
       if (!cleared) std::memset(gone.data(), 0, m);
       cleared = true;
       for (std::size_t j = c; j < ce; ++j) {
-        const ParticleRef one{bx[j], by[j], bz[j], bpx[j], bpy[j], bpz[j], p.kind[s + j], p.quanta[s + j]};
+        const ParticleRef one{x[j], y[j], z[j], px[j], py[j], pz[j], p.kind[s + j], p.quanta[s + j]};
         if (needs_catch_test(w, one) && catch_particle(w, one)) {
           gone[j] = 1;
           any_gone = true;
         }
       }
     }
-    const std::size_t bytes = sizeof(float);
     if (!any_gone && write == s + m) {
-      // Nothing removed after this block: it goes back where it came from.
-      std::memcpy(p.x.data() + s, bx.data(), m * bytes);
-      std::memcpy(p.y.data() + s, by.data(), m * bytes);
-      std::memcpy(p.z.data() + s, bz.data(), m * bytes);
-      std::memcpy(p.px.data() + s, bpx.data(), m * bytes);
-      std::memcpy(p.py.data() + s, bpy.data(), m * bytes);
-      std::memcpy(p.pz.data() + s, bpz.data(), m * bytes);
+      // Nothing removed from this block on: it is already where it belongs.
       write = s;
       continue;
     }
-    // Survivors to just before the write cursor, a run at a time from the young end
-    // (write >= s + j + 1 for the run ending at j, so nothing unread is overwritten).
+    // Survivors to just before the write cursor, a run at a time from the young end. For
+    // the run [r, j), write >= s + j, so after `write -= len` the target starts at or after
+    // s + r: the unread slots [s, s + r) are never overwritten (memmove: the run and its
+    // target may overlap).
+    const auto shift = [&](auto& a, std::size_t r, std::size_t len) {
+      std::memmove(a.data() + write, a.data() + s + r, len * sizeof(a[0]));
+    };
     for (std::size_t j = m; j > 0;) {
       if (any_gone && gone[j - 1]) {
         --j;
@@ -99,14 +101,11 @@ void move_and_catch(WorldData& w) {
       }
       const std::size_t len = j - r;
       write -= len;
-      std::memcpy(p.x.data() + write, bx.data() + r, len * bytes);
-      std::memcpy(p.y.data() + write, by.data() + r, len * bytes);
-      std::memcpy(p.z.data() + write, bz.data() + r, len * bytes);
-      std::memcpy(p.px.data() + write, bpx.data() + r, len * bytes);
-      std::memcpy(p.py.data() + write, bpy.data() + r, len * bytes);
-      std::memcpy(p.pz.data() + write, bpz.data() + r, len * bytes);
-      std::memmove(p.kind.data() + write, p.kind.data() + s + r, len * sizeof(KindId));
-      std::memmove(p.quanta.data() + write, p.quanta.data() + s + r, len * sizeof(Quanta));
+      if (write != s + r) {
+        shift(p.x, r, len); shift(p.y, r, len); shift(p.z, r, len);
+        shift(p.px, r, len); shift(p.py, r, len); shift(p.pz, r, len);
+        shift(p.kind, r, len); shift(p.quanta, r, len);
+      }
       j = r;
     }
   }
