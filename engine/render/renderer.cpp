@@ -176,8 +176,8 @@ struct Renderer::Impl {
     if (!active) return;
     ctx.make_current();
     gl = load_gl([this](const char* n) { return ctx.proc(n); });
-    lit = build_program(gl, "lit", kLitVertex, kLitFragment, {"a_pos", "a_normal"});
-    line = build_program(gl, "line", kLitVertex, kLineFragment, {"a_pos", "a_normal"});
+    lit = build_program(gl, "lit", kLitVertex, lit_fragment().c_str(), {"a_pos", "a_normal"});
+    line = build_program(gl, "line", kLitVertex, line_fragment().c_str(), {"a_pos", "a_normal"});
     glass = build_program(gl, "glass", kGlassVertex, kGlassFragment, {"a_pos", "a_normal"});
     floor = build_program(gl, "floor", kFloorVertex, floor_fragment(true).c_str(), {"a_pos"});
     floor_plain = build_program(gl, "floor_plain", kFloorVertex, floor_fragment(false).c_str(), {"a_pos"});

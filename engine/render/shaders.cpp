@@ -61,9 +61,11 @@ void main() {
 }
 )";
 
-// Blinn-Phong with exponent 40: x^40 = x^32 x^8 by squaring, which llvmpipe runs much
-// faster than pow (an exp2/log2 pair per pixel).
-const char* const kLitFragment = R"(#version 330 core
+// The lighting both lit programs share: diffuse from one directional light over an ambient
+// floor, plus Blinn-Phong with exponent 40: x^40 = x^32 x^8 by squaring, which llvmpipe runs
+// much faster than pow (an exp2/log2 pair per pixel). One copy, so lit triangles and
+// tubes stay lit alike.
+const char* const kLighting = R"(#version 330 core
 in vec3 v_pos;
 in vec3 v_normal;
 uniform vec4 u_color;
@@ -72,17 +74,24 @@ uniform vec3 u_eye;
 uniform float u_specular;
 uniform float u_ambient;
 out vec4 o_color;
-void main() {
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
-  vec3 to_eye = normalize(u_eye - v_pos);
+vec3 lit(vec3 n, vec3 to_eye) {
   float diffuse = max(dot(n, u_to_light), 0.0);
   float x = max(dot(n, normalize(u_to_light + to_eye)), 0.0);
   float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
   float spec = u_specular * x16 * x16 * x8;
-  o_color = vec4(u_color.rgb * (u_ambient + (1.0 - u_ambient) * diffuse) + vec3(spec), u_color.a);
+  return u_color.rgb * (u_ambient + (1.0 - u_ambient) * diffuse) + vec3(spec);
 }
 )";
+
+std::string lit_fragment() {
+  return std::string(kLighting) + R"(
+void main() {
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  o_color = vec4(lit(n, normalize(u_eye - v_pos)), u_color.a);
+}
+)";
+}
 
 // Rims and marks: ribbons facing the eye (mesh_build.hpp, add_ribbon) shaded as round
 // tubes. v_normal = s * side with |s| the distance from the axis in radii (the ribbon
@@ -92,27 +101,17 @@ void main() {
 // pixel centred there is covered by about that + 0.5 of it -- the alpha, clamped to 0..1.
 // Blended over what is behind, the line is as smooth as multisampling would make it, for
 // the price of its own few pixels.
-const char* const kLineFragment = R"(#version 330 core
-in vec3 v_pos;
-in vec3 v_normal;
-uniform vec4 u_color;
-uniform vec3 u_to_light;
-uniform vec3 u_eye;
-uniform float u_specular;
-uniform float u_ambient;
-out vec4 o_color;
+std::string line_fragment() {
+  return std::string(kLighting) + R"(
 void main() {
   float d = length(v_normal), s = min(d, 1.0);
   vec3 to_eye = normalize(u_eye - v_pos);
   vec3 n = normalize(v_normal / max(d, 1.0) + to_eye * sqrt(1.0 - s * s));
-  float diffuse = max(dot(n, u_to_light), 0.0);
-  float x = max(dot(n, normalize(u_to_light + to_eye)), 0.0);
-  float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
-  float spec = u_specular * x16 * x16 * x8;
   float coverage = clamp((1.0 - d) / max(fwidth(d), 1e-4) + 0.5, 0.0, 1.0);
-  o_color = vec4(u_color.rgb * (u_ambient + (1.0 - u_ambient) * diffuse) + vec3(spec), coverage);
+  o_color = vec4(lit(n, to_eye), coverage);
 }
 )";
+}
 
 // Glass walls, lit per vertex: a thin glass wall is transparent face-on and more opaque at
 // grazing angles (Fresnel-like), which is what makes a glass's outline readable. The walls

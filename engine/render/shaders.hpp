@@ -13,9 +13,10 @@ GLuint build_program(const Gl& gl, const char* name, const char* vertex, const c
 
 // Lit opaque triangles: liquid, rims, marks, taps.
 extern const char* const kLitVertex;
-extern const char* const kLitFragment;
-// Rims and marks: eye-facing ribbons shaded as tubes, edges antialiased (kLitVertex).
-extern const char* const kLineFragment;
+std::string lit_fragment();
+// Rims and marks: eye-facing ribbons shaded as tubes, edges antialiased (kLitVertex); the
+// same lighting as lit_fragment.
+std::string line_fragment();
 // Translucent vessel walls, lit per vertex.
 extern const char* const kGlassVertex;
 extern const char* const kGlassFragment;
