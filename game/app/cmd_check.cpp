@@ -9,7 +9,6 @@
 #include <string>
 
 #include "app/commands.hpp"
-#include "script/script_error.hpp"
 #include "task/session.hpp"
 #include "task/session_result.hpp"
 
@@ -24,35 +23,30 @@ struct CheckArgs {
 };
 
 int run_check(const CheckArgs& a) {
-  try {
-    task::SessionOptions opts;
-    opts.task = a.task;
-    opts.seed = a.seed;
-    task::Session session(opts);
-    if (session.has_demo()) session.set_input(session.demo_input());
-    const double dt = session.world().def().dt;
-    const long slots = static_cast<long>(a.seconds / dt + 0.5);
-    for (long i = 0; i < slots && !session.finished(); ++i) session.run_steps(1);
-    const task::TaskScore score = session.score();
-    const auto& w = session.world();
-    if (a.json) {
-      nlohmann::json j = {{"task", session.task_file()},  {"ok", true},
-                          {"title", session.title()},    {"vessels", w.vessel_count()},
-                          {"taps", w.tap_count()},       {"time_limit", session.time_limit()},
-                          {"demo", session.has_demo()},  {"seconds_run", w.time()},
-                          {"score_then", score.score},   {"passed_then", score.passed}};
-      std::cout << j.dump(2) << "\n";
-    } else {
-      std::printf("%s: ok -- \"%s\", %zu vessels, %zu taps, time limit %.0f s; %s %.1f s: score %.1f%s\n",
-                  session.task_file().c_str(), session.title().c_str(), w.vessel_count(), w.tap_count(),
-                  session.time_limit(), session.has_demo() ? "demo ran" : "no demo; ran still for", w.time(),
-                  score.score, score.passed ? " (passed already)" : "");
-    }
-    return 0;
-  } catch (const script::ScriptError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
+  task::SessionOptions opts;
+  opts.task = a.task;
+  opts.seed = a.seed;
+  task::Session session(opts);
+  if (session.has_demo()) session.set_input(session.demo_input());
+  const double dt = session.world().def().dt;
+  const long slots = static_cast<long>(a.seconds / dt + 0.5);
+  for (long i = 0; i < slots && !session.finished(); ++i) session.run_steps(1);
+  const task::TaskScore score = session.score();
+  const auto& w = session.world();
+  if (a.json) {
+    nlohmann::json j = {{"task", session.task_file()},  {"ok", true},
+                        {"title", session.title()},    {"vessels", w.vessel_count()},
+                        {"taps", w.tap_count()},       {"time_limit", session.time_limit()},
+                        {"demo", session.has_demo()},  {"seconds_run", w.time()},
+                        {"score_then", score.score},   {"passed_then", score.passed}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("%s: ok -- \"%s\", %zu vessels, %zu taps, time limit %.0f s; %s %.1f s: score %.1f%s\n",
+                session.task_file().c_str(), session.title().c_str(), w.vessel_count(), w.tap_count(),
+                session.time_limit(), session.has_demo() ? "demo ran" : "no demo; ran still for", w.time(),
+                score.score, score.passed ? " (passed already)" : "");
   }
+  return 0;
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 // with no --frames cap) it is the game of support_game.hpp: restart, a result screen, a
 // script's error on screen, and with --menu (or without TASK) the menu of exercises.
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -15,7 +14,6 @@
 #include "app/support_play.hpp"
 #include "core/errors.hpp"
 #include "pourlab/version.hpp"
-#include "script/script_error.hpp"
 #include "task/recorder.hpp"
 #include "task/replay_outcome.hpp"
 #include "task/replay_session.hpp"
@@ -36,13 +34,26 @@ struct PlayArgs {
   view::DisplayOptions display;
 };
 
-// The session's result as the terminal shows it (human or --json).
-void print_result(const PlayArgs& a, const task::Session& session, const PlayOutcome& out) {
+// --record: every sample the session takes passes the step hook into the recorder; the
+// file is written once, with the result, when the session has ended (finish_session).
+std::unique_ptr<task::Recorder> start_recording(const PlayArgs& a, task::Session& session) {
+  if (a.record.empty()) return nullptr;
+  auto recorder = std::make_unique<task::Recorder>(task::replay_header(session));
+  session.set_step_hook([r = recorder.get()](long step, const task::InputSample& x) { r->record(step, x); });
+  return recorder;
+}
+
+// A session that has ended: its recording saved (when one is kept) and its result shown on
+// the terminal (human or --json). Returns play's exit code for it.
+int finish_session(const PlayArgs& a, const task::Session& session, const PlayOutcome& out,
+                   const task::Recorder* recorder) {
   const nlohmann::json result = task::session_json(session, out.score, out.frames);
+  if (recorder) recorder->save(a.record, task::recordable_result(result));
   if (a.json)
     std::cout << result.dump(2) << "\n";
   else
     std::cout << task::session_report(session, out.score, out.frames);
+  return out.score.passed ? 0 : 1;
 }
 
 // In a window without a frame cap: the game (menu, restart, result and error screens).
@@ -63,55 +74,34 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   g.seed = a.seed;
   g.log = &std::cerr;
   std::unique_ptr<task::Recorder> recorder;
-  g.on_start = [&](task::Session& s) {
-    if (a.record.empty()) return;
-    recorder = std::make_unique<task::Recorder>(task::replay_header(s));
-    s.set_step_hook([r = recorder.get()](long step, const task::InputSample& x) { r->record(step, x); });
-  };
+  g.on_start = [&](task::Session& s) { recorder = start_recording(a, s); };
   int code = 0;
-  g.on_end = [&](task::Session& s, const PlayOutcome& out) {
-    if (recorder) recorder->save(a.record, task::recordable_result(task::session_json(s, out.score, out.frames)));
-    print_result(a, s, out);
-    code = out.score.passed ? 0 : 1;
-  };
+  g.on_end = [&](task::Session& s, const PlayOutcome& out) { code = finish_session(a, s, out, recorder.get()); };
   const auto last = run_game(g, display);
   // A trainee leaving the menu ends a game, not a failed test; one exercise keeps play's codes.
   return g.menu || !last ? 0 : code;
 }
 
 int run_play(const PlayArgs& a) {
-  try {
-    std::unique_ptr<view::Display> display;
-    // The demo plays headless unless a window or pictures are asked for; every other
-    // input needs the window's events or a device, and a window when there is a display.
-    const bool needs_window = a.input == "mouse" || a.input == "gamepad" || a.menu || a.task.empty();
-    if (needs_window || a.display.mode == view::DisplayMode::window || a.display.wants_pictures() ||
-        (a.display.mode == view::DisplayMode::automatic && a.input != "demo" && a.input.rfind("replay:", 0) != 0))
-      display = view::Display::open(a.display);
-    if (display && display->describe() == "window" && a.frames == 0) return run_windowed_game(a, *display);
-    if (a.task.empty() || a.menu)
-      throw InputError("play: the menu needs a window (a display, or --display window); "
-                       "give a TASK to play headless");
-    task::SessionOptions opts;
-    opts.task = a.task;
-    opts.seed = a.seed;
-    task::Session session(opts);
-    session.set_input(make_input(a.input, session, display.get()));
-    // --record: every sample the session takes passes the step hook into the recorder; the
-    // file is written once, with the result, when the session has ended.
-    std::unique_ptr<task::Recorder> recorder;
-    if (!a.record.empty()) {
-      recorder = std::make_unique<task::Recorder>(task::replay_header(session));
-      session.set_step_hook([r = recorder.get()](long step, const task::InputSample& s) { r->record(step, s); });
-    }
-    const PlayOutcome out = run_session(session, display.get(), a.frames);
-    if (recorder) recorder->save(a.record, task::recordable_result(task::session_json(session, out.score, out.frames)));
-    print_result(a, session, out);
-    return out.score.passed ? 0 : 1;
-  } catch (const script::ScriptError& e) {
-    std::fprintf(stderr, "%s\n", e.what());  // file:line: message, as authors expect
-    return 2;
-  }
+  std::unique_ptr<view::Display> display;
+  // The demo plays headless unless a window or pictures are asked for; every other
+  // input needs the window's events or a device, and a window when there is a display.
+  const bool needs_window = a.input == "mouse" || a.input == "gamepad" || a.menu || a.task.empty();
+  if (needs_window || a.display.mode == view::DisplayMode::window || a.display.wants_pictures() ||
+      (a.display.mode == view::DisplayMode::automatic && a.input != "demo" && a.input.rfind("replay:", 0) != 0))
+    display = view::Display::open(a.display);
+  if (display && display->describe() == "window" && a.frames == 0) return run_windowed_game(a, *display);
+  if (a.task.empty() || a.menu)
+    throw InputError("play: the menu needs a window (a display, or --display window); "
+                     "give a TASK to play headless");
+  task::SessionOptions opts;
+  opts.task = a.task;
+  opts.seed = a.seed;
+  task::Session session(opts);
+  session.set_input(make_input(a.input, session, display.get()));
+  const auto recorder = start_recording(a, session);
+  const PlayOutcome out = run_session(session, display.get(), a.frames);
+  return finish_session(a, session, out, recorder.get());
 }
 
 }  // namespace

@@ -19,7 +19,6 @@
 #include "core/errors.hpp"
 #include "core/progress.hpp"
 #include "liquid/liquid.hpp"
-#include "script/script_error.hpp"
 #include "task/replay_outcome.hpp"
 #include "task/replay_session.hpp"
 #include "task/session_result.hpp"
@@ -110,103 +109,98 @@ long play_replay(task::Session& session, const task::ReplayInput& input, view::D
 }
 
 int run_replay(const ReplayArgs& a) {
-  try {
-    // Everything that can be wrong with the input is found before anything is written.
-    const task::Replay recording = task::load_replay(a.file);
-    const auto& head = recording.header;
-    const bool rescore = !a.task.empty();
-    if (a.bless && a.expected.empty()) throw InputError("--bless: needs --expected FILE (the result to rewrite)");
-    const nlohmann::json expected =
-        a.expected.empty() || a.bless ? nlohmann::json() : read_expected(a.expected);
+  // Everything that can be wrong with the input is found before anything is written.
+  const task::Replay recording = task::load_replay(a.file);
+  const auto& head = recording.header;
+  const bool rescore = !a.task.empty();
+  if (a.bless && a.expected.empty()) throw InputError("--bless: needs --expected FILE (the result to rewrite)");
+  const nlohmann::json expected =
+      a.expected.empty() || a.bless ? nlohmann::json() : read_expected(a.expected);
 
-    task::SessionOptions opts;
-    opts.task = rescore ? std::filesystem::path(a.task) : task::locate_recorded_task(head, a.file);
-    opts.seed = head.seed;
-    task::Session session(opts);
-    if (!rescore && session.task_hash() != head.task_hash) {
-      throw InputError(at(a.file, "the task '" + head.task_file + "' has changed since the recording (its hash is " +
-                                      task::hex64(session.task_hash()) + ", the recording's " +
-                                      task::hex64(head.task_hash) +
-                                      "): score the motion under the new file with --task " +
-                                      opts.task.generic_string()));
-    }
-    if (session.world().def().dt != head.dt) {
-      throw InputError(at(a.file, "recorded at dt = " + std::to_string(head.dt) + " s but the task steps at " +
-                                      std::to_string(session.world().def().dt) +
-                                      " s: the samples would not line up with the steps"));
-    }
-    auto input = std::make_unique<task::ReplayInput>(recording.samples, a.file);
-    const task::ReplayInput& in = *input;
-    std::unique_ptr<view::Display> display;
-    if (a.display.mode == view::DisplayMode::window || a.display.wants_pictures())
-      display = view::Display::open(a.display);
-    session.set_input(std::move(input));
-
-    // A recording stopped before the task's end (--frames, the window closed) stops there.
-    const std::string recorded_end = head.result.value("finished", std::string());
-    const std::string end_reason = recorded_end == "quit" ? "quit" : "frames";
-    const long frames = play_replay(session, in, display.get(), end_reason);
-    const task::TaskScore score = session.score();
-    if (display) {
-      auto overlay = overlay_for(session);
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.0f / 100 %s", score.score, score.passed ? "passed" : "not passed");
-      overlay.score = buf;
-      display->close(session.world(), overlay);
-    }
-
-    nlohmann::json result = task::session_json(session, score, frames);
-    const auto differences = task::outcome_differences(head.result, result);
-    result["recorded"] = head.result;
-    result["matches"] = differences.empty();
-    result["differences"] = differences;
-    if (rescore) {
-      result["rescored"] = {{"task", session.task_file()},
-                            {"task_hash", task::hex64(session.task_hash())},
-                            {"recorded_task", head.task_file},
-                            {"recorded_task_hash", task::hex64(head.task_hash)}};
-    }
-    std::vector<std::string> vs_expected;
-    if (!a.expected.empty()) {
-      const nlohmann::json old = a.bless ? (std::filesystem::exists(a.expected) ? read_expected(a.expected)
-                                                                                 : nlohmann::json::object())
-                                         : expected;
-      vs_expected = task::outcome_differences(old, result);
-      result["expected"] = {{"file", a.expected}, {"matches", vs_expected.empty()}, {"differences", vs_expected}};
-      if (a.bless) write_expected(a.expected, task::replay_outcome(result));
-    }
-
-    if (a.json) {
-      std::cout << result.dump(2) << "\n";
-    } else {
-      std::cout << "replay of " << a.file << ": " << recording.samples.size() << " samples, seed " << head.seed
-                << ", " << head.input << " input, recorded by pourlab " << head.engine << "\n";
-      if (rescore) {
-        std::cout << "rescored under " << session.task_file() << " (hash " << task::hex64(session.task_hash())
-                  << "); the recording was of " << head.task_file << " (hash " << task::hex64(head.task_hash)
-                  << ")\n";
-      }
-      std::cout << task::session_report(session, score, frames);
-      if (differences.empty()) {
-        std::cout << "matches the recording: same score, ledger and state hash " << result["state_hash"].get<std::string>()
-                  << "\n";
-      } else {
-        std::cout << "differs from the recording:\n";
-        for (const auto& d : differences) std::cout << "  " << d << "\n";
-      }
-      if (!a.expected.empty()) {
-        std::cout << (a.bless ? "blessed " : "expected ") << a.expected << ": "
-                  << (vs_expected.empty() ? "unchanged" : (a.bless ? "moved:" : "differs:")) << "\n";
-        for (const auto& d : vs_expected) std::cout << "  " << d << "\n";
-      }
-    }
-    if (!a.expected.empty()) return a.bless || vs_expected.empty() ? 0 : 1;
-    if (rescore) return score.passed ? 0 : 1;
-    return differences.empty() ? 0 : 1;
-  } catch (const script::ScriptError& e) {
-    std::fprintf(stderr, "%s\n", e.what());  // file:line: message, as authors expect
-    return 2;
+  task::SessionOptions opts;
+  opts.task = rescore ? std::filesystem::path(a.task) : task::locate_recorded_task(head, a.file);
+  opts.seed = head.seed;
+  task::Session session(opts);
+  if (!rescore && session.task_hash() != head.task_hash) {
+    throw InputError(at(a.file, "the task '" + head.task_file + "' has changed since the recording (its hash is " +
+                                    task::hex64(session.task_hash()) + ", the recording's " +
+                                    task::hex64(head.task_hash) +
+                                    "): score the motion under the new file with --task " +
+                                    opts.task.generic_string()));
   }
+  if (session.world().def().dt != head.dt) {
+    throw InputError(at(a.file, "recorded at dt = " + std::to_string(head.dt) + " s but the task steps at " +
+                                    std::to_string(session.world().def().dt) +
+                                    " s: the samples would not line up with the steps"));
+  }
+  auto input = std::make_unique<task::ReplayInput>(recording.samples, a.file);
+  const task::ReplayInput& in = *input;
+  std::unique_ptr<view::Display> display;
+  if (a.display.mode == view::DisplayMode::window || a.display.wants_pictures())
+    display = view::Display::open(a.display);
+  session.set_input(std::move(input));
+
+  // A recording stopped before the task's end (--frames, the window closed) stops there.
+  const std::string recorded_end = head.result.value("finished", std::string());
+  const std::string end_reason = recorded_end == "quit" ? "quit" : "frames";
+  const long frames = play_replay(session, in, display.get(), end_reason);
+  const task::TaskScore score = session.score();
+  if (display) {
+    auto overlay = overlay_for(session);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0f / 100 %s", score.score, score.passed ? "passed" : "not passed");
+    overlay.score = buf;
+    display->close(session.world(), overlay);
+  }
+
+  nlohmann::json result = task::session_json(session, score, frames);
+  const auto differences = task::outcome_differences(head.result, result);
+  result["recorded"] = head.result;
+  result["matches"] = differences.empty();
+  result["differences"] = differences;
+  if (rescore) {
+    result["rescored"] = {{"task", session.task_file()},
+                          {"task_hash", task::hex64(session.task_hash())},
+                          {"recorded_task", head.task_file},
+                          {"recorded_task_hash", task::hex64(head.task_hash)}};
+  }
+  std::vector<std::string> vs_expected;
+  if (!a.expected.empty()) {
+    const nlohmann::json old = a.bless ? (std::filesystem::exists(a.expected) ? read_expected(a.expected)
+                                                                               : nlohmann::json::object())
+                                       : expected;
+    vs_expected = task::outcome_differences(old, result);
+    result["expected"] = {{"file", a.expected}, {"matches", vs_expected.empty()}, {"differences", vs_expected}};
+    if (a.bless) write_expected(a.expected, task::replay_outcome(result));
+  }
+
+  if (a.json) {
+    std::cout << result.dump(2) << "\n";
+  } else {
+    std::cout << "replay of " << a.file << ": " << recording.samples.size() << " samples, seed " << head.seed
+              << ", " << head.input << " input, recorded by pourlab " << head.engine << "\n";
+    if (rescore) {
+      std::cout << "rescored under " << session.task_file() << " (hash " << task::hex64(session.task_hash())
+                << "); the recording was of " << head.task_file << " (hash " << task::hex64(head.task_hash)
+                << ")\n";
+    }
+    std::cout << task::session_report(session, score, frames);
+    if (differences.empty()) {
+      std::cout << "matches the recording: same score, ledger and state hash " << result["state_hash"].get<std::string>()
+                << "\n";
+    } else {
+      std::cout << "differs from the recording:\n";
+      for (const auto& d : differences) std::cout << "  " << d << "\n";
+    }
+    if (!a.expected.empty()) {
+      std::cout << (a.bless ? "blessed " : "expected ") << a.expected << ": "
+                << (vs_expected.empty() ? "unchanged" : (a.bless ? "moved:" : "differs:")) << "\n";
+      for (const auto& d : vs_expected) std::cout << "  " << d << "\n";
+    }
+  }
+  if (!a.expected.empty()) return a.bless || vs_expected.empty() ? 0 : 1;
+  if (rescore) return score.passed ? 0 : 1;
+  return differences.empty() ? 0 : 1;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "core/errors.hpp"
 #include "pourlab/version.hpp"
+#include "script/script_error.hpp"
 
 int main(int argc, char** argv) {
   using namespace pourlab;
@@ -35,6 +36,10 @@ int main(int argc, char** argv) {
   if (!selected.run) return 2;
   try {
     return selected.run();
+  } catch (const script::ScriptError& e) {
+    // A bad task: "file:line: message" alone, the form authors' editors and tools expect.
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
   } catch (const InputError& e) {
     std::fprintf(stderr, "pourlab: %s\n", e.what());
     return 2;
