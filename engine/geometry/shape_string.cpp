@@ -27,9 +27,12 @@ std::string format_number(double x) {
   return std::string(buf, r.ptr);
 }
 
+std::string wall_suffix(double wall) { return wall > 0 ? ",wall=" + format_number(wall) : ""; }
+
 struct Params {
   std::string spec;
   std::string kind;
+  std::vector<std::string> keys;  // the keys the kind takes, in their canonical order
   std::map<std::string, double> values;
 
   double get(const std::string& key) const {
@@ -41,6 +44,18 @@ struct Params {
     const auto it = values.find("wall");
     return it == values.end() ? 0.0 : it->second;
   }
+  /// The canonical form describe() gives, "box:w=30,h=30,d=30,wall=0.2": every key in the
+  /// kind's order, numbers in their shortest exact form, the wall only when there is one.
+  std::string canonical() const {
+    std::string out = kind + ":";
+    const char* sep = "";
+    for (const auto& k : keys) {
+      if (k == "wall") continue;
+      out += sep + k + "=" + format_number(get(k));
+      sep = ",";
+    }
+    return out + wall_suffix(wall());
+  }
 };
 
 Params parse_params(std::string_view spec, std::string_view kind, std::string_view body,
@@ -48,6 +63,7 @@ Params parse_params(std::string_view spec, std::string_view kind, std::string_vi
   Params p;
   p.spec = std::string(spec);
   p.kind = std::string(kind);
+  p.keys = allowed;
   std::string expected;
   for (const auto& a : allowed) expected += (expected.empty() ? "" : ", ") + a;
   std::size_t pos = 0;
@@ -84,8 +100,6 @@ Params parse_params(std::string_view spec, std::string_view kind, std::string_vi
   return p;
 }
 
-std::string wall_suffix(double wall) { return wall > 0 ? ",wall=" + format_number(wall) : ""; }
-
 }  // namespace
 
 VesselParts analytic_parts(std::string_view spec, std::string_view whole, Placement at) {
@@ -93,36 +107,27 @@ VesselParts analytic_parts(std::string_view spec, std::string_view whole, Placem
   const std::string_view kind = spec.substr(0, colon);
   const std::string_view body = colon == std::string_view::npos ? "" : spec.substr(colon + 1);
   const std::string where(whole);
+  // Every analytic kind: its parts, its wall, and its canonical name from its parameters.
+  const auto named = [](VesselParts v, const Params& p) {
+    v.wall = p.wall();
+    v.describe = p.canonical();
+    return v;
+  };
   if (kind == "hemisphere") {
     const Params p = parse_params(whole, kind, body, {"r", "wall"});
-    VesselParts v = hemisphere_parts(p.get("r"), p.wall(), at);
-    v.wall = p.wall();
-    v.describe = "hemisphere:r=" + format_number(p.get("r")) + wall_suffix(p.wall());
-    return v;
+    return named(hemisphere_parts(p.get("r"), p.wall(), at), p);
   }
   if (kind == "box") {
     const Params p = parse_params(whole, kind, body, {"w", "h", "d", "wall"});
-    VesselParts v = box_parts(p.get("w"), p.get("h"), p.get("d"), p.wall(), at);
-    v.wall = p.wall();
-    v.describe = "box:w=" + format_number(p.get("w")) + ",h=" + format_number(p.get("h")) +
-                 ",d=" + format_number(p.get("d")) + wall_suffix(p.wall());
-    return v;
+    return named(box_parts(p.get("w"), p.get("h"), p.get("d"), p.wall(), at), p);
   }
   if (kind == "cylinder") {
     const Params p = parse_params(whole, kind, body, {"r", "h", "wall"});
-    VesselParts v = frustum_parts(p.get("r"), p.get("r"), p.get("h"), p.wall(), at);
-    v.wall = p.wall();
-    v.describe = "cylinder:r=" + format_number(p.get("r")) + ",h=" + format_number(p.get("h")) +
-                 wall_suffix(p.wall());
-    return v;
+    return named(frustum_parts(p.get("r"), p.get("r"), p.get("h"), p.wall(), at), p);
   }
   if (kind == "frustum") {
     const Params p = parse_params(whole, kind, body, {"r0", "r1", "h", "wall"});
-    VesselParts v = frustum_parts(p.get("r0"), p.get("r1"), p.get("h"), p.wall(), at);
-    v.wall = p.wall();
-    v.describe = "frustum:r0=" + format_number(p.get("r0")) + ",r1=" + format_number(p.get("r1")) +
-                 ",h=" + format_number(p.get("h")) + wall_suffix(p.wall());
-    return v;
+    return named(frustum_parts(p.get("r0"), p.get("r1"), p.get("h"), p.wall(), at), p);
   }
   throw GeometryError(where + ": unknown shape '" + std::string(kind) +
                       "' (expected hemisphere, box, cylinder, frustum, stack, or a path to an "
