@@ -20,25 +20,6 @@ namespace pourlab::app {
 namespace {
 
 
-// A long message (a Lua error with its path) as HUD lines of at most `width` characters,
-// broken at spaces where there are any.
-std::vector<std::string> wrap_text(const std::string& text, std::size_t width) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const std::size_t nl = text.find('\n', start);
-    std::size_t end = std::min(nl == std::string::npos ? text.size() : nl, start + width);
-    if (end < text.size() && end - start == width && text[end] != '\n') {
-      const std::size_t space = text.rfind(' ', end);
-      if (space != std::string::npos && space > start) end = space;
-    }
-    out.push_back(text.substr(start, end - start));
-    start = end;
-    while (start < text.size() && (text[start] == ' ' || text[start] == '\n')) ++start;
-  }
-  return out;
-}
-
 struct MenuEntry {
   std::filesystem::path file;
   std::string title;   // the task's title, or its file name when it does not load
@@ -207,7 +188,7 @@ class Game {
     hud.score = banner;
     hud.lines.clear();
     const std::string report = task::session_report(s, last_->score, last_->frames);
-    for (auto& l : wrap_text(report, 80)) hud.lines.push_back(std::move(l));
+    for (auto& l : view::wrap_text(report, 80)) hud.lines.push_back(std::move(l));
     hud.messages = {std::string(o_.menu ? "Enter: the menu" : "Enter: leave") + "   r: play again   esc: leave"};
     while (true) {
       const auto c = display_.present(s.world(), hud);
@@ -269,7 +250,7 @@ class Game {
     hud.title = "The exercise stopped: an error in its script";
     hud.instruction = "Give this message to the exercise's author; the game goes on.";
     hud.show_time = false;
-    hud.lines = wrap_text(message, 80);
+    hud.lines = view::wrap_text(message, 80);
     hud.messages = {o_.menu ? "Enter or esc: back to the menu" : "Enter or esc: leave"};
     while (true) {
       const auto c = display_.present(blank_, hud);

@@ -9,6 +9,7 @@ if(TARGET pourlab_liquid)
     scene_builder.cpp
     video_writer.cpp
     window_input.cpp
+    wrap_text.cpp
   )
   target_link_libraries(pourlab_view PUBLIC pourlab_common CLI11::CLI11 pourlab_render
                         pourlab_liquid PRIVATE PkgConfig::VIEW_SDL2)

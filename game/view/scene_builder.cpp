@@ -16,35 +16,6 @@ std::string format(const char* fmt, double a, double b = 0) {
   return buf;
 }
 
-// Greedy word wrap, so a long instruction stays inside its panel.
-std::vector<std::string> wrap(const std::string& text, std::size_t width) {
-  std::vector<std::string> out;
-  std::string line, word;
-  auto flush_word = [&] {
-    if (word.empty()) return;
-    if (!line.empty() && line.size() + 1 + word.size() > width) {
-      out.push_back(line);
-      line.clear();
-    }
-    line += (line.empty() ? "" : " ") + word;
-    word.clear();
-  };
-  for (char c : text) {
-    if (c == ' ' || c == '\n') {
-      flush_word();
-      if (c == '\n' && !line.empty()) {
-        out.push_back(line);
-        line.clear();
-      }
-    } else {
-      word += c;
-    }
-  }
-  flush_word();
-  if (!line.empty()) out.push_back(line);
-  return out;
-}
-
 struct Bounds {
   Eigen::Vector3d lo{1e30, 1e30, 1e30}, hi{-1e30, -1e30, -1e30};
   void add(const Eigen::Vector3d& p, double r) {
@@ -112,7 +83,7 @@ double mark_height(const geometry::Shape& shape, double volume) {
 
 void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, render::Scene& s) {
   if (!o.title.empty()) s.hud_left.push_back(o.title);
-  for (auto& l : wrap(o.instruction, 64)) s.hud_left.push_back(std::move(l));
+  for (auto& l : wrap_text(o.instruction, 64)) s.hud_left.push_back(std::move(l));
   if (o.show_time) {
     s.hud_left.push_back(o.time_limit > 0 ? format("time %.1f / %.0f s", o.time, o.time_limit)
                                           : format("time %.1f s", o.time));

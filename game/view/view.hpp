@@ -62,6 +62,10 @@ void add_display_options(CLI::App& command, DisplayOptions& options);
 /// Parses "WxH" (e.g. "1280x720"); throws InputError naming the value otherwise.
 void parse_size(std::string_view text, int& width, int& height);
 
+/// Text as HUD lines of at most `width` characters: greedy word wrap at spaces, a newline
+/// ends a line, and a word wider than the panel (a long path) is cut at the width.
+std::vector<std::string> wrap_text(const std::string& text, std::size_t width);
+
 /// A mark on a vessel's wall: a line at the level that holds `volume` cc when the vessel is
 /// upright (the view converts volume to height with the vessel's shape), with a label.
 struct Mark {

@@ -49,6 +49,14 @@ DisplayOptions parse(std::vector<std::string> args) {
   return o;
 }
 
+TEST(WrapText, WrapsAtSpacesEndsAtNewlinesAndCutsWordsWiderThanThePanel) {
+  EXPECT_EQ(wrap_text("pour to the mark slowly", 11), (std::vector<std::string>{"pour to the", "mark slowly"}));
+  EXPECT_EQ(wrap_text("one\ntwo three", 20), (std::vector<std::string>{"one", "two three"}));
+  EXPECT_EQ(wrap_text("at /a/very/long/path.lua:3: x", 10),
+            (std::vector<std::string>{"at", "/a/very/lo", "ng/path.lu", "a:3: x"}));
+  EXPECT_TRUE(wrap_text("", 10).empty());
+}
+
 TEST(DisplayOptionsTest, ParsesEveryOption) {
   const auto o = parse({"--display", "offscreen", "--snapshot", "a.png", "--frames-dir", "f",
                         "--every", "3", "--size", "640x480", "--video", "v.mp4"});
