@@ -5,11 +5,13 @@
 
 namespace pourlab::liquid {
 
-/// One particle's state in the particle arrays (modified in place by a run-off).
+/// One particle's state in the particle arrays (modified in place by a run-off). Kind and
+/// quanta by reference too: only a removal reads them, so a test that keeps the particle in
+/// flight does not touch those arrays.
 struct ParticleRef {
   float &x, &y, &z, &px, &py, &pz;
-  KindId kind;
-  Quanta quanta;
+  const KindId& kind;
+  const Quanta& quanta;
 };
 
 /// Once per step, before the pass: the broad phase over the vessels' bounds at this step's

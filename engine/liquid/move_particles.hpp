@@ -1,23 +1,37 @@
 #pragma once
 // The move of the particle pass (particle_pass.cpp), one block at a time: position Verlet
-// (1) in place in the particle arrays, then the spread R(t).
+// (1) in place in the particle arrays, the spread R(t), and the marks of the particles that
+// need the catch test.
 #include <cstddef>
 #include <cstdint>
 
 namespace pourlab::liquid {
 
+/// Which heights make a particle a candidate for the catch test: a step from height y0 to
+/// y1 that passes through the vessels' slab [lo, hi], or ends below `low` (the floor or the
+/// kill height).
+struct NearTest {
+  float lo, hi, low;
+};
+
 /// P(t) = 2 P(t-dt) - P(t-2dt) + a, one axis, in place over [0, m): cur becomes the new
 /// position and prev the old one.
 void verlet_block(float* cur, float* prev, std::size_t m, float a);
 
-/// How many of the block's particles go from height prev[j] to cur[j] through [lo, hi] or
-/// end below `low`: a superset of those that need the catch test (zero for most blocks of a
-/// falling stream, which then skip it). Branch-free, so it vectorises.
-std::size_t count_near(const float* prev, const float* cur, std::size_t m, float lo, float hi, float low);
+/// Words of marks for a block of m particles.
+constexpr std::size_t mark_words(std::size_t m) { return (m + 63) / 64; }
+
+/// Bit j % 64 of mask[j / 64] = 1 if the step prev[j] -> cur[j] is near (NearTest), else 0
+/// (all mark_words(m) words are written): a superset of the particles that need the catch
+/// test (none for most of a falling stream).
+void mark_near(const float* prev, const float* cur, std::size_t m, const NearTest& near, std::uint64_t* mask);
+
+/// verlet_block on the heights and mark_near of the result in one loop (no spread).
+void verlet_mark_near(float* cur, float* prev, std::size_t m, float a, const NearTest& near, std::uint64_t* mask);
 
 /// R(t): adds a uniform offset in [-spread, spread]^3 to each particle of the block, from a
 /// counter-based hash of (seed, step, slot) -- no generator state, the same on every
-/// platform. `first` is the block's first slot in the step's numbering.
+/// platform. `first` is the block's first slot.
 void spread_block(float* x, float* y, float* z, std::size_t m, float spread, std::uint64_t seed,
                   std::uint64_t step, std::size_t first);
 

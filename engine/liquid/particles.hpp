@@ -2,15 +2,14 @@
 // Falling particles in structure-of-arrays storage: the move streams six float arrays and
 // nothing else, so it runs at the machine's memory bandwidth (docs/liquid.md).
 //
-// The live particles are the slots [head, end) of the arrays, oldest first (taps and pours
-// append). The oldest land first, so the particle pass (particle_pass.cpp) compacts the
-// survivors towards the end and moves only the slots before the last removal; the freed
-// front is given back by a rebase once it is as large as the live part (each slot moved once
-// per removal on average).
-#include <algorithm>
+// The live particles are the slots [0, size()), densely, in no particular order: taps and
+// pours append, and the particle pass (particle_pass.cpp) fills the slot of a particle that
+// leaves the flight with the last live one (swap-remove). A removal then costs one copy of
+// one particle instead of a shift of every slot behind it (an ordered compaction moved
+// about 60 % of all slots each step in the `rain` benchmark), and the arrays never grow
+// past the particles in flight.
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 #include "liquid/liquid.hpp"
@@ -22,18 +21,11 @@ struct Particles {
   std::vector<float> x, y, z, px, py, pz;
   std::vector<KindId> kind;
   std::vector<Quanta> quanta;
-  std::size_t head = 0;  // first live slot
 
-  std::size_t size() const { return x.size() - head; }
+  std::size_t size() const { return x.size(); }
   void push(const Vec3& p, const Vec3& prev, KindId k, Quanta q) {
-    x.push_back(static_cast<float>(p.x()));
-    y.push_back(static_cast<float>(p.y()));
-    z.push_back(static_cast<float>(p.z()));
-    px.push_back(static_cast<float>(prev.x()));
-    py.push_back(static_cast<float>(prev.y()));
-    pz.push_back(static_cast<float>(prev.z()));
-    kind.push_back(k);
-    quanta.push_back(q);
+    const std::size_t i = grow(1);
+    set(i, p, prev, k, q);
   }
   /// Appends `k` slots (zeroed) and returns the first: a tap's births of one step are
   /// written into them with set(), one resize per array instead of eight push_backs each.
@@ -55,23 +47,23 @@ struct Particles {
     kind[i] = k;
     quanta[i] = q;
   }
-  /// The live particles now start at slot `new_head` (the ones before it left the flight).
-  void set_head(std::size_t new_head) {
-    head = new_head;
-    if (head < 4096 || head < size()) return;
-    const auto rebase = [this](auto& a) {
-      std::memmove(a.data(), a.data() + head, (a.size() - head) * sizeof(a[0]));
-      a.resize(a.size() - head);
-    };
-    rebase(x); rebase(y); rebase(z);
-    rebase(px); rebase(py); rebase(pz);
-    rebase(kind); rebase(quanta);
-    head = 0;
+  /// Slot `to` takes the particle in slot `from` (the pass's swap-remove).
+  void copy(std::size_t from, std::size_t to) {
+    x[to] = x[from]; y[to] = y[from]; z[to] = z[from];
+    px[to] = px[from]; py[to] = py[from]; pz[to] = pz[from];
+    kind[to] = kind[from];
+    quanta[to] = quanta[from];
+  }
+  /// Keeps the first `n` slots.
+  void truncate(std::size_t n) {
+    for (auto* a : {&x, &y, &z, &px, &py, &pz}) a->resize(n);
+    kind.resize(n);
+    quanta.resize(n);
   }
   void reserve(std::size_t n) {
-    for (auto* a : {&x, &y, &z, &px, &py, &pz}) a->reserve(head + n);
-    kind.reserve(head + n);
-    quanta.reserve(head + n);
+    for (auto* a : {&x, &y, &z, &px, &py, &pz}) a->reserve(n);
+    kind.reserve(n);
+    quanta.reserve(n);
   }
 };
 

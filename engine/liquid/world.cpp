@@ -218,8 +218,7 @@ VesselState World::vessel(VesselId id) const {
 
 ParticleView World::particles() const {
   const auto& p = d_->particles;
-  const auto live = [&p](const auto& a) { return std::span(a).subspan(p.head); };
-  return ParticleView{live(p.x), live(p.y), live(p.z), live(p.kind), live(p.quanta)};
+  return ParticleView{p.x, p.y, p.z, p.kind, p.quanta};
 }
 
 Ledger World::ledger() const {
@@ -247,7 +246,7 @@ Ledger World::ledger() const {
     l.vessels.push_back(std::move(f));
   }
   const auto& p = d_->particles;
-  for (std::size_t i = p.head; i < p.kind.size(); ++i) l.kinds[p.kind[i]].in_flight += p.quanta[i];
+  for (std::size_t i = 0; i < p.size(); ++i) l.kinds[p.kind[i]].in_flight += p.quanta[i];
   for (const auto& a : l.kinds) {
     l.total.initial += a.initial;
     l.total.emitted += a.emitted;
@@ -280,7 +279,7 @@ std::uint64_t World::state_hash() const {
   h.add(d_->rng.state());
   const auto& p = d_->particles;
   h.add(p.size());
-  for (std::size_t i = p.head; i < p.x.size(); ++i) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
     h.add(p.x[i]); h.add(p.y[i]); h.add(p.z[i]);
     h.add(p.px[i]); h.add(p.py[i]); h.add(p.pz[i]);
     h.add(p.kind[i]); h.add(p.quanta[i]);

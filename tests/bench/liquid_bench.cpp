@@ -91,7 +91,7 @@ void speed_sizes(benchmark::internal::Benchmark* b, bool with_vessels) {
   if (std::getenv("POURLAB_BENCH_LARGE")) sizes.push_back(10000000);
   for (long n : sizes) {
     if (with_vessels) {
-      for (long v : {1L, 10L, 100L}) b->Args({n, v});
+      for (long v : {0L, 1L, 10L, 100L}) b->Args({n, v});
     } else {
       b->Args({n});
     }
