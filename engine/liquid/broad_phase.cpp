@@ -63,11 +63,14 @@ void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
   std::nth_element(widths.begin(), widths.begin() + static_cast<long>(widths.size() / 2), widths.end());
   const double cell_size = std::max({0.25 * widths[widths.size() / 2], (hi.x() - lo.x()) / 256.0,
                                      (hi.z() - lo.z()) / 256.0, 1e-3});
+  // Two empty cells beyond the boxes on every side: a particle outside the grid is clamped
+  // into them, so it is dropped there too (clamped into a border cell holding a cup, every
+  // particle falling beyond the cups had to be looked at more closely).
   inv_cell_ = static_cast<float>(1.0 / cell_size);
-  x0_ = down(lo.x());
-  z0_ = down(lo.z());
-  nx_ = std::clamp(static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_size)) + 1, 1, 256);
-  nz_ = std::clamp(static_cast<int>(std::ceil((hi.z() - lo.z()) / cell_size)) + 1, 1, 256);
+  x0_ = down(lo.x() - 2.0 * cell_size);
+  z0_ = down(lo.z() - 2.0 * cell_size);
+  nx_ = std::clamp(static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_size)) + 5, 1, 262);
+  nz_ = std::clamp(static_cast<int>(std::ceil((hi.z() - lo.z()) / cell_size)) + 5, 1, 262);
   const auto cell_range = [&](const Box& b, int& i0, int& i1, int& k0, int& k1) {
     i0 = cell(b.lo[0], x0_, nx_);
     i1 = cell(b.hi[0], x0_, nx_);
@@ -85,12 +88,9 @@ void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
         const auto c = static_cast<std::size_t>(k * nx_ + i);
         ++count[c + 1];
         Cell& cl = cells_[c];
-        if (cl.ylo > cl.yhi) {
-          cl.ylo = b.lo[1];
-          cl.yhi = b.hi[1];
-        } else {
-          cl.ylo = std::min(cl.ylo, b.lo[1]);
-          cl.yhi = std::max(cl.yhi, b.hi[1]);
+        for (int a = 0; a < 3; ++a) {
+          cl.lo[a] = std::min(cl.lo[a], b.lo[a]);
+          cl.hi[a] = std::max(cl.hi[a], b.hi[a]);
         }
       }
   }
@@ -126,7 +126,7 @@ void BroadPhase::query(const Vec3& p0, const Vec3& p1, std::vector<int>& out) co
   for (int k = k0; k <= k1; ++k) {
     for (int i = i0; i <= i1; ++i) {
       const Cell& c = cells_[static_cast<std::size_t>(k * nx_ + i)];
-      if (c.begin == c.end || hy < c.ylo || ly > c.yhi) continue;
+      if (!c.meets(lx, ly, lz, hx, hy, hz)) continue;
       for (std::uint32_t e = c.begin; e < c.end; ++e) {
         const Box& b = boxes_[e];
         if (hx < b.lo[0] || lx > b.hi[0] || hy < b.lo[1] || ly > b.hi[1] || hz < b.lo[2] || lz > b.hi[2]) continue;

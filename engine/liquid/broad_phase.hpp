@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -49,7 +50,7 @@ class BroadPhase {
     if (i0 != cell(hx, x0_, nx_) || k0 != cell(hz, z0_, nz_)) return true;
     const Cell& c = cells_[static_cast<std::size_t>(k0 * nx_ + i0)];
     const float ly = std::min(y0, y1), hy = std::max(y0, y1);
-    if (c.begin == c.end || hy < c.ylo || ly > c.yhi) return false;
+    if (!c.meets(lx, ly, lz, hx, hy, hz)) return false;
     for (std::uint32_t e = c.begin; e < c.end; ++e) {
       const Box& b = boxes_[e];
       if (hx >= b.lo[0] && lx <= b.hi[0] && hy >= b.lo[1] && ly <= b.hi[1] && hz >= b.lo[2] && lz <= b.hi[2])
@@ -57,14 +58,36 @@ class BroadPhase {
     }
     return false;
   }
+  /// Whether the grid has any cell (there are vessels): cell_may_touch needs it.
+  bool has_cells() const { return nx_ > 0; }
+  /// A superset of may_touch for a path inside the slab, without a branch: false only when
+  /// its x-z box lies in one cell and misses the box around that cell's vessels. The particle
+  /// pass asks it first of every particle it marked (in the rain benchmark some 1 in 9 a
+  /// step, and 3 in 4 of them answered here): the branches of may_touch mispredicted about
+  /// as often as they went either way. Needs has_cells().
+  bool cell_may_touch(float x0, float y0, float z0, float x1, float y1, float z1) const {
+    const float lx = std::min(x0, x1), hx = std::max(x0, x1);
+    const float lz = std::min(z0, z1), hz = std::max(z0, z1);
+    const float ly = std::min(y0, y1), hy = std::max(y0, y1);
+    const int i0 = cell(lx, x0_, nx_), k0 = cell(lz, z0_, nz_);
+    const Cell& c = cells_[static_cast<std::size_t>(k0 * nx_ + i0)];
+    return (i0 != cell(hx, x0_, nx_)) | (k0 != cell(hz, z0_, nz_)) | c.meets(lx, ly, lz, hx, hy, hz);
+  }
   /// Fills `out` with the vessels (ascending) whose bounds the segment p0 -> p1 can touch.
   void query(const geometry::Vec3& p0, const geometry::Vec3& p1, std::vector<int>& out) const;
 
  private:
   struct Cell {
+    // The box around its vessels' boxes (empty: +inf and -inf, which no finite path
+    // meets): most particles in a cup's border cells pass beside the cup, and this answers
+    // for them without walking the list.
+    float lo[3] = {kInf, kInf, kInf}, hi[3] = {-kInf, -kInf, -kInf};
     std::uint32_t begin = 0, end = 0;  // into items_ and boxes_
-    float ylo = 1.0f, yhi = -1.0f;     // heights its vessels span (empty: none)
+    bool meets(float lx, float ly, float lz, float hx, float hy, float hz) const {
+      return (hx >= lo[0]) & (lx <= hi[0]) & (hy >= lo[1]) & (ly <= hi[1]) & (hz >= lo[2]) & (lz <= hi[2]);
+    }
   };
+  static constexpr float kInf = std::numeric_limits<float>::infinity();
   struct Box {
     float lo[3], hi[3];  // a vessel's box in float, rounded outwards
   };

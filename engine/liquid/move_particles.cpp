@@ -66,11 +66,26 @@ void mark_by_words(std::size_t m, std::uint64_t* mask, Four four, One one) {
 }  // namespace
 
 void verlet_block(float* __restrict cur, float* __restrict prev, std::size_t m, float a) {
-  for (std::size_t i = m; i-- > 0;) {
-    const float c = cur[i];
-    cur[i] = 2.0f * c - prev[i] + a;
-    prev[i] = c;
+  std::size_t i = m;
+  const auto one = [&](std::size_t j) {
+    const float c = cur[j];
+    cur[j] = 2.0f * c - prev[j] + a;
+    prev[j] = c;
+  };
+  for (; i % 4 != 0;) one(--i);
+#if defined(__SSE2__)
+  // By hand: GCC vectorises the descending loop with two shuffles per vector to reverse
+  // the lanes, which an element-wise loop does not need (they cost half the bare loop).
+  const __m128 av = _mm_set1_ps(a);
+  while (i > 0) {
+    i -= 4;
+    const __m128 c = _mm_loadu_ps(cur + i);
+    _mm_storeu_ps(cur + i, _mm_add_ps(_mm_sub_ps(_mm_add_ps(c, c), _mm_loadu_ps(prev + i)), av));
+    _mm_storeu_ps(prev + i, c);
   }
+#else
+  while (i > 0) one(--i);
+#endif
 }
 
 void mark_near(const float* __restrict prev, const float* __restrict cur, std::size_t m, const NearTest& near,

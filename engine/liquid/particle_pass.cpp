@@ -41,7 +41,9 @@ void move_and_catch(WorldData& w) {
   const float ax = static_cast<float>(a.x()), ay = static_cast<float>(a.y()), az = static_cast<float>(a.z());
   const float spread = static_cast<float>(w.def.spread);
   const NearTest near{w.broad.slab_min(), w.broad.slab_max(), w.catch_low};
+  const bool cells = w.broad.has_cells();
   std::array<std::uint64_t, mark_words(kBlock)> mask;
+  std::array<std::uint32_t, kBlock> candidate;  // slots within the block
   std::size_t end = n;  // live slots are [0, end)
   for (std::size_t e = n; e > 0;) {
     const std::size_t m = std::min(kBlock, e), s = e - m;  // the block is [s, s + m)
@@ -57,16 +59,33 @@ void move_and_catch(WorldData& w) {
     } else {
       verlet_mark_near(y, py, m, ay, near, mask.data());
     }
+    // First filter, branch-free: the marked slots (descending) whose path may touch a
+    // vessel's cell or end below the floor. A branch per marked particle on whether it
+    // needs the test mispredicted about one time in three.
+    std::size_t count = 0;
     for (std::size_t word = mark_words(m); word > 0; --word) {
-      // The highest marked slot first (descending: see the top of the file).
       for (std::uint64_t bits = mask[word - 1]; bits != 0;) {
         const int top = 63 - __builtin_clzll(bits);
         bits &= ~(std::uint64_t{1} << top);
-        const std::size_t i = s + 64 * (word - 1) + static_cast<std::size_t>(top);
-        const ParticleRef one{p.x[i], p.y[i], p.z[i], p.px[i], p.py[i], p.pz[i], p.kind[i], p.quanta[i]};
-        if (!needs_catch_test(w, one) || !catch_particle(w, one)) continue;
-        if (i != --end) p.copy(end, i);
+        const auto j = static_cast<std::uint32_t>(64 * (word - 1) + static_cast<std::size_t>(top));
+        const bool keep = (y[j] < near.low) |
+                          (cells && w.broad.cell_may_touch(px[j], py[j], pz[j], x[j], y[j], z[j]));
+        candidate[count] = j;
+        count += keep;
       }
+    }
+    // A removal reads the particle's kind and quanta, which the move does not touch: ask for
+    // their cache lines now, so that their misses overlap instead of stalling one by one.
+    for (std::size_t c = 0; c < count; ++c) {
+      __builtin_prefetch(p.kind.data() + s + candidate[c], 1);
+      __builtin_prefetch(p.quanta.data() + s + candidate[c], 1);
+    }
+    // Then the catch test proper, still descending (see the top of the file).
+    for (std::size_t c = 0; c < count; ++c) {
+      const std::size_t i = s + candidate[c];
+      const ParticleRef one{p.x[i], p.y[i], p.z[i], p.px[i], p.py[i], p.pz[i], p.kind[i], p.quanta[i]};
+      if (!needs_catch_test(w, one) || !catch_particle(w, one)) continue;
+      if (i != --end) p.copy(end, i);
     }
   }
   p.truncate(end);

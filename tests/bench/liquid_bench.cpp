@@ -21,6 +21,7 @@
 #include "geometry/geometry.hpp"
 #include "liquid/dip_solver.hpp"
 #include "liquid/liquid.hpp"
+#include "liquid/move_particles.hpp"
 #include "scenes/scene.hpp"
 
 namespace {
@@ -30,15 +31,28 @@ using liquid::Vec3;
 
 // --- speed --------------------------------------------------------------------------------
 
+/// n particles at rest 50 cm up on a 1000-wide grid, in the six arrays of position Verlet.
+struct FallingArrays {
+  explicit FallingArrays(std::size_t n) : x(n), y(n), z(n), px(n), py(n), pz(n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] = px[i] = static_cast<float>(i % 1000) * 0.1f;
+      y[i] = py[i] = 50.0f;
+      z[i] = pz[i] = static_cast<float>(i / 1000) * 0.1f;
+    }
+  }
+  std::vector<float> x, y, z, px, py, pz;
+  static constexpr float ay = static_cast<float>(-981.0 / 120.0 / 120.0);
+};
+
+/// The counter every speed row reports: ns per particle-step over the run.
+benchmark::Counter per_particle_step(double particle_steps) {
+  return benchmark::Counter(particle_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
+                            benchmark::Counter::kIs1000);
+}
+
 void BM_BareVerlet(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  std::vector<float> x(n), y(n), z(n), px(n), py(n), pz(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = px[i] = static_cast<float>(i % 1000) * 0.1f;
-    y[i] = py[i] = 50.0f;
-    z[i] = pz[i] = static_cast<float>(i / 1000) * 0.1f;
-  }
-  const float ay = static_cast<float>(-981.0 / 120.0 / 120.0);
+  FallingArrays f(n);
   const auto verlet = [n](float* __restrict c, float* __restrict p, float a) {
     for (std::size_t i = 0; i < n; ++i) {
       const float cur = c[i];
@@ -47,15 +61,38 @@ void BM_BareVerlet(benchmark::State& state) {
     }
   };
   for (auto _ : state) {
-    verlet(x.data(), px.data(), 0.0f);
-    verlet(y.data(), py.data(), ay);
-    verlet(z.data(), pz.data(), 0.0f);
-    benchmark::DoNotOptimize(y.data());
+    verlet(f.x.data(), f.px.data(), 0.0f);
+    verlet(f.y.data(), f.py.data(), FallingArrays::ay);
+    verlet(f.z.data(), f.pz.data(), 0.0f);
+    benchmark::DoNotOptimize(f.y.data());
     benchmark::ClobberMemory();
   }
-  state.counters["ns_per_particle_step"] =
-      benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+  state.counters["ns_per_particle_step"] = per_particle_step(static_cast<double>(n) * static_cast<double>(state.iterations()));
+}
+
+/// The particle pass's move alone (particle_pass.cpp's loop without the catch tests): the
+/// three axes a block of 2048 at a time from the top, the heights with their marks. Against
+/// BM_BareVerlet it is the price of the marks and the blocks.
+void BM_PassMove(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  FallingArrays f(n);
+  constexpr std::size_t kBlock = 2048;
+  std::vector<std::uint64_t> mask(liquid::mark_words(kBlock));
+  const liquid::NearTest near{0.0f, 6.0f, 0.0f};
+  std::uint64_t marked = 0;
+  for (auto _ : state) {
+    for (std::size_t e = n; e > 0;) {
+      const std::size_t m = std::min(kBlock, e), s = e - m;
+      e = s;
+      liquid::verlet_block(f.x.data() + s, f.px.data() + s, m, 0.0f);
+      liquid::verlet_block(f.z.data() + s, f.pz.data() + s, m, 0.0f);
+      liquid::verlet_mark_near(f.y.data() + s, f.py.data() + s, m, FallingArrays::ay, near, mask.data());
+      marked += mask[0];
+    }
+    benchmark::DoNotOptimize(marked);
+    benchmark::ClobberMemory();
+  }
+  state.counters["ns_per_particle_step"] = per_particle_step(static_cast<double>(n) * static_cast<double>(state.iterations()));
 }
 
 void BM_WorldStep(benchmark::State& state) {
@@ -80,9 +117,7 @@ void BM_WorldStep(benchmark::State& state) {
   state.counters["removed"] = removed / particle_steps;
   state.counters["caught"] = caught / particle_steps;
   state.counters["ran_off"] = ran_off / particle_steps;
-  state.counters["ns_per_particle_step"] =
-      benchmark::Counter(particle_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
-                         benchmark::Counter::kIs1000);
+  state.counters["ns_per_particle_step"] = per_particle_step(particle_steps);
   state.counters["particles"] = static_cast<double>(w.particles().size());
 }
 
@@ -100,6 +135,7 @@ void speed_sizes(benchmark::internal::Benchmark* b, bool with_vessels) {
 }
 
 BENCHMARK(BM_BareVerlet)->Apply([](benchmark::internal::Benchmark* b) { speed_sizes(b, false); });
+BENCHMARK(BM_PassMove)->Apply([](benchmark::internal::Benchmark* b) { speed_sizes(b, false); });
 BENCHMARK(BM_WorldStep)->Apply([](benchmark::internal::Benchmark* b) { speed_sizes(b, true); });
 
 // --- error against cost -------------------------------------------------------------------
