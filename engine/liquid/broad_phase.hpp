@@ -17,6 +17,10 @@
 
 #include <Eigen/Geometry>
 
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
+
 #include "geometry/geometry.hpp"
 
 namespace pourlab::liquid {
@@ -97,8 +101,15 @@ class BroadPhase {
   /// (Particle positions are finite: the world checks what it is given.)
   int cell(float v, float origin, int n) const {
     // min/max, not branches: particles land on both sides of the clamps at random, and a
-    // mispredicted branch costs more than the whole computation.
-    const float c = std::min(std::max((v - origin) * inv_cell_, 0.0f), static_cast<float>(n - 1));
+    // mispredicted branch costs more than the whole computation. std::min/std::max on
+    // floats compiled to branches (they must return an operand when one is NaN), so SSE's
+    // minss/maxss directly where there is SSE.
+    const float t = (v - origin) * inv_cell_, top = static_cast<float>(n - 1);
+#if defined(__SSE2__)
+    const float c = _mm_cvtss_f32(_mm_min_ss(_mm_max_ss(_mm_set_ss(t), _mm_setzero_ps()), _mm_set_ss(top)));
+#else
+    const float c = std::min(std::max(t, 0.0f), top);
+#endif
     return static_cast<int>(c);
   }
   std::vector<VesselBounds> bounds_;

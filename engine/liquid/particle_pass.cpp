@@ -59,15 +59,15 @@ void move_and_catch(WorldData& w) {
     } else {
       verlet_mark_near(y, py, m, ay, near, mask.data());
     }
-    // First filter, branch-free: the marked slots (descending) whose path may touch a
-    // vessel's cell or end below the floor. A branch per marked particle on whether it
-    // needs the test mispredicted about one time in three.
+    // First filter, branch-free: the marked slots (ascending here; the tests below walk the
+    // list backwards) whose path may touch a vessel's cell or end below the floor. A branch
+    // per marked particle on whether it needs the test mispredicted about one time in
+    // three; and clearing the lowest bit (bits & (bits - 1)) keeps the loop's chain to one
+    // instruction where finding the highest took several.
     std::size_t count = 0;
-    for (std::size_t word = mark_words(m); word > 0; --word) {
-      for (std::uint64_t bits = mask[word - 1]; bits != 0;) {
-        const int top = 63 - __builtin_clzll(bits);
-        bits &= ~(std::uint64_t{1} << top);
-        const auto j = static_cast<std::uint32_t>(64 * (word - 1) + static_cast<std::size_t>(top));
+    for (std::size_t word = 0; word < mark_words(m); ++word) {
+      for (std::uint64_t bits = mask[word]; bits != 0; bits &= bits - 1) {
+        const auto j = static_cast<std::uint32_t>(64 * word + static_cast<std::size_t>(__builtin_ctzll(bits)));
         const bool keep = (y[j] < near.low) |
                           (cells && w.broad.cell_may_touch(px[j], py[j], pz[j], x[j], y[j], z[j]));
         candidate[count] = j;
@@ -80,8 +80,8 @@ void move_and_catch(WorldData& w) {
       __builtin_prefetch(p.kind.data() + s + candidate[c], 1);
       __builtin_prefetch(p.quanta.data() + s + candidate[c], 1);
     }
-    // Then the catch test proper, still descending (see the top of the file).
-    for (std::size_t c = 0; c < count; ++c) {
+    // Then the catch test proper, descending (see the top of the file).
+    for (std::size_t c = count; c-- > 0;) {
       const std::size_t i = s + candidate[c];
       const ParticleRef one{p.x[i], p.y[i], p.z[i], p.px[i], p.py[i], p.pz[i], p.kind[i], p.quanta[i]};
       if (!needs_catch_test(w, one) || !catch_particle(w, one)) continue;

@@ -18,10 +18,9 @@ void run_taps(WorldData& w) {
     const Vec3 v = dir.cross(u);
     const Vec3 vel = dir * t.def.speed;
     const Vec3 g = w.def.gravity;
-    // How many whole particles the tap owes, by the same subtractions as one at a time (so
-    // the carried remainder is the same bit for bit); their slots are appended at once.
-    std::size_t births = 0;
-    for (Quanta c = t.carry; c >= w.qpp; c -= w.qpp) ++births;
+    // How many whole particles the tap owes (carry >= qpp > 0 here); the rest is carried.
+    // Their slots are appended at once.
+    const auto births = static_cast<std::size_t>(t.carry / w.qpp);
     std::size_t slot = w.particles.grow(births);
     for (std::size_t i = 0; i < births; ++i, ++slot) {
       // A uniform point of the nozzle's disc by rejection (exact, and the same draws on
