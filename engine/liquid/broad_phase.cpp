@@ -138,8 +138,9 @@ void BroadPhase::query(const Vec3& p0, const Vec3& p1, std::vector<int>& out) co
       }
     }
   }
-  // Ascending, so the nearest hit's ties go to the lower index whatever the cell order.
-  std::sort(out.begin(), out.end());
+  // Ascending, so the nearest hit's ties go to the lower index whatever the cell order. One
+  // cell's list is ascending already (build() fills it in vessel order).
+  if (!one_cell) std::sort(out.begin(), out.end());
 }
 
 }  // namespace pourlab::liquid

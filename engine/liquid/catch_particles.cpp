@@ -44,6 +44,7 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
   const Vec3 q1 = v.cache.rot.transpose() * (p1 - v.pose.position);
   Hit hit;
   if (!cs.near(q0, q1)) return hit;  // within the sphere but nowhere near the body
+  if (cs.beyond_reach(q0, q1)) return hit;  // in the box's corners, off the round body
   if (!w.def.swept_catch) {
     if (v.def.shape->inside_cavity(q1)) {
       hit.outcome = Outcome::caught;
@@ -122,13 +123,14 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
   // outside the body came through the wall where the tessellation lies inside the true
   // surface (liquid running down a thin bowl's outside did, a little each step, so the
   // smaller the step the more it "caught"): it is put back out like one found in the wall.
-  const bool started_outside = !shape.inside_outer(q0) && !shape.inside_cavity(q0);
-  if (shape.inside_cavity(q1) && !started_outside) {
+  // (The analytic tests are pure, so each is asked only when its answer can matter.)
+  const bool end_in_cavity = shape.inside_cavity(q1);
+  if (end_in_cavity && (shape.inside_outer(q0) || shape.inside_cavity(q0))) {
     hit.outcome = Outcome::caught;
     hit.t = 1.0;
     return hit;
   }
-  if (shape.inside_outer(q1) || shape.inside_cavity(q1)) {
+  if (end_in_cavity || shape.inside_outer(q1)) {
     // In the wall itself (the vessel moved onto it, or the wall test missed a grazing
     // path): back to where it was relative to the vessel if that was outside, else out
     // along the radius. It moves with the vessel plus the run-off drift away from the axis,
@@ -165,8 +167,7 @@ VesselBounds catch_bounds(const VesselSlot& v) {
   const auto& o1 = v.pose.orientation;
   const bool still = c0 == c1 && o0.theta == o1.theta && o0.phi == o1.phi && o0.psi == o1.psi;
   if (still) {
-    const double pad = 0.01 + 1e-3 * cs.radius;
-    const Vec3 lo = cs.outer_min - Vec3::Constant(pad), hi = cs.outer_max + Vec3::Constant(pad);
+    const Vec3 lo = cs.outer_min - Vec3::Constant(cs.pad), hi = cs.outer_max + Vec3::Constant(cs.pad);
     b.lo = Vec3::Constant(1e300);
     b.hi = Vec3::Constant(-1e300);
     for (int corner = 0; corner < 8; ++corner) {
@@ -200,7 +201,11 @@ void prepare_catch(WorldData& w) {
 }
 
 bool catch_particle(WorldData& w, const ParticleRef& p) {
-  if (!w.broad.reject(p.py, p.y) && w.broad.may_touch(p.px, p.py, p.pz, p.x, p.y, p.z)) {
+  // Above catch_low the pass sends a particle here only when needs_catch_test's broad test
+  // said it may touch a vessel, so that test is not asked twice; below it (landing, most of
+  // what comes here) it is the filter. Either way query() decides exactly.
+  const bool low = p.y < w.catch_low;
+  if (!low || (!w.broad.reject(p.py, p.y) && w.broad.may_touch(p.px, p.py, p.pz, p.x, p.y, p.z))) {
     const Vec3 p0(p.px, p.py, p.pz);
     const Vec3 p1(p.x, p.y, p.z);
     std::vector<int>& candidates = w.scratch_candidates;

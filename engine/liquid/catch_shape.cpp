@@ -131,6 +131,16 @@ std::shared_ptr<const CatchShape> make_catch_shape(const geometry::Shape& shape)
     cs->outer_min = Vec3::Constant(-cs->radius);
     cs->outer_max = Vec3::Constant(cs->radius);
   }
+  // The axis reach: the farthest vertex of the mesh or the rim from the y axis, plus the
+  // pad (mesh vertices lie on the analytic surface; its faces and the analytic body stray
+  // from their extent by less than the pad, which the broad phase's box relies on too).
+  cs->pad = 0.01 + 1e-3 * cs->radius;
+  double axis_r2 = 0;
+  for (const Vec3& v : mesh.vertices) axis_r2 = std::max(axis_r2, v.x() * v.x() + v.z() * v.z());
+  for (const Vec3& v : rim) axis_r2 = std::max(axis_r2, v.x() * v.x() + v.z() * v.z());
+  if (mesh.vertices.empty()) axis_r2 = cs->radius * cs->radius;
+  const double reach = std::sqrt(axis_r2) + cs->pad;
+  cs->axis_reach2 = reach * reach;
   const double eps = 1e-6 * std::max(1.0, cs->radius);
   for (const auto& t : mesh.triangles) {
     const Vec3& a = mesh.vertices[static_cast<std::size_t>(t[0])];

@@ -37,6 +37,15 @@ struct CatchShape {
   bool below_mouth = false;
   std::vector<CatchTriangle> outer;  // outer body; its lid over the mouth is open (`lid`)
   Vec3 outer_min, outer_max;         // box of the outer body
+  // The tessellation's error bound (cm): the analytic body lies within the outer mesh's
+  // extent grown by this (the broad phase's box and the axis reach below rest on it).
+  double pad = 0;
+  // Squared reach about the vessel's y axis: the outer mesh's vertices and the rim lie
+  // within sqrt(axis_reach2) - pad of it, so a segment that stays farther than that from
+  // the axis meets no face, no mouth and no analytic body (beyond_reach). An upright round
+  // cup's box has corners 1.4 times as far out, where most of the paths it is asked about
+  // (rain beside it, its own pour falling past its wall) go by.
+  double axis_reach2 = 0;
   // Runs of kGroup consecutive triangles (tessellations list neighbours together) with
   // their boxes: a segment tests the ~64 boxes of a round vessel, then a few runs' faces.
   static constexpr std::size_t kGroup = 32;
@@ -47,6 +56,19 @@ struct CatchShape {
   bool near(const Vec3& q0, const Vec3& q1) const {
     const Vec3 lo = q0.cwiseMin(q1), hi = q0.cwiseMax(q1);
     return !((hi.array() < outer_min.array() - 1e-6).any() || (lo.array() > outer_max.array() + 1e-6).any());
+  }
+  /// Does the segment q0 -> q1 (vessel frame) stay beyond the axis reach? Its nearest point
+  /// to the y axis in x-z: an end, or the foot of the perpendicular, whose squared distance
+  /// (a x d)^2 / |d|^2 is compared without dividing. Rounding is some 1e-16 relative, far
+  /// inside the pad, so the test is conservative.
+  bool beyond_reach(const Vec3& q0, const Vec3& q1) const {
+    const double ax = q0.x(), az = q0.z(), dx = q1.x() - ax, dz = q1.z() - az;
+    const double along = ax * dx + az * dz;  // q0 . d: >= 0, moving away, q0 is nearest
+    if (along >= 0.0) return ax * ax + az * az > axis_reach2;
+    const double d2 = dx * dx + dz * dz;
+    if (-along >= d2) return q1.x() * q1.x() + q1.z() * q1.z() > axis_reach2;  // q1 nearest
+    const double cross = ax * dz - az * dx;
+    return cross * cross > axis_reach2 * d2;
   }
   /// Does the point (vessel frame) on the mouth plane lie inside the mouth polygon?
   bool in_mouth(const Vec3& p) const;

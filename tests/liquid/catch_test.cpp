@@ -3,6 +3,7 @@
 // outside run off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/geometry.hpp"
@@ -117,6 +118,56 @@ TEST(Catch, ParticlesOnTheOutsideRunOffAndAreNotCaught) {
   const Ledger l = w.ledger();
   EXPECT_GT(l.total.spilled, 0);  // it ran off the sides onto the floor
   testing::expect_exact_ledger(w);
+}
+
+// The detailed test drops a path that stays beyond the wall's reach about the cup's axis
+// (its outer vertices' distance plus the tessellation pad) before the triangle loop. A path
+// that only just reaches inside it -- tangent to the wall 1e-4 cm inside a vertex of the
+// side, where it cuts the two faces meeting there -- must still hit the wall and run off; one
+// tangent just beyond the reach flies on untouched.
+TEST(Catch, PathGrazingTheRoundWallAtTheAxisReachRunsOff) {
+  for (const char* spec : {"cylinder:r=3,h=6", "cylinder:r=2.5,h=12,wall=0.3"}) {
+    const auto shape = geometry::parse_shape(spec);
+    // The outermost vertex (on the side, where a vertical edge joins two faces) and the
+    // horizontal tangent to the side through its edge, at half the body's height.
+    const geometry::Mesh& mesh = shape->outer_mesh().triangles.empty() ? shape->cavity_mesh() : shape->outer_mesh();
+    Vec3 vertex = mesh.vertices.front();
+    double ylo = 1e300, yhi = -1e300;
+    for (const Vec3& v : mesh.vertices) {
+      if (v.x() * v.x() + v.z() * v.z() > vertex.x() * vertex.x() + vertex.z() * vertex.z()) vertex = v;
+      ylo = std::min(ylo, v.y());
+      yhi = std::max(yhi, v.y());
+    }
+    const double r = std::hypot(vertex.x(), vertex.z()), mid = 0.5 * (ylo + yhi);
+    const Vec3 out(vertex.x() / r, 0, vertex.z() / r), along(-out.z(), 0, out.x());
+    for (const double offset : {-1e-4, 0.01 + 1e-3 * shape->radius() + 0.01}) {
+      WorldDef d = testing::audited();
+      World w(d);
+      VesselDef cup;
+      cup.shape = shape;
+      cup.pose = at(0, 0, 0);
+      const VesselId id = w.add_vessel(cup);
+      // One step from 0.3 cm before the tangent point to 0.3 cm past it (gravity moves it
+      // 0.07 cm down meanwhile), starting well clear of the faces.
+      const Vec3 start = (r + offset) * out + Vec3(0, mid, 0) - 0.3 * along;
+      w.emit_particle(start, along * (0.6 / d.dt));
+      w.step();
+      const ParticleView p = w.particles();
+      ASSERT_EQ(p.size(), 1u) << spec;
+      const Vec3 q(p.x[0], p.y[0], p.z[0]);
+      EXPECT_FALSE(shape->inside_outer(q)) << spec << " offset " << offset;
+      EXPECT_EQ(w.vessel(id).volume_cc, 0.0) << spec;
+      if (offset < 0) {
+        EXPECT_EQ(w.last_step_stats().ran_off, 1u) << spec;
+        // Stopped at the first face it met, short of the tangent point.
+        EXPECT_LT(q.dot(along), 0.0) << spec;
+      } else {
+        EXPECT_EQ(w.last_step_stats().ran_off, 0u) << spec;
+        EXPECT_NEAR(q.dot(along), 0.3, 1e-4) << spec;
+      }
+      testing::expect_exact_ledger(w);
+    }
+  }
 }
 
 TEST(Catch, TapInsideAVesselIsAllCaught) {
