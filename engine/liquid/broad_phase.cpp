@@ -29,9 +29,23 @@ float up(double v) {
   return static_cast<double>(f) >= v ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
 }
 
+/// Bit for bit the same bounds (then build() would make the same grid).
+bool same_bounds(const std::vector<VesselBounds>& a, const std::vector<VesselBounds>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const VesselBounds &x = a[i], &y = b[i];
+    if (x.lo != y.lo || x.hi != y.hi || x.sphere != y.sphere || x.centre != y.centre || x.radius != y.radius)
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
+  // Vessels standing still (every step of `rain`, most of any scene) ask for the same grid
+  // step after step: keep it (at 100 cups rebuilding it was 2 % of the step).
+  if (same_bounds(bounds, bounds_)) return;
   bounds_ = bounds;
   items_.clear();
   boxes_.clear();
