@@ -170,6 +170,38 @@ TEST(Catch, PathGrazingTheRoundWallAtTheAxisReachRunsOff) {
   }
 }
 
+// The broad phase keeps its grid while the vessels' bounds stay the same: a cup that stood
+// still, moved under another stream and stands still again must catch there, not where it
+// stood.
+TEST(Catch, CupMovedAfterStandingStillCatchesWhereItNowStands) {
+  WorldDef d = testing::audited();
+  d.has_floor = true;
+  d.floor_height = 0;
+  World w(d);
+  VesselDef cup;
+  cup.shape = geometry::parse_shape("cylinder:r=3,h=6");
+  cup.pose = at(0, 3, 0);
+  const VesselId id = w.add_vessel(cup);
+  TapDef tap;
+  tap.position = Vec3(20, 30, 0);
+  tap.radius = 0.5;
+  tap.rate_cc_s = 30;
+  w.add_tap(tap);
+  for (int i = 0; i < 60; ++i) w.step();  // the stream lands on the floor beside the cup
+  EXPECT_EQ(w.vessel(id).volume_cc, 0.0);
+  EXPECT_GT(w.ledger().total.spilled, 0);
+  w.set_pose(id, at(20, 3, 0));
+  // What was below the rim when the cup arrived lands within a few steps ...
+  for (int i = 0; i < 10; ++i) w.step();
+  const Quanta spilled = w.ledger().total.spilled;
+  const double held = w.vessel(id).volume_cc;
+  for (int i = 0; i < 60; ++i) w.step();
+  // ... and from then on the cup catches the whole stream: 0.5 s at 30 cc/s.
+  EXPECT_NEAR(w.vessel(id).volume_cc - held, 15.0, 0.2);
+  EXPECT_EQ(w.ledger().total.spilled, spilled);
+  testing::expect_exact_ledger(w);
+}
+
 TEST(Catch, TapInsideAVesselIsAllCaught) {
   World w(testing::audited());
   VesselDef pot;
