@@ -237,6 +237,10 @@ bool catch_particle(WorldData& w, const ParticleRef& p) {
       ++w.stats.ran_off;
     }
   }
+  return remove_below(w, p);
+}
+
+bool remove_below(WorldData& w, const ParticleRef& p) {
   if (p.y < static_cast<float>(w.def.kill_height)) {
     w.flows[p.kind].drained += p.quanta;
     w.step_drained += p.quanta;

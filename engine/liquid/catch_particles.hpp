@@ -29,6 +29,10 @@ inline bool needs_catch_test(const WorldData& w, const ParticleRef& p) {
 /// (moved), drained or spilled. Returns true when the particle leaves the flight.
 bool catch_particle(WorldData& w, const ParticleRef& p);
 
+/// The end of catch_particle on its own, for a particle that can touch no vessel: drained
+/// below the kill height, spilled if it crossed the floor from above; true if removed.
+bool remove_below(WorldData& w, const ParticleRef& p);
+
 /// Stage "catch": adds what the pass caught to each vessel's contents and flows.
 void settle_catches(WorldData& w);
 

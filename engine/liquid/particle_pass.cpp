@@ -30,6 +30,8 @@ namespace {
 // Blocks of 2048: the six float arrays of a block (48 KB) stay in L1/L2 between the move
 // and the catch tests that follow it.
 constexpr std::size_t kBlock = 2048;
+// A candidate: its slot in the block, and whether the filter found a vessel it may touch.
+constexpr std::uint32_t kSlot = 0x7fffffff, kTouch = 0x80000000;
 
 }  // namespace
 
@@ -43,7 +45,7 @@ void move_and_catch(WorldData& w) {
   const NearTest near{w.broad.slab_min(), w.broad.slab_max(), w.catch_low};
   const bool cells = w.broad.has_cells();
   std::array<std::uint64_t, mark_words(kBlock)> mask;
-  std::array<std::uint32_t, kBlock> candidate;  // slots within the block
+  std::array<std::uint32_t, kBlock> candidate;  // kSlot | kTouch
   std::size_t end = n;  // live slots are [0, end)
   for (std::size_t e = n; e > 0;) {
     const std::size_t m = std::min(kBlock, e), s = e - m;  // the block is [s, s + m)
@@ -68,24 +70,26 @@ void move_and_catch(WorldData& w) {
     for (std::size_t word = 0; word < mark_words(m); ++word) {
       for (std::uint64_t bits = mask[word]; bits != 0; bits &= bits - 1) {
         const auto j = static_cast<std::uint32_t>(64 * word + static_cast<std::size_t>(__builtin_ctzll(bits)));
-        const bool keep = (y[j] < near.low) |
-                          (cells && w.broad.cell_may_touch(px[j], py[j], pz[j], x[j], y[j], z[j]));
-        candidate[count] = j;
-        count += keep;
+        const bool touch = cells && w.broad.cell_may_touch(px[j], py[j], pz[j], x[j], y[j], z[j]);
+        candidate[count] = j | static_cast<std::uint32_t>(touch) << 31;
+        count += (y[j] < near.low) | touch;
       }
     }
     // A removal reads the particle's kind and quanta, which the move does not touch: ask for
     // their cache lines now, so that their misses overlap instead of stalling one by one.
     for (std::size_t c = 0; c < count; ++c) {
-      __builtin_prefetch(p.kind.data() + s + candidate[c], 1);
-      __builtin_prefetch(p.quanta.data() + s + candidate[c], 1);
+      __builtin_prefetch(p.kind.data() + s + (candidate[c] & kSlot), 1);
+      __builtin_prefetch(p.quanta.data() + s + (candidate[c] & kSlot), 1);
     }
-    // Then the catch test proper, descending (see the top of the file).
+    // Then the catch test proper, descending (see the top of the file). A candidate the
+    // filter cleared of every vessel is only below the floor or the kill height: it needs
+    // no more than the removal (most of a rain's landings).
     for (std::size_t c = count; c-- > 0;) {
-      const std::size_t i = s + candidate[c];
+      const std::size_t i = s + (candidate[c] & kSlot);
       const ParticleRef one{p.x[i], p.y[i], p.z[i], p.px[i], p.py[i], p.pz[i], p.kind[i], p.quanta[i]};
-      if (!needs_catch_test(w, one) || !catch_particle(w, one)) continue;
-      if (i != --end) p.copy(end, i);
+      const bool gone = (candidate[c] & kTouch) != 0 ? needs_catch_test(w, one) && catch_particle(w, one)
+                                                     : remove_below(w, one);
+      if (gone && i != --end) p.copy(end, i);
     }
   }
   p.truncate(end);
