@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "liquid/pour_model.hpp"
+#include "liquid/vessel_cache.hpp"
 #include "liquid/world_data.hpp"
 
 namespace pourlab::liquid {
@@ -95,7 +96,7 @@ void overflow_vessels(WorldData& w) {
     }
     v.step_poured += poured;
   }
-  for (auto& v : w.vessels) v.level = v.def.shape->level(v.pose.orientation, to_cc(v.total) + v.displaced);
+  for (auto& v : w.vessels) update_level(v);
 }
 
 }  // namespace pourlab::liquid

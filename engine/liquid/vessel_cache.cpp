@@ -6,16 +6,44 @@
 
 namespace pourlab::liquid {
 
+namespace {
+
+bool same(const geometry::Orientation& a, const geometry::Orientation& b) {
+  return a.theta == b.theta && a.phi == b.phi && a.psi == b.psi;
+}
+
+}  // namespace
+
+// Most vessels stand still most of the time (every cup on a table; the held one between
+// moves of the hand), and at a few particles per vessel the rotations (three sincos each),
+// capacity, pour point and level solve of every vessel were most of a step (the rain
+// benchmark at 1e3 particles and 100 cups).
 void refresh_cache(const WorldData& w, VesselSlot& v) {
   (void)w;
   const geometry::Shape& s = *v.def.shape;
   const auto& o = v.pose.orientation;
-  v.cache.rot = geometry::rotation(o);
-  v.cache.prev_rot = geometry::rotation(v.prev_pose.orientation);
-  v.cache.capacity = s.capacity(o);
-  v.cache.pour_point = s.pour_point(o);
-  v.cache.lowest_outer = s.lowest_outer(o);
-  v.level = s.level(o, to_cc(v.total) + v.displaced);
+  VesselPoseCache& c = v.cache;
+  c.prev_rot = c.derived && same(v.prev_pose.orientation, c.orientation) ? c.rot
+                                                                          : geometry::rotation(v.prev_pose.orientation);
+  if (!c.derived || !same(o, c.orientation)) {
+    c.rot = geometry::rotation(o);
+    c.capacity = s.capacity(o);
+    c.pour_point = s.pour_point(o);
+    c.lowest_outer = s.lowest_outer(o);
+    c.orientation = o;
+    c.derived = true;
+  }
+  update_level(v);
+}
+
+void update_level(VesselSlot& v) {
+  VesselPoseCache& c = v.cache;
+  const double volume = to_cc(v.total) + v.displaced;
+  if (c.level_derived && volume == c.level_volume && same(v.pose.orientation, c.level_orientation)) return;
+  v.level = v.def.shape->level(v.pose.orientation, volume);
+  c.level_derived = true;
+  c.level_volume = volume;
+  c.level_orientation = v.pose.orientation;
 }
 
 std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount) {

@@ -5,7 +5,10 @@
 
 namespace pourlab::liquid {
 
-/// Recomputes v.cache from v.pose and v.prev_pose, and v.level from its contents and U.
+/// Brings v.cache up to v.pose and v.prev_pose, and v.level up to its contents and U.
 void refresh_cache(const WorldData& w, VesselSlot& v);
+
+/// v.level = H(orientation, contents + U), solved again only if either changed.
+void update_level(VesselSlot& v);
 
 }  // namespace pourlab::liquid

@@ -19,6 +19,15 @@ struct VesselPoseCache {
   double capacity = 0;       // Vm (cc)
   Vec3 pour_point = Vec3::Zero();  // F relative to C (world axes)
   double lowest_outer = 0;   // world y of the outer body's lowest point, relative to C
+  // What the values above, and the vessel's level, were derived from: while a vessel does
+  // not turn they are not derived again (refresh_cache, update_level), and the level not
+  // while its volume stays too. Exact compares, so a reused value is the one a fresh
+  // derivation would give, bit for bit.
+  bool derived = false;
+  geometry::Orientation orientation;
+  bool level_derived = false;
+  geometry::Orientation level_orientation;
+  double level_volume = 0;
 };
 
 /// A vessel's flows over the world's life, per kind (index = KindId); the ledger's totals
