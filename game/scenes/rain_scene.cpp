@@ -1,7 +1,7 @@
 // The `rain` scene: a benchmark (and a test) of the step at scale. `particles` particles
 // fall over `vessels` cups (cylinder r = 3, h = 6) standing on a grid 10 cm apart; a wide
 // tap 60 cm up keeps the count about steady. The world starts in flight: the particles are
-// spread over the fall with the speed of a drop released at the tap, stored oldest first.
+// spread over the fall with the speed of a drop released at the tap.
 #include <algorithm>
 #include <cmath>
 #include <vector>
