@@ -18,7 +18,7 @@
 #include <Eigen/Geometry>
 
 #if defined(__SSE2__)
-#include <xmmintrin.h>
+#include <emmintrin.h>
 #endif
 
 #include "geometry/geometry.hpp"
@@ -77,6 +77,46 @@ class BroadPhase {
     const Cell& c = cells_[static_cast<std::size_t>(k0 * nx_ + i0)];
     return (i0 != cell(hx, x0_, nx_)) | (k0 != cell(hz, z0_, nz_)) | c.meets(lx, ly, lz, hx, hy, hz);
   }
+  /// cell_may_touch of four particles at once: bit k of the result answers for the path
+  /// (x0, y0, z0)[j[k]] -> (x1, y1, z1)[j[k]]. With SSE2 the same operations lane by lane,
+  /// so the same answers, in about half the instructions of four calls (the filter was most
+  /// of the pass's own time). Needs has_cells().
+  unsigned cell_may_touch4(const float* x0, const float* y0, const float* z0, const float* x1, const float* y1,
+                           const float* z1, const std::uint32_t* j) const {
+#if defined(__SSE2__)
+    const auto gather = [j](const float* a) { return _mm_setr_ps(a[j[0]], a[j[1]], a[j[2]], a[j[3]]); };
+    const __m128 ax0 = gather(x0), ax1 = gather(x1), ay0 = gather(y0), ay1 = gather(y1);
+    const __m128 az0 = gather(z0), az1 = gather(z1);
+    const __m128 lx = _mm_min_ps(ax0, ax1), hx = _mm_max_ps(ax0, ax1);
+    const __m128 ly = _mm_min_ps(ay0, ay1), hy = _mm_max_ps(ay0, ay1);
+    const __m128 lz = _mm_min_ps(az0, az1), hz = _mm_max_ps(az0, az1);
+    const __m128 inv = _mm_set1_ps(inv_cell_), zero = _mm_setzero_ps();
+    const __m128 top_x = _mm_set1_ps(static_cast<float>(nx_ - 1)), top_z = _mm_set1_ps(static_cast<float>(nz_ - 1));
+    const auto cells4 = [&](__m128 v, float origin, __m128 top) {  // cell(), lane by lane
+      const __m128 t = _mm_mul_ps(_mm_sub_ps(v, _mm_set1_ps(origin)), inv);
+      return _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(t, zero), top));
+    };
+    const __m128i i0 = cells4(lx, x0_, top_x), k0 = cells4(lz, z0_, top_z);
+    const __m128i same = _mm_and_si128(_mm_cmpeq_epi32(i0, cells4(hx, x0_, top_x)),
+                                       _mm_cmpeq_epi32(k0, cells4(hz, z0_, top_z)));
+    alignas(16) std::int32_t is[4], ks[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(is), i0);
+    _mm_store_si128(reinterpret_cast<__m128i*>(ks), k0);
+    const Cell* c[4];
+    for (int k = 0; k < 4; ++k) c[k] = &cells_[static_cast<std::size_t>(ks[k] * nx_ + is[k])];
+    const __m128 meets = _mm_and_ps(
+        _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(hx, lane(c, 0, 0)), _mm_cmple_ps(lx, lane(c, 1, 0))),
+                   _mm_and_ps(_mm_cmpge_ps(hy, lane(c, 0, 1)), _mm_cmple_ps(ly, lane(c, 1, 1)))),
+        _mm_and_ps(_mm_cmpge_ps(hz, lane(c, 0, 2)), _mm_cmple_ps(lz, lane(c, 1, 2))));
+    const unsigned cross = ~static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(same))) & 0xfu;
+    return cross | static_cast<unsigned>(_mm_movemask_ps(meets));
+#else
+    unsigned bits = 0;
+    for (int k = 0; k < 4; ++k)
+      bits |= static_cast<unsigned>(cell_may_touch(x0[j[k]], y0[j[k]], z0[j[k]], x1[j[k]], y1[j[k]], z1[j[k]])) << k;
+    return bits;
+#endif
+  }
   /// Fills `out` with the vessels (ascending) whose bounds the segment p0 -> p1 can touch.
   void query(const geometry::Vec3& p0, const geometry::Vec3& p1, std::vector<int>& out) const;
 
@@ -92,6 +132,13 @@ class BroadPhase {
     }
   };
   static constexpr float kInf = std::numeric_limits<float>::infinity();
+#if defined(__SSE2__)
+  /// Corner `hi` (0: lo, 1: hi), axis `a` of four cells' boxes as one vector.
+  static __m128 lane(const Cell* const* c, int hi, int a) {
+    return hi == 0 ? _mm_setr_ps(c[0]->lo[a], c[1]->lo[a], c[2]->lo[a], c[3]->lo[a])
+                   : _mm_setr_ps(c[0]->hi[a], c[1]->hi[a], c[2]->hi[a], c[3]->hi[a]);
+  }
+#endif
   struct Box {
     float lo[3], hi[3];  // a vessel's box in float, rounded outwards
   };

@@ -4,16 +4,17 @@
 // done as separate stages, catching and removing the ~2.5 % of particles that land each step
 // cost several more passes over the same arrays. Here the arrays are walked once, a block of
 // kBlock particles at a time: the block is moved in place (it is then in cache for what
-// follows), the move of the heights also marks, branch-free and vectorised, the particles
-// whose step passes through the vessels' slab of heights or ends below the floor, and only
-// those marked get the catch test -- found eight marks at a time, so the other 95 % of a
-// falling stream cost nothing beyond the move.
+// follows), the move of the heights also marks (a bit per particle, SSE2) the particles
+// whose step passes through the vessels' slab of heights or ends below the floor, a
+// branch-free filter four at a time keeps those that may touch a vessel's cell or land,
+// and only those get the catch test: the other nine tenths of a falling stream cost
+// nothing beyond the move.
 //
 // Removal is swap-remove (particles.hpp): the slot of a particle that leaves the flight
 // takes the last live particle. The pass walks from the last slot down, blocks and the
-// marks within a block in descending order, so that last particle has always been moved
-// and tested already (every slot above the one being tested has been), and each particle
-// is moved and tested exactly once.
+// candidates within a block in descending order, so that last particle has always been
+// moved and tested already (every slot above the one being tested has been), and each
+// particle is moved and tested exactly once.
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -33,6 +34,45 @@ constexpr std::size_t kBlock = 2048;
 // A candidate: its slot in the block, and whether the filter found a vessel it may touch.
 constexpr std::uint32_t kSlot = 0x7fffffff, kTouch = 0x80000000;
 
+/// One block's six arrays, from its first slot.
+struct Block {
+  const float *x, *y, *z, *px, *py, *pz;
+};
+
+/// The pass's first filter, branch-free: lists in `candidate` (kSlot | kTouch, ascending)
+/// the marked slots of the block whose path may touch a vessel's cell or ends below the
+/// floor, and returns how many. A branch per marked particle on whether it needs the test
+/// mispredicted about one time in three. The marks are listed first (upwards: clearing the
+/// lowest bit, bits & (bits - 1), keeps that loop's chain to one instruction), then
+/// filtered four at a time. `marked` has room for m + 4 slots.
+std::size_t filter_marks(const BroadPhase& broad, const NearTest& near, const Block& b, std::size_t m,
+                         const std::uint64_t* mask, std::uint32_t* marked, std::uint32_t* candidate) {
+  std::size_t count = 0, marked_count = 0;
+  const auto each_mark = [&](auto&& f) {
+    for (std::size_t word = 0; word < mark_words(m); ++word)
+      for (std::uint64_t bits = mask[word]; bits != 0; bits &= bits - 1)
+        f(static_cast<std::uint32_t>(64 * word + static_cast<std::size_t>(__builtin_ctzll(bits))));
+  };
+  if (!broad.has_cells()) {  // no vessel: only the landings
+    each_mark([&](std::uint32_t j) {
+      candidate[count] = j;
+      count += b.y[j] < near.low;
+    });
+    return count;
+  }
+  each_mark([&](std::uint32_t j) { marked[marked_count++] = j; });
+  for (std::size_t k = marked_count; k % 4 != 0; ++k) marked[k] = marked[marked_count - 1];  // answers unused
+  for (std::size_t g = 0; g < marked_count; g += 4) {
+    const unsigned touch = broad.cell_may_touch4(b.px, b.py, b.pz, b.x, b.y, b.z, marked + g);
+    for (std::size_t k = 0; k < 4 && g + k < marked_count; ++k) {
+      const std::uint32_t j = marked[g + k], t = (touch >> k) & 1u;
+      candidate[count] = j | t << 31;
+      count += (b.y[j] < near.low) | t;
+    }
+  }
+  return count;
+}
+
 }  // namespace
 
 void move_and_catch(WorldData& w) {
@@ -43,9 +83,9 @@ void move_and_catch(WorldData& w) {
   const float ax = static_cast<float>(a.x()), ay = static_cast<float>(a.y()), az = static_cast<float>(a.z());
   const float spread = static_cast<float>(w.def.spread);
   const NearTest near{w.broad.slab_min(), w.broad.slab_max(), w.catch_low};
-  const bool cells = w.broad.has_cells();
   std::array<std::uint64_t, mark_words(kBlock)> mask;
-  std::array<std::uint32_t, kBlock> candidate;  // kSlot | kTouch
+  std::array<std::uint32_t, kBlock + 4> marked;  // slots within the block, padded to fours
+  std::array<std::uint32_t, kBlock> candidate;   // kSlot | kTouch
   std::size_t end = n;  // live slots are [0, end)
   for (std::size_t e = n; e > 0;) {
     const std::size_t m = std::min(kBlock, e), s = e - m;  // the block is [s, s + m)
@@ -61,27 +101,16 @@ void move_and_catch(WorldData& w) {
     } else {
       verlet_mark_near(y, py, m, ay, near, mask.data());
     }
-    // First filter, branch-free: the marked slots (ascending here; the tests below walk the
-    // list backwards) whose path may touch a vessel's cell or end below the floor. A branch
-    // per marked particle on whether it needs the test mispredicted about one time in
-    // three; and clearing the lowest bit (bits & (bits - 1)) keeps the loop's chain to one
-    // instruction where finding the highest took several.
-    std::size_t count = 0;
-    for (std::size_t word = 0; word < mark_words(m); ++word) {
-      for (std::uint64_t bits = mask[word]; bits != 0; bits &= bits - 1) {
-        const auto j = static_cast<std::uint32_t>(64 * word + static_cast<std::size_t>(__builtin_ctzll(bits)));
-        const bool touch = cells && w.broad.cell_may_touch(px[j], py[j], pz[j], x[j], y[j], z[j]);
-        candidate[count] = j | static_cast<std::uint32_t>(touch) << 31;
-        count += (y[j] < near.low) | touch;
-      }
-    }
+    const std::size_t count =
+        filter_marks(w.broad, near, {x, y, z, px, py, pz}, m, mask.data(), marked.data(), candidate.data());
     // A removal reads the particle's kind and quanta, which the move does not touch: ask for
     // their cache lines now, so that their misses overlap instead of stalling one by one.
     for (std::size_t c = 0; c < count; ++c) {
       __builtin_prefetch(p.kind.data() + s + (candidate[c] & kSlot), 1);
       __builtin_prefetch(p.quanta.data() + s + (candidate[c] & kSlot), 1);
     }
-    // Then the catch test proper, descending (see the top of the file). A candidate the
+    // Then the catch test proper, descending (see the top of the file): the candidates
+    // backwards. A candidate the
     // filter cleared of every vessel is only below the floor or the kill height: it needs
     // no more than the removal (most of a rain's landings).
     for (std::size_t c = count; c-- > 0;) {

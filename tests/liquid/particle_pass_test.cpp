@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geometry/geometry.hpp"
+#include "liquid/broad_phase.hpp"
 #include "liquid/liquid.hpp"
 #include "liquid/move_particles.hpp"
 #include "liquid/random.hpp"
@@ -59,6 +60,55 @@ TEST(MarkNear, AgreesWithTheScalarRuleForEveryBlockLength) {
       EXPECT_EQ(cur2[i], 2.0f * cur[i] - prev[i] + a);
     }
     for (std::size_t k = 0; k < mark_words(m); ++k) EXPECT_EQ(fused[k], mask[k]) << m;
+  }
+}
+
+TEST(CellFilter, FourAtOnceAgreesWithOneAtATime) {
+  Rng rng(5);
+  for (int round = 0; round < 20; ++round) {
+    // A few boxes of cups' sizes scattered over 40 cm, some overlapping.
+    std::vector<VesselBounds> bounds(1 + static_cast<std::size_t>(rng.uniform() * 12));
+    for (VesselBounds& b : bounds) {
+      const Vec3 c(rng.uniform(-20, 20), rng.uniform(0, 5), rng.uniform(-20, 20));
+      const Vec3 half(rng.uniform(0.5, 4), rng.uniform(1, 5), rng.uniform(0.5, 4));
+      b.lo = c - half;
+      b.hi = c + half;
+    }
+    BroadPhase broad;
+    broad.build(bounds);
+    ASSERT_TRUE(broad.has_cells());
+    // Paths inside the grid, beyond it, within one cell and across several, and exactly on
+    // the boxes' faces.
+    constexpr std::size_t n = 4000;
+    std::vector<float> a[6];
+    for (auto& v : a) v.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = rng.uniform();
+      const Vec3 p0(rng.uniform(-40, 40), rng.uniform(-2, 12), rng.uniform(-40, 40));
+      Vec3 d(rng.uniform(-1, 1), rng.uniform(-3, 1), rng.uniform(-1, 1));
+      if (r < 0.3) d.x() = d.z() = 0;  // straight down
+      Vec3 p1 = p0 + d * (r < 0.9 ? 1.0 : 20.0);
+      if (r > 0.95) p1.x() = static_cast<double>(static_cast<float>(bounds[0].hi.x()));  // on a face
+      for (int k = 0; k < 3; ++k) {
+        a[k][i] = static_cast<float>(p0[k]);
+        a[3 + k][i] = static_cast<float>(p1[k]);
+      }
+    }
+    std::vector<std::uint32_t> j(n);
+    for (std::size_t i = 0; i < n; ++i) j[i] = static_cast<std::uint32_t>((i * 2654435761u) % n);  // scattered
+    std::size_t touching = 0;
+    for (std::size_t g = 0; g + 4 <= n; g += 4) {
+      const unsigned four = broad.cell_may_touch4(a[0].data(), a[1].data(), a[2].data(), a[3].data(), a[4].data(),
+                                                  a[5].data(), j.data() + g);
+      for (int k = 0; k < 4; ++k) {
+        const std::uint32_t i = j[g + static_cast<std::size_t>(k)];
+        const bool one = broad.cell_may_touch(a[0][i], a[1][i], a[2][i], a[3][i], a[4][i], a[5][i]);
+        ASSERT_EQ(((four >> k) & 1u) != 0, one) << "round " << round << " path " << i;
+        touching += one;
+      }
+    }
+    EXPECT_GT(touching, 0u);
+    EXPECT_LT(touching, n);
   }
 }
 
