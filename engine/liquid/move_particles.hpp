@@ -18,6 +18,12 @@ struct NearTest {
 /// position and prev the old one.
 void verlet_block(float* cur, float* prev, std::size_t m, float a);
 
+/// Particles per block of the pass: the block's six float arrays (192 KB) stay in L2 between
+/// its move and its catch tests. At 1e6 particles and 10 cups 8192 was 4-9 % faster than
+/// 2048 (fewer restarts of the hardware prefetcher's streams per particle), 16384 no faster
+/// (taskset -c 0 build/bin/liquid_bench --benchmark_filter='BM_WorldStep/1000000/(0|10)$').
+constexpr std::size_t kPassBlock = 8192;
+
 /// Words of marks for a block of m particles.
 constexpr std::size_t mark_words(std::size_t m) { return (m + 63) / 64; }
 

@@ -28,9 +28,7 @@ namespace pourlab::liquid {
 
 namespace {
 
-// Blocks of 2048: the six float arrays of a block (48 KB) stay in L1/L2 between the move
-// and the catch tests that follow it.
-constexpr std::size_t kBlock = 2048;
+constexpr std::size_t kBlock = kPassBlock;
 // A candidate: its slot in the block, and whether the filter found a vessel it may touch.
 constexpr std::uint32_t kSlot = 0x7fffffff, kTouch = 0x80000000;
 
@@ -83,6 +81,7 @@ void move_and_catch(WorldData& w) {
   const float ax = static_cast<float>(a.x()), ay = static_cast<float>(a.y()), az = static_cast<float>(a.z());
   const float spread = static_cast<float>(w.def.spread);
   const NearTest near{w.broad.slab_min(), w.broad.slab_max(), w.catch_low};
+  // About 65 KB of the stack for a block's marks and lists.
   std::array<std::uint64_t, mark_words(kBlock)> mask;
   std::array<std::uint32_t, kBlock + 4> marked;  // slots within the block, padded to fours
   std::array<std::uint32_t, kBlock> candidate;   // kSlot | kTouch

@@ -71,12 +71,12 @@ void BM_BareVerlet(benchmark::State& state) {
 }
 
 /// The particle pass's move alone (particle_pass.cpp's loop without the catch tests): the
-/// three axes a block of 2048 at a time from the top, the heights with their marks. Against
+/// three axes a block (kPassBlock) at a time from the top, the heights with their marks. Against
 /// BM_BareVerlet it is the price of the marks and the blocks.
 void BM_PassMove(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   FallingArrays f(n);
-  constexpr std::size_t kBlock = 2048;
+  constexpr std::size_t kBlock = liquid::kPassBlock;
   std::vector<std::uint64_t> mask(liquid::mark_words(kBlock));
   const liquid::NearTest near{0.0f, 6.0f, 0.0f};
   std::uint64_t marked = 0;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <initializer_list>
 #include <cstdint>
 #include <vector>
 
@@ -28,7 +29,7 @@ TEST(MarkNear, AgreesWithTheScalarRuleForEveryBlockLength) {
   Rng rng(7);
   // Heights around the slab's and the floor's edges, exactly on them too.
   const std::array<float, 6> edges = {n.lo, n.hi, n.low, 0.0f, 3.0f, 10.0f};
-  for (std::size_t m : {0u, 1u, 3u, 4u, 63u, 64u, 65u, 127u, 130u, 2048u}) {
+  for (std::size_t m : std::initializer_list<std::size_t>{0, 1, 3, 4, 63, 64, 65, 127, 130, 2048, kPassBlock}) {
     std::vector<float> prev(m), cur(m), cur2(m), prev2(m);
     for (std::size_t i = 0; i < m; ++i) {
       const auto pick = [&] {
@@ -113,7 +114,7 @@ TEST(CellFilter, FourAtOnceAgreesWithOneAtATime) {
 }
 
 /// Drops spread over 20 cm above a floor, many landing in each step: every block of the
-/// pass (2048 slots) has removals, the top one too, so holes are filled from its own slots.
+/// pass (kPassBlock slots) has removals, the top one too, so holes are filled from its own slots.
 std::vector<std::array<float, 3>> drop_positions(std::size_t count, Rng& rng) {
   std::vector<std::array<float, 3>> out(count);
   for (auto& p : out)
@@ -147,7 +148,7 @@ std::vector<std::array<float, 3>> sorted_positions(const World& w) {
 TEST(ParticlePass, SwapRemoveMovesEveryParticleOnceHoweverManyLeave) {
   for (const bool with_cup : {false, true}) {
     Rng rng(11);
-    const auto drops = drop_positions(5000, rng);
+    const auto drops = drop_positions(kPassBlock + 3000, rng);
     World all = floor_world(with_cup);
     for (const auto& d : drops) all.emit_particle(Vec3(d[0], d[1], d[2]), Vec3(0, -50, 0));
     // Each drop alone in its own world: what the pass must do to it in the crowd.
