@@ -1,7 +1,7 @@
 // The move of the particle pass: position Verlet (1), P(t) = 2 P(t-dt) - P(t-dt2) + g dt^2
 // (+ R(t)). Each call updates two float arrays of one block in place (and writes the marks)
-// and nothing else, so it runs as fast as the bare loop of the benchmark
-// (tests/bench/liquid_bench.cpp).
+// and nothing else, so it runs close to the bare loop of the benchmark
+// (tests/bench/liquid_bench.cpp: BM_PassMove is 1.3-1.4x BM_BareVerlet, the marks' price).
 //
 // The loops run from the block's end down, as the pass walks its blocks, so the whole pass
 // is one descending stream through each array. The marks are made with SSE2 (every x86-64

@@ -18,7 +18,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <cstring>
 
 #include "liquid/catch_particles.hpp"
 #include "liquid/move_particles.hpp"
