@@ -33,6 +33,8 @@ struct Orientation {
   double theta = 0;  // about world z, applied last
   double phi = 0;    // about x, applied after psi
   double psi = 0;    // spin about the vessel's own y axis; does not change what it holds
+  /// Exactly the same angles (what a cached value derived from them may be reused for).
+  bool operator==(const Orientation&) const = default;
 };
 
 /// Where a vessel is: C in world coordinates (cm) and its orientation.

@@ -163,9 +163,7 @@ VesselBounds catch_bounds(const VesselSlot& v) {
   const CatchShape& cs = *v.catch_shape;
   VesselBounds b;
   const Vec3 c0 = v.prev_pose.position, c1 = v.pose.position;
-  const auto& o0 = v.prev_pose.orientation;
-  const auto& o1 = v.pose.orientation;
-  const bool still = c0 == c1 && o0.theta == o1.theta && o0.phi == o1.phi && o0.psi == o1.psi;
+  const bool still = c0 == c1 && v.prev_pose.orientation == v.pose.orientation;
   if (still) {
     const Vec3 lo = cs.outer_min - Vec3::Constant(cs.pad), hi = cs.outer_max + Vec3::Constant(cs.pad);
     b.lo = Vec3::Constant(1e300);

@@ -6,14 +6,6 @@
 
 namespace pourlab::liquid {
 
-namespace {
-
-bool same(const geometry::Orientation& a, const geometry::Orientation& b) {
-  return a.theta == b.theta && a.phi == b.phi && a.psi == b.psi;
-}
-
-}  // namespace
-
 // Most vessels stand still most of the time (every cup on a table; the held one between
 // moves of the hand), and at a few particles per vessel the rotations (three sincos each),
 // capacity, pour point and level solve of every vessel were most of a step (the rain
@@ -23,27 +15,23 @@ void refresh_cache(const WorldData& w, VesselSlot& v) {
   const geometry::Shape& s = *v.def.shape;
   const auto& o = v.pose.orientation;
   VesselPoseCache& c = v.cache;
-  c.prev_rot = c.derived && same(v.prev_pose.orientation, c.orientation) ? c.rot
-                                                                          : geometry::rotation(v.prev_pose.orientation);
-  if (!c.derived || !same(o, c.orientation)) {
+  c.prev_rot = c.derived_for == v.prev_pose.orientation ? c.rot : geometry::rotation(v.prev_pose.orientation);
+  if (c.derived_for != o) {
     c.rot = geometry::rotation(o);
     c.capacity = s.capacity(o);
     c.pour_point = s.pour_point(o);
     c.lowest_outer = s.lowest_outer(o);
-    c.orientation = o;
-    c.derived = true;
+    c.derived_for = o;
   }
   update_level(v);
 }
 
 void update_level(VesselSlot& v) {
   VesselPoseCache& c = v.cache;
-  const double volume = to_cc(v.total) + v.displaced;
-  if (c.level_derived && volume == c.level_volume && same(v.pose.orientation, c.level_orientation)) return;
-  v.level = v.def.shape->level(v.pose.orientation, volume);
-  c.level_derived = true;
-  c.level_volume = volume;
-  c.level_orientation = v.pose.orientation;
+  const VesselPoseCache::LevelInput in{v.pose.orientation, to_cc(v.total) + v.displaced};
+  if (c.level_for == in) return;
+  v.level = v.def.shape->level(in.orientation, in.volume);
+  c.level_for = in;
 }
 
 std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount) {

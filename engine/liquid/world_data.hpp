@@ -2,6 +2,7 @@
 // The world's state, private to engine/liquid. A plain value: copying it snapshots the world
 // (shapes and their derived catch geometry are immutable and shared).
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "liquid/broad_phase.hpp"
@@ -12,7 +13,7 @@
 
 namespace pourlab::liquid {
 
-/// Per-step values of a vessel at its current pose (recomputed every step).
+/// Values of a vessel at its current pose (derived again only when it turns: below).
 struct VesselPoseCache {
   geometry::Mat3 rot = geometry::Mat3::Identity();       // at the end of the step
   geometry::Mat3 prev_rot = geometry::Mat3::Identity();  // at its start
@@ -23,11 +24,13 @@ struct VesselPoseCache {
   // not turn they are not derived again (refresh_cache, update_level), and the level not
   // while its volume stays too. Exact compares, so a reused value is the one a fresh
   // derivation would give, bit for bit.
-  bool derived = false;
-  geometry::Orientation orientation;
-  bool level_derived = false;
-  geometry::Orientation level_orientation;
-  double level_volume = 0;
+  std::optional<geometry::Orientation> derived_for;  // none yet: derive
+  struct LevelInput {
+    geometry::Orientation orientation;
+    double volume = 0;  // contents + U (cc)
+    bool operator==(const LevelInput&) const = default;
+  };
+  std::optional<LevelInput> level_for;
 };
 
 /// A vessel's flows over the world's life, per kind (index = KindId); the ledger's totals
