@@ -101,10 +101,10 @@ void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
       for (int i = i0; i <= i1; ++i) {
         const auto c = static_cast<std::size_t>(k * nx_ + i);
         ++count[c + 1];
-        Cell& cl = cells_[c];
+        Box& around = cells_[c].box;
         for (int a = 0; a < 3; ++a) {
-          cl.lo[a] = std::min(cl.lo[a], b.lo[a]);
-          cl.hi[a] = std::max(cl.hi[a], b.hi[a]);
+          around.lo[a] = std::min(around.lo[a], b.lo[a]);
+          around.hi[a] = std::max(around.hi[a], b.hi[a]);
         }
       }
   }
@@ -140,10 +140,9 @@ void BroadPhase::query(const Vec3& p0, const Vec3& p1, std::vector<int>& out) co
   for (int k = k0; k <= k1; ++k) {
     for (int i = i0; i <= i1; ++i) {
       const Cell& c = cells_[static_cast<std::size_t>(k * nx_ + i)];
-      if (!c.meets(lx, ly, lz, hx, hy, hz)) continue;
+      if (!c.box.meets(lx, ly, lz, hx, hy, hz)) continue;
       for (std::uint32_t e = c.begin; e < c.end; ++e) {
-        const Box& b = boxes_[e];
-        if (hx < b.lo[0] || lx > b.hi[0] || hy < b.lo[1] || ly > b.hi[1] || hz < b.lo[2] || lz > b.hi[2]) continue;
+        if (!boxes_[e].meets(lx, ly, lz, hx, hy, hz)) continue;
         const int v = items_[e];
         const VesselBounds& vb = bounds_[static_cast<std::size_t>(v)];
         if (vb.sphere && segment_distance2(p0, p1, vb.centre) > vb.radius * vb.radius) continue;

@@ -5,10 +5,11 @@
 // (catch_particles.cpp): a vessel standing still this step gets the box of its rotated outer
 // box (tight for an upright cup); a moving one the box of its swept sphere, and the sphere
 // test itself as a second look. The boxes are binned into a uniform grid over x-z with
-// cells about half a vessel across, and each cell keeps the heights its vessels span, so a
-// particle over bare floor between cups, or above the cups in its cell, is dropped after one
-// cell lookup. A particle outside the slab of heights all vessels occupy (most of a falling
-// stream) is dropped before that with two compares.
+// cells about a quarter of a vessel across and two empty cells around, and each cell keeps
+// the box around its vessels' boxes, so a particle over bare floor between cups, beside a
+// cup in its border cells or above the cups is dropped after one cell lookup. A particle
+// outside the slab of heights all vessels occupy (most of a falling stream) is dropped
+// before that with two compares.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -54,12 +55,9 @@ class BroadPhase {
     if (i0 != cell(hx, x0_, nx_) || k0 != cell(hz, z0_, nz_)) return true;
     const Cell& c = cells_[static_cast<std::size_t>(k0 * nx_ + i0)];
     const float ly = std::min(y0, y1), hy = std::max(y0, y1);
-    if (!c.meets(lx, ly, lz, hx, hy, hz)) return false;
-    for (std::uint32_t e = c.begin; e < c.end; ++e) {
-      const Box& b = boxes_[e];
-      if (hx >= b.lo[0] && lx <= b.hi[0] && hy >= b.lo[1] && ly <= b.hi[1] && hz >= b.lo[2] && lz <= b.hi[2])
-        return true;
-    }
+    if (!c.box.meets(lx, ly, lz, hx, hy, hz)) return false;
+    for (std::uint32_t e = c.begin; e < c.end; ++e)
+      if (boxes_[e].meets(lx, ly, lz, hx, hy, hz)) return true;
     return false;
   }
   /// Whether the grid has any cell (there are vessels): cell_may_touch needs it.
@@ -75,7 +73,7 @@ class BroadPhase {
     const float ly = std::min(y0, y1), hy = std::max(y0, y1);
     const int i0 = cell(lx, x0_, nx_), k0 = cell(lz, z0_, nz_);
     const Cell& c = cells_[static_cast<std::size_t>(k0 * nx_ + i0)];
-    return (i0 != cell(hx, x0_, nx_)) | (k0 != cell(hz, z0_, nz_)) | c.meets(lx, ly, lz, hx, hy, hz);
+    return (i0 != cell(hx, x0_, nx_)) | (k0 != cell(hz, z0_, nz_)) | c.box.meets(lx, ly, lz, hx, hy, hz);
   }
   /// cell_may_touch of four particles at once: bit k of the result answers for the path
   /// (x0, y0, z0)[j[k]] -> (x1, y1, z1)[j[k]]. With SSE2 the same operations lane by lane,
@@ -121,27 +119,29 @@ class BroadPhase {
   void query(const geometry::Vec3& p0, const geometry::Vec3& p1, std::vector<int>& out) const;
 
  private:
-  struct Cell {
-    // The box around its vessels' boxes (empty: +inf and -inf, which no finite path
-    // meets): most particles in a cup's border cells pass beside the cup, and this answers
-    // for them without walking the list.
+  static constexpr float kInf = std::numeric_limits<float>::infinity();
+  struct Box {
+    // In float, rounded outwards. Empty by default: +inf and -inf, which no finite path
+    // meets.
     float lo[3] = {kInf, kInf, kInf}, hi[3] = {-kInf, -kInf, -kInf};
-    std::uint32_t begin = 0, end = 0;  // into items_ and boxes_
+    /// Does the box [l, h] meet this one? Without branches.
     bool meets(float lx, float ly, float lz, float hx, float hy, float hz) const {
       return (hx >= lo[0]) & (lx <= hi[0]) & (hy >= lo[1]) & (ly <= hi[1]) & (hz >= lo[2]) & (lz <= hi[2]);
     }
   };
-  static constexpr float kInf = std::numeric_limits<float>::infinity();
+  struct Cell {
+    // The box around its vessels' boxes: most particles in a cup's border cells pass beside
+    // the cup, and this answers for them without walking the list.
+    Box box;
+    std::uint32_t begin = 0, end = 0;  // into items_ and boxes_
+  };
 #if defined(__SSE2__)
   /// Corner `hi` (0: lo, 1: hi), axis `a` of four cells' boxes as one vector.
   static __m128 lane(const Cell* const* c, int hi, int a) {
-    return hi == 0 ? _mm_setr_ps(c[0]->lo[a], c[1]->lo[a], c[2]->lo[a], c[3]->lo[a])
-                   : _mm_setr_ps(c[0]->hi[a], c[1]->hi[a], c[2]->hi[a], c[3]->hi[a]);
+    return hi == 0 ? _mm_setr_ps(c[0]->box.lo[a], c[1]->box.lo[a], c[2]->box.lo[a], c[3]->box.lo[a])
+                   : _mm_setr_ps(c[0]->box.hi[a], c[1]->box.hi[a], c[2]->box.hi[a], c[3]->box.hi[a]);
   }
 #endif
-  struct Box {
-    float lo[3], hi[3];  // a vessel's box in float, rounded outwards
-  };
   /// The cell of coordinate v, in float arithmetic both for the vessels' boxes and for the
   /// particles, so a point inside a box is always in one of the box's cells (rounding is
   /// monotone). Clamped before truncating, which is then the floor (cheaper than std::floor).
