@@ -4,6 +4,7 @@ add_library(pourlab_liquid STATIC
   broad_phase.cpp
   catch_particles.cpp
   catch_shape.cpp
+  column_particles.cpp
   dip_solver.cpp
   dip_vessels.cpp
   move_particles.cpp

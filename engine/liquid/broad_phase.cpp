@@ -46,6 +46,7 @@ void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
   // Vessels standing still (every step of `rain`, most of any scene) ask for the same grid
   // step after step: keep it (at 100 cups rebuilding it was 2 % of the step).
   if (same_bounds(bounds, bounds_)) return;
+  ++generation_;
   bounds_ = bounds;
   items_.clear();
   boxes_.clear();

@@ -60,6 +60,19 @@ class BroadPhase {
       if (boxes_[e].meets(lx, ly, lz, hx, hy, hz)) return true;
     return false;
   }
+  /// How many grids build() has made: it changes whenever the grid (and so any answer
+  /// below) may have changed, and only then.
+  std::uint64_t generation() const { return generation_; }
+  /// True when a vertical path at (x, z), at any heights, can touch no vessel's bounds:
+  /// (x, z) lies outside the x-z extent of the box around its cell's vessels, or there
+  /// are no vessels. may_touch and cell_may_touch then answer false for it whatever its
+  /// heights, so while the grid stands it needs no catch test, only the landing test
+  /// (the particle pass's columns, column_particles.cpp).
+  bool column_clear(float x, float z) const {
+    if (nx_ == 0) return true;
+    const Box& b = cells_[static_cast<std::size_t>(cell(z, z0_, nz_) * nx_ + cell(x, x0_, nx_))].box;
+    return !((x >= b.lo[0]) & (x <= b.hi[0]) & (z >= b.lo[2]) & (z <= b.hi[2]));
+  }
   /// Whether the grid has any cell (there are vessels): cell_may_touch needs it.
   bool has_cells() const { return nx_ > 0; }
   /// A superset of may_touch for a path inside the slab, without a branch: false only when
@@ -160,6 +173,7 @@ class BroadPhase {
     return static_cast<int>(c);
   }
   std::vector<VesselBounds> bounds_;
+  std::uint64_t generation_ = 0;
   float ymin_ = 1.0f, ymax_ = -1.0f;  // empty: rejects everything
   float x0_ = 0, z0_ = 0, inv_cell_ = 1;
   int nx_ = 0, nz_ = 0;

@@ -87,6 +87,11 @@ struct WorldDef {
   bool swept_catch = true;           // false: the paper's point test (caught if it ends
                                      //   inside the cavity; walls do not stop particles),
                                      //   kept only to measure what the swept test saves
+  bool vertical_columns = true;      // particles falling straight down (no horizontal
+                                     //   motion, gravity vertical, no spread) clear of every
+                                     //   vessel move by their heights alone; false: every
+                                     //   particle takes the general pass (the same motion,
+                                     //   kept to test and measure the shortcut)
   bool audit_every_step = false;     // recount the ledger from the particles and vessels
                                      //   after every step; throws std::logic_error on a drift
 };
@@ -222,6 +227,7 @@ struct StepStats {
   std::size_t particles = 0;         // falling at the end of the step
   std::size_t broad_candidates = 0;  // particle-vessel pairs given the detailed test
   std::size_t caught = 0, ran_off = 0, emitted = 0, removed = 0;
+  std::size_t columns = 0;           // moved by their heights alone (WorldDef::vertical_columns)
   int dip_solver_evaluations = 0;    // v/v+ evaluations of the dip solver this step
 };
 

@@ -32,6 +32,15 @@ constexpr std::size_t mark_words(std::size_t m) { return (m + 63) / 64; }
 /// test (none for most of a falling stream).
 void mark_near(const float* prev, const float* cur, std::size_t m, const NearTest& near, std::uint64_t* mask);
 
+/// Calls f(j) for each slot j of a block of m particles whose mark is set, ascending
+/// (clearing the lowest bit, bits & (bits - 1), keeps the loop's chain to one instruction).
+template <class F>
+void for_each_mark(const std::uint64_t* mask, std::size_t m, F&& f) {
+  for (std::size_t word = 0; word < mark_words(m); ++word)
+    for (std::uint64_t bits = mask[word]; bits != 0; bits &= bits - 1)
+      f(static_cast<std::uint32_t>(64 * word + static_cast<std::size_t>(__builtin_ctzll(bits))));
+}
+
 /// verlet_block on the heights and mark_near of the result in one loop (no spread).
 void verlet_mark_near(float* cur, float* prev, std::size_t m, float a, const NearTest& near, std::uint64_t* mask);
 

@@ -15,6 +15,10 @@
 // candidates within a block in descending order, so that last particle has always been
 // moved and tested already (every slot above the one being tested has been), and each
 // particle is moved and tested exactly once.
+//
+// This is the pass of the general flight. The columns, particles falling straight down
+// beside every vessel, are a prefix of the slots with a pass of their own after it
+// (column_particles.cpp): their heights alone move, and they need only the landing test.
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -39,17 +43,12 @@ struct Block {
 /// The pass's first filter, branch-free: lists in `candidate` (kSlot | kTouch, ascending)
 /// the marked slots of the block whose path may touch a vessel's cell or ends below the
 /// floor, and returns how many. A branch per marked particle on whether it needs the test
-/// mispredicted about one time in three. The marks are listed first (upwards: clearing the
-/// lowest bit, bits & (bits - 1), keeps that loop's chain to one instruction), then
+/// mispredicted about one time in three. The marks are listed first (for_each_mark), then
 /// filtered four at a time. `marked` has room for m + 4 slots.
 std::size_t filter_marks(const BroadPhase& broad, const NearTest& near, const Block& b, std::size_t m,
                          const std::uint64_t* mask, std::uint32_t* marked, std::uint32_t* candidate) {
   std::size_t count = 0, marked_count = 0;
-  const auto each_mark = [&](auto&& f) {
-    for (std::size_t word = 0; word < mark_words(m); ++word)
-      for (std::uint64_t bits = mask[word]; bits != 0; bits &= bits - 1)
-        f(static_cast<std::uint32_t>(64 * word + static_cast<std::size_t>(__builtin_ctzll(bits))));
-  };
+  const auto each_mark = [&](auto&& f) { for_each_mark(mask, m, f); };
   if (!broad.has_cells()) {  // no vessel: only the landings
     each_mark([&](std::uint32_t j) {
       candidate[count] = j;
@@ -74,8 +73,12 @@ std::size_t filter_marks(const BroadPhase& broad, const NearTest& near, const Bl
 
 void move_and_catch(WorldData& w) {
   prepare_catch(w);
+  sort_columns(w);
+  // The columns first: a hole in the general flight then takes the general flight's top
+  // particle, and that slot the (moved) top column.
+  std::size_t end = move_columns(w);  // live slots are [0, end)
   Particles& p = w.particles;
-  const std::size_t n = p.size();
+  const std::size_t n = p.column_start;  // the general flight is [0, n)
   const Vec3 a = w.def.gravity * w.dt2;
   const float ax = static_cast<float>(a.x()), ay = static_cast<float>(a.y()), az = static_cast<float>(a.z());
   const float spread = static_cast<float>(w.def.spread);
@@ -84,7 +87,7 @@ void move_and_catch(WorldData& w) {
   std::array<std::uint64_t, mark_words(kBlock)> mask;
   std::array<std::uint32_t, kBlock + 4> marked;  // slots within the block, padded to fours
   std::array<std::uint32_t, kBlock> candidate;   // kSlot | kTouch
-  std::size_t end = n;  // live slots are [0, end)
+  std::size_t top = n;  // live general flight is [0, top)
   for (std::size_t e = n; e > 0;) {
     const std::size_t m = std::min(kBlock, e), s = e - m;  // the block is [s, s + m)
     e = s;
@@ -116,10 +119,14 @@ void move_and_catch(WorldData& w) {
       const ParticleRef one{p.x[i], p.y[i], p.z[i], p.px[i], p.py[i], p.pz[i], p.kind[i], p.quanta[i]};
       const bool gone = (candidate[c] & kTouch) != 0 ? needs_catch_test(w, one) && catch_particle(w, one)
                                                      : remove_below(w, one);
-      if (gone && i != --end) p.copy(end, i);
+      if (!gone) continue;
+      if (i != --top) p.copy(top, i);
+      if (--end != top) p.copy(end, top);  // the columns start one slot lower
     }
   }
+  p.column_start = top;
   p.truncate(end);
+  w.classified = end;
 }
 
 }  // namespace pourlab::liquid

@@ -8,8 +8,15 @@
 // one particle instead of a shift of every slot behind it (an ordered compaction moved
 // about 60 % of all slots each step in the `rain` benchmark), and the arrays never grow
 // past the particles in flight.
+//
+// The slots from `column_start` up are the columns: particles falling straight down clear of
+// every vessel, which the pass moves by their heights alone (column_particles.cpp); the
+// slots below are the general flight. Appends go on top, among the columns, which is where
+// a tap's stream mostly belongs; the pass sorts them (swapping a particle across the
+// boundary) before it moves them.
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "liquid/liquid.hpp"
@@ -21,6 +28,7 @@ struct Particles {
   std::vector<float> x, y, z, px, py, pz;
   std::vector<KindId> kind;
   std::vector<Quanta> quanta;
+  std::size_t column_start = 0;  // slots [column_start, size()) are columns
 
   std::size_t size() const { return x.size(); }
   void push(const Vec3& p, const Vec3& prev, KindId k, Quanta q) {
@@ -54,7 +62,13 @@ struct Particles {
     kind[to] = kind[from];
     quanta[to] = quanta[from];
   }
-  /// Keeps the first `n` slots.
+  /// Slots `i` and `j` trade particles.
+  void swap(std::size_t i, std::size_t j) {
+    for (auto* a : {&x, &y, &z, &px, &py, &pz}) std::swap((*a)[i], (*a)[j]);
+    std::swap(kind[i], kind[j]);
+    std::swap(quanta[i], quanta[j]);
+  }
+  /// Keeps the first `n` slots (n >= column_start).
   void truncate(std::size_t n) {
     for (auto* a : {&x, &y, &z, &px, &py, &pz}) a->resize(n);
     kind.resize(n);

@@ -97,12 +97,24 @@ struct WorldData {
   float catch_low = 0, catch_floor = 0;  // below catch_low a particle is tested for removal
   std::vector<Quanta> step_catch;        // caught this step, [vessel * kinds + kind]
   std::vector<int> scratch_candidates;
+  // The columns (column_particles.cpp): slots below `classified` have been sorted into
+  // columns or the general flight, against the grid of generation `columns_grid`.
+  std::size_t classified = 0;
+  std::uint64_t columns_grid = ~std::uint64_t{0};
   Quanta step_spilled = 0, step_drained = 0;
 };
 
 // The stages. The first two are one pass over the particles (particle_pass.cpp): each block
 // is moved and catch-tested while it is in cache, and the catch stage settles the result.
 void move_and_catch(WorldData& w);
+/// Before the pass: keeps the columns exactly the particles that qualify against this
+/// step's grid (sorting what was appended since the last pass, and everything when the
+/// grid changed).
+void sort_columns(WorldData& w);
+/// The pass over the columns [particles.column_start, size()): Verlet on the heights, then
+/// the landing test; a particle that leaves takes the columns' top particle into its slot.
+/// Returns the end of the live columns (the arrays are not yet truncated).
+std::size_t move_columns(WorldData& w);
 void settle_catches(WorldData& w);
 void dip_vessels(WorldData& w);
 void overflow_vessels(WorldData& w);

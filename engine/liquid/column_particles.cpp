@@ -1,0 +1,119 @@
+// The columns of the particle pass: particles falling straight down beside every vessel.
+//
+// A particle whose x and z did not change last step (x == px, z == pz), under vertical
+// gravity and without the spread R, keeps them exactly: Verlet gives 2x - x + 0 = x, bit for
+// bit for any x != 0 (2x is exact, and 2x - x is exact by Sterbenz's lemma). If its (x, z)
+// also lies outside the box around its grid cell's vessels (BroadPhase::column_clear), the
+// catch test can never find a vessel for it, at any height, while the grid stands: all it
+// needs is its height moved and the landing test. A stream from a tap falls like that
+// beside the cups, which was most of the `rain` benchmark's particles: moved by y alone
+// they cost two float arrays a step instead of six, and no catch filter.
+//
+// The motion is the general pass's, bit for bit (tests/liquid/column_particles_test.cpp
+// steps worlds with WorldDef::vertical_columns on and off side by side): only the slots
+// differ. The columns are sorted before each pass against that step's grid: what was
+// appended since the last pass (taps, pours, emit_particle), and everything when the grid
+// changed (a vessel moved, came or went), so a cup carried under a stream takes its
+// particles back into the general flight before it can reach them.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
+
+#include "liquid/catch_particles.hpp"
+#include "liquid/move_particles.hpp"
+#include "liquid/world_data.hpp"
+
+namespace pourlab::liquid {
+
+namespace {
+
+/// Can the world have columns at all: the shortcut on, no spread, and gravity that moves
+/// no particle sideways (its x and z terms of the move are +0 in float).
+bool columns_allowed(const WorldData& w) {
+  const Vec3 a = w.def.gravity * w.dt2;
+  return w.def.vertical_columns && w.def.spread == 0.0 && static_cast<float>(a.x()) == 0.0f &&
+         static_cast<float>(a.z()) == 0.0f;
+}
+
+/// Does slot i qualify as a column against the current grid? (x != 0 and z != 0: for a
+/// zero, 2x - x + 0 can turn -0 into +0, so the general pass could change its bits.)
+bool qualifies(const WorldData& w, std::size_t i) {
+  const Particles& p = w.particles;
+  const float x = p.x[i], z = p.z[i];
+  return (x == p.px[i]) & (z == p.pz[i]) & (x != 0.0f) & (z != 0.0f) && w.broad.column_clear(x, z);
+}
+
+}  // namespace
+
+void sort_columns(WorldData& w) {
+  Particles& p = w.particles;
+  const std::size_t n = p.size();
+  if (!columns_allowed(w)) {
+    p.column_start = n;  // every slot is general flight now: no particle moves
+    w.columns_grid = ~std::uint64_t{0};
+    w.classified = n;
+    return;
+  }
+  std::size_t first = std::max(w.classified, p.column_start);
+  if (w.columns_grid != w.broad.generation()) {
+    // A new grid: a general particle may now be beside every vessel, a column over one's
+    // cell. Descending, so the slot swapped in from the general flight's top was already
+    // found not to qualify; then every column is looked at again below.
+    for (std::size_t i = p.column_start; i-- > 0;)
+      if (qualifies(w, i)) p.swap(i, --p.column_start);
+    w.columns_grid = w.broad.generation();
+    first = p.column_start;
+  }
+  // Ascending, so the slot swapped in from the columns' bottom was already found to
+  // qualify. (Most of a tap's stream does, and stays where it was appended.)
+  for (std::size_t i = first; i < n; ++i)
+    if (!qualifies(w, i)) p.swap(i, p.column_start++);
+  w.classified = n;
+}
+
+std::size_t move_columns(WorldData& w) {
+  Particles& p = w.particles;
+  constexpr std::size_t kBlock = kPassBlock;
+  const float ay = static_cast<float>(w.def.gravity.y() * w.dt2);
+  // No slab (lo > hi): only the landings are marked.
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  const NearTest landing{kInf, -kInf, w.catch_low};
+  std::array<std::uint64_t, mark_words(kBlock)> mask;
+  std::array<std::uint32_t, kBlock> candidate;
+  const std::size_t first = p.column_start;
+  std::size_t end = p.size();  // live columns are [first, end)
+  w.stats.columns = end - first;
+  for (std::size_t e = end; e > first;) {
+    const std::size_t m = std::min(kBlock, e - first), s = e - m;  // the block is [s, s + m)
+    e = s;
+    float *const y = p.y.data() + s;
+    verlet_mark_near(y, p.py.data() + s, m, ay, landing, mask.data());
+    std::size_t count = 0;
+    for_each_mark(mask.data(), m, [&](std::uint32_t j) {
+      candidate[count] = j;
+      count += y[j] < landing.low;
+    });
+    // A removal reads the kind and quanta and refills every array at the hole, none of
+    // which the move touched: ask for those lines together.
+    for (std::size_t c = 0; c < count; ++c) {
+      const std::size_t i = s + candidate[c];
+      __builtin_prefetch(p.kind.data() + i, 1);
+      __builtin_prefetch(p.quanta.data() + i, 1);
+      __builtin_prefetch(p.x.data() + i, 1);
+      __builtin_prefetch(p.z.data() + i, 1);
+      __builtin_prefetch(p.px.data() + i, 1);
+      __builtin_prefetch(p.pz.data() + i, 1);
+    }
+    // Descending, as the general pass: the top column, which fills a hole, has been moved
+    // already.
+    for (std::size_t c = count; c-- > 0;) {
+      const std::size_t i = s + candidate[c];
+      const ParticleRef one{p.x[i], p.y[i], p.z[i], p.px[i], p.py[i], p.pz[i], p.kind[i], p.quanta[i]};
+      if (remove_below(w, one) && i != --end) p.copy(end, i);
+    }
+  }
+  return end;
+}
+
+}  // namespace pourlab::liquid

@@ -1,0 +1,138 @@
+// The columns (column_particles.cpp): particles falling straight down beside every vessel
+// move by their heights alone. The shortcut must not change the motion: a world with it
+// and one without (WorldDef::vertical_columns) hold the same particles, bit for bit, and
+// the same ledger and contents after every step, while cups stand beside a stream, one is
+// carried under it, taps slant and particles start on the axes (x or z exactly 0).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <tuple>
+#include <vector>
+
+#include "geometry/geometry.hpp"
+#include "liquid/liquid.hpp"
+#include "world_helpers.hpp"
+
+namespace pourlab::liquid {
+namespace {
+
+using testing::at;
+
+using ParticleBits = std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, KindId, Quanta>;
+
+std::uint32_t bits(float f) {
+  std::uint32_t b;
+  std::memcpy(&b, &f, sizeof b);
+  return b;
+}
+
+/// The particles as a sorted list of exact states: the two worlds keep them in different
+/// slots.
+std::vector<ParticleBits> sorted_particles(const World& w) {
+  const ParticleView p = w.particles();
+  std::vector<ParticleBits> out;
+  out.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out.emplace_back(bits(p.x[i]), bits(p.y[i]), bits(p.z[i]), p.kind[i], p.quanta[i]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+World stream_world(bool columns) {
+  WorldDef d = testing::audited();
+  d.vertical_columns = columns;
+  d.has_floor = true;
+  d.floor_height = 0.0;
+  d.kinds.push_back(LiquidKind{});
+  World w(d);
+  const auto cup = geometry::parse_shape("cylinder:r=3,h=6");
+  VesselDef still;
+  still.name = "still";
+  still.shape = cup;
+  still.pose = at(-6, 3, 0);
+  w.add_vessel(still);
+  VesselDef carried = still;
+  carried.name = "carried";
+  carried.pose = at(25, 3, 0);
+  w.add_vessel(carried);
+  TapDef rain;
+  rain.name = "rain";
+  rain.position = Vec3(0, 40, 0);
+  rain.radius = 9.0;
+  rain.rate_cc_s = 300.0;
+  w.add_tap(rain);
+  TapDef slant = rain;
+  slant.name = "slant";
+  slant.position = Vec3(-20, 30, 4);
+  slant.direction = Vec3(0.4, -1, 0);
+  slant.speed = 50.0;
+  slant.radius = 1.0;
+  slant.rate_cc_s = 40.0;
+  slant.kind = 1;
+  w.add_tap(slant);
+  // On the axes: a zero may change sign under Verlet, so these must take the general pass.
+  w.emit_particle(Vec3(0.0, 30.0, 5.0), Vec3::Zero());
+  w.emit_particle(Vec3(-0.0, 25.0, -0.0), Vec3::Zero());
+  w.emit_particle(Vec3(4.0, 20.0, 0.0), Vec3::Zero(), 1);
+  return w;
+}
+
+TEST(Columns, SameParticlesLedgerAndContentsAsTheGeneralPassEveryStep) {
+  World on = stream_world(true), off = stream_world(false);
+  std::size_t most_columns = 0;
+  for (int step = 0; step < 360; ++step) {
+    if (step >= 90 && step < 150) {
+      // The second cup is carried under the stream (the grid changes every step), then
+      // stands there.
+      const Pose p = at(25.0 - 19.0 * (step - 89) / 60.0, 3, 0);
+      on.set_pose(on.vessel_id(1), p);
+      off.set_pose(off.vessel_id(1), p);
+    }
+    if (step == 200) {  // one more particle beside everything, from outside a step
+      on.emit_particle(Vec3(12.0, 30.0, 12.0), Vec3::Zero());
+      off.emit_particle(Vec3(12.0, 30.0, 12.0), Vec3::Zero());
+    }
+    on.step();
+    off.step();
+    ASSERT_EQ(off.last_step_stats().columns, 0u);
+    most_columns = std::max(most_columns, on.last_step_stats().columns);
+    ASSERT_EQ(on.last_step_stats().caught, off.last_step_stats().caught) << "step " << step;
+    ASSERT_EQ(on.last_step_stats().removed, off.last_step_stats().removed) << "step " << step;
+    for (std::size_t v = 0; v < 2; ++v)
+      for (KindId k = 0; k < 2; ++k)
+        ASSERT_EQ(on.vessel_quanta(on.vessel_id(v), k), off.vessel_quanta(off.vessel_id(v), k))
+            << "vessel " << v << " kind " << k << " step " << step;
+    const Ledger a = on.ledger(), b = off.ledger();
+    for (std::size_t k = 0; k < a.kinds.size(); ++k) {
+      ASSERT_EQ(a.kinds[k].in_flight, b.kinds[k].in_flight) << step;
+      ASSERT_EQ(a.kinds[k].spilled, b.kinds[k].spilled) << step;
+      ASSERT_EQ(a.kinds[k].drained, b.kinds[k].drained) << step;
+    }
+    ASSERT_EQ(sorted_particles(on), sorted_particles(off)) << "step " << step;
+  }
+  // The stream beside the cups did take the shortcut: most of it.
+  EXPECT_GT(most_columns, on.particles().size() / 2);
+  EXPECT_GT(on.vessel(on.vessel_id(1)).volume_cc, 1.0) << "the carried cup never caught from the stream";
+}
+
+TEST(Columns, NoneWithSpreadOrSidewaysGravity) {
+  for (int variant = 0; variant < 2; ++variant) {
+    WorldDef d = default_world_def();
+    if (variant == 0) d.spread = 0.01;
+    if (variant == 1) d.gravity = Vec3(1.0, -981.0, 0.0);
+    World w(d);
+    w.add_tap(default_tap_def());
+    for (int i = 0; i < 30; ++i) w.step();
+    EXPECT_GT(w.particles().size(), 0u);
+    EXPECT_EQ(w.last_step_stats().columns, 0u) << variant;
+  }
+  World w;
+  w.add_tap(default_tap_def());
+  for (int i = 0; i < 30; ++i) w.step();
+  EXPECT_EQ(w.last_step_stats().columns, w.particles().size() - w.last_step_stats().emitted)
+      << "a straight stream with no vessel: every particle moved but the newborn is a column";
+}
+
+}  // namespace
+}  // namespace pourlab::liquid
