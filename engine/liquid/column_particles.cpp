@@ -19,6 +19,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "liquid/catch_particles.hpp"
 #include "liquid/move_particles.hpp"
@@ -38,10 +39,10 @@ bool columns_allowed(const WorldData& w) {
 
 /// Does slot i qualify as a column against the current grid? (x != 0 and z != 0: for a
 /// zero, 2x - x + 0 can turn -0 into +0, so the general pass could change its bits.)
-bool qualifies(const WorldData& w, std::size_t i) {
+inline bool qualifies(const WorldData& w, std::size_t i) {
   const Particles& p = w.particles;
   const float x = p.x[i], z = p.z[i];
-  return (x == p.px[i]) & (z == p.pz[i]) & (x != 0.0f) & (z != 0.0f) && w.broad.column_clear(x, z);
+  return (x == p.px[i]) & (z == p.pz[i]) & (x != 0.0f) & (z != 0.0f) & w.broad.column_clear(x, z);
 }
 
 }  // namespace
@@ -65,10 +66,16 @@ void sort_columns(WorldData& w) {
     w.columns_grid = w.broad.generation();
     first = p.column_start;
   }
-  // Ascending, so the slot swapped in from the columns' bottom was already found to
-  // qualify. (Most of a tap's stream does, and stays where it was appended.)
+  // The answers first, without a branch, so that one particle's cell lookup need not wait
+  // for the last one's (asked and acted on one at a time, this was a tenth of the step in
+  // `rain`). Then ascending, so the slot swapped in from the columns' bottom was already
+  // found to qualify; a swap leaves the slots above it, and their answers, as they were.
+  // (Most of a tap's stream qualifies and stays where it was appended.)
+  std::vector<std::uint8_t>& answer = w.scratch_answers;
+  answer.resize(n - first);
+  for (std::size_t i = first; i < n; ++i) answer[i - first] = qualifies(w, i);
   for (std::size_t i = first; i < n; ++i)
-    if (!qualifies(w, i)) p.swap(i, p.column_start++);
+    if (answer[i - first] == 0) p.swap(i, p.column_start++);
   w.classified = n;
 }
 

@@ -101,6 +101,7 @@ struct WorldData {
   // columns or the general flight, against the grid of generation `columns_grid`.
   std::size_t classified = 0;
   std::uint64_t columns_grid = ~std::uint64_t{0};
+  std::vector<std::uint8_t> scratch_answers;  // sort_columns: qualifies or not, per slot
   Quanta step_spilled = 0, step_drained = 0;
 };
 
