@@ -29,13 +29,15 @@ float up(double v) {
   return static_cast<double>(f) >= v ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
 }
 
-/// Bit for bit the same bounds (then build() would make the same grid).
+/// Bit for bit the same bounds (then build() would make the same grid). The sphere's centre
+/// and radius count only for a sphere: a box's were once left unset, and the garbage in
+/// them rebuilt the grid (and re-sorted every column) at random steps.
 bool same_bounds(const std::vector<VesselBounds>& a, const std::vector<VesselBounds>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const VesselBounds &x = a[i], &y = b[i];
-    if (x.lo != y.lo || x.hi != y.hi || x.sphere != y.sphere || x.centre != y.centre || x.radius != y.radius)
-      return false;
+    if (x.lo != y.lo || x.hi != y.hi || x.sphere != y.sphere) return false;
+    if (x.sphere && (x.centre != y.centre || x.radius != y.radius)) return false;
   }
   return true;
 }

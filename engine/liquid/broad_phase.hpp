@@ -29,7 +29,8 @@ namespace pourlab::liquid {
 struct VesselBounds {
   geometry::Vec3 lo, hi;            // world box, already padded for float rounding
   bool sphere = false;              // moving: also test the swept sphere
-  geometry::Vec3 centre;            //   centre Cm and radius of that sphere
+  geometry::Vec3 centre = geometry::Vec3::Zero();  //   centre Cm and radius of that sphere
+                                    //   (zero when unused: same_bounds compares it)
   double radius = 0;
 };
 

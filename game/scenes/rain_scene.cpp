@@ -88,6 +88,8 @@ class RainScene : public Scene {
     d.seed = o.seed();
     d.particles_per_cc = o.number("particles_per_cc", 10.0, 0.01, 1000.0);
     d.spread = o.number("spread", 0.0, 0.0, 1.0);
+    // 0: every particle takes the general pass (the same motion; to measure the columns).
+    d.vertical_columns = o.integer("columns", 1, 0, 1) != 0;
     d.has_floor = true;
     d.floor_height = 0.0;
     return d;
@@ -103,7 +105,7 @@ std::unique_ptr<Scene> make_rain(SceneOptions& o) { return std::make_unique<Rain
 
 SceneInfo rain_scene_info() {
   return {"rain", "a benchmark: --set particles=N fall over --set vessels=M cups in a grid",
-          "particles, vessels, shape, particles_per_cc, spread", &make_rain};
+          "particles, vessels, shape, particles_per_cc, spread, columns", &make_rain};
 }
 
 }  // namespace pourlab::scenes

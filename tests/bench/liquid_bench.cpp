@@ -95,9 +95,12 @@ void BM_PassMove(benchmark::State& state) {
   state.counters["ns_per_particle_step"] = per_particle_step(static_cast<double>(n) * static_cast<double>(state.iterations()));
 }
 
-void BM_WorldStep(benchmark::State& state) {
+/// The rain scene's step; `columns` 0 sends every particle through the general pass (the
+/// same motion without the columns' shortcut, BM_WorldStepGeneral).
+void world_step(benchmark::State& state, const char* columns) {
   const long particles = state.range(0), vessels = state.range(1);
-  scenes::SceneOptions o("rain", 1, {{"particles", std::to_string(particles)}, {"vessels", std::to_string(vessels)}});
+  scenes::SceneOptions o("rain", 1, {{"particles", std::to_string(particles)}, {"vessels", std::to_string(vessels)},
+                                     {"columns", columns}});
   auto scene = scenes::make_scene("rain", o);
   liquid::World& w = scene->world();
   for (int i = 0; i < 30; ++i) w.step();  // into the steady state
@@ -119,7 +122,11 @@ void BM_WorldStep(benchmark::State& state) {
   state.counters["ran_off"] = ran_off / particle_steps;
   state.counters["ns_per_particle_step"] = per_particle_step(particle_steps);
   state.counters["particles"] = static_cast<double>(w.particles().size());
+  state.counters["columns"] = static_cast<double>(w.last_step_stats().columns) / static_cast<double>(w.particles().size());
 }
+
+void BM_WorldStep(benchmark::State& state) { world_step(state, "1"); }
+void BM_WorldStepGeneral(benchmark::State& state) { world_step(state, "0"); }
 
 void speed_sizes(benchmark::internal::Benchmark* b, bool with_vessels) {
   std::vector<long> sizes = {1000, 10000, 100000, 1000000};
@@ -137,6 +144,7 @@ void speed_sizes(benchmark::internal::Benchmark* b, bool with_vessels) {
 BENCHMARK(BM_BareVerlet)->Apply([](benchmark::internal::Benchmark* b) { speed_sizes(b, false); });
 BENCHMARK(BM_PassMove)->Apply([](benchmark::internal::Benchmark* b) { speed_sizes(b, false); });
 BENCHMARK(BM_WorldStep)->Apply([](benchmark::internal::Benchmark* b) { speed_sizes(b, true); });
+BENCHMARK(BM_WorldStepGeneral)->ArgsProduct({{100000, 1000000}, {0, 10}})->Unit(benchmark::kMillisecond);
 
 // --- error against cost -------------------------------------------------------------------
 

@@ -11,13 +11,16 @@
 #include <vector>
 
 #include "geometry/geometry.hpp"
+#include "liquid/broad_phase.hpp"
 #include "liquid/liquid.hpp"
+#include "liquid/random.hpp"
 #include "world_helpers.hpp"
 
 namespace pourlab::liquid {
 namespace {
 
 using testing::at;
+using testing::scattered_boxes;
 
 using ParticleBits = std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, KindId, Quanta>;
 
@@ -132,6 +135,50 @@ TEST(Columns, NoneWithSpreadOrSidewaysGravity) {
   for (int i = 0; i < 30; ++i) w.step();
   EXPECT_EQ(w.last_step_stats().columns, w.particles().size() - w.last_step_stats().emitted)
       << "a straight stream with no vessel: every particle moved but the newborn is a column";
+}
+
+TEST(Columns, AClearColumnMeetsNoVesselAtAnyHeight) {
+  Rng rng(3);
+  for (int round = 0; round < 20; ++round) {
+    BroadPhase broad;
+    broad.build(scattered_boxes(rng));
+    std::size_t clear = 0;
+    for (int k = 0; k < 20000; ++k) {
+      const auto x = static_cast<float>(rng.uniform(-40, 40)), z = static_cast<float>(rng.uniform(-40, 40));
+      if (!broad.column_clear(x, z)) continue;
+      ++clear;
+      const auto y0 = static_cast<float>(rng.uniform(-5, 15));
+      const auto y1 = y0 - static_cast<float>(rng.uniform(0, 20));
+      ASSERT_FALSE(broad.may_touch(x, y0, z, x, y1, z)) << x << " " << z << " round " << round;
+      ASSERT_FALSE(broad.cell_may_touch(x, y0, z, x, y1, z)) << x << " " << z << " round " << round;
+    }
+    EXPECT_GT(clear, 1000u);  // the case was tested
+  }
+}
+
+TEST(Columns, TheGridAndItsGenerationStayWhileNoVesselsBoundsChange) {
+  Rng rng(9);
+  std::vector<VesselBounds> bounds = scattered_boxes(rng);
+  BroadPhase broad;
+  broad.build(bounds);
+  const std::uint64_t g = broad.generation();
+  // A still vessel's bounds are a box: the sphere's fields are not part of them, whatever
+  // they hold (left unset, they once rebuilt the grid and re-sorted every column at random).
+  for (VesselBounds& b : bounds) {
+    b.centre = Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+    b.radius = rng.uniform();
+  }
+  broad.build(bounds);
+  EXPECT_EQ(broad.generation(), g);
+  bounds[0].hi.x() += 1e-6;
+  broad.build(bounds);
+  EXPECT_EQ(broad.generation(), g + 1);
+  bounds[0].sphere = true;
+  broad.build(bounds);
+  EXPECT_EQ(broad.generation(), g + 2);
+  bounds[0].radius += 0.5;  // a moving vessel's sphere does count
+  broad.build(bounds);
+  EXPECT_EQ(broad.generation(), g + 3);
 }
 
 }  // namespace

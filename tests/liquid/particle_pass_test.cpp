@@ -67,14 +67,7 @@ TEST(MarkNear, AgreesWithTheScalarRuleForEveryBlockLength) {
 TEST(CellFilter, FourAtOnceAgreesWithOneAtATime) {
   Rng rng(5);
   for (int round = 0; round < 20; ++round) {
-    // A few boxes of cups' sizes scattered over 40 cm, some overlapping.
-    std::vector<VesselBounds> bounds(1 + static_cast<std::size_t>(rng.uniform() * 12));
-    for (VesselBounds& b : bounds) {
-      const Vec3 c(rng.uniform(-20, 20), rng.uniform(0, 5), rng.uniform(-20, 20));
-      const Vec3 half(rng.uniform(0.5, 4), rng.uniform(1, 5), rng.uniform(0.5, 4));
-      b.lo = c - half;
-      b.hi = c + half;
-    }
+    const std::vector<VesselBounds> bounds = testing::scattered_boxes(rng);
     BroadPhase broad;
     broad.build(bounds);
     ASSERT_TRUE(broad.has_cells());

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
+#include "liquid/broad_phase.hpp"
 #include "liquid/liquid.hpp"
+#include "liquid/random.hpp"
 
 namespace pourlab::liquid::testing {
 
@@ -35,6 +38,18 @@ inline void expect_exact_ledger(const World& w) {
 inline WorldDef audited(WorldDef d = default_world_def()) {
   d.audit_every_step = true;
   return d;
+}
+
+/// 1 to 12 boxes of cups' sizes scattered over 40 cm, some overlapping (broad phase tests).
+inline std::vector<VesselBounds> scattered_boxes(Rng& rng) {
+  std::vector<VesselBounds> bounds(1 + static_cast<std::size_t>(rng.uniform() * 12));
+  for (VesselBounds& b : bounds) {
+    const Vec3 c(rng.uniform(-20, 20), rng.uniform(0, 5), rng.uniform(-20, 20));
+    const Vec3 half(rng.uniform(0.5, 4), rng.uniform(1, 5), rng.uniform(0.5, 4));
+    b.lo = c - half;
+    b.hi = c + half;
+  }
+  return bounds;
 }
 
 }  // namespace pourlab::liquid::testing
