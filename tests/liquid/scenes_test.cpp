@@ -50,6 +50,26 @@ TEST(Scenes, SameSeedSameHash) {
   liquid::testing::expect_exact_ledger(r1->world());
 }
 
+TEST(Scenes, RainWithAndWithoutColumnsCatchesSpillsAndHoldsTheSame) {
+  // The columns shortcut (--set columns=0 turns it off) moves nothing differently: the
+  // cups overflow, the table is wet, and every quantum is where it is without it.
+  auto on = make("rain", 4, {{"particles", "20000"}, {"vessels", "4"}});
+  auto off = make("rain", 4, {{"particles", "20000"}, {"vessels", "4"}, {"columns", "0"}});
+  run(*on, 150);
+  run(*off, 150);
+  const liquid::World &a = on->world(), &b = off->world();
+  EXPECT_GT(a.last_step_stats().columns, a.particles().size() / 2);
+  EXPECT_EQ(b.last_step_stats().columns, 0u);
+  const liquid::Ledger la = a.ledger(), lb = b.ledger();
+  EXPECT_EQ(la.total.in_vessels, lb.total.in_vessels);
+  EXPECT_EQ(la.total.in_flight, lb.total.in_flight);
+  EXPECT_EQ(la.total.spilled, lb.total.spilled);
+  EXPECT_GT(la.total.spilled, 0);
+  for (std::size_t v = 0; v < a.vessel_count(); ++v)
+    EXPECT_EQ(a.vessel_quanta(a.vessel_id(v), 0), b.vessel_quanta(b.vessel_id(v), 0)) << v;
+  EXPECT_THROW(make("rain", 1, {{"columns", "2"}}), InputError);
+}
+
 TEST(Scenes, BadOptionsNameTheProblem) {
   EXPECT_THROW(make("nope", 1), InputError);
   EXPECT_THROW(make("rain", 1, {{"particles", "-5"}}), InputError);
