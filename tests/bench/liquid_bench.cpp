@@ -128,23 +128,27 @@ void world_step(benchmark::State& state, const char* columns) {
 void BM_WorldStep(benchmark::State& state) { world_step(state, "1"); }
 void BM_WorldStepGeneral(benchmark::State& state) { world_step(state, "0"); }
 
-void speed_sizes(benchmark::internal::Benchmark* b, bool with_vessels) {
+/// The speed rows, size by size: the bare loop, the pass's move and the steps of one size
+/// run one after another, so the ratios the report reads come from the same minute (the
+/// host's speed drifts by up to 2x within minutes; grouped by benchmark, the bare loop of
+/// 1e6 and its step ran a minute apart). Registered at start-up like BENCHMARK(), in this
+/// order.
+const bool kSpeedRegistered = [] {
   std::vector<long> sizes = {1000, 10000, 100000, 1000000};
   if (std::getenv("POURLAB_BENCH_LARGE")) sizes.push_back(10000000);
   for (long n : sizes) {
-    if (with_vessels) {
-      for (long v : {0L, 1L, 10L, 100L}) b->Args({n, v});
-    } else {
-      b->Args({n});
-    }
+    benchmark::RegisterBenchmark("BM_BareVerlet", BM_BareVerlet)->Args({n})->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_PassMove", BM_PassMove)->Args({n})->Unit(benchmark::kMillisecond);
+    for (long v : {0L, 1L, 10L, 100L})
+      benchmark::RegisterBenchmark("BM_WorldStep", BM_WorldStep)->Args({n, v})->Unit(benchmark::kMillisecond);
+    if (n == 100000 || n == 1000000)
+      for (long v : {0L, 10L})
+        benchmark::RegisterBenchmark("BM_WorldStepGeneral", BM_WorldStepGeneral)
+            ->Args({n, v})
+            ->Unit(benchmark::kMillisecond);
   }
-  b->Unit(benchmark::kMillisecond);
-}
-
-BENCHMARK(BM_BareVerlet)->Apply([](benchmark::internal::Benchmark* b) { speed_sizes(b, false); });
-BENCHMARK(BM_PassMove)->Apply([](benchmark::internal::Benchmark* b) { speed_sizes(b, false); });
-BENCHMARK(BM_WorldStep)->Apply([](benchmark::internal::Benchmark* b) { speed_sizes(b, true); });
-BENCHMARK(BM_WorldStepGeneral)->ArgsProduct({{100000, 1000000}, {0, 10}})->Unit(benchmark::kMillisecond);
+  return true;
+}();
 
 // --- error against cost -------------------------------------------------------------------
 
