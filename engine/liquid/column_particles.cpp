@@ -50,13 +50,21 @@ inline bool qualifies(const WorldData& w, std::size_t i) {
 void sort_columns(WorldData& w) {
   Particles& p = w.particles;
   const std::size_t n = p.size();
+  // Slots from `appended` up came since the last pass (their px and pz are real); below it
+  // down to column_start are the columns (whose px and pz are not kept).
+  const std::size_t appended = std::max(w.classified, p.column_start);
+  const auto leave_columns = [&p](std::size_t i) {  // i is a column becoming general
+    p.px[i] = p.x[i];
+    p.pz[i] = p.z[i];
+  };
   if (!columns_allowed(w)) {
-    p.column_start = n;  // every slot is general flight now: no particle moves
+    for (std::size_t i = p.column_start; i < appended; ++i) leave_columns(i);
+    p.column_start = n;  // every slot is general flight now
     w.columns_grid = ~std::uint64_t{0};
     w.classified = n;
     return;
   }
-  std::size_t first = std::max(w.classified, p.column_start);
+  std::size_t first = appended;
   if (w.columns_grid != w.broad.generation()) {
     // A new grid: a general particle may now be beside every vessel, a column over one's
     // cell. Descending, so the slot swapped in from the general flight's top was already
@@ -70,12 +78,19 @@ void sort_columns(WorldData& w) {
   // for the last one's (asked and acted on one at a time, this was a tenth of the step in
   // `rain`). Then ascending, so the slot swapped in from the columns' bottom was already
   // found to qualify; a swap leaves the slots above it, and their answers, as they were.
-  // (Most of a tap's stream qualifies and stays where it was appended.)
+  // (Most of a tap's stream qualifies and stays where it was appended.) A column looked
+  // at again is asked only where it is: it has not moved sideways.
   std::vector<std::uint8_t>& answer = w.scratch_answers;
   answer.resize(n - first);
-  for (std::size_t i = first; i < n; ++i) answer[i - first] = qualifies(w, i);
-  for (std::size_t i = first; i < n; ++i)
-    if (answer[i - first] == 0) p.swap(i, p.column_start++);
+  for (std::size_t i = first; i < appended; ++i)
+    answer[i - first] = (p.x[i] != 0.0f) & (p.z[i] != 0.0f) & w.broad.column_clear(p.x[i], p.z[i]);
+  for (std::size_t i = appended; i < n; ++i) answer[i - first] = qualifies(w, i);
+  for (std::size_t i = first; i < n; ++i) {
+    if (answer[i - first] != 0) continue;
+    const std::size_t to = p.column_start++;
+    p.swap(i, to);
+    if (i < appended) leave_columns(to);
+  }
   w.classified = n;
 }
 
@@ -109,15 +124,14 @@ std::size_t move_columns(WorldData& w) {
       __builtin_prefetch(p.quanta.data() + i, 1);
       __builtin_prefetch(p.x.data() + i, 1);
       __builtin_prefetch(p.z.data() + i, 1);
-      __builtin_prefetch(p.px.data() + i, 1);
-      __builtin_prefetch(p.pz.data() + i, 1);
     }
     // Descending, as the general pass: the top column, which fills a hole, has been moved
     // already.
     for (std::size_t c = count; c-- > 0;) {
       const std::size_t i = s + candidate[c];
-      const ParticleRef one{p.x[i], p.y[i], p.z[i], p.px[i], p.py[i], p.pz[i], p.kind[i], p.quanta[i]};
-      if (remove_below(w, one) && i != --end) p.copy(end, i);
+      // (A column's previous x and z are its x and z; remove_below reads neither.)
+      const ParticleRef one{p.x[i], p.y[i], p.z[i], p.x[i], p.py[i], p.z[i], p.kind[i], p.quanta[i]};
+      if (remove_below(w, one) && i != --end) p.copy_column(end, i);
     }
   }
   return end;

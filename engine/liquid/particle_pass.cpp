@@ -121,7 +121,7 @@ void move_and_catch(WorldData& w) {
                                                      : remove_below(w, one);
       if (!gone) continue;
       if (i != --top) p.copy(top, i);
-      if (--end != top) p.copy(end, top);  // the columns start one slot lower
+      if (--end != top) p.copy_column(end, top);  // the columns start one slot lower
     }
   }
   p.column_start = top;

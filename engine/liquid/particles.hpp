@@ -11,7 +11,8 @@
 //
 // The slots from `column_start` up are the columns: particles falling straight down clear of
 // every vessel, which the pass moves by their heights alone (column_particles.cpp); the
-// slots below are the general flight. Appends go on top, among the columns, which is where
+// slots below are the general flight. A column's px and pz are not kept up to date (they
+// are its x and z; see copy_column) until it leaves the columns. Appends go on top, among the columns, which is where
 // a tap's stream mostly belongs; the pass sorts them (swapping a particle across the
 // boundary) before it moves them.
 #include <cstddef>
@@ -59,6 +60,15 @@ struct Particles {
   void copy(std::size_t from, std::size_t to) {
     x[to] = x[from]; y[to] = y[from]; z[to] = z[from];
     px[to] = px[from]; py[to] = py[from]; pz[to] = pz[from];
+    kind[to] = kind[from];
+    quanta[to] = quanta[from];
+  }
+  /// Slot `to` takes the column in slot `from`: a column's previous x and z are its x and
+  /// z, so they are not kept (a removal among the columns then writes four cold lines at
+  /// its hole instead of six).
+  void copy_column(std::size_t from, std::size_t to) {
+    x[to] = x[from]; y[to] = y[from]; z[to] = z[from];
+    py[to] = py[from];
     kind[to] = kind[from];
     quanta[to] = quanta[from];
   }

@@ -280,8 +280,10 @@ std::uint64_t World::state_hash() const {
   const auto& p = d_->particles;
   h.add(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
+    // A column's previous x and z are its x and z (the arrays do not keep them).
+    const bool column = i >= p.column_start && i < d_->classified;
     h.add(p.x[i]); h.add(p.y[i]); h.add(p.z[i]);
-    h.add(p.px[i]); h.add(p.py[i]); h.add(p.pz[i]);
+    h.add(column ? p.x[i] : p.px[i]); h.add(p.py[i]); h.add(column ? p.z[i] : p.pz[i]);
     h.add(p.kind[i]); h.add(p.quanta[i]);
   }
   for (const auto& v : d_->vessels) {
