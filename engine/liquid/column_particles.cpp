@@ -7,7 +7,9 @@
 // catch test can never find a vessel for it, at any height, while the grid stands: all it
 // needs is its height moved and the landing test. A stream from a tap falls like that
 // beside the cups, which was most of the `rain` benchmark's particles: moved by y alone
-// they cost two float arrays a step instead of six, and no catch filter.
+// they cost two float arrays a step instead of six, and no catch filter. They are the top
+// slots of the particle arrays (particles.hpp), and their px and pz are not kept (they are
+// their x and z), so a removal among them writes four of the hole's cold lines, not six.
 //
 // The motion is the general pass's, bit for bit (tests/liquid/column_particles_test.cpp
 // steps worlds with WorldDef::vertical_columns on and off side by side): only the slots
@@ -116,8 +118,8 @@ std::size_t move_columns(WorldData& w) {
       candidate[count] = j;
       count += y[j] < landing.low;
     });
-    // A removal reads the kind and quanta and refills every array at the hole, none of
-    // which the move touched: ask for those lines together.
+    // A removal reads the kind and quanta and refills x, z, kind and quanta at the hole,
+    // none of which the move touched: ask for those lines together.
     for (std::size_t c = 0; c < count; ++c) {
       const std::size_t i = s + candidate[c];
       __builtin_prefetch(p.kind.data() + i, 1);
