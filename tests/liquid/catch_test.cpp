@@ -28,18 +28,11 @@ Sweep sweep(double speed, bool swept) {
   d.has_floor = true;
   d.floor_height = -20;
   World w(d);
-  VesselDef cup;
-  cup.name = "cup";
-  cup.shape = geometry::parse_shape("cylinder:r=2.5,h=12,wall=0.3");  // 5.6 cm across
-  // At 10 m/s the cup stands at x = -4.2 and +4.1 on the steps either side of the stream.
+  // The cup is 5.6 cm across. At 10 m/s it stands at x = -4.2 and +4.1 on the steps either
+  // side of the stream.
   const double x0 = -55.85;
-  cup.pose = at(x0, 0, 0);
-  const VesselId id = w.add_vessel(cup);
-  TapDef tap;
-  tap.position = Vec3(0, 40, 0);
-  tap.radius = 0.5;
-  tap.rate_cc_s = 120;
-  w.add_tap(tap);
+  const VesselId id = testing::add_vessel(w, "cylinder:r=2.5,h=12,wall=0.3", at(x0, 0, 0), "cup");
+  testing::add_tap(w, Vec3(0, 40, 0), 120, 0.5);
   // Let the stream reach the floor before the cup arrives.
   for (int i = 0; i < 60; ++i) w.step();
   Sweep s;
@@ -95,16 +88,10 @@ TEST(Catch, ParticlesOnTheOutsideRunOffAndAreNotCaught) {
   d.has_floor = true;
   d.floor_height = -10;
   World w(d);
-  VesselDef cup;
-  cup.name = "upturned";
-  cup.shape = geometry::parse_shape("cylinder:r=4,h=12,wall=0.3");
-  cup.pose = at(0, 0, 0, 0, M_PI);  // upside down: the stream lands on its bottom
+  // Upside down: the stream lands on its bottom.
+  const VesselDef cup = testing::vessel_def("cylinder:r=4,h=12,wall=0.3", at(0, 0, 0, 0, M_PI), "upturned");
   const VesselId id = w.add_vessel(cup);
-  TapDef tap;
-  tap.position = Vec3(0.5, 30, 0);
-  tap.radius = 1;
-  tap.rate_cc_s = 60;
-  w.add_tap(tap);
+  testing::add_tap(w, Vec3(0.5, 30, 0), 60, 1);
   const geometry::Shape& shape = w.shape(id);
   const geometry::Mat3 rt = geometry::rotation(cup.pose.orientation).transpose();
   for (int i = 0; i < 480; ++i) {
@@ -143,10 +130,7 @@ TEST(Catch, PathGrazingTheRoundWallAtTheAxisReachRunsOff) {
     for (const double offset : {-1e-4, 0.01 + 1e-3 * shape->radius() + 0.01}) {
       WorldDef d = testing::audited();
       World w(d);
-      VesselDef cup;
-      cup.shape = shape;
-      cup.pose = at(0, 0, 0);
-      const VesselId id = w.add_vessel(cup);
+      const VesselId id = testing::add_vessel(w, shape, at(0, 0, 0));
       // One step from 0.3 cm before the tangent point to 0.3 cm past it (gravity moves it
       // 0.07 cm down meanwhile), starting well clear of the faces.
       const Vec3 start = (r + offset) * out + Vec3(0, mid, 0) - 0.3 * along;
@@ -178,15 +162,8 @@ TEST(Catch, CupMovedAfterStandingStillCatchesWhereItNowStands) {
   d.has_floor = true;
   d.floor_height = 0;
   World w(d);
-  VesselDef cup;
-  cup.shape = geometry::parse_shape("cylinder:r=3,h=6");
-  cup.pose = at(0, 3, 0);
-  const VesselId id = w.add_vessel(cup);
-  TapDef tap;
-  tap.position = Vec3(20, 30, 0);
-  tap.radius = 0.5;
-  tap.rate_cc_s = 30;
-  w.add_tap(tap);
+  const VesselId id = testing::add_vessel(w, "cylinder:r=3,h=6", at(0, 3, 0));
+  testing::add_tap(w, Vec3(20, 30, 0), 30, 0.5);
   for (int i = 0; i < 60; ++i) w.step();  // the stream lands on the floor beside the cup
   EXPECT_EQ(w.vessel(id).volume_cc, 0.0);
   EXPECT_GT(w.ledger().total.spilled, 0);
@@ -204,14 +181,8 @@ TEST(Catch, CupMovedAfterStandingStillCatchesWhereItNowStands) {
 
 TEST(Catch, TapInsideAVesselIsAllCaught) {
   World w(testing::audited());
-  VesselDef pot;
-  pot.shape = geometry::parse_shape("box:w=20,h=20,d=20");
-  pot.pose = at(0, 10, 0);
-  const VesselId id = w.add_vessel(pot);
-  TapDef tap;
-  tap.position = Vec3(0, 8, 0);  // inside the box
-  tap.rate_cc_s = 30;
-  w.add_tap(tap);
+  const VesselId id = testing::add_vessel(w, "box:w=20,h=20,d=20", at(0, 10, 0));
+  testing::add_tap(w, Vec3(0, 8, 0), 30);  // inside the box
   for (int i = 0; i < 240; ++i) w.step();
   const Ledger l = w.ledger();
   // All but the particles born in the last step (caught in the next) are in the box.
@@ -224,14 +195,9 @@ TEST(Catch, VesselAtTheKillHeightStillCatches) {
   WorldDef d = testing::audited();
   d.kill_height = 0;
   World w(d);
-  VesselDef pot;
-  pot.shape = geometry::parse_shape("box:w=20,h=10,d=20");
-  pot.pose = at(0, 0, 0);  // its bottom 5 cm below the kill height, mouth 5 cm above
-  w.add_vessel(pot);
-  TapDef tap;
-  tap.position = Vec3(0, 30, 0);
-  tap.rate_cc_s = 30;
-  w.add_tap(tap);
+  // Its bottom 5 cm below the kill height, mouth 5 cm above.
+  testing::add_vessel(w, "box:w=20,h=10,d=20", at(0, 0, 0));
+  testing::add_tap(w, Vec3(0, 30, 0), 30);
   for (int i = 0; i < 240; ++i) w.step();
   const Ledger l = w.ledger();
   EXPECT_EQ(l.total.drained, 0);
@@ -246,18 +212,9 @@ TEST(Catch, ManyVesselsUseTheGridAndCatchTheirShare) {
   d.has_floor = true;
   World w(d);
   for (int i = 0; i < 10; ++i)
-    for (int k = 0; k < 10; ++k) {
-      VesselDef cup;
-      cup.name = "cup" + std::to_string(i * 10 + k);
-      cup.shape = geometry::parse_shape("cylinder:r=3,h=6");
-      cup.pose = at(-45 + 10 * i, 3, -45 + 10 * k);
-      w.add_vessel(cup);
-    }
-  TapDef tap;
-  tap.position = Vec3(0, 40, 0);
-  tap.radius = 70;  // covers the corner cups too
-  tap.rate_cc_s = 5000;
-  w.add_tap(tap);
+    for (int k = 0; k < 10; ++k)
+      testing::add_vessel(w, "cylinder:r=3,h=6", at(-45 + 10 * i, 3, -45 + 10 * k), "cup" + std::to_string(i * 10 + k));
+  testing::add_tap(w, Vec3(0, 40, 0), 5000, 70);  // radius 70: covers the corner cups too
   for (int i = 0; i < 120; ++i) w.step();
   int with_liquid = 0;
   for (std::size_t v = 0; v < w.vessel_count(); ++v)

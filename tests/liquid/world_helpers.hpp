@@ -3,8 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
+#include "geometry/geometry.hpp"
 #include "liquid/broad_phase.hpp"
 #include "liquid/liquid.hpp"
 #include "liquid/random.hpp"
@@ -17,6 +22,50 @@ inline Pose at(double x, double y, double z, double theta = 0, double phi = 0) {
   p.orientation.theta = theta;
   p.orientation.phi = phi;
   return p;
+}
+
+/// A VesselDef with these fields and every other one at its default (held, pour and
+/// discharge_coefficient: set them on the result where a test needs them).
+inline VesselDef vessel_def(std::shared_ptr<const geometry::Shape> shape, const Pose& pose,
+                            std::string name = VesselDef{}.name, std::vector<double> contents_cc = {}) {
+  VesselDef v;
+  v.name = std::move(name);
+  v.shape = std::move(shape);
+  v.pose = pose;
+  v.contents_cc = std::move(contents_cc);
+  return v;
+}
+inline VesselDef vessel_def(std::string_view shape_spec, const Pose& pose, std::string name = VesselDef{}.name,
+                            std::vector<double> contents_cc = {}) {
+  return vessel_def(geometry::parse_shape(shape_spec), pose, std::move(name), std::move(contents_cc));
+}
+
+/// w.add_vessel(vessel_def(...)).
+inline VesselId add_vessel(World& w, std::shared_ptr<const geometry::Shape> shape, const Pose& pose,
+                           std::string name = VesselDef{}.name, std::vector<double> contents_cc = {}) {
+  return w.add_vessel(vessel_def(std::move(shape), pose, std::move(name), std::move(contents_cc)));
+}
+inline VesselId add_vessel(World& w, std::string_view shape_spec, const Pose& pose, std::string name = VesselDef{}.name,
+                           std::vector<double> contents_cc = {}) {
+  return w.add_vessel(vessel_def(shape_spec, pose, std::move(name), std::move(contents_cc)));
+}
+
+/// A TapDef with these fields and every other one at its default (name "tap", pointing
+/// down, speed 0, on: set them on the result where a test needs them).
+inline TapDef tap_def(const Vec3& position, double rate_cc_s, double radius = TapDef{}.radius,
+                      KindId kind = TapDef{}.kind) {
+  TapDef t;
+  t.position = position;
+  t.radius = radius;
+  t.rate_cc_s = rate_cc_s;
+  t.kind = kind;
+  return t;
+}
+
+/// w.add_tap(tap_def(...)).
+inline TapId add_tap(World& w, const Vec3& position, double rate_cc_s, double radius = TapDef{}.radius,
+                     KindId kind = TapDef{}.kind) {
+  return w.add_tap(tap_def(position, rate_cc_s, radius, kind));
 }
 
 /// The ledger balances exactly for every kind, and nothing is NaN.
