@@ -17,15 +17,8 @@ TEST(HardCases, HalfSecondHitchTakesTheCappedStepsAndLosesNothing) {
   WorldDef d = testing::audited();
   d.max_catch_up_steps = 8;
   World w(d);
-  VesselDef cup;
-  cup.name = "cup";
-  cup.shape = geometry::parse_shape("cylinder:r=4,h=10");
-  cup.pose = at(0, 5, 0);
-  const VesselId id = w.add_vessel(cup);
-  TapDef tap;
-  tap.position = Vec3(0, 30, 0);
-  tap.rate_cc_s = 40;
-  w.add_tap(tap);
+  const VesselId id = testing::add_vessel(w, "cylinder:r=4,h=10", at(0, 5, 0), "cup");
+  testing::add_tap(w, Vec3(0, 30, 0), 40);
   for (int i = 0; i < 60; ++i) EXPECT_EQ(w.advance(1.0 / 60.0), 2);
   // The hand jumps 20 cm during the hitch: the steps interpolate the way there.
   w.set_pose(id, at(20, 5, 0));
@@ -51,10 +44,7 @@ TEST(HardCases, AMillionParticlesInFlight) {
   WorldDef d = default_world_def();
   d.kill_height = -1e6;
   World w(d);
-  VesselDef cup;
-  cup.shape = geometry::parse_shape("cylinder:r=4,h=10");
-  cup.pose = at(0, 5, 0);
-  w.add_vessel(cup);
+  testing::add_vessel(w, "cylinder:r=4,h=10", at(0, 5, 0));
   for (int i = 0; i < 1000; ++i)
     for (int k = 0; k < 1000; ++k) w.emit_particle(Vec3(0.1 * i - 50, 100 + 0.01 * k, 0.1 * k - 50), Vec3(0, 0, 0));
   ASSERT_EQ(w.particles().size(), 1000000u);
@@ -125,17 +115,8 @@ TEST(HardCases, ACupNearlyAsWideAsThePotDipsFillsAndLiftsOut) {
   // takes the rest and keeps it when lifted out. Nothing is lost, nothing is NaN, and every
   // step's solve stays bounded.
   World w(testing::audited());
-  VesselDef pot;
-  pot.name = "pot";
-  pot.shape = geometry::parse_shape("cylinder:r=10,h=20");
-  pot.pose = at(0, 10, 0);
-  pot.contents_cc = {1000};
-  const VesselId pot_id = w.add_vessel(pot);
-  VesselDef cup;
-  cup.name = "cup";
-  cup.shape = geometry::parse_shape("cylinder:r=9.99,h=8");
-  cup.pose = at(0, 30, 0);
-  const VesselId cup_id = w.add_vessel(cup);
+  const VesselId pot_id = testing::add_vessel(w, "cylinder:r=10,h=20", at(0, 10, 0), "pot", {1000});
+  const VesselId cup_id = testing::add_vessel(w, "cylinder:r=9.99,h=8", at(0, 30, 0), "cup");
   int most = 0;
   for (int i = 1; i <= 240; ++i) {
     const double y = i <= 120 ? 30.0 - 24.0 * i / 120 : 6.0 + 24.0 * (i - 120) / 120;  // down to C = 6, up again
