@@ -21,17 +21,9 @@ struct PotAndCup {
 /// cylinder cup r = 3, h = 8 held at `y` (its C) above the pot's centre.
 PotAndCup pot_and_cup(double volume, double y) {
   PotAndCup s;
-  VesselDef pot;
-  pot.name = "pot";
-  pot.shape = geometry::parse_shape("cylinder:r=10,h=20");
-  pot.pose = at(0, 10, 0);
-  pot.contents_cc = {volume};
-  s.pot = s.world.add_vessel(pot);
-  VesselDef cup;
-  cup.name = "cup";
+  s.pot = testing::add_vessel(s.world, "cylinder:r=10,h=20", at(0, 10, 0), "pot", {volume});
+  VesselDef cup = testing::vessel_def("cylinder:r=3,h=8", at(0, y, 0), "cup");
   cup.held = true;
-  cup.shape = geometry::parse_shape("cylinder:r=3,h=8");
-  cup.pose = at(0, y, 0);
   s.cup = s.world.add_vessel(cup);
   return s;
 }
@@ -109,16 +101,8 @@ TEST(Dip, InflowStopsWhenTheLevelsMeetAtThePourPoint) {
 
 TEST(Dip, TwoCupsDippedAtOnce) {
   World w(testing::audited());
-  VesselDef pot;
-  pot.name = "pot";
-  pot.shape = geometry::parse_shape("cylinder:r=12,h=20");
-  pot.pose = at(0, 10, 0);
-  pot.contents_cc = {area(12) * 10};
-  const VesselId p = w.add_vessel(pot);
-  VesselDef a;
-  a.name = "a";
-  a.shape = geometry::parse_shape("cylinder:r=3,h=8");
-  a.pose = at(-5, 10, 0);  // bottom 6, rim 14
+  const VesselId p = testing::add_vessel(w, "cylinder:r=12,h=20", at(0, 10, 0), "pot", {area(12) * 10});
+  const VesselDef a = testing::vessel_def("cylinder:r=3,h=8", at(-5, 10, 0), "a");  // bottom 6, rim 14
   const VesselId ia = w.add_vessel(a);
   VesselDef b = a;
   b.name = "b";

@@ -20,10 +20,7 @@ World full_hemisphere(PourModel model, VesselId& id) {
   d.has_floor = true;
   d.floor_height = 0;
   World w(d);
-  VesselDef cup;
-  cup.name = "cup";
-  cup.shape = geometry::parse_shape("hemisphere:r=5");
-  cup.pose = at(0, 20, 0);
+  VesselDef cup = testing::vessel_def("hemisphere:r=5", at(0, 20, 0), "cup");
   cup.contents_cc = {cup.shape->capacity({})};
   cup.pour = model;
   id = w.add_vessel(cup);
@@ -94,11 +91,7 @@ TEST(Overflow, MixturePoursInProportion) {
   d.kinds.push_back(LiquidKind{"syrup", {0.8f, 0.5f, 0.1f}});
   d.has_floor = true;
   World w(d);
-  VesselDef jug;
-  jug.name = "jug";
-  jug.shape = geometry::parse_shape("cylinder:r=4,h=12");
-  jug.pose = at(0, 20, 0);
-  jug.contents_cc = {400, 200};  // 2 : 1
+  VesselDef jug = testing::vessel_def("cylinder:r=4,h=12", at(0, 20, 0), "jug", {400, 200});  // 2 : 1
   jug.pour = PourModel::weir;
   const VesselId id = w.add_vessel(jug);
   for (int i = 1; i <= 120; ++i) {
@@ -118,15 +111,10 @@ TEST(Overflow, MixturePoursInProportion) {
 TEST(Overflow, CatchingIntoAFullCupPoursTheExcess) {
   WorldDef d = testing::audited();
   World w(d);
-  VesselDef cup;
-  cup.shape = geometry::parse_shape("cylinder:r=3,h=6");
-  cup.pose = at(0, 3, 0);
+  VesselDef cup = testing::vessel_def("cylinder:r=3,h=6", at(0, 3, 0));
   cup.contents_cc = {cup.shape->capacity({})};
   const VesselId id = w.add_vessel(cup);
-  TapDef tap;
-  tap.position = Vec3(0, 20, 0);
-  tap.rate_cc_s = 30;
-  w.add_tap(tap);
+  testing::add_tap(w, Vec3(0, 20, 0), 30);
   for (int i = 0; i < 240; ++i) w.step();
   EXPECT_LE(w.vessel(id).volume_cc, w.vessel(id).capacity_cc + 0.1);
   EXPECT_GT(w.ledger().vessels[id.index].poured_out, 0);

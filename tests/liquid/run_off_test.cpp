@@ -41,11 +41,7 @@ TEST_P(RimStream, EveryParticleLeavesTheRim) {
     const VesselId id = w.add_vessel(v);
     double top = -1e9;
     for (const Vec3& p : v.shape->rim()) top = std::max(top, p.y());
-    TapDef tap;
-    tap.position = Vec3(c.offset, v.pose.position.y() + top + 10, 0);
-    tap.radius = 0.1;
-    tap.rate_cc_s = 20;
-    const TapId t = w.add_tap(tap);
+    const TapId t = testing::add_tap(w, Vec3(c.offset, v.pose.position.y() + top + 10, 0), 20, 0.1);
     for (int i = 0; i < 120; ++i) w.step();
     w.set_tap(t, false);
     // Off the rim, down the wall and 50 cm to the kill height: well under 2 s.
@@ -76,12 +72,7 @@ Ledger pour_low(double kill, bool floor, double floor_y) {
   d.has_floor = floor;
   d.floor_height = floor_y;
   World w(d);
-  VesselDef v;
-  v.name = "cup";
-  v.shape = geometry::parse_shape("cylinder:r=3,h=8");
-  v.pose = at(0, 20, 0);
-  v.contents_cc = {100};
-  const VesselId id = w.add_vessel(v);
+  const VesselId id = testing::add_vessel(w, "cylinder:r=3,h=8", at(0, 20, 0), "cup", {100});
   for (int i = 1; i <= 120; ++i) {
     w.set_pose(id, at(0, 20 - 50.0 * i / 120, 0));
     w.step();
