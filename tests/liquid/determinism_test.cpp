@@ -16,16 +16,8 @@ World make_world(std::uint64_t seed) {
   d.spread = 0.01;
   d.has_floor = true;
   World w(d);
-  VesselDef cup;
-  cup.name = "cup";
-  cup.shape = testing::test_box(8, 8, 8);
-  cup.pose = at(0, 4, 0);
-  w.add_vessel(cup);
-  TapDef tap;
-  tap.radius = 3;
-  tap.rate_cc_s = 40;
-  tap.position = Vec3(2, 25, 0);
-  w.add_tap(tap);
+  testing::add_vessel(w, testing::test_box(8, 8, 8), at(0, 4, 0), "cup");
+  testing::add_tap(w, Vec3(2, 25, 0), 40, 3);
   return w;
 }
 

@@ -121,12 +121,7 @@ World floor_world(bool with_cup) {
   d.has_floor = true;
   d.floor_height = 0.0;
   World w(d);
-  if (with_cup) {
-    VesselDef cup;
-    cup.shape = geometry::parse_shape("cylinder:r=4,h=6");
-    cup.pose = at(0, 0, 0);
-    w.add_vessel(cup);
-  }
+  if (with_cup) testing::add_vessel(w, "cylinder:r=4,h=6", at(0, 0, 0));
   return w;
 }
 

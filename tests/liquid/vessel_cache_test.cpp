@@ -16,11 +16,7 @@ using testing::at;
 
 World world_with_cup(const Pose& pose, VesselId& id) {
   World w(testing::audited());
-  VesselDef cup;
-  cup.shape = geometry::parse_shape("frustum:r0=3,r1=4,h=8");
-  cup.pose = pose;
-  cup.contents_cc = {20.0};
-  id = w.add_vessel(cup);
+  id = testing::add_vessel(w, "frustum:r0=3,r1=4,h=8", pose, VesselDef{}.name, {20.0});
   return w;
 }
 
