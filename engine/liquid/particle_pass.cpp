@@ -17,7 +17,7 @@
 // particle is moved and tested exactly once.
 //
 // This is the pass of the general flight. The columns, particles falling straight down
-// beside every vessel, are a prefix of the slots with a pass of their own after it
+// beside every vessel, are the slots above it, with a pass of their own before it
 // (column_particles.cpp): their heights alone move, and they need only the landing test.
 #include <algorithm>
 #include <array>
