@@ -70,7 +70,12 @@ TEST(TaskApi, RuntimeErrorInEachCallbackNamesItsLine) {
     const std::string src = head() + "function task.setup(scene)\n" + testing::kBusySetup + "end\nfunction task.on_" + h +
                             "(scene, e)\n  error('handler " + h + "')\nend\n" + kOkScore + kTail;
     line = 12;  // head (1) + setup line (2) + 8 lines of kBusySetup + end (11) + function (12)
-    expect_error(std::string("in_") + h, src, ":" + std::to_string(line + 1) + ":", std::string("handler ") + h, 2.0);
+    // The error's line as ":13:" (built by appending: GCC 12 warns, wrongly, about
+    // overlapping memory in "..." + std::string&& here, -Wrestrict).
+    std::string at_line = ":";
+    at_line += std::to_string(line + 1);
+    at_line += ':';
+    expect_error(std::string("in_") + h, src, at_line, std::string("handler ") + h, 2.0);
   }
 }
 
