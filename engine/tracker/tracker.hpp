@@ -292,8 +292,10 @@ geometry::Orientation decompose(const Eigen::Matrix3d& R, const geometry::Orient
 /// What the terminal or in-game procedure measured, all in the tracker frame (cm).
 struct CalibrationMarks {
   Eigen::Quaterniond level = Eigen::Quaterniond::Identity();  // attitude with the cup held level
-  Eigen::Vector3d mark_a;        // receiver position at the first mark
-  Eigen::Vector3d mark_b;        // ... at the second mark
+  Eigen::Vector3d mark_a = Eigen::Vector3d::Zero();  // receiver position at the first mark
+  Eigen::Vector3d mark_b = Eigen::Vector3d::Zero();  // ... at the second mark (both zero until
+                                                     // measured: never left unset, which
+                                                     // GCC rightly warned about in copies)
   Eigen::Vector3d scene_a{-10, 12, 0};  // where the marks are in the scene (cm)
   Eigen::Vector3d scene_b{10, 12, 0};
   /// Where the receiver sits on the cup (Calibration::receiver_offset). The marks are where

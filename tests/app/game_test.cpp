@@ -214,8 +214,11 @@ TEST(Game, PlayToTheEndShowsTheResultThenRestartPlaysAgain) {
   ASSERT_TRUE(last.has_value());
   EXPECT_TRUE(last->score.passed);
   EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "result", "play", "result", "menu", "quit"}));
-  for (const auto& o : d.seen)
-    if (banner(o)) EXPECT_EQ(o.score, "80 / 100 passed");
+  for (const auto& o : d.seen) {
+    if (banner(o)) {
+      EXPECT_EQ(o.score, "80 / 100 passed");
+    }
+  }
 }
 
 TEST(Game, RestartDuringPlayAbandonsTheAttemptAndEscStopsIt) {

@@ -204,7 +204,9 @@ TEST(DisplayTest, BadPathsAndMissingToolsAreInputErrors) {
   }
   DisplayOptions win;
   win.mode = DisplayMode::window;
-  if (std::getenv("DISPLAY") == nullptr) EXPECT_THROW(Display::open(win), InputError);
+  if (std::getenv("DISPLAY") == nullptr) {
+    EXPECT_THROW(Display::open(win), InputError);
+  }
 }
 
 // ffprobe beside ffmpeg (Debian's ffmpeg package installs both), or empty.
