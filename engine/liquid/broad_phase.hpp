@@ -72,7 +72,7 @@ class BroadPhase {
   bool column_clear(float x, float z) const {
     if (nx_ == 0) return true;
     const Box& b = cells_[static_cast<std::size_t>(cell(z, z0_, nz_) * nx_ + cell(x, x0_, nx_))].box;
-    return !((x >= b.lo[0]) & (x <= b.hi[0]) & (z >= b.lo[2]) & (z <= b.hi[2]));
+    return !b.meets(x, -kInf, z, x, kInf, z);  // the whole vertical line through (x, z)
   }
   /// Whether the grid has any cell (there are vessels): cell_may_touch needs it.
   bool has_cells() const { return nx_ > 0; }

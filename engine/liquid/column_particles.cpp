@@ -39,12 +39,17 @@ bool columns_allowed(const WorldData& w) {
          static_cast<float>(a.z()) == 0.0f;
 }
 
-/// Does slot i qualify as a column against the current grid? (x != 0 and z != 0: for a
-/// zero, 2x - x + 0 can turn -0 into +0, so the general pass could change its bits.)
+/// Is a particle at (x, z) that does not move sideways a column against the current grid?
+/// (x != 0 and z != 0: for a zero, 2x - x + 0 can turn -0 into +0, so the general pass
+/// could change its bits.)
+inline bool clear_column(const WorldData& w, float x, float z) {
+  return (x != 0.0f) & (z != 0.0f) & w.broad.column_clear(x, z);
+}
+
+/// Does general slot i qualify as a column: it did not move sideways, and is clear?
 inline bool qualifies(const WorldData& w, std::size_t i) {
   const Particles& p = w.particles;
-  const float x = p.x[i], z = p.z[i];
-  return (x == p.px[i]) & (z == p.pz[i]) & (x != 0.0f) & (z != 0.0f) & w.broad.column_clear(x, z);
+  return (p.x[i] == p.px[i]) & (p.z[i] == p.pz[i]) & clear_column(w, p.x[i], p.z[i]);
 }
 
 }  // namespace
@@ -85,7 +90,7 @@ void sort_columns(WorldData& w) {
   std::vector<std::uint8_t>& answer = w.scratch_answers;
   answer.resize(n - first);
   for (std::size_t i = first; i < appended; ++i)
-    answer[i - first] = (p.x[i] != 0.0f) & (p.z[i] != 0.0f) & w.broad.column_clear(p.x[i], p.z[i]);
+    answer[i - first] = clear_column(w, p.x[i], p.z[i]);
   for (std::size_t i = appended; i < n; ++i) answer[i - first] = qualifies(w, i);
   for (std::size_t i = first; i < n; ++i) {
     if (answer[i - first] != 0) continue;
@@ -113,11 +118,7 @@ std::size_t move_columns(WorldData& w) {
     e = s;
     float *const y = p.y.data() + s;
     verlet_mark_near(y, p.py.data() + s, m, ay, landing, mask.data());
-    std::size_t count = 0;
-    for_each_mark(mask.data(), m, [&](std::uint32_t j) {
-      candidate[count] = j;
-      count += y[j] < landing.low;
-    });
+    const std::size_t count = list_landings(mask.data(), m, y, landing.low, candidate.data());
     // A removal reads the kind and quanta and refills x, z, kind and quanta at the hole,
     // none of which the move touched: ask for those lines together.
     for (std::size_t c = 0; c < count; ++c) {

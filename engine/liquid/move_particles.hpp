@@ -41,6 +41,19 @@ void for_each_mark(const std::uint64_t* mask, std::size_t m, F&& f) {
       f(static_cast<std::uint32_t>(64 * word + static_cast<std::size_t>(__builtin_ctzll(bits))));
 }
 
+/// Lists in `candidate` the marked slots j of a block whose new height y[j] is below `low`
+/// (the landings: with no vessel to test, the only marks that need a look), without a
+/// branch, and returns how many.
+inline std::size_t list_landings(const std::uint64_t* mask, std::size_t m, const float* y, float low,
+                                 std::uint32_t* candidate) {
+  std::size_t count = 0;
+  for_each_mark(mask, m, [&](std::uint32_t j) {
+    candidate[count] = j;
+    count += y[j] < low;
+  });
+  return count;
+}
+
 /// verlet_block on the heights and mark_near of the result in one loop (no spread).
 void verlet_mark_near(float* cur, float* prev, std::size_t m, float a, const NearTest& near, std::uint64_t* mask);
 

@@ -47,16 +47,9 @@ struct Block {
 /// filtered four at a time. `marked` has room for m + 4 slots.
 std::size_t filter_marks(const BroadPhase& broad, const NearTest& near, const Block& b, std::size_t m,
                          const std::uint64_t* mask, std::uint32_t* marked, std::uint32_t* candidate) {
+  if (!broad.has_cells()) return list_landings(mask, m, b.y, near.low, candidate);  // no vessel
   std::size_t count = 0, marked_count = 0;
-  const auto each_mark = [&](auto&& f) { for_each_mark(mask, m, f); };
-  if (!broad.has_cells()) {  // no vessel: only the landings
-    each_mark([&](std::uint32_t j) {
-      candidate[count] = j;
-      count += b.y[j] < near.low;
-    });
-    return count;
-  }
-  each_mark([&](std::uint32_t j) { marked[marked_count++] = j; });
+  for_each_mark(mask, m, [&](std::uint32_t j) { marked[marked_count++] = j; });
   for (std::size_t k = marked_count; k % 4 != 0; ++k) marked[k] = marked[marked_count - 1];  // answers unused
   for (std::size_t g = 0; g < marked_count; g += 4) {
     const unsigned touch = broad.cell_may_touch4(b.px, b.py, b.pz, b.x, b.y, b.z, marked + g);
@@ -111,9 +104,8 @@ void move_and_catch(WorldData& w) {
       __builtin_prefetch(p.quanta.data() + s + (candidate[c] & kSlot), 1);
     }
     // Then the catch test proper, descending (see the top of the file): the candidates
-    // backwards. A candidate the
-    // filter cleared of every vessel is only below the floor or the kill height: it needs
-    // no more than the removal (most of a rain's landings).
+    // backwards. A candidate the filter cleared of every vessel is only below the floor or
+    // the kill height: it needs no more than the removal (most of a rain's landings).
     for (std::size_t c = count; c-- > 0;) {
       const std::size_t i = s + (candidate[c] & kSlot);
       const ParticleRef one{p.x[i], p.y[i], p.z[i], p.px[i], p.py[i], p.pz[i], p.kind[i], p.quanta[i]};
