@@ -74,6 +74,27 @@ class BroadPhase {
     const Box& b = cells_[static_cast<std::size_t>(cell(z, z0_, nz_) * nx_ + cell(x, x0_, nx_))].box;
     return !b.meets(x, -kInf, z, x, kInf, z);  // the whole vertical line through (x, z)
   }
+  /// column_clear of the four points (x[k], z[k]), k < 4, as the low four bits: the same
+  /// operations lane by lane with SSE2, so the same answers (sorting a tap's births into
+  /// the columns one call at a time was a tenth of the `rain` step).
+  unsigned column_clear4(const float* x, const float* z) const {
+#if defined(__SSE2__)
+    if (nx_ == 0) return 0xfu;
+    const __m128 ax = _mm_loadu_ps(x), az = _mm_loadu_ps(z);
+    const Cell* c[4];
+    cells4(ax, az, c);
+    // A box's heights never exclude the whole vertical line (lo <= +inf, hi >= -inf, the
+    // empty box's too), so only x and z are compared.
+    const __m128 meets =
+        _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(ax, lane(c, 0, 0)), _mm_cmple_ps(ax, lane(c, 1, 0))),
+                   _mm_and_ps(_mm_cmpge_ps(az, lane(c, 0, 2)), _mm_cmple_ps(az, lane(c, 1, 2))));
+    return ~static_cast<unsigned>(_mm_movemask_ps(meets)) & 0xfu;
+#else
+    unsigned bits = 0;
+    for (int k = 0; k < 4; ++k) bits |= static_cast<unsigned>(column_clear(x[k], z[k])) << k;
+    return bits;
+#endif
+  }
   /// Whether the grid has any cell (there are vessels): cell_may_touch needs it.
   bool has_cells() const { return nx_ > 0; }
   /// A superset of may_touch for a path inside the slab, without a branch: false only when
@@ -102,20 +123,10 @@ class BroadPhase {
     const __m128 lx = _mm_min_ps(ax0, ax1), hx = _mm_max_ps(ax0, ax1);
     const __m128 ly = _mm_min_ps(ay0, ay1), hy = _mm_max_ps(ay0, ay1);
     const __m128 lz = _mm_min_ps(az0, az1), hz = _mm_max_ps(az0, az1);
-    const __m128 inv = _mm_set1_ps(inv_cell_), zero = _mm_setzero_ps();
-    const __m128 top_x = _mm_set1_ps(static_cast<float>(nx_ - 1)), top_z = _mm_set1_ps(static_cast<float>(nz_ - 1));
-    const auto cells4 = [&](__m128 v, float origin, __m128 top) {  // cell(), lane by lane
-      const __m128 t = _mm_mul_ps(_mm_sub_ps(v, _mm_set1_ps(origin)), inv);
-      return _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(t, zero), top));
-    };
-    const __m128i i0 = cells4(lx, x0_, top_x), k0 = cells4(lz, z0_, top_z);
-    const __m128i same = _mm_and_si128(_mm_cmpeq_epi32(i0, cells4(hx, x0_, top_x)),
-                                       _mm_cmpeq_epi32(k0, cells4(hz, z0_, top_z)));
-    alignas(16) std::int32_t is[4], ks[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(is), i0);
-    _mm_store_si128(reinterpret_cast<__m128i*>(ks), k0);
     const Cell* c[4];
-    for (int k = 0; k < 4; ++k) c[k] = &cells_[static_cast<std::size_t>(ks[k] * nx_ + is[k])];
+    const __m128i same = _mm_and_si128(_mm_cmpeq_epi32(cells4(lx, x0_, nx_), cells4(hx, x0_, nx_)),
+                                       _mm_cmpeq_epi32(cells4(lz, z0_, nz_), cells4(hz, z0_, nz_)));
+    cells4(lx, lz, c);
     const __m128 meets = _mm_and_ps(
         _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(hx, lane(c, 0, 0)), _mm_cmple_ps(lx, lane(c, 1, 0))),
                    _mm_and_ps(_mm_cmpge_ps(hy, lane(c, 0, 1)), _mm_cmple_ps(ly, lane(c, 1, 1)))),
@@ -150,6 +161,18 @@ class BroadPhase {
     std::uint32_t begin = 0, end = 0;  // into items_ and boxes_
   };
 #if defined(__SSE2__)
+  /// cell(), lane by lane.
+  __m128i cells4(__m128 v, float origin, int n) const {
+    const __m128 t = _mm_mul_ps(_mm_sub_ps(v, _mm_set1_ps(origin)), _mm_set1_ps(inv_cell_));
+    return _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(t, _mm_setzero_ps()), _mm_set1_ps(static_cast<float>(n - 1))));
+  }
+  /// The cells of the four points (x[k], z[k]).
+  void cells4(__m128 x, __m128 z, const Cell** c) const {
+    alignas(16) std::int32_t is[4], ks[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(is), cells4(x, x0_, nx_));
+    _mm_store_si128(reinterpret_cast<__m128i*>(ks), cells4(z, z0_, nz_));
+    for (int k = 0; k < 4; ++k) c[k] = &cells_[static_cast<std::size_t>(ks[k] * nx_ + is[k])];
+  }
   /// Corner `hi` (0: lo, 1: hi), axis `a` of four cells' boxes as one vector.
   static __m128 lane(const Cell* const* c, int hi, int a) {
     return hi == 0 ? _mm_setr_ps(c[0]->box.lo[a], c[1]->box.lo[a], c[2]->box.lo[a], c[3]->box.lo[a])

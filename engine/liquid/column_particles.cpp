@@ -20,8 +20,11 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <limits>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "liquid/catch_particles.hpp"
 #include "liquid/move_particles.hpp"
@@ -50,6 +53,37 @@ inline bool clear_column(const WorldData& w, float x, float z) {
 inline bool qualifies(const WorldData& w, std::size_t i) {
   const Particles& p = w.particles;
   return (p.x[i] == p.px[i]) & (p.z[i] == p.pz[i]) & clear_column(w, p.x[i], p.z[i]);
+}
+
+/// The answers of the four slots [i, i + 4) as the low four bits: qualifies for `fresh`
+/// slots (appended since the last pass), clear_column for the others. The same compares
+/// lane by lane with SSE2.
+inline unsigned answers4(const WorldData& w, std::size_t i, bool fresh) {
+  const Particles& p = w.particles;
+#if defined(__SSE2__)
+  const __m128 x = _mm_loadu_ps(p.x.data() + i), z = _mm_loadu_ps(p.z.data() + i), zero = _mm_setzero_ps();
+  __m128 ok = _mm_and_ps(_mm_cmpneq_ps(x, zero), _mm_cmpneq_ps(z, zero));
+  if (fresh)
+    ok = _mm_and_ps(ok, _mm_and_ps(_mm_cmpeq_ps(x, _mm_loadu_ps(p.px.data() + i)),
+                                   _mm_cmpeq_ps(z, _mm_loadu_ps(p.pz.data() + i))));
+  return static_cast<unsigned>(_mm_movemask_ps(ok)) & w.broad.column_clear4(p.x.data() + i, p.z.data() + i);
+#else
+  unsigned bits = 0;
+  for (std::size_t k = 0; k < 4; ++k)
+    bits |= static_cast<unsigned>(fresh ? qualifies(w, i + k) : clear_column(w, p.x[i + k], p.z[i + k])) << k;
+  return bits;
+#endif
+}
+
+/// answer[i - from] for the slots [from, to), four at a time.
+void ask(const WorldData& w, std::size_t from, std::size_t to, bool fresh, std::uint8_t* answer) {
+  const Particles& p = w.particles;
+  std::size_t i = from;
+  for (; i + 4 <= to; i += 4) {
+    const unsigned bits = answers4(w, i, fresh);
+    for (std::size_t k = 0; k < 4; ++k) answer[i - from + k] = static_cast<std::uint8_t>(bits >> k & 1u);
+  }
+  for (; i < to; ++i) answer[i - from] = fresh ? qualifies(w, i) : clear_column(w, p.x[i], p.z[i]);
 }
 
 }  // namespace
@@ -89,9 +123,8 @@ void sort_columns(WorldData& w) {
   // at again is asked only where it is: it has not moved sideways.
   std::vector<std::uint8_t>& answer = w.scratch_answers;
   answer.resize(n - first);
-  for (std::size_t i = first; i < appended; ++i)
-    answer[i - first] = clear_column(w, p.x[i], p.z[i]);
-  for (std::size_t i = appended; i < n; ++i) answer[i - first] = qualifies(w, i);
+  ask(w, first, appended, false, answer.data());
+  ask(w, appended, n, true, answer.data() + (appended - first));
   for (std::size_t i = first; i < n; ++i) {
     if (answer[i - first] != 0) continue;
     const std::size_t to = p.column_start++;
@@ -105,9 +138,7 @@ std::size_t move_columns(WorldData& w) {
   Particles& p = w.particles;
   constexpr std::size_t kBlock = kPassBlock;
   const float ay = static_cast<float>(w.def.gravity.y() * w.dt2);
-  // No slab (lo > hi): only the landings are marked.
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  const NearTest landing{kInf, -kInf, w.catch_low};
+  const float low = w.catch_low;  // a column can only land
   std::array<std::uint64_t, mark_words(kBlock)> mask;
   std::array<std::uint32_t, kBlock> candidate;
   const std::size_t first = p.column_start;
@@ -117,8 +148,8 @@ std::size_t move_columns(WorldData& w) {
     const std::size_t m = std::min(kBlock, e - first), s = e - m;  // the block is [s, s + m)
     e = s;
     float *const y = p.y.data() + s;
-    verlet_mark_near(y, p.py.data() + s, m, ay, landing, mask.data());
-    const std::size_t count = list_landings(mask.data(), m, y, landing.low, candidate.data());
+    verlet_mark_below(y, p.py.data() + s, m, ay, low, mask.data());
+    const std::size_t count = list_landings(mask.data(), m, y, low, candidate.data());
     // A removal reads the kind and quanta and refills x, z, kind and quanta at the hole,
     // none of which the move touched: ask for those lines together.
     for (std::size_t c = 0; c < count; ++c) {

@@ -63,6 +63,34 @@ void mark_by_words(std::size_t m, std::uint64_t* mask, Four four, One one) {
   }
 }
 
+/// verlet_block on one array with the marks of each step c -> next, four at a time by
+/// four(c, next) (low four bits, SSE2) or one at a time by one(c, next).
+template <class Four, class One>
+void verlet_and_mark(float* __restrict cur, float* __restrict prev, std::size_t m, float a,
+                     std::uint64_t* __restrict mask, Four four, One one) {
+#if defined(__SSE2__)
+  const __m128 av = _mm_set1_ps(a);
+  const auto four_moved = [&](std::size_t i) {
+    const __m128 c = _mm_loadu_ps(cur + i);
+    // 2 c - p + a, in the scalar loop's order (2 c is exact, so c + c is the same).
+    const __m128 next = _mm_add_ps(_mm_sub_ps(_mm_add_ps(c, c), _mm_loadu_ps(prev + i)), av);
+    _mm_storeu_ps(cur + i, next);
+    _mm_storeu_ps(prev + i, c);
+    return static_cast<std::uint64_t>(four(c, next));
+  };
+#else
+  (void)four;
+  const auto four_moved = [](std::size_t) { return std::uint64_t{0}; };
+#endif
+  mark_by_words(m, mask, four_moved, [&](std::size_t i) {
+    const float c = cur[i];
+    const float next = 2.0f * c - prev[i] + a;
+    cur[i] = next;
+    prev[i] = c;
+    return static_cast<std::uint64_t>(one(c, next));
+  });
+}
+
 }  // namespace
 
 void verlet_block(float* __restrict cur, float* __restrict prev, std::size_t m, float a) {
@@ -106,25 +134,23 @@ void verlet_mark_near(float* __restrict cur, float* __restrict prev, std::size_t
                       std::uint64_t* __restrict mask) {
   const NearTest n = near;
 #if defined(__SSE2__)
-  const __m128 lo = _mm_set1_ps(n.lo), hi = _mm_set1_ps(n.hi), low = _mm_set1_ps(n.low), av = _mm_set1_ps(a);
-  const auto four = [&](std::size_t i) {
-    const __m128 c = _mm_loadu_ps(cur + i);
-    // 2 c - p + a, in the scalar loop's order (2 c is exact, so c + c is the same).
-    const __m128 next = _mm_add_ps(_mm_sub_ps(_mm_add_ps(c, c), _mm_loadu_ps(prev + i)), av);
-    _mm_storeu_ps(cur + i, next);
-    _mm_storeu_ps(prev + i, c);
-    return static_cast<std::uint64_t>(near_bits4(c, next, lo, hi, low));
-  };
+  const __m128 lo = _mm_set1_ps(n.lo), hi = _mm_set1_ps(n.hi), low = _mm_set1_ps(n.low);
+  const auto four = [&](__m128 c, __m128 next) { return near_bits4(c, next, lo, hi, low); };
 #else
-  const auto four = [](std::size_t) { return std::uint64_t{0}; };
+  const int four = 0;
 #endif
-  mark_by_words(m, mask, four, [&](std::size_t i) {
-    const float c = cur[i];
-    const float next = 2.0f * c - prev[i] + a;
-    cur[i] = next;
-    prev[i] = c;
-    return near_bit(c, next, n);
-  });
+  verlet_and_mark(cur, prev, m, a, mask, four, [&](float c, float next) { return near_bit(c, next, n); });
+}
+
+void verlet_mark_below(float* __restrict cur, float* __restrict prev, std::size_t m, float a, float low,
+                       std::uint64_t* __restrict mask) {
+#if defined(__SSE2__)
+  const __m128 lowv = _mm_set1_ps(low);
+  const auto four = [&](__m128, __m128 next) { return static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(next, lowv))); };
+#else
+  const int four = 0;
+#endif
+  verlet_and_mark(cur, prev, m, a, mask, four, [&](float, float next) { return static_cast<std::uint64_t>(next < low); });
 }
 
 void spread_block(float* x, float* y, float* z, std::size_t m, float spread, std::uint64_t seed,

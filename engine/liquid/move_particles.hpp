@@ -57,6 +57,11 @@ inline std::size_t list_landings(const std::uint64_t* mask, std::size_t m, const
 /// verlet_block on the heights and mark_near of the result in one loop (no spread).
 void verlet_mark_near(float* cur, float* prev, std::size_t m, float a, const NearTest& near, std::uint64_t* mask);
 
+/// verlet_block on the heights with the marks of the landings alone (new height below
+/// `low`): the columns' move (column_particles.cpp), which has no slab to test. Half the
+/// operations of verlet_mark_near.
+void verlet_mark_below(float* cur, float* prev, std::size_t m, float a, float low, std::uint64_t* mask);
+
 /// R(t): adds a uniform offset in [-spread, spread]^3 to each particle of the block, from a
 /// counter-based hash of (seed, step, slot) -- no generator state, the same on every
 /// platform. `first` is the block's first slot.

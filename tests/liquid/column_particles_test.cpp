@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstring>
 #include <tuple>
 #include <vector>
@@ -134,11 +136,22 @@ TEST(Columns, NoneWithSpreadOrSidewaysGravity) {
 TEST(Columns, AClearColumnMeetsNoVesselAtAnyHeight) {
   Rng rng(3);
   for (int round = 0; round < 20; ++round) {
+    const std::vector<VesselBounds> bounds = scattered_boxes(rng);
     BroadPhase broad;
-    broad.build(scattered_boxes(rng));
+    broad.build(bounds);
     std::size_t clear = 0;
+    std::array<float, 4> xs{}, zs{};
     for (int k = 0; k < 20000; ++k) {
-      const auto x = static_cast<float>(rng.uniform(-40, 40)), z = static_cast<float>(rng.uniform(-40, 40));
+      auto x = static_cast<float>(rng.uniform(-40, 40)), z = static_cast<float>(rng.uniform(-40, 40));
+      const VesselBounds& b = bounds[static_cast<std::size_t>(k) % bounds.size()];
+      if (k % 16 == 1) x = std::nextafter(static_cast<float>(b.hi.x()), 100.0f);  // at a face, either side
+      if (k % 16 == 2) z = static_cast<float>(b.lo.z());
+      // Four at once gives each point's answer (the other three lanes hold earlier points).
+      xs[static_cast<std::size_t>(k % 4)] = x;
+      zs[static_cast<std::size_t>(k % 4)] = z;
+      const unsigned four = broad.column_clear4(xs.data(), zs.data());
+      for (std::size_t lane = 0; lane < 4; ++lane)
+        ASSERT_EQ((four >> lane & 1u) != 0, broad.column_clear(xs[lane], zs[lane])) << xs[lane] << " " << zs[lane];
       if (!broad.column_clear(x, z)) continue;
       ++clear;
       const auto y0 = static_cast<float>(rng.uniform(-5, 15));
@@ -148,6 +161,9 @@ TEST(Columns, AClearColumnMeetsNoVesselAtAnyHeight) {
     }
     EXPECT_GT(clear, 1000u);  // the case was tested
   }
+  const BroadPhase none;  // no vessels: every column is clear
+  const std::array<float, 4> xs{1, -2, 3, 4}, zs{5, 6, -7, 8};
+  EXPECT_EQ(none.column_clear4(xs.data(), zs.data()), 0xfu);
 }
 
 TEST(Columns, TheGridAndItsGenerationStayWhileNoVesselsBoundsChange) {

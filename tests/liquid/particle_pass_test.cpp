@@ -61,6 +61,22 @@ TEST(MarkNear, AgreesWithTheScalarRuleForEveryBlockLength) {
       EXPECT_EQ(cur2[i], 2.0f * cur[i] - prev[i] + a);
     }
     for (std::size_t k = 0; k < mark_words(m); ++k) EXPECT_EQ(fused[k], mask[k]) << m;
+
+    // The columns' move: the same positions, and marks for the landings alone.
+    std::vector<float> cur4 = cur, prev4 = prev;
+    std::vector<std::uint64_t> below(mark_words(m) + 1, ~std::uint64_t{0});
+    verlet_mark_below(cur4.data(), prev4.data(), m, a, n.low, below.data());
+    std::size_t landings = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      EXPECT_EQ(cur4[i], cur2[i]);
+      EXPECT_EQ(prev4[i], prev2[i]);
+      const bool bit = ((below[i / 64] >> (i % 64)) & 1u) != 0;
+      EXPECT_EQ(bit, cur2[i] < n.low) << m << " " << i;
+      landings += bit;
+    }
+    for (std::size_t i = m; i < 64 * mark_words(m); ++i) EXPECT_EQ((below[i / 64] >> (i % 64)) & 1u, 0u) << m;
+    EXPECT_EQ(below[mark_words(m)], ~std::uint64_t{0}) << "wrote past the block's words";
+    if (m >= 64) EXPECT_GT(landings, 0u) << m;
   }
 }
 
