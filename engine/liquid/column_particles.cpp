@@ -149,13 +149,12 @@ std::size_t move_columns(WorldData& w) {
     e = s;
     float *const y = p.y.data() + s;
     verlet_mark_below(y, p.py.data() + s, m, ay, low, mask.data());
-    const std::size_t count = list_landings(mask.data(), m, y, low, candidate.data());
-    // A removal reads the kind and quanta and refills x, z, kind and quanta at the hole,
-    // none of which the move touched: ask for those lines together.
+    std::size_t count = 0;  // the marks are the landings
+    for_each_mark(mask.data(), m, [&](std::uint32_t j) { candidate[count++] = j; });
+    // A removal refills x and z at the hole, which the move did not touch (and, for the
+    // rare odd particle, its kind and quanta): ask for those lines together.
     for (std::size_t c = 0; c < count; ++c) {
       const std::size_t i = s + candidate[c];
-      __builtin_prefetch(p.kind.data() + i, 1);
-      __builtin_prefetch(p.quanta.data() + i, 1);
       __builtin_prefetch(p.x.data() + i, 1);
       __builtin_prefetch(p.z.data() + i, 1);
     }
@@ -164,7 +163,7 @@ std::size_t move_columns(WorldData& w) {
     for (std::size_t c = count; c-- > 0;) {
       const std::size_t i = s + candidate[c];
       // (A column's previous x and z are its x and z; remove_below reads neither.)
-      const ParticleRef one{p.x[i], p.y[i], p.z[i], p.x[i], p.py[i], p.z[i], p.kind[i], p.quanta[i]};
+      const ParticleRef one{p.x[i], p.y[i], p.z[i], p.x[i], p.py[i], p.z[i], p.kind_of(i), p.quanta_of(i)};
       if (remove_below(w, one) && i != --end) p.copy_column(end, i);
     }
   }

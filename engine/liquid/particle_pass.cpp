@@ -97,18 +97,12 @@ void move_and_catch(WorldData& w) {
     }
     const std::size_t count =
         filter_marks(w.broad, near, {x, y, z, px, py, pz}, m, mask.data(), marked.data(), candidate.data());
-    // A removal reads the particle's kind and quanta, which the move does not touch: ask for
-    // their cache lines now, so that their misses overlap instead of stalling one by one.
-    for (std::size_t c = 0; c < count; ++c) {
-      __builtin_prefetch(p.kind.data() + s + (candidate[c] & kSlot), 1);
-      __builtin_prefetch(p.quanta.data() + s + (candidate[c] & kSlot), 1);
-    }
     // Then the catch test proper, descending (see the top of the file): the candidates
     // backwards. A candidate the filter cleared of every vessel is only below the floor or
     // the kill height: it needs no more than the removal (most of a rain's landings).
     for (std::size_t c = count; c-- > 0;) {
       const std::size_t i = s + (candidate[c] & kSlot);
-      const ParticleRef one{p.x[i], p.y[i], p.z[i], p.px[i], p.py[i], p.pz[i], p.kind[i], p.quanta[i]};
+      const ParticleRef one{p.x[i], p.y[i], p.z[i], p.px[i], p.py[i], p.pz[i], p.kind_of(i), p.quanta_of(i)};
       const bool gone = (candidate[c] & kTouch) != 0 ? needs_catch_test(w, one) && catch_particle(w, one)
                                                      : remove_below(w, one);
       if (!gone) continue;

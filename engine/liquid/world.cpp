@@ -55,6 +55,7 @@ World::World(WorldDef def) : d_(std::make_unique<WorldData>()) {
   check_def(def);
   d_->def = std::move(def);
   d_->qpp = std::max<Quanta>(1, static_cast<Quanta>(std::llround(1e9 / d_->def.particles_per_cc)));
+  d_->particles.usual_quanta = d_->qpp;
   d_->dt2 = d_->def.dt * d_->def.dt;
   d_->rng = Rng(mix64(d_->def.seed));
   d_->script_rng = Rng(script_stream_seed(d_->def.seed));
