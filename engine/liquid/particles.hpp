@@ -68,6 +68,10 @@ struct Particles {
     px[i] = static_cast<float>(prev.x());
     py[i] = static_cast<float>(prev.y());
     pz[i] = static_cast<float>(prev.z());
+    set_payload(i, k, q);
+  }
+  /// Writes slot `i`'s kind and quanta.
+  void set_payload(std::size_t i, KindId k, Quanta q) {
     kind[i] = k;
     quanta[i] = q;
     set_odd(i, k != 0 || q != usual_quanta);

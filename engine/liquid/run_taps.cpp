@@ -2,10 +2,40 @@
 // emits it as whole particles; the sub-particle remainder is carried in the tap (not yet
 // emitted, so not in the ledger) until it makes a whole one.
 #include <cmath>
+#include <vector>
 
 #include "liquid/world_data.hpp"
 
 namespace pourlab::liquid {
+
+namespace {
+
+/// Draws `births` points (a, b) of the unit disc and moments tau in [0, dt), from the
+/// world's stream: first tries of (a, b) in bulk, each kept when inside the disc (pi/4 of
+/// them) without a branch, then the taus. Exact, and the same draws on every platform.
+/// (Rejecting one try at a time, the branch on a random point mispredicted one birth in
+/// four and restarted the draws' chain of multiplies: most of a birth's cost.)
+const std::vector<BirthDraw>& draw_births(WorldData& w, std::size_t births) {
+  std::vector<BirthDraw>& d = w.scratch_births;
+  Rng rng = w.rng;
+  std::size_t kept = 0;
+  while (kept < births) {
+    // A third more tries than births still wanted: usually one round.
+    const std::size_t tries = (births - kept) * 4 / 3 + 4;
+    d.resize(kept + tries);
+    for (std::size_t k = 0; k < tries; ++k) {
+      const double a = rng.uniform(-1.0, 1.0), b = rng.uniform(-1.0, 1.0);
+      d[kept] = {a, b, 0.0};
+      kept += a * a + b * b <= 1.0;
+    }
+  }
+  d.resize(births);
+  for (BirthDraw& one : d) one.tau = w.def.dt * rng.uniform();
+  w.rng = rng;
+  return d;
+}
+
+}  // namespace
 
 void run_taps(WorldData& w) {
   for (auto& t : w.taps) {
@@ -19,26 +49,31 @@ void run_taps(WorldData& w) {
     const Vec3 vel = dir * t.def.speed;
     const Vec3 g = w.def.gravity;
     // How many whole particles the tap owes (carry >= qpp > 0 here); the rest is carried.
-    // Their slots are appended at once.
     const auto births = static_cast<std::size_t>(t.carry / w.qpp);
-    std::size_t slot = w.particles.grow(births);
-    for (std::size_t i = 0; i < births; ++i, ++slot) {
-      // A uniform point of the nozzle's disc by rejection (exact, and the same draws on
-      // every platform).
-      double a, b;
-      do {
-        a = w.rng.uniform(-1.0, 1.0);
-        b = w.rng.uniform(-1.0, 1.0);
-      } while (a * a + b * b > 1.0);
-      // Born at a random moment tau of this step: it has flown for tau already, so the
-      // stream is even rather than a stack of sheets one step apart.
-      const double tau = w.def.dt * w.rng.uniform();
-      const Vec3 pos = t.def.position + t.def.radius * (a * u + b * v) + vel * tau + 0.5 * tau * tau * g;
-      const Vec3 now = vel + g * tau;
-      w.particles.set(slot, pos, previous_position(w, pos, now), t.def.kind, w.qpp);
-      w.flows[t.def.kind].emitted += w.qpp;
-      t.carry -= w.qpp;
+    const Quanta owed = static_cast<Quanta>(births) * w.qpp;
+    t.carry -= owed;
+    w.flows[t.def.kind].emitted += owed;
+    const std::vector<BirthDraw>& draw = draw_births(w, births);
+    // The positions, an axis at a time over all births (no branch, nothing carried from
+    // one birth to the next): born at a random moment tau of this step, a particle has
+    // flown for tau already, so the stream is even rather than a stack of sheets one step
+    // apart. The same operations as P(tau) in Vec3 and previous_position.
+    Particles& p = w.particles;
+    const std::size_t first = p.grow(births);
+    const double r = t.def.radius, dt = w.def.dt, half_dt2 = 0.5 * w.dt2;
+    for (int k = 0; k < 3; ++k) {
+      float* const pos = (k == 0 ? p.x : k == 1 ? p.y : p.z).data() + first;
+      float* const prev = (k == 0 ? p.px : k == 1 ? p.py : p.pz).data() + first;
+      const double origin = t.def.position[k], uk = u[k], vk = v[k], velk = vel[k], gk = g[k];
+      for (std::size_t i = 0; i < births; ++i) {
+        const double tau = draw[i].tau;
+        const double at = origin + r * (draw[i].a * uk + draw[i].b * vk) + velk * tau + 0.5 * tau * tau * gk;
+        const double now = velk + gk * tau;
+        pos[i] = static_cast<float>(at);
+        prev[i] = static_cast<float>(at - now * dt + half_dt2 * gk);
+      }
     }
+    for (std::size_t i = first; i < first + births; ++i) p.set_payload(i, t.def.kind, w.qpp);
     w.stats.emitted += births;
   }
 }

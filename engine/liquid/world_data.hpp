@@ -67,6 +67,12 @@ struct VesselSlot {
   Quanta step_caught = 0, step_poured = 0, step_inflow = 0;
 };
 
+/// A tap's draws for one birth: the point (a, b) of its unit disc and the moment tau (s)
+/// of the step.
+struct BirthDraw {
+  double a, b, tau;
+};
+
 struct TapSlot {
   TapDef def;
   Quanta per_step = 0;  // quanta owed per step at the current rate
@@ -101,6 +107,7 @@ struct WorldData {
   // columns or the general flight, against the grid of generation `columns_grid`.
   std::size_t classified = 0;
   std::uint64_t columns_grid = ~std::uint64_t{0};
+  std::vector<BirthDraw> scratch_births;     // run_taps: one tap's draws of a step
   std::vector<std::uint8_t> scratch_answers;  // sort_columns: qualifies or not, per slot
   Quanta step_spilled = 0, step_drained = 0;
 };
