@@ -23,6 +23,7 @@
 // between two usual slots need not write them: the hole's lines of x and z are the only
 // cold ones left (four misses were most of a landing's cost in `rain`). The arrays still
 // hold every slot's true kind and quanta (the view, the hash and the audit read them).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -68,13 +69,20 @@ struct Particles {
     px[i] = static_cast<float>(prev.x());
     py[i] = static_cast<float>(prev.y());
     pz[i] = static_cast<float>(prev.z());
-    set_payload(i, k, q);
+    set_payload(i, 1, k, q);
   }
-  /// Writes slot `i`'s kind and quanta.
-  void set_payload(std::size_t i, KindId k, Quanta q) {
-    kind[i] = k;
-    quanta[i] = q;
-    set_odd(i, k != 0 || q != usual_quanta);
+  /// Writes the kind and quanta of the `count` slots from `first` (a tap's births): a word
+  /// of odd bits at a time.
+  void set_payload(std::size_t first, std::size_t count, KindId k, Quanta q) {
+    std::fill_n(kind.begin() + static_cast<std::ptrdiff_t>(first), count, k);
+    std::fill_n(quanta.begin() + static_cast<std::ptrdiff_t>(first), count, q);
+    const bool v = k != 0 || q != usual_quanta;
+    for (std::size_t i = first, end = first + count; i < end;) {
+      const std::size_t bit = i % 64, n = std::min<std::size_t>(64 - bit, end - i);
+      const std::uint64_t bits = (n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1) << bit;
+      odd[i / 64] = v ? odd[i / 64] | bits : odd[i / 64] & ~bits;
+      i += n;
+    }
   }
   /// Slot `to` takes the particle in slot `from` (the pass's swap-remove).
   void copy(std::size_t from, std::size_t to) {

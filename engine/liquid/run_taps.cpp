@@ -73,7 +73,7 @@ void run_taps(WorldData& w) {
         prev[i] = static_cast<float>(at - now * dt + half_dt2 * gk);
       }
     }
-    for (std::size_t i = first; i < first + births; ++i) p.set_payload(i, t.def.kind, w.qpp);
+    p.set_payload(first, births, t.def.kind, w.qpp);
     w.stats.emitted += births;
   }
 }

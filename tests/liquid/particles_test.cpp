@@ -44,14 +44,22 @@ TEST(Particles, OddBitsAgreeWithTheArraysThroughEveryOperation) {
     const double r = rng.uniform();
     const std::size_t n = model.size();
     const auto pick = [&] { return static_cast<std::size_t>(rng.uniform() * static_cast<double>(n)); };
-    if (r < 0.3 || n < 2) {  // append one, or several at once as a tap does
-      const std::size_t k = r < 0.15 ? 1 : 1 + static_cast<std::size_t>(rng.uniform() * 40);
+    if (r < 0.15 || n < 2) {  // append one
+      const Slot s = fresh();
+      p.push(Vec3(s.x, s.y, s.z), Vec3(s.px, s.py, s.pz), s.kind, s.quanta);
+      model.push_back(s);
+    } else if (r < 0.3) {  // several at once as a tap does, with one kind and quanta
+      const std::size_t k = 1 + static_cast<std::size_t>(rng.uniform() * 150);
       const std::size_t first = p.grow(k);
+      const Slot payload = fresh();
       for (std::size_t i = 0; i < k; ++i) {
-        const Slot s = fresh();
+        Slot s = fresh();
         p.set(first + i, Vec3(s.x, s.y, s.z), Vec3(s.px, s.py, s.pz), s.kind, s.quanta);
+        s.kind = payload.kind;
+        s.quanta = payload.quanta;
         model.push_back(s);
       }
+      p.set_payload(first, k, payload.kind, payload.quanta);
     } else if (r < 0.5) {  // swap-remove, as the general pass does
       const std::size_t i = pick();
       if (i != n - 1) p.copy(n - 1, i);
