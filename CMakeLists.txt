@@ -19,9 +19,11 @@ option(POURLAB_TESTS "Build the unit tests" ON)
 option(POURLAB_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(POURLAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
-# Determinism is a feature (docs/determinism.md): the same binary and inputs give the same
-# state hash, so no fused multiply-add contraction and no fast-math anywhere.
+# Determinism is a feature (docs/liquid.md, "Determinism"): the same binary and inputs give
+# the same state hash, so no fused multiply-add contraction and no fast-math anywhere. The
+# x86-64 level (cmake/x86_64_level.cmake) then changes speed, not results.
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+include(cmake/x86_64_level.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)

@@ -76,7 +76,9 @@ TEST(MarkNear, AgreesWithTheScalarRuleForEveryBlockLength) {
     }
     for (std::size_t i = m; i < 64 * mark_words(m); ++i) EXPECT_EQ((below[i / 64] >> (i % 64)) & 1u, 0u) << m;
     EXPECT_EQ(below[mark_words(m)], ~std::uint64_t{0}) << "wrote past the block's words";
-    if (m >= 64) EXPECT_GT(landings, 0u) << m;
+    if (m >= 64) {
+      EXPECT_GT(landings, 0u) << m;
+    }
   }
 }
 
