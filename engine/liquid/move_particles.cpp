@@ -4,15 +4,18 @@
 // (tests/bench/liquid_bench.cpp: BM_PassMove is 1.3-1.4x BM_BareVerlet, the marks' price).
 //
 // The loops run from the block's end down, as the pass walks its blocks, so the whole pass
-// is one descending stream through each array. The marks are made with SSE2 (every x86-64
-// has it): the compiler does not vectorise a float compare into a bit mask, and a scalar
-// loop of compares and flag stores cost four times the move itself. The arithmetic is the
-// same IEEE operations in the same order as the scalar fallback, so both give the same bits.
+// is one descending stream through each array. The marks are made with vectors (AVX in an
+// x86-64-v3 build, else SSE2, which every x86-64 has): the compiler does not vectorise a
+// float compare into a bit mask, and a scalar loop of compares and flag stores cost four
+// times the move itself. The arithmetic is the same IEEE operations in the same order as
+// the scalar fallback, so all give the same bits.
 #include "liquid/move_particles.hpp"
 
 #include <algorithm>
 
-#if defined(__SSE2__)
+#if defined(__AVX__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -28,61 +31,102 @@ inline std::uint64_t near_bit(float y0, float y1, const NearTest& n) {
   return static_cast<std::uint64_t>(((bottom <= n.hi) & (top >= n.lo)) | (y1 < n.low));
 }
 
-#if defined(__SSE2__)
-/// The marks of four steps y0 -> y1 as the low four bits.
-inline unsigned near_bits4(__m128 y0, __m128 y1, __m128 lo, __m128 hi, __m128 low) {
-  const __m128 top = _mm_max_ps(y0, y1), bottom = _mm_min_ps(y0, y1);
-  const __m128 in_slab = _mm_and_ps(_mm_cmple_ps(bottom, hi), _mm_cmpge_ps(top, lo));
-  return static_cast<unsigned>(_mm_movemask_ps(_mm_or_ps(in_slab, _mm_cmplt_ps(y1, low))));
+#if defined(__AVX__) || defined(__SSE2__)
+#define POURLAB_LANES 1
+/// The vector the kernels work in: eight floats with AVX (an x86-64-v3 build,
+/// cmake/x86_64_level.cmake), four with SSE2 (every x86-64). The same IEEE operations lane
+/// by lane either way, so the same bits as the scalar loops.
+struct Lanes {
+#if defined(__AVX__)
+  using V = __m256;
+  static constexpr std::size_t n = 8;
+  static V load(const float* p) { return _mm256_loadu_ps(p); }
+  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
+  static V set1(float a) { return _mm256_set1_ps(a); }
+  static V add(V a, V b) { return _mm256_add_ps(a, b); }
+  static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
+  static V min(V a, V b) { return _mm256_min_ps(a, b); }
+  static V max(V a, V b) { return _mm256_max_ps(a, b); }
+  static V le(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LE_OQ); }
+  static V ge(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
+  static V lt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+  static V both(V a, V b) { return _mm256_and_ps(a, b); }
+  static V either(V a, V b) { return _mm256_or_ps(a, b); }
+  static unsigned bits(V v) { return static_cast<unsigned>(_mm256_movemask_ps(v)); }
+#else
+  using V = __m128;
+  static constexpr std::size_t n = 4;
+  static V load(const float* p) { return _mm_loadu_ps(p); }
+  static void store(float* p, V v) { _mm_storeu_ps(p, v); }
+  static V set1(float a) { return _mm_set1_ps(a); }
+  static V add(V a, V b) { return _mm_add_ps(a, b); }
+  static V sub(V a, V b) { return _mm_sub_ps(a, b); }
+  static V min(V a, V b) { return _mm_min_ps(a, b); }
+  static V max(V a, V b) { return _mm_max_ps(a, b); }
+  static V le(V a, V b) { return _mm_cmple_ps(a, b); }
+  static V ge(V a, V b) { return _mm_cmpge_ps(a, b); }
+  static V lt(V a, V b) { return _mm_cmplt_ps(a, b); }
+  static V both(V a, V b) { return _mm_and_ps(a, b); }
+  static V either(V a, V b) { return _mm_or_ps(a, b); }
+  static unsigned bits(V v) { return static_cast<unsigned>(_mm_movemask_ps(v)); }
+#endif
+  /// 2 c - p + a, in the scalar loop's order (2 c is exact, so c + c is the same).
+  static V verlet(V c, V p, V a) { return add(sub(add(c, c), p), a); }
+};
+
+/// The marks of Lanes::n steps y0 -> y1 as the low bits.
+inline unsigned near_bits(Lanes::V y0, Lanes::V y1, Lanes::V lo, Lanes::V hi, Lanes::V low) {
+  using L = Lanes;
+  const L::V in_slab = L::both(L::le(L::min(y0, y1), hi), L::ge(L::max(y0, y1), lo));
+  return L::bits(L::either(in_slab, L::lt(y1, low)));
 }
 #endif
 
-/// The loop of both mark functions: a word (64 particles) at a time from the top, the word
+/// The loop of the mark functions: a word (64 particles) at a time from the top, the word
 /// built in a register (or-ing each group's bits into memory made every group wait for the
-/// last one's store). four(i) marks particles i..i+3 as four bits (SSE2), one(i) one
-/// particle (a partial word, or no SSE2).
-template <class Four, class One>
-void mark_by_words(std::size_t m, std::uint64_t* mask, Four four, One one) {
+/// last one's store). group(i) marks particles i..i+Lanes::n-1 as that many bits, one(i) one
+/// particle (a partial word, or no vectors).
+template <class Group, class One>
+void mark_by_words(std::size_t m, std::uint64_t* mask, Group group, One one) {
   for (std::size_t word = mark_words(m); word-- > 0;) {
     const std::size_t first = 64 * word, last = std::min(m, first + 64);
     std::uint64_t bits = 0;
-#if defined(__SSE2__)
+#if defined(POURLAB_LANES)
     if (last - first == 64) {
       for (std::size_t i = last; i > first;) {
-        i -= 4;
-        bits = bits << 4 | four(i);
+        i -= Lanes::n;
+        bits = bits << Lanes::n | group(i);
       }
       mask[word] = bits;
       continue;
     }
 #else
-    (void)four;
+    (void)group;
 #endif
     for (std::size_t i = last; i-- > first;) bits |= one(i) << (i - first);
     mask[word] = bits;
   }
 }
 
-/// verlet_block on one array with the marks of each step c -> next, four at a time by
-/// four(c, next) (low four bits, SSE2) or one at a time by one(c, next).
-template <class Four, class One>
+/// verlet_block on one array with the marks of each step c -> next, a vector at a time by
+/// group(c, next) (low bits) or one at a time by one(c, next).
+template <class Group, class One>
 void verlet_and_mark(float* __restrict cur, float* __restrict prev, std::size_t m, float a,
-                     std::uint64_t* __restrict mask, Four four, One one) {
-#if defined(__SSE2__)
-  const __m128 av = _mm_set1_ps(a);
-  const auto four_moved = [&](std::size_t i) {
-    const __m128 c = _mm_loadu_ps(cur + i);
-    // 2 c - p + a, in the scalar loop's order (2 c is exact, so c + c is the same).
-    const __m128 next = _mm_add_ps(_mm_sub_ps(_mm_add_ps(c, c), _mm_loadu_ps(prev + i)), av);
-    _mm_storeu_ps(cur + i, next);
-    _mm_storeu_ps(prev + i, c);
-    return static_cast<std::uint64_t>(four(c, next));
+                     std::uint64_t* __restrict mask, Group group, One one) {
+#if defined(POURLAB_LANES)
+  const Lanes::V av = Lanes::set1(a);
+  const auto moved = [&](std::size_t i) {
+    const Lanes::V c = Lanes::load(cur + i);
+    const Lanes::V next = Lanes::verlet(c, Lanes::load(prev + i), av);
+    Lanes::store(cur + i, next);
+    Lanes::store(prev + i, c);
+    return static_cast<std::uint64_t>(group(c, next));
   };
 #else
-  (void)four;
-  const auto four_moved = [](std::size_t) { return std::uint64_t{0}; };
+  (void)group;
+  const auto moved = [](std::size_t) { return std::uint64_t{0}; };
 #endif
-  mark_by_words(m, mask, four_moved, [&](std::size_t i) {
+  mark_by_words(m, mask, moved, [&](std::size_t i) {
     const float c = cur[i];
     const float next = 2.0f * c - prev[i] + a;
     cur[i] = next;
@@ -100,16 +144,16 @@ void verlet_block(float* __restrict cur, float* __restrict prev, std::size_t m, 
     cur[j] = 2.0f * c - prev[j] + a;
     prev[j] = c;
   };
-  for (; i % 4 != 0;) one(--i);
-#if defined(__SSE2__)
+#if defined(POURLAB_LANES)
   // By hand: GCC vectorises the descending loop with two shuffles per vector to reverse
   // the lanes, which an element-wise loop does not need (they cost half the bare loop).
-  const __m128 av = _mm_set1_ps(a);
+  for (; i % Lanes::n != 0;) one(--i);
+  const Lanes::V av = Lanes::set1(a);
   while (i > 0) {
-    i -= 4;
-    const __m128 c = _mm_loadu_ps(cur + i);
-    _mm_storeu_ps(cur + i, _mm_add_ps(_mm_sub_ps(_mm_add_ps(c, c), _mm_loadu_ps(prev + i)), av));
-    _mm_storeu_ps(prev + i, c);
+    i -= Lanes::n;
+    const Lanes::V c = Lanes::load(cur + i);
+    Lanes::store(cur + i, Lanes::verlet(c, Lanes::load(prev + i), av));
+    Lanes::store(prev + i, c);
   }
 #else
   while (i > 0) one(--i);
@@ -119,38 +163,38 @@ void verlet_block(float* __restrict cur, float* __restrict prev, std::size_t m, 
 void mark_near(const float* __restrict prev, const float* __restrict cur, std::size_t m, const NearTest& near,
                std::uint64_t* __restrict mask) {
   const NearTest n = near;
-#if defined(__SSE2__)
-  const __m128 lo = _mm_set1_ps(n.lo), hi = _mm_set1_ps(n.hi), low = _mm_set1_ps(n.low);
-  const auto four = [&](std::size_t i) {
-    return static_cast<std::uint64_t>(near_bits4(_mm_loadu_ps(prev + i), _mm_loadu_ps(cur + i), lo, hi, low));
+#if defined(POURLAB_LANES)
+  const Lanes::V lo = Lanes::set1(n.lo), hi = Lanes::set1(n.hi), low = Lanes::set1(n.low);
+  const auto group = [&](std::size_t i) {
+    return static_cast<std::uint64_t>(near_bits(Lanes::load(prev + i), Lanes::load(cur + i), lo, hi, low));
   };
 #else
-  const auto four = [](std::size_t) { return std::uint64_t{0}; };
+  const auto group = [](std::size_t) { return std::uint64_t{0}; };
 #endif
-  mark_by_words(m, mask, four, [&](std::size_t i) { return near_bit(prev[i], cur[i], n); });
+  mark_by_words(m, mask, group, [&](std::size_t i) { return near_bit(prev[i], cur[i], n); });
 }
 
 void verlet_mark_near(float* __restrict cur, float* __restrict prev, std::size_t m, float a, const NearTest& near,
                       std::uint64_t* __restrict mask) {
   const NearTest n = near;
-#if defined(__SSE2__)
-  const __m128 lo = _mm_set1_ps(n.lo), hi = _mm_set1_ps(n.hi), low = _mm_set1_ps(n.low);
-  const auto four = [&](__m128 c, __m128 next) { return near_bits4(c, next, lo, hi, low); };
+#if defined(POURLAB_LANES)
+  const Lanes::V lo = Lanes::set1(n.lo), hi = Lanes::set1(n.hi), low = Lanes::set1(n.low);
+  const auto group = [&](Lanes::V c, Lanes::V next) { return near_bits(c, next, lo, hi, low); };
 #else
-  const int four = 0;
+  const int group = 0;
 #endif
-  verlet_and_mark(cur, prev, m, a, mask, four, [&](float c, float next) { return near_bit(c, next, n); });
+  verlet_and_mark(cur, prev, m, a, mask, group, [&](float c, float next) { return near_bit(c, next, n); });
 }
 
 void verlet_mark_below(float* __restrict cur, float* __restrict prev, std::size_t m, float a, float low,
                        std::uint64_t* __restrict mask) {
-#if defined(__SSE2__)
-  const __m128 lowv = _mm_set1_ps(low);
-  const auto four = [&](__m128, __m128 next) { return static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(next, lowv))); };
+#if defined(POURLAB_LANES)
+  const Lanes::V lowv = Lanes::set1(low);
+  const auto group = [&](Lanes::V, Lanes::V next) { return Lanes::bits(Lanes::lt(next, lowv)); };
 #else
-  const int four = 0;
+  const int group = 0;
 #endif
-  verlet_and_mark(cur, prev, m, a, mask, four, [&](float, float next) { return static_cast<std::uint64_t>(next < low); });
+  verlet_and_mark(cur, prev, m, a, mask, group, [&](float, float next) { return static_cast<std::uint64_t>(next < low); });
 }
 
 void spread_block(float* x, float* y, float* z, std::size_t m, float spread, std::uint64_t seed,
