@@ -10,28 +10,36 @@ namespace pourlab::liquid {
 
 namespace {
 
-/// Draws `births` points (a, b) of the unit disc and moments tau in [0, dt), from the
-/// world's stream: first tries of (a, b) in bulk, each kept when inside the disc (pi/4 of
-/// them) without a branch, then the taus. Exact, and the same draws on every platform.
-/// (Rejecting one try at a time, the branch on a random point mispredicted one birth in
-/// four and restarted the draws' chain of multiplies: most of a birth's cost.)
+/// Draws `births` points (a, b) of the unit disc and moments tau in [0, dt). The points
+/// come from a stream of their own (disc_rng), tried in bulk and each kept when inside the
+/// disc (pi/4 of them) without a branch; the ones kept beyond this step's births wait in
+/// disc_points for the next. So the k-th birth of a world gets the k-th point of its
+/// stream and, from the world's stream, the k-th tau, however the births fall into steps:
+/// runs at another dt or rate see the same nozzle points (common random numbers, which
+/// keep sampling noise out of BM_CatchError's comparison of dt). Exact, and the same draws
+/// on every platform. (Rejecting one try at a time, the branch on a random point
+/// mispredicted one birth in four and restarted the draws' chain of multiplies: most of a
+/// birth's cost.)
 const std::vector<BirthDraw>& draw_births(WorldData& w, std::size_t births) {
-  std::vector<BirthDraw>& d = w.scratch_births;
-  Rng rng = w.rng;
-  std::size_t kept = 0;
+  std::vector<DiscPoint>& points = w.disc_points;  // the spare ones first
+  Rng rng = w.disc_rng;
+  std::size_t kept = points.size();
   while (kept < births) {
-    // A third more tries than births still wanted: usually one round.
+    // A third more tries than points still wanted: usually one round.
     const std::size_t tries = (births - kept) * 4 / 3 + 4;
-    d.resize(kept + tries);
+    points.resize(kept + tries);
     for (std::size_t k = 0; k < tries; ++k) {
       const double a = rng.uniform(-1.0, 1.0), b = rng.uniform(-1.0, 1.0);
-      d[kept] = {a, b, 0.0};
+      points[kept] = {a, b};
       kept += a * a + b * b <= 1.0;
     }
   }
+  points.resize(kept);
+  w.disc_rng = rng;
+  std::vector<BirthDraw>& d = w.scratch_births;
   d.resize(births);
-  for (BirthDraw& one : d) one.tau = w.def.dt * rng.uniform();
-  w.rng = rng;
+  for (std::size_t i = 0; i < births; ++i) d[i] = {points[i].a, points[i].b, w.def.dt * w.rng.uniform()};
+  points.erase(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(births));
   return d;
 }
 

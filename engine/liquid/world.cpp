@@ -58,6 +58,7 @@ World::World(WorldDef def) : d_(std::make_unique<WorldData>()) {
   d_->particles.usual_quanta = d_->qpp;
   d_->dt2 = d_->def.dt * d_->def.dt;
   d_->rng = Rng(mix64(d_->def.seed));
+  d_->disc_rng = Rng(disc_stream_seed(d_->def.seed));
   d_->script_rng = Rng(script_stream_seed(d_->def.seed));
   d_->flows.resize(d_->def.kinds.size());
 }
@@ -278,6 +279,12 @@ std::uint64_t World::state_hash() const {
   h.add(d_->steps);
   h.add(d_->time_owed);
   h.add(d_->rng.state());
+  h.add(d_->disc_rng.state());
+  h.add(d_->disc_points.size());
+  for (const DiscPoint& q : d_->disc_points) {
+    h.add(q.a);
+    h.add(q.b);
+  }
   const auto& p = d_->particles;
   h.add(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {

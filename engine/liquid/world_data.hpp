@@ -67,6 +67,11 @@ struct VesselSlot {
   Quanta step_caught = 0, step_poured = 0, step_inflow = 0;
 };
 
+/// A point of the unit disc (a tap's nozzle, in units of its radius).
+struct DiscPoint {
+  double a, b;
+};
+
 /// A tap's draws for one birth: the point (a, b) of its unit disc and the moment tau (s)
 /// of the step.
 struct BirthDraw {
@@ -91,6 +96,8 @@ struct WorldData {
   double time_owed = 0;    // advance(): simulated time due but not yet stepped
   std::uint64_t steps = 0;
   Rng rng;
+  Rng disc_rng;                        // the taps' nozzle points (run_taps.cpp)
+  std::vector<DiscPoint> disc_points;  // drawn from it and kept, not yet used
   Rng script_rng;  // Lua's math.random (World::script_random_bits); not in the hash
   Particles particles;
   std::vector<VesselSlot> vessels;
