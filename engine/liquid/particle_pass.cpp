@@ -4,7 +4,7 @@
 // done as separate stages, catching and removing the ~2.5 % of particles that land each step
 // cost several more passes over the same arrays. Here the arrays are walked once, a block of
 // kBlock particles at a time: the block is moved in place (it is then in cache for what
-// follows), the move of the heights also marks (a bit per particle, SSE2) the particles
+// follows), the move of the heights also marks (a bit per particle, in vectors) the particles
 // whose step passes through the vessels' slab of heights or ends below the floor, a
 // branch-free filter four at a time keeps those that may touch a vessel's cell or land,
 // and only those get the catch test: the other nine tenths of a falling stream cost
