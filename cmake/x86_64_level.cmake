@@ -1,7 +1,8 @@
 # The x86-64 level the code is compiled for: POURLAB_X86_64_LEVEL = auto (default), baseline
 # or v3. "auto" takes x86-64-v3 (AVX2, FMA, BMI2: Haswell and Zen on) when the compiler
 # accepts it and the machine that builds has it, as a game built where it is played does;
-# "baseline" makes a binary for any x86-64 (a package, or a build copied to other machines).
+# "baseline" makes a binary for any x86-64 (a package, or a build copied to other machines),
+# and is what "auto" gives when cross-compiling (the building machine says nothing then).
 #
 # Results do not depend on the level: -ffp-contract=off (top CMakeLists.txt) keeps every
 # a * b + c two roundings, so the same IEEE operations run in the same order and the state
@@ -20,7 +21,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
       message(FATAL_ERROR "POURLAB_X86_64_LEVEL=v3: the compiler does not take -march=x86-64-v3")
     endif()
     set(pourlab_x86_64_v3 ON)
-  elseif(POURLAB_X86_64_LEVEL STREQUAL "auto" AND POURLAB_COMPILER_HAS_X86_64_V3)
+  elseif(POURLAB_X86_64_LEVEL STREQUAL "auto" AND POURLAB_COMPILER_HAS_X86_64_V3 AND NOT CMAKE_CROSSCOMPILING)
     # Does this machine run v3 code? Asked of the CPU by a program built at the baseline.
     set(probe ${CMAKE_BINARY_DIR}/CMakeFiles/pourlab_x86_64_v3.cpp)
     file(WRITE ${probe} [=[
