@@ -9,7 +9,9 @@
 // beside the cups, which was most of the `rain` benchmark's particles: moved by y alone
 // they cost two float arrays a step instead of six, and no catch filter. They are the top
 // slots of the particle arrays (particles.hpp), and their px and pz are not kept (they are
-// their x and z), so a removal among them writes four of the hole's cold lines, not six.
+// their x and z), so a removal among them writes four of the hole's six float arrays, and
+// of those only x and z are cold (the move has just touched y and py; a usual particle's
+// kind and quanta are not written, particles.hpp).
 //
 // The motion is the general pass's, bit for bit (tests/liquid/column_particles_test.cpp
 // steps worlds with WorldDef::vertical_columns on and off side by side): only the slots

@@ -91,8 +91,8 @@ struct Particles {
     copy_payload(from, to);
   }
   /// Slot `to` takes the column in slot `from`: a column's previous x and z are its x and
-  /// z, so they are not kept (a removal among the columns then writes four cold lines at
-  /// its hole instead of six).
+  /// z, so they are not kept (a removal among the columns then writes four of the six float
+  /// arrays at its hole, not six).
   void copy_column(std::size_t from, std::size_t to) {
     x[to] = x[from]; y[to] = y[from]; z[to] = z[from];
     py[to] = py[from];
