@@ -82,7 +82,7 @@ class BroadPhase {
     if (nx_ == 0) return 0xfu;
     const __m128 ax = _mm_loadu_ps(x), az = _mm_loadu_ps(z);
     const Cell* c[4];
-    cells4(ax, az, c);
+    cells_of(cells4(ax, x0_, nx_), cells4(az, z0_, nz_), c);
     // A box's heights never exclude the whole vertical line (lo <= +inf, hi >= -inf, the
     // empty box's too), so only x and z are compared.
     const __m128 meets =
@@ -123,10 +123,10 @@ class BroadPhase {
     const __m128 lx = _mm_min_ps(ax0, ax1), hx = _mm_max_ps(ax0, ax1);
     const __m128 ly = _mm_min_ps(ay0, ay1), hy = _mm_max_ps(ay0, ay1);
     const __m128 lz = _mm_min_ps(az0, az1), hz = _mm_max_ps(az0, az1);
+    const __m128i i0 = cells4(lx, x0_, nx_), k0 = cells4(lz, z0_, nz_);
+    const __m128i same = _mm_and_si128(_mm_cmpeq_epi32(i0, cells4(hx, x0_, nx_)), _mm_cmpeq_epi32(k0, cells4(hz, z0_, nz_)));
     const Cell* c[4];
-    const __m128i same = _mm_and_si128(_mm_cmpeq_epi32(cells4(lx, x0_, nx_), cells4(hx, x0_, nx_)),
-                                       _mm_cmpeq_epi32(cells4(lz, z0_, nz_), cells4(hz, z0_, nz_)));
-    cells4(lx, lz, c);
+    cells_of(i0, k0, c);
     const __m128 meets = _mm_and_ps(
         _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(hx, lane(c, 0, 0)), _mm_cmple_ps(lx, lane(c, 1, 0))),
                    _mm_and_ps(_mm_cmpge_ps(hy, lane(c, 0, 1)), _mm_cmple_ps(ly, lane(c, 1, 1)))),
@@ -166,11 +166,11 @@ class BroadPhase {
     const __m128 t = _mm_mul_ps(_mm_sub_ps(v, _mm_set1_ps(origin)), _mm_set1_ps(inv_cell_));
     return _mm_cvttps_epi32(_mm_min_ps(_mm_max_ps(t, _mm_setzero_ps()), _mm_set1_ps(static_cast<float>(n - 1))));
   }
-  /// The cells of the four points (x[k], z[k]).
-  void cells4(__m128 x, __m128 z, const Cell** c) const {
+  /// The four cells of columns i[k] and rows k[k] (from cells4).
+  void cells_of(__m128i i, __m128i k, const Cell** c) const {
     alignas(16) std::int32_t is[4], ks[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(is), cells4(x, x0_, nx_));
-    _mm_store_si128(reinterpret_cast<__m128i*>(ks), cells4(z, z0_, nz_));
+    _mm_store_si128(reinterpret_cast<__m128i*>(is), i);
+    _mm_store_si128(reinterpret_cast<__m128i*>(ks), k);
     for (int k = 0; k < 4; ++k) c[k] = &cells_[static_cast<std::size_t>(ks[k] * nx_ + is[k])];
   }
   /// Corner `hi` (0: lo, 1: hi), axis `a` of four cells' boxes as one vector.

@@ -57,12 +57,17 @@ inline bool qualifies(const WorldData& w, std::size_t i) {
   return (p.x[i] == p.px[i]) & (p.z[i] == p.pz[i]) & clear_column(w, p.x[i], p.z[i]);
 }
 
-/// The answers of the four slots [i, i + 4) as the low four bits: qualifies for `fresh`
-/// slots (appended since the last pass), clear_column for the others. The same compares
-/// lane by lane with SSE2.
+/// The answer for slot i: qualifies if it is `fresh` (appended since the last pass),
+/// clear_column for a column (which has not moved sideways).
+inline bool answer_of(const WorldData& w, std::size_t i, bool fresh) {
+  return fresh ? qualifies(w, i) : clear_column(w, w.particles.x[i], w.particles.z[i]);
+}
+
+/// answer_of for the four slots [i, i + 4) as the low four bits: the same compares lane
+/// by lane with SSE2.
 inline unsigned answers4(const WorldData& w, std::size_t i, bool fresh) {
-  const Particles& p = w.particles;
 #if defined(__SSE2__)
+  const Particles& p = w.particles;
   const __m128 x = _mm_loadu_ps(p.x.data() + i), z = _mm_loadu_ps(p.z.data() + i), zero = _mm_setzero_ps();
   __m128 ok = _mm_and_ps(_mm_cmpneq_ps(x, zero), _mm_cmpneq_ps(z, zero));
   if (fresh)
@@ -71,21 +76,19 @@ inline unsigned answers4(const WorldData& w, std::size_t i, bool fresh) {
   return static_cast<unsigned>(_mm_movemask_ps(ok)) & w.broad.column_clear4(p.x.data() + i, p.z.data() + i);
 #else
   unsigned bits = 0;
-  for (std::size_t k = 0; k < 4; ++k)
-    bits |= static_cast<unsigned>(fresh ? qualifies(w, i + k) : clear_column(w, p.x[i + k], p.z[i + k])) << k;
+  for (std::size_t k = 0; k < 4; ++k) bits |= static_cast<unsigned>(answer_of(w, i + k, fresh)) << k;
   return bits;
 #endif
 }
 
 /// answer[i - from] for the slots [from, to), four at a time.
 void ask(const WorldData& w, std::size_t from, std::size_t to, bool fresh, std::uint8_t* answer) {
-  const Particles& p = w.particles;
   std::size_t i = from;
   for (; i + 4 <= to; i += 4) {
     const unsigned bits = answers4(w, i, fresh);
     for (std::size_t k = 0; k < 4; ++k) answer[i - from + k] = static_cast<std::uint8_t>(bits >> k & 1u);
   }
-  for (; i < to; ++i) answer[i - from] = fresh ? qualifies(w, i) : clear_column(w, p.x[i], p.z[i]);
+  for (; i < to; ++i) answer[i - from] = answer_of(w, i, fresh);
 }
 
 }  // namespace

@@ -65,7 +65,7 @@ void run_taps(WorldData& w) {
     // The positions, an axis at a time over all births (no branch, nothing carried from
     // one birth to the next): born at a random moment tau of this step, a particle has
     // flown for tau already, so the stream is even rather than a stack of sheets one step
-    // apart. The same operations as P(tau) in Vec3 and previous_position.
+    // apart. The same operations as P(tau) in Vec3, then previous_position's.
     Particles& p = w.particles;
     const std::size_t first = p.grow(births);
     const double r = t.def.radius, dt = w.def.dt, half_dt2 = 0.5 * w.dt2;
@@ -76,9 +76,8 @@ void run_taps(WorldData& w) {
       for (std::size_t i = 0; i < births; ++i) {
         const double tau = draw[i].tau;
         const double at = origin + r * (draw[i].a * uk + draw[i].b * vk) + velk * tau + 0.5 * tau * tau * gk;
-        const double now = velk + gk * tau;
         pos[i] = static_cast<float>(at);
-        prev[i] = static_cast<float>(at - now * dt + half_dt2 * gk);
+        prev[i] = static_cast<float>(previous_coordinate(at, velk + gk * tau, gk, dt, half_dt2));
       }
     }
     p.set_payload(first, births, t.def.kind, w.qpp);

@@ -151,8 +151,17 @@ std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount);
 /// follows the parabola exactly (its local error is zero for constant acceleration); the
 /// start pos - v dt it replaced gave the particle an extra v = g dt / 2, so a stream
 /// landed g dt t / 2 too far along gravity (1 cm after a 0.24 s fall at 1/120 s).
+/// One axis of it: position, velocity and gravity along the axis, dt and dt^2 / 2 (a tap's
+/// births take it an axis at a time over all of a step's births, run_taps.cpp).
+inline double previous_coordinate(double pos, double vel, double g, double dt, double half_dt2) {
+  return pos - vel * dt + half_dt2 * g;
+}
 inline Vec3 previous_position(const WorldData& w, const Vec3& pos, const Vec3& vel) {
-  return pos - vel * w.def.dt + (0.5 * w.dt2) * w.def.gravity;
+  const double dt = w.def.dt, half_dt2 = 0.5 * w.dt2;
+  const Vec3& g = w.def.gravity;
+  return {previous_coordinate(pos.x(), vel.x(), g.x(), dt, half_dt2),
+          previous_coordinate(pos.y(), vel.y(), g.y(), dt, half_dt2),
+          previous_coordinate(pos.z(), vel.z(), g.z(), dt, half_dt2)};
 }
 
 /// Velocity (world, cm/s) of the vessel-fixed point at `local` (vessel frame) over the step.
