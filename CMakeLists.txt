@@ -38,7 +38,7 @@ configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/pourlab/versi
 add_library(pourlab_common INTERFACE)
 target_include_directories(pourlab_common INTERFACE
   ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR}/game ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(pourlab_common INTERFACE Eigen3::Eigen)
+target_link_libraries(pourlab_common INTERFACE Eigen3::Eigen pourlab_core)
 
 if(POURLAB_TESTS)
   enable_testing()

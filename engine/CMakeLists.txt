@@ -1,4 +1,5 @@
 # The engine: knows nothing of Lua or of tasks. One library per part.
+add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(liquid)
 add_subdirectory(tracker)

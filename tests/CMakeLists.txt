@@ -1,4 +1,5 @@
 # One folder of tests per part; benchmarks in bench/ (built, not run by ctest).
+add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(liquid)
 add_subdirectory(tracker)
