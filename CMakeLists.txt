@@ -31,14 +31,16 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 
-# The version and the source tree root are known to the code (replays record the version;
-# tests find scripts/ and assets/).
-configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/pourlab/version.hpp @ONLY)
+# Every part is a library whose include directory holds only its public headers
+# (cmake/part_headers.cmake); a part links the parts below it, never one above
+# (docs/architecture.md, "Layers"; tests/layers checks it).
+include(cmake/part_headers.cmake)
 
-add_library(pourlab_common INTERFACE)
-target_include_directories(pourlab_common INTERFACE
-  ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR}/game ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(pourlab_common INTERFACE Eigen3::Eigen pourlab_core)
+# The version and the source tree root are known to the code (replays record the version;
+# tests find scripts/ and assets/): pourlab/version.hpp, for whatever links pourlab_version.
+configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/version/pourlab/version.hpp @ONLY)
+add_library(pourlab_version INTERFACE)
+target_include_directories(pourlab_version INTERFACE ${CMAKE_BINARY_DIR}/generated/version)
 
 if(POURLAB_TESTS)
   enable_testing()

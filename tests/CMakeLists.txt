@@ -1,5 +1,6 @@
 # One folder of tests per part; benchmarks in bench/ (built, not run by ctest).
 add_subdirectory(core)
+add_subdirectory(layers)
 add_subdirectory(geometry)
 add_subdirectory(liquid)
 add_subdirectory(tracker)

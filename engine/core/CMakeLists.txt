@@ -1,5 +1,5 @@
 # What every part shares: errors, hashing, progress, strict numbers, quoting, safe file
-# reading and writing, digests. Depends on nothing of the project.
+# reading and writing, digests. Depends on nothing of the project; every header is public.
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 add_library(pourlab_core STATIC
   digest.cpp
@@ -7,5 +7,14 @@ add_library(pourlab_core STATIC
   strict_number.cpp
   text_quote.cpp
 )
-target_include_directories(pourlab_core PUBLIC ${CMAKE_SOURCE_DIR}/engine)
+pourlab_part_headers(pourlab_core PUBLIC
+  digest.hpp
+  errors.hpp
+  file_io.hpp
+  hash.hpp
+  progress.hpp
+  random.hpp
+  strict_number.hpp
+  text_quote.hpp
+)
 target_link_libraries(pourlab_core PRIVATE OpenSSL::Crypto)

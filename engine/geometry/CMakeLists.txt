@@ -16,4 +16,23 @@ add_library(pourlab_geometry STATIC
   tabled.cpp
   vessel.cpp
 )
-target_link_libraries(pourlab_geometry PUBLIC pourlab_common PRIVATE tinyobjloader::tinyobjloader_double)
+pourlab_part_headers(pourlab_geometry
+  PUBLIC
+    geometry.hpp
+  PRIVATE
+    analytic_shapes.hpp
+    composite.hpp
+    convex_part.hpp
+    gauss_legendre.hpp
+    halfspace.hpp
+    level_solver.hpp
+    mesh_wall.hpp
+    mouth.hpp
+    obj_mesh.hpp
+    polyhedron.hpp
+    revolved.hpp
+    shape_string.hpp
+    vessel.hpp
+)
+target_link_libraries(pourlab_geometry PUBLIC pourlab_core Eigen3::Eigen
+                      PRIVATE tinyobjloader::tinyobjloader_double)

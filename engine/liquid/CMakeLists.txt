@@ -17,4 +17,20 @@ add_library(pourlab_liquid STATIC
   vessel_cache.cpp
   world.cpp
 )
-target_link_libraries(pourlab_liquid PUBLIC pourlab_common pourlab_geometry)
+pourlab_part_headers(pourlab_liquid
+  PUBLIC
+    liquid.hpp
+  PRIVATE
+    broad_phase.hpp
+    catch_particles.hpp
+    catch_shape.hpp
+    dip_solver.hpp
+    lip_flow.hpp
+    move_particles.hpp
+    particles.hpp
+    pour_model.hpp
+    random.hpp
+    vessel_cache.hpp
+    world_data.hpp
+)
+target_link_libraries(pourlab_liquid PUBLIC pourlab_core pourlab_geometry)

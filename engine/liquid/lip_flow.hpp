@@ -35,11 +35,12 @@
 #include <vector>
 
 #include "geometry/geometry.hpp"
+#include "liquid/liquid.hpp"
 
 namespace pourlab::liquid {
 
-/// Cd fitted to ../shared/reference/pour_sph_A.csv (docs/pour-realism.md, tools/pour-compare).
-inline constexpr double kLipDischargeCoefficient = 0.74;
+// kLipDischargeCoefficient (liquid.hpp) is the Cd fitted to the reference pour
+// (docs/pour-realism.md, tools/pour-compare).
 
 struct LipFlowParams {
   double discharge_coefficient = kLipDischargeCoefficient;  // Cd of (W), > 0

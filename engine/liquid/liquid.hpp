@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/random.hpp"
 #include "geometry/geometry.hpp"
 
 namespace pourlab::liquid {
@@ -98,6 +99,11 @@ struct WorldDef {
 /// The defaults above: 1/120 s, 981 cm/s^2 down, N = 10, one kind "water".
 WorldDef default_world_def();
 
+/// Seed of the task script's stream (Lua's math.random) for a world seeded with `seed`: a
+/// second splitmix64 stream, apart from the particles', so a script drawing numbers never
+/// moves the liquid, and the same seed always gives the script the same numbers.
+inline std::uint64_t script_stream_seed(std::uint64_t seed) { return mix64(seed ^ 0x5c1e7a3b9d2f4c61ULL); }
+
 /// How a vessel pours what it holds above its capacity (17)-(18).
 enum class PourModel {
   instant,  // the paper: the whole excess leaves in one step
@@ -106,6 +112,9 @@ enum class PourModel {
 /// "instant" / "weir"; throws LiquidError naming the valid values otherwise.
 PourModel parse_pour_model(const std::string& name);
 const char* pour_model_name(PourModel m);
+/// The weir law's discharge coefficient Cd fitted to the reference pour (lip_flow.hpp says
+/// why it is above the textbook 0.6; docs/pour-realism.md gives the fit).
+inline constexpr double kLipDischargeCoefficient = 0.74;
 
 struct VesselDef {
   std::string name = "vessel";

@@ -19,7 +19,17 @@ add_library(pourlab_render STATIC
   renderer.cpp
   shaders.cpp
 )
-target_link_libraries(pourlab_render PUBLIC pourlab_common pourlab_geometry
+pourlab_part_headers(pourlab_render
+  PUBLIC
+    render.hpp
+  PRIVATE
+    font.hpp
+    gl_api.hpp
+    hud_build.hpp
+    mesh_build.hpp
+    shaders.hpp
+)
+target_link_libraries(pourlab_render PUBLIC pourlab_core pourlab_geometry
                       PRIVATE PkgConfig::SDL2 ${CMAKE_DL_LIBS})
 target_include_directories(pourlab_render PRIVATE ${OSMESA_INCLUDE_DIRS} ${STB_INCLUDE_DIR}
                            ${GLCOREARB_INCLUDE_DIR})

@@ -17,7 +17,18 @@ add_library(pourlab_tracker STATIC
   calibration_file.cpp
   silence.cpp
 )
-target_link_libraries(pourlab_tracker PUBLIC pourlab_common pourlab_geometry Threads::Threads
+pourlab_part_headers(pourlab_tracker
+  PUBLIC
+    tracker.hpp
+    fake_isotrak.hpp
+  PRIVATE
+    protocol.hpp
+    record_encoder.hpp
+    record_layout.hpp
+    seqlock.hpp
+    serial_line.hpp
+)
+target_link_libraries(pourlab_tracker PUBLIC pourlab_core pourlab_geometry Threads::Threads
   PRIVATE PkgConfig::LIBSERIALPORT nlohmann_json::nlohmann_json)
 
 # The device simulator (tools/fake-isotrak builds and runs it).

@@ -7,7 +7,6 @@
 #include <numbers>
 
 #include "core/errors.hpp"
-#include "liquid/lip_flow.hpp"
 #include "scenes/scene.hpp"
 
 namespace pourlab::scenes {

@@ -1,9 +1,8 @@
 # game/script: the Lua embedding. Two libraries:
 #   pourlab_script_sandbox  the sandbox (sandbox*.cpp, lua_*.cpp, script_error.cpp,
 #                           pattern_cost.cpp): no engine types, tested on its own.
-#   pourlab_script          everything else in this folder (the wrap_*.cpp bindings, added by
-#                           the task runtime's author without editing this file: the glob
-#                           below picks them up), on top of the sandbox.
+#   pourlab_script          the bindings of the engine (one wrap_TYPE.cpp per type: a new
+#                           one is one more line in its list), on top of the sandbox.
 #
 # Which Lua: Debian ships liblua5.4 (compiled as C) and liblua5.4-c++ (the same sources
 # compiled as C++, C linkage kept). We link lua5.4-c++ on purpose: there lua_error and every
@@ -16,7 +15,7 @@
 # plain lua5.4 as well: one Lua per process.
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4-c++)
 
-set(sandbox_sources
+add_library(pourlab_script_sandbox STATIC
   lua_checks.cpp
   lua_userdata.cpp
   pattern_cost.cpp
@@ -29,23 +28,24 @@ set(sandbox_sources
   sandbox_pairs.cpp
   script_error.cpp
 )
-list(TRANSFORM sandbox_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-add_library(pourlab_script_sandbox STATIC ${sandbox_sources})
-target_link_libraries(pourlab_script_sandbox PUBLIC pourlab_common PkgConfig::LUA)
+pourlab_part_headers(pourlab_script_sandbox
+  PUBLIC
+    lua_checks.hpp
+    lua_ref.hpp
+    lua_userdata.hpp
+    sandbox.hpp
+    script_error.hpp
+  PRIVATE
+    pattern_cost.hpp
+    sandbox_internal.hpp
+)
+target_link_libraries(pourlab_script_sandbox PUBLIC pourlab_core PkgConfig::LUA)
 
-file(GLOB script_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM script_sources ${sandbox_sources})
-if(script_sources)
-  add_library(pourlab_script STATIC ${script_sources})
-  set(script_scope PUBLIC)
-else()
-  add_library(pourlab_script INTERFACE)
-  set(script_scope INTERFACE)
-endif()
-target_link_libraries(pourlab_script ${script_scope} pourlab_script_sandbox)
-# The engine parts the bindings wrap, as they appear.
-foreach(part pourlab_geometry pourlab_liquid)
-  if(TARGET ${part})
-    target_link_libraries(pourlab_script ${script_scope} ${part})
-  endif()
-endforeach()
+add_library(pourlab_script STATIC
+  wrap_ledger.cpp
+  wrap_scene.cpp
+  wrap_tap.cpp
+  wrap_vessel.cpp
+)
+pourlab_part_headers(pourlab_script PUBLIC wrap_scene.hpp)
+target_link_libraries(pourlab_script PUBLIC pourlab_script_sandbox pourlab_liquid pourlab_geometry)

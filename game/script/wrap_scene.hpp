@@ -18,7 +18,7 @@
 #include <stdexcept>
 
 #include "liquid/liquid.hpp"
-#include "liquid/random.hpp"
+#include "core/random.hpp"
 #include "script/lua_checks.hpp"
 
 namespace pourlab::script {
@@ -71,7 +71,7 @@ struct SceneBinding {
   liquid::VesselId vessel_id(int index) const;
 
  private:
-  std::optional<liquid::Rng> script_rng_before_world_;
+  std::optional<Rng> script_rng_before_world_;
 };
 
 /// The handles script values hold: the binding and a world index (vessels and taps are

@@ -1,26 +1,59 @@
 # game/task: the task runtime (issue 4) -- a session owns the world, the loaded task and the
-# input and runs the loop; the demo input; scores -- plus, from other issues, the inputs
-# (input_tracker.*) and record and replay (the block below, kept by its owner).
+# input and runs the loop; the demo input; scores -- plus the inputs and record and replay.
+# Four libraries, lowest first:
+#   pourlab_input          input.hpp, the PoseInput interface every source of poses
+#                          implements (here, and the view's mouse and gamepad): the view
+#                          links this, never the task runtime.
+#   pourlab_input_tracker  the tracker:PORT input, over engine/tracker.
+#   pourlab_replay         the replay file format, the replay:FILE input and the recorder
+#                          (issue 7), with no Lua, so the format's tests need none.
+#   pourlab_task           the task runtime on top of them and game/script.
+add_library(pourlab_input INTERFACE)
+pourlab_part_headers(pourlab_input PUBLIC input.hpp)
+target_link_libraries(pourlab_input INTERFACE pourlab_geometry)
 
-# Record and replay (issue 7; its owner keeps this block): the replay file format, the
-# replay:FILE input and the recorder. A library of its own so the format's tests need no
-# Lua; the task runtime links it (below) so the pourlab command gets it through pourlab_task.
-add_library(pourlab_replay STATIC replay_file.cpp replay_values.cpp replay_outcome.cpp input_replay.cpp recorder.cpp)
-target_link_libraries(pourlab_replay PUBLIC pourlab_common pourlab_geometry nlohmann_json::nlohmann_json)
+add_library(pourlab_input_tracker STATIC input_tracker.cpp)
+pourlab_part_headers(pourlab_input_tracker PUBLIC input_tracker.hpp)
+target_link_libraries(pourlab_input_tracker PUBLIC pourlab_input pourlab_tracker pourlab_core)
 
-# The task runtime: every .cpp here that is not the replay library's (so input files others
-# add, such as input_tracker.cpp, join it without an edit here).
-file(GLOB task_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(TARGET pourlab_replay)
-  get_target_property(replay_sources pourlab_replay SOURCES)
-  foreach(src IN LISTS replay_sources)
-    list(REMOVE_ITEM task_sources ${CMAKE_CURRENT_SOURCE_DIR}/${src})
-  endforeach()
-endif()
-add_library(pourlab_task STATIC ${task_sources})
-target_link_libraries(pourlab_task PUBLIC pourlab_common pourlab_script nlohmann_json::nlohmann_json Threads::Threads)
-foreach(part pourlab_geometry pourlab_liquid pourlab_replay pourlab_tracker pourlab_view)
-  if(TARGET ${part})
-    target_link_libraries(pourlab_task PUBLIC ${part})
-  endif()
-endforeach()
+add_library(pourlab_replay STATIC
+  replay_file.cpp
+  replay_values.cpp
+  replay_outcome.cpp
+  input_replay.cpp
+  recorder.cpp
+)
+pourlab_part_headers(pourlab_replay PUBLIC
+  input_replay.hpp
+  recorder.hpp
+  replay_file.hpp
+  replay_outcome.hpp
+  replay_values.hpp
+)
+target_link_libraries(pourlab_replay PUBLIC pourlab_core pourlab_input pourlab_geometry
+                      nlohmann_json::nlohmann_json)
+
+add_library(pourlab_task STATIC
+  calibration_step.cpp
+  input_demo.cpp
+  replay_session.cpp
+  session.cpp
+  session_result.cpp
+  task_score.cpp
+  task_script.cpp
+)
+pourlab_part_headers(pourlab_task
+  PUBLIC
+    calibration_step.hpp
+    replay_session.hpp
+    session.hpp
+    session_result.hpp
+    task_score.hpp
+  PRIVATE
+    input_demo.hpp
+    task_script.hpp
+)
+target_link_libraries(pourlab_task
+  PUBLIC pourlab_core pourlab_input pourlab_replay pourlab_script pourlab_liquid pourlab_tracker
+         nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE pourlab_version)

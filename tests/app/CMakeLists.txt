@@ -1,28 +1,25 @@
 # The pourlab command from outside: exit codes, the --json shape, and bad input (a bad task
 # file or argument) -> exit 2 with file:line on stderr, within 2 s, never a crash.
-if(TARGET pourlab AND TARGET pourlab_task)
-  add_executable(app_tests
-    play_check_test.cpp
-    bad_tasks_test.cpp
-    run_command.cpp
-  )
-  target_link_libraries(app_tests PRIVATE pourlab_common nlohmann_json::nlohmann_json GTest::gtest_main)
-  target_compile_definitions(app_tests PRIVATE POURLAB_BIN="$<TARGET_FILE:pourlab>")
-  add_dependencies(app_tests pourlab)
-  gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
-endif()
+add_executable(app_tests
+  play_check_test.cpp
+  bad_tasks_test.cpp
+  run_command.cpp
+)
+target_link_libraries(app_tests PRIVATE pourlab_version nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(app_tests PRIVATE POURLAB_BIN="$<TARGET_FILE:pourlab>")
+add_dependencies(app_tests pourlab)
+gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 
 # The game's screens (menu, error screen, restart, result) against a scripted display.
-if(TARGET pourlab_app_support AND TARGET pourlab_view)
-  add_executable(game_tests game_test.cpp)
-  target_link_libraries(game_tests PRIVATE pourlab_app_support GTest::gtest_main)
-  target_compile_definitions(game_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(game_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
-endif()
+add_executable(game_tests game_test.cpp)
+target_link_libraries(game_tests PRIVATE pourlab_app_support pourlab_task pourlab_tracker
+                      pourlab_liquid pourlab_version GTest::gtest_main)
+target_compile_definitions(game_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(game_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 
 # The same in a real window under a virtual X server, with xdotool's keys.
 find_program(XVFB_RUN xvfb-run)
-if(XVFB_RUN AND TARGET pourlab)
+if(XVFB_RUN)
   add_test(NAME app.menu_under_xvfb
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/menu_under_xvfb.sh $<TARGET_FILE:pourlab>)
   set_tests_properties(app.menu_under_xvfb PROPERTIES LABELS app TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -1,15 +1,16 @@
-# Google Benchmark suites: one executable per NAME_bench.cpp, built, and smoke-run by ctest (below).
+# Google Benchmark suites: one executable per NAME_bench.cpp (a name in bench_names and its
+# libraries below), built, and smoke-run by ctest (below).
 # Run them with tools/bench; each docs/ report names the exact command behind its numbers.
-file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
-foreach(src IN LISTS bench_sources)
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE pourlab_common benchmark::benchmark)
-  foreach(part pourlab_geometry pourlab_liquid pourlab_tracker pourlab_render pourlab_script pourlab_task pourlab_scenes pourlab_view)
-    if(TARGET ${part})
-      target_link_libraries(${name} PRIVATE ${part})
-    endif()
-  endforeach()
+# White-box suites link a part's _internals (they time its stages on their own).
+set(bench_libraries_geometry_bench pourlab_geometry pourlab_version)
+set(bench_libraries_liquid_bench pourlab_liquid_internals pourlab_scenes)
+set(bench_libraries_render_bench pourlab_render)
+set(bench_libraries_replay_bench pourlab_task pourlab_replay pourlab_view pourlab_version)
+set(bench_libraries_tracker_bench pourlab_tracker_internals)
+set(bench_names geometry_bench liquid_bench render_bench replay_bench tracker_bench)
+foreach(name IN LISTS bench_names)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${bench_libraries_${name}} benchmark::benchmark)
 endforeach()
 
 # A smoke run of every suite under ctest (label bench): each benchmark a moment (a tiny
@@ -19,8 +20,7 @@ endforeach()
 # to tools/bench.
 set(bench_smoke_filter_geometry_bench "^exact_")
 set(bench_smoke_filter_replay_bench "/0/")
-foreach(src IN LISTS bench_sources)
-  get_filename_component(name ${src} NAME_WE)
+foreach(name IN LISTS bench_names)
   set(filter ".")
   if(DEFINED bench_smoke_filter_${name})
     set(filter "${bench_smoke_filter_${name}}")

@@ -7,7 +7,7 @@ add_executable(script_tests
   pattern_cost_test.cpp
   sandbox_test.cpp
 )
-target_link_libraries(script_tests PRIVATE pourlab_script_sandbox GTest::gtest_main)
+target_link_libraries(script_tests PRIVATE pourlab_script_sandbox_internals GTest::gtest_main)
 target_compile_definitions(script_tests PRIVATE
   POURLAB_SCRIPT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Each bad-input case must finish (the sandbox stops it well within 2 s); the timeout is a

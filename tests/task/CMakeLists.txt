@@ -1,16 +1,14 @@
 # The task runtime: the exercises pass with their demos, sessions are deterministic, and
 # every bad task (wrong arguments to each binding, errors in each callback, a bad score, ...)
 # is a ScriptError naming the file and the line.
-if(TARGET pourlab_task AND TARGET pourlab_liquid)
-  add_executable(task_tests
-    exercises_test.cpp
-    session_test.cpp
-    task_api_errors_test.cpp
-    bindings_errors_test.cpp
-    script_random_test.cpp
-    kind_flows_test.cpp
-    task_test_support.cpp
-  )
-  target_link_libraries(task_tests PRIVATE pourlab_task GTest::gtest_main)
-  gtest_discover_tests(task_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS task)
-endif()
+add_executable(task_tests
+  exercises_test.cpp
+  session_test.cpp
+  task_api_errors_test.cpp
+  bindings_errors_test.cpp
+  script_random_test.cpp
+  kind_flows_test.cpp
+  task_test_support.cpp
+)
+target_link_libraries(task_tests PRIVATE pourlab_task pourlab_version GTest::gtest_main)
+gtest_discover_tests(task_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS task)

@@ -5,7 +5,8 @@
 
 #include <string>
 
-#include "liquid/random.hpp"
+#include "core/random.hpp"
+#include "liquid/liquid.hpp"
 #include "task/session.hpp"
 #include "task_test_support.hpp"
 
@@ -65,7 +66,7 @@ TEST(ScriptRandom, DrawsAreTheWorldsScriptStreamAcrossTheWorldsBirth) {
   // 1 draw before the world, 1 after the first vessel, 60 updates: 62 draws in all; the
   // last must be the 62nd number of the stream the world seeds from its seed.
   const auto a = play(task_source(kDraws), 11);
-  liquid::Rng stream(liquid::script_stream_seed(11));
+  Rng stream(liquid::script_stream_seed(11));
   std::uint64_t expected = 0;
   for (int i = 0; i < 62; ++i) expected = stream.next();
   EXPECT_EQ(a.last, static_cast<double>(static_cast<std::int64_t>(expected)));

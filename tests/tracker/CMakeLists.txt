@@ -6,7 +6,7 @@ add_executable(tracker_tests
   calibration_test.cpp
   hemisphere_test.cpp
 )
-target_link_libraries(tracker_tests PRIVATE pourlab_tracker GTest::gtest_main)
+target_link_libraries(tracker_tests PRIVATE pourlab_tracker_internals pourlab_version GTest::gtest_main)
 gtest_discover_tests(tracker_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracker)
 
 # The parser's libFuzzer target: built with clang when clang is there (g++ builds the rest),
@@ -22,7 +22,9 @@ if(POURLAB_CLANGXX)
   add_custom_command(OUTPUT ${fuzz_bin}
     COMMAND ${POURLAB_CLANGXX} -std=c++20 -O1 -g -ffp-contract=off
       -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-      -I${CMAKE_SOURCE_DIR}/engine -I${EIGEN3_INCLUDE_DIR} ${fuzz_sources} -o ${fuzz_bin}
+      -I${CMAKE_BINARY_DIR}/include/pourlab_core -I${CMAKE_BINARY_DIR}/include/pourlab_geometry
+      -I${CMAKE_BINARY_DIR}/include/pourlab_tracker -I${CMAKE_BINARY_DIR}/include-private/pourlab_tracker
+      -I${EIGEN3_INCLUDE_DIR} ${fuzz_sources} -o ${fuzz_bin}
     DEPENDS ${fuzz_sources} ${tracker_src}/tracker.hpp ${tracker_src}/record_layout.hpp
     COMMENT "Building the tracker parser's libFuzzer target with clang"
     VERBATIM)
@@ -35,15 +37,13 @@ if(POURLAB_CLANGXX)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/tracker_fuzz_corpus)
 endif()
 
-# The tracker:PORT input lives in game/task (it joins pourlab_task there); compiled here
-# too so its test needs neither Lua nor the task runtime.
-add_executable(tracker_input_tests input_tracker_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../../game/task/input_tracker.cpp)
-target_link_libraries(tracker_input_tests PRIVATE pourlab_tracker GTest::gtest_main)
+# The tracker:PORT input lives in game/task, a library of its own (pourlab_input_tracker) so
+# its test needs neither Lua nor the task runtime.
+add_executable(tracker_input_tests input_tracker_test.cpp)
+target_link_libraries(tracker_input_tests PRIVATE pourlab_input_tracker pourlab_tracker_internals pourlab_version GTest::gtest_main)
 gtest_discover_tests(tracker_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracker)
 
 # The commands end to end, with the simulator as a separate process.
-if(TARGET pourlab)
-  add_test(NAME tracker.commands
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/commands_test.sh $<TARGET_FILE:pourlab> $<TARGET_FILE:fake-isotrak>)
-  set_tests_properties(tracker.commands PROPERTIES LABELS tracker TIMEOUT 180)
-endif()
+add_test(NAME tracker.commands
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/commands_test.sh $<TARGET_FILE:pourlab> $<TARGET_FILE:fake-isotrak>)
+set_tests_properties(tracker.commands PROPERTIES LABELS tracker TIMEOUT 180)
