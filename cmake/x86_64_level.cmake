@@ -6,7 +6,7 @@
 #
 # Results do not depend on the level: -ffp-contract=off (top CMakeLists.txt) keeps every
 # a * b + c two roundings, so the same IEEE operations run in the same order and the state
-# hashes, and so the replay suite, are the same at both levels (docs/determinism.md). Only
+# hashes, and so the replay suite, are the same at both levels (docs/liquid.md, "Determinism"). Only
 # speed does: the wider vectors and three-operand forms make the `rain` step 5-10 % faster
 # (docs/liquid.md).
 set(POURLAB_X86_64_LEVEL auto CACHE STRING "x86-64 level to compile for: auto, baseline or v3")

@@ -3,7 +3,7 @@
 // A vessel's cavity is one part (a convex vessel) or a union of parts with disjoint
 // interiors (a composite vessel); its outer body likewise. Everything a Shape answers about
 // level and volume reduces to cutting parts with the plane {p : u.p = H}, where u is world
-// up expressed in the vessel frame (MODEL.md section 2).
+// up expressed in the vessel frame (docs/model.md section 2).
 #include <Eigen/Geometry>  // cross products
 
 #include "geometry/geometry.hpp"

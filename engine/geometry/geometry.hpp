@@ -1,5 +1,5 @@
 #pragma once
-// The public face of engine/geometry: vessel shapes and the four functions of MODEL.md
+// The public face of engine/geometry: vessel shapes and the four functions of docs/model.md
 // section 2 -- F = f(theta, phi, psi) (2), H = h(theta, phi, V) (3), V = v(theta, phi, H) (4)
 // and V+ = v+(theta, phi, H) (5) -- for any orientation.
 //

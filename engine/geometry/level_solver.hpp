@@ -6,7 +6,7 @@
 // Each step interpolates V over the current bracket by the cubic Hermite polynomial through
 // the values AND slopes (the lid areas, dV/dH) at both ends, and steps to where that cubic
 // reaches the target. Why a cubic: for a convex polyhedron at a fixed tilt the lid area is
-// quadratic between consecutive vertex heights (MODEL.md section 5), so V is exactly cubic
+// quadratic between consecutive vertex heights (docs/model.md section 5), so V is exactly cubic
 // there -- once the bracket lies between two vertex heights the step IS the root (to
 // rounding). For smooth V (round vessels) the step is at least as good as Newton's from the
 // nearer end. A step that would leave the bracket, or one that did not halve the error,

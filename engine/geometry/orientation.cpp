@@ -1,4 +1,4 @@
-// Orientation of a vessel: R = Rz(theta) Rx(phi) Ry(psi) (MODEL.md section 2).
+// Orientation of a vessel: R = Rz(theta) Rx(phi) Ry(psi) (docs/model.md section 2).
 #include <algorithm>
 #include <cmath>
 

@@ -181,7 +181,7 @@ double ConvexPolyhedron::solve_level(const Vec3& u, double target, double lo, do
       if (level) a_lo -= 0.5 * u.dot(face.normal) * face.area2;
     }
     a_lo = std::max(0.0, a_lo);
-    // V is one cubic between consecutive vertex heights (MODEL.md section 5).
+    // V is one cubic between consecutive vertex heights (docs/model.md section 5).
     struct Pieces {
       const ConvexPolyhedron& p;
       const decltype(height)& h_of;

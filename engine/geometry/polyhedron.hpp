@@ -1,5 +1,5 @@
 #pragma once
-// A closed convex polyhedron, cut exactly by a plane (MODEL.md section 5): each face is
+// A closed convex polyhedron, cut exactly by a plane (docs/model.md section 5): each face is
 // clipped against the half-space below the plane and the volume is the sum of the pyramids
 // from a reference point ON the plane to the clipped faces (divergence theorem; the lid
 // then adds nothing). O(edges), no allocation per cut.

@@ -1,4 +1,4 @@
-// Stage "dip" (MODEL.md 3.2): vessels dipped into another's liquid raise its level by what
+// Stage "dip" (docs/model.md 3.2): vessels dipped into another's liquid raise its level by what
 // they displace (8)-(11); where the surface stands above a dipped vessel's pour point, liquid
 // flows in (12)-(16) until the levels meet or the vessel is full (submerged). A vessel lifted
 // out keeps what it holds: skimming needs nothing more.

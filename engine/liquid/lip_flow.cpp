@@ -34,7 +34,7 @@ double det6(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
 
 // ---- the head: the closed cavity above F.y ---------------------------------------------
 //
-// Volume below a plane of a closed, outward-oriented triangle mesh (MODEL.md section 5):
+// Volume below a plane of a closed, outward-oriented triangle mesh (docs/model.md section 5):
 // clip each face to the half-space u.p <= level and sum the tetrahedra it spans with a point
 // P on the plane (the lid through P then spans none). For the faces wholly below F.y the sum
 // is linear in P, because det(a-P, b-P, c-P) = det(a, b, c) - P.(a x b + b x c + c x a), so

@@ -3,7 +3,7 @@
 //
 // The paper pours the whole excess V - Vm in one step (17)-(18). Real water leaves over the
 // lip at a finite rate set by the head h of liquid standing above the pour point F: the
-// sharp-crested weir law (MODEL.md section 5) over a crest whose width at height z above F
+// sharp-crested weir law (docs/model.md section 5) over a crest whose width at height z above F
 // is the mouth's chord w(z) (geometry::Shape::lip_width: a circle's chord, a box's edge):
 //
 //   Q(h) = Cd sqrt(2 g) integral_0^h w(z) sqrt(h - z) dz.                              (W)

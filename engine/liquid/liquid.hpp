@@ -1,5 +1,5 @@
 #pragma once
-// The public face of engine/liquid: the paper's world (MODEL.md sections 1 and 3). Liquid is
+// The public face of engine/liquid: the paper's world (docs/model.md sections 1 and 3). Liquid is
 // either falling particles (position Verlet (1)) or volume at rest in a vessel; taps emit
 // particles, vessels catch them (6)-(7), dip into each other (8)-(16) and pour out what
 // exceeds their capacity (17)-(18).
@@ -217,7 +217,7 @@ struct Ledger {
   std::vector<VesselFlow> vessels;   // index = VesselId::index
 };
 
-/// The named stages of one step, in order (DESIGN.md: data flow of one frame).
+/// The named stages of one step, in order (docs/architecture.md, "One step").
 enum class Stage { move, catch_particles, dip, overflow, taps };
 inline constexpr int kStageCount = 5;
 const char* stage_name(Stage s);  // "move", "catch", "dip", "overflow", "taps"

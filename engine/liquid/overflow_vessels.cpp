@@ -1,4 +1,4 @@
-// Stage "overflow" (MODEL.md 3.3, (17)-(18)): what a vessel holds above its capacity
+// Stage "overflow" (docs/model.md 3.3, (17)-(18)): what a vessel holds above its capacity
 // (counting what others displace in it, U) leaves as particles at its pour point F, moving
 // with the rim. How much per step is the pour model's business (pour_model.hpp).
 #include <algorithm>

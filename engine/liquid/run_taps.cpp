@@ -1,4 +1,4 @@
-// Stage "taps" (MODEL.md 3, step 6): each open tap owes rate * dt of liquid per step and
+// Stage "taps" (docs/model.md 3, step 6): each open tap owes rate * dt of liquid per step and
 // emits it as whole particles; the sub-particle remainder is carried in the tap (not yet
 // emitted, so not in the ledger) until it makes a whole one.
 #include <cmath>

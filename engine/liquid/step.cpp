@@ -1,4 +1,4 @@
-// One fixed step of the world as a list of named stages (DESIGN.md, data flow of a frame):
+// One fixed step of the world as a list of named stages (docs/architecture.md, "One step"):
 // move particles -> catch -> dip and inflow -> overflow -> taps; and advance(), which turns
 // frame time into fixed steps with a cap on catch-up after a hitch.
 #include <cmath>

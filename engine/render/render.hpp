@@ -45,10 +45,10 @@ struct VesselDraw {
   double volume = 0;
   /// Proportion of each liquid kind (index into Scene::kind_colours); need not sum to 1.
   std::vector<double> mix;
-  /// MODEL.md 3.2.2: a submerged vessel is full and its surface is not drawn.
+  /// docs/model.md 3.2.2: a submerged vessel is full and its surface is not drawn.
   bool submerged = false;
   /// Vessels (indices into Scene::vessels) dipped into this one's liquid: cut out of its
-  /// surface (MODEL.md 3.4).
+  /// surface (docs/model.md 3.4).
   std::vector<int> dipped;
   bool held = false;
 };

@@ -1,4 +1,4 @@
-// Start-up and configuration of the ISOTRAK II (TRACKER.md, "Reset sequence"). The device
+// Start-up and configuration of the ISOTRAK II (docs/tracker.md, "Protocol as the driver speaks it"). The device
 // may be streaming when the port opens (its records would bury the status reply), may have
 // been left in binary or another output list, or may be wedged; the sequence below copes
 // with each without assuming anything about the state it was left in.

@@ -11,7 +11,7 @@
 namespace pourlab::tracker {
 
 /// One record of `format` for `pose`, byte for byte as the device sends it (ASCII fields
-/// printed "%7.2f"/"%7.4f" and clamped to 7 characters; binary per TRACKER.md).
+/// printed "%7.2f"/"%7.4f" and clamped to 7 characters; binary per docs/tracker.md, "The parser").
 std::string encode_record(const RecordFormat& format, int station, char status,
                           const DevicePose& pose);
 

@@ -1,5 +1,5 @@
 // Record layouts of the ISOTRAK II: which output-list items exist, how long each is on the
-// wire, and the command that selects a list (TRACKER.md, "Output-list items").
+// wire, and the command that selects a list (docs/tracker.md, "Protocol as the driver speaks it").
 #include <cmath>
 #include <string>
 

@@ -3,7 +3,7 @@
 //
 //   RecordParser  bytes -> records: finds records by their header, checks every field and
 //                 the terminator, resynchronises after garbage, never yields a record that
-//                 failed a check (protocol facts: /work/shared/TRACKER.md, docs/tracker.md).
+//                 failed a check (protocol facts: docs/tracker.md).
 //   Tracker       the driver: a reader thread that opens the port (libserialport), brings
 //                 the device out of an unknown state, configures it, and hands the newest
 //                 record to the simulation without ever making it wait (a seqlock); a
@@ -86,7 +86,7 @@ struct Record {
 
 /// Follows the receiver across the hemisphere's boundary. The device reports r = s q for
 /// the true position q, s = sign(q . h): a receiver crossing the plane q . h = 0 makes the
-/// reports jump from r to about -r (TRACKER.md: "crossing into the other hemisphere flips
+/// reports jump from r to about -r (docs/tracker.md, "The hemisphere": "crossing into the other hemisphere flips
 /// signs"). Such a jump -- from a report near the plane (|r . h| < 1/4 |r|) to one closer
 /// to -r than to r, within `max_step_cm` of -r -- toggles the side, and reports on the far
 /// side are given back as -r. Attitudes are not affected. Zero h: nothing is unfolded.

@@ -1,4 +1,4 @@
-// The `paper` scene: the experiment of MODEL.md section 4 with a scripted hand. A
+// The `paper` scene: the experiment of docs/model.md section 4 with a scripted hand. A
 // hemisphere (r = 5) catches from the tap (r = 3, 24 cc/s = 1 cc per frame at 24 frames/s),
 // holds, moves over the 30 cm cube, pours into it by tilting, comes back upright and skims
 // from the cube by dipping under its surface and lifting out again.

@@ -1,6 +1,6 @@
 // The `pour` scene (issue 8): one held vessel pivoting about the centre of its rim, upright
 // until `start`, then tilted at `rate` deg/s about world z up to `to` deg and held there until
-// `until` s -- the schedule of ../shared/reference/pour_sph_A.csv, so that its --trace can be
+// `until` s -- the schedule of docs/reference/pour_sph_A.csv, so that its --trace can be
 // compared with a full fluid solver's pour (tools/pour-compare, docs/pour-realism.md).
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 //   VesselHandle& v = check_udata<VesselHandle>(L, "vessel:volume", 1, "Vessel");
 //
 // The userdata owns T; if T points into the engine, the engine must outlive the sandbox or T
-// must be a handle that detects a stale target (ids with a generation, STYLE.md).
+// must be a handle that detects a stale target (an id that carries a generation, docs/architecture.md, "Rules").
 #include <new>
 #include <string>
 #include <utility>

@@ -2,7 +2,7 @@
 // The Lua face of a task's scene: what `scene`, `vessel` and `tap` values in a task script
 // are bound to (wrap_scene.cpp, wrap_vessel.cpp, wrap_tap.cpp, wrap_ledger.cpp). The task
 // runtime (game/task/session.*) owns a SceneBinding and the world in it; the bindings only
-// check arguments, call the world and push results (DESIGN.md, rules of the house).
+// check arguments, call the world and push results (docs/architecture.md, "Rules").
 //
 // Units in Lua are cm, cc, seconds and degrees (docs/conventions.md); the world inside is
 // radians. Names are plain and consistent: scene:add_vessel / scene:vessel(name) /

@@ -1,6 +1,7 @@
 #pragma once
 // A session: one task being played. It owns the world (inside the scene binding), the
-// loaded task and the input, and runs the loop of DESIGN.md, one simulation step at a time:
+// loaded task and the input, and runs the loop of docs/architecture.md ("One frame"), one
+// simulation step at a time:
 //
 //   for each step due this frame (at most the world's catch-up cap):
 //     sample = input.sample(t + dt, current pose)     -- the ONE point every pose passes:

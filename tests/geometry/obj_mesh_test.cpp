@@ -39,7 +39,7 @@ TEST(ObjMesh, OpenBoxIsTheBoxShape) {
 
 TEST(ObjMesh, SixtyFourFaceCupApproachesItsFrustum) {
   const auto m = parse_shape(kMeshes + "/cup64.obj");
-  // A 63-gon inscribed in a circle holds (n / 2pi) sin(2pi / n) of its area (MODEL.md 5).
+  // A 63-gon inscribed in a circle holds (n / 2pi) sin(2pi / n) of its area (docs/model.md 5).
   const double k = 63 / (2 * kPi) * std::sin(2 * kPi / 63);
   const double frustum = kPi * 10 * (9 + 12 + 16) / 3;
   EXPECT_NEAR(m->capacity({}), k * frustum, 1e-9 * frustum);

@@ -98,7 +98,7 @@ TEST(Weir, RectangularLipIsTheTextbookLaw) {
 }
 
 TEST(Weir, RoundLipAtSmallHeadGoesLikeHeadSquared) {
-  // MODEL.md section 5: Q ~ Cd (pi/2) sqrt(g R) h^2 for a vertical circular mouth.
+  // docs/model.md section 5: Q ~ Cd (pi/2) sqrt(g R) h^2 for a vertical circular mouth.
   const auto cup = parse_shape("cylinder:r=4,h=10");
   LipFlowParams p;
   p.discharge_coefficient = 0.6;
@@ -191,7 +191,7 @@ auto ramp(double start, double rate, double to) {
 }
 
 TEST(LipPour, TheReferenceScheduleLagsTheCapacityAndHoldsLiquidAtNinety) {
-  // ../shared/reference: 300 cc, 30 deg/s from 0.5 s to 90 deg. The SPH cup still holds
+  // docs/reference/pour_sph_A.csv: 300 cc, 30 deg/s from 0.5 s to 90 deg. The SPH cup still holds
   // 80.6 cc at 3.5 s and pours at most ~225 cc/s; the instant model holds 0 and pours in
   // lumps. Bounds here are generous: the model's whole curve is compared in the docs.
   const auto cup = parse_shape("cylinder:r=4,h=10");

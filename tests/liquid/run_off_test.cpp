@@ -1,6 +1,6 @@
 // Every particle ends somewhere: liquid that lands on a vessel's rim or outside runs off and
 // lands, drains or spills, and liquid poured below the kill height or under the table top
-// counts as drained (the kill height is the only sink below the floor; MODEL.md 3 step 2).
+// counts as drained (the kill height is the only sink below the floor; docs/model.md 3 step 2).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The record parser against hand-written records (TRACKER.md's example, negative values
+// The record parser against hand-written records (the example record of docs/tracker.md, "The parser", negative values
 // that run into the previous field), every kind of damage, and random round trips through
 // the encoder the simulator uses.
 #include <gtest/gtest.h>
