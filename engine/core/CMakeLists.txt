@@ -8,6 +8,7 @@ add_library(pourlab_core STATIC
   text_quote.cpp
 )
 pourlab_part_headers(pourlab_core PUBLIC
+  angles.hpp
   digest.hpp
   errors.hpp
   file_io.hpp

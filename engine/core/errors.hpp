@@ -3,6 +3,12 @@
 // byte, a command-line argument -- becomes an InputError whose message names what and where
 // ("scripts/tasks/catch.lua:42: ...", "session.replay: byte 1032: ..."). The command line
 // turns it into one line on stderr and exit code 2 (docs/conventions.md).
+//
+// The one hierarchy: a part's own error for bad input derives from InputError
+// (geometry::GeometryError, liquid::LiquidError, script::ScriptError), so it reaches the
+// command line as exit 2 without being caught and rethrown on the way. What is not the
+// caller's fault -- a device that stops answering (tracker::SerialError, ProtocolError), a GL
+// context that cannot be made (render::RenderError) -- stays a std::runtime_error: exit 1.
 #include <stdexcept>
 #include <string>
 

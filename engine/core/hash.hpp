@@ -40,4 +40,12 @@ class Hasher {
   std::uint64_t h_ = 0xcbf29ce484222325ULL;
 };
 
+/// Plain FNV-1a 64 of a byte string (no length prefix): a task file's hash and a replay
+/// block's checksum, as replays store them.
+inline std::uint64_t hash_bytes(std::string_view bytes) {
+  Hasher h;
+  h.bytes(bytes.data(), bytes.size());
+  return h.value();
+}
+
 }  // namespace pourlab

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/angles.hpp"
+
 namespace pourlab::geometry {
 
 template <int N>
@@ -14,7 +16,7 @@ struct GaussLegendre {
 
   GaussLegendre() {
     for (int i = 0; i < N; ++i) {
-      double x = std::cos(std::numbers::pi * (i + 0.75) / (N + 0.5));
+      double x = std::cos(kPi * (i + 0.75) / (N + 0.5));
       double dp = 1;
       for (int it = 0; it < 100; ++it) {
         double p0 = 1, p1 = x;

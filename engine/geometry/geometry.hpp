@@ -24,6 +24,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/errors.hpp"
+
 namespace pourlab::geometry {
 
 using Vec3 = Eigen::Vector3d;
@@ -59,9 +61,10 @@ Orientation orientation_for_up(const Vec3& u);
 
 /// A shape string or mesh that is not what it claims, or a non-finite argument. The message
 /// names the problem and, for a mesh, the file (and line where there is one).
-class GeometryError : public std::runtime_error {
+/// An InputError, so the command line reports it as bad input (exit 2) wherever it surfaces.
+class GeometryError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 /// An indexed triangle mesh in the vessel frame (cm), outward-facing counter-clockwise.

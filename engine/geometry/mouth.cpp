@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/angles.hpp"
+
 namespace pourlab::geometry {
 namespace {
 
@@ -166,7 +168,7 @@ std::vector<Vec3> Mouth::loop(int segments) const {
   std::vector<Vec3> out;
   // Counter-clockwise seen from above: from +x towards -z.
   for (int i = 0; i < segments; ++i) {
-    const double t = 2 * std::numbers::pi * i / segments;
+    const double t = 2 * kPi * i / segments;
     out.emplace_back(r_ * std::cos(t), y_, -r_ * std::sin(t));
   }
   return out;

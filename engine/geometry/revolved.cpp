@@ -1,6 +1,7 @@
 // Exact tilted-plane cut of a frustum or bowl (method in revolved.hpp).
 #include "geometry/revolved.hpp"
 
+#include "core/angles.hpp"
 #include "geometry/level_solver.hpp"
 
 #include <algorithm>
@@ -9,8 +10,6 @@
 
 namespace pourlab::geometry {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 // Below this horizontal component of u the axis is taken as vertical: the plane then cuts
 // each slice fully or not at all, and the neglected sliver is O(q) x radius x area, i.e.
@@ -130,7 +129,10 @@ Cut RevolvedPart::cut(const Vec3& u, double H) const {
       add(y1_ + Hc * uy - s);
     }
   }
-  std::sort(y.begin(), y.begin() + n);
+  // Insertion sort, which is what std::sort does for fewer than 16 (so the same order, ties
+  // included): GCC 12 warns of std::sort's 16-element bound on a 6-element array at -O3.
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j > 0 && y[j] < y[j - 1]; --j) std::swap(y[j], y[j - 1]);
   const double inv_q = 1.0 / q;
   for (int i = 0; i + 1 < n; ++i) {
     const double a = y[i], b = y[i + 1];

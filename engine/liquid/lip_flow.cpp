@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/angles.hpp"
+
 namespace pourlab::liquid {
 
 using geometry::Vec3;
@@ -143,7 +145,7 @@ double LipHead::head(double excess_cc) const {
 double weir_discharge(const geometry::Shape& shape, const geometry::Orientation& o, double head_cm,
                       const LipFlowParams& params) {
   if (!(head_cm > 0)) return 0;
-  const double half = 0.25 * std::numbers::pi;  // t = half (x + 1)
+  const double half = 0.25 * kPi;  // t = half (x + 1)
   double integral = 0;
   for (const auto& [x, w] : kNodes) {
     const double t = half * (x + 1.0);

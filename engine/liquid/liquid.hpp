@@ -48,18 +48,20 @@ class LiquidError : public InputError {
   using InputError::InputError;
 };
 
-/// Opaque handles. index is the slot; generation catches a handle from another world or a
-/// stale one (a default-constructed id is invalid).
+/// Opaque handles: the slot's index. A world never removes a vessel or a tap, so an id stays
+/// good as long as its world (and names the same vessel in a copy of it, which is how a
+/// snapshot works); there is nothing stale to catch and no generation to carry. An index past
+/// the world's vessels, or a default-constructed id (invalid), throws LiquidError.
 struct VesselId {
-  std::uint32_t index = 0;
-  std::uint32_t generation = 0;
-  bool valid() const { return generation != 0; }
+  static constexpr std::uint32_t kNone = 0xffffffffU;
+  std::uint32_t index = kNone;
+  bool valid() const { return index != kNone; }
   friend bool operator==(VesselId, VesselId) = default;
 };
 struct TapId {
-  std::uint32_t index = 0;
-  std::uint32_t generation = 0;
-  bool valid() const { return generation != 0; }
+  static constexpr std::uint32_t kNone = 0xffffffffU;
+  std::uint32_t index = kNone;
+  bool valid() const { return index != kNone; }
   friend bool operator==(TapId, TapId) = default;
 };
 /// Liquid kinds are small indices in the order they were added (0 = the first kind).

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/angles.hpp"
 #include "liquid/liquid.hpp"
 #include "liquid/vessel_cache.hpp"
 #include "liquid/world_data.hpp"
@@ -15,7 +16,7 @@ namespace {
 
 /// Shortest way from angle a to b, so interpolating 179 deg -> -179 deg turns 2 degrees.
 double angle_lerp(double a, double b, double f) {
-  double d = std::remainder(b - a, 2.0 * M_PI);
+  double d = std::remainder(b - a, 2.0 * kPi);
   return a + f * d;
 }
 
@@ -52,8 +53,8 @@ void timed(StageObserver* obs, Stage s, F&& f) {
 void push_event(WorldData& w, EventType t, int vessel, int other, Quanta q) {
   Event e;
   e.type = t;
-  if (vessel >= 0) e.vessel = VesselId{static_cast<std::uint32_t>(vessel), 1};
-  if (other >= 0) e.other = VesselId{static_cast<std::uint32_t>(other), 1};
+  if (vessel >= 0) e.vessel = VesselId{static_cast<std::uint32_t>(vessel)};
+  if (other >= 0) e.other = VesselId{static_cast<std::uint32_t>(other)};
   e.volume_cc = to_cc(q);
   e.step = w.steps;
   e.time_s = static_cast<double>(w.steps) * w.def.dt;

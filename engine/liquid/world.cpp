@@ -111,7 +111,7 @@ VesselId World::add_vessel(const VesselDef& def) {
   v.flow.resize(d_->def.kinds.size());
   refresh_cache(*d_, v);
   d_->vessels.push_back(std::move(v));
-  return VesselId{static_cast<std::uint32_t>(d_->vessels.size() - 1), 1};
+  return VesselId{static_cast<std::uint32_t>(d_->vessels.size() - 1)};
 }
 
 TapId World::add_tap(const TapDef& def) {
@@ -126,26 +126,26 @@ TapId World::add_tap(const TapDef& def) {
   t.def = def;
   t.def.direction = def.direction.normalized();
   d_->taps.push_back(t);
-  const TapId id{static_cast<std::uint32_t>(d_->taps.size() - 1), 1};
+  const TapId id{static_cast<std::uint32_t>(d_->taps.size() - 1)};
   set_tap_rate(id, def.rate_cc_s);
   return id;
 }
 
 VesselId World::find_vessel(const std::string& name) const {
   for (std::size_t i = 0; i < d_->vessels.size(); ++i)
-    if (d_->vessels[i].def.name == name) return VesselId{static_cast<std::uint32_t>(i), 1};
+    if (d_->vessels[i].def.name == name) return VesselId{static_cast<std::uint32_t>(i)};
   return {};
 }
 TapId World::find_tap(const std::string& name) const {
   for (std::size_t i = 0; i < d_->taps.size(); ++i)
-    if (d_->taps[i].def.name == name) return TapId{static_cast<std::uint32_t>(i), 1};
+    if (d_->taps[i].def.name == name) return TapId{static_cast<std::uint32_t>(i)};
   return {};
 }
 
 namespace {
 template <class Slots, class Id>
 auto& slot(Slots& slots, Id id, const char* what) {
-  if (id.generation != 1 || id.index >= slots.size())
+  if (id.index >= slots.size())
     throw LiquidError(std::string("no such ") + what + " (index " + std::to_string(id.index) + ")");
   return slots[id.index];
 }
@@ -183,11 +183,11 @@ std::size_t World::vessel_count() const { return d_->vessels.size(); }
 std::size_t World::tap_count() const { return d_->taps.size(); }
 VesselId World::vessel_id(std::size_t i) const {
   if (i >= d_->vessels.size()) throw LiquidError("no vessel " + std::to_string(i));
-  return VesselId{static_cast<std::uint32_t>(i), 1};
+  return VesselId{static_cast<std::uint32_t>(i)};
 }
 TapId World::tap_id(std::size_t i) const {
   if (i >= d_->taps.size()) throw LiquidError("no tap " + std::to_string(i));
-  return TapId{static_cast<std::uint32_t>(i), 1};
+  return TapId{static_cast<std::uint32_t>(i)};
 }
 const geometry::Shape& World::shape(VesselId id) const { return *slot(d_->vessels, id, "vessel").def.shape; }
 TapDef World::tap(TapId id) const { return slot(d_->taps, id, "tap").def; }
@@ -213,7 +213,7 @@ VesselState World::vessel(VesselId id) const {
   s.pour_point = v.pose.position + v.cache.pour_point;
   s.dipped = v.dipped_into >= 0;
   s.submerged = v.submerged;
-  if (v.dipped_into >= 0) s.dipped_into = VesselId{static_cast<std::uint32_t>(v.dipped_into), 1};
+  if (v.dipped_into >= 0) s.dipped_into = VesselId{static_cast<std::uint32_t>(v.dipped_into)};
   s.pour = v.def.pour;
   return s;
 }

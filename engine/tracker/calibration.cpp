@@ -15,6 +15,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "tracker/tracker.hpp"
 
@@ -29,7 +30,7 @@ Matrix3d ry(double a) { return Eigen::AngleAxisd(a, Vector3d::UnitY()).toRotatio
 
 /// `a` moved by a multiple of 2 pi to lie within pi of `near`.
 double unwrap(double a, double near) {
-  const double two_pi = 2 * std::numbers::pi;
+  const double two_pi = 2 * kPi;
   return a - two_pi * std::round((a - near) / two_pi);
 }
 

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "tracker/tracker.hpp"
 
@@ -22,7 +23,7 @@ std::string to_json(const Calibration& c) {
   json axes = json::array();
   for (int r = 0; r < 3; ++r) axes.push_back({c.axes(r, 0), c.axes(r, 1), c.axes(r, 2)});
   j["axes"] = axes;
-  j["yaw_deg"] = c.yaw * 180 / std::numbers::pi;
+  j["yaw_deg"] = c.yaw * 180 / kPi;
   j["gain"] = c.gain;
   j["tracker_origin_cm"] = {c.tracker_origin.x(), c.tracker_origin.y(), c.tracker_origin.z()};
   j["scene_origin_cm"] = {c.scene_origin.x(), c.scene_origin.y(), c.scene_origin.z()};
@@ -65,7 +66,7 @@ Calibration calibration_from_json(std::string_view text, const std::string& wher
     if (!axes[r].is_array() || axes[r].size() != 3) throw InputError(at(where, "'axes' must be 3 rows of 3 numbers"));
     for (int k = 0; k < 3; ++k) c.axes(r, k) = number(axes[r][k], "axes");
   }
-  c.yaw = number(field("yaw_deg"), "yaw_deg") * std::numbers::pi / 180;
+  c.yaw = number(field("yaw_deg"), "yaw_deg") * kPi / 180;
   c.gain = number(field("gain"), "gain");
   const auto t = vector("tracker_origin_cm", 3), s = vector("scene_origin_cm", 3), q = vector("level_quaternion", 4);
   c.tracker_origin = {t[0], t[1], t[2]};

@@ -24,6 +24,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "tracker/protocol.hpp"
 #include "tracker/record_encoder.hpp"
@@ -69,7 +70,7 @@ RecordFormat power_on_format() {
 
 DevicePose FakeIsotrak::built_in_motion(long n, double rate_hz) {
   const double t = static_cast<double>(n) / rate_hz;
-  const double w = 2 * M_PI;
+  const double w = 2 * kPi;
   DevicePose p;
   p.position_cm = {25 + 6 * std::sin(w * 0.2 * t), 8 * std::sin(w * 0.13 * t), -4 + 3 * std::cos(w * 0.2 * t)};
   p.euler_deg = {20 * std::sin(w * 0.1 * t), 15 * std::sin(w * 0.17 * t), -10 + 40 * std::sin(w * 0.23 * t)};

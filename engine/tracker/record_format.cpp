@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "tracker/record_layout.hpp"
 #include "tracker/tracker.hpp"
@@ -62,7 +63,7 @@ std::string output_list_command(const RecordFormat& f) {
 }
 
 Eigen::Quaterniond from_euler_deg(double az, double el, double roll) {
-  const double k = M_PI / 180.0;
+  const double k = kDegree;
   return Eigen::Quaterniond(Eigen::AngleAxisd(az * k, Eigen::Vector3d::UnitZ()) *
                             Eigen::AngleAxisd(el * k, Eigen::Vector3d::UnitY()) *
                             Eigen::AngleAxisd(roll * k, Eigen::Vector3d::UnitX()));

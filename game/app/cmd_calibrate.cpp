@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "tracker/tracker.hpp"
 
@@ -115,7 +116,7 @@ int run_calibrate(const CalibrateArgs& a) {
   } else {
     std::printf("saved %s\n", out.c_str());
     std::printf("gain   %.4g (scene cm per real cm)\n", c.gain);
-    std::printf("yaw    %.2f deg (source heading against the scene)\n", c.yaw * 180 / M_PI);
+    std::printf("yaw    %.2f deg (source heading against the scene)\n", c.yaw * 180 / kPi);
     std::printf("marks  %.2f cm apart on the table\n", (marks.mark_b - marks.mark_a).norm());
   }
   return 0;

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "core/progress.hpp"
 #include "liquid/liquid.hpp"
@@ -58,7 +59,7 @@ class Trace {
   void row() {
     last_frame_ = static_cast<long>(std::floor(world_.time() * 60.0 + 1e-6));
     double tilt = 0;
-    if (held_.valid()) tilt = geometry::tilt_angle(world_.vessel(held_).pose.orientation) * 180.0 / M_PI;
+    if (held_.valid()) tilt = geometry::tilt_angle(world_.vessel(held_).pose.orientation) * 180.0 / kPi;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.6f,%.6f", world_.time(), tilt);
     out_ << buf;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "geometry/geometry.hpp"
 
@@ -46,16 +47,11 @@ double finite_or_throw(double x, const char* name) {
 }
 
 int run_vessel(const VesselArgs& a) {
-  std::shared_ptr<const geometry::Shape> shape;
-  try {
-    shape = geometry::parse_shape(a.shape);
-  } catch (const geometry::GeometryError& e) {
-    throw InputError(e.what());
-  }
-  constexpr double kDeg = std::numbers::pi / 180;
-  const geometry::Orientation o{finite_or_throw(a.theta, "--theta") * kDeg,
-                                finite_or_throw(a.phi, "--phi") * kDeg,
-                                finite_or_throw(a.psi, "--psi") * kDeg};
+  // A bad shape string throws GeometryError, an InputError: exit 2 with its message.
+  const std::shared_ptr<const geometry::Shape> shape = geometry::parse_shape(a.shape);
+  const geometry::Orientation o{finite_or_throw(a.theta, "--theta") * kDegree,
+                                finite_or_throw(a.phi, "--phi") * kDegree,
+                                finite_or_throw(a.psi, "--psi") * kDegree};
   const double capacity = shape->capacity(o);
   const double lowest = shape->lowest(o);
   const geometry::Vec3 F = shape->pour_point(o);
@@ -74,7 +70,7 @@ int run_vessel(const VesselArgs& a) {
   }
   const double depth = level - lowest;
   const double area = shape->surface_area(o, level);
-  const double tilt = geometry::tilt_angle(o) / kDeg;
+  const double tilt = geometry::tilt_angle(o) / kDegree;
   const double capacity_outer = shape->capacity_outer(o);
   if (a.json) {
     nlohmann::json j;

@@ -8,13 +8,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "scenes/scene.hpp"
 
 namespace pourlab::scenes {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 /// 0 before a, 1 after b, smooth (zero velocity at both ends) in between: a hand's move.
 double ease(double t, double a, double b) {
@@ -68,7 +68,7 @@ class PaperScene : public Scene {
     // (pour); upright again by 12 s; down into the cube's liquid by 14 s (skim); out by 17 s.
     const liquid::Vec3 over_cube(0, kCatch.y(), 0);
     liquid::Vec3 p = kCatch + ease(t, 5.5, 7.5) * (over_cube - kCatch);
-    const double tilt = 110.0 * kDeg * (ease(t, 7.5, 9.5) - ease(t, 11.0, 12.0));
+    const double tilt = 110.0 * kDegree * (ease(t, 7.5, 9.5) - ease(t, 11.0, 12.0));
     p.y() += ease(t, 12.0, 14.0) * (kSkimY - kCatch.y()) - ease(t, 15.0, 17.0) * (kSkimY - kCatch.y());
     geometry::Pose pose;
     pose.position = p;

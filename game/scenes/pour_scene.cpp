@@ -6,13 +6,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "scenes/scene.hpp"
 
 namespace pourlab::scenes {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr const char* kKeys = "shape, fill, start, rate, to, until, pour, cd";
 
 class PourScene : public Scene {
@@ -56,7 +56,7 @@ class PourScene : public Scene {
   /// Rotated by tilt_deg(t) about world z (the mouth tips towards -x), the rim centre fixed.
   geometry::Pose pose_at(double t) const {
     geometry::Pose p;
-    p.orientation.theta = tilt_deg(t) * kDeg;
+    p.orientation.theta = tilt_deg(t) * kDegree;
     p.position = pivot_ - geometry::rotation(p.orientation) * rim_centre_;
     return p;
   }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/random.hpp"
 #include "scenes/scene.hpp"
 
 namespace pourlab::scenes {
@@ -50,14 +51,8 @@ class RainScene : public Scene {
     world_.add_tap(tap);
     // The initial cloud: uniform over the disc, at a time of flight uniform over [0, T) (so
     // it is what the tap would have made), from the scene's own seeded numbers.
-    std::uint64_t state = o.seed() * 0x9e3779b97f4a7c15ULL + 1;
-    const auto uniform = [&state] {
-      state += 0x9e3779b97f4a7c15ULL;
-      std::uint64_t z = state;
-      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-      return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-    };
+    Rng rng(o.seed() * 0x9e3779b97f4a7c15ULL + 1);
+    const auto uniform = [&rng] { return rng.uniform(); };
     struct Drop {
       double a, b, tau;
     };

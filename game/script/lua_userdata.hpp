@@ -9,7 +9,8 @@
 //   VesselHandle& v = check_udata<VesselHandle>(L, "vessel:volume", 1, "Vessel");
 //
 // The userdata owns T; if T points into the engine, the engine must outlive the sandbox or T
-// must be a handle that detects a stale target (an id that carries a generation, docs/architecture.md, "Rules").
+// must be a handle that cannot go stale (a world's ids stay good as long as the world:
+// liquid.hpp, VesselId).
 #include <new>
 #include <string>
 #include <utility>

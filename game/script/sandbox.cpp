@@ -259,12 +259,9 @@ void Sandbox::Hooks::print(Sandbox& box, std::string_view line) {
 
 std::uint64_t Sandbox::Hooks::random_bits(Sandbox& box) {
   if (box.options_.random_bits) return box.options_.random_bits();
-  // splitmix64: a private, seeded, platform-independent generator for when the engine
+  // A private, seeded, platform-independent stream (core/random.hpp) for when the engine
   // gave none (tests, `pourlab check` before a world exists).
-  std::uint64_t z = (box.private_rng_state_ += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
+  return box.private_rng_.next();
 }
 
 bool Sandbox::Hooks::random_seed(Sandbox& box, std::uint64_t seed) {
@@ -282,7 +279,7 @@ Sandbox::Sandbox(SandboxOptions options) : options_(std::move(options)) {
   auto& dir = options_.scripts_dir;
   dir = dir.lexically_normal();
   if (!dir.has_filename() && dir.has_parent_path()) dir = dir.parent_path();
-  private_rng_state_ = options_.seed;
+  private_rng_ = Rng(options_.seed);
   L_ = lua_newstate(&alloc_trampoline, this);
   if (L_ == nullptr) throw std::bad_alloc();
   lua_atpanic(L_, &panic);

@@ -46,6 +46,7 @@
 #include <vector>
 #include <string_view>
 
+#include "core/random.hpp"
 #include "script/script_error.hpp"
 
 struct lua_State;
@@ -190,7 +191,7 @@ class Sandbox {
   std::string last_traceback_;
   std::string last_file_;
   int last_line_ = 0;
-  std::uint64_t private_rng_state_ = 0;
+  Rng private_rng_{0};
   std::vector<std::string> chunk_names_;  // every chunk loaded, as errors should name it
 };
 

@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "liquid/liquid.hpp"
+#include "core/angles.hpp"
 #include "core/random.hpp"
 #include "script/lua_checks.hpp"
 
@@ -122,8 +123,5 @@ int bound(lua_State* L, const char* fn, Body&& body) {
     return n;
   });
 }
-
-/// Degrees in Lua, radians in the engine.
-inline constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 }  // namespace pourlab::script

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 
 namespace pourlab::task {
@@ -33,7 +34,7 @@ std::string CalibrationStep::prompt() const {
       return b;
     case Phase::done:
       std::snprintf(b, sizeof b, "calibrated: gain %.3g, source heading %.1f deg", result_.gain,
-                    result_.yaw * 180.0 / 3.14159265358979);
+                    result_.yaw / kDegree);
       return b;
     case Phase::failed:
       return "calibration failed: " + error_ + " -- press Enter to start again";

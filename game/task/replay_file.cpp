@@ -309,11 +309,7 @@ long Replay::steps() const {
   return n;
 }
 
-std::uint64_t content_hash(std::string_view bytes) {
-  Hasher h;
-  h.bytes(bytes.data(), bytes.size());
-  return h.value();
-}
+std::uint64_t content_hash(std::string_view bytes) { return hash_bytes(bytes); }
 
 std::string hex64(std::uint64_t value) {
   char buf[17];

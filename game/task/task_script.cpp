@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/angles.hpp"
 #include "core/hash.hpp"
 
 namespace pourlab::task {
@@ -67,9 +68,7 @@ TaskSource read_task_source(const std::filesystem::path& path, const std::filesy
   std::ostringstream ss;
   ss << in.rdbuf();
   src.text = ss.str();
-  Hasher h;  // plain FNV-1a over the bytes, as replays store it
-  h.bytes(src.text.data(), src.text.size());
-  src.hash = h.value();
+  src.hash = hash_bytes(src.text);  // as replays store it
   return src;
 }
 
@@ -336,9 +335,9 @@ geometry::Pose TaskScript::demo(double t) {
   pose.position.x() = pose_field(L, p, "x", true, ok, problem);
   pose.position.y() = pose_field(L, p, "y", true, ok, problem);
   pose.position.z() = pose_field(L, p, "z", true, ok, problem);
-  pose.orientation.theta = pose_field(L, p, "theta", false, ok, problem) * script::kDegree;
-  pose.orientation.phi = pose_field(L, p, "phi", false, ok, problem) * script::kDegree;
-  pose.orientation.psi = pose_field(L, p, "psi", false, ok, problem) * script::kDegree;
+  pose.orientation.theta = pose_field(L, p, "theta", false, ok, problem) * kDegree;
+  pose.orientation.phi = pose_field(L, p, "phi", false, ok, problem) * kDegree;
+  pose.orientation.psi = pose_field(L, p, "psi", false, ok, problem) * kDegree;
   lua_settop(L, p - 1);
   if (!ok) api_error("demo", "demo() at t = " + std::to_string(t) + " s: " + problem);
   return pose;

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/angles.hpp"
+
 namespace pourlab::view {
 
 namespace {
@@ -51,7 +53,7 @@ render::Camera frame_camera(const liquid::World& world) {
   cam.fov_y_deg = 40;
   // Far enough that the bounding sphere fits the vertical field of view, from the front
   // and about 30 degrees above: shadows and levels read best from there.
-  const double dist = radius / std::sin(cam.fov_y_deg * 0.5 * std::numbers::pi / 180.0) * 0.95;
+  const double dist = radius / std::sin(cam.fov_y_deg * 0.5 * kPi / 180.0) * 0.95;
   const Eigen::Vector3d dir = Eigen::Vector3d(0.1, 0.55, 1.0).normalized();
   cam.target = centre;
   cam.eye = cam.target + dir * dist;

@@ -14,6 +14,7 @@
 #include <mutex>
 #include <vector>
 
+#include "core/angles.hpp"
 #include "task/input.hpp"
 #include "view/view.hpp"
 
@@ -36,7 +37,7 @@ struct HandGains {
   double cm_per_pixel = 0.05;
   double cm_per_wheel_notch = 0.5;
   double rad_per_pixel = 0.004;
-  double rad_per_key = 2.0 * 3.14159265358979 / 180.0;
+  double rad_per_key = 2.0 * kDegree;
   double gamepad_cm_per_s = 20.0;
   double gamepad_rad_per_s = 1.0;
 };

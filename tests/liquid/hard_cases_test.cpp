@@ -78,7 +78,7 @@ TEST(HardCases, BadDefinitionsAreRejectedWithAMessage) {
   bad.position.x() = std::nan("");
   EXPECT_THROW(w.set_pose(id, bad), LiquidError);
   EXPECT_THROW(w.vessel(VesselId{}), LiquidError);
-  EXPECT_THROW(w.vessel(VesselId{5, 1}), LiquidError);
+  EXPECT_THROW(w.vessel(VesselId{5}), LiquidError);
   TapDef t;
   t.direction = Vec3::Zero();
   EXPECT_THROW(w.add_tap(t), LiquidError);
