@@ -22,8 +22,9 @@ option(POURLAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # Determinism is a feature (docs/liquid.md, "Determinism"): the same binary and inputs give
 # the same state hash, so no fused multiply-add contraction and no fast-math anywhere. The
 # x86-64 level (cmake/x86_64_level.cmake) then changes speed, not results.
-add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+add_compile_options(-ffp-contract=off -fno-fast-math)
 include(cmake/x86_64_level.cmake)
+include(cmake/warnings.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)

@@ -171,7 +171,7 @@ class BroadPhase {
     alignas(16) std::int32_t is[4], ks[4];
     _mm_store_si128(reinterpret_cast<__m128i*>(is), i);
     _mm_store_si128(reinterpret_cast<__m128i*>(ks), k);
-    for (int k = 0; k < 4; ++k) c[k] = &cells_[static_cast<std::size_t>(ks[k] * nx_ + is[k])];
+    for (int j = 0; j < 4; ++j) c[j] = &cells_[static_cast<std::size_t>(ks[j] * nx_ + is[j])];
   }
   /// Corner `hi` (0: lo, 1: hi), axis `a` of four cells' boxes as one vector.
   static __m128 lane(const Cell* const* c, int hi, int a) {

@@ -1,4 +1,4 @@
-// The catch test of the particle pass (MODEL.md 3.1, equations (6)-(7)), removal below the
+// The catch test of the particle pass (docs/model.md 3.1, equations (6)-(7)), removal below the
 // kill height (drained) and on the floor (spilled), and the stage "catch", which hands what
 // the pass caught to the vessels.
 //
@@ -65,8 +65,8 @@ Hit test_vessel(const WorldData& w, const VesselSlot& v, const Vec3& p0, const V
     if (s0 > tol && s1 <= 0.0 && s0 - s1 >= 1e-3 * (q1 - q0).norm()) {
       const double t = s0 / (s0 - s1);
       const Vec3 d = q0 + t * (q1 - q0) - cs.mouth_centre;
-      const double u = d.dot(cs.mouth_u), v = d.dot(cs.mouth_w);
-      if (u * u + v * v <= cs.mouth_inner2 * (1.0 - 1e-6)) {
+      const double du = d.dot(cs.mouth_u), dw = d.dot(cs.mouth_w);
+      if (du * du + dw * dw <= cs.mouth_inner2 * (1.0 - 1e-6)) {
         hit.outcome = Outcome::caught;
         hit.t = t;
         return hit;

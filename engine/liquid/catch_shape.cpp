@@ -111,8 +111,8 @@ std::shared_ptr<const CatchShape> make_catch_shape(const geometry::Shape& shape)
   for (std::size_t i = 0; convex && i < poly.size(); ++i) {
     const auto& a = poly[i];
     const auto& b = poly[(i + 1) % poly.size()];
-    const auto& c = poly[(i + 2) % poly.size()];
-    const double cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]);
+    const auto& next = poly[(i + 2) % poly.size()];
+    const double cross = (b[0] - a[0]) * (next[1] - b[1]) - (b[1] - a[1]) * (next[0] - b[0]);
     const double first = (poly[1][0] - poly[0][0]) * (poly[2][1] - poly[1][1]) -
                          (poly[1][1] - poly[0][1]) * (poly[2][0] - poly[1][0]);
     if (cross * first < 0) convex = false;

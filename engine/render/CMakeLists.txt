@@ -38,5 +38,8 @@ if(EGL_FOUND AND EGLEXT_INCLUDE_DIR)
   target_compile_definitions(pourlab_render PRIVATE POURLAB_HAVE_EGL)
   target_link_libraries(pourlab_render PRIVATE PkgConfig::EGL)
 endif()
+# renderer.cpp and hud_build.cpp still convert int to float implicitly in a dozen places;
+# the renderer's split into passes (issue 21) rewrites those lines and then drops this.
+target_compile_options(pourlab_render PRIVATE -Wno-conversion)
 # stb headers trip -Wextra in their own code; they are not ours to fix.
 set_source_files_properties(font.cpp image_io.cpp PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-Wno-unused-function;-Wno-sign-compare")

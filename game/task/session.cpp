@@ -177,7 +177,7 @@ TaskScore Session::score() {
   return script_->score();
 }
 
-double Session::sim_ms_per_step() const { return steps_ > 0 ? sim_ms_total_ / steps_ : 0.0; }
-double Session::script_ms_per_step() const { return steps_ > 0 ? script_ms_total_ / steps_ : 0.0; }
+double Session::sim_ms_per_step() const { return steps_ > 0 ? sim_ms_total_ / static_cast<double>(steps_) : 0.0; }
+double Session::script_ms_per_step() const { return steps_ > 0 ? script_ms_total_ / static_cast<double>(steps_) : 0.0; }
 
 }  // namespace pourlab::task

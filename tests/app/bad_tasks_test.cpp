@@ -63,7 +63,7 @@ const BadTask kBadTasks[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(Issue4, BadTaskCheck, ::testing::ValuesIn(kBadTasks),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& test) { return std::string(test.param.name); });
 
 }  // namespace
 }  // namespace pourlab

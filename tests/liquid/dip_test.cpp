@@ -104,9 +104,7 @@ TEST(Dip, TwoCupsDippedAtOnce) {
   const VesselId p = testing::add_vessel(w, "cylinder:r=12,h=20", at(0, 10, 0), "pot", {area(12) * 10});
   const VesselDef a = testing::vessel_def("cylinder:r=3,h=8", at(-5, 10, 0), "a");  // bottom 6, rim 14
   const VesselId ia = w.add_vessel(a);
-  VesselDef b = a;
-  b.name = "b";
-  b.pose = at(5, 11, 0);  // bottom 7, rim 15
+  const VesselDef b = testing::vessel_def("cylinder:r=3,h=8", at(5, 11, 0), "b");  // bottom 7, rim 15
   const VesselId ib = w.add_vessel(b);
   w.step();
   // A d = V + a (d - 6) + a (d - 7)

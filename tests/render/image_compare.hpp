@@ -27,8 +27,8 @@ inline Difference compare(const Image& a, const Image& b, int limit = 24) {
     }
     if (worst > limit) ++over;
   }
-  d.mean_abs = static_cast<double>(sum) / (3.0 * n);
-  d.fraction_over = static_cast<double>(over) / n;
+  d.mean_abs = static_cast<double>(sum) / (3.0 * static_cast<double>(n));
+  d.fraction_over = static_cast<double>(over) / static_cast<double>(n);
   return d;
 }
 

@@ -51,7 +51,7 @@ TEST_P(GoldenFrames, MatchTheCommittedPicture) {
 INSTANTIATE_TEST_SUITE_P(Scenes, GoldenFrames,
                          ::testing::Values(Golden{"catch_640x360", 2000, 250, 640, 360},
                                            Golden{"catch_full_320x240", 300, 480, 320, 240}),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& test) { return std::string(test.param.name); });
 
 TEST(GoldenCompare, ToleranceCatchesAMissingStream) {
   // The comparison itself must fail for a picture that lost something a trainee needs.

@@ -146,8 +146,9 @@ StreamShadow stream_shadow(int droplets, const std::function<Image(const Scene&)
   sc.floor = {0, {0, 0}, 40};
   sc.camera = {{0, 30, 45}, {-6, 0, 0}, 45};
   for (int i = 0; i < droplets; ++i) {
-    sc.particles.emplace_back(0.2f * std::cos(i * 2.4f), 10.0f + 30.0f * (i + 0.5f) / droplets,
-                              2.5f + 0.2f * std::sin(i * 2.4f));
+    const float f = static_cast<float>(i);
+    sc.particles.emplace_back(0.2f * std::cos(f * 2.4f), 10.0f + 30.0f * (f + 0.5f) / static_cast<float>(droplets),
+                              2.5f + 0.2f * std::sin(f * 2.4f));
   }
   sc.particle_radius = droplet_radius(10);
   const Image with = draw(sc);

@@ -158,7 +158,7 @@ TEST(DisplayTest, AntialiasSoftensEdgesOfTheSameFrame) {
     }
   EXPECT_GT(differ, 50) << "multisampling must change the edges";
   EXPECT_LT(differ, total / 10) << "... and only the edges";
-  EXPECT_NEAR(mean_plain / total, mean_smooth / total, 3.0) << "the same picture on the whole";
+  EXPECT_NEAR(mean_plain / static_cast<double>(total), mean_smooth / static_cast<double>(total), 3.0) << "the same picture on the whole";
 }
 
 TEST(DisplayTest, FramesDirKeepsEveryKthFrame) {
@@ -365,10 +365,10 @@ TEST(SceneBuilderTest, ScoreAndPauseShowAsTheBanner) {
   o.paused = true;
   hud_lines(o, 0, 0, s);
   EXPECT_NE(s.banner.find("PAUSED"), std::string::npos);
-  render::Scene t;
+  s.banner.clear();  // one Scene for both: a second one trips GCC 12's false -Wmaybe-uninitialized
   o.score = "Score 87 / 100";
-  hud_lines(o, 0, 0, t);
-  EXPECT_EQ(t.banner, "Score 87 / 100");
+  hud_lines(o, 0, 0, s);
+  EXPECT_EQ(s.banner, "Score 87 / 100");
 }
 
 }  // namespace

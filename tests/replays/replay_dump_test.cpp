@@ -33,10 +33,10 @@ TEST(ReplayDump, PythonReaderGetsTheSameDoubles) {
       lost.message = "lost, \"quoted\"";
       r.samples.push_back(lost);
     }
-    const double t = i * r.header.dt;
+    const double t = static_cast<double>(i) * r.header.dt;
     InputSample s;
-    s.pose.position = {7.0 * std::sin(t), 20.0 - 0.1 * i, i < 50 ? 0.0 : -3.5};
-    s.pose.orientation = {-1e-300 * i, 0.4 * std::cos(3 * t), std::bit_cast<double>(0x8000000000000001ULL)};
+    s.pose.position = {7.0 * std::sin(t), 20.0 - 0.1 * static_cast<double>(i), i < 50 ? 0.0 : -3.5};
+    s.pose.orientation = {-1e-300 * static_cast<double>(i), 0.4 * std::cos(3 * t), std::bit_cast<double>(0x8000000000000001ULL)};
     r.samples.push_back(s);
   }
   save_replay(r, replay);

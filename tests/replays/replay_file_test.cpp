@@ -42,7 +42,7 @@ Replay sample_replay(long n, bool with_gap = true) {
         r.samples.push_back(lost);
       }
     }
-    const double t = i * r.header.dt;
+    const double t = static_cast<double>(i) * r.header.dt;
     InputSample s;
     s.pose.position = {8.0 * std::sin(0.7 * t), 20.0 + 3.0 * std::cos(0.4 * t), -0.5 * t};
     s.pose.orientation = {0.0, 0.3 * std::sin(t), i % 100 == 0 ? -0.0 : 0.0};
@@ -167,7 +167,7 @@ TEST(ReplayFile, TenMinutesAt120HzIsUnderFiveMegabytes) {
   r.header.engine = "0.1.0";
   r.header.dt = 1.0 / 120.0;
   for (long i = 0; i < 10 * 60 * 120; ++i) {
-    const double t = i * r.header.dt;
+    const double t = static_cast<double>(i) * r.header.dt;
     InputSample s;
     s.pose.position = {12.0 * std::sin(0.9 * t), 25.0 + 4.0 * std::cos(0.5 * t), 3.0 * std::sin(0.3 * t)};
     s.pose.orientation = {0.2 * std::sin(0.8 * t), 0.9 * std::sin(0.6 * t), 0.1 * std::cos(1.1 * t)};
@@ -253,7 +253,7 @@ TEST(ReplayFile, AMidLineCutNamesLineAndByte) {
 TEST(ReplayFile, EverySingleByteCorruptionIsCaught) {
   const std::string text = encode_replay(sample_replay(300));
   for (std::size_t i = 0; i < text.size(); ++i) {
-    for (unsigned char flip : {0x01, 0x20}) {
+    for (const int flip : {0x01, 0x20}) {
       std::string bad = text;
       bad[i] = static_cast<char>(static_cast<unsigned char>(bad[i]) ^ flip);
       try {

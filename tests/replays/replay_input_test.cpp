@@ -62,7 +62,7 @@ TEST(ReplayInput, HandsBackWhatWasRecorded) {
   Recorder rec(header());
   for (long i = 0; i < 300; ++i) {
     if (i == 100) rec.record_lost("gone");
-    rec.record_step(i, pose_at(0.1 * i));
+    rec.record_step(i, pose_at(0.1 * static_cast<double>(i)));
   }
   rec.save(path, {{"score", 1}});
 
@@ -76,10 +76,10 @@ TEST(ReplayInput, HandsBackWhatWasRecorded) {
       EXPECT_FALSE(lost.valid);
       EXPECT_EQ(lost.message, "gone");
     }
-    const auto s = input->sample(i * 0.01, current);
+    const auto s = input->sample(static_cast<double>(i) * 0.01, current);
     ASSERT_TRUE(s.valid);
-    ASSERT_EQ(s.pose.position.x(), pose_at(0.1 * i).position.x()) << i;
-    ASSERT_EQ(s.pose.orientation.phi, pose_at(0.1 * i).orientation.phi) << i;
+    ASSERT_EQ(s.pose.position.x(), pose_at(0.1 * static_cast<double>(i)).position.x()) << i;
+    ASSERT_EQ(s.pose.orientation.phi, pose_at(0.1 * static_cast<double>(i)).orientation.phi) << i;
   }
   EXPECT_TRUE(input->finished());
   // Past the end: hold the last pose, say so, never go invalid (which would pause forever).

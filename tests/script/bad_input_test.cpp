@@ -97,7 +97,7 @@ const BadCase kCases[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(Sandbox, BadInput, ::testing::ValuesIn(kCases),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& test) { return std::string(test.param.name); });
 
 TEST(BadInput, ATaskThatReturnsNothingLeavesNilForTheLoaderToReject) {
   Sandbox box(test_options());

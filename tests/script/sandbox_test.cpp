@@ -240,16 +240,16 @@ TEST(Sandbox, ChunkNamesAreRelativeToTheScriptsFolder) {
     lua_getfield(box2.state(), -1, "update");
     box2.call(0, 0, "update()");
     FAIL();
-  } catch (const ScriptError& e) {
-    EXPECT_EQ(e.file(), "scripts/tasks/runtime_error.lua");
+  } catch (const ScriptError& thrown) {
+    EXPECT_EQ(thrown.file(), "scripts/tasks/runtime_error.lua");
   }
   try {
     box.run_file(test::task("runtime_error"), 1, "custom/name.lua");
     lua_getfield(box.state(), -1, "update");
     box.call(0, 0, "update()");
     FAIL();
-  } catch (const ScriptError& e) {
-    EXPECT_EQ(e.file(), "custom/name.lua");
+  } catch (const ScriptError& thrown) {
+    EXPECT_EQ(thrown.file(), "custom/name.lua");
   }
 }
 
