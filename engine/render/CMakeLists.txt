@@ -12,7 +12,11 @@ add_library(pourlab_render STATIC
   context_osmesa.cpp
   context_sdl.cpp
   font.cpp
+  frame_geometry.cpp
   gl_api.cpp
+  gpu_passes.cpp
+  gpu_programs.cpp
+  gpu_resources.cpp
   hud_build.cpp
   image_io.cpp
   mesh_build.cpp

@@ -34,6 +34,14 @@ struct Rgb {
   float r = 0, g = 0, b = 0;
 };
 
+/// The colour of liquid of the first kind when a scene names none.
+inline constexpr Rgb kDefaultLiquidColour{0.25f, 0.5f, 0.95f};
+
+/// The scene's one light: the direction it travels (towards the floor), which the shadows
+/// fall along and which lights the liquid, rims, marks, taps and glass. Also what the
+/// renderer uses instead of a Scene::light_direction that does not point down.
+inline Eigen::Vector3d default_light_direction() { return {-0.5, -1.0, -0.3}; }
+
 /// One vessel as drawn.
 struct VesselDraw {
   const geometry::Shape* shape = nullptr;  // meshes and rim (vessel frame); not owned,
@@ -96,11 +104,15 @@ struct Scene {
   double particle_radius = 0.29;
   std::vector<TapDraw> taps;
   std::vector<MarkDraw> marks;
-  std::vector<Rgb> kind_colours{{0.25f, 0.5f, 0.95f}};
+  /// Colour of each liquid kind (index = the kind, as in `kinds` and VesselDraw::mix): any
+  /// number of them; a particle whose kind has no entry here is drawn grey.
+  std::vector<Rgb> kind_colours{kDefaultLiquidColour};
   Floor floor;
   Camera camera;
-  /// Direction the light travels (towards the floor); shadows fall along it.
-  Eigen::Vector3d light_direction{-0.5, -1.0, -0.3};
+  /// Direction the light travels (towards the floor); shadows fall along it. Any length; one
+  /// whose y is not below -0.05 (its shadows would not reach the floor) is replaced by
+  /// default_light_direction().
+  Eigen::Vector3d light_direction = default_light_direction();
   LevelIndicator level;
   /// HUD text (top left, top right, centre bottom large); plain ASCII, one line each.
   std::vector<std::string> hud_left;

@@ -241,18 +241,21 @@ void main() {
 )";
 
 // Sprite size: a sphere of radius r at clip depth w covers r * P11 * (height / 2) / w pixels
-// of radius, P11 = 1 / tan(fov / 2).
+// of radius, P11 = 1 / tan(fov / 2). The kind's colour is read from a 256 x 1 RGB32F table
+// (frame_geometry.hpp, kind_table): one entry for every value of a kind, exact floats, and
+// no limit of uniform space (GL 3.3 promises 1024 vertex uniform components, which 256
+// colours would fill).
 const char* const kParticleVertex = R"(#version 330 core
 in vec3 a_pos;
 in float a_kind;
 uniform mat4 u_viewproj;
 uniform float u_radius_px;
-uniform vec3 u_kinds[16];
+uniform sampler2D u_kinds;
 out vec3 v_color;
 void main() {
   gl_Position = u_viewproj * vec4(a_pos, 1.0);
   gl_PointSize = clamp(2.0 * u_radius_px / gl_Position.w, 2.0, 64.0);
-  v_color = u_kinds[int(clamp(a_kind, 0.0, 15.0))];
+  v_color = texelFetch(u_kinds, ivec2(int(clamp(a_kind, 0.0, 255.0)), 0), 0).rgb;
 }
 )";
 
@@ -264,7 +267,10 @@ void main() {
   float rr = dot(d, d);
   if (rr > 1.0) discard;
   vec3 n = vec3(d.x, -d.y, sqrt(1.0 - rr));
-  // The light (0.3, 0.7, 0.6) normalised; the highlight diffuse^24 = d^16 d^8 by squaring.
+  // A sprite is lit in its own screen-aligned frame, not by the scene's light (render.hpp):
+  // a fixed key light from the upper right front, (0.3, 0.7, 0.6) normalised, so every
+  // droplet shows the same highlight wherever the scene's light points. The highlight
+  // diffuse^24 = d^16 d^8 by squaring.
   float diffuse = max(dot(n, vec3(0.3094, 0.7220, 0.6189)), 0.0);
   float d2 = diffuse * diffuse, d4 = d2 * d2, d8 = d4 * d4;
   o_color = vec4(v_color * (0.45 + 0.55 * diffuse) + 0.25 * d8 * d8 * d8, 1.0);

@@ -1,0 +1,310 @@
+// The CPU half of a frame (frame_geometry.hpp).
+#include "render/frame_geometry.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace pourlab::render {
+
+namespace {
+
+Range append(Triangles& all, const Triangles& part) {
+  Range r{static_cast<int>(all.size()), static_cast<int>(part.size())};
+  all.insert(all.end(), part.begin(), part.end());
+  return r;
+}
+
+/// The part of the floor square that shadows can darken: every caster point p above the
+/// floor moved along the light to it (shadow_on_floor), grown by a margin and cut to the
+/// square. Outside it the mask is zero, so neither the blur nor the floor's texture read
+/// is needed there.
+class ShadowBounds {
+ public:
+  ShadowBounds(const Eigen::Vector3f& light, const Floor& f) : light_(light), floor_(f) {}
+  void add(float x, float y, float z) {
+    if (y - static_cast<float>(floor_.y) < 0) return;
+    const Eigen::Vector2f q = shadow_on_floor({x, y, z}, light_, static_cast<float>(floor_.y));
+    r_.x0 = std::min(r_.x0, q.x());
+    r_.x1 = std::max(r_.x1, q.x());
+    r_.z0 = std::min(r_.z0, q.y());
+    r_.z1 = std::max(r_.z1, q.y());
+  }
+  void add(const Triangles& all, Range r) {
+    for (int k = r.first; k < r.first + r.count; ++k) add(all[k].px, all[k].py, all[k].pz);
+  }
+  FloorRect rect(float margin) const {
+    const float cx = static_cast<float>(floor_.centre.x()), cz = static_cast<float>(floor_.centre.y());
+    const float hs = static_cast<float>(floor_.half_size);
+    return {std::max(r_.x0 - margin, cx - hs), std::max(r_.z0 - margin, cz - hs),
+            std::min(r_.x1 + margin, cx + hs), std::min(r_.z1 + margin, cz + hs)};
+  }
+
+ private:
+  Eigen::Vector3f light_;
+  Floor floor_;
+  FloorRect r_{1e30f, 1e30f, -1e30f, -1e30f};
+};
+
+// Walls, rims, liquid bodies, surfaces and the dipped vessels' footprints of every vessel.
+void add_vessels(const Scene& scene, const Eigen::Vector3d& eye,
+                 const std::function<double(const Eigen::Vector3d&)>& pixel_at, Triangles& part,
+                 FrameGeometry& f) {
+  const std::size_t nv = scene.vessels.size();
+  f.vessels.assign(nv, VesselGeometry{});
+  for (std::size_t i = 0; i < nv; ++i) {
+    const auto& v = scene.vessels[i];
+    VesselGeometry& g = f.vessels[i];
+    g.held = v.held;
+    if (!v.shape) continue;
+    part.clear();
+    add_posed_mesh(v.shape->outer_mesh(), v.pose, part);
+    g.wall = append(f.triangles, part);
+    // The rim: a thin tube along the mouth polygon, so the opening reads at any angle.
+    part.clear();
+    const auto rim = posed_points(v.shape->rim(), v.pose);
+    // (Radii of the round ribbons: as wide on screen as the square tubes they replaced,
+    // which looked up to 2 sqrt 2 r wide.)
+    const double rim_r = std::clamp(v.shape->radius() * 0.022, 0.09, 0.6);
+    for (std::size_t k = 0; k < rim.size(); ++k) add_ribbon(rim[k], rim[(k + 1) % rim.size()], rim_r, eye, pixel_at, part);
+    g.rim = append(f.triangles, part);
+    if (!(v.volume > 0)) continue;
+    const Rgb c = liquid_colour(v, scene.kind_colours);
+    // Liquid glows a little (a high ambient, in the liquid pass) so its sides read through
+    // the glass; its surface is a little lighter than its body.
+    g.body_colour = {c.r * 0.9f, c.g * 0.9f, c.b * 0.9f};
+    g.cap_colour = {std::min(1.0f, c.r * 1.05f + 0.05f), std::min(1.0f, c.g * 1.05f + 0.05f),
+                    std::min(1.0f, c.b * 1.05f + 0.05f)};
+    Triangles body, cap;
+    const double y = v.pose.position.y() + v.level;
+    add_clipped_below(v.shape->cavity_mesh(), v.pose, y, body, cap);
+    g.body = append(f.triangles, body);
+    if (!v.submerged) g.cap = append(f.triangles, cap);
+    // Footprints of the vessels dipped into this liquid, cut out of its surface.
+    part.clear();
+    for (int j : v.dipped) {
+      if (j < 0 || static_cast<std::size_t>(j) >= nv || !scene.vessels[j].shape) continue;
+      const auto& d = scene.vessels[j];
+      add_section(slice_world(d.shape->outer_mesh(), d.pose, y), y, part);
+    }
+    g.cut = append(f.triangles, part);
+  }
+}
+
+// Marks: rings on the cavity wall at their height, labels beside the ring's rightmost point.
+void add_marks(const Scene& scene, const Eigen::Vector3d& eye,
+               const std::function<double(const Eigen::Vector3d&)>& pixel_at, Triangles& part,
+               FrameGeometry& f) {
+  const int w = f.width, h = f.height;
+  part.clear();
+  for (const auto& m : scene.marks) {
+    if (m.vessel < 0 || static_cast<std::size_t>(m.vessel) >= scene.vessels.size() ||
+        !scene.vessels[m.vessel].shape)
+      continue;
+    const auto& v = scene.vessels[m.vessel];
+    const auto segs = slice_vessel(v.shape->cavity_mesh(), v.pose, m.height);
+    const double mr = std::clamp(v.shape->radius() * 0.018, 0.12, 0.45);
+    float best_x = -1e30f, best_y = 0;
+    for (const auto& s : segs) {
+      add_ribbon(s[0], s[1], mr, eye, pixel_at, part);
+      for (const auto& p : s) {
+        const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+        if (!(c.w() > 0)) continue;
+        const float sx = (c.x() / c.w() * 0.5f + 0.5f) * w;
+        const float sy = (0.5f - c.y() / c.w() * 0.5f) * h;
+        if (sx > best_x) {
+          best_x = sx;
+          best_y = sy;
+        }
+      }
+    }
+    if (!segs.empty() && !m.label.empty()) f.labels.push_back({best_x, best_y, m.label});
+  }
+  f.marks = append(f.triangles, part);
+}
+
+// The shadows' rectangle on the floor, from every caster: vessel walls, taps, droplets.
+void find_shadow(const Scene& scene, FrameGeometry& f) {
+  ShadowGeometry& s = f.shadow;
+  s.light = light_direction(scene);
+  s.centre_x = static_cast<float>(scene.floor.centre.x());
+  s.centre_z = static_cast<float>(scene.floor.centre.y());
+  s.half = static_cast<float>(scene.floor.half_size);
+  s.floor_y = static_cast<float>(scene.floor.y);
+  s.texel_cm = 2.0f * s.half / kShadowMaskTexels;
+  // A droplet's shadow in the mask: its diameter, but at least kDropShadowTexels. A real
+  // droplet's shadow (0.6 cm at N = 10) is washed out by the penumbra blur, and a stream of
+  // a few dozen droplets in flight then casts nothing a trainee can see; 4 texels (1.4 cm)
+  // keep about half their peak after the blur (erf(1 / sqrt 2)^2 = 0.47 for sigma 2), and
+  // droplets a few per cm apart along the stream's shadow merge into one streak.
+  s.droplet_texels = std::max(kDropShadowTexels, 2.0f * static_cast<float>(scene.particle_radius) / s.texel_cm);
+  s.droplet_stride = (f.particle_count + kMaskDroplets - 1) / kMaskDroplets;
+  s.droplets = s.droplet_stride > 0 ? (f.particle_count + s.droplet_stride - 1) / s.droplet_stride : 0;
+  if (s.droplet_stride < 1) s.droplet_stride = 1;
+
+  ShadowBounds bounds(s.light, scene.floor);
+  for (const auto& v : f.vessels) bounds.add(f.triangles, v.wall);
+  bounds.add(f.triangles, f.taps);
+  for (const auto& p : scene.particles) bounds.add(p.x(), p.y(), p.z());
+  // The blur reaches 3.3 texels each way plus one of bilinear filtering; a droplet's point
+  // sprite half its size; one texel more for rounding to texel edges.
+  s.rect = bounds.rect(s.texel_cm * (5.3f + 0.5f * s.droplet_texels));
+  s.x0 = s.z0 = s.x1 = s.z1 = 0;
+  if (s.rect.empty()) return;
+  const float x_min = s.centre_x - s.half, z_min = s.centre_z - s.half;
+  const float t = s.texel_cm;
+  s.x0 = std::clamp(static_cast<int>(std::floor((s.rect.x0 - x_min) / t)), 0, kShadowMaskTexels);
+  s.z0 = std::clamp(static_cast<int>(std::floor((s.rect.z0 - z_min) / t)), 0, kShadowMaskTexels);
+  s.x1 = std::clamp(static_cast<int>(std::ceil((s.rect.x1 - x_min) / t)), 0, kShadowMaskTexels);
+  s.z1 = std::clamp(static_cast<int>(std::ceil((s.rect.z1 - z_min) / t)), 0, kShadowMaskTexels);
+  s.rect = {x_min + s.x0 * t, z_min + s.z0 * t, x_min + s.x1 * t, z_min + s.z1 * t};
+}
+
+// The floor square as a 3 x 3 grid of cells around the shadows' rectangle (the grid shares
+// all its edges, so no T-junction can leave a crack).
+void add_floor(const Scene& scene, Triangles& part, FrameGeometry& f) {
+  const FloorRect& shade = f.shadow.rect;
+  const float fy = f.shadow.floor_y;
+  const double hs = scene.floor.half_size;
+  const double cx = scene.floor.centre.x(), cz = scene.floor.centre.y();
+  const bool any = !shade.empty();
+  const double xs[4] = {cx - hs, any ? shade.x0 : cx, any ? shade.x1 : cx, cx + hs};
+  const double zs[4] = {cz - hs, any ? shade.z0 : cz, any ? shade.z1 : cz, cz + hs};
+  auto P = [&](double x, double z) {
+    return Vertex{static_cast<float>(x), fy, static_cast<float>(z), 0, 1, 0};
+  };
+  auto cell = [&](int i, int j) {
+    if (!(xs[i] < xs[i + 1] && zs[j] < zs[j + 1])) return;
+    part.insert(part.end(), {P(xs[i], zs[j]), P(xs[i], zs[j + 1]), P(xs[i + 1], zs[j + 1]),
+                             P(xs[i], zs[j]), P(xs[i + 1], zs[j + 1]), P(xs[i + 1], zs[j])});
+  };
+  part.clear();
+  cell(1, 1);
+  f.floor_shaded = append(f.triangles, part);
+  part.clear();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (i != 1 || j != 1) cell(i, j);
+  f.floor_bare = append(f.triangles, part);
+}
+
+void add_particles(const Scene& scene, FrameGeometry& f) {
+  f.particles.clear();
+  f.particles.reserve(scene.particles.size() * 4);
+  for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+    const auto& p = scene.particles[i];
+    f.particles.insert(f.particles.end(),
+                       {p.x(), p.y(), p.z(), static_cast<float>(i < scene.kinds.size() ? scene.kinds[i] : 0)});
+  }
+  f.particle_count = static_cast<int>(scene.particles.size());
+  // Sprite size: a sphere of radius r at clip depth w covers r * P11 * (height / 2) / w
+  // pixels of radius, P11 = 1 / tan(fov / 2).
+  f.particle_radius_px = static_cast<float>(scene.particle_radius) * f.projection(1, 1) * 0.5f * f.height;
+  f.kind_table.resize(3 * kKindTableSize);
+  for (int k = 0; k < kKindTableSize; ++k) {
+    const Rgb c = k < static_cast<int>(scene.kind_colours.size()) ? scene.kind_colours[k] : kUnknownKindColour;
+    f.kind_table[3 * k] = c.r;
+    f.kind_table[3 * k + 1] = c.g;
+    f.kind_table[3 * k + 2] = c.b;
+  }
+}
+
+}  // namespace
+
+Eigen::Vector3f light_direction(const Scene& scene) {
+  Eigen::Vector3f light = scene.light_direction.cast<float>();
+  if (!(light.y() < -0.05f)) light = default_light_direction().cast<float>();
+  return light.normalized();
+}
+
+Eigen::Vector2f shadow_on_floor(const Eigen::Vector3f& p, const Eigen::Vector3f& light, float floor_y) {
+  const float above = p.y() - floor_y;
+  return {p.x() - light.x() * above / light.y(), p.z() - light.z() * above / light.y()};
+}
+
+Rgb liquid_colour(const VesselDraw& v, const std::vector<Rgb>& kinds) {
+  // Mixes blend by proportion: sum_k p_k c_k / sum_k p_k.
+  double r = 0, g = 0, b = 0, total = 0;
+  for (std::size_t k = 0; k < v.mix.size() && k < kinds.size(); ++k) {
+    const double p = std::max(0.0, v.mix[k]);
+    r += p * kinds[k].r;
+    g += p * kinds[k].g;
+    b += p * kinds[k].b;
+    total += p;
+  }
+  if (!(total > 0)) return kinds.empty() ? kDefaultLiquidColour : kinds[0];
+  return {static_cast<float>(r / total), static_cast<float>(g / total),
+          static_cast<float>(b / total)};
+}
+
+Eigen::Matrix4f look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& target) {
+  Eigen::Vector3f f = (target - eye).normalized();
+  Eigen::Vector3f up = std::abs(f.y()) > 0.999f ? Eigen::Vector3f::UnitZ() : Eigen::Vector3f::UnitY();
+  const Eigen::Vector3f s = f.cross(up).normalized();
+  const Eigen::Vector3f u = s.cross(f);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
+}
+
+Eigen::Matrix4f perspective(float fov_y, float aspect, float znear, float zfar) {
+  const float t = 1.0f / std::tan(fov_y * 0.5f);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Zero();
+  m(0, 0) = t / aspect;
+  m(1, 1) = t;
+  m(2, 2) = (zfar + znear) / (znear - zfar);
+  m(2, 3) = 2.0f * zfar * znear / (znear - zfar);
+  m(3, 2) = -1.0f;
+  return m;
+}
+
+void build_frame_geometry(const Scene& scene, int w, int h, FrameGeometry& f) {
+  if (w < 1 || h < 1) throw RenderError("renderer: picture size must be positive");
+  f.width = w;
+  f.height = h;
+  f.triangles.clear();
+  f.labels.clear();
+  Triangles& part = f.scratch;
+
+  const Eigen::Vector3d eye_d = scene.camera.eye;
+  f.eye = eye_d.cast<float>();
+  f.view = look_at(f.eye, scene.camera.target.cast<float>());
+  const float fov = static_cast<float>(scene.camera.fov_y_deg * std::numbers::pi / 180.0);
+  f.projection = perspective(fov, static_cast<float>(w) / h, 0.5f, 2000.0f);
+  f.view_projection = f.projection * f.view;
+
+  // One pixel's width in world units at p (for the ribbons' antialiased edges): the view
+  // depth of p times the frustum's height per unit depth, 2 tan(fov / 2), over h pixels.
+  const Eigen::Vector3d forward = (scene.camera.target - scene.camera.eye).normalized();
+  const double pixel_per_depth = 2.0 * std::tan(scene.camera.fov_y_deg * std::numbers::pi / 360.0) / h;
+  const std::function<double(const Eigen::Vector3d&)> pixel_at = [&](const Eigen::Vector3d& p) {
+    return std::max(0.0, forward.dot(p - eye_d)) * pixel_per_depth;
+  };
+
+  add_vessels(scene, eye_d, pixel_at, part, f);
+  part.clear();
+  for (const auto& t : scene.taps) {
+    const Eigen::Vector3d dir = t.direction.norm() > 0 ? t.direction.normalized() : Eigen::Vector3d(0, -1, 0);
+    add_tube(t.position - dir * std::max(3.0, 2.0 * t.radius), t.position, t.radius, part);
+  }
+  f.taps = append(f.triangles, part);
+  add_marks(scene, eye_d, pixel_at, part, f);
+  add_particles(scene, f);
+  find_shadow(scene, f);
+  add_floor(scene, part, f);
+}
+
+FrameGeometry frame_geometry(const Scene& scene, int width, int height) {
+  FrameGeometry f;
+  build_frame_geometry(scene, width, height, f);
+  return f;
+}
+
+}  // namespace pourlab::render

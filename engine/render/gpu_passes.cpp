@@ -1,0 +1,236 @@
+// The GL passes of a frame (gpu_passes.hpp).
+#include "render/gpu_passes.hpp"
+
+namespace pourlab::render {
+
+namespace {
+
+void draw(const Gl& gl, GLenum mode, Range r) {
+  if (r.count > 0) gl.DrawArrays(mode, r.first, r.count);
+}
+
+// The camera and the light, for a program lit by the scene's light.
+template <typename Program>
+void set_view_and_light(const Gl& gl, const Program& p, const FrameGeometry& f) {
+  const Eigen::Vector3f to_light = -f.shadow.light;
+  gl.UniformMatrix4fv(p.viewproj, 1, GL_FALSE, f.view_projection.data());
+  gl.Uniform3f(p.to_light, to_light.x(), to_light.y(), to_light.z());
+  gl.Uniform3f(p.eye, f.eye.x(), f.eye.y(), f.eye.z());
+}
+
+void set_material(const Gl& gl, const LitProgram& p, Rgb c, float specular, float ambient) {
+  gl.Uniform4f(p.color, c.r, c.g, c.b, 1.0f);
+  gl.Uniform1f(p.specular, specular);
+  gl.Uniform1f(p.ambient, ambient);
+}
+
+void blend_over(const Gl& gl) {
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+}  // namespace
+
+void shadow_mask_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+  // Both masks are cleared (cheap) even without shadows: the floor reads mask 0.
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Disable(GL_CULL_FACE);
+  gl.Disable(GL_STENCIL_TEST);
+  gl.ClearColor(0, 0, 0, 0);
+  for (GLuint m : {r.mask_fbo[1], r.mask_fbo[0]}) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, m);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+  }
+  const ShadowGeometry& s = f.shadow;
+  if (s.rect.empty()) return;
+  const ShadowProgram& p = r.programs.shadow;
+  gl.Viewport(0, 0, kShadowMaskTexels, kShadowMaskTexels);
+  gl.UseProgram(p.id);
+  gl.Uniform3f(p.light, s.light.x(), s.light.y(), s.light.z());
+  gl.Uniform1f(p.floor_y, s.floor_y);
+  gl.Uniform2f(p.centre, s.centre_x, s.centre_z);
+  gl.Uniform1f(p.half, s.half);
+  gl.Uniform2f(p.occlusion, 1.0f, 0.0f);
+  gl.BindVertexArray(r.vao_triangles);
+  for (const auto& v : f.vessels) draw(gl, GL_TRIANGLES, v.wall);
+  draw(gl, GL_TRIANGLES, f.taps);
+  if (s.droplets == 0) return;
+  // Droplets add up in the green channel, so a dense stream casts a darker shadow. Every
+  // k-th of them (ShadowGeometry): a stream dense enough for k > 1 covers its streak many
+  // times over; a sparse one (k = 1) is drawn whole.
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_ONE, GL_ONE);
+  gl.Enable(GL_PROGRAM_POINT_SIZE);
+  gl.Uniform1f(p.point_size, s.droplet_texels);
+  gl.Uniform2f(p.occlusion, 0.0f, 1.0f);
+  gl.BindVertexArray(r.vao_mask_particles);
+  gl.BindBuffer(GL_ARRAY_BUFFER, r.particles.id);
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, static_cast<GLsizei>(s.droplet_stride * 4 * sizeof(float)), nullptr);
+  gl.DrawArrays(GL_POINTS, 0, s.droplets);
+  gl.Disable(GL_BLEND);
+}
+
+void blur_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+  // Horizontal into mask 1, vertical back into mask 0 (soft edges, a penumbra).
+  const ShadowGeometry& s = f.shadow;
+  if (s.rect.empty()) return;
+  gl.Disable(GL_BLEND);
+  gl.Viewport(0, 0, kShadowMaskTexels, kShadowMaskTexels);
+  gl.Enable(GL_SCISSOR_TEST);
+  gl.Scissor(s.x0, s.z0, s.x1 - s.x0, s.z1 - s.z0);
+  gl.UseProgram(r.programs.blur.id);
+  gl.BindVertexArray(r.vao_empty);
+  gl.ActiveTexture(GL_TEXTURE0);
+  constexpr float texel = 1.0f / kShadowMaskTexels;
+  for (int pass = 0; pass < 2; ++pass) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, r.mask_fbo[1 - pass]);
+    gl.BindTexture(GL_TEXTURE_2D, r.mask_tex[pass]);
+    gl.Uniform2f(r.programs.blur.step, pass == 0 ? texel : 0.0f, pass == 0 ? 0.0f : texel);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  }
+  gl.Disable(GL_SCISSOR_TEST);
+}
+
+void begin_frame(const Gl& gl, GLuint framebuffer, const FrameGeometry& f) {
+  gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  gl.Viewport(0, 0, f.width, f.height);
+  gl.ClearColor(0.17f, 0.19f, 0.23f, 1.0f);
+  gl.ClearStencil(0);
+  gl.DepthMask(GL_TRUE);
+  gl.StencilMask(0xff);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LEQUAL);
+}
+
+void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+  const LitProgram& p = r.programs.lit;
+  gl.Disable(GL_BLEND);
+  gl.UseProgram(p.id);
+  set_view_and_light(gl, p, f);
+  gl.BindVertexArray(r.vao_triangles);
+  set_material(gl, p, {0.55f, 0.56f, 0.6f}, 0.3f, 0.38f);
+  draw(gl, GL_TRIANGLES, f.taps);
+  for (const auto& v : f.vessels) {
+    if (v.body.count == 0 && v.cap.count == 0) continue;
+    // Liquid glows a little (high ambient) so its sides read through the glass.
+    set_material(gl, p, v.body_colour, 0.15f, 0.62f);
+    draw(gl, GL_TRIANGLES, v.body);
+    if (v.cap.count == 0) continue;
+    if (v.cut.count > 0) {
+      // Stencil the dipped vessels' footprints, then draw the surface where they are not.
+      gl.Clear(GL_STENCIL_BUFFER_BIT);
+      gl.Enable(GL_STENCIL_TEST);
+      gl.StencilFunc(GL_ALWAYS, 1, 0xff);
+      gl.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+      gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      gl.DepthMask(GL_FALSE);
+      gl.Disable(GL_DEPTH_TEST);
+      draw(gl, GL_TRIANGLES, v.cut);
+      gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      gl.DepthMask(GL_TRUE);
+      gl.Enable(GL_DEPTH_TEST);
+      gl.StencilFunc(GL_NOTEQUAL, 1, 0xff);
+      gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    }
+    set_material(gl, p, v.cap_colour, 0.6f, 0.55f);
+    draw(gl, GL_TRIANGLES, v.cap);
+    gl.Disable(GL_STENCIL_TEST);
+  }
+}
+
+void particle_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+  if (f.particle_count == 0) return;
+  const ParticleProgram& p = r.programs.particle;
+  gl.UseProgram(p.id);
+  gl.UniformMatrix4fv(p.viewproj, 1, GL_FALSE, f.view_projection.data());
+  gl.Uniform1f(p.radius_px, f.particle_radius_px);
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D, r.kind_table);
+  gl.Enable(GL_PROGRAM_POINT_SIZE);
+  gl.BindVertexArray(r.vao_particles);
+  gl.DrawArrays(GL_POINTS, 0, f.particle_count);
+}
+
+void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+  // After the opaque things, so that where they cover it the depth test rejects its pixels
+  // before shading (llvmpipe tests depth early for shaders without discard). Only the cell
+  // the shadows can reach reads the mask.
+  gl.BindVertexArray(r.vao_triangles);
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D, r.mask_tex[0]);
+  const ShadowGeometry& s = f.shadow;
+  for (const FloorProgram* p : {&r.programs.floor_shadowed, &r.programs.floor_plain}) {
+    gl.UseProgram(p->id);
+    gl.UniformMatrix4fv(p->viewproj, 1, GL_FALSE, f.view_projection.data());
+    gl.Uniform2f(p->centre, s.centre_x, s.centre_z);
+    gl.Uniform1f(p->half, s.half);
+    draw(gl, GL_TRIANGLES, p == &r.programs.floor_shadowed ? f.floor_shaded : f.floor_bare);
+  }
+}
+
+void rim_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+  // After the floor, so the ribbons' antialiased edges blend over what is behind them.
+  const LitProgram& p = r.programs.line;
+  gl.UseProgram(p.id);
+  set_view_and_light(gl, p, f);
+  gl.BindVertexArray(r.vao_triangles);
+  blend_over(gl);
+  for (const auto& v : f.vessels) {
+    set_material(gl, p, v.held ? Rgb{1.0f, 0.82f, 0.35f} : Rgb{0.92f, 0.93f, 0.96f}, 0.4f, 0.38f);
+    draw(gl, GL_TRIANGLES, v.rim);
+  }
+  gl.Disable(GL_BLEND);
+}
+
+void glass_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+  // No depth writes, back faces first then front faces, so the far wall is seen through
+  // the near one and the liquid shows through both.
+  const GlassProgram& p = r.programs.glass;
+  gl.UseProgram(p.id);
+  set_view_and_light(gl, p, f);
+  gl.BindVertexArray(r.vao_triangles);
+  blend_over(gl);
+  gl.DepthMask(GL_FALSE);
+  gl.Enable(GL_CULL_FACE);
+  for (GLenum face : {GL_FRONT, GL_BACK}) {
+    gl.CullFace(face);
+    gl.Uniform1f(p.facing, face == GL_FRONT ? -1.0f : 1.0f);
+    for (const auto& v : f.vessels) {
+      if (v.held) gl.Uniform4f(p.color, 0.95f, 0.9f, 0.8f, 0.14f);
+      else gl.Uniform4f(p.color, 0.82f, 0.88f, 0.95f, 0.12f);
+      draw(gl, GL_TRIANGLES, v.wall);
+    }
+  }
+  gl.Disable(GL_CULL_FACE);
+  gl.DepthMask(GL_TRUE);
+  gl.Disable(GL_BLEND);
+}
+
+void mark_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+  // After the glass (which writes no depth), so the glass does not dim them; blended, for
+  // their antialiased edges.
+  const LitProgram& p = r.programs.line;
+  gl.UseProgram(p.id);
+  set_view_and_light(gl, p, f);
+  gl.BindVertexArray(r.vao_triangles);
+  blend_over(gl);
+  set_material(gl, p, {0.85f, 0.12f, 0.08f}, 0.2f, 0.6f);
+  draw(gl, GL_TRIANGLES, f.marks);
+  gl.Disable(GL_BLEND);
+}
+
+void hud_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f, int vertices) {
+  gl.Disable(GL_DEPTH_TEST);
+  blend_over(gl);
+  gl.UseProgram(r.programs.hud.id);
+  gl.Uniform2f(r.programs.hud.size, static_cast<float>(f.width), static_cast<float>(f.height));
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D, r.atlas);
+  gl.BindVertexArray(r.vao_hud);
+  if (vertices > 0) gl.DrawArrays(GL_TRIANGLES, 0, vertices);
+  gl.Disable(GL_BLEND);
+  gl.BindVertexArray(0);
+}
+
+}  // namespace pourlab::render

@@ -1,0 +1,35 @@
+#pragma once
+// The GL half of a frame, one function per pass, in the order the renderer calls them:
+//   shadow_mask_pass  casters projected along the light into the mask (red: solid, green:
+//                     droplets, which add up)
+//   blur_pass         the mask blurred (soft shadows), inside the shadows' rectangle only
+//   begin_frame       the frame's framebuffer cleared
+//   liquid_pass       taps, liquid bodies, surfaces (dipped vessels stencilled out)
+//   particle_pass     droplets as sphere sprites
+//   floor_pass        the floor, after the opaque things so depth rejects what they cover
+//   rim_pass          rims, blended over what is behind them (antialiased ribbons)
+//   glass_pass        translucent walls, back faces then front faces, no depth writes
+//   mark_pass         marks over the glass
+//   hud_pass          the 2D layer
+// Each pass sets the GL state it relies on and draws only what FrameGeometry holds (already
+// uploaded into the resources' buffers). Private to engine/render.
+#include "render/frame_geometry.hpp"
+#include "render/gl_api.hpp"
+#include "render/gpu_resources.hpp"
+
+namespace pourlab::render {
+
+void shadow_mask_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
+void blur_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
+/// Binds `framebuffer` at the frame's size and clears colour, depth and stencil.
+void begin_frame(const Gl& gl, GLuint framebuffer, const FrameGeometry& f);
+void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
+void particle_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
+void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
+void rim_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
+void glass_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
+void mark_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
+/// `vertices` of the HUD buffer (Vertex2D, window pixels).
+void hud_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f, int vertices);
+
+}  // namespace pourlab::render

@@ -1,0 +1,270 @@
+// The CPU half of a frame (engine/render/frame_geometry.hpp), checked without GL: the
+// shadows' rectangle holds every caster's shadow, the draws match the scene, the floor cells
+// tile the floor square, the camera's matrices, the one light, and the kinds' colour table.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/frame_geometry.hpp"
+#include "test_scenes.hpp"
+
+namespace pourlab::render {
+namespace {
+
+using testing::Shapes;
+
+constexpr int kW = 640, kH = 360;
+
+bool inside(const FloorRect& r, const Eigen::Vector2f& q) {
+  return q.x() >= r.x0 && q.x() <= r.x1 && q.y() >= r.z0 && q.y() <= r.z1;
+}
+bool on_floor_square(const Scene& sc, const Eigen::Vector2f& q) {
+  const double h = sc.floor.half_size;
+  return std::abs(q.x() - sc.floor.centre.x()) <= h && std::abs(q.y() - sc.floor.centre.y()) <= h;
+}
+
+// Every caster point (vessel walls, taps, particles) whose shadow falls on the floor square
+// has it inside the shadows' rectangle; returns how many were checked.
+int expect_shadows_inside(const Scene& sc, const FrameGeometry& f) {
+  int checked = 0;
+  auto check = [&](const Eigen::Vector3f& p, const char* what) {
+    if (p.y() < sc.floor.y) return;
+    const Eigen::Vector2f q = shadow_on_floor(p, f.shadow.light, f.shadow.floor_y);
+    if (!on_floor_square(sc, q)) return;
+    ++checked;
+    EXPECT_TRUE(inside(f.shadow.rect, q)) << what << " at (" << p.transpose() << ") casts onto ("
+                                          << q.transpose() << "), outside the shadows' rectangle";
+  };
+  for (const auto& v : f.vessels)
+    for (int k = v.wall.first; k < v.wall.first + v.wall.count; ++k) {
+      const Vertex& t = f.triangles[k];
+      check({t.px, t.py, t.pz}, "a vessel wall");
+    }
+  for (int k = f.taps.first; k < f.taps.first + f.taps.count; ++k) {
+    const Vertex& t = f.triangles[k];
+    check({t.px, t.py, t.pz}, "a tap");
+  }
+  for (const auto& p : sc.particles) check(p, "a particle");
+  return checked;
+}
+
+TEST(FrameGeometry, ShadowRectangleHoldsEveryCastersShadow) {
+  Shapes s;
+  const Scene sc = testing::catch_scene(s, 2000);
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  ASSERT_FALSE(f.shadow.rect.empty());
+  EXPECT_GT(expect_shadows_inside(sc, f), 2000);
+  // Within the floor square, and the same rectangle in mask texels.
+  const ShadowGeometry& g = f.shadow;
+  EXPECT_GE(g.rect.x0, sc.floor.centre.x() - sc.floor.half_size - 1e-4);
+  EXPECT_LE(g.rect.x1, sc.floor.centre.x() + sc.floor.half_size + 1e-4);
+  EXPECT_GE(g.x0, 0);
+  EXPECT_LE(g.x1, kShadowMaskTexels);
+  EXPECT_LT(g.x0, g.x1);
+  EXPECT_LT(g.z0, g.z1);
+  EXPECT_NEAR(g.rect.x0, sc.floor.centre.x() - sc.floor.half_size + g.x0 * g.texel_cm, 1e-4);
+  EXPECT_NEAR(g.rect.z1, sc.floor.centre.y() - sc.floor.half_size + g.z1 * g.texel_cm, 1e-4);
+}
+
+TEST(FrameGeometry, ShadowRectangleFollowsACasterMovedAway) {
+  Shapes s;
+  Scene sc = testing::catch_scene(s, 300);
+  const FloorRect before = frame_geometry(sc, kW, kH).shadow.rect;
+  sc.vessels[1].pose.position.x() -= 40;  // the basin, to the far left of the floor
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  EXPECT_LT(f.shadow.rect.x0, before.x0 - 10);
+  EXPECT_FLOAT_EQ(f.shadow.rect.x0, sc.floor.centre.x() - sc.floor.half_size) << "cut at the floor's edge";
+  EXPECT_GT(expect_shadows_inside(sc, f), 300);
+}
+
+TEST(FrameGeometry, NoCasterAboveTheFloorMeansNoShadowAndABareFloor) {
+  Shapes s;
+  Scene sc = testing::catch_scene(s, 0);
+  sc.taps.clear();
+  sc.floor.y = 100;  // everything below the floor
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  EXPECT_TRUE(f.shadow.rect.empty());
+  EXPECT_EQ(f.floor_shaded.count, 0);
+  EXPECT_EQ(f.floor_bare.count, 6 * 4);  // the four quadrants around an empty middle
+}
+
+// Area of the triangles of a range, seen from above.
+double area_xz(const FrameGeometry& f, Range r) {
+  double a = 0;
+  for (int k = r.first; k + 2 < r.first + r.count; k += 3) {
+    const Vertex &p = f.triangles[k], &q = f.triangles[k + 1], &t = f.triangles[k + 2];
+    a += 0.5 * std::abs((q.px - p.px) * (t.pz - p.pz) - (t.px - p.px) * (q.pz - p.pz));
+  }
+  return a;
+}
+
+TEST(FrameGeometry, FloorCellsTileTheFloorSquare) {
+  Shapes s;
+  const Scene sc = testing::catch_scene(s, 2000);
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  const double side = 2 * sc.floor.half_size;
+  EXPECT_NEAR(area_xz(f, f.floor_shaded) + area_xz(f, f.floor_bare), side * side, 1e-2);
+  const FloorRect& r = f.shadow.rect;
+  EXPECT_NEAR(area_xz(f, f.floor_shaded), (r.x1 - r.x0) * (r.z1 - r.z0), 1e-2);
+  for (int k = f.floor_shaded.first; k < f.floor_shaded.first + f.floor_shaded.count; ++k)
+    EXPECT_FLOAT_EQ(f.triangles[k].py, static_cast<float>(sc.floor.y));
+}
+
+TEST(FrameGeometry, DrawsMatchTheScene) {
+  Shapes s;
+  Scene sc = testing::catch_scene(s, 2000);
+  sc.vessels.push_back(sc.vessels[0]);  // a fourth vessel: an empty cup
+  sc.vessels.back().volume = 0;
+  sc.vessels.back().pose.position.x() = -15;
+  sc.vessels.push_back(sc.vessels[0]);  // and a fifth: submerged, surface not drawn
+  sc.vessels.back().submerged = true;
+  sc.vessels.back().pose.position.x() = -25;
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  ASSERT_EQ(f.vessels.size(), sc.vessels.size());
+  for (std::size_t i = 0; i < sc.vessels.size(); ++i) {
+    const auto& shape = *sc.vessels[i].shape;
+    EXPECT_EQ(f.vessels[i].wall.count, static_cast<int>(3 * shape.outer_mesh().triangles.size())) << i;
+    EXPECT_EQ(f.vessels[i].rim.count, static_cast<int>(6 * shape.rim().size())) << i;  // a ribbon per rim edge
+    EXPECT_EQ(f.vessels[i].held, sc.vessels[i].held) << i;
+  }
+  EXPECT_GT(f.vessels[0].body.count, 0);
+  EXPECT_GT(f.vessels[0].cap.count, 0);
+  EXPECT_EQ(f.vessels[0].cut.count, 0) << "nothing is dipped into the cup";
+  EXPECT_GT(f.vessels[1].cut.count, 0) << "the ladle is dipped into the basin";
+  EXPECT_EQ(f.vessels[3].body.count + f.vessels[3].cap.count, 0) << "an empty cup has no liquid";
+  EXPECT_GT(f.vessels[4].body.count, 0);
+  EXPECT_EQ(f.vessels[4].cap.count, 0) << "a submerged vessel's surface is not drawn";
+  EXPECT_EQ(f.taps.count, 3 * 2 * 6) << "a tap is a square tube: four sides and two ends of two triangles";
+  EXPECT_GT(f.marks.count, 0);
+  ASSERT_EQ(f.labels.size(), 1u);
+  EXPECT_EQ(f.labels[0].text, "400 ml");
+  EXPECT_EQ(f.particle_count, 2000);
+  EXPECT_EQ(f.particles.size(), 4u * 2000);
+  // The ranges lie in the buffer one after another, none overlapping.
+  std::vector<Range> ranges{f.taps, f.marks, f.floor_shaded, f.floor_bare};
+  for (const auto& v : f.vessels) ranges.insert(ranges.end(), {v.wall, v.rim, v.body, v.cap, v.cut});
+  std::sort(ranges.begin(), ranges.end(), [](Range a, Range b) { return a.first < b.first; });
+  int end = 0, total = 0;
+  for (const Range r : ranges) {
+    if (r.count == 0) continue;
+    EXPECT_GE(r.first, end);
+    end = r.first + r.count;
+    total += r.count;
+  }
+  EXPECT_EQ(total, static_cast<int>(f.triangles.size()));
+}
+
+TEST(FrameGeometry, AtMostSoManyDropletsGoIntoTheShadowMask) {
+  Shapes s;
+  for (int n : {0, 1, 2000, 2001, 10000, 100000}) {
+    const FrameGeometry f = frame_geometry(testing::catch_scene(s, n), 320, 180);
+    const ShadowGeometry& g = f.shadow;
+    EXPECT_LE(g.droplets, kMaskDroplets) << n;
+    EXPECT_GE(g.droplet_stride, 1) << n;
+    // Every k-th of them, and together they reach the last one.
+    EXPECT_EQ(g.droplets, n == 0 ? 0 : (n + g.droplet_stride - 1) / g.droplet_stride) << n;
+    if (n > 0) {
+      EXPECT_LE((g.droplets - 1) * g.droplet_stride, n - 1) << n;
+    }
+    if (n <= kMaskDroplets) {
+      EXPECT_EQ(g.droplet_stride, 1) << "a sparse stream is drawn whole: " << n;
+    }
+    EXPECT_GE(g.droplet_texels, kDropShadowTexels);
+  }
+}
+
+TEST(FrameGeometry, CameraTargetIsTheCentreOfThePicture) {
+  Shapes s;
+  const Scene sc = testing::catch_scene(s, 10);
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  const Eigen::Vector3f t = sc.camera.target.cast<float>();
+  const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(t.x(), t.y(), t.z(), 1);
+  EXPECT_NEAR(c.x() / c.w(), 0, 1e-5);
+  EXPECT_NEAR(c.y() / c.w(), 0, 1e-5);
+  EXPECT_GT(c.w(), 0);
+  EXPECT_EQ(f.eye, sc.camera.eye.cast<float>());
+  // A point above the target shows higher up; one to the camera's right, to the right.
+  const Eigen::Vector4f up = f.view_projection * Eigen::Vector4f(t.x(), t.y() + 5, t.z(), 1);
+  EXPECT_GT(up.y() / up.w(), 0.05);
+  // The particles' sprite radius: r * P11 * h / 2 with P11 = 1 / tan(fov / 2).
+  const double p11 = 1 / std::tan(sc.camera.fov_y_deg * std::numbers::pi / 360);
+  EXPECT_NEAR(f.particle_radius_px, sc.particle_radius * p11 * kH / 2, 1e-3);
+}
+
+TEST(FrameGeometry, MarkLabelSitsAtTheRingsRightmostPoint) {
+  Shapes s;
+  const Scene sc = testing::catch_scene(s, 0);
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  ASSERT_EQ(f.labels.size(), 1u);
+  float rightmost = -1e30f;
+  for (int k = f.marks.first; k < f.marks.first + f.marks.count; ++k) {
+    const Vertex& v = f.triangles[k];
+    const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(v.px, v.py, v.pz, 1);
+    rightmost = std::max(rightmost, (c.x() / c.w() * 0.5f + 0.5f) * kW);
+  }
+  // The ribbons reach a tube's radius and a pixel beyond the ring itself.
+  EXPECT_NEAR(f.labels[0].x, rightmost, 6.0);
+}
+
+TEST(FrameGeometry, OneLightAndItsDefault) {
+  Shapes s;
+  Scene sc = testing::catch_scene(s, 10);
+  EXPECT_EQ(sc.light_direction, default_light_direction()) << "a scene starts with the default light";
+  const Eigen::Vector3f unit = default_light_direction().cast<float>().normalized();
+  EXPECT_TRUE(frame_geometry(sc, kW, kH).shadow.light.isApprox(unit));
+  sc.light_direction = {-1, -2, 0};
+  EXPECT_TRUE(frame_geometry(sc, kW, kH).shadow.light.isApprox(Eigen::Vector3f(-1, -2, 0).normalized()));
+  // A light that does not point down casts no shadow on the floor: the default instead.
+  for (const Eigen::Vector3d& bad : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0),
+                                    Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, std::nan(""), 0)}) {
+    sc.light_direction = bad;
+    EXPECT_TRUE(frame_geometry(sc, kW, kH).shadow.light.isApprox(unit)) << bad.transpose();
+  }
+}
+
+TEST(FrameGeometry, EveryKindTheWorldAllowsHasItsOwnColour) {
+  Shapes s;
+  Scene sc = testing::catch_scene(s, 300);
+  sc.kind_colours.clear();
+  for (int k = 0; k < 255; ++k) sc.kind_colours.push_back({k / 255.0f, 1 - k / 255.0f, 0.5f});
+  for (std::size_t i = 0; i < sc.kinds.size(); ++i) sc.kinds[i] = static_cast<std::uint8_t>(i % 255);
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  ASSERT_EQ(f.kind_table.size(), 3u * kKindTableSize);
+  for (int k = 0; k < 255; ++k) {
+    EXPECT_EQ(f.kind_table[3 * k], sc.kind_colours[k].r) << k;
+    EXPECT_EQ(f.kind_table[3 * k + 1], sc.kind_colours[k].g) << k;
+  }
+  EXPECT_EQ(f.kind_table[3 * 255], kUnknownKindColour.r) << "a kind without a colour is grey";
+  for (int i = 0; i < f.particle_count; ++i) EXPECT_EQ(f.particles[4 * i + 3], static_cast<float>(i % 255));
+}
+
+TEST(FrameGeometry, LiquidColourBlendsTheMixByProportion) {
+  Shapes s;
+  Scene sc = testing::catch_scene(s, 0);  // kinds blue (0.25, 0.5, 0.95) and orange (0.95, 0.55, 0.15)
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  // The basin holds half and half; its body is lit at 0.9 of the mix.
+  EXPECT_NEAR(f.vessels[1].body_colour.r, 0.9 * 0.6, 1e-6);
+  EXPECT_NEAR(f.vessels[1].body_colour.g, 0.9 * 0.525, 1e-6);
+  EXPECT_NEAR(f.vessels[1].body_colour.b, 0.9 * 0.55, 1e-6);
+  EXPECT_NEAR(f.vessels[0].body_colour.b, 0.9 * 0.95, 1e-6) << "the cup holds the first kind";
+  VesselDraw none;
+  EXPECT_EQ(liquid_colour(none, {}).b, kDefaultLiquidColour.b);
+}
+
+TEST(FrameGeometry, ReusedStorageGivesTheSameFrame) {
+  Shapes s;
+  FrameGeometry f;
+  build_frame_geometry(testing::catch_scene(s, 5000), kW, kH, f);
+  build_frame_geometry(testing::catch_scene(s, 100), 320, 180, f);
+  const FrameGeometry fresh = frame_geometry(testing::catch_scene(s, 100), 320, 180);
+  ASSERT_EQ(f.triangles.size(), fresh.triangles.size());
+  EXPECT_EQ(f.particles, fresh.particles);
+  EXPECT_EQ(f.labels.size(), fresh.labels.size());
+  EXPECT_EQ(f.shadow.x0, fresh.shadow.x0);
+  EXPECT_EQ(f.shadow.droplets, fresh.shadow.droplets);
+  EXPECT_THROW(build_frame_geometry(testing::catch_scene(s, 1), 0, 10, f), RenderError);
+}
+
+}  // namespace
+}  // namespace pourlab::render
