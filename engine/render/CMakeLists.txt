@@ -12,7 +12,11 @@ add_library(pourlab_render STATIC
   context_osmesa.cpp
   context_sdl.cpp
   font.cpp
+  frame_geometry.cpp
   gl_api.cpp
+  gpu_passes.cpp
+  gpu_programs.cpp
+  gpu_resources.cpp
   hud_build.cpp
   image_io.cpp
   mesh_build.cpp
@@ -24,7 +28,11 @@ pourlab_part_headers(pourlab_render
     render.hpp
   PRIVATE
     font.hpp
+    frame_geometry.hpp
     gl_api.hpp
+    gpu_passes.hpp
+    gpu_programs.hpp
+    gpu_resources.hpp
     hud_build.hpp
     mesh_build.hpp
     shaders.hpp
