@@ -9,6 +9,8 @@ add_library(pourlab_geometry STATIC
   convex_part.cpp
   mouth.cpp
   obj_mesh.cpp
+  obj_planes.cpp
+  obj_text.cpp
   orientation.cpp
   polyhedron.cpp
   revolved.cpp

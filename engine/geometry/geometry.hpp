@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>  // Vec3::cross for every user
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -139,6 +140,12 @@ class Shape {
 /// path to an OBJ file (a convex cavity, or several objects = a composite vessel).
 /// Throws GeometryError naming what is wrong.
 std::shared_ptr<const Shape> parse_shape(std::string_view spec);
+
+/// Maps the mesh path a shape string names to the file to read, or throws to refuse it: a
+/// caller that must confine what files a string may name (a task's sandbox) passes one.
+using MeshResolver = std::function<std::string(const std::string& mesh_path)>;
+/// parse_shape with every mesh path going through `resolve` first.
+std::shared_ptr<const Shape> parse_shape(std::string_view spec, const MeshResolver& resolve);
 
 /// A shape whose v, h and surface_area are served from tables built now over tilt and level
 /// (the paper's plan) and interpolated, to within `tolerance` x capacity of the exact values;

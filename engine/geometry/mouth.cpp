@@ -42,16 +42,31 @@ Mouth Mouth::polygon(std::vector<Vec3> loop) {
     m.e1_ = normal.unitOrthogonal();
     m.e2_ = normal.cross(m.e1_);
     // Eight buckets per vertex; each starts at the vertex lowest for its middle direction.
+    // A rim of up to kScannedRim vertices finds it by a scan of the loop per bucket; a larger
+    // one (a scan per bucket would be quadratic: a minute for 30k vertices) walks on from the
+    // previous bucket's vertex, as the lowest vertex turns with the direction around the
+    // convex loop -- the whole table in one turn.
+    constexpr std::size_t kScannedRim = 1024;
     const int buckets = static_cast<int>(8 * n);
     m.start_.resize(buckets);
+    int best = 0;
     for (int k = 0; k < buckets; ++k) {
       const double p = 4.0 * (k + 0.5) / buckets;  // pseudo-angle of the direction (-a, -b)
       const double t = p < 1 ? p : p < 3 ? 2 - p : p - 4;
       const double x = p < 1 || p >= 3 ? 1 - std::abs(t) : -(1 - std::abs(t));
       const Vec3 down = -(x * m.e1_ + t * m.e2_);  // u along the rim plane for (a, b) = -(x, t)
-      int best = 0;
-      for (std::size_t i = 1; i < n; ++i)
-        if (down.dot(m.polygon_[i]) < down.dot(m.polygon_[best])) best = static_cast<int>(i);
+      if (n <= kScannedRim || k == 0) {
+        best = 0;
+        for (std::size_t i = 1; i < n; ++i)
+          if (down.dot(m.polygon_[i]) < down.dot(m.polygon_[best])) best = static_cast<int>(i);
+      } else {
+        for (const std::size_t step : {std::size_t{1}, n - 1})
+          for (std::size_t moves = 0; moves < n; ++moves) {
+            const int j = static_cast<int>((best + step) % n);
+            if (!(down.dot(m.polygon_[j]) < down.dot(m.polygon_[best]))) break;
+            best = j;
+          }
+      }
       m.start_[k] = best;
     }
   }

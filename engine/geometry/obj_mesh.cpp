@@ -6,9 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <unordered_map>
 #include <sstream>
 
+#include "core/errors.hpp"
+#include "core/file_io.hpp"
 #include "geometry/mesh_wall.hpp"
+#include "geometry/obj_planes.hpp"
+#include "geometry/obj_text.hpp"
 #include "geometry/polyhedron.hpp"
 
 namespace pourlab::geometry {
@@ -48,7 +53,8 @@ RawPart build_part(const std::string& file, const std::string& name,
   const std::string where = file + ": object '" + name + "'";
   RawPart part;
   part.name = name;
-  std::map<int, int> local;
+  std::unordered_map<int, int> local;  // global index -> local, numbered as first met
+  local.reserve(tris.size());
   auto id = [&](int g) {
     auto [it, fresh] = local.emplace(g, static_cast<int>(part.vertices.size()));
     if (fresh) part.vertices.push_back(global[g]);
@@ -63,9 +69,14 @@ RawPart build_part(const std::string& file, const std::string& name,
   if (!(scale > 0)) throw GeometryError(where + ": has no extent (all vertices coincide)");
   const double tol = 1e-6 * scale;
 
-  // Degenerate faces and the edge graph.
-  std::map<std::pair<int, int>, int> uses;
-  std::map<std::pair<int, int>, int> directed;  // boundary candidates, as the face runs them
+  // Degenerate faces and the edge graph: every edge as (low, high, whether a face runs it
+  // low -> high), sorted, so each undirected edge's uses are neighbours.
+  struct Edge {
+    int lo, hi;
+    bool forward;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(3 * t.size());
   for (std::size_t f = 0; f < t.size(); ++f) {
     const Vec3 n = (v[t[f][1]] - v[t[f][0]]).cross(v[t[f][2]] - v[t[f][0]]);
     if (!(n.norm() > 1e-12 * scale * scale))
@@ -73,22 +84,27 @@ RawPart build_part(const std::string& file, const std::string& name,
                           " is degenerate (zero area or repeated vertex)");
     for (int k = 0; k < 3; ++k) {
       const int a = t[f][k], b = t[f][(k + 1) % 3];
-      ++uses[{std::min(a, b), std::max(a, b)}];
-      directed[{a, b}] = static_cast<int>(f);
+      edges.push_back({std::min(a, b), std::max(a, b), a < b});
     }
   }
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& x, const Edge& y) { return x.lo < y.lo || (x.lo == y.lo && x.hi < y.hi); });
   std::map<int, int> next;  // boundary edges a -> b
-  for (const auto& [edge, n] : uses) {
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
+    const std::size_t n = j - i;
     if (n > 2)
       throw GeometryError(where + ": an edge is shared by " + std::to_string(n) +
                           " faces (non-manifold)");
     if (n == 1) {
-      const auto [a, b] = edge;
-      const int from = directed.count({a, b}) ? a : b, to = from == a ? b : a;
+      const int from = edges[i].forward ? edges[i].lo : edges[i].hi;
+      const int to = edges[i].forward ? edges[i].hi : edges[i].lo;
       if (next.count(from))
         throw GeometryError(where + ": its open boundary touches itself (not a simple loop)");
       next[from] = to;
     }
+    i = j;
   }
   // Boundary loops.
   std::vector<std::vector<int>> loops;
@@ -117,32 +133,15 @@ RawPart build_part(const std::string& file, const std::string& name,
   centroid /= static_cast<double>(v.size());
 
   // Group the triangles into planar faces; orient every plane away from the centroid.
-  struct Plane {
-    Vec3 n;
-    double d;
-    std::vector<int> ids;
-  };
-  std::vector<Plane> planes;
-  auto add_to_plane = [&](const Vec3& n_raw, const std::vector<int>& ids) {
-    Vec3 n = n_raw.normalized();
-    double d = n.dot(v[ids[0]]);
-    if (n.dot(centroid) > d) n = -n, d = -d;
-    for (Plane& p : planes)
-      if (p.n.dot(n) > 1 - 1e-9 && std::abs(p.d - d) <= tol) {
-        bool on = true;
-        for (int i : ids) on = on && std::abs(p.n.dot(v[i]) - p.d) <= tol;
-        if (on) {
-          for (int i : ids)
-            if (std::find(p.ids.begin(), p.ids.end(), i) == p.ids.end()) p.ids.push_back(i);
-          return static_cast<int>(&p - planes.data());
-        }
-      }
-    planes.push_back({n, d, ids});
-    return static_cast<int>(planes.size() - 1);
-  };
+  FacePlanes grouped(v, centroid, tol);
+  grouped.reserve(t.size());
+  std::vector<int> triangle_plane;
+  triangle_plane.reserve(t.size());
+  std::vector<int> corners(3);
   for (const auto& tri : t) {
     const Vec3 n = (v[tri[1]] - v[tri[0]]).cross(v[tri[2]] - v[tri[0]]);
-    add_to_plane(n, {tri[0], tri[1], tri[2]});
+    corners = {tri[0], tri[1], tri[2]};
+    triangle_plane.push_back(grouped.add(n, corners));
   }
   int mouth_plane = -1;
   if (loops.size() == 1) {
@@ -158,21 +157,18 @@ RawPart build_part(const std::string& file, const std::string& name,
         throw GeometryError(where + ": its open rim is not planar (a rim vertex is " + fmt(off) +
                             " cm off the rim's plane)");
     }
-    const std::size_t before = planes.size();
-    mouth_plane = add_to_plane(n, loop);
-    if (planes.size() == before)
+    const std::size_t before = grouped.planes().size();
+    mouth_plane = grouped.add(n, loop);
+    if (grouped.planes().size() == before)
       throw GeometryError(where + ": its open rim lies in the plane of one of its faces");
     part.mouth_loop = loop;
   }
   // Convexity: every vertex on the inner side of every face plane.
-  for (std::size_t k = 0; k < planes.size(); ++k)
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const double out = planes[k].n.dot(v[i]) - planes[k].d;
-      if (out > tol)
-        throw GeometryError(where + ": is not convex (a vertex lies " + fmt(out) +
-                            " cm outside the plane of one of its faces); split it into convex "
-                            "objects (docs/geometry.md)");
-    }
+  const auto& planes = grouped.planes();
+  if (const auto out = convexity_violation(v, planes, t, triangle_plane, tol))
+    throw GeometryError(where + ": is not convex (a vertex lies " + fmt(*out) +
+                        " cm outside the plane of one of its faces); split it into convex "
+                        "objects (docs/geometry.md)");
   for (std::size_t k = 0; k < planes.size(); ++k) {
     part.faces.push_back(order_loop(v, planes[k].ids, planes[k].n));
     if (static_cast<int>(k) == mouth_plane) part.mouth_face = static_cast<int>(k);
@@ -214,11 +210,21 @@ bool overlap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, double tol) {
 }  // namespace
 
 VesselParts obj_parts(const std::string& path, double wall) {
+  // Read under the mesh cap (a FIFO or /dev/zero is refused, never read forever), checked
+  // strictly, then parsed from memory with no material text: `mtllib` is never followed
+  // (materials are unused), so it cannot name /dev/zero or a file outside the sandbox.
+  std::string text;
+  try {
+    text = read_file(path, kMaxMeshFileBytes, "mesh");
+  } catch (const InputError& e) {
+    throw GeometryError(path + ": cannot read the OBJ file (" + e.what() + ")");
+  }
+  check_obj_text(text, path);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config)) {
+  if (!reader.ParseFromString(text, std::string(), config)) {
     std::string why = reader.Error();
     while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
     std::replace(why.begin(), why.end(), '\n', ' ');
@@ -238,8 +244,14 @@ VesselParts obj_parts(const std::string& path, double wall) {
     const auto& idx = shape.mesh.indices;
     if (idx.empty()) continue;
     std::vector<std::array<int, 3>> tris;
-    for (std::size_t i = 0; i + 2 < idx.size(); i += 3)
-      tris.push_back({idx[i].vertex_index, idx[i + 1].vertex_index, idx[i + 2].vertex_index});
+    for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
+      const std::array<int, 3> tri{idx[i].vertex_index, idx[i + 1].vertex_index, idx[i + 2].vertex_index};
+      for (int k : tri)  // check_obj_text has made sure of it; a wrong index is never read
+        if (k < 0 || static_cast<std::size_t>(k) >= global.size())
+          throw GeometryError(path + ": a face refers to vertex " + std::to_string(k + 1) + " of " +
+                              std::to_string(global.size()));
+      tris.push_back(tri);
+    }
     const std::string name = shape.name.empty() ? "object " + std::to_string(raw.size() + 1) : shape.name;
     raw.push_back(build_part(path, name, global, tris));
   }

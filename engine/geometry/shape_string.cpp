@@ -135,6 +135,10 @@ VesselParts analytic_parts(std::string_view spec, std::string_view whole, Placem
 }
 
 std::shared_ptr<const Shape> parse_shape(std::string_view spec) {
+  return parse_shape(spec, [](const std::string& path) { return path; });
+}
+
+std::shared_ptr<const Shape> parse_shape(std::string_view spec, const MeshResolver& resolve) {
   if (spec.empty()) throw GeometryError("empty shape string (expected e.g. cylinder:r=4,h=12)");
   if (spec.starts_with("stack:")) return std::make_shared<Vessel>(stack_parts(spec));
   const bool is_path = spec.find(':') == std::string_view::npos || spec.ends_with(".obj") ||
@@ -143,10 +147,14 @@ std::shared_ptr<const Shape> parse_shape(std::string_view spec) {
   if (is_path) {
     // PATH or PATH,wall=T (docs/geometry.md): the options follow the last ".obj,".
     const std::size_t obj = spec.rfind(".obj,");
-    if (obj == std::string_view::npos) return std::make_shared<Vessel>(obj_parts(std::string(spec)));
+    if (obj == std::string_view::npos) {
+      VesselParts v = obj_parts(resolve(std::string(spec)));
+      v.describe = std::string(spec);
+      return std::make_shared<Vessel>(std::move(v));
+    }
     const std::string path(spec.substr(0, obj + 4));
     const Params p = parse_params(spec, "mesh", spec.substr(obj + 5), {"wall"});
-    VesselParts v = obj_parts(path, p.wall());
+    VesselParts v = obj_parts(resolve(path), p.wall());
     v.describe = path + wall_suffix(p.wall());
     return std::make_shared<Vessel>(std::move(v));
   }

@@ -6,10 +6,13 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "../geometry/bowl_obj.hpp"
 #include "geometry/geometry.hpp"
 #include "pourlab/version.hpp"
 
@@ -130,6 +133,23 @@ void register_all() {
     }
   }
 }
+
+// Loading an OBJ mesh (read, strict check, parse, planes, convexity, the vessel): the
+// generated bowl (tests/geometry/bowl_obj.hpp), rings x segments, about 2 x rings x segments
+// triangles; one iteration each (docs/geometry.md, "OBJ meshes").
+void obj_load(benchmark::State& state) {
+  const int rings = static_cast<int>(state.range(0)), segs = static_cast<int>(state.range(1));
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("pourlab_bench_bowl_" + std::to_string(rings) + "x" + std::to_string(segs) + ".obj");
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << pourlab::geometry::testing::bowl_obj(rings, segs);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(parse_shape(path.string()));
+  state.counters["faces"] = 2.0 * rings * segs - segs;
+  std::filesystem::remove(path);
+}
+BENCHMARK(obj_load)->Args({75, 200})->Args({500, 1000})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

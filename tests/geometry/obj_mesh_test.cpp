@@ -5,6 +5,7 @@
 #include <random>
 
 #include "closed_forms.hpp"
+#include "shape_checks.hpp"
 
 using namespace pourlab::geometry;
 using namespace pourlab::geometry::testing;
@@ -12,15 +13,6 @@ using namespace pourlab::geometry::testing;
 namespace {
 const std::string kData = POURLAB_GEOMETRY_DATA;
 const std::string kMeshes = POURLAB_MESHES;
-
-std::string error_of(const std::string& path) {
-  try {
-    parse_shape(path);
-  } catch (const GeometryError& e) {
-    return e.what();
-  }
-  return "";
-}
 }  // namespace
 
 TEST(ObjMesh, OpenBoxIsTheBoxShape) {
@@ -150,14 +142,5 @@ TEST(ObjMesh, MeshWallOptionsAreChecked) {
 TEST(ObjMesh, PourPointOfAPolygonRimIsItsLowestVertex) {
   // The rim's lowest vertex is found by a short walk from a table by direction; it must be
   // the very minimum a scan of every rim vertex finds, at every orientation (and level rims).
-  const auto m = parse_shape(kMeshes + "/cup64.obj");
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> a(-3.2, 3.2);
-  for (int i = 0; i < 2000; ++i) {
-    const Orientation o = i == 0 ? Orientation{} : Orientation{a(rng), a(rng), a(rng)};
-    const Vec3 u = up_in_vessel(o);
-    double lowest = u.dot(m->rim()[0]);
-    for (const Vec3& p : m->rim()) lowest = std::min(lowest, u.dot(p));
-    ASSERT_EQ(m->pour_point(o).y(), lowest) << i;
-  }
+  expect_pour_point_is_lowest_rim_vertex(*parse_shape(kMeshes + "/cup64.obj"), 2000, 3);
 }

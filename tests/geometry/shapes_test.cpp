@@ -4,20 +4,13 @@
 #include <numbers>
 
 #include "geometry/geometry.hpp"
+#include "shape_checks.hpp"
 
 using namespace pourlab::geometry;
+using pourlab::geometry::testing::error_of;
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-
-std::string error_of(const std::string& spec) {
-  try {
-    parse_shape(spec);
-  } catch (const GeometryError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 double mesh_volume(const Mesh& m) {
   double v = 0;
