@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <unordered_map>
+#include <vector>
 
 #include "liquid/dip_solver.hpp"
 #include "liquid/world_data.hpp"
@@ -16,19 +18,73 @@ namespace {
 constexpr double kLevelEps = 1e-7;   // cm: surfaces closer than this count as level
 constexpr double kVolumeEps = 1e-9;  // cc: one quantum
 
-/// Which vessel's cavity holds the lowest point of vessel j's body (-1: none).
-int pot_of(const WorldData& w, std::size_t j) {
+/// Whether vessel j's lowest body point is in vessel k's cavity (k within reach first).
+bool in_cavity_of(const WorldData& w, std::size_t j, std::size_t k) {
   const auto& vj = w.vessels[j];
+  const auto& vk = w.vessels[k];
+  const double reach = vj.catch_shape->radius + vk.catch_shape->radius;
+  if ((vj.pose.position - vk.pose.position).squaredNorm() > reach * reach) return false;
   const Vec3 bottom = vj.pose.position + Vec3(0.0, vj.cache.lowest_outer, 0.0);
-  for (std::size_t k = 0; k < w.vessels.size(); ++k) {
-    if (k == j) continue;
-    const auto& vk = w.vessels[k];
-    const double reach = vj.catch_shape->radius + vk.catch_shape->radius;
-    if ((vj.pose.position - vk.pose.position).squaredNorm() > reach * reach) continue;
-    if (vk.def.shape->inside_cavity(vk.cache.rot.transpose() * (bottom - vk.pose.position)))
-      return static_cast<int>(k);
+  return vk.def.shape->inside_cavity(vk.cache.rot.transpose() * (bottom - vk.pose.position));
+}
+
+/// For every vessel j, the first vessel k (by index) whose cavity holds the lowest point of
+/// j's body, or -1. Only vessels within reach (the sum of their radii) can hold it, so a few
+/// vessels are compared pairwise and many through a grid of cells twice the largest radius,
+/// where those within reach are in neighbouring cells: linear in the count, not quadratic
+/// (10,000 vessels took minutes a step), with the same answers.
+std::vector<int> pots_of(const WorldData& w) {
+  const std::size_t n = w.vessels.size();
+  std::vector<int> pot(n, -1);
+  constexpr std::size_t kPairwise = 64;
+  if (n <= kPairwise) {
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t k = 0; k < n; ++k)
+        if (k != j && in_cavity_of(w, j, k)) {
+          pot[j] = static_cast<int>(k);
+          break;
+        }
+    return pot;
   }
-  return -1;
+  double r_max = 0;
+  for (const auto& v : w.vessels) r_max = std::max(r_max, v.catch_shape->radius);
+  const double cell = std::max(2.0 * r_max, 1e-6);
+  const auto index = [cell](double x) {
+    const double q = std::floor(x / cell);
+    return static_cast<std::int64_t>(std::clamp(q, -1e15, 1e15));
+  };
+  struct Key {
+    std::int64_t x, y, z;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      return static_cast<std::size_t>((static_cast<std::uint64_t>(k.x) * 0x9e3779b97f4a7c15ull) ^
+                                      (static_cast<std::uint64_t>(k.y) * 0xc2b2ae3d27d4eb4full) ^
+                                      (static_cast<std::uint64_t>(k.z) * 0x165667b19e3779f9ull));
+    }
+  };
+  std::unordered_map<Key, std::vector<int>, KeyHash> cells;
+  const auto key_of = [&](const Vec3& p) { return Key{index(p.x()), index(p.y()), index(p.z())}; };
+  for (std::size_t k = 0; k < n; ++k) cells[key_of(w.vessels[k].pose.position)].push_back(static_cast<int>(k));
+  std::vector<int> near;
+  for (std::size_t j = 0; j < n; ++j) {
+    const Key c = key_of(w.vessels[j].pose.position);
+    near.clear();
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find(Key{c.x + dx, c.y + dy, c.z + dz});
+          if (it != cells.end()) near.insert(near.end(), it->second.begin(), it->second.end());
+        }
+    std::sort(near.begin(), near.end());  // the lowest index first, as the pairwise pass
+    for (int k : near)
+      if (static_cast<std::size_t>(k) != j && in_cavity_of(w, j, static_cast<std::size_t>(k))) {
+        pot[j] = k;
+        break;
+      }
+  }
+  return pot;
 }
 
 DipProblem problem_for(const WorldData& w, std::size_t k, const std::vector<int>& members) {
@@ -65,8 +121,7 @@ Quanta transfer(VesselSlot& from, VesselSlot& to, Quanta q) {
 
 void dip_vessels(WorldData& w) {
   const std::size_t n = w.vessels.size();
-  std::vector<int> pot(n, -1);
-  for (std::size_t j = 0; j < n; ++j) pot[j] = pot_of(w, j);
+  std::vector<int> pot = pots_of(w);
   // Two vessels each "in" the other cannot both be right; keep the smaller one in the larger.
   for (std::size_t j = 0; j < n; ++j) {
     const int k = pot[j];
@@ -76,10 +131,12 @@ void dip_vessels(WorldData& w) {
     }
   }
   std::vector<bool> touching(n, false), submerged(n, false);
+  // Each pot's members in index order, gathered in one pass (not a pass per pot).
+  std::vector<std::vector<int>> members_of(n);
+  for (std::size_t j = 0; j < n; ++j)
+    if (pot[j] >= 0) members_of[static_cast<std::size_t>(pot[j])].push_back(static_cast<int>(j));
   for (std::size_t k = 0; k < n; ++k) {
-    std::vector<int> members;
-    for (std::size_t j = 0; j < n; ++j)
-      if (pot[j] == static_cast<int>(k)) members.push_back(static_cast<int>(j));
+    std::vector<int>& members = members_of[k];
     auto& vk = w.vessels[k];
     if (members.empty()) {
       vk.displaced = 0;

@@ -47,6 +47,24 @@ class LiquidError : public InputError {
   using InputError::InputError;
 };
 
+/// The resources a world never exceeds, checked where each is made (docs/sandbox.md,
+/// "Limits"): particles in flight (the arrays they live in: about 33 bytes each, 66 MB at
+/// the cap, with the step's scratch about twice that), vessels and taps.
+inline constexpr std::size_t kMaxLiveParticles = 2'000'000;
+inline constexpr std::size_t kMaxVessels = 10'000;
+inline constexpr std::size_t kMaxTaps = 1'000;
+
+/// A world that would pass one of the limits above. Names the tap or vessel whose emission
+/// it was (`source`, its index), so the caller can point at what made it.
+class LimitError : public LiquidError {
+ public:
+  enum class Source { none, tap, vessel };
+  LimitError(const std::string& what, Source source, std::size_t index)
+      : LiquidError(what), source(source), index(index) {}
+  Source source;
+  std::size_t index;
+};
+
 /// Opaque handles. index is the slot; generation catches a handle from another world or a
 /// stale one (a default-constructed id is invalid).
 struct VesselId {

@@ -86,6 +86,10 @@ void overflow_vessels(WorldData& w) {
       if (q <= 0 || (!flush && (owed < w.qpp || poured + q > excess_q))) break;
       // Spread along the lip and over the step so a pour is a sheet, not a column.
       const Vec3 pos = start + tangent * (lip * (w.rng.uniform() - 0.5)) + vel * (w.def.dt * w.rng.uniform());
+      if (w.particles.size() >= kMaxLiveParticles)
+        throw LimitError("vessel '" + v.def.name + "' would pour more than " + std::to_string(kMaxLiveParticles) +
+                             " particles in flight (the limit; lower particles_per_cc)",
+                         LimitError::Source::vessel, static_cast<std::size_t>(&v - w.vessels.data()));
       w.particles.push(pos, previous_position(w, pos, vel), static_cast<KindId>(k), q);
       v.contents[k] -= q;
       v.total -= q;

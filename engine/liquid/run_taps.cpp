@@ -58,6 +58,10 @@ void run_taps(WorldData& w) {
     const Vec3 g = w.def.gravity;
     // How many whole particles the tap owes (carry >= qpp > 0 here); the rest is carried.
     const auto births = static_cast<std::size_t>(t.carry / w.qpp);
+    if (w.particles.size() + births > kMaxLiveParticles)
+      throw LimitError("tap '" + t.def.name + "' would make more than " + std::to_string(kMaxLiveParticles) +
+                           " particles in flight (the limit; lower its rate or particles_per_cc)",
+                       LimitError::Source::tap, static_cast<std::size_t>(&t - w.taps.data()));
     const Quanta owed = static_cast<Quanta>(births) * w.qpp;
     t.carry -= owed;
     w.flows[t.def.kind].emitted += owed;

@@ -93,6 +93,9 @@ VesselId World::add_vessel(const VesselDef& def) {
   if (def.contents_cc.size() > d_->def.kinds.size())
     throw LiquidError(where + ": contents for " + std::to_string(def.contents_cc.size()) +
                       " kinds, the world has " + std::to_string(d_->def.kinds.size()));
+  if (d_->vessels.size() >= kMaxVessels)
+    throw LimitError(where + ": a world holds at most " + std::to_string(kMaxVessels) + " vessels (the limit)",
+                     LimitError::Source::none, 0);
   if (!(std::isfinite(def.discharge_coefficient) && def.discharge_coefficient > 0.0 && def.discharge_coefficient <= 1.0))
     throw LiquidError(where + ": discharge_coefficient must be in (0, 1]");
   VesselSlot v;
@@ -110,6 +113,7 @@ VesselId World::add_vessel(const VesselDef& def) {
   v.flow = KindFlows{};
   v.flow.resize(d_->def.kinds.size());
   refresh_cache(*d_, v);
+  d_->vessel_names.emplace(v.def.name, static_cast<std::uint32_t>(d_->vessels.size()));
   d_->vessels.push_back(std::move(v));
   return VesselId{static_cast<std::uint32_t>(d_->vessels.size() - 1), 1};
 }
@@ -122,9 +126,13 @@ TapId World::add_tap(const TapDef& def) {
   if (!(std::isfinite(def.speed) && def.speed >= 0.0)) throw LiquidError(where + ": speed must be >= 0");
   if (def.kind >= d_->def.kinds.size()) throw LiquidError(where + ": no liquid kind " + std::to_string(def.kind));
   if (find_tap(def.name).valid()) throw LiquidError(where + ": a tap of that name exists already");
+  if (d_->taps.size() >= kMaxTaps)
+    throw LimitError(where + ": a world holds at most " + std::to_string(kMaxTaps) + " taps (the limit)",
+                     LimitError::Source::none, 0);
   TapSlot t;
   t.def = def;
   t.def.direction = def.direction.normalized();
+  d_->tap_names.emplace(t.def.name, static_cast<std::uint32_t>(d_->taps.size()));
   d_->taps.push_back(t);
   const TapId id{static_cast<std::uint32_t>(d_->taps.size() - 1), 1};
   set_tap_rate(id, def.rate_cc_s);
@@ -132,14 +140,12 @@ TapId World::add_tap(const TapDef& def) {
 }
 
 VesselId World::find_vessel(const std::string& name) const {
-  for (std::size_t i = 0; i < d_->vessels.size(); ++i)
-    if (d_->vessels[i].def.name == name) return VesselId{static_cast<std::uint32_t>(i), 1};
-  return {};
+  const auto it = d_->vessel_names.find(name);
+  return it == d_->vessel_names.end() ? VesselId{} : VesselId{it->second, 1};
 }
 TapId World::find_tap(const std::string& name) const {
-  for (std::size_t i = 0; i < d_->taps.size(); ++i)
-    if (d_->taps[i].def.name == name) return TapId{static_cast<std::uint32_t>(i), 1};
-  return {};
+  const auto it = d_->tap_names.find(name);
+  return it == d_->tap_names.end() ? TapId{} : TapId{it->second, 1};
 }
 
 namespace {
@@ -171,6 +177,9 @@ void World::set_pour_model(VesselId id, PourModel m) { slot(d_->vessels, id, "ve
 void World::emit_particle(const Vec3& position, const Vec3& velocity, KindId kind) {
   if (!finite(position) || !finite(velocity)) throw LiquidError("emit_particle: position and velocity must be finite");
   if (kind >= d_->def.kinds.size()) throw LiquidError("emit_particle: no liquid kind " + std::to_string(kind));
+  if (d_->particles.size() >= kMaxLiveParticles)
+    throw LimitError("emit_particle: more than " + std::to_string(kMaxLiveParticles) + " particles in flight (the limit)",
+                     LimitError::Source::none, 0);
   d_->particles.push(position, previous_position(*d_, position, velocity), kind, d_->qpp);
   d_->flows[kind].emitted += d_->qpp;
 }

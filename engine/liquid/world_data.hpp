@@ -3,6 +3,8 @@
 // (shapes and their derived catch geometry are immutable and shared).
 #include <memory>
 #include <optional>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "liquid/broad_phase.hpp"
@@ -102,6 +104,9 @@ struct WorldData {
   Particles particles;
   std::vector<VesselSlot> vessels;
   std::vector<TapSlot> taps;
+  // Names to indices, so adding the n-th vessel or tap finds a clash at once (a scan per
+  // add made 10,000 vessels quadratic). Names are unique and never change.
+  std::unordered_map<std::string, std::uint32_t> vessel_names, tap_names;
   std::vector<FlowTotals> flows;  // per kind
   std::vector<Event> events;
   StepStats stats;

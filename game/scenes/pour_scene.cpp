@@ -28,7 +28,9 @@ class PourScene : public Scene {
       throw InputError("pour scene: --set shape=" + spec + ": " + e.what());
     }
     const double upright = cup.shape->capacity(geometry::Orientation{});
-    const double fill = o.number("fill", 300.0, 0.0, upright);
+    // 300 cc (the reference pour's), or the upright capacity when the vessel holds less
+    // (hemisphere:r=5 holds 261.8 cc): the default always fits, as a given fill must.
+    const double fill = o.number("fill", std::min(300.0, upright), 0.0, upright);
     start_ = o.number("start", 0.5, 0.0, 3600.0);
     rate_ = o.number("rate", 30.0, 1e-3, 1e5);
     to_ = o.number("to", 90.0, 0.0, 180.0);
@@ -73,7 +75,7 @@ class PourScene : public Scene {
 
 SceneInfo pour_scene_info() {
   return {"pour",
-          "a held vessel (default cylinder:r=4,h=10 with 300 cc) turned about its rim centre: upright until "
+          "a held vessel (default cylinder:r=4,h=10 with 300 cc, or full when it holds less) turned about its rim centre: upright until "
           "start s, then rate deg/s up to to deg, held until until s; pour=weir|instant, cd = weir Cd "
           "(docs/pour-realism.md)",
           kKeys, [](SceneOptions& o) -> std::unique_ptr<Scene> { return std::make_unique<PourScene>(o); }};

@@ -27,6 +27,7 @@ set(sandbox_sources
   sandbox_string.cpp
   sandbox_table.cpp
   sandbox_pairs.cpp
+  sandbox_path.cpp
   script_error.cpp
 )
 list(TRANSFORM sandbox_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

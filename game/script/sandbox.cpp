@@ -5,12 +5,12 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <new>
 #include <system_error>
 
+#include "core/errors.hpp"
+#include "core/file_io.hpp"
 #include "script/sandbox_internal.hpp"
 
 namespace pourlab::script {
@@ -50,22 +50,17 @@ bool split_position(const std::string& text, std::string& file, int& line,
   return false;
 }
 
-std::string read_file(const std::filesystem::path& path, const std::string& name,
-                      std::size_t max_bytes) {
+// A script file, through core/file_io.hpp's read_file: regular files only (a FIFO or a
+// device is refused, never blocked on or read forever) under the task file cap.
+std::string read_script_file(const std::filesystem::path& path, const std::string& name) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  if (!std::filesystem::exists(path, ec))
     throw ScriptError(Rule::file, name, 0, "cannot read the file: no such file");
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) throw ScriptError(Rule::file, name, 0, "cannot read the file: " + ec.message());
-  if (size > max_bytes)
-    throw ScriptError(Rule::file, name, 0,
-                      "the file is " + byte_text(size) + ", over the cap of " +
-                          byte_text(max_bytes));
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw ScriptError(Rule::file, name, 0,
-                      std::string("cannot read the file: ") + std::strerror(errno));
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  try {
+    return pourlab::read_file(path, kMaxTaskFileBytes, "script file");
+  } catch (const InputError& e) {
+    throw ScriptError(Rule::file, name, 0, std::string("cannot read the file: ") + e.what());
+  }
 }
 
 struct ProtectCall {
@@ -378,7 +373,7 @@ std::string Sandbox::chunk_name_for(const std::filesystem::path& path) const {
 int Sandbox::run_file(const std::filesystem::path& path, int nresults,
                       std::string_view chunk_name) {
   const std::string name = chunk_name.empty() ? chunk_name_for(path) : std::string(chunk_name);
-  const std::string source = read_file(path, name, options_.limits.string_bytes);
+  const std::string source = read_script_file(path, name);
   return run_chunk(source, "@" + name, nresults);
 }
 

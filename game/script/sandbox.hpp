@@ -71,6 +71,9 @@ struct Limits {
 struct SandboxOptions {
   /// The folder holding tasks/ and lib/; require("util") loads scripts_dir/lib/util.lua.
   std::filesystem::path scripts_dir = "scripts";
+  /// The folder of the task file, where it may name files beside assets/ (sandbox_path.hpp);
+  /// empty: none.
+  std::filesystem::path task_dir{};
   Limits limits{};
   /// 64 uniformly distributed bits from the engine's seeded generator; math.random draws
   /// from it. Empty: a private generator seeded with `seed` (tests, `pourlab check`).
@@ -139,6 +142,7 @@ class Sandbox {
 
   const Limits& limits() const { return options_.limits; }
   const std::filesystem::path& scripts_dir() const { return options_.scripts_dir; }
+  const std::filesystem::path& task_dir() const { return options_.task_dir; }
   /// Bytes the state holds now, and the most it held.
   std::size_t memory_in_use() const { return memory_in_use_; }
   std::size_t memory_peak() const { return memory_peak_; }

@@ -1,14 +1,15 @@
 // require of modules under scripts/lib/ only: a dotted name ("util", "lib.util",
 // "geo.shapes") maps to scripts/lib/util.lua or scripts/lib/geo/shapes.lua; no paths, no
-// "..", no C modules, no file outside scripts/lib/ even through a symbolic link. Each module
+// "..", no C modules, no file outside scripts/lib/ even through a symbolic link (the path
+// rule every file a script names obeys: sandbox_path.hpp). Each module
 // runs once, in the sandbox, under the caller's budget; its chunk name is its path.
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
+#include "core/file_io.hpp"
 #include "script/lua_checks.hpp"
 #include "script/sandbox_internal.hpp"
+#include "script/sandbox_path.hpp"
 
 namespace pourlab::script {
 
@@ -59,29 +60,20 @@ int sandbox_require(lua_State* L) {
   lua_pop(L, 1);
 
   const std::filesystem::path lib = box.scripts_dir() / "lib";
-  const std::filesystem::path file = lib / (rel + ".lua");
   const std::string shown =
       (box.scripts_dir().filename() / "lib" / (rel + ".lua")).generic_string();
   std::string source;
-  bool found = false;
-  bool escapes = false;
+  ScriptPath where;
   guarded(L, "require", [&] {
-    std::error_code ec;
-    found = std::filesystem::is_regular_file(file, ec);
-    if (found) {
-      const auto canon_lib = std::filesystem::weakly_canonical(lib);
-      const auto canon = std::filesystem::weakly_canonical(file);
-      const auto r = canon.lexically_relative(canon_lib);
-      escapes = r.empty() || *r.begin() == "..";
-      if (!escapes) {
-        std::ifstream in(file, std::ios::binary);
-        source.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-      }
-    }
+    where = resolve_script_path((std::filesystem::path(rel + ".lua")).generic_string(), {lib});
+    // Read under the task file cap: a FIFO or device in scripts/lib/ is refused, never read.
+    if (where.found && where.refused.empty()) source = read_file(where.file, kMaxTaskFileBytes, "module " + shown);
     return 0;
   });
-  if (!found) return luaL_error(L, "require: module '%s' not found: no file %s", name.c_str(), shown.c_str());
-  if (escapes)
+  if (!where.found && !where.refused.empty())
+    box.violation(Rule::sandbox, "require: '" + name + "': the module's path " + where.refused + " (sandbox)");
+  if (!where.found) return luaL_error(L, "require: module '%s' not found: no file %s", name.c_str(), shown.c_str());
+  if (!where.refused.empty())
     box.violation(Rule::sandbox, "require: " + shown + " leads outside scripts/lib/ (sandbox)");
   if (!source.empty() && source[0] == LUA_SIGNATURE[0])
     box.violation(Rule::sandbox, "require: " + shown + " is a binary chunk; modules are Lua source (sandbox)");

@@ -10,9 +10,11 @@
 #include <lua.hpp>
 #include <set>
 
+#include "core/text_quote.hpp"
 #include "script/lua_checks.hpp"
 #include "script/lua_userdata.hpp"
 #include "script/sandbox.hpp"
+#include "script/sandbox_path.hpp"
 
 namespace pourlab::script {
 
@@ -108,16 +110,29 @@ liquid::Vec3 field_vec3(lua_State* L, const char* fn, int table, const char* key
   return v;
 }
 
-/// The vessel's shape: a shape string (contains ':') or an OBJ mesh under the assets folder
-/// beside scripts/ -- a task may not name any other file (sandbox: scripts touch no files).
+/// The vessel's shape: a shape string, or an OBJ mesh (PATH or PATH,wall=T) named by the
+/// sandbox's path rule (sandbox_path.hpp): relative to assets/ beside scripts/, else to the
+/// task's own folder, and never resolving outside those two -- the only files a task names.
 std::shared_ptr<const geometry::Shape> shape_from(lua_State* L, const char* fn, const std::string& spec) {
-  if (spec.find(':') != std::string::npos) return geometry::parse_shape(spec);
-  const std::filesystem::path p(spec);
-  for (const auto& part : p)
-    if (part == "..") raise(L, fn, "field 'shape': a mesh path may not contain '..' (meshes live under assets/)");
-  if (p.is_absolute()) raise(L, fn, "field 'shape': a mesh path must be relative to assets/, e.g. meshes/cup.obj");
-  const auto assets = Sandbox::from(L).scripts_dir().parent_path() / "assets";
-  return geometry::parse_shape((assets / p).string());
+  const Sandbox& box = Sandbox::from(L);
+  std::vector<std::filesystem::path> folders{box.scripts_dir().parent_path() / "assets"};
+  if (!box.task_dir().empty()) folders.push_back(box.task_dir());
+  return geometry::parse_shape(spec, [&](const std::string& mesh) {
+    const ScriptPath p = resolve_script_path(mesh, folders);
+    if (!p.refused.empty())
+      raise(L, fn, "field 'shape': the mesh path " + quote(mesh) + " " + p.refused +
+                       " (sandbox: a task names files under assets/ or its own folder only)");
+    return p.file.string();
+  });
+}
+
+/// The script line calling the binding, for messages raised later.
+SceneBinding::ScriptLine caller_line(lua_State* L) {
+  lua_Debug ar{};
+  if (lua_getstack(L, 1, &ar) == 0 || lua_getinfo(L, "Sl", &ar) == 0) return {};
+  // The chunk's whole name ("@scripts/tasks/x.lua"), not short_src, which Lua cuts at 60.
+  const std::string file = ar.source != nullptr && ar.source[0] == '@' ? ar.source + 1 : ar.short_src;
+  return {file, ar.currentline > 0 ? ar.currentline : 0};
 }
 
 // --- scene:settings{gravity = 981, particles_per_cc = 10, kill_height = -100, spread = 0,
@@ -137,6 +152,11 @@ int l_settings(lua_State* L) {
     if (!(n >= 0.01 && n <= 1000)) raise(L, fn, "field 'particles_per_cc' must be between 0.01 and 1000");
     def.particles_per_cc = n;
     def.kill_height = field_number(L, fn, 2, "kill_height", def.kill_height);
+    // Below the kill height particles are drained; a kill height far below the scene keeps
+    // every particle falling for ever (docs/sandbox.md, "Limits").
+    if (!(def.kill_height >= -kMaxKillDepthCm && def.kill_height <= kMaxKillDepthCm))
+      raise(L, fn, "field 'kill_height' must be between -" + std::to_string(static_cast<int>(kMaxKillDepthCm)) +
+                       " and " + std::to_string(static_cast<int>(kMaxKillDepthCm)) + " cm");
     const double spread = field_number(L, fn, 2, "spread", def.spread);
     if (!(spread >= 0 && spread <= 10)) raise(L, fn, "field 'spread' must be between 0 and 10 cm");
     def.spread = spread;
@@ -231,6 +251,7 @@ int l_add_vessel(lua_State* L) {
       raise(L, fn, "field 'contents': " + std::to_string(total) + " cc does not fit; '" + def.name + "' holds " +
                        std::to_string(cap) + " cc as placed");
     w.add_vessel(def);
+    s.vessel_lines.push_back(caller_line(L));
     const int index = static_cast<int>(w.vessel_count()) - 1;
     if (def.held) s.held = index;
     push_vessel(L, s, index);
@@ -284,6 +305,7 @@ int l_add_tap(lua_State* L) {
     }
     lua_pop(L, 1);  // Stack: as on entry
     w.add_tap(def);
+    s.tap_lines.push_back(caller_line(L));
     s.schedules.push_back(std::move(sched));
     push_tap(L, s, static_cast<int>(w.tap_count()) - 1);
     return 1;  // Stack: +1 (the tap)

@@ -48,6 +48,13 @@ struct SceneBinding {
   liquid::WorldDef def = liquid::default_world_def();
   std::unique_ptr<liquid::World> world;  // null until the first add_*
   std::vector<TapSchedule> schedules;    // per tap index
+  // Where the task made each tap and vessel ("scripts/tasks/x.lua:12"), per index: a limit
+  // the world hits later (particles in flight) is reported at the line that caused it.
+  struct ScriptLine {
+    std::string file;
+    int line = 0;
+  };
+  std::vector<ScriptLine> tap_lines, vessel_lines;
   std::vector<MarkSpec> marks;
   int held = -1;                          // index of the held vessel; -1 = none
   bool in_setup = true;                   // scene:settings and add_* only while true
@@ -87,6 +94,11 @@ struct TapHandle {
   SceneBinding* scene;
   int index;
 };
+/// Limits of a task's scene beyond the world's own (liquid.hpp's kMax*; docs/sandbox.md,
+/// "Limits"): the kill height within 10 m of the origin, the time limit at most an hour.
+inline constexpr double kMaxKillDepthCm = 1000;
+inline constexpr double kMaxTimeLimitSeconds = 3600;
+
 inline constexpr const char* kSceneType = "Scene";
 inline constexpr const char* kVesselType = "Vessel";
 inline constexpr const char* kTapType = "Tap";

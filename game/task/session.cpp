@@ -40,6 +40,7 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
 
   script::SandboxOptions box;
   box.scripts_dir = options_.scripts_dir;
+  box.task_dir = options_.task.has_parent_path() ? options_.task.parent_path() : std::filesystem::path(".");
   box.limits = options_.limits;
   // math.random: the world's script stream (World::script_random_bits), seeded by the
   // session's seed, so a script's random choices repeat with the seed and travel with the
@@ -126,7 +127,16 @@ bool Session::one_slot() {
       w.set_tap(w.tap_id(i), scene_.schedules[i].on_at(w.time()));
 
   t0 = Clock::now();
-  w.step();
+  try {
+    w.step();
+  } catch (const liquid::LimitError& e) {
+    // The world's limit (particles in flight): named at the task line that made the tap or
+    // the vessel whose liquid it was.
+    const auto& lines = e.source == liquid::LimitError::Source::tap ? scene_.tap_lines : scene_.vessel_lines;
+    const bool known = e.source != liquid::LimitError::Source::none && e.index < lines.size();
+    throw script::ScriptError(script::Rule::runtime, known ? lines[e.index].file : task_file_,
+                              known ? lines[e.index].line : 0, e.what());
+  }
   const double sim = ms_since(t0);
   last_sim_ms_ += sim;
   sim_ms_total_ += sim;

@@ -7,9 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
+#include "core/file_io.hpp"
 #include "core/hash.hpp"
 
 namespace pourlab::task {
@@ -61,12 +60,13 @@ TaskSource read_task_source(const std::filesystem::path& path, const std::filesy
   TaskSource src;
   src.path = path;
   src.chunk_name = chunk_name_for(path, scripts_dir);
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
-    throw InputError(at(path.generic_string(), "cannot read the task file (does it exist?)"));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  src.text = ss.str();
+  // Under the task file cap, regular files only: /dev/zero or a FIFO as a task is refused
+  // with one line, never read until memory runs out or blocked on.
+  try {
+    src.text = read_file(path, kMaxTaskFileBytes, "task file");
+  } catch (const InputError& e) {
+    throw InputError(at(path.generic_string(), std::string("cannot read the task file (") + e.what() + ")"));
+  }
   Hasher h;  // plain FNV-1a over the bytes, as replays store it
   h.bytes(src.text.data(), src.text.size());
   src.hash = h.value();
@@ -121,6 +121,10 @@ TaskScript::TaskScript(const TaskSource& source, script::SandboxOptions options,
   }
   time_limit_ = lua_tonumber(L, -1);
   lua_pop(L, 1);
+  // A headless play or a check runs until the time limit: an hour bounds both.
+  if (time_limit_ > script::kMaxTimeLimitSeconds)
+    api_error(nullptr, "'time_limit' is " + std::to_string(time_limit_) + " s, over the limit of " +
+                           std::to_string(static_cast<int>(script::kMaxTimeLimitSeconds)) + " s (an hour)");
 
   auto function_field = [&](const char* key, bool required) {
     push_field(key);

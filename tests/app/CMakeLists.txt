@@ -4,10 +4,12 @@ if(TARGET pourlab AND TARGET pourlab_task)
   add_executable(app_tests
     play_check_test.cpp
     bad_tasks_test.cpp
+    hardened_inputs_test.cpp
     run_command.cpp
   )
   target_link_libraries(app_tests PRIVATE pourlab_common nlohmann_json::nlohmann_json GTest::gtest_main)
-  target_compile_definitions(app_tests PRIVATE POURLAB_BIN="$<TARGET_FILE:pourlab>")
+  target_compile_definitions(app_tests PRIVATE POURLAB_BIN="$<TARGET_FILE:pourlab>"
+    POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
   add_dependencies(app_tests pourlab)
   gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 endif()

@@ -60,6 +60,24 @@ const BadTask kBadTasks[] = {
     {"require_path", "require('../../etc/passwd')", "require", 3},
     {"dofile", "dofile('/etc/passwd')", "dofile", 3},
     {"bytecode", "assert(load(string.char(27) .. 'LuaT'))", "", 3},
+    // Issue 23, finding 2: every trick for naming a file outside the task's folder and
+    // assets/ meets the one path rule (game/script/sandbox_path.hpp).
+    {"mesh_colon_trick", "scene:add_vessel { name = 'a', shape = '/sys/devices/pci0000:00/../../../etc/passwd' }",
+     "holds ':'", 3},
+    {"mesh_scheme", "scene:add_vessel { name = 'a', shape = 'file:///etc/passwd.obj' }", "holds ':'", 3},
+    {"mesh_absolute", "scene:add_vessel { name = 'a', shape = '/etc/passwd.obj' }", "is absolute", 3},
+    {"mesh_dotdot", "scene:add_vessel { name = 'a', shape = 'meshes/../../../etc/passwd.obj' }", "holds '..'", 3},
+    {"mesh_nul", "scene:add_vessel { name = 'a', shape = 'meshes/cup64.obj\\0/../../x.obj' }", "NUL", 3},
+    {"mesh_long", "scene:add_vessel { name = 'a', shape = string.rep('a/', 50000) .. 'x.obj' }", "over the limit of 255", 3},
+    // Finding 3: limits a task cannot pass, at the line that passes them.
+    {"kill_height", "scene:settings { kill_height = -1e300 }", "field 'kill_height' must be between -1000 and 1000", 3},
+    {"time_limit",
+     "local task = { title = 't', brief = 'b', time_limit = 1e6 }\nfunction task.setup(scene) end\n"
+     "function task.score(scene) return { score = 0, passed = false } end\nreturn task\n",
+     "over the limit of 3600 s", 0, true},
+    {"particles_in_flight",
+     "scene:settings { particles_per_cc = 1000 }\nscene:add_tap { name = 'flood', position = {0, 50, 0}, rate = 100000 }",
+     "tap 'flood' would make more than 2000000 particles in flight", 4},
 };
 
 INSTANTIATE_TEST_SUITE_P(Issue4, BadTaskCheck, ::testing::ValuesIn(kBadTasks),

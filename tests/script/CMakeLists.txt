@@ -4,6 +4,7 @@ add_executable(script_tests
   bad_input_test.cpp
   lua_checks_test.cpp
   sandbox_mix_test.cpp
+  sandbox_path_test.cpp
   pattern_cost_test.cpp
   sandbox_test.cpp
 )
