@@ -26,6 +26,7 @@ add_library(pourlab_script_sandbox STATIC
   sandbox_string.cpp
   sandbox_table.cpp
   sandbox_pairs.cpp
+  sandbox_path.cpp
   script_error.cpp
 )
 pourlab_part_headers(pourlab_script_sandbox
@@ -34,6 +35,7 @@ pourlab_part_headers(pourlab_script_sandbox
     lua_ref.hpp
     lua_userdata.hpp
     sandbox.hpp
+    sandbox_path.hpp
     script_error.hpp
   PRIVATE
     pattern_cost.hpp

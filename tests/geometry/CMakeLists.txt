@@ -4,6 +4,7 @@ add_executable(geometry_tests
   closed_forms_test.cpp
   hard_cases_test.cpp
   obj_mesh_test.cpp
+  obj_strict_test.cpp
   orientation_test.cpp
   properties_test.cpp
   shapes_test.cpp
