@@ -13,7 +13,11 @@
 #include "app/support_game.hpp"
 #include "app/support_play.hpp"
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "pourlab/version.hpp"
+#include "records/attempt_recording.hpp"
+#include "records/records_store.hpp"
+#include "records/trainee_name.hpp"
 #include "task/recorder.hpp"
 #include "task/replay_outcome.hpp"
 #include "task/replay_session.hpp"
@@ -31,24 +35,55 @@ struct PlayArgs {
   std::string record;  // --record FILE (issue 7): write the session as a replay
   bool menu = false;   // --menu: the menu of exercises after TASK (or at once without TASK)
   std::string tasks;   // --tasks DIR: the menu's folder (default <source root>/scripts/tasks)
+  std::string trainee;  // --trainee NAME (issue 15): record the attempt in the records
+  std::string records;  // --records FILE (default records::default_records_path())
   view::DisplayOptions display;
 };
 
-// --record: every sample the session takes passes the step hook into the recorder; the
-// file is written once, with the result, when the session has ended (finish_session).
-std::unique_ptr<task::Recorder> start_recording(const PlayArgs& a, task::Session& session) {
-  if (a.record.empty()) return nullptr;
-  auto recorder = std::make_unique<task::Recorder>(task::replay_header(session));
-  session.set_step_hook([r = recorder.get()](long step, const task::InputSample& x) { r->record(step, x); });
-  return recorder;
+// What a session keeps while it runs: its replay (for --record, and for the records, which
+// keep the replay's bytes) and, with --trainee, the attempt being recorded.
+struct Recording {
+  std::unique_ptr<task::Recorder> replay;
+  std::unique_ptr<records::AttemptRecording> attempt;
+};
+
+// The records --trainee writes to, opened (and checked) before anything is played, so a bad
+// records file is refused before the trainee starts; null without --trainee.
+std::unique_ptr<records::RecordsStore> open_records(const PlayArgs& a) {
+  if (a.trainee.empty()) return nullptr;
+  records::check_trainee_name(a.trainee);
+  const std::filesystem::path file = a.records.empty() ? records::default_records_path() : std::filesystem::path(a.records);
+  return std::make_unique<records::RecordsStore>(records::RecordsStore::open_for_writing(file));
 }
 
-// A session that has ended: its recording saved (when one is kept) and its result shown on
-// the terminal (human or --json). Returns play's exit code for it.
-int finish_session(const PlayArgs& a, const task::Session& session, const PlayOutcome& out,
-                   const task::Recorder* recorder) {
+// Every sample the session takes passes the step hook into the recorder (and the attempt's
+// pour curve); the replay file is written once, with the result, when the session has ended.
+Recording start_recording(const PlayArgs& a, task::Session& session) {
+  Recording r;
+  if (a.record.empty() && a.trainee.empty()) return r;
+  r.replay = std::make_unique<task::Recorder>(task::replay_header(session));
+  if (!a.trainee.empty()) r.attempt = std::make_unique<records::AttemptRecording>(session, a.trainee);
+  session.set_step_hook([rep = r.replay.get(), att = r.attempt.get(), &session](long step, const task::InputSample& x) {
+    rep->record(step, x);
+    if (att) att->on_step(session);
+  });
+  return r;
+}
+
+// A session that has ended: its recording saved (when one is kept), its attempt added to the
+// records (with --trainee), and its result shown on the terminal (human or --json). Returns
+// play's exit code for it.
+int finish_session(const PlayArgs& a, const task::Session& session, const PlayOutcome& out, const Recording& rec,
+                   records::RecordsStore* store) {
   const nlohmann::json result = task::session_json(session, out.score, out.frames);
-  if (recorder) recorder->save(a.record, task::recordable_result(result));
+  if (rec.replay && !a.record.empty()) rec.replay->save(a.record, task::recordable_result(result));
+  if (rec.attempt && store) {
+    const auto replay = task::encode_replay(rec.replay->finish(task::recordable_result(result)));
+    const records::Attempt attempt = rec.attempt->finish(session, out.score, out.quit, replay);
+    store->add(attempt);
+    std::cerr << "recorded attempt " << attempt.id << " (" << attempt.outcome << ") of " << quote(a.trainee) << " in "
+              << quote(store->path().string(), 200) << "\n";
+  }
   if (a.json)
     std::cout << result.dump(2) << "\n";
   else
@@ -73,10 +108,11 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   g.input = a.input;
   g.seed = a.seed;
   g.log = &std::cerr;
-  std::unique_ptr<task::Recorder> recorder;
-  g.on_start = [&](task::Session& s) { recorder = start_recording(a, s); };
+  const auto store = open_records(a);
+  Recording recording;
+  g.on_start = [&](task::Session& s) { recording = start_recording(a, s); };
   int code = 0;
-  g.on_end = [&](task::Session& s, const PlayOutcome& out) { code = finish_session(a, s, out, recorder.get()); };
+  g.on_end = [&](task::Session& s, const PlayOutcome& out) { code = finish_session(a, s, out, recording, store.get()); };
   const auto last = run_game(g, display);
   // A trainee leaving the menu ends a game, not a failed test; one exercise keeps play's codes.
   return g.menu || !last ? 0 : code;
@@ -94,14 +130,15 @@ int run_play(const PlayArgs& a) {
   if (a.task.empty() || a.menu)
     throw InputError("play: the menu needs a window (a display, or --display window); "
                      "give a TASK to play headless");
+  const auto store = open_records(a);
   task::SessionOptions opts;
   opts.task = a.task;
   opts.seed = a.seed;
   task::Session session(opts);
   session.set_input(make_input(a.input, session, display.get()));
-  const auto recorder = start_recording(a, session);
+  const Recording recording = start_recording(a, session);
   const PlayOutcome out = run_session(session, display.get(), a.frames);
-  return finish_session(a, session, out, recorder.get());
+  return finish_session(a, session, out, recording, store.get());
 }
 
 }  // namespace
@@ -127,6 +164,12 @@ void register_play(CLI::App& app, Selected& selected) {
                 "Print one JSON object: task, score, passed, breakdown, ledger, frames, sim_ms_per_step, ...");
   cmd->add_option("--record", args->record,
                   "Record the session as a replay FILE (docs/replay-format.md; play it with pourlab replay FILE)");
+  cmd->add_option("--trainee", args->trainee,
+                  "Record the attempt in the training records under this trainee's name (any Unicode, at most 200 "
+                  "characters; docs/records.md)");
+  cmd->add_option("--records", args->records,
+                  "The records database (default $POURLAB_RECORDS, else $XDG_DATA_HOME/pourlab/records.sqlite, else "
+                  "~/.local/share/pourlab/records.sqlite)");
   view::add_display_options(*cmd, args->display);
   cmd->callback([args, &selected] { selected.run = [args] { return run_play(*args); }; });
 }

@@ -1,0 +1,27 @@
+# tests/records: the training records (issue 15) -- the store, trainee names, and the pourlab
+# commands that record and read them.
+if(TARGET pourlab_records)
+  add_executable(records_tests
+    records_store_test.cpp
+    records_test_support.cpp
+    trainee_name_test.cpp
+  )
+  target_link_libraries(records_tests PRIVATE pourlab_records GTest::gtest_main Threads::Threads)
+  target_compile_definitions(records_tests PRIVATE POURLAB_RECORDS_TESTS="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(records_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS records)
+endif()
+
+# The commands that record and read them, from outside (the pourlab binary).
+if(TARGET pourlab AND TARGET pourlab_records)
+  add_executable(records_cli_tests
+    records_cli_test.cpp
+    records_test_support.cpp
+    ${PROJECT_SOURCE_DIR}/tests/app/run_command.cpp
+  )
+  target_include_directories(records_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
+  target_link_libraries(records_cli_tests PRIVATE pourlab_records nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(records_cli_tests PRIVATE POURLAB_BIN="$<TARGET_FILE:pourlab>"
+                             POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+  add_dependencies(records_cli_tests pourlab)
+  gtest_discover_tests(records_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS records)
+endif()

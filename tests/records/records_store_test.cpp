@@ -1,0 +1,224 @@
+// The records store (game/records/records_store.hpp): round trip of every field, idempotent
+// adds, the schema migration from a version-1 database kept in tests/records/, and the
+// refusals (not a records file, another program's SQLite, corrupt, read-only, newer) that
+// must name the file and leave it byte for byte as it was.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <fstream>
+#include <thread>
+
+#include "core/errors.hpp"
+#include "records/records_schema.hpp"
+#include "records/records_store.hpp"
+#include "records_test_support.hpp"
+
+namespace pourlab::records {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::file_bytes;
+using testing::fresh_dir;
+using testing::sample_attempt;
+
+AttemptFilter only(std::string trainee, std::string task = "", std::string course = "", bool curve = false) {
+  AttemptFilter f;
+  f.trainee = std::move(trainee);
+  f.task = std::move(task);
+  f.course = std::move(course);
+  f.with_curve = curve;
+  return f;
+}
+
+void sql(const fs::path& file, const std::string& text) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  char* err = nullptr;
+  const int rc = sqlite3_exec(db, text.c_str(), nullptr, nullptr, &err);
+  EXPECT_EQ(rc, SQLITE_OK) << (err ? err : "");
+  sqlite3_free(err);
+  sqlite3_close(db);
+}
+
+TEST(RecordsStore, KeepsEveryFieldOfAnAttempt) {
+  const auto file = fresh_dir("roundtrip") / "sub" / "records.sqlite";
+  auto store = RecordsStore::open_for_writing(file);
+  EXPECT_EQ(store.schema_version(), schema_version());
+  Attempt a = sample_attempt("Zoë \"O'Brien\" <script>alert(1)</script> 日本語");
+  a.course = "basics";
+  EXPECT_TRUE(store.add(a));
+  EXPECT_FALSE(store.add(a)) << "the same id twice is one attempt";
+
+  const auto back = RecordsStore::open_for_reading(file).attempts(only("", "", "", true));
+  ASSERT_EQ(back.size(), 1u);
+  const Attempt& b = back[0];
+  EXPECT_EQ(b.id, a.id);
+  EXPECT_EQ(b.trainee, a.trainee);
+  EXPECT_EQ(b.task, a.task);
+  EXPECT_EQ(b.task_title, a.task_title);
+  EXPECT_EQ(b.task_sha256, a.task_sha256);
+  EXPECT_EQ(b.started, a.started);
+  EXPECT_EQ(b.duration_s, a.duration_s);
+  EXPECT_EQ(b.input, a.input);
+  EXPECT_EQ(b.seed, a.seed);
+  EXPECT_EQ(b.score, a.score);
+  EXPECT_EQ(b.passed, a.passed);
+  EXPECT_EQ(b.outcome, a.outcome);
+  EXPECT_EQ(b.breakdown, a.breakdown);
+  EXPECT_EQ(b.ledger, a.ledger);
+  EXPECT_EQ(b.curve, a.curve);
+  EXPECT_EQ(b.engine, a.engine);
+  EXPECT_EQ(b.course, "basics");
+  EXPECT_EQ(store.replay_bytes(a.id), a.replay) << "replay bytes kept whole, zero byte included";
+  EXPECT_THROW(store.replay_bytes("no-such-id"), InputError);
+
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  sqlite3_prepare_v2(db, "PRAGMA journal_mode", -1, &st, nullptr);
+  ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(st, 0)), "wal");
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+}
+
+TEST(RecordsStore, FiltersByTraineeTaskAndCourse) {
+  const auto file = fresh_dir("filter") / "records.sqlite";
+  auto store = RecordsStore::open_for_writing(file);
+  store.add(sample_attempt("ana"));
+  store.add(sample_attempt("ana", "scripts/tasks/pour.lua"));
+  auto c = sample_attempt("ben");
+  c.course = "basics";
+  store.add(c);
+  EXPECT_EQ(store.attempts().size(), 3u);
+  EXPECT_EQ(store.attempts(only("ana")).size(), 2u);
+  EXPECT_EQ(store.attempts(only("", "pour")).size(), 1u);
+  EXPECT_EQ(store.attempts(only("", "catch.lua")).size(), 2u);
+  EXPECT_EQ(store.attempts(only("", "scripts/tasks/catch.lua")).size(), 2u);
+  EXPECT_EQ(store.attempts(only("ana", "catch")).size(), 1u);
+  EXPECT_EQ(store.attempts(only("", "", "basics")).size(), 1u);
+  EXPECT_EQ(store.trainees(), (std::vector<std::string>{"ana", "ben"}));
+}
+
+TEST(RecordsStore, MissingFileReadsAsNoAttemptsAndIsNotCreated) {
+  const auto file = fresh_dir("missing") / "records.sqlite";
+  EXPECT_TRUE(RecordsStore::open_for_reading(file).attempts().empty());
+  EXPECT_FALSE(fs::exists(file));
+}
+
+TEST(RecordsStore, MigratesAVersionOneDatabase) {
+  const auto file = fresh_dir("migrate") / "records.sqlite";
+  fs::copy_file(fs::path(POURLAB_RECORDS_TESTS) / "v1_records.sqlite", file);
+  const std::string before = file_bytes(file);
+  {
+    auto reader = RecordsStore::open_for_reading(file);
+    EXPECT_EQ(reader.schema_version(), 1);
+    const auto old = reader.attempts(only("", "", "x"));
+    EXPECT_TRUE(old.empty()) << "a version-1 file has no courses";
+    const auto all = reader.attempts();
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_EQ(all[0].trainee, "Ana Müller");
+    EXPECT_EQ(all[0].course, "");
+  }
+  EXPECT_EQ(file_bytes(file), before) << "reading does not migrate";
+
+  auto store = RecordsStore::open_for_writing(file);
+  EXPECT_EQ(store.schema_version(), schema_version());
+  const auto all = store.attempts();
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[1].trainee, "<script>alert(1)</script>");
+  EXPECT_EQ(all[1].score, 40);
+  EXPECT_FALSE(all[1].passed);
+  EXPECT_EQ(all[1].outcome, "abandoned");
+  EXPECT_EQ(store.replay_bytes(all[0].id), "replay one");
+  auto a = sample_attempt("Ana Müller");
+  a.course = "basics";
+  EXPECT_TRUE(store.add(a));
+  EXPECT_EQ(store.attempts(only("", "", "basics")).size(), 1u);
+  EXPECT_EQ(RecordsStore::open_for_writing(file).schema_version(), schema_version()) << "a second open is a no-op";
+}
+
+// Each refusal: an InputError naming the file, and the file unchanged, with no -wal beside it.
+void expect_refused(const fs::path& file, const std::string& why) {
+  const std::string before = file_bytes(file);
+  for (int reading = 0; reading < 2; ++reading) {
+    try {
+      if (reading)
+        RecordsStore::open_for_reading(file);
+      else
+        RecordsStore::open_for_writing(file);
+      ADD_FAILURE() << file << " was accepted (" << why << ")";
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(file.string()), std::string::npos) << msg;
+      EXPECT_NE(msg.find(why), std::string::npos) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+    EXPECT_EQ(file_bytes(file), before) << why;
+    EXPECT_FALSE(fs::exists(file.string() + "-wal")) << why;
+  }
+}
+
+TEST(RecordsStore, RefusesATextFile) {
+  const auto file = fresh_dir("text") / "notes.sqlite";
+  std::ofstream(file) << "this is not a database\n";
+  expect_refused(file, "not a Pourlab records database");
+}
+
+TEST(RecordsStore, RefusesAnotherProgramsDatabase) {
+  const auto file = fresh_dir("other") / "other.sqlite";
+  sql(file, "CREATE TABLE things (x); INSERT INTO things VALUES (1);");
+  expect_refused(file, "another program");
+}
+
+TEST(RecordsStore, RefusesANewerVersion) {
+  const auto file = fresh_dir("newer") / "records.sqlite";
+  fs::copy_file(fs::path(POURLAB_RECORDS_TESTS) / "v1_records.sqlite", file);
+  sql(file, "PRAGMA user_version = 99;");
+  expect_refused(file, "newer Pourlab");
+}
+
+TEST(RecordsStore, RefusesACorruptFile) {
+  const auto file = fresh_dir("corrupt") / "records.sqlite";
+  fs::copy_file(fs::path(POURLAB_RECORDS_TESTS) / "v1_records.sqlite", file);
+  std::string bytes = file_bytes(file);
+  ASSERT_GT(bytes.size(), 8192u);
+  for (std::size_t i = 4096; i < 8192; ++i) bytes[i] = static_cast<char>(0xA5 ^ (i * 31));  // page 2 garbled
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  expect_refused(file, "corrupt");
+}
+
+TEST(RecordsStore, RefusesAReadOnlyFile) {
+  const auto file = fresh_dir("readonly") / "records.sqlite";
+  fs::copy_file(fs::path(POURLAB_RECORDS_TESTS) / "v1_records.sqlite", file);
+  fs::permissions(file, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  expect_refused(file, "read-only");
+}
+
+TEST(RecordsStore, RefusesADirectory) {
+  const auto dir = fresh_dir("dir");
+  try {
+    RecordsStore::open_for_writing(dir);
+    ADD_FAILURE() << "a directory was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("directory"), std::string::npos) << e.what();
+  }
+}
+
+// Writers on separate connections at once (as two stations' processes on a shared folder):
+// every attempt lands, none is lost to "database is locked".
+TEST(RecordsStore, ConcurrentWritersAllLand) {
+  const auto file = fresh_dir("concurrent") / "records.sqlite";
+  constexpr int kWriters = 4, kEach = 25;
+  std::vector<std::thread> writers;
+  for (int w = 0; w < kWriters; ++w)
+    writers.emplace_back([&, w] {
+      auto store = RecordsStore::open_for_writing(file);
+      for (int i = 0; i < kEach; ++i) store.add(sample_attempt("writer " + std::to_string(w)));
+    });
+  for (auto& t : writers) t.join();
+  EXPECT_EQ(RecordsStore::open_for_reading(file).attempts().size(), static_cast<std::size_t>(kWriters * kEach));
+}
+
+}  // namespace
+}  // namespace pourlab::records
