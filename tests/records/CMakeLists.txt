@@ -25,3 +25,9 @@ if(TARGET pourlab AND TARGET pourlab_records)
   add_dependencies(records_cli_tests pourlab)
   gtest_discover_tests(records_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS records)
 endif()
+
+# xAPI export, checked by Learning Locker's validator and a fake LRS (Node; tools/setup).
+if(TARGET pourlab)
+  add_test(NAME records.xapi COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xapi_test.sh $<TARGET_FILE:pourlab> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(records.xapi PROPERTIES LABELS records TIMEOUT 120)
+endif()
