@@ -1,7 +1,7 @@
 # game/records: training records (issue 15) -- the SQLite store of attempts (pourlab_records:
-# schema and migrations, checks on open, queries; needs no Lua) and the bridge from a played
-# session to an attempt (pourlab_records_session: the pour curve, the attempt's fields).
-# Self-contained: it links itself into the pourlab command's support library from here.
+# schema and migrations, checks on open, queries, xAPI; needs no Lua and no GL) and the
+# bridge from a played session to an attempt (pourlab_records_session: the pour curve, the
+# attempt's fields, re-scoring). The pourlab command links both (game/app).
 find_package(SQLite3 REQUIRED)
 find_package(CURL REQUIRED)  # records export --lrs URL
 
@@ -16,16 +16,32 @@ add_library(pourlab_records STATIC
   trainee_name.cpp
   xapi_statement.cpp
 )
-target_include_directories(pourlab_records PUBLIC ${CMAKE_SOURCE_DIR}/game)
-target_link_libraries(pourlab_records PUBLIC pourlab_core SQLite::SQLite3 CURL::libcurl nlohmann_json::nlohmann_json)
+pourlab_part_headers(pourlab_records
+  PUBLIC
+    attempt.hpp
+    attempt_id.hpp
+    lrs_client.hpp
+    records_schema.hpp
+    records_store.hpp
+    replay_files.hpp
+    sqlite_db.hpp
+    trainee_name.hpp
+    xapi_statement.hpp
+)
+target_link_libraries(pourlab_records PUBLIC pourlab_core nlohmann_json::nlohmann_json
+                      PRIVATE SQLite::SQLite3 CURL::libcurl pourlab_version)
 
 add_library(pourlab_records_session STATIC
   attempt_recording.cpp
   pour_curve.cpp
   rescore.cpp
 )
-target_link_libraries(pourlab_records_session PUBLIC pourlab_records pourlab_task pourlab_common)
-
-if(TARGET pourlab_app_support)
-  target_link_libraries(pourlab_app_support PUBLIC pourlab_records_session)
-endif()
+pourlab_part_headers(pourlab_records_session
+  PUBLIC
+    attempt_recording.hpp
+    pour_curve.hpp
+    rescore.hpp
+)
+target_link_libraries(pourlab_records_session
+  PUBLIC pourlab_records pourlab_task pourlab_replay pourlab_script pourlab_liquid pourlab_geometry
+  PRIVATE pourlab_version)

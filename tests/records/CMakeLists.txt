@@ -1,33 +1,27 @@
 # tests/records: the training records (issue 15) -- the store, trainee names, and the pourlab
 # commands that record and read them.
-if(TARGET pourlab_records)
-  add_executable(records_tests
-    records_store_test.cpp
-    records_test_support.cpp
-    trainee_name_test.cpp
-  )
-  target_link_libraries(records_tests PRIVATE pourlab_records GTest::gtest_main Threads::Threads)
-  target_compile_definitions(records_tests PRIVATE POURLAB_RECORDS_TESTS="${CMAKE_CURRENT_SOURCE_DIR}")
-  gtest_discover_tests(records_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS records)
-endif()
+add_executable(records_tests
+  records_store_test.cpp
+  records_test_support.cpp
+  trainee_name_test.cpp
+)
+target_link_libraries(records_tests PRIVATE pourlab_records GTest::gtest_main Threads::Threads)
+target_compile_definitions(records_tests PRIVATE POURLAB_RECORDS_TESTS="${CMAKE_CURRENT_SOURCE_DIR}")
+gtest_discover_tests(records_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS records)
 
 # The commands that record and read them, from outside (the pourlab binary).
-if(TARGET pourlab AND TARGET pourlab_records)
-  add_executable(records_cli_tests
-    records_cli_test.cpp
-    records_test_support.cpp
-    ${PROJECT_SOURCE_DIR}/tests/app/run_command.cpp
-  )
-  target_include_directories(records_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
-  target_link_libraries(records_cli_tests PRIVATE pourlab_records nlohmann_json::nlohmann_json GTest::gtest_main)
-  target_compile_definitions(records_cli_tests PRIVATE POURLAB_BIN="$<TARGET_FILE:pourlab>"
-                             POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
-  add_dependencies(records_cli_tests pourlab)
-  gtest_discover_tests(records_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS records)
-endif()
+add_executable(records_cli_tests
+  records_cli_test.cpp
+  records_test_support.cpp
+  ${PROJECT_SOURCE_DIR}/tests/app/run_command.cpp
+)
+target_include_directories(records_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
+target_link_libraries(records_cli_tests PRIVATE pourlab_records nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(records_cli_tests PRIVATE POURLAB_BIN="$<TARGET_FILE:pourlab>"
+                           POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+add_dependencies(records_cli_tests pourlab)
+gtest_discover_tests(records_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS records)
 
 # xAPI export, checked by Learning Locker's validator and a fake LRS (Node; tools/setup).
-if(TARGET pourlab)
-  add_test(NAME records.xapi COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xapi_test.sh $<TARGET_FILE:pourlab> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(records.xapi PROPERTIES LABELS records TIMEOUT 120)
-endif()
+add_test(NAME records.xapi COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xapi_test.sh $<TARGET_FILE:pourlab> ${PROJECT_SOURCE_DIR})
+set_tests_properties(records.xapi PROPERTIES LABELS records TIMEOUT 120)
