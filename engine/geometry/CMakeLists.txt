@@ -9,6 +9,8 @@ add_library(pourlab_geometry STATIC
   convex_part.cpp
   mouth.cpp
   obj_mesh.cpp
+  obj_planes.cpp
+  obj_text.cpp
   orientation.cpp
   polyhedron.cpp
   revolved.cpp
@@ -29,6 +31,8 @@ pourlab_part_headers(pourlab_geometry
     mesh_wall.hpp
     mouth.hpp
     obj_mesh.hpp
+    obj_planes.hpp
+    obj_text.hpp
     polyhedron.hpp
     revolved.hpp
     shape_string.hpp
