@@ -46,6 +46,11 @@ def read(path):
     """Returns (header dict, list of samples); raises ReplayError naming the file and line."""
     data = open(path, "rb").read()
     lines = data.split(b"\n")
+    # A signed recording's last line is its signature (docs/replay-format.md, "Signature"):
+    # not a sample; checking it needs the installation's key, which pourlab replay does.
+    if len(lines) >= 2 and lines[-2].startswith(b"signature "):
+        data = data[: len(data) - len(lines[-2]) - 1]
+        lines = lines[:-2] + [b""]
     if lines[-1] != b"" or not lines[0].startswith(b"pourlab-replay "):
         raise ReplayError(f"{path}: not a whole pourlab replay")
     if lines[0] != b"pourlab-replay 1":

@@ -13,6 +13,15 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A file that could not be written although the path was a fine one: a full disk,
+/// /dev/full, an I/O error. Not the user's input but a failure, so the command line exits 1
+/// (docs/conventions.md); it is an InputError so that every place that shows an InputError's
+/// one line shows this one too.
+class WriteError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 /// "where: what" -- the one shape every message takes.
 inline std::string at(const std::string& where, const std::string& what) {
   return where.empty() ? what : where + ": " + what;

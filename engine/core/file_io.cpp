@@ -33,6 +33,10 @@ std::string kind_of(mode_t mode) {
   throw InputError(at(where, what));
 }
 
+[[noreturn]] void fail_write(const std::string& where, const std::string& what) {
+  throw WriteError(at(where, what));
+}
+
 std::string errno_text() { return std::strerror(errno); }
 
 // Writes all of `bytes` to `fd`, retrying short writes and EINTR.
@@ -43,7 +47,7 @@ void write_all(int fd, std::string_view bytes, const std::string& where) {
     const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      fail(where, "write failed: " + errno_text());
+      fail_write(where, "write failed: " + errno_text());
     }
     p += n;
     left -= static_cast<std::size_t>(n);
@@ -143,15 +147,15 @@ void AtomicFileWriter::commit() {
   const int fd = std::exchange(fd_, -1);
   if (!tmp_.empty() && ::fsync(fd) != 0) {
     ::close(fd);
-    fail(where, "cannot flush: " + errno_text());
+    fail_write(where, "cannot flush: " + errno_text());
   }
-  if (::close(fd) != 0) fail(where, "close failed: " + errno_text());
+  if (::close(fd) != 0) fail_write(where, "close failed: " + errno_text());
   if (tmp_.empty()) return;  // a character device, written in place
   // The target may have changed since the constructor looked: look again just before.
   struct stat st {};
   if (::lstat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
     fail(where, "is " + kind_of(st.st_mode) + "; refusing to replace it");
-  if (::rename(tmp_.c_str(), path_.c_str()) != 0) fail(where, "cannot rename into place: " + errno_text());
+  if (::rename(tmp_.c_str(), path_.c_str()) != 0) fail_write(where, "cannot rename into place: " + errno_text());
   tmp_.clear();
 }
 

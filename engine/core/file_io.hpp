@@ -8,7 +8,8 @@
 //   directory or symlink is refused. A character device (/dev/null, /dev/stdout, a terminal,
 //   /dev/full) is written in place, never replaced. Every write and the close are checked,
 //   so a full disk (or /dev/full) is an error, never a silent empty file.
-// Both throw InputError naming the path (quoted: control characters escaped).
+// Both throw InputError naming the path (quoted: control characters escaped); a write, flush,
+// close or rename that fails on an acceptable target throws its subclass WriteError (exit 1).
 #include <cstddef>
 #include <filesystem>
 #include <string>

@@ -18,6 +18,10 @@ double parse_double_in(std::string_view token, const std::string& what, double l
 /// A whole number in [lo, hi]: "42", "-3". Refuses "4.0", "1e3", "0x10", "", "+-1", overflow.
 std::int64_t parse_int(std::string_view token, const std::string& what, std::int64_t lo, std::int64_t hi);
 
+/// A whole number in [0, hi] that may use all 64 bits (a seed): "0", "18446744073709551615".
+/// Refuses "-1" (which strtoull would wrap to 2^64 - 1), "", "1.0", overflow.
+std::uint64_t parse_uint(std::string_view token, const std::string& what, std::uint64_t hi);
+
 /// Whether `token` is a whole finite double (parse_double without the throw).
 bool is_double(std::string_view token);
 

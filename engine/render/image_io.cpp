@@ -5,6 +5,10 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
+#include <string>
+
+#include "core/errors.hpp"
+#include "core/file_io.hpp"
 #include "render/render.hpp"
 
 namespace pourlab::render {
@@ -14,9 +18,22 @@ void write_png(const std::string& path, const Image& image) {
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
     throw RenderError(path + ": no picture to write (empty image)");
   }
-  if (stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(),
-                     image.width * 4) == 0) {
-    throw RenderError(path + ": cannot write the PNG (does the folder exist and is it writable?)");
+  // Encoded in memory, then written through core/file_io.hpp (a temporary file renamed over a
+  // regular file only, every write checked), so --snapshot never replaces a FIFO or a symlink
+  // and a full disk is an error rather than half a picture.
+  std::string png;
+  auto append = [](void* out, void* data, int size) {
+    static_cast<std::string*>(out)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+  };
+  if (stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4) == 0) {
+    throw RenderError(path + ": cannot encode the PNG");
+  }
+  try {
+    write_file_atomically(path, png, "PNG");
+  } catch (const WriteError&) {
+    throw;  // a full disk: a failure (exit 1), not a bad path
+  } catch (const InputError& e) {
+    throw RenderError(e.what());  // a path that cannot take a file: refused as before
   }
 }
 

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "core/errors.hpp"
+#include "core/file_io.hpp"
+#include "core/text_quote.hpp"
 #include "tracker/tracker.hpp"
 
 namespace pourlab::tracker {
@@ -87,11 +87,8 @@ Calibration calibration_from_json(std::string_view text, const std::string& wher
 }
 
 Calibration load_calibration(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(at(path, "cannot read the calibration file"));
-  std::stringstream s;
-  s << in.rdbuf();
-  return calibration_from_json(s.str(), path);
+  // A regular file under a cap (core/file_io.hpp): never /dev/zero read forever, nor a FIFO.
+  return calibration_from_json(read_file(path, kMaxSmallFileBytes, "calibration file"), escaped(path, 200));
 }
 
 void save_calibration(const Calibration& c, const std::string& path) {
@@ -99,10 +96,8 @@ void save_calibration(const Calibration& c, const std::string& path) {
   const auto folder = std::filesystem::path(path).parent_path();
   std::error_code ignored;
   if (!folder.empty()) std::filesystem::create_directories(folder, ignored);
-  std::ofstream out(path);
-  if (!out) throw InputError(at(path, "cannot write the calibration file"));
-  out << to_json(c);
-  if (!out) throw InputError(at(path, "writing the calibration file failed"));
+  // Through a temporary file renamed over a regular file only; every write checked.
+  write_file_atomically(path, to_json(c), "calibration file");
 }
 
 

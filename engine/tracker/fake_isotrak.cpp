@@ -25,6 +25,7 @@
 #include <unistd.h>
 
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "tracker/protocol.hpp"
 #include "tracker/record_encoder.hpp"
 #include "tracker/serial_line.hpp"
@@ -37,7 +38,7 @@ namespace {
 
 std::vector<DevicePose> read_motion(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw InputError(at(path, "cannot open the motion file"));
+  if (!in) throw InputError(at(escaped(path, 200), "cannot open the motion file"));
   std::vector<DevicePose> poses;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -49,12 +50,12 @@ std::vector<DevicePose> read_motion(const std::string& path) {
     std::string rest;
     if (n == 0 && !(s.clear(), s >> rest)) continue;  // blank or comment
     if (n != 6 || (s >> rest) || !std::isfinite(v[0] + v[1] + v[2] + v[3] + v[4] + v[5]))
-      throw InputError(at(path + ":" + std::to_string(number), "expected six numbers: x y z (cm) az el roll (degrees)"));
+      throw InputError(at(escaped(path, 200) + ":" + std::to_string(number), "expected six numbers: x y z (cm) az el roll (degrees)"));
     if (std::abs(v[3]) > 180 || std::abs(v[4]) > 90 || std::abs(v[5]) > 180)
-      throw InputError(at(path + ":" + std::to_string(number), "angles out of range (|az|, |roll| <= 180, |el| <= 90)"));
+      throw InputError(at(escaped(path, 200) + ":" + std::to_string(number), "angles out of range (|az|, |roll| <= 180, |el| <= 90)"));
     poses.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
   }
-  if (poses.empty()) throw InputError(at(path, "no pose in the motion file"));
+  if (poses.empty()) throw InputError(at(escaped(path, 200), "no pose in the motion file"));
   return poses;
 }
 

@@ -15,6 +15,8 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include "core/text_quote.hpp"
+
 namespace pourlab::tracker {
 namespace {
 
@@ -39,12 +41,12 @@ std::string errno_text(int e) { return std::strerror(e); }
 
 [[noreturn]] void fail_open(const std::string& port, int e) {
   if (e == ENOENT || e == ENODEV || e == ENXIO)
-    throw SerialError(Kind::missing, port + ": no such port; is the tracker plugged in? (ls /dev/ttyUSB* /dev/ttyS*)");
+    throw SerialError(Kind::missing, escaped(port, 200) + ": no such port; is the tracker plugged in? (ls /dev/ttyUSB* /dev/ttyS*)");
   if (e == EBUSY || e == EWOULDBLOCK)
-    throw SerialError(Kind::busy, port + ": port busy; another program (or another pourlab) has it open");
+    throw SerialError(Kind::busy, escaped(port, 200) + ": port busy; another program (or another pourlab) has it open");
   if (e == EACCES || e == EPERM)
-    throw SerialError(Kind::busy, port + ": permission denied; add yourself to the 'dialout' group");
-  throw SerialError(Kind::io, port + ": cannot open: " + errno_text(e));
+    throw SerialError(Kind::busy, escaped(port, 200) + ": permission denied; add yourself to the 'dialout' group");
+  throw SerialError(Kind::io, escaped(port, 200) + ": cannot open: " + errno_text(e));
 }
 
 /// TIOCEXCL plus an advisory lock, so a second opener fails with a clear "busy".
@@ -59,12 +61,12 @@ bool wait_readable(int fd, std::chrono::milliseconds timeout, const std::string&
   const int r = poll(&p, 1, static_cast<int>(timeout.count()));
   if (r < 0) {
     if (errno == EINTR) return false;
-    throw SerialError(Kind::io, port + ": " + errno_text(errno));
+    throw SerialError(Kind::io, escaped(port, 200) + ": " + errno_text(errno));
   }
   if (r == 0) return false;
   if (p.revents & POLLIN) return true;
   if (p.revents & (POLLHUP | POLLERR | POLLNVAL))
-    throw SerialError(Kind::io, port + ": the line hung up (device unplugged?)");
+    throw SerialError(Kind::io, escaped(port, 200) + ": the line hung up (device unplugged?)");
   return false;
 }
 
@@ -115,13 +117,13 @@ class SpBackend final : public SerialLine::Backend {
   std::size_t read_some(std::uint8_t* buffer, std::size_t capacity, std::chrono::milliseconds timeout) override {
     const auto ms = static_cast<unsigned>(std::max<long>(1, static_cast<long>(timeout.count())));
     const sp_return r = sp_blocking_read_next(port_, buffer, capacity, ms);
-    if (r < 0) throw SerialError(Kind::io, name_ + ": read failed: " + last_error());
+    if (r < 0) throw SerialError(Kind::io, escaped(name_, 200) + ": read failed: " + last_error());
     return static_cast<std::size_t>(r);
   }
   void write(std::string_view bytes) override {
     const sp_return r = sp_blocking_write(port_, bytes.data(), bytes.size(), 1000);
     if (r < 0 || static_cast<std::size_t>(r) != bytes.size())
-      throw SerialError(Kind::io, name_ + ": write failed (flow control on with no device to answer it?)");
+      throw SerialError(Kind::io, escaped(name_, 200) + ": write failed (flow control on with no device to answer it?)");
   }
   void flush_input() override { sp_flush(port_, SP_BUF_INPUT); }
   const char* name() const override { return "libserialport"; }
@@ -135,7 +137,7 @@ class SpBackend final : public SerialLine::Backend {
   }
   void check(sp_return r, const std::string& what) {
     if (r != SP_OK)
-      throw SerialError(Kind::not_serial, name_ + ": the port refused " + what + ": " + last_error());
+      throw SerialError(Kind::not_serial, escaped(name_, 200) + ": the port refused " + what + ": " + last_error());
   }
   sp_port* port_;
   std::string name_;
@@ -147,10 +149,10 @@ class TermiosBackend final : public SerialLine::Backend {
     fd_ = ::open(s.port.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
     if (fd_ < 0) fail_open(name_, errno);
     try {
-      if (!isatty(fd_)) throw SerialError(Kind::not_serial, name_ + ": not a serial port (not a terminal device)");
+      if (!isatty(fd_)) throw SerialError(Kind::not_serial, escaped(name_, 200) + ": not a serial port (not a terminal device)");
       make_exclusive(fd_, name_);
       termios t{};
-      if (tcgetattr(fd_, &t) != 0) throw SerialError(Kind::not_serial, name_ + ": cannot read its settings");
+      if (tcgetattr(fd_, &t) != 0) throw SerialError(Kind::not_serial, escaped(name_, 200) + ": cannot read its settings");
       cfmakeraw(&t);
       t.c_cflag &= ~static_cast<tcflag_t>(CSIZE | PARENB | CSTOPB | CRTSCTS);
       t.c_cflag |= CS8 | CLOCAL | CREAD;
@@ -160,7 +162,7 @@ class TermiosBackend final : public SerialLine::Backend {
       cfsetispeed(&t, speed_of(s.baud));
       cfsetospeed(&t, speed_of(s.baud));
       if (tcsetattr(fd_, TCSANOW, &t) != 0)
-        throw SerialError(Kind::not_serial, name_ + ": the port refused 8N1 at " + std::to_string(s.baud) + " baud");
+        throw SerialError(Kind::not_serial, escaped(name_, 200) + ": the port refused 8N1 at " + std::to_string(s.baud) + " baud");
     } catch (...) {
       ::close(fd_);
       throw;
@@ -175,9 +177,9 @@ class TermiosBackend final : public SerialLine::Backend {
     const ssize_t n = ::read(fd_, buffer, capacity);
     if (n < 0) {
       if (errno == EAGAIN || errno == EINTR) return 0;
-      throw SerialError(Kind::io, name_ + ": the line is gone: " + errno_text(errno));
+      throw SerialError(Kind::io, escaped(name_, 200) + ": the line is gone: " + errno_text(errno));
     }
-    if (n == 0) throw SerialError(Kind::io, name_ + ": the line hung up");
+    if (n == 0) throw SerialError(Kind::io, escaped(name_, 200) + ": the line hung up");
     return static_cast<std::size_t>(n);
   }
   void write(std::string_view bytes) override {
@@ -190,8 +192,8 @@ class TermiosBackend final : public SerialLine::Backend {
         continue;
       }
       if (n < 0 && errno != EAGAIN && errno != EINTR)
-        throw SerialError(Kind::io, name_ + ": write failed: " + errno_text(errno));
-      if (++spins > 100) throw SerialError(Kind::io, name_ + ": write timed out");
+        throw SerialError(Kind::io, escaped(name_, 200) + ": write failed: " + errno_text(errno));
+      if (++spins > 100) throw SerialError(Kind::io, escaped(name_, 200) + ": write timed out");
       pollfd p{fd_, POLLOUT, 0};
       poll(&p, 1, 10);
     }
@@ -208,11 +210,11 @@ class TermiosBackend final : public SerialLine::Backend {
 
 SerialLine::SerialLine(const LineSettings& s) {
   if (!supported_baud(s.baud))
-    throw SerialError(Kind::not_serial, s.port + ": unsupported baud rate " + std::to_string(s.baud));
+    throw SerialError(Kind::not_serial, escaped(s.port, 200) + ": unsupported baud rate " + std::to_string(s.baud));
   struct stat st {};
   if (::stat(s.port.c_str(), &st) != 0) fail_open(s.port, errno);
   if (!S_ISCHR(st.st_mode))
-    throw SerialError(Kind::not_serial, s.port + ": not a serial port (not a character device)");
+    throw SerialError(Kind::not_serial, escaped(s.port, 200) + ": not a serial port (not a character device)");
   sp_port* port = nullptr;
   if (sp_get_port_by_name(s.port.c_str(), &port) == SP_OK)
     backend_ = std::make_unique<SpBackend>(port, s);

@@ -4,6 +4,7 @@
 // wrong baud rate or a wrong format looks like).
 #include <cstdio>
 
+#include "core/text_quote.hpp"
 #include "tracker/tracker.hpp"
 
 namespace pourlab::tracker {
@@ -16,7 +17,7 @@ Silence diagnose_silence(const TrackerConfig& config, const TrackerStatus& at_st
     return {"no_port", "nothing there: " + now.message + " (no valid record in " + span + ")"};
   const std::uint64_t bytes = now.bytes - at_start.bytes;
   if (bytes == 0)
-    return {"dead_line", "dead line: " + config.port + " is open but not a byte came in " + span +
+    return {"dead_line", "dead line: " + escaped(config.port, 200) + " is open but not a byte came in " + span +
                              "; check that the tracker is switched on and its cable is in" +
                              (config.flow_control ? ", or try without --flow-control" : "") + " (" + now.message + ")"};
   return {"garbage", std::to_string(bytes) + " bytes in " + span + " but no valid record: wrong baud rate (this run: --baud " +

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "tracker/protocol.hpp"
 #include "tracker/seqlock.hpp"
 #include "tracker/serial_line.hpp"
@@ -19,7 +20,7 @@ namespace pourlab::tracker {
 using namespace std::chrono;
 
 void validate(const TrackerConfig& c) {
-  const std::string where = "tracker " + c.port;
+  const std::string where = "tracker " + quote(c.port, 200);
   if (c.port.empty()) throw InputError("tracker: no port given (e.g. /dev/ttyUSB0)");
   if (!supported_baud(c.baud))
     throw InputError(at(where, "unsupported baud rate " + std::to_string(c.baud) +

@@ -3,6 +3,8 @@
 // computes the boresight (level attitude), the heading of the source against the scene
 // (yaw), the gain and the offset, and saves them where the tracker input finds them.
 #include <chrono>
+#include <limits>
+#include <optional>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -13,11 +15,16 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/support_numbers.hpp"
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "tracker/tracker.hpp"
 
 namespace pourlab::app {
 namespace {
+
+// Mark positions and the receiver offset at most this far (cm) from the origin: 1 km.
+constexpr double kMaxSceneCm = 1e5;
 
 struct CalibrateArgs {
   std::string port;
@@ -25,8 +32,9 @@ struct CalibrateArgs {
   std::string out;
   std::vector<double> scene_a{-10, 12, 0}, scene_b{10, 12, 0};
   std::vector<double> receiver_offset{0, 0, 0};
-  double gain = 0;
+  std::optional<double> gain;  // absent: the marks' distance ratio
   double measure = 0.5;
+  double silence = 3.0;  // as `pourlab tracker`: give up when no record comes for this long
   bool json = false;
 };
 
@@ -73,23 +81,28 @@ int run_calibrate(const CalibrateArgs& a) {
   config.queue_capacity = 100000;
   tracker::validate(config);
   if (!(a.measure > 0 && a.measure <= 10)) throw InputError("calibrate: --measure must be in (0, 10] seconds");
+  if (!(a.silence > 0)) throw InputError("calibrate: --silence must be in (0, 3600) seconds");
   tracker::CalibrationMarks marks;
   marks.scene_a = vec3(a.scene_a, "--scene-a");
   marks.scene_b = vec3(a.scene_b, "--scene-b");
   marks.receiver_offset = vec3(a.receiver_offset, "--receiver-offset");
   if (!marks.receiver_offset.allFinite() || marks.receiver_offset.norm() > 1000)
     throw InputError("calibrate: --receiver-offset must be finite numbers within 10 m");
-  if (a.gain < 0) throw InputError("calibrate: --gain must be positive");
+  // --gain 0 used to mean "from the marks" silently; a typed gain must be a real one.
+  if (a.gain && !(*a.gain > 0)) 
+    throw InputError("calibrate: --gain must be > 0 (leave it out to take the marks' distance ratio)");
   const std::string out = a.out.empty() ? tracker::user_calibration_path() : a.out;
 
   tracker::Tracker device(config);
-  std::fprintf(stderr, "calibrate: waiting for the tracker on %s ...\n", a.port.c_str());
+  std::fprintf(stderr, "calibrate: waiting for the tracker on %s ...\n", escaped(a.port, 200).c_str());
+  // Gives up as `pourlab tracker` does, with the same diagnosis (nothing there, a dead line,
+  // garbage), rather than wait on a port that will never stream (/dev/null, a missing one).
   const auto start = tracker::Clock::now();
   const tracker::TrackerStatus at_start = device.status();
   while (device.state() != tracker::LinkState::streaming) {
-    if (tracker::Clock::now() - start > std::chrono::seconds(20)) {
+    if (tracker::Clock::now() - start >= std::chrono::duration<double>(a.silence)) {
       std::fprintf(stderr, "pourlab calibrate: %s\n",
-                   tracker::diagnose_silence(config, at_start, device.status(), 20).message.c_str());
+                   tracker::diagnose_silence(config, at_start, device.status(), a.silence).message.c_str());
       return 1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -106,7 +119,7 @@ int run_calibrate(const CalibrateArgs& a) {
     std::fprintf(stderr, "pourlab calibrate: %s\n", e.what());
     return 1;
   }
-  const tracker::Calibration c = tracker::calibrate(marks, tracker::Calibration{}.axes, a.gain);
+  const tracker::Calibration c = tracker::calibrate(marks, tracker::Calibration{}.axes, a.gain.value_or(0));
   tracker::save_calibration(c, out);
   if (a.json) {
     nlohmann::json j = nlohmann::json::parse(tracker::to_json(c));
@@ -128,17 +141,17 @@ void register_calibrate(CLI::App& app, Selected& selected) {
   CLI::App* cmd = app.add_subcommand("calibrate", "calibrate the tracker: level, then two marks (at the terminal)");
   cmd->footer(kHelp);
   cmd->add_option("PORT", args->port, "serial port, e.g. /dev/ttyUSB0")->required();
-  cmd->add_option("--baud", args->baud, "baud rate")->capture_default_str();
+  add_whole_option(*cmd, "--baud", args->baud, "baud rate", 1, std::numeric_limits<int>::max());
   cmd->add_option("--out", args->out, "calibration file to write (default: the user's, see below)");
-  cmd->add_option("--scene-a", args->scene_a, "scene position of mark A, X Y Z cm")->expected(3)->capture_default_str();
-  cmd->add_option("--scene-b", args->scene_b, "scene position of mark B, X Y Z cm")->expected(3)->capture_default_str();
-  cmd->add_option("--receiver-offset", args->receiver_offset,
-                  "from the receiver to the vessel's centre C, in the vessel's frame (X Y Z cm, y up): where the "
-                  "receiver sits on the cup, so the virtual cup turns about its own centre")
-      ->expected(3)
-      ->capture_default_str();
-  cmd->add_option("--gain", args->gain, "fixed gain instead of the marks' distance ratio");
-  cmd->add_option("--measure", args->measure, "seconds of records averaged per step")->capture_default_str();
+  add_numbers_option(*cmd, "--scene-a", args->scene_a, 3, "scene position of mark A, X Y Z cm", -kMaxSceneCm, kMaxSceneCm);
+  add_numbers_option(*cmd, "--scene-b", args->scene_b, 3, "scene position of mark B, X Y Z cm", -kMaxSceneCm, kMaxSceneCm);
+  add_numbers_option(*cmd, "--receiver-offset", args->receiver_offset, 3,
+                     "from the receiver to the vessel's centre C, in the vessel's frame (X Y Z cm, y up): where the "
+                     "receiver sits on the cup, so the virtual cup turns about its own centre",
+                     -kMaxSceneCm, kMaxSceneCm);
+  add_number_option(*cmd, "--gain", args->gain, "fixed gain (> 0) instead of the marks' distance ratio", 0, 1000);
+  add_number_option(*cmd, "--measure", args->measure, "seconds of records averaged per step", 0, 10);
+  add_number_option(*cmd, "--silence", args->silence, "seconds without a valid record before giving up", 0, 3600);
   cmd->add_flag("--json", args->json, "print the calibration as one JSON object");
   cmd->callback([args, &selected] { selected.run = [args] { return run_calibrate(*args); }; });
 }

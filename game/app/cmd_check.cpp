@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/support_numbers.hpp"
 #include "task/session.hpp"
 #include "task/session_result.hpp"
 
@@ -56,10 +57,8 @@ void register_check(CLI::App& app, Selected& selected) {
   auto* cmd = app.add_subcommand("check", "Check a task script before sharing it: load it in the sandbox, run setup\n"
                                           "and a few seconds of its demo. Exit 0 and a summary, or 2 and file:line: message.");
   cmd->add_option("task", args->task, "The task file, e.g. scripts/tasks/catch.lua")->required();
-  cmd->add_option("--seconds", args->seconds, "Seconds of the demo to run")
-      ->check(CLI::Range(0.0, 600.0))
-      ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed of the world's generator and of math.random")->capture_default_str();
+  add_number_option(*cmd, "--seconds", args->seconds, "Seconds of the demo to run", 0.0, 600.0);
+  add_seed_option(*cmd, args->seed, "Seed of the world's generator and of math.random");
   cmd->add_flag("--json", args->json, "Print one JSON object instead of the summary line");
   cmd->callback([args, &selected] { selected.run = [args] { return run_check(*args); }; });
 }

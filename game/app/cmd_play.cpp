@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/support_numbers.hpp"
 #include "app/support_game.hpp"
 #include "app/support_play.hpp"
 #include "core/errors.hpp"
@@ -18,9 +20,13 @@
 #include "task/replay_outcome.hpp"
 #include "task/replay_session.hpp"
 #include "task/session_result.hpp"
+#include "task/signing.hpp"
 
 namespace pourlab::app {
 namespace {
+
+// --frames at most this: 190 days at 60 frames a second (no task runs that long).
+constexpr std::int64_t kMaxFrames = 1'000'000'000;
 
 struct PlayArgs {
   std::string task;
@@ -46,9 +52,13 @@ std::unique_ptr<task::Recorder> start_recording(const PlayArgs& a, task::Session
 // A session that has ended: its recording saved (when one is kept) and its result shown on
 // the terminal (human or --json). Returns play's exit code for it.
 int finish_session(const PlayArgs& a, const task::Session& session, const PlayOutcome& out,
-                   const task::Recorder* recorder) {
+                   const task::Recorder* recorder, const task::SigningKey* key) {
   const nlohmann::json result = task::session_json(session, out.score, out.frames);
-  if (recorder) recorder->save(a.record, task::recordable_result(result));
+  if (recorder) {
+    // Signed with the installation's key, so `pourlab replay` can tell an edited file.
+    recorder->save(a.record, task::recordable_result(result),
+                   [key](std::string_view text) { return task::sign(*key, text); });
+  }
   if (a.json)
     std::cout << result.dump(2) << "\n";
   else
@@ -56,8 +66,16 @@ int finish_session(const PlayArgs& a, const task::Session& session, const PlayOu
   return out.score.passed ? 0 : 1;
 }
 
+// --record: the installation's signing key, loaded (or made) before the session, so a bad
+// key file is found before anything is played rather than after.
+std::optional<task::SigningKey> signing_key(const PlayArgs& a) {
+  if (a.record.empty()) return std::nullopt;
+  return task::load_or_create_key();
+}
+
 // In a window without a frame cap: the game (menu, restart, result and error screens).
 int run_windowed_game(const PlayArgs& a, view::Display& display) {
+  const auto key = signing_key(a);
   GameOptions g;
   g.menu = a.menu || a.task.empty();
   if (g.menu) {
@@ -76,7 +94,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   std::unique_ptr<task::Recorder> recorder;
   g.on_start = [&](task::Session& s) { recorder = start_recording(a, s); };
   int code = 0;
-  g.on_end = [&](task::Session& s, const PlayOutcome& out) { code = finish_session(a, s, out, recorder.get()); };
+  g.on_end = [&](task::Session& s, const PlayOutcome& out) { code = finish_session(a, s, out, recorder.get(), key ? &*key : nullptr); };
   const auto last = run_game(g, display);
   // A trainee leaving the menu ends a game, not a failed test; one exercise keeps play's codes.
   return g.menu || !last ? 0 : code;
@@ -94,6 +112,7 @@ int run_play(const PlayArgs& a) {
   if (a.task.empty() || a.menu)
     throw InputError("play: the menu needs a window (a display, or --display window); "
                      "give a TASK to play headless");
+  const auto key = signing_key(a);
   task::SessionOptions opts;
   opts.task = a.task;
   opts.seed = a.seed;
@@ -101,7 +120,7 @@ int run_play(const PlayArgs& a) {
   session.set_input(make_input(a.input, session, display.get()));
   const auto recorder = start_recording(a, session);
   const PlayOutcome out = run_session(session, display.get(), a.frames);
-  return finish_session(a, session, out, recorder.get());
+  return finish_session(a, session, out, recorder.get(), key ? &*key : nullptr);
 }
 
 }  // namespace
@@ -120,9 +139,10 @@ void register_play(CLI::App& app, Selected& selected) {
                   "Who moves the held vessel: demo (the task's own demonstration), mouse, gamepad "
                   "(the window), tracker:PORT (the serial tracker), replay:FILE (a recorded session)")
       ->capture_default_str();
-  cmd->add_option("--frames", args->frames, "Stop after N frames (0 = at the task's time limit); in a window, N > 0 plays without the game's screens")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", args->seed, "Seed of the world's generator and of math.random")->capture_default_str();
+  add_whole_option(*cmd, "--frames", args->frames,
+                   "Stop after N frames (0 = at the task's time limit); in a window, N > 0 plays without the game's screens",
+                   0, kMaxFrames);
+  add_seed_option(*cmd, args->seed, "Seed of the world's generator and of math.random");
   cmd->add_flag("--json", args->json,
                 "Print one JSON object: task, score, passed, breakdown, ledger, frames, sim_ms_per_step, ...");
   cmd->add_option("--record", args->record,

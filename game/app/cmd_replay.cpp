@@ -7,21 +7,22 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <thread>
 
 #include "app/commands.hpp"
 #include "app/support_play.hpp"
 #include "core/errors.hpp"
+#include "core/file_io.hpp"
 #include "core/progress.hpp"
+#include "core/text_quote.hpp"
 #include "liquid/liquid.hpp"
 #include "task/replay_outcome.hpp"
 #include "task/replay_session.hpp"
 #include "task/session_result.hpp"
+#include "task/signing.hpp"
 
 namespace pourlab::app {
 namespace {
@@ -35,29 +36,52 @@ struct ReplayArgs {
   view::DisplayOptions display;
 };
 
-// The expected result of a suite entry, or an InputError naming the file.
+// The expected result of a suite entry, or an InputError naming the file. Read under a cap
+// and only from a regular file: --expected /dev/zero or a FIFO is refused at once.
 nlohmann::json read_expected(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(at(path, "cannot read the expected result (run tools/rebless to make it)"));
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  const std::string where = escaped(path, 200);
+  if (!std::filesystem::exists(path))
+    throw InputError(at(where, "cannot read the expected result (run tools/rebless to make it)"));
+  const std::string text = read_file(path, kMaxSmallFileBytes, "expected result");
   try {
-    auto j = nlohmann::json::parse(ss.str());
-    if (!j.is_object()) throw InputError(at(path, "the expected result is not a JSON object"));
+    auto j = nlohmann::json::parse(text);
+    if (!j.is_object()) throw InputError(at(where, "the expected result is not a JSON object"));
     return j;
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(at(path, "byte " + std::to_string(e.byte) + ": the expected result is not valid JSON"));
+    throw InputError(at(where, "byte " + std::to_string(e.byte) + ": the expected result is not valid JSON"));
   }
 }
 
+// Through a temporary file renamed over a regular file only (core/file_io.hpp).
 void write_expected(const std::string& path, const nlohmann::json& outcome) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << outcome.dump(2) << "\n";
-    if (!out) throw InputError(at(path, "cannot write the expected result"));
+  write_file_atomically(path, outcome.dump(2) + "\n", "expected result");
+}
+
+// --bless rewrites the replay file too (below), which is only right under the task file it
+// records: checked before anything is played or written.
+void check_bless_task(const ReplayArgs& a, const task::ReplayHeader& head, const std::filesystem::path& task) {
+  const std::filesystem::path recorded = task::locate_recorded_task(head, a.file);
+  std::error_code ec;
+  if (!std::filesystem::equivalent(recorded, task, ec)) {
+    throw InputError("--bless: the replay records the task " + quote(recorded.string(), 200) + " but --task names " +
+                     quote(task.string(), 200) + "; a replay is blessed under its own task file only");
   }
-  std::filesystem::rename(tmp, path);
+}
+
+// --bless (tools/rebless): the recording itself is brought up to date with the current
+// engine and task -- the task hash it was replayed under and the result this replay gave --
+// so a plain `pourlab replay FILE` reproduces it (issue 23: the suite's stored results had
+// predated the engine, and only --expected runs passed). Samples, seed, dt, input and the
+// result's other fields stay as recorded. The file is written unsigned: a tool rewrote it,
+// no session of this installation produced it.
+void rebless_recording(const std::string& path, task::Replay recording, std::uint64_t task_hash,
+                       const nlohmann::json& replayed) {
+  recording.header.task_hash = task_hash;
+  // Only what a replay must reproduce moves; the rest (input, frames, title) is the session's.
+  const nlohmann::json outcome = task::replay_outcome(replayed);  // kept: items() does not own it
+  for (const auto& [key, value] : outcome.items()) recording.header.result[key] = value;
+  if (recording.header.result.contains("task_hash")) recording.header.result["task_hash"] = task::hex64(task_hash);
+  task::save_replay(recording, path);
 }
 
 // Plays the replay's samples: headless as fast as the machine goes (with progress on a
@@ -110,8 +134,12 @@ long play_replay(task::Session& session, const task::ReplayInput& input, view::D
 
 int run_replay(const ReplayArgs& a) {
   // Everything that can be wrong with the input is found before anything is written.
-  const task::Replay recording = task::load_replay(a.file);
+  const std::string text = task::read_replay_text(a.file);
+  const task::Replay recording = task::decode_replay(text, escaped(a.file, 200));
   const auto& head = recording.header;
+  // Whether this installation wrote the file as it is (task/signing.hpp).
+  const task::SignatureCheck signature =
+      task::verify(task::load_key(), task::split_signature(text).content, recording.signature);
   const bool rescore = !a.task.empty();
   if (a.bless && a.expected.empty()) throw InputError("--bless: needs --expected FILE (the result to rewrite)");
   const nlohmann::json expected =
@@ -119,17 +147,19 @@ int run_replay(const ReplayArgs& a) {
 
   task::SessionOptions opts;
   opts.task = rescore ? std::filesystem::path(a.task) : task::locate_recorded_task(head, a.file);
+  if (a.bless) check_bless_task(a, head, opts.task);
   opts.seed = head.seed;
   task::Session session(opts);
   if (!rescore && session.task_hash() != head.task_hash) {
-    throw InputError(at(a.file, "the task '" + head.task_file + "' has changed since the recording (its hash is " +
+    throw InputError(at(escaped(a.file, 200), "the task " + quote(head.task_file, 200) +
+                                                  " has changed since the recording (its hash is " +
                                     task::hex64(session.task_hash()) + ", the recording's " +
                                     task::hex64(head.task_hash) +
                                     "): score the motion under the new file with --task " +
                                     opts.task.generic_string()));
   }
   if (session.world().def().dt != head.dt) {
-    throw InputError(at(a.file, "recorded at dt = " + std::to_string(head.dt) + " s but the task steps at " +
+    throw InputError(at(escaped(a.file, 200), "recorded at dt = " + std::to_string(head.dt) + " s but the task steps at " +
                                     std::to_string(session.world().def().dt) +
                                     " s: the samples would not line up with the steps"));
   }
@@ -154,10 +184,12 @@ int run_replay(const ReplayArgs& a) {
   }
 
   nlohmann::json result = task::session_json(session, score, frames);
+  const nlohmann::json replayed = result;  // before the fields below are added
   const auto differences = task::outcome_differences(head.result, result);
   result["recorded"] = head.result;
   result["matches"] = differences.empty();
   result["differences"] = differences;
+  result["signed"] = task::signed_json(signature);
   if (rescore) {
     result["rescored"] = {{"task", session.task_file()},
                           {"task_hash", task::hex64(session.task_hash())},
@@ -173,12 +205,15 @@ int run_replay(const ReplayArgs& a) {
     result["expected"] = {{"file", a.expected}, {"matches", vs_expected.empty()}, {"differences", vs_expected}};
     if (a.bless) write_expected(a.expected, task::replay_outcome(result));
   }
+  const bool recording_moved = !differences.empty() || session.task_hash() != head.task_hash;
+  if (a.bless && recording_moved) rebless_recording(a.file, recording, session.task_hash(), replayed);
 
   if (a.json) {
     std::cout << result.dump(2) << "\n";
   } else {
     std::cout << "replay of " << a.file << ": " << recording.samples.size() << " samples, seed " << head.seed
-              << ", " << head.input << " input, recorded by pourlab " << head.engine << "\n";
+              << ", " << escaped(head.input) << " input, recorded by pourlab " << escaped(head.engine) << "\n"
+              << task::signed_text(signature) << "\n";
     if (rescore) {
       std::cout << "rescored under " << session.task_file() << " (hash " << task::hex64(session.task_hash())
                 << "); the recording was of " << head.task_file << " (hash " << task::hex64(head.task_hash)
@@ -191,6 +226,10 @@ int run_replay(const ReplayArgs& a) {
     } else {
       std::cout << "differs from the recording:\n";
       for (const auto& d : differences) std::cout << "  " << d << "\n";
+    }
+    if (a.bless) {
+      std::cout << "rewrote " << a.file << ": "
+                << (recording_moved ? "its recorded result and task hash are this replay's" : "unchanged") << "\n";
     }
     if (!a.expected.empty()) {
       std::cout << (a.bless ? "blessed " : "expected ") << a.expected << ": "
@@ -219,7 +258,9 @@ void register_replay(CLI::App& app, Selected& selected) {
   cmd->add_option("--expected", args->expected,
                   "Compare with this expected result (JSON: score, passed, breakdown, ledger, state_hash, "
                   "...) instead of exiting on the recording's");
-  cmd->add_flag("--bless", args->bless, "Rewrite --expected with this replay's result (tools/rebless)");
+  cmd->add_flag("--bless", args->bless,
+                "Rewrite --expected with this replay's result, and the replay's own recorded result and task "
+                "hash, so plain `pourlab replay FILE` reproduces it (tools/rebless)");
   cmd->add_flag("--json", args->json,
                 "Print one JSON object: what pourlab play --json prints, plus recorded (the recording's "
                 "result) and matches");

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,13 +13,19 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/support_numbers.hpp"
 #include "core/errors.hpp"
+#include "core/file_io.hpp"
 #include "core/progress.hpp"
 #include "liquid/liquid.hpp"
 #include "scenes/scene.hpp"
 
 namespace pourlab::app {
 namespace {
+
+// --steps at most this: 96 days of simulated time, far past any scene, and a typo such as
+// "--steps -1" is refused rather than wrapped to 2^64 - 1 steps.
+constexpr std::int64_t kMaxSteps = 1'000'000'000;
 
 struct SimArgs {
   std::string scene;
@@ -30,28 +36,35 @@ struct SimArgs {
   bool json = false;
 };
 
-/// --trace: one row per rendered frame at 60 frames per simulated second.
+/// --trace: one row per rendered frame at 60 frames per simulated second. Written through
+/// core/file_io.hpp's AtomicFileWriter: never over a FIFO, directory or symlink, and a write
+/// that fails (a full disk, /dev/full) is an error (exit 1) rather than an empty file.
 class Trace {
  public:
   Trace(const std::string& path, liquid::World& w, liquid::VesselId held) : world_(w), held_(held) {
     if (path.empty()) return;
-    out_.open(path);
-    if (!out_) throw InputError("--trace " + path + ": cannot open for writing");
-    out_ << "t_s,tilt_deg";
+    out_.emplace(path, "--trace");
+    buffer_ = "t_s,tilt_deg";
     if (w.vessel_count() == 1) {
-      out_ << ",volume_cc";
+      buffer_ += ",volume_cc";
     } else {
-      for (std::size_t i = 0; i < w.vessel_count(); ++i) out_ << "," << w.vessel(w.vessel_id(i)).name << "_cc";
+      for (std::size_t i = 0; i < w.vessel_count(); ++i) buffer_ += "," + w.vessel(w.vessel_id(i)).name + "_cc";
     }
-    out_ << "\n";
-    on_ = true;
+    buffer_ += "\n";
     row();
   }
   /// After each step: a row whenever the step ended a 1/60 s frame.
   void after_step() {
-    if (!on_) return;
+    if (!out_) return;
     const long frame = static_cast<long>(std::floor(world_.time() * 60.0 + 1e-6));
     if (frame > last_frame_) row();
+  }
+  /// The rest of the rows written and the file put in place.
+  void finish() {
+    if (!out_) return;
+    out_->write(buffer_);
+    buffer_.clear();
+    out_->commit();
   }
 
  private:
@@ -61,17 +74,22 @@ class Trace {
     if (held_.valid()) tilt = geometry::tilt_angle(world_.vessel(held_).pose.orientation) * 180.0 / M_PI;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.6f,%.6f", world_.time(), tilt);
-    out_ << buf;
+    buffer_ += buf;
     for (std::size_t i = 0; i < world_.vessel_count(); ++i) {
       std::snprintf(buf, sizeof buf, ",%.9f", world_.vessel(world_.vessel_id(i)).volume_cc);
-      out_ << buf;
+      buffer_ += buf;
     }
-    out_ << "\n";
+    buffer_ += "\n";
+    // One write per 64 KiB, not one per row.
+    if (buffer_.size() >= (1u << 16)) {
+      out_->write(buffer_);
+      buffer_.clear();
+    }
   }
   liquid::World& world_;
   liquid::VesselId held_;
-  std::ofstream out_;
-  bool on_ = false;
+  std::optional<AtomicFileWriter> out_;
+  std::string buffer_;
   long last_frame_ = -1;
 };
 
@@ -100,6 +118,7 @@ int run_sim(const SimArgs& a) {
     progress.update(static_cast<long>(i + 1));
   }
   progress.finish();
+  trace.finish();
   const liquid::Ledger l = world.ledger();
   const double ms_per_step = steps > 0 ? 1e3 * seconds / static_cast<double>(steps) : 0.0;
   const std::uint64_t hash = world.state_hash();
@@ -161,8 +180,8 @@ void register_sim(CLI::App& app, Selected& selected) {
   CLI::App* cmd = app.add_subcommand("sim", "run a scene of the liquid world headless (ledger, hash, speed)");
   cmd->footer(scenes_help);
   cmd->add_option("SCENE", args->scene, "scene name (see below)")->required();
-  cmd->add_option("--steps", args->steps, "steps of 1/120 s to take (default: the scene's)");
-  cmd->add_option("--seed", args->seed, "seed of the world's random numbers");
+  add_whole_option(*cmd, "--steps", args->steps, "steps of 1/120 s to take (default: the scene's)", 0, kMaxSteps);
+  add_seed_option(*cmd, args->seed, "seed of the world's random numbers");
   cmd->add_option("--set", args->set, "scene option KEY=VALUE (repeatable)");
   cmd->add_option("--trace", args->trace, "write a CSV trace, one row per 1/60 s frame");
   cmd->add_flag("--json", args->json, "one JSON object instead of the human form");

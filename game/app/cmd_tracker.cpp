@@ -3,6 +3,7 @@
 // (saying why: nothing there, a dead line, or garbage = wrong baud or format) when no
 // valid record has come for 3 s.
 #include <chrono>
+#include <limits>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/support_numbers.hpp"
 #include "core/errors.hpp"
 #include "tracker/tracker.hpp"
 
@@ -122,16 +124,16 @@ void register_tracker(CLI::App& app, Selected& selected) {
   CLI::App* cmd = app.add_subcommand("tracker", "print the records of a Polhemus ISOTRAK II on a serial port");
   cmd->footer(kHelp);
   cmd->add_option("PORT", args->port, "serial port, e.g. /dev/ttyUSB0")->required();
-  cmd->add_option("--baud", args->baud, "baud rate (the device's switches: 19200 or 115200)")->capture_default_str();
+  add_whole_option(*cmd, "--baud", args->baud, "baud rate (the device's switches: 19200 or 115200)", 1, std::numeric_limits<int>::max());
   cmd->add_option("--format", args->format, "record encoding")->check(CLI::IsMember({"ascii", "binary"}))->capture_default_str();
   cmd->add_flag("--euler", args->euler, "ASCII position + Euler angles (output list 2,4,1) instead of the quaternion");
   cmd->add_flag("--polled", args->polled, "ask for each record (P) instead of continuous output");
   cmd->add_flag("--flow-control", args->flow_control, "hardware RTS/CTS flow control");
-  cmd->add_option("--station", args->station, "receiver to show (1, 2; 0 = any)")->capture_default_str();
-  cmd->add_option("--count", args->count, "exit 0 after this many records (0: until interrupted)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--silence", args->silence, "seconds without a valid record before giving up")->capture_default_str();
-  cmd->add_option("--reinit-wait", args->reinit_wait, "seconds to wait after re-initialising (Ctrl-Y)")->capture_default_str();
+  add_whole_option(*cmd, "--station", args->station, "receiver to show (1, 2; 0 = any)", 0, 99);
+  add_whole_option(*cmd, "--count", args->count, "exit 0 after this many records (0: until interrupted)", 0,
+                   std::numeric_limits<long>::max());
+  add_number_option(*cmd, "--silence", args->silence, "seconds without a valid record before giving up", 0, 3600);
+  add_number_option(*cmd, "--reinit-wait", args->reinit_wait, "seconds to wait after re-initialising (Ctrl-Y)", 0, 600);
   cmd->add_flag("--json", args->json, "one JSON object per record");
   cmd->callback([args, &selected] { selected.run = [args] { return run_tracker(*args); }; });
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/support_numbers.hpp"
 #include "core/errors.hpp"
 #include "geometry/geometry.hpp"
 
@@ -118,11 +119,11 @@ void register_vessel(CLI::App& app, Selected& selected) {
   CLI::App* cmd = app.add_subcommand("vessel", "capacity, level, volume and pour point of a vessel at a tilt");
   cmd->footer(kHelp);
   cmd->add_option("SHAPE", args->shape, "shape string or OBJ path (see below)")->required();
-  cmd->add_option("--theta", args->theta, "rotation about world z, degrees (applied last)");
-  cmd->add_option("--phi", args->phi, "rotation about x, degrees");
-  cmd->add_option("--psi", args->psi, "spin about the vessel's own axis, degrees");
-  auto* vol = cmd->add_option("--volume", args->volume, "liquid volume, cc (more than capacity pours out)");
-  auto* dep = cmd->add_option("--depth", args->depth, "liquid depth above the lowest point, cm");
+  add_number_option(*cmd, "--theta", args->theta, "rotation about world z, degrees (applied last)");
+  add_number_option(*cmd, "--phi", args->phi, "rotation about x, degrees");
+  add_number_option(*cmd, "--psi", args->psi, "spin about the vessel's own axis, degrees");
+  auto* vol = add_number_option(*cmd, "--volume", args->volume, "liquid volume, cc (more than capacity pours out)");
+  auto* dep = add_number_option(*cmd, "--depth", args->depth, "liquid depth above the lowest point, cm");
   vol->excludes(dep);
   cmd->add_flag("--json", args->json, "one JSON object instead of the human form");
   cmd->callback([args, &selected] { selected.run = [args] { return run_vessel(*args); }; });

@@ -40,6 +40,10 @@ int main(int argc, char** argv) {
     // A bad task: "file:line: message" alone, the form authors' editors and tools expect.
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
+  } catch (const WriteError& e) {
+    // A file that could not be written (a full disk, /dev/full): a failure, exit 1.
+    std::fprintf(stderr, "pourlab: %s\n", e.what());
+    return 1;
   } catch (const InputError& e) {
     std::fprintf(stderr, "pourlab: %s\n", e.what());
     return 2;

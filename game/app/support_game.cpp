@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "liquid/liquid.hpp"
 #include "script/script_error.hpp"
 #include "task/calibration_step.hpp"
@@ -285,7 +286,7 @@ std::vector<std::filesystem::path> tasks_in(const std::filesystem::path& folder)
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(folder, ec))
     if (e.is_regular_file() && e.path().extension() == ".lua") out.push_back(e.path());
-  if (ec) throw InputError("--tasks " + folder.string() + ": " + ec.message());
+  if (ec) throw InputError("--tasks " + quote(folder.string(), 200) + ": " + ec.message());
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "pourlab/version.hpp"
 #include "task/input_replay.hpp"
 #include "task/input_tracker.hpp"
@@ -15,13 +16,13 @@ std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Sessi
   if (spec == "demo") return session.demo_input();
   if (spec == "mouse" || spec == "gamepad") {
     if (display == nullptr)
-      throw InputError("--input " + spec + ": needs a window (run with a display, or --display window)");
+      throw InputError("--input " + quote(spec) + ": needs a window (run with a display, or --display window)");
     return display->make_input(spec);
   }
   if (spec.rfind("replay:", 0) == 0 && spec.size() > 7) return task::ReplayInput::open(spec.substr(7));
   if (spec.rfind("tracker:", 0) == 0 && spec.size() > 8) return task::make_tracker_input(spec, "", kSourceRoot);
-  throw InputError("--input: invalid input '" + spec +
-                   "', expected one of: demo, mouse, gamepad, tracker:PORT, replay:FILE");
+  throw InputError("--input: invalid input " + quote(spec) +
+                   ", expected one of: demo, mouse, gamepad, tracker:PORT, replay:FILE");
 }
 
 view::Overlay overlay_for(const task::Session& s) {

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "scenes/scene.hpp"
 
 namespace pourlab::scenes {
@@ -28,7 +29,7 @@ std::shared_ptr<const geometry::Shape> shape(const std::string& spec) {
   try {
     return geometry::parse_shape(spec);
   } catch (const geometry::GeometryError& e) {
-    throw InputError(std::string("paper scene: shape ") + spec + ": " + e.what());
+    throw InputError("paper scene: shape " + quote(spec) + ": " + e.what());
   }
 }
 

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "liquid/lip_flow.hpp"
 #include "scenes/scene.hpp"
 
@@ -25,7 +26,7 @@ class PourScene : public Scene {
     try {
       cup.shape = geometry::parse_shape(spec);
     } catch (const geometry::GeometryError& e) {
-      throw InputError("pour scene: --set shape=" + spec + ": " + e.what());
+      throw InputError("pour scene: --set shape=" + escaped(spec) + ": " + e.what());
     }
     const double upright = cup.shape->capacity(geometry::Orientation{});
     const double fill = o.number("fill", 300.0, 0.0, upright);

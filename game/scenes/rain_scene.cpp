@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "scenes/scene.hpp"
 
 namespace pourlab::scenes {
@@ -25,7 +26,7 @@ class RainScene : public Scene {
     try {
       cup = geometry::parse_shape(spec);
     } catch (const geometry::GeometryError& e) {
-      throw InputError("rain scene: --set shape=" + spec + ": " + e.what());
+      throw InputError("rain scene: --set shape=" + escaped(spec) + ": " + e.what());
     }
     const long side = std::max(1L, static_cast<long>(std::ceil(std::sqrt(static_cast<double>(vessels)))));
     const double half = 0.5 * kSpacing * static_cast<double>(side - 1);

@@ -1,8 +1,7 @@
 // The scene registry (scene_list.inc) and the checked reading of --set options.
-#include <charconv>
-#include <cmath>
-
 #include "core/errors.hpp"
+#include "core/strict_number.hpp"
+#include "core/text_quote.hpp"
 #include "scenes/scene.hpp"
 
 namespace pourlab::scenes {
@@ -29,7 +28,7 @@ std::unique_ptr<Scene> make_scene(std::string_view name, SceneOptions& options) 
     }
     names += (names.empty() ? "" : ", ") + s.name;
   }
-  throw InputError("unknown scene '" + std::string(name) + "', expected one of: " + names);
+  throw InputError("unknown scene " + quote(name) + ", expected one of: " + names);
 }
 
 SceneOptions::SceneOptions(std::string scene, std::uint64_t seed,
@@ -39,8 +38,12 @@ SceneOptions::SceneOptions(std::string scene, std::uint64_t seed,
 std::pair<std::string, std::string> SceneOptions::parse_pair(std::string_view arg) {
   const auto eq = arg.find('=');
   if (eq == std::string_view::npos || eq == 0)
-    throw InputError("--set " + std::string(arg) + ": expected KEY=VALUE");
+    throw InputError("--set " + quote(arg) + ": expected KEY=VALUE");
   return {std::string(arg.substr(0, eq)), std::string(arg.substr(eq + 1))};
+}
+
+std::string SceneOptions::where(std::string_view key) const {
+  return escaped(scene_) + " scene: --set " + escaped(key);
 }
 
 const std::string* SceneOptions::find(std::string_view key) {
@@ -56,26 +59,14 @@ const std::string* SceneOptions::find(std::string_view key) {
 double SceneOptions::number(std::string_view key, double fallback, double lo, double hi) {
   const std::string* v = find(key);
   if (!v) return fallback;
-  double x = 0;
-  const auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), x);
-  const std::string where = scene_ + " scene: --set " + std::string(key) + "=" + *v;
-  if (ec != std::errc() || end != v->data() + v->size() || !std::isfinite(x))
-    throw InputError(where + ": not a finite number");
-  if (x < lo || x > hi)
-    throw InputError(where + ": must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return x;
+  // core/strict_number.hpp: "rain scene: --set gravity: 'nan' is not a finite number".
+  return parse_double_in(*v, where(key), lo, hi);
 }
 
 long SceneOptions::integer(std::string_view key, long fallback, long lo, long hi) {
   const std::string* v = find(key);
   if (!v) return fallback;
-  long x = 0;
-  const auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), x);
-  const std::string where = scene_ + " scene: --set " + std::string(key) + "=" + *v;
-  if (ec != std::errc() || end != v->data() + v->size()) throw InputError(where + ": not a whole number");
-  if (x < lo || x > hi)
-    throw InputError(where + ": must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return x;
+  return static_cast<long>(parse_int(*v, where(key), lo, hi));
 }
 
 std::string SceneOptions::text(std::string_view key, std::string fallback) {
@@ -86,7 +77,7 @@ std::string SceneOptions::text(std::string_view key, std::string fallback) {
 void SceneOptions::check_all_used(std::string_view keys) const {
   for (std::size_t i = 0; i < set_.size(); ++i)
     if (!used_[i])
-      throw InputError(scene_ + " scene: unknown option '" + set_[i].first + "', expected one of: " + std::string(keys));
+      throw InputError(escaped(scene_) + " scene: unknown option " + quote(set_[i].first) + ", expected one of: " + std::string(keys));
 }
 
 }  // namespace pourlab::scenes

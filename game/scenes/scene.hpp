@@ -32,6 +32,8 @@ class SceneOptions {
 
  private:
   const std::string* find(std::string_view key);
+  /// "rain scene: --set KEY", the start of a message about that key's value.
+  std::string where(std::string_view key) const;
   std::string scene_;
   std::uint64_t seed_;
   std::vector<std::pair<std::string, std::string>> set_;

@@ -1,9 +1,12 @@
 // The tracker input (see input_tracker.hpp).
 #include "task/input_tracker.hpp"
 
+#include <limits>
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/strict_number.hpp"
+#include "core/text_quote.hpp"
 
 namespace pourlab::task {
 
@@ -38,7 +41,7 @@ std::unique_ptr<PoseInput> make_tracker_input(const std::string& spec, const std
                                               const std::string& root) {
   const std::string prefix = "tracker:";
   if (spec.rfind(prefix, 0) != 0 || spec.size() == prefix.size())
-    throw InputError("--input " + spec + ": expected tracker:PORT, e.g. tracker:/dev/ttyUSB0");
+    throw InputError("--input " + quote(spec) + ": expected tracker:PORT, e.g. tracker:/dev/ttyUSB0");
   std::stringstream parts(spec.substr(prefix.size()));
   tracker::TrackerConfig config;
   std::getline(parts, config.port, ',');
@@ -46,15 +49,12 @@ std::unique_ptr<PoseInput> make_tracker_input(const std::string& spec, const std
     const auto eq = option.find('=');
     const std::string key = option.substr(0, eq), value = eq == std::string::npos ? "" : option.substr(eq + 1);
     if (key == "baud") {
-      try {
-        config.baud = std::stoi(value);
-      } catch (const std::exception&) {
-        throw InputError("--input " + spec + ": baud must be a number");
-      }
+      // Strict: std::stoi read "96x" as 96 and "1e9" as 1.
+      config.baud = static_cast<int>(parse_int(value, "--input " + quote(spec) + ": baud", 1, std::numeric_limits<int>::max()));
     } else if (key == "format" && (value == "ascii" || value == "binary")) {
       config.format = value == "ascii" ? tracker::quaternion_ascii() : tracker::quaternion_binary();
     } else {
-      throw InputError("--input " + spec + ": unknown option '" + option + "', expected baud=B or format=ascii|binary");
+      throw InputError("--input " + quote(spec) + ": unknown option " + quote(option) + ", expected baud=B or format=ascii|binary");
     }
   }
   tracker::validate(config);

@@ -39,8 +39,9 @@ Replay Recorder::finish(nlohmann::json result) const {
   return r;
 }
 
-void Recorder::save(const std::string& path, nlohmann::json result) const {
-  save_replay(finish(std::move(result)), path);
+void Recorder::save(const std::string& path, nlohmann::json result,
+                    const std::function<std::string(std::string_view)>& sign) const {
+  save_replay(finish(std::move(result)), path, sign);
 }
 
 }  // namespace pourlab::task

@@ -28,8 +28,9 @@ class Recorder {
   long steps() const { return steps_; }
   /// The recording with the session's result (the object `play --json` prints).
   Replay finish(nlohmann::json result) const;
-  /// finish() then save_replay().
-  void save(const std::string& path, nlohmann::json result) const;
+  /// finish() then save_replay(), signed by `sign` when given (task/signing.hpp).
+  void save(const std::string& path, nlohmann::json result,
+            const std::function<std::string(std::string_view)>& sign = {}) const;
 
  private:
   Replay replay_;

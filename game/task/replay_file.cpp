@@ -2,6 +2,7 @@
 // (docs/replay-format.md is the reference; replay_values.hpp the value tokens).
 #include "task/replay_file.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cerrno>
@@ -9,18 +10,21 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
+#include <sys/stat.h>
+
 #include "core/errors.hpp"
+#include "core/file_io.hpp"
 #include "core/hash.hpp"
+#include "core/text_quote.hpp"
 #include "task/replay_values.hpp"
 
 namespace pourlab::task {
 namespace {
 
 constexpr std::string_view kMagic = "pourlab-replay ";
+constexpr std::string_view kSignature = "signature ";
 constexpr int kColumns = 6;
 constexpr std::array<const char*, kColumns> kColumnNames{"x", "y", "z", "theta", "phi", "psi"};
 
@@ -141,8 +145,8 @@ class BlockReader {
            hex.find_first_of("ABCDEF+-") == std::string_view::npos;
     }
     if (!ok) {
-      throw InputError(at(name_, where(check) + ": bad check line '" + std::string(check.text) +
-                                     "' (expected 'check COUNT HASH', HASH 16 hex digits): corrupt"));
+      throw InputError(at(name_, where(check) + ": bad check line " + quote(check.text) +
+                                     " (expected 'check COUNT HASH', HASH 16 hex digits): corrupt"));
     }
     Hasher h;
     h.bytes(text_.data() + start, check.offset - start);
@@ -172,8 +176,9 @@ int parse_magic(const Line& line, const std::string& name) {
   int version = 0;
   const auto r = std::from_chars(v.data(), v.data() + v.size(), version);
   if (r.ec != std::errc{} || r.ptr != v.data() + v.size() || version < 1) {
-    throw InputError(at(name, where(line, kMagic.size()) + ": bad format version '" +
-                                  std::string(v) + "' (expected '" + expected + "')"));
+    throw InputError(at(name, where(line, kMagic.size()) + ": bad format version " +
+                                  quote(v) + " (expected '" + expected + "'" +
+                                  (v.ends_with('\r') ? "; the file has Windows line ends (CRLF)" : "") + ")"));
   }
   if (version > kReplayFormat) {
     throw InputError(at(name, where(line, kMagic.size()) + ": format version " +
@@ -370,7 +375,23 @@ std::string encode_replay(const Replay& r) {
   return out;
 }
 
-Replay decode_replay(std::string_view text, const std::string& name) {
+SignedText split_signature(std::string_view text) {
+  // The trailer is the last line; what comes before it is read as any replay is.
+  if (text.size() < 2 || text.back() != '\n') return {text, {}};
+  const auto start = text.rfind('\n', text.size() - 2);
+  if (start == std::string_view::npos) return {text, {}};
+  const std::string_view last = text.substr(start + 1, text.size() - start - 2);
+  if (!last.starts_with(kSignature)) return {text, {}};
+  return {text.substr(0, start + 1), last.substr(kSignature.size())};
+}
+
+std::string signature_line(std::string_view signature) {
+  return std::string(kSignature) + std::string(signature) + "\n";
+}
+
+Replay decode_replay(std::string_view whole, const std::string& name) {
+  const SignedText signed_text = split_signature(whole);
+  const std::string_view text = signed_text.content;
   if (text.empty()) throw InputError(at(name, "byte 0: the file is empty: not a pourlab replay"));
   // The magic line is looked at before its block's checksum, so that a file of some other
   // kind is called that, not "corrupt".
@@ -393,7 +414,17 @@ Replay decode_replay(std::string_view text, const std::string& name) {
   HeaderCounts counts;
   Replay r;
   r.header = parse_header(head.lines[1], version, name, counts);
-  r.samples.reserve(static_cast<std::size_t>(counts.samples));
+  // The header's count is checked before it sizes anything: "samples": 10^18 reached
+  // vector::reserve. Past the cap it is refused; within it, no more is reserved than the
+  // file has lines (a sample takes one), and a count the file falls short of is then
+  // reported as truncation, where the samples run out.
+  if (counts.samples > kMaxReplaySamples) {
+    throw InputError(at(name, "line 2: the header says " + std::to_string(counts.samples) +
+                                  " samples; a replay holds at most " + std::to_string(kMaxReplaySamples) +
+                                  ": corrupt"));
+  }
+  const auto lines = static_cast<long>(std::count(text.begin(), text.end(), '\n'));
+  r.samples.reserve(static_cast<std::size_t>(std::min(counts.samples, lines)));
 
   std::array<replay_values::Column, kColumns> cols{};
   while (!blocks.at_end()) {
@@ -422,36 +453,25 @@ Replay decode_replay(std::string_view text, const std::string& name) {
                                   " steps, the file has " + std::to_string(r.steps()) +
                                   " valid samples: corrupt"));
   }
+  r.signature = std::string(signed_text.signature);
   return r;
 }
 
-Replay load_replay(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(at(path, std::string("cannot open the replay: ") + std::strerror(errno)));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(at(path, "cannot read the replay"));
-  return decode_replay(ss.str(), path);
+std::string read_replay_text(const std::string& path) {
+  // A missing file keeps the message it always had; anything else is read_file's to refuse.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw InputError(at(escaped(path, 200), std::string("cannot open the replay: ") + std::strerror(errno)));
+  return read_file(path, kMaxReplayFileBytes, "replay");
 }
 
-void save_replay(const Replay& replay, const std::string& path) {
-  const std::string text = encode_replay(replay);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(at(path, std::string("cannot write the replay: ") + std::strerror(errno)));
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(at(path, "cannot write the replay (disk full?)"));
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw InputError(at(path, "cannot write the replay: " + why));
-  }
+Replay load_replay(const std::string& path) { return decode_replay(read_replay_text(path), escaped(path, 200)); }
+
+void save_replay(const Replay& replay, const std::string& path,
+                 const std::function<std::string(std::string_view)>& sign) {
+  std::string text = encode_replay(replay);
+  if (sign) text += signature_line(sign(text));
+  write_file_atomically(path, text, "replay");
 }
 
 }  // namespace pourlab::task

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,10 @@ namespace pourlab::task {
 inline constexpr int kReplayFormat = 1;
 /// Sample lines per checksummed block: a corrupt byte is located to within this many lines.
 inline constexpr int kReplayBlock = 256;
+/// The most samples a replay may hold: 23 hours at 120 steps a second, past any session
+/// (the time limit is at most an hour). A header claiming more is refused before anything
+/// is allocated, as is one claiming more samples than the file has lines.
+inline constexpr long kMaxReplaySamples = 10'000'000;
 
 /// Everything a replay knows besides the samples: enough to rebuild the session (task,
 /// seed, dt) and to tell whether the replay reproduced it (result).
@@ -47,6 +52,10 @@ struct ReplayHeader {
 struct Replay {
   ReplayHeader header;
   std::vector<InputSample> samples;
+  /// The signature trailer (docs/replay-format.md, "Signature"): "hmac-sha256 KEYID HEX"
+  /// as the file's last line gave it after "signature ", or empty for an unsigned file.
+  /// task/signing.hpp tells whether it is right.
+  std::string signature;
 
   /// The number of valid samples: the simulation steps the session ran.
   long steps() const;
@@ -63,10 +72,26 @@ std::string encode_replay(const Replay& replay);
 /// Parses a replay's text; `name` is the file name used in messages. Throws InputError.
 Replay decode_replay(std::string_view text, const std::string& name);
 
+/// A replay's text split at its signature trailer: `content` is what the signature covers
+/// (every byte before the trailer), `signature` the trailer's value (empty when unsigned).
+struct SignedText {
+  std::string_view content;
+  std::string_view signature;
+};
+SignedText split_signature(std::string_view text);
+/// The trailer line that signs a replay's text: "signature " + signature + "\n".
+std::string signature_line(std::string_view signature);
+
+/// A replay file's bytes: a regular file of at most kMaxReplayFileBytes (core/file_io.hpp),
+/// so /dev/zero or a FIFO is refused at once. Throws InputError naming the path.
+std::string read_replay_text(const std::string& path);
 /// Reads and decodes a file. Throws InputError (missing, unreadable, or bad content).
 Replay load_replay(const std::string& path);
-/// Encodes and writes atomically (a temporary file renamed over `path`), so a reader never
-/// sees half a replay. Throws InputError when the file cannot be written.
-void save_replay(const Replay& replay, const std::string& path);
+/// Encodes and writes atomically (core/file_io.hpp: a temporary file renamed over a regular
+/// file or a missing path only; a FIFO, directory or symlink is refused), so a reader never
+/// sees half a replay. `sign` (when given) makes the signature trailer's value from the text.
+/// Throws InputError when the file cannot be written.
+void save_replay(const Replay& replay, const std::string& path,
+                 const std::function<std::string(std::string_view)>& sign = {});
 
 }  // namespace pourlab::task

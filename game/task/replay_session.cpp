@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "liquid/liquid.hpp"
 #include "pourlab/version.hpp"
 
@@ -28,8 +29,8 @@ std::filesystem::path locate_recorded_task(const ReplayHeader& h, const std::str
     const auto in_tree = std::filesystem::path(kSourceRoot) / named;
     if (std::filesystem::is_regular_file(in_tree, ec)) return in_tree;
   }
-  throw InputError(at(replay_name, "the recorded task '" + h.task_file +
-                                       "' is not found (looked in the working directory and in " +
+  throw InputError(at(replay_name, "the recorded task " + quote(h.task_file, 200) +
+                                       " is not found (looked in the working directory and in " +
                                        kSourceRoot + "); name a task file with --task"));
 }
 

@@ -8,6 +8,7 @@
 #include "pourlab/version.hpp"
 #include "task/input_demo.hpp"
 #include "task/task_script.hpp"
+#include "core/text_quote.hpp"
 
 namespace pourlab::task {
 namespace {
@@ -117,7 +118,7 @@ bool Session::one_slot() {
   input_message_.clear();
   if (held.valid()) {
     if (!finite(sample.pose))
-      throw InputError(at(input_ ? input_->name() : "input", "gave a pose that is not finite at t = " +
+      throw InputError(at(input_ ? escaped(input_->name(), 200) : "input", "gave a pose that is not finite at t = " +
                                                                std::to_string(w.time() + dt) + " s"));
     w.set_pose(held, sample.pose);
   }

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "view/scene_builder.hpp"
 #include "view/video_writer.hpp"
 #include "view/window_input.hpp"
@@ -27,7 +28,7 @@ void check_writable_parent(const std::string& option, const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty() && !fs::is_directory(parent)) {
-    throw InputError(option + " " + path + ": folder " + parent.string() + " does not exist");
+    throw InputError(option + " " + quote(path, 200) + ": folder " + quote(parent.string(), 200) + " does not exist");
   }
 }
 
@@ -42,7 +43,7 @@ class GlDisplay final : public Display {
       std::error_code ec;
       std::filesystem::create_directories(o.frames_dir, ec);
       if (ec || !std::filesystem::is_directory(o.frames_dir)) {
-        throw InputError("--frames-dir " + o.frames_dir + ": cannot create the folder (" + ec.message() + ")");
+        throw InputError("--frames-dir " + quote(o.frames_dir, 200) + ": cannot create the folder (" + ec.message() + ")");
       }
     }
     const bool window = o.mode == DisplayMode::window ||
@@ -117,10 +118,10 @@ class GlDisplay final : public Display {
 
   std::unique_ptr<task::PoseInput> make_input(std::string_view name) override {
     if (name != "mouse" && name != "gamepad") {
-      throw InputError("--input " + std::string(name) + ": the display offers only mouse and gamepad");
+      throw InputError("--input " + quote(name) + ": the display offers only mouse and gamepad");
     }
     if (!window_) {
-      throw InputError("--input " + std::string(name) + ": needs a window (a display, or "
+      throw InputError("--input " + quote(name) + ": needs a window (a display, or "
                        "--display window); offscreen there is no mouse or gamepad");
     }
     {

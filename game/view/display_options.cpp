@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "view/view.hpp"
 
 namespace pourlab::view {
@@ -25,10 +26,10 @@ void parse_size(std::string_view text, int& width, int& height) {
   int w = 0, h = 0;
   if (x == std::string_view::npos || !parse_int(text.substr(0, x), w) ||
       !parse_int(text.substr(x + 1), h)) {
-    throw InputError("--size: '" + std::string(text) + "' is not WxH (e.g. 1280x720)");
+    throw InputError("--size: " + quote(text) + " is not WxH (e.g. 1280x720)");
   }
   if (w < kMinSide || h < kMinSide || w > kMaxSide || h > kMaxSide) {
-    throw InputError("--size: " + std::string(text) + " is out of range (each side " +
+    throw InputError("--size: " + quote(text) + " is out of range (each side " +
                      std::to_string(kMinSide) + ".." + std::to_string(kMaxSide) + ")");
   }
   width = w;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 
 extern char** environ;
 
@@ -35,13 +36,13 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
     : path_(path), width_(width), height_(height) {
   const std::string ffmpeg = ffmpeg_path.empty() ? find_ffmpeg() : ffmpeg_path;
   if (ffmpeg.empty()) {
-    throw InputError("--video " + path + ": ffmpeg is not installed (apt-get install ffmpeg), "
+    throw InputError("--video " + escaped(path, 200) + ": ffmpeg is not installed (apt-get install ffmpeg), "
                      "or use --frames-dir DIR for a PNG sequence");
   }
-  if (width < 1 || height < 1) throw InputError("--video " + path + ": the picture size must be positive");
+  if (width < 1 || height < 1) throw InputError("--video " + escaped(path, 200) + ": the picture size must be positive");
   int fds[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0) {
-    throw InputError("--video " + path + ": cannot make a socket for ffmpeg (" + std::strerror(errno) + ")");
+    throw InputError("--video " + escaped(path, 200) + ": cannot make a socket for ffmpeg (" + std::strerror(errno) + ")");
   }
   socket_ = fds[0];
   log_ = std::tmpfile();
@@ -71,7 +72,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
     child_ = -1;
     close(socket_);
     socket_ = -1;
-    throw InputError("--video " + path + ": cannot start " + ffmpeg + " (" + std::strerror(rc) + ")");
+    throw InputError("--video " + escaped(path, 200) + ": cannot start " + ffmpeg + " (" + std::strerror(rc) + ")");
   }
 }
 
@@ -149,7 +150,7 @@ std::string VideoWriter::ffmpeg_said() const {
 
 void VideoWriter::fail(const std::string& what) {
   const std::string said = ffmpeg_said();
-  throw InputError("--video " + path_ + ": " + what + (said.empty() ? "" : ": " + said));
+  throw InputError("--video " + escaped(path_, 200) + ": " + what + (said.empty() ? "" : ": " + said));
 }
 
 }  // namespace pourlab::view

@@ -108,6 +108,20 @@ TEST_F(FileIo, AFullDeviceIsAWriteErrorAndNullIsWrittenInPlace) {
   EXPECT_TRUE(S_ISCHR(st.st_mode));
 }
 
+TEST_F(FileIo, AFailedWriteIsAWriteErrorARefusedTargetIsNot) {
+  // WriteError: the command line exits 1 (a failure); a refused target stays plain bad input (2).
+  EXPECT_THROW(write_file_atomically("/dev/full", "x", "trace"), WriteError);
+  const fs::path fifo = dir_ / "target.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    write_file_atomically(fifo, "x", "trace");
+    ADD_FAILURE() << "a FIFO was written";
+  } catch (const WriteError& e) {
+    ADD_FAILURE() << "a refused FIFO is a WriteError: " << e.what();
+  } catch (const InputError&) {
+  }
+}
+
 TEST_F(FileIo, AWriterDroppedWithoutCommitLeavesNothing) {
   const fs::path p = dir_ / "half";
   {

@@ -48,5 +48,14 @@ TEST(StrictNumber, IsDoubleAgreesWithParse) {
   EXPECT_FALSE(is_double("nan"));
 }
 
+TEST(StrictNumber, UnsignedTakesAll64BitsAndRefusesAMinus) {
+  EXPECT_EQ(parse_uint("18446744073709551615", "--seed", UINT64_MAX), UINT64_MAX);
+  EXPECT_EQ(parse_uint("+7", "--seed", 10), 7u);
+  // strtoull would wrap "-1" to 2^64 - 1 (issue 23, finding 6).
+  for (const char* bad : {"-1", "-0", "", "1.0", "18446744073709551616", "0x10", " 1"})
+    EXPECT_THROW(parse_uint(bad, "--seed", UINT64_MAX), InputError) << bad;
+  EXPECT_THROW(parse_uint("11", "--seed", 10), InputError);
+}
+
 }  // namespace
 }  // namespace pourlab
