@@ -4,6 +4,7 @@ if(TARGET pourlab AND TARGET pourlab_task)
   add_executable(app_tests
     play_check_test.cpp
     cli_hardening_test.cpp
+    replay_suite_test.cpp
     bad_tasks_test.cpp
     run_command.cpp
   )
