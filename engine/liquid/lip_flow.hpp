@@ -3,7 +3,7 @@
 //
 // The paper pours the whole excess V - Vm in one step (17)-(18). Real water leaves over the
 // lip at a finite rate set by the head h of liquid standing above the pour point F: the
-// sharp-crested weir law (MODEL.md section 5) over a crest whose width at height z above F
+// sharp-crested weir law (docs/model.md section 5) over a crest whose width at height z above F
 // is the mouth's chord w(z) (geometry::Shape::lip_width: a circle's chord, a box's edge):
 //
 //   Q(h) = Cd sqrt(2 g) integral_0^h w(z) sqrt(h - z) dz.                              (W)
@@ -35,11 +35,12 @@
 #include <vector>
 
 #include "geometry/geometry.hpp"
+#include "liquid/liquid.hpp"
 
 namespace pourlab::liquid {
 
-/// Cd fitted to ../shared/reference/pour_sph_A.csv (docs/pour-realism.md, tools/pour-compare).
-inline constexpr double kLipDischargeCoefficient = 0.74;
+// kLipDischargeCoefficient (liquid.hpp) is the Cd fitted to the reference pour
+// (docs/pour-realism.md, tools/pour-compare).
 
 struct LipFlowParams {
   double discharge_coefficient = kLipDischargeCoefficient;  // Cd of (W), > 0

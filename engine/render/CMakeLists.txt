@@ -12,14 +12,32 @@ add_library(pourlab_render STATIC
   context_osmesa.cpp
   context_sdl.cpp
   font.cpp
+  frame_geometry.cpp
   gl_api.cpp
+  gpu_passes.cpp
+  gpu_programs.cpp
+  gpu_resources.cpp
   hud_build.cpp
   image_io.cpp
   mesh_build.cpp
   renderer.cpp
   shaders.cpp
 )
-target_link_libraries(pourlab_render PUBLIC pourlab_common pourlab_geometry
+pourlab_part_headers(pourlab_render
+  PUBLIC
+    render.hpp
+  PRIVATE
+    font.hpp
+    frame_geometry.hpp
+    gl_api.hpp
+    gpu_passes.hpp
+    gpu_programs.hpp
+    gpu_resources.hpp
+    hud_build.hpp
+    mesh_build.hpp
+    shaders.hpp
+)
+target_link_libraries(pourlab_render PUBLIC pourlab_core pourlab_geometry
                       PRIVATE PkgConfig::SDL2 ${CMAKE_DL_LIBS})
 target_include_directories(pourlab_render PRIVATE ${OSMESA_INCLUDE_DIRS} ${STB_INCLUDE_DIR}
                            ${GLCOREARB_INCLUDE_DIR})

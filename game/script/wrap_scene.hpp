@@ -2,7 +2,7 @@
 // The Lua face of a task's scene: what `scene`, `vessel` and `tap` values in a task script
 // are bound to (wrap_scene.cpp, wrap_vessel.cpp, wrap_tap.cpp, wrap_ledger.cpp). The task
 // runtime (game/task/session.*) owns a SceneBinding and the world in it; the bindings only
-// check arguments, call the world and push results (DESIGN.md, rules of the house).
+// check arguments, call the world and push results (docs/architecture.md, "Rules").
 //
 // Units in Lua are cm, cc, seconds and degrees (docs/conventions.md); the world inside is
 // radians. Names are plain and consistent: scene:add_vessel / scene:vessel(name) /
@@ -18,7 +18,7 @@
 #include <stdexcept>
 
 #include "liquid/liquid.hpp"
-#include "liquid/random.hpp"
+#include "core/random.hpp"
 #include "script/lua_checks.hpp"
 
 namespace pourlab::script {
@@ -48,6 +48,13 @@ struct SceneBinding {
   liquid::WorldDef def = liquid::default_world_def();
   std::unique_ptr<liquid::World> world;  // null until the first add_*
   std::vector<TapSchedule> schedules;    // per tap index
+  // Where the task made each tap and vessel ("scripts/tasks/x.lua:12"), per index: a limit
+  // the world hits later (particles in flight) is reported at the line that caused it.
+  struct ScriptLine {
+    std::string file;
+    int line = 0;
+  };
+  std::vector<ScriptLine> tap_lines, vessel_lines;
   std::vector<MarkSpec> marks;
   int held = -1;                          // index of the held vessel; -1 = none
   bool in_setup = true;                   // scene:settings and add_* only while true
@@ -71,7 +78,7 @@ struct SceneBinding {
   liquid::VesselId vessel_id(int index) const;
 
  private:
-  std::optional<liquid::Rng> script_rng_before_world_;
+  std::optional<Rng> script_rng_before_world_;
 };
 
 /// The handles script values hold: the binding and a world index (vessels and taps are
@@ -87,6 +94,11 @@ struct TapHandle {
   SceneBinding* scene;
   int index;
 };
+/// Limits of a task's scene beyond the world's own (liquid.hpp's kMax*; docs/sandbox.md,
+/// "Limits"): the kill height within 10 m of the origin, the time limit at most an hour.
+inline constexpr double kMaxKillDepthCm = 1000;
+inline constexpr double kMaxTimeLimitSeconds = 3600;
+
 inline constexpr const char* kSceneType = "Scene";
 inline constexpr const char* kVesselType = "Vessel";
 inline constexpr const char* kTapType = "Tap";

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +17,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "core/hash.hpp"
 #include "pourlab/version.hpp"
 #include "run_command.hpp"
 
@@ -73,6 +74,13 @@ class Cli : public ::testing::Test {
   fs::path dir_;
 };
 
+// FNV-1a 64 as docs/replay-format.md ("Checksums") defines a block's check.
+std::uint64_t fnv1a64(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
 // The header of a replay text edited and its block's checksum made right again, as a
 // careful forger would (the checksums catch damage, not intent).
 std::string with_header(std::string text, const std::string& from, const std::string& to) {
@@ -84,10 +92,8 @@ std::string with_header(std::string text, const std::string& from, const std::st
   header.replace(at, from.size(), to);
   const auto l4 = text.find('\n', l3) + 1;
   std::string head = text.substr(0, l2) + header;
-  Hasher h;
-  h.bytes(head.data(), head.size());
   char check[64];
-  std::snprintf(check, sizeof check, "check 0 %016llx\n", static_cast<unsigned long long>(h.value()));
+  std::snprintf(check, sizeof check, "check 0 %016llx\n", static_cast<unsigned long long>(fnv1a64(head)));
   return head + check + text.substr(l4);
 }
 

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "closed_forms.hpp"
+#include "shape_checks.hpp"
 
 using namespace pourlab::geometry;
 using namespace pourlab::geometry::testing;
@@ -12,15 +13,6 @@ using namespace pourlab::geometry::testing;
 namespace {
 const std::string kData = POURLAB_GEOMETRY_DATA;
 const std::string kMeshes = POURLAB_MESHES;
-
-std::string error_of(const std::string& path) {
-  try {
-    parse_shape(path);
-  } catch (const GeometryError& e) {
-    return e.what();
-  }
-  return "";
-}
 }  // namespace
 
 TEST(ObjMesh, OpenBoxIsTheBoxShape) {
@@ -39,7 +31,7 @@ TEST(ObjMesh, OpenBoxIsTheBoxShape) {
 
 TEST(ObjMesh, SixtyFourFaceCupApproachesItsFrustum) {
   const auto m = parse_shape(kMeshes + "/cup64.obj");
-  // A 63-gon inscribed in a circle holds (n / 2pi) sin(2pi / n) of its area (MODEL.md 5).
+  // A 63-gon inscribed in a circle holds (n / 2pi) sin(2pi / n) of its area (docs/model.md 5).
   const double k = 63 / (2 * kPi) * std::sin(2 * kPi / 63);
   const double frustum = kPi * 10 * (9 + 12 + 16) / 3;
   EXPECT_NEAR(m->capacity({}), k * frustum, 1e-9 * frustum);
@@ -150,14 +142,5 @@ TEST(ObjMesh, MeshWallOptionsAreChecked) {
 TEST(ObjMesh, PourPointOfAPolygonRimIsItsLowestVertex) {
   // The rim's lowest vertex is found by a short walk from a table by direction; it must be
   // the very minimum a scan of every rim vertex finds, at every orientation (and level rims).
-  const auto m = parse_shape(kMeshes + "/cup64.obj");
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> a(-3.2, 3.2);
-  for (int i = 0; i < 2000; ++i) {
-    const Orientation o = i == 0 ? Orientation{} : Orientation{a(rng), a(rng), a(rng)};
-    const Vec3 u = up_in_vessel(o);
-    double lowest = u.dot(m->rim()[0]);
-    for (const Vec3& p : m->rim()) lowest = std::min(lowest, u.dot(p));
-    ASSERT_EQ(m->pour_point(o).y(), lowest) << i;
-  }
+  expect_pour_point_is_lowest_rim_vertex(*parse_shape(kMeshes + "/cup64.obj"), 2000, 3);
 }
