@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/commands.hpp"
 #include "app/support_game.hpp"
+#include "app/support_numbers.hpp"
 #include "app/support_play.hpp"
 #include "core/errors.hpp"
 #include "core/text_quote.hpp"
@@ -22,9 +24,13 @@
 #include "task/replay_outcome.hpp"
 #include "task/replay_session.hpp"
 #include "task/session_result.hpp"
+#include "task/signing.hpp"
 
 namespace pourlab::app {
 namespace {
+
+// --frames at most this: 190 days at 60 frames a second (no task runs that long).
+constexpr std::int64_t kMaxFrames = 1'000'000'000;
 
 struct PlayArgs {
   std::string task;
@@ -74,9 +80,13 @@ Recording start_recording(const PlayArgs& a, task::Session& session) {
 // records (with --trainee), and its result shown on the terminal (human or --json). Returns
 // play's exit code for it.
 int finish_session(const PlayArgs& a, const task::Session& session, const PlayOutcome& out, const Recording& rec,
-                   records::RecordsStore* store) {
+                   records::RecordsStore* store, const task::SigningKey* key) {
   const nlohmann::json result = task::session_json(session, out.score, out.frames);
-  if (rec.replay && !a.record.empty()) rec.replay->save(a.record, task::recordable_result(result));
+  if (rec.replay && !a.record.empty()) {
+    // Signed with the installation's key, so `pourlab replay` can tell an edited file.
+    rec.replay->save(a.record, task::recordable_result(result),
+                     [key](std::string_view text) { return task::sign(*key, text); });
+  }
   if (rec.attempt && store) {
     const auto replay = task::encode_replay(rec.replay->finish(task::recordable_result(result)));
     const records::Attempt attempt = rec.attempt->finish(session, out.score, out.quit, replay);
@@ -91,8 +101,16 @@ int finish_session(const PlayArgs& a, const task::Session& session, const PlayOu
   return out.score.passed ? 0 : 1;
 }
 
+// --record: the installation's signing key, loaded (or made) before the session, so a bad
+// key file is found before anything is played rather than after.
+std::optional<task::SigningKey> signing_key(const PlayArgs& a) {
+  if (a.record.empty()) return std::nullopt;
+  return task::load_or_create_key();
+}
+
 // In a window without a frame cap: the game (menu, restart, result and error screens).
 int run_windowed_game(const PlayArgs& a, view::Display& display) {
+  const auto key = signing_key(a);
   GameOptions g;
   g.menu = a.menu || a.task.empty();
   if (g.menu) {
@@ -112,7 +130,9 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   Recording recording;
   g.on_start = [&](task::Session& s) { recording = start_recording(a, s); };
   int code = 0;
-  g.on_end = [&](task::Session& s, const PlayOutcome& out) { code = finish_session(a, s, out, recording, store.get()); };
+  g.on_end = [&](task::Session& s, const PlayOutcome& out) {
+    code = finish_session(a, s, out, recording, store.get(), key ? &*key : nullptr);
+  };
   const auto last = run_game(g, display);
   // A trainee leaving the menu ends a game, not a failed test; one exercise keeps play's codes.
   return g.menu || !last ? 0 : code;
@@ -131,6 +151,7 @@ int run_play(const PlayArgs& a) {
     throw InputError("play: the menu needs a window (a display, or --display window); "
                      "give a TASK to play headless");
   const auto store = open_records(a);
+  const auto key = signing_key(a);
   task::SessionOptions opts;
   opts.task = a.task;
   opts.seed = a.seed;
@@ -138,7 +159,7 @@ int run_play(const PlayArgs& a) {
   session.set_input(make_input(a.input, session, display.get()));
   const Recording recording = start_recording(a, session);
   const PlayOutcome out = run_session(session, display.get(), a.frames);
-  return finish_session(a, session, out, recording, store.get());
+  return finish_session(a, session, out, recording, store.get(), key ? &*key : nullptr);
 }
 
 }  // namespace
@@ -157,9 +178,10 @@ void register_play(CLI::App& app, Selected& selected) {
                   "Who moves the held vessel: demo (the task's own demonstration), mouse, gamepad "
                   "(the window), tracker:PORT (the serial tracker), replay:FILE (a recorded session)")
       ->capture_default_str();
-  cmd->add_option("--frames", args->frames, "Stop after N frames (0 = at the task's time limit); in a window, N > 0 plays without the game's screens")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", args->seed, "Seed of the world's generator and of math.random")->capture_default_str();
+  add_whole_option(*cmd, "--frames", args->frames,
+                   "Stop after N frames (0 = at the task's time limit); in a window, N > 0 plays without the game's screens",
+                   0, kMaxFrames);
+  add_seed_option(*cmd, args->seed, "Seed of the world's generator and of math.random");
   cmd->add_flag("--json", args->json,
                 "Print one JSON object: task, score, passed, breakdown, ledger, frames, sim_ms_per_step, ...");
   cmd->add_option("--record", args->record,

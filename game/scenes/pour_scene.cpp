@@ -8,6 +8,7 @@
 
 #include "core/angles.hpp"
 #include "core/errors.hpp"
+#include "core/text_quote.hpp"
 #include "scenes/scene.hpp"
 
 namespace pourlab::scenes {
@@ -24,7 +25,7 @@ class PourScene : public Scene {
     try {
       cup.shape = geometry::parse_shape(spec);
     } catch (const geometry::GeometryError& e) {
-      throw InputError("pour scene: --set shape=" + spec + ": " + e.what());
+      throw InputError("pour scene: --set shape=" + escaped(spec) + ": " + e.what());
     }
     const double upright = cup.shape->capacity(geometry::Orientation{});
     // 300 cc (the reference pour's), or the upright capacity when the vessel holds less

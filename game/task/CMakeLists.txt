@@ -22,6 +22,7 @@ add_library(pourlab_replay STATIC
   replay_outcome.cpp
   input_replay.cpp
   recorder.cpp
+  signing.cpp
 )
 pourlab_part_headers(pourlab_replay PUBLIC
   input_replay.hpp
@@ -29,6 +30,7 @@ pourlab_part_headers(pourlab_replay PUBLIC
   replay_file.hpp
   replay_outcome.hpp
   replay_values.hpp
+  signing.hpp
 )
 target_link_libraries(pourlab_replay PUBLIC pourlab_core pourlab_input pourlab_geometry
                       nlohmann_json::nlohmann_json)

@@ -4,6 +4,8 @@ add_executable(app_tests
   play_check_test.cpp
   bad_tasks_test.cpp
   hardened_inputs_test.cpp
+  cli_hardening_test.cpp
+  replay_suite_test.cpp
   run_command.cpp
 )
 target_link_libraries(app_tests PRIVATE pourlab_version nlohmann_json::nlohmann_json GTest::gtest_main)
