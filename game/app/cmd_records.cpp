@@ -3,6 +3,7 @@
 // station's records in; `records rescore` re-scores stored replays under a (revised) task and
 // shows what moved, changing nothing unless --apply; `records export` gives xAPI statements
 // (a file, a Learning Record Store). Exit 0 ok, 2 bad usage or a bad file.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -86,19 +87,18 @@ int merge_records(const RecordsArgs& a) {
   auto store = records::RecordsStore::open_for_writing(records_path(a));
   if (std::filesystem::equivalent(store.path(), other.path()))
     throw InputError(at(quote(a.other, 200), "is the records file itself"));
-  long added = 0, already = 0;
-  nlohmann::json ids = nlohmann::json::array();
   records::AttemptFilter everything;
   everything.with_curve = true;
-  for (auto at : other.attempts(everything)) {
-    at.replay = other.replay_bytes(at.id);
-    if (store.add(at)) {
-      ++added;
-      ids.push_back(at.id);
-    } else {
-      ++already;
-    }
-  }
+  std::vector<records::Attempt> theirs = other.attempts(everything);
+  for (auto& at : theirs) at.replay = other.replay_bytes(at.id);
+  std::vector<std::string> before;
+  for (const auto& at : store.attempts()) before.push_back(at.id);
+  std::sort(before.begin(), before.end());
+  nlohmann::json ids = nlohmann::json::array();
+  for (const auto& at : theirs)
+    if (!std::binary_search(before.begin(), before.end(), at.id)) ids.push_back(at.id);
+  const long added = static_cast<long>(store.add_all(theirs));  // one transaction: all or nothing
+  const long already = static_cast<long>(theirs.size()) - added;
   if (a.json) {
     std::cout << nlohmann::json{{"from", a.other}, {"into", store.path().string()}, {"added", added},
                                 {"already_there", already}, {"ids", ids}}.dump(2)

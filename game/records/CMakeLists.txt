@@ -10,9 +10,12 @@ add_library(pourlab_records STATIC
   attempt_id.cpp
   lrs_client.cpp
   records_schema.cpp
+  html_text.cpp
   records_store.cpp
+  report_site.cpp
   replay_files.cpp
   sqlite_db.cpp
+  svg_plot.cpp
   trainee_name.cpp
   xapi_statement.cpp
 )

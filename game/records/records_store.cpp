@@ -207,28 +207,35 @@ RecordsStore RecordsStore::open_for_reading(const fs::path& path) {
   return RecordsStore(path, std::move(db), version);
 }
 
-bool RecordsStore::add(const Attempt& a) {
+bool RecordsStore::add(const Attempt& a) { return add_all({a}) == 1; }
+
+std::size_t RecordsStore::add_all(const std::vector<Attempt>& attempts) {
   if (!db_) throw std::logic_error("records: add on a store opened for reading");
-  bool added = false;
+  std::size_t added = 0;
   in_transaction(*db_, [&] {
+    added = 0;  // a retried transaction starts over
     Stmt exists(*db_, "SELECT 1 FROM attempts WHERE id = ?1");
-    exists.bind(1, a.id);
-    if (exists.step()) return;
     Stmt ins(*db_,
              "INSERT INTO attempts (id, trainee, task, task_title, task_sha256, started, duration_s, input, seed, "
              "score, passed, outcome, breakdown, ledger, curve, engine, course) "
              "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17)");
-    ins.bind(1, a.id).bind(2, a.trainee).bind(3, a.task).bind(4, a.task_title).bind(5, a.task_sha256);
-    ins.bind(6, a.started).bind(7, a.duration_s).bind(8, a.input);
-    ins.bind(9, static_cast<std::int64_t>(a.seed));  // the bits of the unsigned seed, read back as such
-    ins.bind(10, a.score).bind(11, std::int64_t{a.passed ? 1 : 0}).bind(12, a.outcome);
-    ins.bind(13, a.breakdown.dump()).bind(14, a.ledger.dump()).bind(15, a.curve.dump());
-    ins.bind(16, a.engine).bind(17, a.course);
-    ins.run();
     Stmt rep(*db_, "INSERT INTO replays (attempt, bytes) VALUES (?1, ?2)");
-    rep.bind(1, a.id).bind_blob(2, a.replay);
-    rep.run();
-    added = true;
+    for (const Attempt& a : attempts) {
+      exists.bind(1, a.id);
+      const bool there = exists.step();
+      exists.reset();
+      if (there) continue;
+      ins.bind(1, a.id).bind(2, a.trainee).bind(3, a.task).bind(4, a.task_title).bind(5, a.task_sha256);
+      ins.bind(6, a.started).bind(7, a.duration_s).bind(8, a.input);
+      ins.bind(9, static_cast<std::int64_t>(a.seed));  // the bits of the unsigned seed, read back as such
+      ins.bind(10, a.score).bind(11, std::int64_t{a.passed ? 1 : 0}).bind(12, a.outcome);
+      ins.bind(13, a.breakdown.dump()).bind(14, a.ledger.dump()).bind(15, a.curve.dump());
+      ins.bind(16, a.engine).bind(17, a.course);
+      ins.run();
+      rep.bind(1, a.id).bind_blob(2, a.replay);
+      rep.run();
+      ++added;
+    }
   });
   return added;
 }
@@ -275,6 +282,15 @@ std::string RecordsStore::replay_bytes(const std::string& id) const {
     if (s.step()) return s.column_text(0);
   }
   throw InputError(at(quote(path_.string(), 200), "no replay of attempt " + quote(id)));
+}
+
+nlohmann::json RecordsStore::curve(const std::string& id) const {
+  if (db_) {
+    Stmt s(*db_, "SELECT curve FROM attempts WHERE id = ?1");
+    s.bind(1, id);
+    if (s.step()) return parse_stored(s.column_text(0), path_, id);
+  }
+  return nlohmann::json::object();
 }
 
 std::vector<std::string> RecordsStore::trainees() const {

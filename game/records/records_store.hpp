@@ -44,10 +44,15 @@ class RecordsStore {
   /// Adds one attempt in one transaction (retrying while busy). Returns false, adding
   /// nothing, when an attempt with its id is already there.
   bool add(const Attempt& a);
+  /// Adds every attempt whose id is not there yet, all in one transaction (a merge is all or
+  /// nothing). Returns how many were added.
+  std::size_t add_all(const std::vector<Attempt>& attempts);
   /// Attempts matching `f`, oldest first, without their replay bytes.
   std::vector<Attempt> attempts(const AttemptFilter& f = {}) const;
   /// The replay bytes of attempt `id` (InputError when there is none).
   std::string replay_bytes(const std::string& id) const;
+  /// The pour curve of attempt `id` (an empty object when there is none).
+  nlohmann::json curve(const std::string& id) const;
   /// Trainee names, sorted, each once.
   std::vector<std::string> trainees() const;
   /// Changes the recorded result of attempt `id` (records rescore --apply).

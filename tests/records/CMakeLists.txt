@@ -31,3 +31,22 @@ if(TARGET pourlab)
   add_test(NAME records.xapi COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xapi_test.sh $<TARGET_FILE:pourlab> ${PROJECT_SOURCE_DIR})
   set_tests_properties(records.xapi PROPERTIES LABELS records TIMEOUT 120)
 endif()
+
+# The report's pages in headless Chromium (Debian's chromium; tools/setup): DOM, screenshot,
+# console.
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET pourlab AND Python3_Interpreter_FOUND)
+  add_test(NAME records.report_in_chromium
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_in_chromium.py $<TARGET_FILE:pourlab>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(records.report_in_chromium PROPERTIES LABELS records TIMEOUT 300)
+endif()
+
+# The records at scale (Google Benchmark): built with the other suites, smoke-run on 100 attempts
+# (label bench); the 10,000-attempt numbers of docs/records.md come from a full run.
+if(POURLAB_BENCHMARKS AND TARGET pourlab_records)
+  add_executable(records_bench records_bench.cpp records_test_support.cpp)
+  target_link_libraries(records_bench PRIVATE pourlab_records benchmark::benchmark)
+  add_test(NAME bench.records_bench COMMAND records_bench "--benchmark_filter=/100/")
+  set_tests_properties(bench.records_bench PROPERTIES LABELS bench TIMEOUT 300 FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+endif()
