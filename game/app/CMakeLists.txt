@@ -8,6 +8,7 @@ set(pourlab_commands
   play
   records
   replay
+  report
   sim
   tracker
   vessel

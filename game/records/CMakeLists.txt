@@ -9,10 +9,13 @@ add_library(pourlab_records STATIC
   attempt.cpp
   attempt_id.cpp
   lrs_client.cpp
+  html_text.cpp
   records_schema.cpp
   records_store.cpp
+  report_site.cpp
   replay_files.cpp
   sqlite_db.cpp
+  svg_plot.cpp
   trainee_name.cpp
   xapi_statement.cpp
 )
@@ -20,11 +23,14 @@ pourlab_part_headers(pourlab_records
   PUBLIC
     attempt.hpp
     attempt_id.hpp
+    html_text.hpp
     lrs_client.hpp
     records_schema.hpp
     records_store.hpp
     replay_files.hpp
+    report_site.hpp
     sqlite_db.hpp
+    svg_plot.hpp
     trainee_name.hpp
     xapi_statement.hpp
 )
