@@ -2,7 +2,7 @@
 // The Lua face of a task's scene: what `scene`, `vessel` and `tap` values in a task script
 // are bound to (wrap_scene.cpp, wrap_vessel.cpp, wrap_tap.cpp, wrap_ledger.cpp). The task
 // runtime (game/task/session.*) owns a SceneBinding and the world in it; the bindings only
-// check arguments, call the world and push results (DESIGN.md, rules of the house).
+// check arguments, call the world and push results (docs/architecture.md, "Rules").
 //
 // Units in Lua are cm, cc, seconds and degrees (docs/conventions.md); the world inside is
 // radians. Names are plain and consistent: scene:add_vessel / scene:vessel(name) /
@@ -18,7 +18,7 @@
 #include <stdexcept>
 
 #include "liquid/liquid.hpp"
-#include "liquid/random.hpp"
+#include "core/random.hpp"
 #include "script/lua_checks.hpp"
 
 namespace pourlab::script {
@@ -78,7 +78,7 @@ struct SceneBinding {
   liquid::VesselId vessel_id(int index) const;
 
  private:
-  std::optional<liquid::Rng> script_rng_before_world_;
+  std::optional<Rng> script_rng_before_world_;
 };
 
 /// The handles script values hold: the binding and a world index (vessels and taps are
