@@ -9,13 +9,16 @@ void draw(const Gl& gl, GLenum mode, Range r) {
   if (r.count > 0) gl.DrawArrays(mode, r.first, r.count);
 }
 
-// The camera and the light, for a program lit by the scene's light.
+// Starts drawing the frame's triangles with a program lit by the scene's light: the
+// camera and the light set, the triangles' vertex array bound.
 template <typename Program>
-void set_view_and_light(const Gl& gl, const Program& p, const FrameGeometry& f) {
+void use_lit(const Gl& gl, const Program& p, const GpuResources& r, const FrameGeometry& f) {
   const Eigen::Vector3f to_light = -f.shadow.light;
+  gl.UseProgram(p.id);
   gl.UniformMatrix4fv(p.viewproj, 1, GL_FALSE, f.view_projection.data());
   gl.Uniform3f(p.to_light, to_light.x(), to_light.y(), to_light.z());
   gl.Uniform3f(p.eye, f.eye.x(), f.eye.y(), f.eye.z());
+  gl.BindVertexArray(r.vao_triangles);
 }
 
 void set_material(const Gl& gl, const LitProgram& p, Rgb c, float specular, float ambient) {
@@ -106,9 +109,7 @@ void begin_frame(const Gl& gl, GLuint framebuffer, const FrameGeometry& f) {
 void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   const LitProgram& p = r.programs.lit;
   gl.Disable(GL_BLEND);
-  gl.UseProgram(p.id);
-  set_view_and_light(gl, p, f);
-  gl.BindVertexArray(r.vao_triangles);
+  use_lit(gl, p, r, f);
   set_material(gl, p, {0.55f, 0.56f, 0.6f}, 0.3f, 0.38f);
   draw(gl, GL_TRIANGLES, f.taps);
   for (const auto& v : f.vessels) {
@@ -172,9 +173,7 @@ void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
 void rim_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   // After the floor, so the ribbons' antialiased edges blend over what is behind them.
   const LitProgram& p = r.programs.line;
-  gl.UseProgram(p.id);
-  set_view_and_light(gl, p, f);
-  gl.BindVertexArray(r.vao_triangles);
+  use_lit(gl, p, r, f);
   blend_over(gl);
   for (const auto& v : f.vessels) {
     set_material(gl, p, v.held ? Rgb{1.0f, 0.82f, 0.35f} : Rgb{0.92f, 0.93f, 0.96f}, 0.4f, 0.38f);
@@ -187,9 +186,7 @@ void glass_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   // No depth writes, back faces first then front faces, so the far wall is seen through
   // the near one and the liquid shows through both.
   const GlassProgram& p = r.programs.glass;
-  gl.UseProgram(p.id);
-  set_view_and_light(gl, p, f);
-  gl.BindVertexArray(r.vao_triangles);
+  use_lit(gl, p, r, f);
   blend_over(gl);
   gl.DepthMask(GL_FALSE);
   gl.Enable(GL_CULL_FACE);
@@ -211,9 +208,7 @@ void mark_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   // After the glass (which writes no depth), so the glass does not dim them; blended, for
   // their antialiased edges.
   const LitProgram& p = r.programs.line;
-  gl.UseProgram(p.id);
-  set_view_and_light(gl, p, f);
-  gl.BindVertexArray(r.vao_triangles);
+  use_lit(gl, p, r, f);
   blend_over(gl);
   set_material(gl, p, {0.85f, 0.12f, 0.08f}, 0.2f, 0.6f);
   draw(gl, GL_TRIANGLES, f.marks);

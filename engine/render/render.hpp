@@ -106,7 +106,7 @@ struct Scene {
   std::vector<MarkDraw> marks;
   /// Colour of each liquid kind (index = the kind, as in `kinds` and VesselDraw::mix): any
   /// number of them; a particle whose kind has no entry here is drawn grey.
-  std::vector<Rgb> kind_colours{kDefaultLiquidColour};
+  std::vector<Rgb> kind_colours = std::vector<Rgb>(1, kDefaultLiquidColour);
   Floor floor;
   Camera camera;
   /// Direction the light travels (towards the floor); shadows fall along it. Any length; one
