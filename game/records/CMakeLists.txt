@@ -1,0 +1,47 @@
+# game/records: training records (issue 15) -- the SQLite store of attempts (pourlab_records:
+# schema and migrations, checks on open, queries, xAPI; needs no Lua and no GL) and the
+# bridge from a played session to an attempt (pourlab_records_session: the pour curve, the
+# attempt's fields, re-scoring). The pourlab command links both (game/app).
+find_package(SQLite3 REQUIRED)
+find_package(CURL REQUIRED)  # records export --lrs URL
+
+add_library(pourlab_records STATIC
+  attempt.cpp
+  attempt_id.cpp
+  lrs_client.cpp
+  records_schema.cpp
+  records_store.cpp
+  replay_files.cpp
+  sqlite_db.cpp
+  trainee_name.cpp
+  xapi_statement.cpp
+)
+pourlab_part_headers(pourlab_records
+  PUBLIC
+    attempt.hpp
+    attempt_id.hpp
+    lrs_client.hpp
+    records_schema.hpp
+    records_store.hpp
+    replay_files.hpp
+    sqlite_db.hpp
+    trainee_name.hpp
+    xapi_statement.hpp
+)
+target_link_libraries(pourlab_records PUBLIC pourlab_core nlohmann_json::nlohmann_json
+                      PRIVATE SQLite::SQLite3 CURL::libcurl pourlab_version)
+
+add_library(pourlab_records_session STATIC
+  attempt_recording.cpp
+  pour_curve.cpp
+  rescore.cpp
+)
+pourlab_part_headers(pourlab_records_session
+  PUBLIC
+    attempt_recording.hpp
+    pour_curve.hpp
+    rescore.hpp
+)
+target_link_libraries(pourlab_records_session
+  PUBLIC pourlab_records pourlab_task pourlab_replay pourlab_script pourlab_liquid pourlab_geometry
+  PRIVATE pourlab_version)
