@@ -60,8 +60,8 @@ inline constexpr std::size_t kMaxTaps = 1'000;
 class LimitError : public LiquidError {
  public:
   enum class Source { none, tap, vessel };
-  LimitError(const std::string& what, Source source, std::size_t index)
-      : LiquidError(what), source(source), index(index) {}
+  LimitError(const std::string& what, Source made_by, std::size_t made_by_index)
+      : LiquidError(what), source(made_by), index(made_by_index) {}
   Source source;
   std::size_t index;
 };
