@@ -51,8 +51,8 @@ TEST_P(ReplaySuite, ReproducesItselfAndItsExpectedResult) {
   EXPECT_EQ(p["state_hash"], e["state_hash"]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Recorded, ReplaySuite, ::testing::ValuesIn(suite()), [](const auto& info) {
-  std::string n = info.param;
+INSTANTIATE_TEST_SUITE_P(Recorded, ReplaySuite, ::testing::ValuesIn(suite()), [](const ::testing::TestParamInfo<std::string>& param_info) {
+  std::string n = param_info.param;
   std::replace(n.begin(), n.end(), '/', '_');
   return n;
 });

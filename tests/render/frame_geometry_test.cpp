@@ -63,8 +63,8 @@ TEST(FrameGeometry, ShadowRectangleHoldsEveryCastersShadow) {
   EXPECT_LE(g.x1, kShadowMaskTexels);
   EXPECT_LT(g.x0, g.x1);
   EXPECT_LT(g.z0, g.z1);
-  EXPECT_NEAR(g.rect.x0, sc.floor.centre.x() - sc.floor.half_size + g.x0 * g.texel_cm, 1e-4);
-  EXPECT_NEAR(g.rect.z1, sc.floor.centre.y() - sc.floor.half_size + g.z1 * g.texel_cm, 1e-4);
+  EXPECT_NEAR(g.rect.x0, sc.floor.centre.x() - sc.floor.half_size + static_cast<float>(g.x0) * g.texel_cm, 1e-4);
+  EXPECT_NEAR(g.rect.z1, sc.floor.centre.y() - sc.floor.half_size + static_cast<float>(g.z1) * g.texel_cm, 1e-4);
 }
 
 TEST(FrameGeometry, ShadowRectangleFollowsACasterMovedAway) {
@@ -74,7 +74,7 @@ TEST(FrameGeometry, ShadowRectangleFollowsACasterMovedAway) {
   sc.vessels[1].pose.position.x() -= 40;  // the basin, to the far left of the floor
   const FrameGeometry f = frame_geometry(sc, kW, kH);
   EXPECT_LT(f.shadow.rect.x0, before.x0 - 10);
-  EXPECT_FLOAT_EQ(f.shadow.rect.x0, sc.floor.centre.x() - sc.floor.half_size) << "cut at the floor's edge";
+  EXPECT_FLOAT_EQ(f.shadow.rect.x0, static_cast<float>(sc.floor.centre.x() - sc.floor.half_size)) << "cut at the floor's edge";
   EXPECT_GT(expect_shadows_inside(sc, f), 300);
 }
 
@@ -227,7 +227,7 @@ TEST(FrameGeometry, EveryKindTheWorldAllowsHasItsOwnColour) {
   Shapes s;
   Scene sc = testing::catch_scene(s, 300);
   sc.kind_colours.clear();
-  for (int k = 0; k < 255; ++k) sc.kind_colours.push_back({k / 255.0f, 1 - k / 255.0f, 0.5f});
+  for (int k = 0; k < 255; ++k) sc.kind_colours.push_back({static_cast<float>(k) / 255.0f, 1 - static_cast<float>(k) / 255.0f, 0.5f});
   for (std::size_t i = 0; i < sc.kinds.size(); ++i) sc.kinds[i] = static_cast<std::uint8_t>(i % 255);
   const FrameGeometry f = frame_geometry(sc, kW, kH);
   ASSERT_EQ(f.kind_table.size(), 3u * kKindTableSize);

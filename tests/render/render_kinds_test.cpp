@@ -14,7 +14,7 @@ Scene particles_of_kind(std::uint8_t kind) {
   Scene sc;
   for (int i = 0; i < 40; ++i)
     for (int j = 0; j < 40; ++j) {
-      sc.particles.emplace_back(-2.0f + 0.1f * i, -2.0f + 0.1f * j, 0.0f);
+      sc.particles.emplace_back(-2.0f + 0.1f * static_cast<float>(i), -2.0f + 0.1f * static_cast<float>(j), 0.0f);
       sc.kinds.push_back(kind);
     }
   sc.particle_radius = 0.3;
