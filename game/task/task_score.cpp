@@ -17,6 +17,7 @@ nlohmann::json breakdown_json(const std::vector<BreakdownItem>& items) {
     if (it.points) j["points"] = *it.points;
     if (it.max) j["max"] = *it.max;
     if (!it.note.empty()) j["note"] = it.note;
+    if (!it.hint.empty()) j["hint"] = it.hint;
     out.push_back(std::move(j));
   }
   return out;

@@ -17,6 +17,7 @@ struct BreakdownItem {
   std::optional<double> points;   // what it earned
   std::optional<double> max;      // out of
   std::string note;               // "12 cc over the 200 cc mark"
+  std::string hint;               // how to do better: "slow down earlier" (empty: none given)
 };
 
 struct TaskScore {

@@ -313,6 +313,7 @@ TaskScore TaskScript::score() {
       num("points", b.points);
       num("max", b.max);
       str("note", b.note, false);
+      str("hint", b.hint, false);
       out.breakdown.push_back(std::move(b));
       lua_pop(L, 1);  // Stack: result, breakdown
     }
