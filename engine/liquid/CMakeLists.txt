@@ -31,6 +31,7 @@ pourlab_part_headers(pourlab_liquid
     pour_model.hpp
     random.hpp
     vessel_cache.hpp
+    vessel_set.hpp
     world_data.hpp
 )
 target_link_libraries(pourlab_liquid PUBLIC pourlab_core pourlab_geometry)

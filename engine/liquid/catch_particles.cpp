@@ -187,15 +187,25 @@ VesselBounds catch_bounds(const VesselSlot& v) {
 }  // namespace
 
 void prepare_catch(WorldData& w) {
-  std::vector<VesselBounds> bounds;
-  bounds.reserve(w.vessels.size());
-  for (const auto& v : w.vessels) bounds.push_back(catch_bounds(v));
-  w.broad.build(bounds);
+  // A vessel place_vessels did not visit has the pose and previous pose it had a step ago,
+  // so the bounds it had then; when no vessel was visited the grid stands as it is.
+  const std::size_t n = w.vessels.size();
+  const bool fresh = w.catch_bounds.size() != n;
+  if (fresh) {
+    w.catch_bounds.resize(n);
+    for (std::size_t i = 0; i < n; ++i) w.catch_bounds[i] = catch_bounds(w.vessels[i]);
+  } else {
+    for (std::uint32_t i : w.placed.sorted()) w.catch_bounds[i] = catch_bounds(w.vessels[i]);
+  }
+  if (fresh || !w.placed.empty()) w.broad.build(w.catch_bounds);
   const float kill = static_cast<float>(w.def.kill_height);
   w.catch_floor = w.def.has_floor ? static_cast<float>(w.def.floor_height)
                                   : -std::numeric_limits<float>::infinity();
   w.catch_low = std::max(kill, w.catch_floor);
-  w.step_catch.assign(w.vessels.size() * w.def.kinds.size(), 0);
+  // Zero between steps (settle_catches clears what it used): only its size can change.
+  const std::size_t cells = n * w.def.kinds.size();
+  if (w.step_catch.size() != cells) w.step_catch.assign(cells, 0);
+  w.caught_into.resize(n);
 }
 
 bool catch_particle(WorldData& w, const ParticleRef& p) {
@@ -221,6 +231,7 @@ bool catch_particle(WorldData& w, const ParticleRef& p) {
     if (best.outcome == Outcome::caught) {
       // Handed to the vessel by the catch stage (settle_catches): the pass only counts.
       w.step_catch[static_cast<std::size_t>(best_vessel) * w.def.kinds.size() + p.kind] += p.quanta;
+      w.caught_into.add(static_cast<std::size_t>(best_vessel));
       ++w.stats.caught;
       ++w.stats.removed;
       return true;
@@ -256,16 +267,19 @@ bool remove_below(WorldData& w, const ParticleRef& p) {
 
 void settle_catches(WorldData& w) {
   const std::size_t nk = w.def.kinds.size();
-  for (std::size_t i = 0; i < w.vessels.size(); ++i) {
+  for (std::uint32_t i : w.caught_into.sorted()) {
     auto& v = w.vessels[i];
     for (std::size_t k = 0; k < nk; ++k) {
-      const Quanta q = w.step_catch[i * nk + k];
+      Quanta& q = w.step_catch[i * nk + k];
       if (q == 0) continue;
       vessel_add(v, static_cast<KindId>(k), q);
       v.flow.caught[k] += q;
       v.step_caught += q;
+      q = 0;
     }
+    w.touched.add(i);
   }
+  w.caught_into.clear();
 }
 
 }  // namespace pourlab::liquid

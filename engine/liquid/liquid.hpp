@@ -115,6 +115,10 @@ struct WorldDef {
                                      //   kept to test and measure the shortcut)
   bool audit_every_step = false;     // recount the ledger from the particles and vessels
                                      //   after every step; throws std::logic_error on a drift
+  bool sleep_still_vessels = true;   // a vessel standing still with nothing arriving costs
+                                     //   no per-step work (docs/liquid.md, "Still vessels");
+                                     //   false: every stage visits every vessel (the same
+                                     //   results, kept to test and measure the sleeping)
 };
 /// The defaults above: 1/120 s, 981 cm/s^2 down, N = 10, one kind "water".
 WorldDef default_world_def();

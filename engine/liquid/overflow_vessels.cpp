@@ -34,7 +34,12 @@ Vec3 spawn_point(const VesselSlot& v, Vec3& out_dir) {
 
 void overflow_vessels(WorldData& w) {
   const double g = w.def.gravity.norm();
-  for (std::size_t i = 0; i < w.vessels.size(); ++i) {
+  // A vessel neither touched this step nor over its capacity after the last one holds,
+  // displaces and can hold what it did when this stage last left it under capacity: the
+  // stage would do nothing to it.
+  VesselSet& visit = w.overflowing;
+  visit.add_from(w.touched);
+  for (std::uint32_t i : visit.sorted()) {
     auto& v = w.vessels[i];
     const double held = to_cc(v.total);
     const double excess = held + v.displaced - v.cache.capacity;
@@ -99,8 +104,9 @@ void overflow_vessels(WorldData& w) {
       ++w.stats.emitted;
     }
     v.step_poured += poured;
+    if (poured > 0) w.touched.add(i);
   }
-  for (auto& v : w.vessels) update_level(v);
+  visit.keep_if([&](std::uint32_t i) { return w.vessels[i].over_capacity; });
 }
 
 }  // namespace pourlab::liquid

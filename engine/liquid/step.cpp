@@ -2,6 +2,7 @@
 // move particles -> catch -> dip and inflow -> overflow -> taps; and advance(), which turns
 // frame time into fixed steps with a cap on catch-up after a hitch.
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -30,17 +31,39 @@ Pose lerp(const Pose& a, const Pose& b, double f) {
   return p;
 }
 
+/// Bit for bit the same pose (a sleeping vessel must be exactly where a pass over it would
+/// have left it; == would let -0.0 stand for 0.0).
+bool same_pose_bits(const Pose& a, const Pose& b) {
+  return std::memcmp(&a.position, &b.position, sizeof a.position) == 0 &&
+         std::memcmp(&a.orientation, &b.orientation, sizeof a.orientation) == 0;
+}
+
 /// Moves every vessel to its pose for this step: a fraction `f` of the way from where its
-/// pending target was set to the target (f = 1 reaches it).
+/// pending target was set to the target (f = 1 reaches it). Only the vessels in `moving` can
+/// change: any other stands where it stood a step ago with its cache derived for that, so a
+/// visit would leave it as it is. A vessel leaves `moving` once a step moved it nowhere.
 void place_vessels(WorldData& w, double f) {
-  for (auto& v : w.vessels) {
+  if (!w.def.sleep_still_vessels) {
+    w.moving.add_all();
+    w.touched.add_all();
+  }
+  w.placed.clear();
+  w.moved.clear();
+  for (std::uint32_t i : w.moving.sorted()) {
+    VesselSlot& v = w.vessels[i];
     v.prev_pose = v.pose;
     if (v.has_target) {
       v.pose = lerp(v.frame_start, v.target, f);
       if (f >= 1.0) v.has_target = false;
     }
     refresh_cache(w, v);
+    w.placed.add(i);
+    if (!same_pose_bits(v.pose, v.prev_pose)) {
+      w.moved.add(i);
+      w.touched.add(i);
+    }
   }
+  w.moving.keep_if([&](std::uint32_t i) { return w.vessels[i].has_target || w.moved.contains(i); });
 }
 
 template <class F>
@@ -73,7 +96,6 @@ void audit(const World& world) {
 void run_step(World& world, WorldData& w, StageObserver* obs) {
   w.stats = StepStats{};
   w.step_spilled = w.step_drained = 0;
-  for (auto& v : w.vessels) v.step_caught = v.step_poured = v.step_inflow = 0;
   ++w.steps;  // events of this step carry the time at its end
   // "move" is the particle pass: Verlet, the catch test and removals in one stream over the
   // particles (particle_pass.cpp); "catch" hands what it caught to the vessels.
@@ -82,14 +104,17 @@ void run_step(World& world, WorldData& w, StageObserver* obs) {
   timed(obs, Stage::dip, [&] { dip_vessels(w); });
   timed(obs, Stage::overflow, [&] { overflow_vessels(w); });
   timed(obs, Stage::taps, [&] { run_taps(w); });
-  // Amounts are reported once per vessel and step, after the events of state changes.
-  for (std::size_t i = 0; i < w.vessels.size(); ++i) {
-    const auto& v = w.vessels[i];
+  // Amounts are reported once per vessel and step, after the events of state changes. Only
+  // a touched vessel has any.
+  for (std::uint32_t i : w.touched.sorted()) {
+    auto& v = w.vessels[i];
     const int id = static_cast<int>(i);
     if (v.step_caught > 0) push_event(w, EventType::caught, id, -1, v.step_caught);
     if (v.step_inflow > 0) push_event(w, EventType::inflow, id, v.dipped_into, v.step_inflow);
     if (v.step_poured > 0) push_event(w, EventType::poured, id, -1, v.step_poured);
+    v.step_caught = v.step_poured = v.step_inflow = 0;
   }
+  w.touched.clear();
   if (w.step_spilled > 0) push_event(w, EventType::spilled, -1, -1, w.step_spilled);
   if (w.step_drained > 0) push_event(w, EventType::drained, -1, -1, w.step_drained);
   w.stats.particles = w.particles.size();

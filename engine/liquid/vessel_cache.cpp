@@ -23,9 +23,11 @@ void refresh_cache(const WorldData& w, VesselSlot& v) {
     c.lowest_outer = s.lowest_outer(o);
     c.derived_for = o;
   }
-  update_level(v);
 }
 
+// Only World::vessel() reads the level, so it is solved there, when asked and its inputs
+// changed: a cup filling under a stream needs one solve per frame that looks, not one per
+// step (at 1e4 particles over 100 cups the solves were a third of the step).
 void update_level(VesselSlot& v) {
   VesselPoseCache& c = v.cache;
   const VesselPoseCache::LevelInput in{v.pose.orientation, to_cc(v.total) + v.displaced};

@@ -5,10 +5,11 @@
 
 namespace pourlab::liquid {
 
-/// Brings v.cache up to v.pose and v.prev_pose, and v.level up to its contents and U.
+/// Brings v.cache up to v.pose and v.prev_pose.
 void refresh_cache(const WorldData& w, VesselSlot& v);
 
-/// v.level = H(orientation, contents + U), solved again only if either changed.
+/// v.level = H(orientation, contents + U), solved again only if either changed (on demand:
+/// World::vessel()).
 void update_level(VesselSlot& v);
 
 }  // namespace pourlab::liquid

@@ -115,7 +115,14 @@ VesselId World::add_vessel(const VesselDef& def) {
   refresh_cache(*d_, v);
   d_->vessel_names.emplace(v.def.name, static_cast<std::uint32_t>(d_->vessels.size()));
   d_->vessels.push_back(std::move(v));
-  return VesselId{static_cast<std::uint32_t>(d_->vessels.size() - 1)};
+  // New: every stage sees it at once (and the dip stage looks at every vessel again).
+  const std::size_t n = d_->vessels.size();
+  for (VesselSet* s : {&d_->moving, &d_->placed, &d_->moved, &d_->touched, &d_->overflowing, &d_->caught_into})
+    s->resize(n);
+  d_->moving.add(n - 1);
+  d_->touched.add(n - 1);
+  d_->dip.stale = true;
+  return VesselId{static_cast<std::uint32_t>(n - 1)};
 }
 
 TapId World::add_tap(const TapDef& def) {
@@ -163,6 +170,7 @@ void World::set_pose(VesselId id, const Pose& pose) {
   if (!v.has_target) v.frame_start = v.pose;
   v.target = pose;
   v.has_target = true;
+  d_->moving.add(id.index);  // awake: placed from the next step on
 }
 void World::set_tap(TapId id, bool on) { slot(d_->taps, id, "tap").def.on = on; }
 void World::set_tap_rate(TapId id, double rate) {
@@ -208,7 +216,10 @@ const std::vector<LiquidKind>& World::kinds() const { return d_->def.kinds; }
 const StepStats& World::last_step_stats() const { return d_->stats; }
 
 VesselState World::vessel(VesselId id) const {
-  const auto& v = slot(d_->vessels, id, "vessel");
+  // The level is solved here, on demand (vessel_cache.cpp): a cache, not state, so this
+  // stays a const read (from one thread at a time, as every use of a World).
+  auto& v = slot(d_->vessels, id, "vessel");
+  update_level(v);
   VesselState s;
   s.name = v.def.name;
   s.held = v.def.held;

@@ -1,6 +1,7 @@
 #pragma once
 // The world's state, private to engine/liquid. A plain value: copying it snapshots the world
 // (shapes and their derived catch geometry are immutable and shared).
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include "liquid/liquid.hpp"
 #include "liquid/particles.hpp"
 #include "liquid/random.hpp"
+#include "liquid/vessel_set.hpp"
 
 namespace pourlab::liquid {
 
@@ -23,9 +25,9 @@ struct VesselPoseCache {
   Vec3 pour_point = Vec3::Zero();  // F relative to C (world axes)
   double lowest_outer = 0;   // world y of the outer body's lowest point, relative to C
   // What the values above, and the vessel's level, were derived from: while a vessel does
-  // not turn they are not derived again (refresh_cache, update_level), and the level not
-  // while its volume stays too. Exact compares, so a reused value is the one a fresh
-  // derivation would give, bit for bit.
+  // not turn they are not derived again (refresh_cache), and the level not while its
+  // volume stays too (update_level, asked only by World::vessel()). Exact compares, so a
+  // reused value is the one a fresh derivation would give, bit for bit.
   std::optional<geometry::Orientation> derived_for;  // none yet: derive
   struct LevelInput {
     geometry::Orientation orientation;
@@ -91,6 +93,37 @@ struct FlowTotals {
   Quanta initial = 0, emitted = 0, drained = 0, spilled = 0;
 };
 
+/// A cell of the dip stage's grid (cells twice the largest vessel radius across).
+struct DipCell {
+  std::int64_t x, y, z;
+  bool operator==(const DipCell&) const = default;
+};
+struct DipCellHash {
+  std::size_t operator()(const DipCell& k) const {
+    return static_cast<std::size_t>((static_cast<std::uint64_t>(k.x) * 0x9e3779b97f4a7c15ull) ^
+                                    (static_cast<std::uint64_t>(k.y) * 0xc2b2ae3d27d4eb4full) ^
+                                    (static_cast<std::uint64_t>(k.z) * 0x165667b19e3779f9ull));
+  }
+};
+
+/// What the dip stage keeps from step to step (dip_vessels.cpp): which vessel's cavity holds
+/// each vessel's lowest body point depends only on poses, so it is found again only for the
+/// vessels a move can have changed it for.
+struct DipState {
+  bool stale = true;             // find it again for every vessel (vessels were added)
+  std::vector<int> pot;          // per vessel: the first vessel holding it, or -1
+  std::vector<Vec3> where;       // per vessel: its position when `pot` was found
+  VesselSet in_a_pot;            // pot >= 0
+  VesselSet related;             // dipped_into >= 0 or submerged after the last step
+  std::vector<std::uint32_t> pots;  // vessels with members after the last step (displaced set)
+  double cell = 1.0;             // the grid's cell size
+  std::unordered_map<DipCell, std::vector<int>, DipCellHash> grid;  // more than kPairwise vessels
+  std::vector<DipCell> cell_of;  // per vessel: its cell in `grid`
+  VesselSet scratch;             // the vessels whose pot a step finds again
+  std::vector<int> near;         // scratch: candidates, ascending
+  std::vector<std::uint8_t> contact;  // scratch per vessel: 1 touching its pot's liquid, 2 submerged
+};
+
 struct WorldData {
   WorldDef def;
   Quanta qpp = 0;          // quanta per particle
@@ -122,6 +155,18 @@ struct WorldData {
   std::vector<BirthDraw> scratch_births;     // run_taps: one tap's draws of a step
   std::vector<std::uint8_t> scratch_answers;  // sort_columns: qualifies or not, per slot
   Quanta step_spilled = 0, step_drained = 0;
+  // Still vessels (docs/liquid.md, "Still vessels"): a vessel that stands still with a
+  // still surface and nothing arriving costs no per-step work; each stage visits only the
+  // vessels in these sets, in index order, and the rest are exactly as the stage would have
+  // left them. WorldDef::sleep_still_vessels false puts every vessel in every set.
+  VesselSet moving;       // place_vessels visits them: a pending target, moved last step, new
+  VesselSet placed;       // visited by place_vessels this step
+  VesselSet moved;        // their pose changed this step (bit for bit)
+  VesselSet touched;      // contents, displacement or pose changed this step
+  VesselSet overflowing;  // over_capacity
+  VesselSet caught_into;  // have amounts in step_catch this step
+  std::vector<VesselBounds> catch_bounds;  // per vessel, for its last step's motion
+  DipState dip;
 };
 
 // The stages. The first two are one pass over the particles (particle_pass.cpp): each block

@@ -1,6 +1,7 @@
 # game/scenes: built-in scenes of `pourlab sim` (issue 3). One file per scene plus the
 # registry; a new scene is its NAME_scene.cpp, one line below and one line in scene_list.inc.
 add_library(pourlab_scenes STATIC
+  bench_scene.cpp
   paper_scene.cpp
   pour_scene.cpp
   rain_scene.cpp

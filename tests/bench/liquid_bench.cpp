@@ -96,18 +96,33 @@ void BM_PassMove(benchmark::State& state) {
 }
 
 /// The rain scene's step; `columns` 0 sends every particle through the general pass (the
-/// same motion without the columns' shortcut, BM_WorldStepGeneral).
-void world_step(benchmark::State& state, const char* columns) {
+/// same motion without the columns' shortcut, BM_WorldStepGeneral), `sleep` 0 makes every
+/// stage visit every vessel (BM_WorldStepAwake). The measured steps are always steps 31 to
+/// 1030 of the scene (a snapshot is restored every 1000 steps, outside the timing): run for
+/// longer, the cups filled and overflowed, so a row's number depended on how many
+/// iterations the library chose. Events are taken every step, as the game does.
+void world_step(benchmark::State& state, const char* columns, const char* sleep = "1") {
   const long particles = state.range(0), vessels = state.range(1);
   scenes::SceneOptions o("rain", 1, {{"particles", std::to_string(particles)}, {"vessels", std::to_string(vessels)},
-                                     {"columns", columns}});
+                                     {"columns", columns}, {"sleep", sleep}});
   auto scene = scenes::make_scene("rain", o);
   liquid::World& w = scene->world();
   for (int i = 0; i < 30; ++i) w.step();  // into the steady state
+  const liquid::World start = w;
+  constexpr int kSpan = 1000;
+  int since_start = 0;
   double particle_steps = 0, candidates = 0, removed = 0, caught = 0, ran_off = 0;
   for (auto _ : state) {
+    if (since_start == kSpan) {
+      state.PauseTiming();
+      w = start;
+      since_start = 0;
+      state.ResumeTiming();
+    }
+    ++since_start;
     particle_steps += static_cast<double>(w.particles().size());
     w.step();
+    benchmark::DoNotOptimize(w.take_events());
     const liquid::StepStats& s = w.last_step_stats();
     candidates += static_cast<double>(s.broad_candidates);
     removed += static_cast<double>(s.removed);
@@ -127,6 +142,31 @@ void world_step(benchmark::State& state, const char* columns) {
 
 void BM_WorldStep(benchmark::State& state) { world_step(state, "1"); }
 void BM_WorldStepGeneral(benchmark::State& state) { world_step(state, "0"); }
+void BM_WorldStepAwake(benchmark::State& state) { world_step(state, "1", "0"); }
+
+/// The `bench` scene (issue 24) whole, 720 steps from its start a run: `still` glasses
+/// standing by, sleep on or off. Against BM_BenchScene/0/1 (only the vessels touched) it
+/// measures what the still ones cost.
+void BM_BenchScene(benchmark::State& state) {
+  scenes::SceneOptions o("bench", 1, {{"still", std::to_string(state.range(0))}, {"sleep", std::to_string(state.range(1))}});
+  auto scene = scenes::make_scene("bench", o);
+  const liquid::World start = scene->world();
+  double steps = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    scene->world() = start;
+    state.ResumeTiming();
+    liquid::World& w = scene->world();
+    for (std::uint64_t i = 0; i < scene->default_steps(); ++i) {
+      scene->before_step(w.time() + w.def().dt);  // as `pourlab sim` does
+      w.step();
+      benchmark::DoNotOptimize(w.take_events());
+    }
+    steps += static_cast<double>(scene->default_steps());
+  }
+  state.counters["us_per_step"] = benchmark::Counter(steps * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_BenchScene)->Args({0, 1})->Args({36, 1})->Args({36, 0})->Args({400, 1})->Unit(benchmark::kMillisecond);
 
 /// The speed rows, size by size: the bare loop, the pass's move and the steps of one size
 /// run one after another, so the ratios the report reads come from the same minute (the
@@ -141,6 +181,12 @@ const bool kSpeedRegistered = [] {
     benchmark::RegisterBenchmark("BM_PassMove", BM_PassMove)->Args({n})->Unit(benchmark::kMillisecond);
     for (long v : {0L, 1L, 10L, 100L})
       benchmark::RegisterBenchmark("BM_WorldStep", BM_WorldStep)->Args({n, v})->Unit(benchmark::kMillisecond);
+    // Many still cups (issue 24): the fixed per-vessel work a bench of glassware costs.
+    if (n <= 100000) {
+      benchmark::RegisterBenchmark("BM_WorldStep", BM_WorldStep)->Args({n, 1000})->Unit(benchmark::kMillisecond);
+      for (long v : {100L, 1000L})
+        benchmark::RegisterBenchmark("BM_WorldStepAwake", BM_WorldStepAwake)->Args({n, v})->Unit(benchmark::kMillisecond);
+    }
     if (n == 100000 || n == 1000000)
       for (long v : {0L, 10L})
         benchmark::RegisterBenchmark("BM_WorldStepGeneral", BM_WorldStepGeneral)

@@ -14,6 +14,7 @@ add_executable(liquid_tests
   particle_pass_test.cpp
   particles_test.cpp
   run_off_test.cpp
+  sleep_test.cpp
   scenes_test.cpp
   taps_test.cpp
   vessel_cache_test.cpp
