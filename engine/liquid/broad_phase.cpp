@@ -52,8 +52,9 @@ void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
   bounds_ = bounds;
   items_.clear();
   boxes_.clear();
-  cells_.clear();
   if (bounds.empty()) {
+    cells_.clear();
+    used_.clear();
     ymin_ = 1.0f;
     ymax_ = -1.0f;
     nx_ = nz_ = 0;
@@ -94,30 +95,41 @@ void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
     k0 = cell(b.lo[2], z0_, nz_);
     k1 = cell(b.hi[2], z0_, nz_);
   };
-  // Counting sort into compressed rows: two passes, no per-cell allocations.
-  cells_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(nz_), Cell{});
-  std::vector<std::uint32_t> count(cells_.size() + 1, 0);
+  // Counting sort into compressed rows, two passes over the boxes' cells. Only the cells
+  // some box covers are visited (and cleared again at the next build): cells number up to
+  // 262 x 262, and clearing and summing all of them every step was most of a step in a
+  // bench of still glasses with one held jug moving. A cell's rows may lie anywhere in
+  // items_; within a row the vessels are ascending, as query() needs.
+  const std::size_t ncells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(nz_);
+  if (cells_.size() != ncells) {
+    cells_.assign(ncells, Cell{});
+  } else {
+    for (std::uint32_t c : used_) cells_[c] = Cell{};
+  }
+  used_.clear();
   for (const Box& b : fbox) {
     int i0, i1, k0, k1;
     cell_range(b, i0, i1, k0, k1);
     for (int k = k0; k <= k1; ++k)
       for (int i = i0; i <= i1; ++i) {
         const auto c = static_cast<std::size_t>(k * nx_ + i);
-        ++count[c + 1];
-        Box& around = cells_[c].box;
+        Cell& cell = cells_[c];
+        if (cell.end++ == 0) used_.push_back(static_cast<std::uint32_t>(c));  // end counts, for now
         for (int a = 0; a < 3; ++a) {
-          around.lo[a] = std::min(around.lo[a], b.lo[a]);
-          around.hi[a] = std::max(around.hi[a], b.hi[a]);
+          cell.box.lo[a] = std::min(cell.box.lo[a], b.lo[a]);
+          cell.box.hi[a] = std::max(cell.box.hi[a], b.hi[a]);
         }
       }
   }
-  for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
-  for (std::size_t c = 0; c < cells_.size(); ++c) {
-    cells_[c].begin = count[c];
-    cells_[c].end = count[c];
+  std::uint32_t next = 0;
+  for (std::uint32_t c : used_) {
+    Cell& cell = cells_[c];
+    cell.begin = next;
+    next += cell.end;
+    cell.end = cell.begin;
   }
-  items_.assign(count.back(), 0);
-  boxes_.assign(count.back(), Box{});
+  items_.assign(next, 0);
+  boxes_.assign(next, Box{});
   for (std::size_t v = 0; v < fbox.size(); ++v) {
     int i0, i1, k0, k1;
     cell_range(fbox[v], i0, i1, k0, k1);

@@ -202,6 +202,7 @@ class BroadPhase {
   float x0_ = 0, z0_ = 0, inv_cell_ = 1;
   int nx_ = 0, nz_ = 0;
   std::vector<Cell> cells_;
+  std::vector<std::uint32_t> used_;  // the cells some box covers (build() clears only them)
   std::vector<int> items_;   // vessel indices, ascending within a cell
   std::vector<Box> boxes_;   // their boxes, beside them
 };
