@@ -36,9 +36,11 @@ find_package(Threads REQUIRED)
 # (cmake/part_headers.cmake); a part links the parts below it, never one above
 # (docs/architecture.md, "Layers"; tests/layers checks it).
 include(cmake/part_headers.cmake)
+include(cmake/data_layout.cmake)
 
-# The version and the source tree root are known to the code (replays record the version;
-# tests find scripts/ and assets/): pourlab/version.hpp, for whatever links pourlab_version.
+# The version is known to the code (replays record it): pourlab/version.hpp, for whatever
+# links pourlab_version. The source tree's path is not (docs/install.md): the data folder's
+# layout, which the build tree mirrors, comes from cmake/data_layout.cmake.
 configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/version/pourlab/version.hpp @ONLY)
 add_library(pourlab_version INTERFACE)
 target_include_directories(pourlab_version INTERFACE ${CMAKE_BINARY_DIR}/generated/version)
@@ -54,6 +56,8 @@ endif()
 
 add_subdirectory(engine)
 add_subdirectory(game)
+# cmake --install and the .deb (CPack): docs/install.md.
+include(cmake/install.cmake)
 if(POURLAB_TESTS)
   add_subdirectory(tests)
 endif()

@@ -1,4 +1,6 @@
 # One folder of tests per part; benchmarks in bench/ (built, not run by ctest).
+# Tests that name files of the source tree (its tests/ data, tools/, scripts by path) get it
+# as POURLAB_SOURCE_ROOT; the binary never does: it finds its data by itself (docs/install.md).
 add_subdirectory(core)
 add_subdirectory(layers)
 add_subdirectory(geometry)
@@ -10,6 +12,7 @@ add_subdirectory(task)
 add_subdirectory(replays)
 add_subdirectory(app)
 add_subdirectory(records)
+add_subdirectory(install)
 if(POURLAB_BENCHMARKS)
   add_subdirectory(bench)
 endif()

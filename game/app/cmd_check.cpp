@@ -10,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "app/support_numbers.hpp"
+#include "task/data_dir.hpp"
 #include "task/session.hpp"
 #include "task/session_result.hpp"
 
@@ -25,7 +26,7 @@ struct CheckArgs {
 
 int run_check(const CheckArgs& a) {
   task::SessionOptions opts;
-  opts.task = a.task;
+  opts.task = task::resolve_task(a.task);  // "catch": the shipped exercise
   opts.seed = a.seed;
   task::Session session(opts);
   if (session.has_demo()) session.set_input(session.demo_input());
@@ -56,7 +57,7 @@ void register_check(CLI::App& app, Selected& selected) {
   auto args = std::make_shared<CheckArgs>();
   auto* cmd = app.add_subcommand("check", "Check a task script before sharing it: load it in the sandbox, run setup\n"
                                           "and a few seconds of its demo. Exit 0 and a summary, or 2 and file:line: message.");
-  cmd->add_option("task", args->task, "The task file, e.g. scripts/tasks/catch.lua")->required();
+  cmd->add_option("task", args->task, "The task file, e.g. scripts/tasks/catch.lua, or a shipped exercise's name (catch)")->required();
   add_number_option(*cmd, "--seconds", args->seconds, "Seconds of the demo to run", 0.0, 600.0);
   add_seed_option(*cmd, args->seed, "Seed of the world's generator and of math.random");
   cmd->add_flag("--json", args->json, "Print one JSON object instead of the summary line");

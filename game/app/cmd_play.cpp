@@ -16,10 +16,10 @@
 #include "app/support_play.hpp"
 #include "core/errors.hpp"
 #include "core/text_quote.hpp"
-#include "pourlab/version.hpp"
 #include "records/attempt_recording.hpp"
 #include "records/records_store.hpp"
 #include "records/trainee_name.hpp"
+#include "task/data_dir.hpp"
 #include "task/recorder.hpp"
 #include "task/replay_outcome.hpp"
 #include "task/replay_session.hpp"
@@ -40,7 +40,7 @@ struct PlayArgs {
   bool json = false;
   std::string record;  // --record FILE (issue 7): write the session as a replay
   bool menu = false;   // --menu: the menu of exercises after TASK (or at once without TASK)
-  std::string tasks;   // --tasks DIR: the menu's folder (default <source root>/scripts/tasks)
+  std::string tasks;   // --tasks DIR: the menu's folder (default DATA/scripts/tasks, task/data_dir.hpp)
   std::string trainee;  // --trainee NAME (issue 15): record the attempt in the records
   std::string records;  // --records FILE (default records::default_records_path())
   view::DisplayOptions display;
@@ -114,7 +114,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   GameOptions g;
   g.menu = a.menu || a.task.empty();
   if (g.menu) {
-    g.tasks = tasks_in(a.tasks.empty() ? std::filesystem::path(kSourceRoot) / "scripts" / "tasks" : std::filesystem::path(a.tasks));
+    g.tasks = tasks_in(a.tasks.empty() ? task::data_dir() / "scripts" / "tasks" : std::filesystem::path(a.tasks));
   }
   if (!a.task.empty()) {
     const std::filesystem::path task = std::filesystem::absolute(a.task).lexically_normal();
@@ -169,10 +169,10 @@ void register_play(CLI::App& app, Selected& selected) {
   auto* cmd = app.add_subcommand("play", "Play an exercise (a task script) and score it.\n"
                                          "Headless with the task's demo by default; exit 0 passed, 1 not passed, 2 bad input.");
   cmd->add_option("task", args->task,
-                  "The task file, e.g. scripts/tasks/catch.lua; without it, in a window, the menu");
+                  "The task file, e.g. scripts/tasks/catch.lua, or a shipped exercise's name (catch); without it, in a window, the menu");
   cmd->add_flag("--menu", args->menu,
                 "In a window: go on to the menu of exercises after TASK (Enter on its result)");
-  cmd->add_option("--tasks", args->tasks, "The menu's folder of task files (default: scripts/tasks)")
+  cmd->add_option("--tasks", args->tasks, "The menu's folder of task files (default: the shipped exercises, DATA/scripts/tasks; docs/install.md)")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--input", args->input,
                   "Who moves the held vessel: demo (the task's own demonstration), mouse, gamepad "
@@ -193,7 +193,13 @@ void register_play(CLI::App& app, Selected& selected) {
                   "The records database (default $POURLAB_RECORDS, else $XDG_DATA_HOME/pourlab/records.sqlite, else "
                   "~/.local/share/pourlab/records.sqlite)");
   view::add_display_options(*cmd, args->display);
-  cmd->callback([args, &selected] { selected.run = [args] { return run_play(*args); }; });
+  cmd->callback([args, &selected] {
+    selected.run = [args] {
+      PlayArgs a = *args;
+      if (!a.task.empty()) a.task = task::resolve_task(a.task).string();  // "catch": the shipped exercise
+      return run_play(a);
+    };
+  });
 }
 
 }  // namespace pourlab::app

@@ -6,7 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/text_quote.hpp"
-#include "pourlab/version.hpp"
+#include "task/data_dir.hpp"
 #include "task/input_replay.hpp"
 #include "task/input_tracker.hpp"
 
@@ -20,7 +20,7 @@ std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Sessi
     return display->make_input(spec);
   }
   if (spec.rfind("replay:", 0) == 0 && spec.size() > 7) return task::ReplayInput::open(spec.substr(7));
-  if (spec.rfind("tracker:", 0) == 0 && spec.size() > 8) return task::make_tracker_input(spec, "", kSourceRoot);
+  if (spec.rfind("tracker:", 0) == 0 && spec.size() > 8) return task::make_tracker_input(spec, "", task::data_dir().string());
   throw InputError("--input: invalid input " + quote(spec) +
                    ", expected one of: demo, mouse, gamepad, tracker:PORT, replay:FILE");
 }

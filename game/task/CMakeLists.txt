@@ -1,6 +1,8 @@
 # game/task: the task runtime (issue 4) -- a session owns the world, the loaded task and the
 # input and runs the loop; the demo input; scores -- plus the inputs and record and replay.
-# Four libraries, lowest first:
+# Five libraries, lowest first:
+#   pourlab_data_dir       data_dir.hpp, where the installation's scripts/ and assets/ are
+#                          (docs/install.md): the task runtime and the command need it.
 #   pourlab_input          input.hpp, the PoseInput interface every source of poses
 #                          implements (here, and the view's mouse and gamepad): the view
 #                          links this, never the task runtime.
@@ -8,6 +10,13 @@
 #   pourlab_replay         the replay file format, the replay:FILE input and the recorder
 #                          (issue 7), with no Lua, so the format's tests need none.
 #   pourlab_task           the task runtime on top of them and game/script.
+add_library(pourlab_data_dir STATIC data_dir.cpp)
+pourlab_part_headers(pourlab_data_dir PUBLIC data_dir.hpp)
+target_link_libraries(pourlab_data_dir PUBLIC pourlab_core)
+# The path from the installed bin/ to the data folder, which the build tree mirrors
+# (cmake/install.cmake): the binary knows this relative path, never an absolute one.
+target_compile_definitions(pourlab_data_dir PRIVATE POURLAB_DATA_FROM_BIN="${POURLAB_DATA_FROM_BIN}")
+
 add_library(pourlab_input INTERFACE)
 pourlab_part_headers(pourlab_input PUBLIC input.hpp)
 target_link_libraries(pourlab_input INTERFACE pourlab_geometry)
@@ -58,4 +67,4 @@ pourlab_part_headers(pourlab_task
 target_link_libraries(pourlab_task
   PUBLIC pourlab_core pourlab_input pourlab_replay pourlab_script pourlab_liquid pourlab_tracker
          nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE pourlab_version)
+  PRIVATE pourlab_data_dir pourlab_version)

@@ -7,6 +7,7 @@
 #include "core/text_quote.hpp"
 #include "liquid/liquid.hpp"
 #include "pourlab/version.hpp"
+#include "task/data_dir.hpp"
 
 namespace pourlab::task {
 
@@ -25,13 +26,16 @@ std::filesystem::path locate_recorded_task(const ReplayHeader& h, const std::str
   const std::filesystem::path named(h.task_file);
   std::error_code ec;
   if (std::filesystem::is_regular_file(named, ec)) return named;
+  // A relative name ("scripts/tasks/catch.lua") is one of the shipped exercises' paths
+  // under the data folder, as the recording session named it.
+  const std::filesystem::path data = data_dir();
   if (named.is_relative()) {
-    const auto in_tree = std::filesystem::path(kSourceRoot) / named;
-    if (std::filesystem::is_regular_file(in_tree, ec)) return in_tree;
+    const auto shipped = data / named;
+    if (std::filesystem::is_regular_file(shipped, ec)) return shipped;
   }
   throw InputError(at(replay_name, "the recorded task " + quote(h.task_file, 200) +
                                        " is not found (looked in the working directory and in " +
-                                       kSourceRoot + "); name a task file with --task"));
+                                       quote(data.string(), 200) + "); name a task file with --task"));
 }
 
 long run_replay_slots(Session& s, const ReplayInput& input, long slots, const std::string& end_reason) {

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "pourlab/version.hpp"
+#include "task/data_dir.hpp"
 #include "task/input_demo.hpp"
 #include "task/task_script.hpp"
 #include "core/text_quote.hpp"
@@ -22,7 +22,7 @@ std::filesystem::path default_scripts_dir(const std::filesystem::path& task) {
   std::error_code ec;
   const auto abs = std::filesystem::weakly_canonical(task, ec);
   if (!ec && abs.parent_path().filename() == "tasks") return abs.parent_path().parent_path();
-  return std::filesystem::path(kSourceRoot) / "scripts";
+  return data_dir() / "scripts";
 }
 
 bool finite(const geometry::Pose& p) {

@@ -8,7 +8,7 @@ add_executable(app_tests
   replay_suite_test.cpp
   run_command.cpp
 )
-target_link_libraries(app_tests PRIVATE pourlab_version nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(app_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(app_tests PRIVATE POURLAB_BIN="$<TARGET_FILE:pourlab>"
   POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_tests pourlab)
@@ -17,7 +17,7 @@ gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 # The game's screens (menu, error screen, restart, result) against a scripted display.
 add_executable(game_tests game_test.cpp)
 target_link_libraries(game_tests PRIVATE pourlab_app_support pourlab_task pourlab_tracker
-                      pourlab_liquid pourlab_version GTest::gtest_main)
+                      pourlab_liquid GTest::gtest_main)
 target_compile_definitions(game_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(game_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 

@@ -17,7 +17,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "pourlab/version.hpp"
 #include "run_command.hpp"
 
 namespace pourlab {
@@ -27,7 +26,7 @@ namespace fs = std::filesystem;
 using testing::CommandResult;
 using testing::run_pourlab;
 
-std::string task_path(const std::string& name) { return std::string(kSourceRoot) + "/scripts/tasks/" + name + ".lua"; }
+std::string task_path(const std::string& name) { return std::string(POURLAB_SOURCE_ROOT) + "/scripts/tasks/" + name + ".lua"; }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

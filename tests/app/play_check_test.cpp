@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "pourlab/version.hpp"
 #include "run_command.hpp"
 
 namespace pourlab {
@@ -10,7 +9,7 @@ namespace {
 
 using testing::run_pourlab;
 
-std::string task_path(const std::string& name) { return std::string(kSourceRoot) + "/scripts/tasks/" + name + ".lua"; }
+std::string task_path(const std::string& name) { return std::string(POURLAB_SOURCE_ROOT) + "/scripts/tasks/" + name + ".lua"; }
 
 class PlayDemo : public ::testing::TestWithParam<const char*> {};
 

@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "pourlab/version.hpp"
 #include "run_command.hpp"
 
 namespace pourlab {
@@ -20,7 +19,7 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> suite() {
   std::vector<std::string> out;
-  for (const auto& task : fs::directory_iterator(fs::path(kSourceRoot) / "tests" / "replays")) {
+  for (const auto& task : fs::directory_iterator(fs::path(POURLAB_SOURCE_ROOT) / "tests" / "replays")) {
     if (!task.is_directory()) continue;
     for (const auto& f : fs::directory_iterator(task.path()))
       if (f.path().extension() == ".replay") out.push_back(task.path().filename().string() + "/" + f.path().stem().string());
@@ -34,7 +33,7 @@ class ReplaySuite : public ::testing::TestWithParam<std::string> {};
 TEST_P(ReplaySuite, ReproducesItselfAndItsExpectedResult) {
   const std::string name = GetParam();
   const std::string task = name.substr(0, name.find('/'));
-  const fs::path base = fs::path(kSourceRoot) / "tests" / "replays" / name;
+  const fs::path base = fs::path(POURLAB_SOURCE_ROOT) / "tests" / "replays" / name;
   const std::string replay = base.string() + ".replay";
 
   const auto plain = testing::run_pourlab({"replay", replay, "--json"});
@@ -43,7 +42,7 @@ TEST_P(ReplaySuite, ReproducesItselfAndItsExpectedResult) {
   EXPECT_TRUE(p["matches"].get<bool>()) << p["differences"];
 
   const auto vs = testing::run_pourlab({"replay", replay, "--task",
-                                        std::string(kSourceRoot) + "/scripts/tasks/" + task + ".lua", "--expected",
+                                        std::string(POURLAB_SOURCE_ROOT) + "/scripts/tasks/" + task + ".lua", "--expected",
                                         base.string() + ".expected.json", "--json"});
   ASSERT_EQ(vs.exit_code, 0) << vs.err;
   const auto e = nlohmann::json::parse(vs.out);

@@ -2,15 +2,16 @@
 # libraries below), built, and smoke-run by ctest (below).
 # Run them with tools/bench; each docs/ report names the exact command behind its numbers.
 # White-box suites link a part's _internals (they time its stages on their own).
-set(bench_libraries_geometry_bench pourlab_geometry pourlab_version)
+set(bench_libraries_geometry_bench pourlab_geometry)
 set(bench_libraries_liquid_bench pourlab_liquid_internals pourlab_scenes)
 set(bench_libraries_render_bench pourlab_render)
-set(bench_libraries_replay_bench pourlab_task pourlab_replay pourlab_view pourlab_version)
+set(bench_libraries_replay_bench pourlab_task pourlab_replay pourlab_view)
 set(bench_libraries_tracker_bench pourlab_tracker_internals)
 set(bench_names geometry_bench liquid_bench render_bench replay_bench tracker_bench)
 foreach(name IN LISTS bench_names)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${bench_libraries_${name}} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 endforeach()
 
 # A smoke run of every suite under ctest (label bench): each benchmark a moment (a tiny

@@ -14,14 +14,13 @@
 
 #include "../geometry/bowl_obj.hpp"
 #include "geometry/geometry.hpp"
-#include "pourlab/version.hpp"
 
 using namespace pourlab::geometry;
 
 namespace {
 
-const std::string kCup = std::string(pourlab::kSourceRoot) + "/assets/meshes/cup64.obj";
-const std::string kFlask = std::string(pourlab::kSourceRoot) + "/assets/meshes/flask.obj";
+const std::string kCup = std::string(POURLAB_SOURCE_ROOT) + "/assets/meshes/cup64.obj";
+const std::string kFlask = std::string(POURLAB_SOURCE_ROOT) + "/assets/meshes/flask.obj";
 
 struct Query {
   Orientation o;

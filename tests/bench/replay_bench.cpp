@@ -14,7 +14,6 @@
 #include <string>
 
 #include "liquid/liquid.hpp"
-#include "pourlab/version.hpp"
 #include "task/input_replay.hpp"
 #include "task/recorder.hpp"
 #include "task/replay_outcome.hpp"
@@ -30,7 +29,7 @@ using namespace pourlab;
 constexpr std::array<const char*, 5> kTasks{"catch", "pour_to_mark", "skim", "share_stock", "dilution"};
 
 std::filesystem::path task_path(const std::string& name) {
-  return std::filesystem::path(kSourceRoot) / "scripts" / "tasks" / (name + ".lua");
+  return std::filesystem::path(POURLAB_SOURCE_ROOT) / "scripts" / "tasks" / (name + ".lua");
 }
 
 // One demo session of the task, recorded the way `pourlab play --record` records it.

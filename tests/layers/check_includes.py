@@ -48,7 +48,11 @@ PUBLIC = {
     "view": "view/view.hpp",
     "app": "app/support_play.hpp",
 }
-OWN = dict(PUBLIC, task="task/input.hpp")
+# A part's own header that each of its libraries sees: one of these. game/task's libraries
+# all see the PoseInput interface, but for pourlab_data_dir (where the data is), which
+# sees only its own header.
+OWN = {p: [h] for p, h in PUBLIC.items()}
+OWN["task"] = ["task/input.hpp", "task/data_dir.hpp"]
 # Private headers: no other part may include them (each must exist, or the check is empty).
 PRIVATE = {
     "geometry": ["geometry/mesh_wall.hpp", "geometry/vessel.hpp"],
@@ -96,6 +100,14 @@ def preprocess(cmd, cwd):
     return r.returncode, r.stderr
 
 
+def include_probe(entry, tmp, header):
+    """Preprocesses '#include "header"' with the entry's compile command: (exit code, stderr)."""
+    probe = os.path.join(tmp, "probe.cpp")
+    with open(probe, "w") as f:
+        f.write(f'#include "{header}"\n')
+    return preprocess(probe_command(entry, probe), entry["directory"])
+
+
 def main():
     db_path, root = sys.argv[1], os.path.realpath(sys.argv[2])
     failures = []
@@ -124,20 +136,23 @@ def main():
         for (d, _), entry in sorted(seen.items(), key=lambda kv: kv[0][0]):
             own = d.split("/")[1]
             where = os.path.relpath(entry["file"], root)
-            wants = [(OWN[own], True)]
-            wants += [(PUBLIC[p], False) for p in PUBLIC if p != own and p not in ALLOWED[d]]
-            wants += [(h, False) for p, hs in PRIVATE.items() if p != own for h in hs]
-            for header, visible in wants:
-                probe = os.path.join(tmp, "probe.cpp")
-                with open(probe, "w") as f:
-                    f.write(f'#include "{header}"\n')
-                rc, err = preprocess(probe_command(entry, probe), entry["directory"])
+            own_errors = []
+            for header in OWN[own]:
+                rc, err = include_probe(entry, tmp, header)
                 checks += 1
-                if visible and rc != 0:
-                    failures.append(f"{where}: its own {header} does not preprocess:\n{err}")
-                elif not visible and rc == 0:
+                if rc == 0:
+                    break
+                own_errors.append(err)
+            else:
+                failures.append(f"{where}: none of its own {', '.join(OWN[own])} preprocesses:\n{own_errors[0]}")
+            hidden = [PUBLIC[p] for p in PUBLIC if p != own and p not in ALLOWED[d]]
+            hidden += [h for p, hs in PRIVATE.items() if p != own for h in hs]
+            for header in hidden:
+                rc, err = include_probe(entry, tmp, header)
+                checks += 1
+                if rc == 0:
                     failures.append(f"{where}: sees {header}, which {d} may not include")
-                elif not visible and not MISSING.search(err):
+                elif not MISSING.search(err):
                     failures.append(f"{where}: {header} failed for another reason than not found:\n{err}")
 
     relative = re.compile(r'^\s*#\s*include\s+"(\.\.?/|/)')

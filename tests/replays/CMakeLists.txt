@@ -7,7 +7,8 @@ add_executable(replay_format_tests
   replay_dump_test.cpp
   replay_outcome_test.cpp
 )
-target_link_libraries(replay_format_tests PRIVATE pourlab_replay pourlab_version GTest::gtest_main)
+target_link_libraries(replay_format_tests PRIVATE pourlab_replay GTest::gtest_main)
+target_compile_definitions(replay_format_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(replay_format_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS replays)
 
 # The replay suite: every TASK/CASE.replay here is replayed under the current

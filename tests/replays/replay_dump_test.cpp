@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "pourlab/version.hpp"
 #include "task/replay_file.hpp"
 
 using namespace pourlab::task;
@@ -40,7 +39,7 @@ TEST(ReplayDump, PythonReaderGetsTheSameDoubles) {
     r.samples.push_back(s);
   }
   save_replay(r, replay);
-  const std::string cmd = std::string("python3 ") + pourlab::kSourceRoot + "/tools/replay-dump " + replay + " > " + csv;
+  const std::string cmd = std::string("python3 ") + POURLAB_SOURCE_ROOT + "/tools/replay-dump " + replay + " > " + csv;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
 
   std::ifstream in(csv);

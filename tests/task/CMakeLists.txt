@@ -9,6 +9,8 @@ add_executable(task_tests
   script_random_test.cpp
   kind_flows_test.cpp
   task_test_support.cpp
+  data_dir_test.cpp
 )
-target_link_libraries(task_tests PRIVATE pourlab_task pourlab_version GTest::gtest_main)
+target_link_libraries(task_tests PRIVATE pourlab_task pourlab_data_dir GTest::gtest_main)
+target_compile_definitions(task_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(task_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS task)

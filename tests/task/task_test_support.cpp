@@ -3,12 +3,11 @@
 #include <fstream>
 #include <random>
 
-#include "pourlab/version.hpp"
 #include "script/script_error.hpp"
 
 namespace pourlab::task::testing {
 
-std::filesystem::path scripts_dir() { return std::filesystem::path(kSourceRoot) / "scripts"; }
+std::filesystem::path scripts_dir() { return std::filesystem::path(POURLAB_SOURCE_ROOT) / "scripts"; }
 
 std::filesystem::path write_task(const std::string& name, const std::string& source) {
   static int counter = 0;

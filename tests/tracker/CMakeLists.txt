@@ -6,7 +6,8 @@ add_executable(tracker_tests
   calibration_test.cpp
   hemisphere_test.cpp
 )
-target_link_libraries(tracker_tests PRIVATE pourlab_tracker_internals pourlab_version GTest::gtest_main)
+target_link_libraries(tracker_tests PRIVATE pourlab_tracker_internals GTest::gtest_main)
+target_compile_definitions(tracker_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tracker_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracker)
 
 # The parser's libFuzzer target: built with clang when clang is there (g++ builds the rest),
@@ -40,7 +41,8 @@ endif()
 # The tracker:PORT input lives in game/task, a library of its own (pourlab_input_tracker) so
 # its test needs neither Lua nor the task runtime.
 add_executable(tracker_input_tests input_tracker_test.cpp)
-target_link_libraries(tracker_input_tests PRIVATE pourlab_input_tracker pourlab_tracker_internals pourlab_version GTest::gtest_main)
+target_link_libraries(tracker_input_tests PRIVATE pourlab_input_tracker pourlab_tracker_internals GTest::gtest_main)
+target_compile_definitions(tracker_input_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tracker_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracker)
 
 # The commands end to end, with the simulator as a separate process.

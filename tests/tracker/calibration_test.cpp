@@ -9,7 +9,6 @@
 #include <random>
 
 #include "core/errors.hpp"
-#include "pourlab/version.hpp"
 #include "tracker/tracker.hpp"
 
 using namespace pourlab::tracker;
@@ -201,7 +200,7 @@ TEST(CalibrationFile, RoundTripsAndTheDefaultIsTheBuiltIn) {
   EXPECT_DOUBLE_EQ(back.gain, c.gain);
   EXPECT_TRUE(back.level.isApprox(c.level, 1e-12));
 
-  const Calibration d = load_calibration(std::string(pourlab::kSourceRoot) + "/assets/calibration/default.json");
+  const Calibration d = load_calibration(std::string(POURLAB_SOURCE_ROOT) + "/assets/calibration/default.json");
   const Calibration builtin;
   EXPECT_TRUE(d.axes.isApprox(builtin.axes));
   EXPECT_TRUE(d.tracker_origin.isApprox(builtin.tracker_origin));

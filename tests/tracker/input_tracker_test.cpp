@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.hpp"
-#include "pourlab/version.hpp"
 #include "task/input_tracker.hpp"
 #include "test_support.hpp"
 
@@ -43,7 +42,7 @@ TEST(TrackerInput, GivesCalibratedPosesAndPausesWhileLost) {
 }
 
 TEST(TrackerInput, BadSpecsAreInputErrors) {
-  const std::string root = kSourceRoot;
+  const std::string root = POURLAB_SOURCE_ROOT;
   EXPECT_THROW(task::make_tracker_input("tracker:", "", root), InputError);
   EXPECT_THROW(task::make_tracker_input("tracker:/dev/x,baud=fast", "", root), InputError);
   EXPECT_THROW(task::make_tracker_input("tracker:/dev/x,baud=12345", "", root), InputError);
