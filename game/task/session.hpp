@@ -33,7 +33,7 @@ class TaskScript;
 struct SessionOptions {
   std::filesystem::path task;         // the task file
   /// The folder holding tasks/ and lib/ (require loads lib/NAME.lua). Empty: the task's
-  /// grandparent when the task lies in a tasks/ folder, else <source root>/scripts.
+  /// grandparent when the task lies in a tasks/ folder, else DATA/scripts (task/data_dir.hpp).
   std::filesystem::path scripts_dir;
   std::uint64_t seed = 1;             // the world's generator, and math.random's
   script::Limits limits{};
