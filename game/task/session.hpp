@@ -61,6 +61,8 @@ class Session {
   std::uint64_t seed() const { return options_.seed; }
   const std::string& title() const;
   const std::string& brief() const;
+  /// The task's `pass_rule`, what it takes to pass in words; empty when the task gives none.
+  const std::string& pass_rule() const;
   double time_limit() const;
   bool has_demo() const;
 

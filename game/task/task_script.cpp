@@ -113,6 +113,16 @@ TaskScript::TaskScript(const TaskSource& source, script::SandboxOptions options,
   };
   need_string("title", title_);
   need_string("brief", brief_);
+  // What it takes to pass, in words, for the start card and the result screen (optional).
+  push_field("pass_rule");
+  if (lua_type(L, -1) == LUA_TSTRING) {
+    pass_rule_ = lua_tostring(L, -1);
+  } else if (lua_type(L, -1) != LUA_TNIL) {
+    const std::string type = luaL_typename(L, -1);
+    lua_pop(L, 1);
+    api_error(nullptr, "'pass_rule' in the task table must be a string (it is " + type + ")");
+  }
+  lua_pop(L, 1);
   push_field("time_limit");
   if (lua_type(L, -1) != LUA_TNUMBER || !(lua_tonumber(L, -1) > 0) || !std::isfinite(lua_tonumber(L, -1))) {
     lua_pop(L, 1);

@@ -55,6 +55,7 @@ class TaskScript {
 
   const std::string& title() const { return title_; }
   const std::string& brief() const { return brief_; }
+  const std::string& pass_rule() const { return pass_rule_; }  // empty: the task gives none
   double time_limit() const { return time_limit_; }
   bool has_demo() const { return has_demo_; }
   bool has_handler(const std::string& type) const;
@@ -83,7 +84,7 @@ class TaskScript {
   std::unique_ptr<script::Sandbox> box_;
   script::LuaRef task_;         // the task table (released before the sandbox closes)
   script::LuaRef scene_value_;  // the `scene` value every callback receives
-  std::string title_, brief_;
+  std::string title_, brief_, pass_rule_;
   double time_limit_ = 0;
   bool has_demo_ = false;
   bool has_update_ = false;
