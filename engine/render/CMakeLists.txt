@@ -20,7 +20,9 @@ add_library(pourlab_render STATIC
   hud_build.cpp
   image_io.cpp
   mesh_build.cpp
+  painter.cpp
   renderer.cpp
+  screen_build.cpp
   shaders.cpp
 )
 pourlab_part_headers(pourlab_render
@@ -35,6 +37,9 @@ pourlab_part_headers(pourlab_render
     gpu_resources.hpp
     hud_build.hpp
     mesh_build.hpp
+    painter.hpp
+    screen_box.hpp
+    screen_build.hpp
     shaders.hpp
 )
 target_link_libraries(pourlab_render PUBLIC pourlab_core pourlab_geometry

@@ -125,6 +125,24 @@ void add_marks(const Scene& scene, const Eigen::Vector3d& eye,
   f.marks = append(f.triangles, part);
 }
 
+// Each vessel's wall projected to the screen: the box of its vertices in front of the eye.
+void find_vessel_boxes(FrameGeometry& f) {
+  f.vessel_boxes.assign(f.vessels.size(), ScreenBox{});
+  for (std::size_t i = 0; i < f.vessels.size(); ++i) {
+    const Range r = f.vessels[i].wall;
+    ScreenBox b{1e30f, 1e30f, -1e30f, -1e30f};
+    for (int k = r.first; k < r.first + r.count; ++k) {
+      const auto& t = f.triangles[static_cast<std::size_t>(k)];
+      const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(t.px, t.py, t.pz, 1.0f);
+      if (!(c.w() > 0)) continue;
+      const float sx = (c.x() / c.w() * 0.5f + 0.5f) * static_cast<float>(f.width);
+      const float sy = (0.5f - c.y() / c.w() * 0.5f) * static_cast<float>(f.height);
+      b = {std::min(b.x0, sx), std::min(b.y0, sy), std::max(b.x1, sx), std::max(b.y1, sy)};
+    }
+    if (!b.empty()) f.vessel_boxes[i] = b;
+  }
+}
+
 // The shadows' rectangle on the floor, from every caster: vessel walls, taps, droplets.
 void find_shadow(const Scene& scene, FrameGeometry& f) {
   ShadowGeometry& s = f.shadow;
@@ -289,6 +307,7 @@ void build_frame_geometry(const Scene& scene, int w, int h, FrameGeometry& f) {
   };
 
   add_vessels(scene, eye_d, pixel_at, part, f);
+  find_vessel_boxes(f);
   part.clear();
   for (const auto& t : scene.taps) {
     const Eigen::Vector3d dir = t.direction.norm() > 0 ? t.direction.normalized() : Eigen::Vector3d(0, -1, 0);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "render/hud_build.hpp"
+#include "render/screen_box.hpp"
 #include "render/mesh_build.hpp"
 #include "render/render.hpp"
 
@@ -91,6 +92,9 @@ struct FrameGeometry {
   Eigen::Matrix4f view_projection = Eigen::Matrix4f::Identity();
   ShadowGeometry shadow;
   std::vector<ScreenLabel> labels;  // beside the marks (window pixels)
+  /// Where each vessel's outer mesh lands on the screen (window pixels; empty when it is
+  /// behind the eye or has no shape): the HUD keeps its panels off these.
+  std::vector<ScreenBox> vessel_boxes;
   Triangles scratch;  // build_frame_geometry's working storage, kept with the rest
 };
 

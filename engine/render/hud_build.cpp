@@ -6,65 +6,10 @@
 #include <cstdio>
 #include <numbers>
 
+#include "render/painter.hpp"
+#include "render/screen_build.hpp"
+
 namespace pourlab::render {
-
-namespace {
-
-struct Painter {
-  const Font& font;
-  std::vector<Vertex2D>& out;
-  float wu = 0, wv = 0;
-
-  void tri(float x0, float y0, float x1, float y1, float x2, float y2, const float c[4]) {
-    out.push_back({x0, y0, wu, wv, c[0], c[1], c[2], c[3]});
-    out.push_back({x1, y1, wu, wv, c[0], c[1], c[2], c[3]});
-    out.push_back({x2, y2, wu, wv, c[0], c[1], c[2], c[3]});
-  }
-  void rect(float x0, float y0, float x1, float y1, const float c[4]) {
-    tri(x0, y0, x1, y0, x1, y1, c);
-    tri(x0, y0, x1, y1, x0, y1, c);
-  }
-  void disc(float cx, float cy, float r, const float c[4]) {
-    constexpr int n = 40;
-    for (int i = 0; i < n; ++i) {
-      const float a0 = 2.0f * std::numbers::pi_v<float> * i / n;
-      const float a1 = 2.0f * std::numbers::pi_v<float> * (i + 1) / n;
-      tri(cx, cy, cx + r * std::cos(a0), cy + r * std::sin(a0), cx + r * std::cos(a1),
-          cy + r * std::sin(a1), c);
-    }
-  }
-  void ring(float cx, float cy, float r, float w, const float c[4]) {
-    constexpr int n = 48;
-    for (int i = 0; i < n; ++i) {
-      const float a0 = 2.0f * std::numbers::pi_v<float> * i / n;
-      const float a1 = 2.0f * std::numbers::pi_v<float> * (i + 1) / n;
-      const float c0 = std::cos(a0), s0 = std::sin(a0), c1 = std::cos(a1), s1 = std::sin(a1);
-      tri(cx + r * c0, cy + r * s0, cx + (r + w) * c0, cy + (r + w) * s0, cx + (r + w) * c1,
-          cy + (r + w) * s1, c);
-      tri(cx + r * c0, cy + r * s0, cx + (r + w) * c1, cy + (r + w) * s1, cx + r * c1,
-          cy + r * s1, c);
-    }
-  }
-  // A block of lines on a translucent panel; `right` aligns it to the right edge at x.
-  void panel(const std::vector<std::string>& lines, float x, float y, bool right, int size) {
-    if (lines.empty()) return;
-    float w = 0;
-    for (const auto& l : lines) w = std::max(w, font.width(l, size));
-    const float lh = font.line_height(size);
-    const float pad = 8;
-    const float x0 = right ? x - w - 2 * pad : x;
-    const float bg[4] = {0.05f, 0.06f, 0.08f, 0.62f};
-    rect(x0, y, x0 + w + 2 * pad, y + lh * lines.size() + 2 * pad, bg);
-    const float fg[4] = {0.96f, 0.96f, 0.94f, 1.0f};
-    float ty = y + pad;
-    for (const auto& l : lines) {
-      font.add_text(l, x0 + pad, ty, size, fg, out);
-      ty += lh;
-    }
-  }
-};
-
-}  // namespace
 
 Eigen::Vector2d bubble_offset(const geometry::Orientation& o) {
   const Eigen::Vector3d up = geometry::rotation(o) * Eigen::Vector3d::UnitY();
@@ -77,10 +22,43 @@ Eigen::Vector2d bubble_offset(const geometry::Orientation& o) {
   return b;
 }
 
-void build_hud(const Scene& scene, int width, int height, const Font& font,
-               const std::vector<ScreenLabel>& labels, std::vector<Vertex2D>& out) {
-  Painter p{font, out};
-  font.white_texel(p.wu, p.wv);
+namespace {
+
+// The first candidate that covers nothing to keep clear, else the one covering least.
+ScreenBox place(const std::vector<ScreenBox>& candidates, const std::vector<ScreenBox>& keep_clear) {
+  ScreenBox best = candidates.front();
+  float least = 1e30f;
+  for (const auto& c : candidates) {
+    float covered = 0;
+    for (const auto& k : keep_clear) covered += c.overlap(k);
+    if (covered < least) {
+      least = covered;
+      best = c;
+    }
+    if (covered <= 0) break;
+  }
+  return best;
+}
+
+ScreenBox moved(const ScreenBox& b, float x0, float y0) { return {x0, y0, x0 + b.x1 - b.x0, y0 + b.y1 - b.y0}; }
+
+}  // namespace
+
+std::vector<ScreenBox> keep_clear_boxes(const Scene& scene, const std::vector<ScreenBox>& vessel_boxes) {
+  std::vector<ScreenBox> out;
+  for (std::size_t i = 0; i < scene.vessels.size() && i < vessel_boxes.size(); ++i) {
+    bool target = scene.vessels[i].held;
+    for (const auto& m : scene.marks) target = target || m.vessel == static_cast<int>(i);
+    if (target && !vessel_boxes[i].empty()) out.push_back(vessel_boxes[i]);
+  }
+  return out;
+}
+
+std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, const Font& font,
+                                 const std::vector<ScreenLabel>& labels, std::vector<Vertex2D>& out,
+                                 const std::vector<ScreenBox>& keep_clear) {
+  std::vector<ScreenBox> drawn;
+  Painter p(font, out);
   const float W = static_cast<float>(width), H = static_cast<float>(height);
 
   for (const auto& l : labels) {
@@ -92,12 +70,32 @@ void build_hud(const Scene& scene, int width, int height, const Font& font,
     font.add_text(l.text, l.x + 8, l.y - lh * 0.5f, 0, fg, out);
   }
 
-  p.panel(scene.hud_left, 10, 10, false, 0);
-  p.panel(scene.hud_right, W - 10, 10, true, 0);
+  // The keys' bar along the bottom edge is not a place for panels.
+  const float bottom = H - (scene.footer.empty() ? 0.0f : font.line_height(0) + 12);
+  const ScreenBox right = p.panel_box(scene.hud_right, W - 10, 10, true, 0);
+  if (!scene.hud_left.empty()) {
+    // Top left as it always was; else bottom left, top right (under the frame times), bottom right.
+    const ScreenBox b = p.panel_box(scene.hud_left, 10, 10, false, 0);
+    const float w = b.x1 - b.x0, h = b.y1 - b.y0;
+    const ScreenBox at = place({b, moved(b, 10, bottom - h - 10), moved(b, W - w - 10, right.empty() ? 10 : right.y1 + 8),
+                                moved(b, W - w - 10, bottom - h - 10)},
+                               keep_clear);
+    p.panel(scene.hud_left, at.x0, at.y0, false, 0);
+    drawn.push_back(at);
+  }
+  if (!right.empty()) {
+    p.panel(scene.hud_right, W - 10, 10, true, 0);
+    drawn.push_back(right);
+  }
 
   if (scene.level.shown) {
     const float r = std::clamp(H * 0.09f, 30.0f, 90.0f);
-    const float cx = W - r - 24, cy = H - r - 24;
+    // Bottom right as it always was, else bottom left; the dial and its tilt line above it.
+    const float lh = font.line_height(0);
+    const ScreenBox br{W - 2 * r - 24, bottom - 2 * r - 24 - lh - 4, W - 24, bottom - 24};
+    const ScreenBox at = place({br, moved(br, 24, br.y0)}, keep_clear);
+    drawn.push_back(at);
+    const float cx = at.x0 + r, cy = at.y1 - r;
     const double tilt = geometry::tilt_angle(scene.level.orientation) * 180.0 / std::numbers::pi;
     const float face[4] = {0.08f, 0.1f, 0.1f, 0.7f};
     const float rim[4] = {0.9f, 0.9f, 0.9f, 0.9f};
@@ -131,6 +129,9 @@ void build_hud(const Scene& scene, int width, int height, const Font& font,
     p.rect(x - 16, y - 10, x + tw + 16, y + lh + 10, bg);
     font.add_text(scene.banner, x, y, 1, fg, out);
   }
+  if (const ScreenBox card = build_screens(scene, width, height, font, out, keep_clear); !card.empty())
+    drawn.push_back(card);
+  return drawn;
 }
 
 }  // namespace pourlab::render

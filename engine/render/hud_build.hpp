@@ -8,6 +8,7 @@
 
 #include "render/font.hpp"
 #include "render/render.hpp"
+#include "render/screen_box.hpp"
 
 namespace pourlab::render {
 
@@ -17,9 +18,17 @@ struct ScreenLabel {
   std::string text;
 };
 
-/// Appends the whole 2D layer for `scene` at width x height.
-void build_hud(const Scene& scene, int width, int height, const Font& font,
-               const std::vector<ScreenLabel>& labels, std::vector<Vertex2D>& out);
+/// Appends the whole 2D layer for `scene` at width x height. The task's panel and the bubble
+/// level go to the first of their places (a corner) that covers none of `keep_clear` (the
+/// vessels' screen boxes; the held and marked ones count most); returns the boxes of the
+/// panels drawn (the task's panel, the bubble level, the frame times), for tests.
+std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, const Font& font,
+                                 const std::vector<ScreenLabel>& labels, std::vector<Vertex2D>& out,
+                                 const std::vector<ScreenBox>& keep_clear = {});
+
+/// What the HUD keeps its panels off: the screen boxes of the held vessel and of every vessel
+/// with a mark (the target), from the frame's boxes of all vessels (same order as the scene's).
+std::vector<ScreenBox> keep_clear_boxes(const Scene& scene, const std::vector<ScreenBox>& vessel_boxes);
 
 /// Where the bubble sits, as a fraction of the indicator's radius (x right, y down on the
 /// screen): opposite the lean of the vessel's up axis, i.e. towards the rim's high side,

@@ -15,6 +15,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -94,6 +95,46 @@ struct LevelIndicator {
   geometry::Orientation orientation;
 };
 
+/// How a card's headline is coloured: a pass in green, a miss in red, anything else neutral.
+enum class Tone { neutral, good, bad };
+
+/// A curve over the card's table: the target's volume against time, with its mark.
+struct CardPlot {
+  std::vector<double> t, value;  // seconds, cc (same length)
+  double mark = 0;               // drawn as a dashed line; 0 = none
+  std::string label;             // e.g. "beaker (cc) against time (s)"
+};
+
+/// A screen drawn over the dimmed scene -- the start card, the result -- as plain text the
+/// view fills: the renderer lays it out (wraps paragraphs to the card's width, aligns the
+/// table's columns), so the same card reads the same at any window size.
+struct Card {
+  std::string kicker;                   // small, above the headline: the exercise's title
+  std::string headline;                 // large: "Passed", "Not passed", the title
+  Tone tone = Tone::neutral;
+  std::string headline_note;            // beside the headline: "82 / 100"
+  std::vector<std::string> paragraphs;  // wrapped to the card; "Label: text" bolds nothing
+  /// An aligned table: a header and rows of three columns (item | measured | points); a row
+  /// marked lost is tinted so the eye goes to what cost points.
+  std::vector<std::string> table_header;
+  std::vector<std::vector<std::string>> table;
+  std::vector<bool> table_lost;
+  std::string hints_title;              // e.g. "How to do better"
+  std::vector<std::string> hints;       // one bullet each, wrapped
+  std::optional<CardPlot> plot;
+  std::vector<std::string> notes;       // small lines at the card's foot ("previous best ...")
+};
+
+/// One exercise of the menu, drawn as a card in a column at the left (the chosen one's scene
+/// is the picture behind them).
+struct MenuItem {
+  std::string title;
+  std::string brief;   // wrapped to at most three lines
+  std::string stats;   // e.g. "best 82 / 100 in 3 attempts"; empty = none
+  bool chosen = false;
+  bool broken = false;  // the task does not load: drawn in red
+};
+
 /// A whole frame, as plain data.
 struct Scene {
   std::vector<VesselDraw> vessels;
@@ -118,6 +159,17 @@ struct Scene {
   std::vector<std::string> hud_left;
   std::vector<std::string> hud_right;
   std::string banner;
+  /// The screen card (start, result), drawn centred over the dimmed scene; none = play.
+  std::optional<Card> card;
+  /// The keys of this screen, one line along the bottom edge ("space: pause   esc: ...").
+  std::string footer;
+  /// Large text at the top centre for the whole session (e.g. "DEMO"); empty = none.
+  std::string tag;
+  /// The menu of exercises (heading and cards); empty = not the menu.
+  std::string menu_heading;
+  std::vector<MenuItem> menu;
+  /// The controls overlay (`?`): lines drawn in a panel over everything; empty = hidden.
+  std::vector<std::string> help;
 };
 
 /// A picture, rows top first, RGBA 8-bit.

@@ -113,7 +113,7 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   const auto t0 = Clock::now();
   build_frame_geometry(scene, w, h, frame);
   hud.clear();
-  build_hud(scene, w, h, *font, frame.labels, hud);
+  build_hud(scene, w, h, *font, frame.labels, hud, keep_clear_boxes(scene, frame.vessel_boxes));
   stats.geometry_ms = ms_since(t0);
 
   const auto t1 = Clock::now();

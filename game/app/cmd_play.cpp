@@ -11,6 +11,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/screen_cards.hpp"
 #include "app/support_game.hpp"
 #include "app/support_numbers.hpp"
 #include "app/support_play.hpp"
@@ -34,7 +35,7 @@ constexpr std::int64_t kMaxFrames = 1'000'000'000;
 
 struct PlayArgs {
   std::string task;
-  std::string input = "demo";
+  std::string input;  // --input; empty = default_input(): the mouse in a window, else demo
   long frames = 0;
   std::uint64_t seed = 1;
   bool json = false;
@@ -80,7 +81,7 @@ Recording start_recording(const PlayArgs& a, task::Session& session) {
 // records (with --trainee), and its result shown on the terminal (human or --json). Returns
 // play's exit code for it.
 int finish_session(const PlayArgs& a, const task::Session& session, const PlayOutcome& out, const Recording& rec,
-                   records::RecordsStore* store, const task::SigningKey* key) {
+                   records::RecordsStore* store, const task::SigningKey* key, std::optional<records::Attempt>* added = nullptr) {
   const nlohmann::json result = task::session_json(session, out.score, out.frames);
   if (rec.replay && !a.record.empty()) {
     // Signed with the installation's key, so `pourlab replay` can tell an edited file.
@@ -91,6 +92,7 @@ int finish_session(const PlayArgs& a, const task::Session& session, const PlayOu
     const auto replay = task::encode_replay(rec.replay->finish(task::recordable_result(result)));
     const records::Attempt attempt = rec.attempt->finish(session, out.score, out.quit, replay);
     store->add(attempt);
+    if (added) *added = attempt;
     std::cerr << "recorded attempt " << attempt.id << " (" << attempt.outcome << ") of " << quote(a.trainee) << " in "
               << quote(store->path().string(), 200) << "\n";
   }
@@ -123,15 +125,22 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
     if (it == g.tasks.end()) it = g.tasks.insert(g.tasks.begin(), a.task);
     g.first = static_cast<int>(it - g.tasks.begin());
   }
-  g.input = a.input;
+  g.input = a.input.empty() ? default_input(&display) : a.input;
   g.seed = a.seed;
   g.log = &std::cerr;
   const auto store = open_records(a);
   Recording recording;
   g.on_start = [&](task::Session& s) { recording = start_recording(a, s); };
   int code = 0;
+  std::optional<records::Attempt> recorded;  // the attempt just added, for the result screen
   g.on_end = [&](task::Session& s, const PlayOutcome& out) {
-    code = finish_session(a, s, out, recording, store.get(), key ? &*key : nullptr);
+    recorded.reset();
+    code = finish_session(a, s, out, recording, store.get(), key ? &*key : nullptr, &recorded);
+  };
+  if (store) g.menu_stats = [&](const std::filesystem::path& task) { return menu_stats(*store, a.trainee, task); };
+  g.history = [&]() -> std::optional<AttemptHistory> {
+    if (!store || !recorded) return std::nullopt;
+    return attempt_history(*store, *recorded);
   };
   const auto last = run_game(g, display);
   // A trainee leaving the menu ends a game, not a failed test; one exercise keeps play's codes.
@@ -142,9 +151,11 @@ int run_play(const PlayArgs& a) {
   std::unique_ptr<view::Display> display;
   // The demo plays headless unless a window or pictures are asked for; every other
   // input needs the window's events or a device, and a window when there is a display.
-  const bool needs_window = a.input == "mouse" || a.input == "gamepad" || a.menu || a.task.empty();
+  // Without --input that is the demo's rule; a window, once open, defaults to the mouse.
+  const std::string input = a.input.empty() ? "demo" : a.input;
+  const bool needs_window = input == "mouse" || input == "gamepad" || a.menu || a.task.empty();
   if (needs_window || a.display.mode == view::DisplayMode::window || a.display.wants_pictures() ||
-      (a.display.mode == view::DisplayMode::automatic && a.input != "demo" && a.input.rfind("replay:", 0) != 0))
+      (a.display.mode == view::DisplayMode::automatic && input != "demo" && input.rfind("replay:", 0) != 0))
     display = view::Display::open(a.display);
   if (display && display->describe() == "window" && a.frames == 0) return run_windowed_game(a, *display);
   if (a.task.empty() || a.menu)
@@ -156,7 +167,7 @@ int run_play(const PlayArgs& a) {
   opts.task = a.task;
   opts.seed = a.seed;
   task::Session session(opts);
-  session.set_input(make_input(a.input, session, display.get()));
+  session.set_input(make_input(a.input.empty() ? default_input(display.get()) : a.input, session, display.get()));
   const Recording recording = start_recording(a, session);
   const PlayOutcome out = run_session(session, display.get(), a.frames);
   return finish_session(a, session, out, recording, store.get(), key ? &*key : nullptr);
@@ -176,8 +187,9 @@ void register_play(CLI::App& app, Selected& selected) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--input", args->input,
                   "Who moves the held vessel: demo (the task's own demonstration), mouse, gamepad "
-                  "(the window), tracker:PORT (the serial tracker), replay:FILE (a recorded session)")
-      ->capture_default_str();
+                  "(the window), tracker:PORT (the serial tracker), replay:FILE (a recorded session). "
+                  "Default: in a window the tracker of $POURLAB_TRACKER, else a plugged-in gamepad, else the "
+                  "mouse; without a window the demo");
   add_whole_option(*cmd, "--frames", args->frames,
                    "Stop after N frames (0 = at the task's time limit); in a window, N > 0 plays without the game's screens",
                    0, kMaxFrames);

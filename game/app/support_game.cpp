@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include "core/errors.hpp"
@@ -95,9 +96,19 @@ class Game {
       hud.title = "Pourlab: choose an exercise";
       hud.instruction = e.error.empty() ? e.brief : "This task does not load.";
       hud.show_time = false;
-      for (std::size_t i = 0; i < entries_.size(); ++i)
-        hud.lines.push_back((static_cast<int>(i) == chosen_ ? "-> " : "    ") + entries_[i].title);
-      hud.messages = {"up / down: choose   Enter: play   esc: leave"};
+      hud.menu_heading = "Choose an exercise";
+      for (std::size_t i = 0; i < entries_.size(); ++i) {
+        render::MenuItem item;
+        item.title = entries_[i].title;
+        item.brief = entries_[i].error.empty() ? entries_[i].brief : "This task does not load: Enter shows why.";
+        item.chosen = static_cast<int>(i) == chosen_;
+        item.broken = !entries_[i].error.empty();
+        if (o_.menu_stats && entries_[i].error.empty()) item.stats = o_.menu_stats(entries_[i].file);
+        hud.menu.push_back(std::move(item));
+      }
+      hud.screen = "menu";
+      hud.keys = "up / down: choose   Enter: play   esc: quit   ?: controls";
+      hud.input_kind = input_kind(o_.input);
       const liquid::World& backdrop = e.preview ? e.preview->world() : blank_;
       const auto c = display_.present(backdrop, hud);
       if (c.quit || c.back) {
@@ -129,11 +140,14 @@ class Game {
     std::unique_ptr<task::Session> session;
     try {
       session = std::make_unique<task::Session>(session_options(file));
+      display_.begin_scene();
+      // The start card before the input is made: a mouse dragged on the card does not move
+      // the cup (the input starts from a still hand).
+      if (!start_screen(*session)) return false;
       auto input = make_input(o_.input, *session, &display_);
       tracker_ = dynamic_cast<task::TrackerInput*>(input.get());
       session->set_input(std::move(input));
       if (o_.on_start) o_.on_start(*session);
-      display_.begin_scene();
       return run_to_end(*session);
     } catch (const script::ScriptError& e) {
       say(std::string("error ") + e.what());  // file:line: message, for the author too
@@ -145,15 +159,40 @@ class Game {
     return false;
   }
 
-  // The session until it ends; then its result screen. Returns true for "again".
+  // The start card over the session's scene as set up, until space, Enter or a click (true)
+  // or esc / closing the window (false: back to the menu, or the end without one).
+  bool start_screen(const task::Session& s) {
+    say("card");
+    view::Overlay hud = overlay_for(s);
+    hud.screen = "start";
+    hud.input_kind = input_kind(o_.input);
+    hud.card = start_card(s, hud.input_kind);
+    hud.keys = std::string("space, Enter or click: start   esc: ") + (o_.menu ? "menu" : "quit") + "   ?: all controls";
+    while (true) {
+      const auto c = display_.present(s.world(), hud);
+      if (c.quit || (c.back && !o_.menu)) left_ = true;
+      if (c.quit || c.back) return false;
+      if (c.pause_toggled || c.select || c.click) {
+        say("go");
+        return true;
+      }
+      std::this_thread::sleep_for(o_.screen_frame);
+    }
+  }
+
+  // The session until it ends -- its time, the task, or esc (scored and marked abandoned) --
+  // then its result screen. Returns true for "again".
   bool run_to_end(task::Session& s) {
     PlayOutcome out;
     WallClockFrames pace;
     bool paused = false;
+    const std::string kind = input_kind(o_.input);
+    const std::string keys = std::string("space: pause   r: start again   ") + (tracker_ ? "c: calibrate the tracker   " : "") +
+                             "esc: stop and see the result   ?: controls   F3: details";
     while (!s.finished()) {
       auto hud = pace.frame(s, display_, paused);
-      hud.messages.push_back(tracker_ ? "space: pause   r: start again   c: calibrate the tracker   esc: stop"
-                                      : "space: pause   r: start again   esc: stop");
+      hud.input_kind = kind;
+      hud.keys = keys;
       const auto c = display_.present(s.world(), hud);
       ++out.frames;
       if (c.quit) left_ = true;
@@ -177,26 +216,33 @@ class Game {
     out.score = s.score();
     last_ = out;
     if (o_.on_end) o_.on_end(s, out);
+    const std::optional<AttemptHistory> history = o_.history ? o_.history() : std::nullopt;
     char banner[64];
     std::snprintf(banner, sizeof banner, "%.0f / 100 %s", out.score.score, out.score.passed ? "passed" : "not passed");
     say(std::string("result ") + banner + (out.quit ? " (stopped)" : ""));
-    if (left_ || out.quit) return false;
-    return result_screen(s, banner);
+    if (left_) return false;  // the window closed: nobody is there to read the result
+    return result_screen(s, out, banner, history ? &*history : nullptr);
   }
 
-  bool result_screen(const task::Session& s, const std::string& banner) {
+  bool result_screen(const task::Session& s, const PlayOutcome& out, const std::string& banner,
+                     const AttemptHistory* history) {
     view::Overlay hud = overlay_for(s);
+    hud.screen = "result";
     hud.score = banner;
-    hud.lines.clear();
-    const std::string report = task::session_report(s, last_->score, last_->frames);
-    for (auto& l : view::wrap_text(report, 80)) hud.lines.push_back(std::move(l));
-    hud.messages = {std::string(o_.menu ? "Enter: the menu" : "Enter: leave") + "   r: play again   esc: leave"};
+    hud.input_kind = input_kind(o_.input);
+    hud.card = result_card(s, out, history);
+    // The developer's figures (frames, steps, ms per step, the ledger) only on F3.
+    std::istringstream report(task::session_report(s, out.score, out.frames));
+    for (std::string line; std::getline(report, line);)
+      if (line.rfind("liquid:", 0) == 0 || line.find(" frames, ") != std::string::npos) hud.debug.push_back(line);
+    const char* leave = o_.menu ? "menu" : "quit";
+    hud.keys = std::string("Enter: ") + leave + "   r: play again   esc: " + leave + "   F3: details";
     while (true) {
       const auto c = display_.present(s.world(), hud);
       if (c.quit) left_ = true;
       if (c.restart) return true;
       if (c.quit || c.select || c.back) {
-        if (c.back && !o_.menu) left_ = true;
+        if (!o_.menu) left_ = true;
         return false;
       }
       std::this_thread::sleep_for(o_.screen_frame);
@@ -221,7 +267,8 @@ class Game {
       hud.instruction = step.prompt();
       hud.show_time = false;
       hud.lines = {step.readout()};
-      hud.messages = {"Enter: measure this step   esc: cancel"};
+      hud.screen = "calibrate";
+      hud.keys = "Enter: measure this step   esc: cancel";
       const auto c = display_.present(s.world(), hud);
       if (c.quit) left_ = true;
       if (c.quit || c.back) {
@@ -252,7 +299,8 @@ class Game {
     hud.instruction = "Give this message to the exercise's author; the game goes on.";
     hud.show_time = false;
     hud.lines = view::wrap_text(message, 80);
-    hud.messages = {o_.menu ? "Enter or esc: back to the menu" : "Enter or esc: leave"};
+    hud.screen = "error";
+    hud.keys = o_.menu ? "Enter or esc: menu" : "Enter or esc: quit";
     while (true) {
       const auto c = display_.present(blank_, hud);
       if (c.quit) left_ = true;

@@ -5,14 +5,16 @@
 // (issue 4: "the game shows it on screen and goes on"). Headless runs and `--frames` runs
 // keep the plain loop of support_play.hpp: nobody is there to press a key.
 //
-//   menu --Enter--> play --time limit / scene:finish--> result --Enter--> menu
-//    |  esc: leave   |  r: play again from the start      |  r: play again, esc: leave
-//    |               |  esc: stop, score, back to menu    |
-//    |               |  c (tracker input): calibrate      |
-//    |               +--a script's error--> error --Enter / esc--> menu
+//   menu --Enter--> start card --space/Enter/click--> play --time limit / scene:finish / esc--> result
+//    |  esc: leave     |  esc: back to the menu           |  r: play again from the start    |
+//    |                 |                                  |  esc: stop it, scored, abandoned |
+//    |                 |                                  |  c (tracker input): calibrate    |
+//    |                 |                                  +--a script's error--> error --Enter / esc--> menu
+//   result --Enter / esc--> menu;  r: play again (its start card)
 //
 // Without a menu (`pourlab play TASK` in a window) the same screens run, and leaving the
-// result or the error leaves the game. Closing the window leaves from any screen.
+// start card, the result or the error leaves the game. Closing the window leaves from any
+// screen. Every screen lists its keys along the bottom edge (Overlay::keys).
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -21,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "app/screen_cards.hpp"
 #include "app/support_play.hpp"
 
 namespace pourlab::app {
@@ -42,8 +45,15 @@ struct GameOptions {
   /// Called once per session that ended (finished, or left with esc) with its outcome; not
   /// for one abandoned by a restart or a script error.
   std::function<void(task::Session&, const PlayOutcome&)> on_end;
-  /// One line per thing that happened ("menu", "play scripts/tasks/catch.lua", "result
-  /// 100 passed", "error scripts/x.lua:3: ...", "quit"): for the terminal and for tests.
+  /// With training records: called after on_end for what the result screen shows of the
+  /// trainee's history (the pour curve, the previous best); unset or nullopt = nothing.
+  std::function<std::optional<AttemptHistory>()> history;
+  /// With training records and a trainee: the menu card's line for an exercise ("best 82 /
+  /// 100 in 3 attempts"); unset = none.
+  std::function<std::string(const std::filesystem::path&)> menu_stats;
+  /// One line per thing that happened ("menu", "play scripts/tasks/catch.lua", "card" (the
+  /// start card), "go" (the exercise runs), "result 100 passed", "error scripts/x.lua:3:
+  /// ...", "quit"): for the terminal and for tests.
   std::ostream* log = nullptr;
 };
 

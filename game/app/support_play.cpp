@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
 #include "core/errors.hpp"
@@ -25,6 +26,19 @@ std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Sessi
                    ", expected one of: demo, mouse, gamepad, tracker:PORT, replay:FILE");
 }
 
+std::string input_kind(const std::string& spec) {
+  if (spec.rfind("tracker:", 0) == 0) return "tracker";
+  if (spec.rfind("replay:", 0) == 0) return "replay";
+  return spec;
+}
+
+std::string default_input(const view::Display* display) {
+  if (display == nullptr || display->describe() != "window") return "demo";
+  if (const char* port = std::getenv("POURLAB_TRACKER"); port != nullptr && *port != '\0')
+    return std::string("tracker:") + port;
+  return display->preferred_input();
+}
+
 view::Overlay overlay_for(const task::Session& s) {
   view::Overlay o;
   const auto& scene = s.scene();
@@ -41,6 +55,7 @@ view::Overlay overlay_for(const task::Session& s) {
   o.times.simulation = s.last_sim_ms();
   o.times.script = s.last_script_ms();
   o.input_message = s.input_message();
+  if (s.input() != nullptr) o.input_kind = input_kind(s.input()->name());
   return o;
 }
 

@@ -25,6 +25,15 @@ struct PlayOutcome {
 /// (headless), in which case mouse and gamepad are refused with a clear message.
 std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Session& session, view::Display* display);
 
+/// The input when --input names none. In a window: the tracker configured by
+/// $POURLAB_TRACKER (its port, as tracker:PORT), else a plugged-in gamepad, else the mouse.
+/// Without a window (`display` null or not a window): the task's demo, as headless runs and
+/// replays always had.
+std::string default_input(const view::Display* display);
+
+/// "mouse", "gamepad", "tracker", "demo" or "replay" for an --input value (or an input's name).
+std::string input_kind(const std::string& input_spec);
+
 /// Runs the session until it finishes (time limit, scene:finish), the display quits, or
 /// `max_frames` frames (0 = no cap) have run; then scores it. Headless when `display` is
 /// null or draws nothing per frame: each frame is two fixed steps (1/60 s of simulation).

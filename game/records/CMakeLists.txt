@@ -8,6 +8,7 @@ find_package(CURL REQUIRED)  # records export --lrs URL
 add_library(pourlab_records STATIC
   attempt.cpp
   attempt_id.cpp
+  curve_target.cpp
   lrs_client.cpp
   html_text.cpp
   records_schema.cpp
@@ -23,6 +24,7 @@ pourlab_part_headers(pourlab_records
   PUBLIC
     attempt.hpp
     attempt_id.hpp
+    curve_target.hpp
     html_text.hpp
     lrs_client.hpp
     records_schema.hpp

@@ -8,6 +8,7 @@
 #include "core/file_io.hpp"
 #include "core/text_quote.hpp"
 #include "records/html_text.hpp"
+#include "records/curve_target.hpp"
 #include "records/replay_files.hpp"
 #include "records/svg_plot.hpp"
 
@@ -142,21 +143,6 @@ std::string trainee_page_html(const std::string& name, const std::vector<const A
   return page(name + " - Pourlab training records", o);
 }
 
-// The vessel the exercise is about: the first marked one, else the held one, else the first.
-std::string target_vessel(const nlohmann::json& curve) {
-  if (curve.contains("marks") && !curve["marks"].empty()) return curve["marks"][0].value("vessel", "");
-  if (curve.value("held", "") != "") return curve["held"];
-  if (curve.contains("vessels") && !curve["vessels"].empty()) return curve["vessels"].begin().key();
-  return "";
-}
-
-std::vector<double> numbers(const nlohmann::json& j) {
-  std::vector<double> v;
-  if (j.is_array())
-    for (const auto& x : j) v.push_back(x.is_number() ? x.get<double>() : 0.0);
-  return v;
-}
-
 std::string attempt_page_html(const Attempt& a, const nlohmann::json& curve, const fs::path& replay) {
   std::string o = "<nav><a href=\"index.html\">all trainees</a><a href=\"" + trainee_page(a.trainee) + "\">" +
                   html_escaped(a.trainee) + "</a></nav>";
@@ -169,27 +155,18 @@ std::string attempt_page_html(const Attempt& a, const nlohmann::json& curve, con
        html_escaped(a.input) + ", " + std::to_string(a.seed) + "</td></tr><tr><th>spilled</th><td class=\"spilled\">" +
        number_text(a.ledger.value("spilled", 0.0), 1) + " cc</td></tr></table>";
 
-  const auto t = numbers(curve.value("t", nlohmann::json::array()));
-  const std::string vessel = target_vessel(curve);
-  std::vector<double> volume(t.size(), 0.0);
-  if (curve.contains("vessels") && curve["vessels"].contains(vessel))
-    for (const auto& [kind, series] : curve["vessels"][vessel].items()) {
-      const auto v = numbers(series);
-      for (std::size_t i = 0; i < volume.size() && i < v.size(); ++i) volume[i] += v[i];
-    }
-  const auto spilled = numbers(curve.value("spilled_cc", nlohmann::json::array()));
+  const TargetSeries target = target_series(curve);
+  const auto& t = target.t;
+  const std::string& vessel = target.vessel;
+  const auto spilled = curve_numbers(curve.value("spilled_cc", nlohmann::json::array()));
   Plot pour;
   pour.css_class = "pour-curve";
   pour.title = "The " + vessel + ": volume against time (spills shaded)";
   pour.x_label = "time (s)";
   pour.y_label = "cc";
-  pour.series.push_back({"volume in the " + vessel, "#1f5fbf", t, volume, false, {}});
-  if (curve.contains("marks"))
-    for (const auto& m : curve["marks"])
-      if (m.value("vessel", "") == vessel)
-        pour.marks.push_back({m.value("volume_cc", 0.0), m.value("label", std::string()).empty()
-                                                              ? number_text(m.value("volume_cc", 0.0), 0) + " cc"
-                                                              : m.value("label", std::string())});
+  pour.series.push_back({"volume in the " + vessel, "#1f5fbf", t, target.volume, false, {}});
+  for (const auto& [cc, label] : target.marks)
+    pour.marks.push_back({cc, label.empty() ? number_text(cc, 0) + " cc" : label});
   for (std::size_t i = 1; i < spilled.size() && i < t.size(); ++i)
     if (spilled[i] > spilled[i - 1] + 1e-9) {
       if (!pour.shaded.empty() && pour.shaded.back().second >= t[i - 1] - 1e-9)
@@ -210,7 +187,7 @@ std::string attempt_page_html(const Attempt& a, const nlohmann::json& curve, con
   tilt.title = "The held vessel's tilt";
   tilt.x_label = "time (s)";
   tilt.y_label = "degrees";
-  tilt.series.push_back({"tilt", "#7a3fb0", t, numbers(curve.value("tilt_deg", nlohmann::json::array())), false, {}});
+  tilt.series.push_back({"tilt", "#7a3fb0", t, curve_numbers(curve.value("tilt_deg", nlohmann::json::array())), false, {}});
   o += svg_plot(tilt);
 
   o += "<h2>Breakdown</h2><table class=\"breakdown\"><tr><th>item</th><th>value</th><th>points</th><th>of</th>"

@@ -74,6 +74,7 @@ std::string session_report(const Session& s, const TaskScore& score, long frames
   std::string out;
   const char* ended = s.finish_reason() == "time"   ? "time up"
                       : s.finish_reason() == "task" ? "finished by the task"
+                      : s.finish_reason() == "quit" ? "abandoned: stopped before the end (esc, or the window closed)"
                                                     : "stopped before the end (--frames)";
   std::snprintf(buf, sizeof buf, "%s: %s -- score %.1f/100 (%.1f s of %.0f s, %s; %s input)\n", s.title().c_str(),
                 score.passed ? "PASSED" : "NOT PASSED", score.score, w.time(), s.time_limit(), ended,

@@ -3,6 +3,7 @@
 # which implement game/task's PoseInput interface (pourlab_input, not the task runtime).
 pkg_check_modules(VIEW_SDL2 REQUIRED IMPORTED_TARGET sdl2)
 add_library(pourlab_view STATIC
+  controls_help.cpp
   display.cpp
   display_options.cpp
   scene_builder.cpp

@@ -95,6 +95,8 @@ class GlDisplay final : public Display {
   Controls present(const liquid::World& world, const Overlay& overlay) override {
     Controls c;
     if (window_) poll(c);
+    if (c.help_toggled) toggles_.help = !toggles_.help;
+    if (c.debug_toggled) toggles_.debug = !toggles_.debug;
     if (!renderer_ || !wants_frame()) return c;
     draw(world, overlay);
     if (window_) renderer_->present_to_window();
@@ -115,6 +117,13 @@ class GlDisplay final : public Display {
   void begin_scene() override { camera_.reset(); }
 
   double last_drawing_ms() const override { return drawing_ms_; }
+
+  std::string preferred_input() const override {
+    if (!window_) return "demo";
+    for (int i = 0; i < SDL_NumJoysticks(); ++i)
+      if (SDL_IsGameController(i)) return "gamepad";
+    return "mouse";
+  }
 
   std::unique_ptr<task::PoseInput> make_input(std::string_view name) override {
     if (name != "mouse" && name != "gamepad") {
@@ -168,7 +177,7 @@ class GlDisplay final : public Display {
     if (window_ && opts_.frames_dir.empty() && !video_) context_->drawable_size(w, h);
     w = std::max(w, 16);
     h = std::max(h, 16);
-    renderer_->draw(build_scene(world, overlay, *camera_, floor_, drawing_ms_), w, h);
+    renderer_->draw(build_scene(world, overlay, *camera_, floor_, drawing_ms_, toggles_), w, h);
     drawing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
 
@@ -191,6 +200,7 @@ class GlDisplay final : public Display {
   bool closed_ = false;
   long frame_ = 0, written_ = 0;
   double drawing_ms_ = 0;
+  ViewToggles toggles_;  // ? and F3: kept across screens until pressed again
   std::optional<render::Camera> camera_;
   render::Floor floor_;
 };

@@ -83,7 +83,24 @@ double mark_height(const geometry::Shape& shape, double volume) {
   return shape.level(geometry::Orientation{}, volume);
 }
 
-void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, render::Scene& s) {
+void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, render::Scene& s, ViewToggles toggles) {
+  s.card = o.card;
+  s.footer = o.keys;
+  s.menu_heading = o.menu_heading;
+  s.menu = o.menu;
+  if (o.input_kind == "demo") s.tag = "DEMO";
+  if (toggles.help) s.help = controls_help(o.input_kind);
+  if (toggles.debug) {
+    const double draw = o.times.drawing > 0 ? o.times.drawing : drawing_ms;
+    s.hud_right = {format("input %.2f ms", o.times.input),
+                   format("simulation %.2f ms", o.times.simulation),
+                   format("script %.2f ms", o.times.script), format("drawing %.2f ms", draw),
+                   format("particles %.0f", static_cast<double>(particles))};
+    s.hud_right.insert(s.hud_right.end(), o.debug.begin(), o.debug.end());
+  }
+  // The lost input is a banner with its reason, over any screen: nothing moves until it is back.
+  if (!o.input_message.empty()) s.banner = o.input_message;
+  if (o.card || !o.menu.empty()) return;  // a card or the menu says what the panel would
   if (!o.title.empty()) s.hud_left.push_back(o.title);
   for (auto& l : wrap_text(o.instruction, 64)) s.hud_left.push_back(std::move(l));
   if (o.show_time) {
@@ -93,20 +110,14 @@ void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, rende
   for (const auto& l : o.lines) s.hud_left.push_back(l);
   const std::size_t first = o.messages.size() > 4 ? o.messages.size() - 4 : 0;
   for (std::size_t i = first; i < o.messages.size(); ++i) s.hud_left.push_back("> " + o.messages[i]);
-  if (!o.input_message.empty()) s.hud_left.push_back("! " + o.input_message);
-
-  const double draw = o.times.drawing > 0 ? o.times.drawing : drawing_ms;
-  s.hud_right = {format("input %.2f ms", o.times.input),
-                 format("simulation %.2f ms", o.times.simulation),
-                 format("script %.2f ms", o.times.script), format("drawing %.2f ms", draw),
-                 format("particles %.0f", static_cast<double>(particles))};
+  if (!o.input_message.empty()) return;
   if (!o.score.empty()) s.banner = o.score;
   else if (o.paused) s.banner = "PAUSED (space to go on)";
 }
 
 render::Scene build_scene(const liquid::World& world, const Overlay& overlay,
                           const render::Camera& camera, const render::Floor& floor,
-                          double drawing_ms) {
+                          double drawing_ms, ViewToggles toggles) {
   render::Scene s;
   s.camera = camera;
   s.floor = floor;
@@ -153,7 +164,8 @@ render::Scene build_scene(const liquid::World& world, const Overlay& overlay,
     if (m.vessel < 0 || static_cast<std::size_t>(m.vessel) >= n) continue;
     s.marks.push_back({m.vessel, mark_height(*s.vessels[m.vessel].shape, m.volume), m.label});
   }
-  hud_lines(overlay, drawing_ms, p.size(), s);
+  hud_lines(overlay, drawing_ms, p.size(), s, toggles);
+  if (s.card || !s.menu.empty()) s.level.shown = false;  // no cup in hand on a card or the menu
   return s;
 }
 

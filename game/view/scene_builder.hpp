@@ -18,13 +18,20 @@ render::Floor frame_floor(const liquid::World& world);
 /// The mark's height on its vessel's wall: the level that holds `volume` upright.
 double mark_height(const geometry::Shape& shape, double volume);
 
+/// What the window's keys have switched on (the Display keeps them across screens).
+struct ViewToggles {
+  bool help = false;   // ?: the controls overlay of the overlay's input
+  bool debug = false;  // F3: the frame-time split and the overlay's developer figures
+};
+
 /// Everything drawn this frame. `drawing_ms` is the last frame's draw time for the HUD.
 render::Scene build_scene(const liquid::World& world, const Overlay& overlay,
                           const render::Camera& camera, const render::Floor& floor,
-                          double drawing_ms);
+                          double drawing_ms, ViewToggles toggles = {});
 
-/// The HUD's text lines (left panel, right panel, banner) for an overlay.
+/// The HUD's text (left panel, right panel, banner) and screens (card, keys, tag, help) for
+/// an overlay. A card replaces the left panel and the banner: it says all they would.
 void hud_lines(const Overlay& overlay, double drawing_ms, std::size_t particles,
-               render::Scene& scene);
+               render::Scene& scene, ViewToggles toggles = {});
 
 }  // namespace pourlab::view

@@ -22,10 +22,12 @@
 #include <CLI/CLI.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "render/render.hpp"
 #include "task/input.hpp"
 
 namespace pourlab::liquid {
@@ -99,7 +101,23 @@ struct Overlay {
   FrameTimes times;
   bool paused = false;
   std::string input_message;  // e.g. "tracker lost" while the input is invalid
+
+  // The screens around the exercise (docs/rendering.md, "Screens").
+  std::string screen = "play";  // "menu", "start", "play", "result", "error", "calibrate"
+  std::optional<render::Card> card;  // the start card or the result, over the dimmed scene
+  std::string menu_heading;              // the menu: its heading and one card per exercise
+  std::vector<render::MenuItem> menu;
+  std::string keys;                  // every key of this screen, along the bottom edge
+  /// Who moves the held vessel: "mouse", "gamepad", "tracker", "demo", "replay" (or empty):
+  /// the `?` overlay lists its controls, and "demo" is tagged DEMO for the whole session.
+  std::string input_kind;
+  /// Developer figures (frames, steps, ms per step, the ledger): only on the F3 overlay.
+  std::vector<std::string> debug;
 };
+
+/// The lines of the `?` overlay for an input kind (as Overlay::input_kind): its controls,
+/// then the keys every screen shares. Unknown kinds get the shared keys only.
+std::vector<std::string> controls_help(const std::string& input_kind);
 
 /// What the user did in the window since the last present().
 struct Controls {
@@ -110,6 +128,9 @@ struct Controls {
   bool up = false, down = false;  // arrow keys up and down (d-pad): the menu's choice
   bool select = false;         // Enter (gamepad A): choose, go on
   bool calibrate = false;      // c: the in-game tracker calibration
+  bool click = false;          // a left click (press and release without a drag): go on
+  bool help_toggled = false;   // ?: the controls overlay (the Display keeps it shown)
+  bool debug_toggled = false;  // F3: the developer figures (the Display keeps them shown)
 };
 
 class Display {
@@ -135,6 +156,10 @@ class Display {
   /// The next present() shows another world (a new session, the menu's backdrop): frame
   /// the camera and the floor on it again instead of keeping the first world's.
   virtual void begin_scene() = 0;
+
+  /// The input a window plays with when --input names none: "gamepad" when a controller is
+  /// plugged in, else "mouse"; "demo" without a window (headless runs keep the demo).
+  virtual std::string preferred_input() const { return describe() == "window" ? "mouse" : "demo"; }
 
   /// The wall-clock time of the last draw (ms), for the HUD's frame-time split.
   virtual double last_drawing_ms() const = 0;

@@ -33,6 +33,11 @@ void handle_event(const SDL_Event& e, HandState& hand, const HandGains& g, Contr
         case SDLK_PAGEUP: hand.offset.y() += g.cm_per_wheel_notch; break;
         case SDLK_PAGEDOWN: hand.offset.y() -= g.cm_per_wheel_notch; break;
         case SDLK_l: hand.level_requested = true; break;
+        // ? is shift-slash on most layouts; F1 for a keyboard where it is not.
+        case SDLK_SLASH:
+        case SDLK_QUESTION:
+        case SDLK_F1: if (!e.key.repeat) c.help_toggled = !c.help_toggled; break;
+        case SDLK_F3: if (!e.key.repeat) c.debug_toggled = !c.debug_toggled; break;
         default: break;
       }
       break;
@@ -47,6 +52,9 @@ void handle_event(const SDL_Event& e, HandState& hand, const HandGains& g, Contr
         hand.theta -= g.rad_per_pixel * e.motion.xrel;
         hand.phi += g.rad_per_pixel * e.motion.yrel;
       }
+      break;
+    case SDL_MOUSEBUTTONDOWN:
+      if (e.button.button == SDL_BUTTON_LEFT) c.click = true;
       break;
     case SDL_MOUSEWHEEL:
       hand.offset.y() += g.cm_per_wheel_notch * e.wheel.y;

@@ -15,9 +15,10 @@ add_dependencies(app_tests pourlab)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 
 # The game's screens (menu, error screen, restart, result) against a scripted display.
-add_executable(game_tests game_test.cpp)
+add_executable(game_tests game_test.cpp screen_cards_test.cpp hud_clearance_test.cpp)
 target_link_libraries(game_tests PRIVATE pourlab_app_support pourlab_task pourlab_tracker
-                      pourlab_liquid pourlab_version GTest::gtest_main)
+                      pourlab_liquid pourlab_records pourlab_script pourlab_view_internals
+                      pourlab_render_internals pourlab_version GTest::gtest_main)
 target_compile_definitions(game_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(game_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 
@@ -27,4 +28,8 @@ if(XVFB_RUN)
   add_test(NAME app.menu_under_xvfb
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/menu_under_xvfb.sh $<TARGET_FILE:pourlab>)
   set_tests_properties(app.menu_under_xvfb PROPERTIES LABELS app TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  # The trainee's screens: start card, mouse by default, esc to the result screen.
+  add_test(NAME app.screens_under_xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/screens_under_xvfb.sh $<TARGET_FILE:pourlab>)
+  set_tests_properties(app.screens_under_xvfb PROPERTIES LABELS app TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endif()

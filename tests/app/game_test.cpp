@@ -62,6 +62,8 @@ class ScriptedDisplay final : public view::Display {
     seen.push_back(o);
     if (on_present) on_present(w);
     if (++frames > 200000 || next_ >= steps_.size()) return key(&view::Controls::quit);
+    // The start card goes on at once unless a test drives it: most scripts are about play.
+    if (auto_start && o.screen == "start") return key(&view::Controls::select);
     if (steps_[next_].when(o)) return steps_[next_++].press;
     return {};
   }
@@ -74,6 +76,7 @@ class ScriptedDisplay final : public view::Display {
   std::function<void(const liquid::World&)> on_present;
   long frames = 0;
   int scenes = 0;
+  bool auto_start = true;
   bool script_done() const { return next_ == steps_.size(); }
 
  private:
@@ -134,11 +137,17 @@ TEST(Game, TheMenuListsTheTasksInOrderWithTheBrokenOneMarked) {
   run_game(f.options(log), d);
   ASSERT_FALSE(d.seen.empty());
   const auto& menu = d.seen.front();
-  ASSERT_EQ(menu.lines.size(), 3u);
-  EXPECT_EQ(menu.lines[0], "-> Good task");
-  EXPECT_NE(menu.lines[1].find("b_broken.lua (does not load"), std::string::npos);
-  EXPECT_EQ(menu.lines[2], "    Fails later");
-  EXPECT_EQ(menu.instruction, "Hold the cup.");
+  ASSERT_EQ(menu.menu.size(), 3u);
+  EXPECT_EQ(menu.menu[0].title, "Good task");
+  EXPECT_EQ(menu.menu[0].brief, "Hold the cup.");
+  EXPECT_TRUE(menu.menu[0].chosen);
+  EXPECT_NE(menu.menu[1].title.find("b_broken.lua (does not load"), std::string::npos);
+  EXPECT_TRUE(menu.menu[1].broken);
+  EXPECT_FALSE(menu.menu[1].chosen);
+  EXPECT_EQ(menu.menu[2].title, "Fails later");
+  EXPECT_TRUE(menu.menu[0].stats.empty()) << "no records, no stats";
+  EXPECT_EQ(menu.screen, "menu");
+  EXPECT_NE(menu.keys.find("esc: quit"), std::string::npos) << menu.keys;
   EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "quit"}));
 }
 
@@ -147,7 +156,7 @@ TEST(Game, ABrokenTaskShowsItsErrorOnScreenAndTheGameGoesBackToTheMenu) {
   std::ostringstream log;
   ScriptedDisplay d({
       {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::down)},
-      {[](const view::Overlay& o) { return o.lines.size() > 1 && o.lines[1].rfind("-> ", 0) == 0; }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return o.menu.size() > 1 && o.menu[1].chosen; }, key(&view::Controls::select)},
       {[](const view::Overlay& o) { return titled(o, "error"); }, key(&view::Controls::select)},
       {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::back)},
   });
@@ -180,13 +189,13 @@ TEST(Game, AnErrorDuringPlayIsAScreenThenTheMenu) {
   std::ostringstream log;
   ScriptedDisplay d({
       {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::up)},
-      {[](const view::Overlay& o) { return o.lines.size() > 2 && o.lines[2].rfind("-> ", 0) == 0; }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return o.menu.size() > 2 && o.menu[2].chosen; }, key(&view::Controls::select)},
       {[](const view::Overlay& o) { return titled(o, "error") && any_line(o, "c_fails_later.lua:5:"); }, key(&view::Controls::back)},
       {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::back)},
   });
   run_game(f.options(log), d);
   EXPECT_TRUE(d.script_done());
-  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "error", "menu", "quit"}));
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "card", "go", "error", "menu", "quit"}));
 }
 
 TEST(Game, PlayToTheEndShowsTheResultThenRestartPlaysAgain) {
@@ -213,7 +222,7 @@ TEST(Game, PlayToTheEndShowsTheResultThenRestartPlaysAgain) {
   EXPECT_EQ(ended, 2);
   ASSERT_TRUE(last.has_value());
   EXPECT_TRUE(last->score.passed);
-  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "result", "play", "result", "menu", "quit"}));
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "card", "go", "result", "play", "card", "go", "result", "menu", "quit"}));
   for (const auto& o : d.seen) {
     if (banner(o)) {
       EXPECT_EQ(o.score, "80 / 100 passed");
@@ -240,12 +249,27 @@ return task
       {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::select)},
       {[](const view::Overlay& o) { return titled(o, "Long task"); }, key(&view::Controls::restart)},
       {[](const view::Overlay& o) { return titled(o, "Long task"); }, key(&view::Controls::back)},
+      // esc stopped it: its result shows (scored, and said to be stopped), Enter goes on.
+      {[](const view::Overlay& o) { return o.screen == "result"; }, key(&view::Controls::select)},
       {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::quit)},
   });
   run_game(g, d);
   EXPECT_TRUE(d.script_done());
   EXPECT_EQ(ended, 1);  // the restarted attempt is not a result
-  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "restart", "play", "result", "menu", "quit"}));
+  bool result_shown = false;
+  for (const auto& o : d.seen) {
+    if (o.screen != "result") continue;
+    result_shown = true;
+    ASSERT_TRUE(o.card.has_value());
+    EXPECT_EQ(o.card->headline, "Not passed");
+    EXPECT_EQ(o.card->headline_note, "10 / 100");
+    ASSERT_FALSE(o.card->paragraphs.empty());
+    EXPECT_NE(o.card->paragraphs[0].find("You stopped at"), std::string::npos) << o.card->paragraphs[0];
+    EXPECT_NE(o.card->paragraphs[0].find("abandoned"), std::string::npos) << o.card->paragraphs[0];
+    EXPECT_NE(o.keys.find("esc: menu"), std::string::npos) << o.keys;
+  }
+  EXPECT_TRUE(result_shown) << "esc during play must show the result, not skip it";
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "card", "go", "restart", "play", "card", "go", "result", "menu", "quit"}));
 }
 
 TEST(Game, WithoutAMenuTheResultLeavesTheGame) {
@@ -262,7 +286,7 @@ TEST(Game, WithoutAMenuTheResultLeavesTheGame) {
   const auto last = run_game(g, d);
   EXPECT_TRUE(d.script_done());
   ASSERT_TRUE(last.has_value());
-  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"play", "result", "quit"}));
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"play", "card", "go", "result", "quit"}));
 }
 
 TEST(Game, ClosingTheWindowLeavesFromPlay) {
@@ -274,7 +298,7 @@ TEST(Game, ClosingTheWindowLeavesFromPlay) {
   });
   run_game(f.options(log), d);
   EXPECT_TRUE(d.script_done());
-  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "result", "quit"}));
+  EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "card", "go", "result", "quit"}));
 }
 
 }  // namespace

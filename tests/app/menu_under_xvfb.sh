@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # menu_under_xvfb.sh POURLAB: the game's menu in a real window on a virtual X server, driven
 # by xdotool's keys: down to a task that does not load, Enter shows its error on screen,
-# Enter goes back to the menu, down and Enter play a short task, r restarts it, its result
-# shows, Enter goes back to the menu, esc leaves with exit 0. The game's log (stderr) must
+# Enter goes back to the menu, down and Enter show a short task's start card, space starts
+# it, r restarts it (its start card again, space), its result shows, Enter goes back to the
+# menu, esc leaves with exit 0. The game's log (stderr) must
 # tell that story. Run under xvfb-run (ctest does). Skips (exit 77) without xdotool.
 set -euo pipefail
 pourlab=$1
@@ -22,18 +23,8 @@ printf 'local task = {}\n\nreturn task.nothing.here\n' >"$work/b_broken.lua"
 
 "$pourlab" play --display window --size 640x480 --tasks "$work" --input mouse >"$work/out" 2>"$work/log" &
 pid=$!
-win=$(xdotool search --sync --onlyvisible --pid "$pid" 2>/dev/null | head -1 || true)
-[ -n "$win" ] || win=$(xdotool search --sync --onlyvisible --name pourlab 2>/dev/null | head -1 || true)
-[ -n "$win" ] || fail "no window"
-# Waits until the log's last line starts with $1 (the game reached that screen).
-wait_for() {
-  for _ in $(seq 1 200); do
-    tail -n 1 "$work/log" | grep -q "^$1" && return 0
-    sleep 0.05
-  done
-  fail "the game never reached '$1'"
-}
-press() { xdotool key --window "$win" "$@"; sleep 0.3; }
+# shellcheck source=game_window.sh
+source "$(dirname "$0")/game_window.sh"
 wait_for menu
 press Down Return
 wait_for error
@@ -41,8 +32,12 @@ grep -q "b_broken.lua:3:" "$work/log" || fail "the error does not name b_broken.
 press Return
 wait_for menu
 press Down Return
-wait_for play
+wait_for card
+press space
+wait_for go
 press r
+wait_for card
+press space
 wait_for result
 press Return
 wait_for menu

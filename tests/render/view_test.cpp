@@ -335,7 +335,7 @@ TEST(SceneBuilderTest, DrawsWhatTheWorldHolds) {
   hud.time = 1.5;
   hud.time_limit = 60;
   const auto cam = frame_camera(w);
-  const auto s = build_scene(w, hud, cam, frame_floor(w), 3.0);
+  const auto s = build_scene(w, hud, cam, frame_floor(w), 3.0, ViewToggles{false, true});
   const auto id = w.vessel_id(0);
   const auto st = w.vessel(id);
   ASSERT_EQ(s.vessels.size(), 1u);
@@ -369,6 +369,65 @@ TEST(SceneBuilderTest, ScoreAndPauseShowAsTheBanner) {
   o.score = "Score 87 / 100";
   hud_lines(o, 0, 0, s);
   EXPECT_EQ(s.banner, "Score 87 / 100");
+}
+
+TEST(SceneBuilderTest, DeveloperFiguresOnlyWithF3AndControlsOnlyWithQuestionMark) {
+  Overlay o;
+  o.title = "Catch";
+  o.input_kind = "mouse";
+  o.debug = {"35825 frames, 2400 steps, 0.062 ms per step"};
+  render::Scene plain;
+  hud_lines(o, 1.0, 10, plain);
+  EXPECT_TRUE(plain.hud_right.empty()) << "frame times are a developer's: F3 only";
+  EXPECT_TRUE(plain.help.empty());
+  EXPECT_TRUE(plain.tag.empty()) << "only the demo is tagged";
+  render::Scene both;
+  hud_lines(o, 1.0, 10, both, ViewToggles{true, true});
+  ASSERT_FALSE(both.hud_right.empty());
+  EXPECT_EQ(both.hud_right.back(), "35825 frames, 2400 steps, 0.062 ms per step");
+  ASSERT_FALSE(both.help.empty());
+  EXPECT_EQ(both.help[0], "Controls: mouse");
+  EXPECT_EQ(both.help[1].rfind("left-drag\t", 0), 0u) << both.help[1];
+}
+
+TEST(SceneBuilderTest, TheDemoIsTaggedACardReplacesThePanelAndALostInputIsABanner) {
+  Overlay o;
+  o.title = "Catch";
+  o.input_kind = "demo";
+  o.score = "80 / 100 passed";
+  o.keys = "Enter: menu";
+  o.card = render::Card{};
+  o.card->headline = "Passed";
+  render::Scene s;
+  hud_lines(o, 0, 0, s);
+  EXPECT_EQ(s.tag, "DEMO");
+  ASSERT_TRUE(s.card.has_value());
+  EXPECT_EQ(s.card->headline, "Passed");
+  EXPECT_TRUE(s.hud_left.empty()) << "the card says what the panel would";
+  EXPECT_TRUE(s.banner.empty()) << "the card carries the score";
+  EXPECT_EQ(s.footer, "Enter: menu");
+
+  Overlay lost;
+  lost.title = "Catch";
+  lost.input_message = "tracker lost: no record for 0.5 s (is it plugged in?)";
+  render::Scene l;
+  hud_lines(lost, 0, 0, l);
+  EXPECT_EQ(l.banner, lost.input_message);
+}
+
+TEST(ControlsHelp, EveryInputListsItsHandAndTheSharedKeys) {
+  for (const std::string kind : {"mouse", "gamepad", "tracker", "demo", "replay"}) {
+    const auto lines = controls_help(kind);
+    ASSERT_GE(lines.size(), 7u) << kind;
+    EXPECT_NE(lines[0].find(kind), std::string::npos) << kind;
+    bool esc = false, help = false, debug = false;
+    for (const auto& l : lines) {
+      esc = esc || l.rfind("esc\t", 0) == 0;
+      help = help || l.rfind("?\t", 0) == 0;
+      debug = debug || l.rfind("F3\t", 0) == 0;
+    }
+    EXPECT_TRUE(esc && help && debug) << kind;
+  }
 }
 
 }  // namespace

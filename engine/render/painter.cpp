@@ -1,0 +1,111 @@
+// Flat 2D shapes and text (painter.hpp).
+#include "render/painter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace pourlab::render {
+
+void Painter::tri(float x0, float y0, float x1, float y1, float x2, float y2, const float c[4]) {
+  out.push_back({x0, y0, wu, wv, c[0], c[1], c[2], c[3]});
+  out.push_back({x1, y1, wu, wv, c[0], c[1], c[2], c[3]});
+  out.push_back({x2, y2, wu, wv, c[0], c[1], c[2], c[3]});
+}
+
+void Painter::rect(float x0, float y0, float x1, float y1, const float c[4]) {
+  tri(x0, y0, x1, y0, x1, y1, c);
+  tri(x0, y0, x1, y1, x0, y1, c);
+}
+
+void Painter::disc(float cx, float cy, float r, const float c[4]) {
+  constexpr int n = 40;
+  for (int i = 0; i < n; ++i) {
+    const float a0 = 2.0f * std::numbers::pi_v<float> * static_cast<float>(i) / n;
+    const float a1 = 2.0f * std::numbers::pi_v<float> * static_cast<float>(i + 1) / n;
+    tri(cx, cy, cx + r * std::cos(a0), cy + r * std::sin(a0), cx + r * std::cos(a1), cy + r * std::sin(a1), c);
+  }
+}
+
+void Painter::ring(float cx, float cy, float r, float w, const float c[4]) {
+  constexpr int n = 48;
+  for (int i = 0; i < n; ++i) {
+    const float a0 = 2.0f * std::numbers::pi_v<float> * static_cast<float>(i) / n;
+    const float a1 = 2.0f * std::numbers::pi_v<float> * static_cast<float>(i + 1) / n;
+    const float c0 = std::cos(a0), s0 = std::sin(a0), c1 = std::cos(a1), s1 = std::sin(a1);
+    tri(cx + r * c0, cy + r * s0, cx + (r + w) * c0, cy + (r + w) * s0, cx + (r + w) * c1, cy + (r + w) * s1, c);
+    tri(cx + r * c0, cy + r * s0, cx + (r + w) * c1, cy + (r + w) * s1, cx + r * c1, cy + r * s1, c);
+  }
+}
+
+void Painter::line(float x0, float y0, float x1, float y1, float w, const float c[4]) {
+  const float dx = x1 - x0, dy = y1 - y0;
+  const float len = std::sqrt(dx * dx + dy * dy);
+  if (len <= 0) return;
+  const float nx = -dy / len * w * 0.5f, ny = dx / len * w * 0.5f;
+  tri(x0 + nx, y0 + ny, x1 + nx, y1 + ny, x1 - nx, y1 - ny, c);
+  tri(x0 + nx, y0 + ny, x1 - nx, y1 - ny, x0 - nx, y0 - ny, c);
+}
+
+ScreenBox Painter::panel_box(const std::vector<std::string>& lines, float x, float y, bool right, int size) const {
+  if (lines.empty()) return {};
+  float w = 0;
+  for (const auto& l : lines) w = std::max(w, font.width(l, size));
+  const float pad = 8;
+  const float x0 = right ? x - w - 2 * pad : x;
+  return {x0, y, x0 + w + 2 * pad, y + font.line_height(size) * static_cast<float>(lines.size()) + 2 * pad};
+}
+
+void Painter::panel(const std::vector<std::string>& lines, float x, float y, bool right, int size) {
+  const ScreenBox b = panel_box(lines, x, y, right, size);
+  if (b.empty()) return;
+  const float bg[4] = {0.05f, 0.06f, 0.08f, 0.62f};
+  rect(b.x0, b.y0, b.x1, b.y1, bg);
+  const float fg[4] = {0.96f, 0.96f, 0.94f, 1.0f};
+  const float pad = 8;
+  float ty = y + pad;
+  for (const auto& l : lines) {
+    text(l, b.x0 + pad, ty, size, fg);
+    ty += font.line_height(size);
+  }
+}
+
+std::vector<std::string> wrap_pixels(const Font& font, const std::string& text, int size, float width) {
+  std::vector<std::string> out;
+  std::string line;
+  std::size_t i = 0;
+  while (i <= text.size()) {
+    const std::size_t end = std::min(text.find_first_of(" \n", i), text.size());
+    std::string word = text.substr(i, end - i);
+    if (word.empty()) {  // a run of spaces, or a line break right after one
+      if (end < text.size() && text[end] == '\n' && !line.empty()) {
+        out.push_back(line);
+        line.clear();
+      }
+      i = end + 1;
+      continue;
+    }
+    const std::string joined = line.empty() ? word : line + " " + word;
+    if (!line.empty() && font.width(joined, size) > width) {
+      out.push_back(line);
+      line.clear();
+    }
+    // A word wider than the line (a long path) is cut where it stops fitting.
+    while (line.empty() && word.size() > 1 && font.width(word, size) > width) {
+      std::size_t n = word.size() - 1;
+      while (n > 1 && font.width(word.substr(0, n), size) > width) --n;
+      out.push_back(word.substr(0, n));
+      word.erase(0, n);
+    }
+    line = line.empty() ? word : line + " " + word;
+    if (end < text.size() && text[end] == '\n') {
+      out.push_back(line);
+      line.clear();
+    }
+    i = end + 1;
+  }
+  if (!line.empty()) out.push_back(line);
+  return out;
+}
+
+}  // namespace pourlab::render

@@ -1,0 +1,38 @@
+#pragma once
+// Flat 2D shapes and text as HUD vertices (window pixels, origin top left): what the HUD and
+// the screen cards are drawn with. Pure CPU. Private to engine/render.
+#include <algorithm>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "render/font.hpp"
+#include "render/screen_box.hpp"
+
+namespace pourlab::render {
+
+struct Painter {
+  const Font& font;
+  std::vector<Vertex2D>& out;
+  float wu = 0, wv = 0;  // the atlas' white texel: solid colour
+
+  Painter(const Font& f, std::vector<Vertex2D>& o) : font(f), out(o) { font.white_texel(wu, wv); }
+
+  void tri(float x0, float y0, float x1, float y1, float x2, float y2, const float c[4]);
+  void rect(float x0, float y0, float x1, float y1, const float c[4]);
+  void disc(float cx, float cy, float r, const float c[4]);
+  void ring(float cx, float cy, float r, float w, const float c[4]);
+  /// A straight segment `w` pixels wide (a quad along it).
+  void line(float x0, float y0, float x1, float y1, float w, const float c[4]);
+  void text(std::string_view s, float x, float y, int size, const float c[4]) { font.add_text(s, x, y, size, c, out); }
+  /// A block of lines on a translucent panel; `right` aligns it to the right edge at x.
+  void panel(const std::vector<std::string>& lines, float x, float y, bool right, int size);
+  /// The box panel() would fill (without drawing).
+  ScreenBox panel_box(const std::vector<std::string>& lines, float x, float y, bool right, int size) const;
+};
+
+/// `text` broken into lines no wider than `width` pixels at `size`: greedy at spaces, a word
+/// wider than the line is cut where it stops fitting.
+std::vector<std::string> wrap_pixels(const Font& font, const std::string& text, int size, float width);
+
+}  // namespace pourlab::render

@@ -1,0 +1,19 @@
+#pragma once
+// The screens of a frame's 2D layer, over the HUD: the card (start, result), the keys along
+// the bottom edge, the session's tag ("DEMO") and the controls overlay. Pure CPU (tests lay
+// cards out without GL). Private to engine/render.
+#include <vector>
+
+#include "render/font.hpp"
+#include "render/painter.hpp"
+#include "render/render.hpp"
+
+namespace pourlab::render {
+
+/// Appends the menu, card, footer, tag and help of `scene` at width x height; the card goes
+/// where it covers `keep_clear` (the held and target vessels) least. Returns the card's box
+/// (empty when the scene has no card).
+ScreenBox build_screens(const Scene& scene, int width, int height, const Font& font, std::vector<Vertex2D>& out,
+                        const std::vector<ScreenBox>& keep_clear = {});
+
+}  // namespace pourlab::render

@@ -1,0 +1,78 @@
+// The HUD keeps out of the way (issue 22): every exercise of scripts/tasks, drawn at its start
+// (the play HUD, and its start card) and at its result (the result card), at two window
+// sizes (the default window and a larger one; at 1024 px wide and less there is no room
+// beside pour_to_mark's two vessels for a card, which then goes where it covers least):
+// neither the task's panel, the bubble level nor the card covers the held vessel or
+// the target (a vessel with a mark), by their projected screen boxes. CPU only: the frame
+// geometry and the 2D layer the renderer would draw, without a GL context.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "app/screen_cards.hpp"
+#include "app/support_game.hpp"
+#include "render/frame_geometry.hpp"
+#include "render/hud_build.hpp"
+#include "view/scene_builder.hpp"
+
+namespace pourlab::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Size {
+  int w, h;
+};
+
+// The boxes the 2D layer drew for `overlay` over the session's world, against what it keeps clear.
+void expect_clear(const task::Session& s, const view::Overlay& overlay, Size size, const std::string& what) {
+  const auto camera = view::frame_camera(s.world());
+  const render::Scene scene = view::build_scene(s.world(), overlay, camera, view::frame_floor(s.world()), 0);
+  const render::FrameGeometry frame = render::frame_geometry(scene, size.w, size.h);
+  const auto keep = render::keep_clear_boxes(scene, frame.vessel_boxes);
+  ASSERT_FALSE(keep.empty()) << what << ": no held or target vessel on screen";
+  static const render::Font font(render::default_font_path(), 18.0f, 40.0f);
+  std::vector<render::Vertex2D> out;
+  const auto panels = render::build_hud(scene, size.w, size.h, font, frame.labels, out, keep);
+  ASSERT_FALSE(panels.empty()) << what;
+  for (const auto& k : keep)
+    for (const auto& p : panels)
+      EXPECT_EQ(p.overlap(k), 0.0f) << what << " at " << size.w << "x" << size.h << ": a panel (" << p.x0 << ", " << p.y0
+                                    << ")-(" << p.x1 << ", " << p.y1 << ") covers a vessel (" << k.x0 << ", " << k.y0
+                                    << ")-(" << k.x1 << ", " << k.y1 << ")";
+}
+
+class HudClearance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(HudClearance, PanelsAndCardsCoverNeitherTheHeldVesselNorTheTarget) {
+  task::SessionOptions o;
+  o.task = fs::path(POURLAB_SOURCE_ROOT) / "scripts" / "tasks" / (GetParam() + ".lua");
+  task::Session s(o);
+  for (const Size size : {Size{1280, 720}, Size{1600, 900}}) {
+    view::Overlay play = overlay_for(s);
+    play.keys = "space: pause   r: start again   esc: stop and see the result   ?: controls   F3: details";
+    expect_clear(s, play, size, GetParam() + " at its start");
+    view::Overlay card = overlay_for(s);
+    card.card = start_card(s, "mouse");
+    card.keys = "space, Enter or click: start   esc: menu   ?: all controls";
+    expect_clear(s, card, size, GetParam() + "'s start card");
+  }
+  s.set_input(s.demo_input());
+  while (!s.finished()) s.run_steps(120);
+  PlayOutcome out;
+  out.score = s.score();
+  for (const Size size : {Size{1280, 720}, Size{1600, 900}}) {
+    view::Overlay result = overlay_for(s);
+    result.card = result_card(s, out, nullptr);
+    result.keys = "Enter: menu   r: play again   esc: menu   F3: details";
+    expect_clear(s, result, size, GetParam() + "'s result");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Exercises, HudClearance,
+                         ::testing::Values("catch", "dilution", "pour_to_mark", "share_stock", "skim"),
+                         [](const auto& test) { return test.param; });
+
+}  // namespace
+}  // namespace pourlab::app

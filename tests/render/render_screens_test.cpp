@@ -1,0 +1,145 @@
+// The screens of the 2D layer (screen_build.hpp): the result card and the start card as
+// golden frames over the catch scene, and their layout without GL (centred above the keys,
+// taller with more to say, wrapped text inside the card).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "golden_check.hpp"
+#include "render/painter.hpp"
+#include "render/render.hpp"
+#include "render/screen_build.hpp"
+#include "test_scenes.hpp"
+
+namespace pourlab::render {
+namespace {
+
+Card result() {
+  Card c;
+  c.kicker = "Pour to the mark";
+  c.headline = "Not passed";
+  c.tone = Tone::bad;
+  c.headline_note = "55 / 100";
+  c.paragraphs = {"The time ran out (20 s).", "To pass: End within 10 cc of the 200 cc mark and spill no more than 10 cc."};
+  c.table_header = {"", "measured", "points"};
+  c.table = {{"distance from the mark (12 cc over the 200 cc mark)", "12.0 cc", "13 / 20"},
+             {"spilled", "0.0 cc", "40 / 40"},
+             {"slowing near the mark", "91.2 cc/s", "2 / 15"}};
+  c.table_lost = {true, false, true};
+  c.hints_title = "How to do better";
+  c.hints = {"12 cc over the 200 cc mark: lost 7 of 20",
+             "You were still pouring at 91 cc/s 10 cc before the mark: slow down earlier."};
+  CardPlot p;
+  for (int i = 0; i <= 40; ++i) {
+    p.t.push_back(i * 0.5);
+    p.value.push_back(std::min(212.0, 0.6 * i * i));
+  }
+  p.mark = 200;
+  p.label = "Your pour: the beaker (cc) against time";
+  c.plot = p;
+  c.notes = {"Your best before: 81.5 / 100 over 2 attempts."};
+  return c;
+}
+
+Card start() {
+  Card c;
+  c.kicker = "Exercise";
+  c.headline = "Catch the stream";
+  c.headline_note = "14 s";
+  c.paragraphs = {"Two taps take turns. Keep the cup under the running one and catch at least 150 cc.",
+                  "To pass: Catch at least 150 cc and spill no more than 20 cc."};
+  c.hints_title = "Controls (mouse)";
+  c.hints = {"left-drag: move the cup over the bench", "wheel, PageUp/PageDown: raise and lower it",
+             "right-drag, arrow keys: tilt it to pour", "l: stand it level again"};
+  return c;
+}
+
+struct Screen {
+  const char* name;
+  Card (*card)();
+  const char* footer;
+};
+
+void PrintTo(const Screen& s, std::ostream* os) { *os << s.name; }
+
+class GoldenScreens : public ::testing::TestWithParam<Screen> {};
+
+// The tolerance of every golden (golden_check.hpp).
+TEST_P(GoldenScreens, MatchTheCommittedPicture) {
+  const Screen sc = GetParam();
+  testing::Shapes shapes;
+  auto ctx = make_offscreen_context();
+  Renderer r(*ctx);
+  Scene scene = testing::catch_scene(shapes, 300);
+  // What the view sends with a card: no panels, no bubble level (the card says it all).
+  scene.hud_left.clear();
+  scene.hud_right.clear();
+  scene.level.shown = false;
+  scene.card = sc.card();
+  scene.footer = sc.footer;
+  r.draw(scene, 960, 720);
+  testing::expect_golden(r.read(), sc.name);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cards, GoldenScreens,
+                         ::testing::Values(Screen{"result_card_960x720", result, "Enter: menu   r: play again   esc: menu   F3: details"},
+                                           Screen{"start_card_960x720", start, "space, Enter or click: start   esc: menu   ?: all controls"}),
+                         [](const auto& test) { return std::string(test.param.name); });
+
+class ScreenLayout : public ::testing::Test {
+ protected:
+  Font font{default_font_path(), 18.0f, 40.0f};
+};
+
+TEST_F(ScreenLayout, TheCardIsCentredAboveTheKeysAndGrowsWithWhatItSays) {
+  Scene s;
+  s.card = start();
+  s.footer = "space: start";
+  std::vector<Vertex2D> out;
+  const ScreenBox a = build_screens(s, 1280, 720, font, out);
+  EXPECT_NEAR(a.x0 + a.x1, 1280, 2) << "centred";
+  EXPECT_GT(a.y0, 0);
+  const float footer_top = 720 - font.line_height(0) - 12;
+  EXPECT_LE(a.y1, footer_top) << "the keys stay readable under the card";
+  for (const auto& v : std::vector<Vertex2D>(out.begin(), out.end())) {
+    EXPECT_GE(v.x, 0);
+    EXPECT_LE(v.x, 1280);
+  }
+  s.card->paragraphs.push_back("One more paragraph, long enough to wrap over more than one line of the card at this width, "
+                               "which it must do rather than run off its right edge into the scene beside it.");
+  out.clear();
+  const ScreenBox b = build_screens(s, 1280, 720, font, out);
+  EXPECT_GT(b.y1 - b.y0, (a.y1 - a.y0) + 2 * font.line_height(0) - 1) << "two more lines at least";
+}
+
+TEST_F(ScreenLayout, NoCardNoBoxAndWrappedLinesFitTheirWidth) {
+  Scene s;
+  std::vector<Vertex2D> out;
+  const ScreenBox none = build_screens(s, 640, 360, font, out);
+  EXPECT_EQ(none.x1 - none.x0, 0);
+  EXPECT_TRUE(out.empty()) << "no card, keys, tag or help: nothing drawn";
+  const std::string text = "a/very/long/path/that/has/no/spaces/in/it/at/all/and/must/be/cut/somewhere/sensible.lua "
+                           "then some words";
+  const auto lines = wrap_pixels(font, text, 0, 200);
+  ASSERT_GT(lines.size(), 2u);
+  std::string joined;
+  for (const auto& l : lines) {
+    EXPECT_LE(font.width(l, 0), 200) << l;
+    joined += l;
+  }
+  EXPECT_EQ(joined.substr(0, 20), text.substr(0, 20)) << "nothing lost at the cut";
+  EXPECT_EQ(wrap_pixels(font, "one\ntwo  three", 0, 500), (std::vector<std::string>{"one", "two three"}));
+}
+
+TEST_F(ScreenLayout, ATallCardStartsAtTheTopRatherThanOffTheScreen) {
+  Scene s;
+  s.card = result();
+  for (int i = 0; i < 30; ++i) s.card->hints.push_back("another hint");
+  std::vector<Vertex2D> out;
+  const ScreenBox b = build_screens(s, 800, 480, font, out);
+  EXPECT_GE(b.y0, 0);
+}
+
+}  // namespace
+}  // namespace pourlab::render
