@@ -111,7 +111,7 @@ float lay_out_card(const Card& c, Painter& p, float x, float w) {
       p.text(pl.label, tx, y, 0, kMuted);
       y += ls;
     }
-    const float ph = 120, left = tx + 48, right = tx + tw - 8, top = y + 4, bottom = y + 4 + ph;
+    const float ph = 100, left = tx + 48, right = tx + tw - 8, top = y + 4, bottom = y + 4 + ph;
     const double tmax = std::max(1e-6, pl.t.back());
     double vmax = pl.mark;
     for (double v : pl.value) vmax = std::max(vmax, v);
@@ -160,14 +160,35 @@ void lay_out_menu(const Scene& scene, Painter& p, float W, float footer_top) {
     p.text(scene.menu_heading, x + 14, y + 6, 1, kAccent);
     y += f.line_height(1) + 20;
   }
-  for (const auto& item : scene.menu) {
+  // Each card's brief (three lines at most) and height; when the chosen card would not fit,
+  // the column starts further down the list so that it does (a menu longer than the screen
+  // scrolls with the choice).
+  std::vector<std::vector<std::string>> briefs;
+  std::vector<float> heights;
+  std::size_t chosen = 0;
+  for (std::size_t i = 0; i < scene.menu.size(); ++i) {
+    const auto& item = scene.menu[i];
     auto brief = wrap_pixels(f, item.brief, 0, w - 28);
     if (brief.size() > 3) {
       brief.resize(3);
       brief.back() += " ...";
     }
-    const float h = 14 + ls * static_cast<float>(1 + brief.size() + (item.stats.empty() ? 0 : 1)) + 10;
-    if (y + h > footer_top - 8) break;  // no room: the choice still moves through all of them
+    heights.push_back(14 + ls * static_cast<float>(1 + brief.size() + (item.stats.empty() ? 0 : 1)) + 10);
+    briefs.push_back(std::move(brief));
+    if (item.chosen) chosen = i;
+  }
+  std::size_t first = 0;
+  const auto fits = [&](std::size_t from) {
+    float used = y;
+    for (std::size_t i = from; i <= chosen; ++i) used += heights[i] + 8;
+    return used <= footer_top;
+  };
+  while (first < chosen && !fits(first)) ++first;
+  for (std::size_t i = first; i < scene.menu.size(); ++i) {
+    const auto& item = scene.menu[i];
+    const auto& brief = briefs[i];
+    const float h = heights[i];
+    if (y + h > footer_top - 8) break;  // the rest below the screen's edge
     const float bg[4] = {0.06f, 0.07f, 0.1f, item.chosen ? 0.95f : 0.72f};
     p.rect(x, y, x + w, y + h, bg);
     if (item.chosen) p.rect(x, y, x + 5, y + h, kAccent);
@@ -253,7 +274,8 @@ ScreenBox build_screens(const Scene& scene, int width, int height, const Font& f
         const float h = lay_out_card(*scene.card, tp, x, cw);
         const float y = std::floor(std::max(12.0f, (footer_top - h) * 0.5f));
         const ScreenBox b{x, y, x + cw, y + h};
-        float covered = 0;
+        // What runs past the keys' bar is as bad as what covers a vessel: it cannot be read.
+        float covered = std::max(0.0f, b.y1 - footer_top) * cw;
         for (const auto& k : keep_clear) covered += b.overlap(k);
         if (covered < least) {
           least = covered;

@@ -13,10 +13,11 @@
 namespace pourlab::app {
 namespace {
 
-// A quantity as a trainee reads it: volumes to 0.1 cc, small ratios with their digits.
+// A quantity as a trainee reads it: whole numbers whole ("3 dips", "0 cc"), volumes to 0.1 cc,
+// small ratios with their digits.
 std::string quantity(double v, const std::string& unit) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, std::abs(v) < 10 && v != std::floor(v) ? "%.2f" : "%.1f", v);
+  std::snprintf(buf, sizeof buf, v == std::floor(v) ? "%.0f" : std::abs(v) < 10 ? "%.2f" : "%.1f", v);
   std::string s = buf;
   if (!unit.empty()) s += " " + unit;
   return s;

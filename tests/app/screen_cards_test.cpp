@@ -113,8 +113,9 @@ TEST(ScreenCards, TheResultIsATableWithAHintPerItemThatLostPoints) {
   EXPECT_EQ(c.headline_note, "55 / 100");
   EXPECT_EQ(c.paragraphs.at(1), "To pass: End within 10 cc of the mark.");
   ASSERT_EQ(c.table.size(), 3u);
-  EXPECT_EQ(c.table[0], (std::vector<std::string>{"distance from the mark (12 cc over the 200 cc mark)", "12.0 cc", "13 / 20"}));
+  EXPECT_EQ(c.table[0], (std::vector<std::string>{"distance from the mark (12 cc over the 200 cc mark)", "12 cc", "13 / 20"}));
   EXPECT_EQ(c.table[1][1], "91.2 cc/s");
+  EXPECT_EQ(c.table[2][1], "0 cc") << "a whole number reads whole";
   EXPECT_EQ(c.table_lost, (std::vector<bool>{true, true, false}));
   // The task's own hint where it gave one, the generic one where it did not; none for the
   // item that kept its points.

@@ -141,5 +141,27 @@ TEST_F(ScreenLayout, ATallCardStartsAtTheTopRatherThanOffTheScreen) {
   EXPECT_GE(b.y0, 0);
 }
 
+TEST_F(ScreenLayout, TheChosenMenuCardIsAlwaysOnScreen) {
+  // Eight exercises do not fit 480 rows: choosing the last scrolls the column to it.
+  Scene s;
+  s.menu_heading = "Choose an exercise";
+  for (int i = 0; i < 8; ++i) s.menu.push_back({"Exercise " + std::to_string(i), "A brief that takes a line.", "not tried yet", i == 7, false});
+  std::vector<Vertex2D> top, bottom;
+  build_screens(s, 640, 480, font, bottom);
+  s.menu.back().chosen = false;
+  s.menu.front().chosen = true;
+  build_screens(s, 640, 480, font, top);
+  // The chosen card's accent bar (a 5-pixel-wide quad at x 16..21) lies on screen in both.
+  const auto bar_bottom = [](const std::vector<Vertex2D>& v) {
+    float y = -1;
+    for (std::size_t i = 0; i + 2 < v.size(); i += 3)
+      if (v[i].x == 16 && v[i + 1].x == 21) y = std::max(y, std::max(v[i].y, std::max(v[i + 1].y, v[i + 2].y)));
+    return y;
+  };
+  EXPECT_GT(bar_bottom(top), 0);
+  EXPECT_GT(bar_bottom(bottom), 0) << "the last card must be drawn when it is chosen";
+  EXPECT_LE(bar_bottom(bottom), 480);
+}
+
 }  // namespace
 }  // namespace pourlab::render
