@@ -4,6 +4,7 @@
 // with no --frames cap) it is the game of support_game.hpp: restart, a result screen, a
 // script's error on screen, and with --menu (or without TASK) the menu of exercises.
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -12,6 +13,7 @@
 
 #include "app/commands.hpp"
 #include "app/screen_cards.hpp"
+#include "app/screen_sign_in.hpp"
 #include "app/support_game.hpp"
 #include "app/support_numbers.hpp"
 #include "app/support_play.hpp"
@@ -110,6 +112,19 @@ std::optional<task::SigningKey> signing_key(const PlayArgs& a) {
   return task::load_or_create_key();
 }
 
+int run_windowed_game(const PlayArgs& a, view::Display& display);
+
+// In a window with --records and no --trainee: the sign-in screen first, then the game as
+// the trainee chosen or typed there (leaving the sign-in leaves the game).
+int sign_in_then_play(const PlayArgs& a, view::Display& display) {
+  std::vector<std::string> trainees = records::RecordsStore::open_for_writing(a.records).trainees();
+  const auto name = sign_in_screen(display, trainees, std::chrono::milliseconds(16));
+  if (!name) return 0;
+  PlayArgs signed_in = a;
+  signed_in.trainee = *name;
+  return run_windowed_game(signed_in, display);
+}
+
 // In a window without a frame cap: the game (menu, restart, result and error screens).
 int run_windowed_game(const PlayArgs& a, view::Display& display) {
   const auto key = signing_key(a);
@@ -157,7 +172,8 @@ int run_play(const PlayArgs& a) {
   if (needs_window || a.display.mode == view::DisplayMode::window || a.display.wants_pictures() ||
       (a.display.mode == view::DisplayMode::automatic && input != "demo" && input.rfind("replay:", 0) != 0))
     display = view::Display::open(a.display);
-  if (display && display->describe() == "window" && a.frames == 0) return run_windowed_game(a, *display);
+  if (display && display->describe() == "window" && a.frames == 0)
+    return a.trainee.empty() && !a.records.empty() ? sign_in_then_play(a, *display) : run_windowed_game(a, *display);
   if (a.task.empty() || a.menu)
     throw InputError("play: the menu needs a window (a display, or --display window); "
                      "give a TASK to play headless");
@@ -203,7 +219,8 @@ void register_play(CLI::App& app, Selected& selected) {
                   "characters; docs/records.md)");
   cmd->add_option("--records", args->records,
                   "The records database (default $POURLAB_RECORDS, else $XDG_DATA_HOME/pourlab/records.sqlite, else "
-                  "~/.local/share/pourlab/records.sqlite)");
+                  "~/.local/share/pourlab/records.sqlite); in a window without --trainee, a sign-in screen asks who "
+                  "is training");
   view::add_display_options(*cmd, args->display);
   cmd->callback([args, &selected] { selected.run = [args] { return run_play(*args); }; });
 }

@@ -131,6 +131,8 @@ struct Controls {
   bool click = false;          // a left click (press and release without a drag): go on
   bool help_toggled = false;   // ?: the controls overlay (the Display keeps it shown)
   bool debug_toggled = false;  // F3: the developer figures (the Display keeps them shown)
+  std::string text;            // text typed since the last present() (UTF-8), for the sign-in
+  int erase = 0;               // backspaces pressed since then
 };
 
 class Display {

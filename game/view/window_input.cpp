@@ -38,6 +38,7 @@ void handle_event(const SDL_Event& e, HandState& hand, const HandGains& g, Contr
         case SDLK_QUESTION:
         case SDLK_F1: if (!e.key.repeat) c.help_toggled = !c.help_toggled; break;
         case SDLK_F3: if (!e.key.repeat) c.debug_toggled = !c.debug_toggled; break;
+        case SDLK_BACKSPACE: ++c.erase; break;
         default: break;
       }
       break;
@@ -52,6 +53,9 @@ void handle_event(const SDL_Event& e, HandState& hand, const HandGains& g, Contr
         hand.theta -= g.rad_per_pixel * e.motion.xrel;
         hand.phi += g.rad_per_pixel * e.motion.yrel;
       }
+      break;
+    case SDL_TEXTINPUT:  // typed characters, composed by the keyboard layout (any Unicode)
+      c.text += e.text.text;
       break;
     case SDL_MOUSEBUTTONDOWN:
       if (e.button.button == SDL_BUTTON_LEFT) c.click = true;

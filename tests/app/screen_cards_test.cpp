@@ -6,12 +6,15 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "app/screen_cards.hpp"
+#include "app/screen_sign_in.hpp"
 #include "core/errors.hpp"
 #include "records/attempt.hpp"
 #include "records/records_store.hpp"
 #include "script/script_error.hpp"
+#include "liquid/liquid.hpp"
 #include "task/session.hpp"
 
 namespace pourlab::app {
@@ -195,6 +198,69 @@ TEST(ScreenCards, WithRecordsTheResultShowsThePourCurveAndThePreviousBest) {
   fs::remove(db);
   fs::remove(fs::path(db.string() + "-wal"));
   fs::remove(fs::path(db.string() + "-shm"));
+}
+
+// Answers each present() with the next of its controls; closes the window when they run out.
+class KeysDisplay final : public view::Display {
+ public:
+  explicit KeysDisplay(std::vector<view::Controls> keys) : keys_(std::move(keys)) {}
+  std::string describe() const override { return "window"; }
+  bool wants_frame() const override { return true; }
+  view::Controls present(const liquid::World&, const view::Overlay& o) override {
+    seen.push_back(o);
+    if (next_ >= keys_.size()) {
+      view::Controls quit;
+      quit.quit = true;
+      return quit;
+    }
+    return keys_[next_++];
+  }
+  void begin_scene() override {}
+  double last_drawing_ms() const override { return 0; }
+  std::unique_ptr<task::PoseInput> make_input(std::string_view) override { return nullptr; }
+  void close(const liquid::World&, const view::Overlay&) override {}
+  std::vector<view::Overlay> seen;
+
+ private:
+  std::vector<view::Controls> keys_;
+  std::size_t next_ = 0;
+};
+
+view::Controls typed(const std::string& text, int erase = 0) {
+  view::Controls c;
+  c.text = text;
+  c.erase = erase;
+  return c;
+}
+
+TEST(SignIn, ATypedNameWithBackspacesIsTheTraineeAndABlankOneIsRefusedOnScreen) {
+  view::Controls enter;
+  enter.select = true;
+  // Enter on nothing, two spaces and Enter (both refused: blank), the spaces erased, "Zoz",
+  // one backspace, an e with diaeresis, Enter.
+  KeysDisplay d({enter, typed("  "), enter, typed("", 2), typed("Zoz"), typed("", 1), typed("\xC3\xAB"), enter});
+  const auto name = sign_in_screen(d, {"Ann", "Bob"}, std::chrono::milliseconds(0));
+  ASSERT_TRUE(name.has_value());
+  EXPECT_EQ(*name, "Zo\xC3\xAB") << "Zoz, one backspace, then an e with diaeresis";
+  bool refused = false;
+  for (const auto& o : d.seen) {
+    ASSERT_EQ(o.menu.size(), 3u) << "the new name, then the records' trainees";
+    EXPECT_EQ(o.menu[1].title, "Ann");
+    if (o.menu[0].broken) refused = true;
+  }
+  EXPECT_TRUE(refused) << "a blank name is refused with its problem on screen";
+}
+
+TEST(SignIn, UpAndEnterPickAKnownTraineeAndEscLeaves) {
+  view::Controls up, enter, esc;
+  up.up = true;
+  enter.select = true;
+  esc.back = true;
+  KeysDisplay pick({up, enter});
+  EXPECT_EQ(sign_in_screen(pick, {"Ann", "Bob"}, std::chrono::milliseconds(0)), std::optional<std::string>("Bob"));
+  KeysDisplay leave({esc});
+  EXPECT_FALSE(sign_in_screen(leave, {"Ann"}, std::chrono::milliseconds(0)).has_value());
+  EXPECT_EQ(erase_characters("a\xC3\xAB\xE2\x82\xAC", 2), "a") << "code points, not bytes";
 }
 
 }  // namespace
