@@ -8,6 +8,7 @@ find_package(CURL REQUIRED)  # records export --lrs URL
 add_library(pourlab_records STATIC
   attempt.cpp
   attempt_id.cpp
+  course.cpp
   lrs_client.cpp
   html_text.cpp
   records_schema.cpp
@@ -23,6 +24,7 @@ pourlab_part_headers(pourlab_records
   PUBLIC
     attempt.hpp
     attempt_id.hpp
+    course.hpp
     html_text.hpp
     lrs_client.hpp
     records_schema.hpp
@@ -39,12 +41,14 @@ target_link_libraries(pourlab_records PUBLIC pourlab_core nlohmann_json::nlohman
 
 add_library(pourlab_records_session STATIC
   attempt_recording.cpp
+  course_script.cpp
   pour_curve.cpp
   rescore.cpp
 )
 pourlab_part_headers(pourlab_records_session
   PUBLIC
     attempt_recording.hpp
+    course_script.hpp
     pour_curve.hpp
     rescore.hpp
 )

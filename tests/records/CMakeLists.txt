@@ -9,6 +9,12 @@ target_link_libraries(records_tests PRIVATE pourlab_records GTest::gtest_main Th
 target_compile_definitions(records_tests PRIVATE POURLAB_RECORDS_TESTS="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(records_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS records)
 
+# Courses: loading course files in the sandbox, and standings (needs the session half).
+add_executable(course_tests course_test.cpp records_test_support.cpp)
+target_link_libraries(course_tests PRIVATE pourlab_records_session GTest::gtest_main)
+target_compile_definitions(course_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(course_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS records)
+
 # The commands that record and read them, from outside (the pourlab binary).
 add_executable(records_cli_tests
   records_cli_test.cpp
