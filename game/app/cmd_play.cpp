@@ -18,6 +18,7 @@
 #include "core/text_quote.hpp"
 #include "pourlab/version.hpp"
 #include "records/attempt_recording.hpp"
+#include "records/attempt_signing.hpp"
 #include "records/records_store.hpp"
 #include "records/trainee_name.hpp"
 #include "task/recorder.hpp"
@@ -89,7 +90,8 @@ int finish_session(const PlayArgs& a, const task::Session& session, const PlayOu
   }
   if (rec.attempt && store) {
     const auto replay = task::encode_replay(rec.replay->finish(task::recordable_result(result)));
-    const records::Attempt attempt = rec.attempt->finish(session, out.score, out.quit, replay);
+    records::Attempt attempt = rec.attempt->finish(session, out.score, out.quit, replay);
+    if (key) records::sign_attempt(attempt, *key);  // the records' replay is signed like a --record file
     store->add(attempt);
     std::cerr << "recorded attempt " << attempt.id << " (" << attempt.outcome << ") of " << quote(a.trainee) << " in "
               << quote(store->path().string(), 200) << "\n";
@@ -101,10 +103,10 @@ int finish_session(const PlayArgs& a, const task::Session& session, const PlayOu
   return out.score.passed ? 0 : 1;
 }
 
-// --record: the installation's signing key, loaded (or made) before the session, so a bad
-// key file is found before anything is played rather than after.
+// --record or --trainee: the installation's signing key, loaded (or made) before the session,
+// so a bad key file is found before anything is played rather than after.
 std::optional<task::SigningKey> signing_key(const PlayArgs& a) {
-  if (a.record.empty()) return std::nullopt;
+  if (a.record.empty() && a.trainee.empty()) return std::nullopt;
   return task::load_or_create_key();
 }
 

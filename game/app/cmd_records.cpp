@@ -14,6 +14,9 @@
 #include "core/errors.hpp"
 #include "core/text_quote.hpp"
 #include "core/file_io.hpp"
+#include "records/attempt_signing.hpp"
+#include "records/course_script.hpp"
+#include "records/display_width.hpp"
 #include "records/lrs_client.hpp"
 #include "records/records_store.hpp"
 #include "records/replay_files.hpp"
@@ -43,13 +46,55 @@ records::AttemptFilter filter_of(const RecordsArgs& a) {
   records::AttemptFilter f;
   f.trainee = a.trainee;
   f.task = a.task;
-  f.course = a.course;
   return f;
 }
 
 // A column of the table: what a person typed, escaped (no control characters reach the
-// terminal) and cut to `width` bytes.
-std::string cell(const std::string& text, std::size_t width) { return escaped(text, width); }
+// terminal), cut and padded to `width` columns of the terminal (not bytes: "Zoë", "李").
+std::string cell(const std::string& text, std::size_t width) { return records::terminal_cell(text, width); }
+
+// The table's word for records::Attempt::signature.
+const char* signed_word(const std::string& signature) {
+  return signature == records::kSignatureValid ? "yes" : signature == records::kSignatureUnknownKey ? "other" : "no";
+}
+
+// --course: where each trainee (or --trainee) stands in the course -- a table of each step's
+// best score, attempts and whether it is passed (a locked step shows "locked"), and the
+// next exercise; --json the same as one object (records/course.hpp, standings_json).
+int show_course(const RecordsArgs& a) {
+  const records::Course course = records::load_course(records::course_file(a.course));
+  const auto store = records::RecordsStore::open_for_reading(records_path(a));
+  const auto standings = records::course_standings(store, course, a.trainee);
+  if (a.json) {
+    std::cout << records::standings_json(course, standings).dump(2) << "\n";
+    return 0;
+  }
+  std::cout << escaped(course.title, 200) << " (" << course.name << ", " << course.steps.size() << " exercises)\n";
+  std::string head = cell("trainee", 24);
+  for (const auto& s : course.steps)
+    head += "  " + cell(s.task_name + " (" + std::to_string(static_cast<int>(s.pass_mark)) + ")", 18);
+  std::cout << head << "  next\n";
+  for (const auto& st : standings) {
+    std::string row = cell(st.trainee, 24);
+    for (std::size_t i = 0; i < st.steps.size(); ++i) {
+      const records::StepStanding& s = st.steps[i];
+      char buf[64];
+      if (!s.unlocked && s.attempts == 0)
+        std::snprintf(buf, sizeof buf, "locked");
+      else if (!s.best)
+        std::snprintf(buf, sizeof buf, "-  x%zu", s.attempts);
+      else
+        std::snprintf(buf, sizeof buf, "%.1f x%zu %s", *s.best, s.attempts, s.passed ? "passed" : "");
+      row += "  " + cell(buf, 18);
+    }
+    std::cout << row << "  " << (st.next ? course.steps[*st.next].task_name : std::string("completed")) << "\n";
+  }
+  if (standings.empty())
+    std::cout << "no trainees in " << quote(store.path().string(), 200) << " yet\n";
+  std::cout << "(best score, attempts; passed at the mark in brackets; the next exercise unlocks once the one before "
+               "is passed)\n";
+  return 0;
+}
 
 int list_attempts(const RecordsArgs& a) {
   const auto store = records::RecordsStore::open_for_reading(records_path(a));
@@ -69,12 +114,12 @@ int list_attempts(const RecordsArgs& a) {
               << " (record one with: pourlab play TASK --trainee NAME)\n";
     return 0;
   }
-  std::printf("%-24s  %-24s  %-12s  %6s  %-6s  %-9s  %s\n", "started (UTC)", "trainee", "task", "score", "passed",
-              "ended", "id");
+  std::printf("%-24s  %s  %s  %6s  %-6s  %-9s  %-6s  %s\n", "started (UTC)", cell("trainee", 24).c_str(),
+              cell("task", 12).c_str(), "score", "passed", "ended", "signed", "id");
   for (const auto& at : attempts) {
-    std::printf("%-24s  %-24s  %-12s  %6.1f  %-6s  %-9s  %s\n", cell(at.started, 24).c_str(),
-                cell(at.trainee, 24).c_str(), cell(std::filesystem::path(at.task).stem().string(), 12).c_str(),
-                at.score, at.passed ? "yes" : "no", at.outcome.c_str(), at.id.c_str());
+    std::printf("%s  %s  %s  %6.1f  %-6s  %-9s  %-6s  %s\n", cell(at.started, 24).c_str(), cell(at.trainee, 24).c_str(),
+                cell(std::filesystem::path(at.task).stem().string(), 12).c_str(), at.score, at.passed ? "yes" : "no",
+                at.outcome.c_str(), signed_word(at.signature), at.id.c_str());
   }
   std::printf("%zu attempts in %s\n", attempts.size(), quote(store.path().string(), 200).c_str());
   return 0;
@@ -90,7 +135,13 @@ int merge_records(const RecordsArgs& a) {
   records::AttemptFilter everything;
   everything.with_curve = true;
   std::vector<records::Attempt> theirs = other.attempts(everything);
-  for (auto& at : theirs) at.replay = other.replay_bytes(at.id);
+  // The signature is checked again here, against this station's key: the other file's column
+  // is only a claim, the signature over the replay's bytes is what proves something.
+  const auto key = task::load_key();
+  for (auto& at : theirs) {
+    at.replay = other.replay_bytes(at.id);
+    at.signature = records::replay_signature(at.replay, key);
+  }
   std::vector<std::string> before;
   for (const auto& at : store.attempts()) before.push_back(at.id);
   std::sort(before.begin(), before.end());
@@ -128,7 +179,7 @@ int rescore_records(const RecordsArgs& a) {
                     {"score", at.score}, {"passed", at.passed}, {"new_score", r.score}, {"new_passed", r.passed},
                     {"moved", changed}});
     if (!a.json && changed) {
-      std::printf("%s  %-24s  %6.1f %-10s -> %6.1f %s\n", at.id.c_str(), cell(at.trainee, 24).c_str(), at.score,
+      std::printf("%s  %s  %6.1f %-10s -> %6.1f %s\n", at.id.c_str(), cell(at.trainee, 24).c_str(), at.score,
                   at.passed ? "passed" : "not passed", r.score, r.passed ? "passed" : "not passed");
     }
   }
@@ -180,10 +231,13 @@ void register_records(CLI::App& app, Selected& selected) {
                   "~/.local/share/pourlab/records.sqlite)");
   cmd->add_option("--trainee", args->trainee, "Only this trainee's attempts (the name exactly)");
   cmd->add_option("--task", args->task, "Only attempts at this task (file name, base name or stem: catch)");
-  cmd->add_option("--course", args->course, "Only attempts played in this course");
+  cmd->add_option("--course", args->course,
+                  "Where each trainee (or --trainee) stands in this course: a name (scripts/courses/NAME.lua) or a "
+                  "course file");
   cmd->add_flag("--json", args->json,
                 "Print one JSON object {\"attempts\": [...]}: id, trainee, task, task_title, task_sha256, started, "
-                "duration_s, input, seed, score, passed, outcome, breakdown, ledger, replay (a replay file's path)");
+                "duration_s, input, seed, score, passed, outcome, signed, breakdown, ledger, replay (a replay file's "
+                "path); with --course {\"course\": ..., \"trainees\": [...]}");
 
   auto* merge = cmd->add_subcommand("merge", "Bring another station's records in (replays included); idempotent by "
                                              "attempt id, says what it added");
@@ -215,6 +269,8 @@ void register_records(CLI::App& app, Selected& selected) {
       selected.run = [args] { return merge_records(*args); };
     else if (rescore->parsed())
       selected.run = [args] { return rescore_records(*args); };
+    else if (!args->course.empty())
+      selected.run = [args] { return show_course(*args); };
     else
       selected.run = [args] { return list_attempts(*args); };
   });

@@ -9,6 +9,7 @@ add_library(pourlab_records STATIC
   attempt.cpp
   attempt_id.cpp
   course.cpp
+  display_width.cpp
   lrs_client.cpp
   html_text.cpp
   records_schema.cpp
@@ -25,6 +26,7 @@ pourlab_part_headers(pourlab_records
     attempt.hpp
     attempt_id.hpp
     course.hpp
+    display_width.hpp
     html_text.hpp
     lrs_client.hpp
     records_schema.hpp
@@ -41,6 +43,7 @@ target_link_libraries(pourlab_records PUBLIC pourlab_core nlohmann_json::nlohman
 
 add_library(pourlab_records_session STATIC
   attempt_recording.cpp
+  attempt_signing.cpp
   course_script.cpp
   pour_curve.cpp
   rescore.cpp
@@ -48,6 +51,7 @@ add_library(pourlab_records_session STATIC
 pourlab_part_headers(pourlab_records_session
   PUBLIC
     attempt_recording.hpp
+    attempt_signing.hpp
     course_script.hpp
     pour_curve.hpp
     rescore.hpp

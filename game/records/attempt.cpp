@@ -17,8 +17,15 @@ nlohmann::json attempt_summary_json(const Attempt& a) {
           {"outcome", a.outcome},
           {"course", a.course},
           {"engine", a.engine},
+          {"signed", signed_json(a.signature)},
           {"breakdown", a.breakdown},
           {"ledger", a.ledger}};
+}
+
+nlohmann::json signed_json(const std::string& signature) {
+  if (signature == kSignatureValid) return true;
+  if (signature == kSignatureUnknownKey) return "unknown key";
+  return false;
 }
 
 }  // namespace pourlab::records

@@ -17,6 +17,14 @@ inline constexpr const char* kFinished = "finished";
 inline constexpr const char* kTimedOut = "timed_out";
 inline constexpr const char* kAbandoned = "abandoned";
 
+/// What the replay's signature said when the attempt was recorded here or merged in
+/// (attempt_signing.hpp; docs/records.md, "Signing"): made with this station's key over
+/// exactly these bytes; unsigned or changed since; or signed with a key this station does
+/// not hold (another installation's: cannot tell).
+inline constexpr const char* kSignatureValid = "valid";
+inline constexpr const char* kSignatureInvalid = "invalid";
+inline constexpr const char* kSignatureUnknownKey = "unknown_key";
+
 struct Attempt {
   std::string id;           // a UUID (version 4), the attempt's identity across stations
   std::string trainee;      // as typed (trainee_name.hpp checks it)
@@ -36,11 +44,15 @@ struct Attempt {
   nlohmann::json curve = nlohmann::json::object();
   std::string engine;       // pourlab version that recorded it
   std::string course;       // the course it was played in; empty for none (schema 2)
+  std::string signature = kSignatureInvalid;  // kSignature*: the replay's signature, checked (schema 3)
   std::string replay;       // the replay file's bytes (docs/replay-format.md); may be left
                             // unloaded by queries that do not need it
 };
 
 /// The attempt as `records --json` shows it (without curve and replay bytes).
 nlohmann::json attempt_summary_json(const Attempt& a);
+/// The `signed` field of `records --json`: true, false or "unknown key" (as `pourlab replay
+/// --json` says of a replay file).
+nlohmann::json signed_json(const std::string& signature);
 
 }  // namespace pourlab::records

@@ -36,6 +36,12 @@ CREATE TABLE replays (
 ALTER TABLE attempts ADD COLUMN course TEXT NOT NULL DEFAULT '';
 CREATE INDEX attempts_by_trainee ON attempts(trainee, task, started);
 )sql",
+      // 3: what the replay's signature said when the attempt was recorded or merged in
+      // (valid, invalid, unknown_key). Attempts before it were stored with unsigned replays,
+      // which is what 'invalid' says of them (no signature: nothing proves who wrote it).
+      R"sql(
+ALTER TABLE attempts ADD COLUMN signature TEXT NOT NULL DEFAULT 'invalid';
+)sql",
   };
   return all;
 }

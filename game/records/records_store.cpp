@@ -142,7 +142,8 @@ std::string select_attempts(int version, bool with_curve) {
   return std::string(
              "SELECT id, trainee, task, task_title, task_sha256, started, duration_s, input, seed, score, passed, "
              "outcome, breakdown, ledger, engine, ") +
-         (version >= 2 ? "course" : "''") + ", " + (with_curve ? "curve" : "'{}'") + " FROM attempts";
+         (version >= 2 ? "course" : "''") + ", " + (with_curve ? "curve" : "'{}'") + ", " +
+         (version >= 3 ? "signature" : "'invalid'") + " FROM attempts";
 }
 
 nlohmann::json parse_stored(const std::string& text, const fs::path& path, const std::string& id) {
@@ -217,8 +218,8 @@ std::size_t RecordsStore::add_all(const std::vector<Attempt>& attempts) {
     Stmt exists(*db_, "SELECT 1 FROM attempts WHERE id = ?1");
     Stmt ins(*db_,
              "INSERT INTO attempts (id, trainee, task, task_title, task_sha256, started, duration_s, input, seed, "
-             "score, passed, outcome, breakdown, ledger, curve, engine, course) "
-             "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17)");
+             "score, passed, outcome, breakdown, ledger, curve, engine, course, signature) "
+             "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)");
     Stmt rep(*db_, "INSERT INTO replays (attempt, bytes) VALUES (?1, ?2)");
     for (const Attempt& a : attempts) {
       exists.bind(1, a.id);
@@ -230,7 +231,7 @@ std::size_t RecordsStore::add_all(const std::vector<Attempt>& attempts) {
       ins.bind(9, static_cast<std::int64_t>(a.seed));  // the bits of the unsigned seed, read back as such
       ins.bind(10, a.score).bind(11, std::int64_t{a.passed ? 1 : 0}).bind(12, a.outcome);
       ins.bind(13, a.breakdown.dump()).bind(14, a.ledger.dump()).bind(15, a.curve.dump());
-      ins.bind(16, a.engine).bind(17, a.course);
+      ins.bind(16, a.engine).bind(17, a.course).bind(18, a.signature);
       ins.run();
       rep.bind(1, a.id).bind_blob(2, a.replay);
       rep.run();
@@ -270,6 +271,7 @@ std::vector<Attempt> RecordsStore::attempts(const AttemptFilter& f) const {
     a.engine = s.column_text(14);
     a.course = s.column_text(15);
     if (f.with_curve) a.curve = parse_stored(s.column_text(16), path_, a.id);
+    a.signature = s.column_text(17);
     out.push_back(std::move(a));
   }
   return out;

@@ -1,6 +1,7 @@
 # tests/records: the training records (issue 15) -- the store, trainee names, and the pourlab
 # commands that record and read them.
 add_executable(records_tests
+  display_width_test.cpp
   records_store_test.cpp
   records_test_support.cpp
   trainee_name_test.cpp

@@ -14,9 +14,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "core/digest.hpp"
+#include "records/display_width.hpp"
+#include "records/records_store.hpp"
 #include "run_command.hpp"
 #include "records_test_support.hpp"
 
@@ -237,6 +240,123 @@ TEST(RecordsCli, SigkillLosesNothingRecordedBefore) {
     EXPECT_EQ(list["attempts"][0]["trainee"], "ana");
   }
   EXPECT_GT(killed, 3) << "the kills must hit running attempts to test anything";
+}
+
+}  // namespace
+}  // namespace pourlab::testing
+
+namespace pourlab::testing {
+namespace {
+
+// POURLAB_KEY_FILE set for one scope: a station with its own key.
+struct KeyFile {
+  explicit KeyFile(const fs::path& path) { setenv("POURLAB_KEY_FILE", path.c_str(), 1); }
+  ~KeyFile() { unsetenv("POURLAB_KEY_FILE"); }
+};
+
+TEST(RecordsCli, AnAttemptsSignatureIsCheckedWhenRecordedAndAgainWhenMerged) {
+  const auto dir = fresh_dir("cli-signed");
+  const auto station1 = dir / "one.sqlite", station2 = dir / "two.sqlite", school = dir / "school.sqlite";
+  {
+    KeyFile key(dir / "key-one");
+    ASSERT_NE(run_pourlab({"play", kCatch, "--trainee", "ana", "--records", station1.string(), "--frames", "120"}).exit_code, 2);
+    const auto mine = records_json(station1);
+    ASSERT_EQ(mine["attempts"].size(), 1u);
+    EXPECT_EQ(mine["attempts"][0]["signed"], true) << "recorded here, with this station's key";
+    // The replay file beside the records carries the signature: `pourlab replay` checks it too.
+    const auto replay = run_pourlab({"replay", mine["attempts"][0]["replay"].get<std::string>(), "--json"});
+    ASSERT_EQ(replay.exit_code, 0) << replay.err;
+    EXPECT_EQ(nlohmann::json::parse(replay.out)["signed"], true);
+    const auto table = run_pourlab({"records", "--records", station1.string()});
+    EXPECT_NE(table.out.find(" signed "), std::string::npos) << table.out;
+  }
+  {
+    KeyFile key(dir / "key-two");
+    ASSERT_NE(run_pourlab({"play", kCatch, "--trainee", "ben", "--records", station2.string(), "--frames", "120"}).exit_code, 2);
+  }
+  // An edited replay at station 2 (a byte of its content changed, the signature left).
+  sql(station2, "UPDATE replays SET bytes = CAST(replace(CAST(bytes AS TEXT), 'catch', 'cAtch') AS BLOB);");
+  {
+    KeyFile key(dir / "key-one");  // the school's computer holds station 1's key
+    for (const auto& from : {station1, station2}) {
+      const auto r = run_pourlab({"records", "--records", school.string(), "merge", from.string()});
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+    }
+    const auto all = records_json(school);
+    ASSERT_EQ(all["attempts"].size(), 2u);
+    for (const auto& a : all["attempts"]) EXPECT_EQ(a["signed"], a["trainee"] == "ana" ? nlohmann::json(true) : nlohmann::json("unknown key")) << a["trainee"];
+  }
+  {
+    KeyFile key(dir / "key-two");  // under station 2's key its edited replay is caught
+    const auto again = dir / "again.sqlite";
+    ASSERT_EQ(run_pourlab({"records", "--records", again.string(), "merge", station2.string()}).exit_code, 0);
+    EXPECT_EQ(records_json(again)["attempts"][0]["signed"], false);
+    ASSERT_EQ(run_pourlab({"records", "--records", again.string(), "merge", station1.string()}).exit_code, 0);
+    EXPECT_EQ(records_json(again, {"--trainee", "ana"})["attempts"][0]["signed"], "unknown key");
+  }
+}
+
+// A database of generated attempts and the course's standings from the command line.
+TEST(RecordsCli, CourseStandingsAsATableAndAsJson) {
+  const auto db = fresh_dir("cli-course") / "records.sqlite";
+  {
+    auto store = records::RecordsStore::open_for_writing(db);
+    auto at = [](const std::string& who, const std::string& task, double score) {
+      return sample_attempt(who, "scripts/tasks/" + task + ".lua", score);
+    };
+    store.add_all({at("李小龍", "catch", 90), at("李小龍", "pour_to_mark", 71), at("李小龍", "skim", 20),
+                   at("Zoë", "catch", 65), at("Zoë", "catch", 69)});
+  }
+  const auto json = run_pourlab({"records", "--records", db.string(), "--course", "basics", "--json"});
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["course"]["name"], "basics");
+  ASSERT_EQ(j["course"]["steps"].size(), 5u);
+  ASSERT_EQ(j["trainees"].size(), 2u);
+  const auto& zoe = j["trainees"][0];  // sorted by name: "Z" < "李"
+  EXPECT_EQ(zoe["trainee"], "Zoë");
+  EXPECT_EQ(zoe["steps"][0]["attempts"], 2);
+  EXPECT_EQ(zoe["steps"][0]["best"], 69);
+  EXPECT_EQ(zoe["steps"][0]["passed"], false) << "69 is under the course's 70";
+  EXPECT_EQ(zoe["next"], "catch");
+  const auto& li = j["trainees"][1];
+  EXPECT_EQ(li["steps"][1]["passed"], true);
+  EXPECT_EQ(li["steps"][2]["unlocked"], true);
+  EXPECT_EQ(li["steps"][3]["unlocked"], false);
+  EXPECT_EQ(li["next"], "skim");
+
+  const auto one = run_pourlab({"records", "--records", db.string(), "--course", "basics", "--trainee", "Zoë", "--json"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(nlohmann::json::parse(one.out)["trainees"].size(), 1u);
+
+  // The table: each row's columns line up on the terminal, whatever the name's bytes.
+  const auto table = run_pourlab({"records", "--records", db.string(), "--course", "basics"});
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  std::vector<std::string> rows;
+  std::istringstream lines(table.out);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("Zoë", 0) == 0 || line.rfind("李小龍", 0) == 0) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 2u) << table.out;
+  auto next_column = [](const std::string& row) { return records::display_width(row.substr(0, row.rfind("  ") + 2)); };
+  EXPECT_EQ(next_column(rows[0]), next_column(rows[1])) << table.out;
+  EXPECT_EQ(next_column(rows[0]), 24u + 5 * 20 + 2) << table.out;
+  EXPECT_NE(rows[1].find("skim"), std::string::npos);
+
+  // A broken course: its file and line, exit 2, from records and from check.
+  const auto bad = write_temp_task("bad_course", "return course { title = 't', brief = 'b',\n"
+                                                 "  exercise { task = 'catch', pass_mark = 101 } }\n");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"records", "--records", db.string(), "--course", bad},
+        std::vector<std::string>{"check", "--course", bad}}) {
+    const auto r = run_pourlab(args);
+    EXPECT_EQ(r.exit_code, 2) << args[0];
+    EXPECT_NE(r.err.find("bad_course.lua:2:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("pass_mark"), std::string::npos) << r.err;
+  }
+  const auto ok = run_pourlab({"check", std::string(POURLAB_SOURCE_ROOT) + "/scripts/courses/basics.lua"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("ok -- course \"Pouring basics\", 5 exercises"), std::string::npos) << ok.out;
+  EXPECT_EQ(run_pourlab({"records", "--records", db.string(), "--course", "nosuch"}).exit_code, 2);
 }
 
 }  // namespace

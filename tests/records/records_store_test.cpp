@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 using testing::file_bytes;
 using testing::fresh_dir;
 using testing::sample_attempt;
+using testing::sql;
 
 AttemptFilter only(std::string trainee, std::string task = "", std::string course = "", bool curve = false) {
   AttemptFilter f;
@@ -28,16 +29,6 @@ AttemptFilter only(std::string trainee, std::string task = "", std::string cours
   f.course = std::move(course);
   f.with_curve = curve;
   return f;
-}
-
-void sql(const fs::path& file, const std::string& text) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
-  char* err = nullptr;
-  const int rc = sqlite3_exec(db, text.c_str(), nullptr, nullptr, &err);
-  EXPECT_EQ(rc, SQLITE_OK) << (err ? err : "");
-  sqlite3_free(err);
-  sqlite3_close(db);
 }
 
 TEST(RecordsStore, KeepsEveryFieldOfAnAttempt) {
@@ -131,11 +122,54 @@ TEST(RecordsStore, MigratesAVersionOneDatabase) {
   EXPECT_FALSE(all[1].passed);
   EXPECT_EQ(all[1].outcome, "abandoned");
   EXPECT_EQ(store.replay_bytes(all[0].id), "replay one");
+  EXPECT_EQ(all[0].signature, kSignatureInvalid) << "unsigned before migration 3";
   auto a = sample_attempt("Ana Müller");
   a.course = "basics";
   EXPECT_TRUE(store.add(a));
   EXPECT_EQ(store.attempts(only("", "", "basics")).size(), 1u);
   EXPECT_EQ(RecordsStore::open_for_writing(file).schema_version(), schema_version()) << "a second open is a no-op";
+}
+
+// The attempt signing migration (3) from a database the schema-2 build wrote
+// (v2_records.sqlite, make_v2_fixture.sh): its attempts keep every field, and what their
+// unsigned replays say is "invalid" (no signature); an attempt added after it keeps its own.
+TEST(RecordsStore, MigratesAVersionTwoDatabase) {
+  const auto file = fresh_dir("migrate2") / "records.sqlite";
+  fs::copy_file(fs::path(POURLAB_RECORDS_TESTS) / "v2_records.sqlite", file);
+  const std::string before = file_bytes(file);
+  std::vector<Attempt> old;
+  {
+    auto reader = RecordsStore::open_for_reading(file);
+    EXPECT_EQ(reader.schema_version(), 2);
+    old = reader.attempts(only("", "", "", true));
+    ASSERT_EQ(old.size(), 2u);
+    EXPECT_EQ(old[0].trainee, "Ana Müller");
+    EXPECT_EQ(old[0].outcome, "timed_out");
+    EXPECT_EQ(old[1].outcome, "abandoned");
+    for (const auto& a : old) EXPECT_EQ(a.signature, kSignatureInvalid) << "read as it is, unmigrated";
+  }
+  EXPECT_EQ(file_bytes(file), before) << "reading does not migrate";
+
+  auto store = RecordsStore::open_for_writing(file);
+  EXPECT_EQ(store.schema_version(), 3);
+  const auto all = store.attempts(only("", "", "", true));
+  ASSERT_EQ(all.size(), 2u);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(all[i].id, old[i].id);
+    EXPECT_EQ(all[i].score, old[i].score);
+    EXPECT_EQ(all[i].breakdown, old[i].breakdown);
+    EXPECT_EQ(all[i].curve, old[i].curve);
+    EXPECT_EQ(all[i].signature, kSignatureInvalid);
+    EXPECT_EQ(attempt_summary_json(all[i])["signed"], false);
+    EXPECT_FALSE(store.replay_bytes(all[i].id).empty());
+  }
+  auto a = sample_attempt("Ben");
+  a.signature = kSignatureUnknownKey;
+  EXPECT_TRUE(store.add(a));
+  const auto ben = store.attempts(only("Ben"));
+  ASSERT_EQ(ben.size(), 1u);
+  EXPECT_EQ(ben[0].signature, kSignatureUnknownKey);
+  EXPECT_EQ(attempt_summary_json(ben[0])["signed"], "unknown key");
 }
 
 // Each refusal: an InputError naming the file, and the file unchanged, with no -wal beside it.

@@ -1,7 +1,10 @@
 #include "records_test_support.hpp"
 
+#include <sqlite3.h>
+
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "records/attempt_id.hpp"
 
@@ -33,6 +36,20 @@ records::Attempt sample_attempt(const std::string& trainee, const std::string& t
   a.engine = "0.1.0";
   a.replay = std::string("replay bytes\0with a zero", 24);
   return a;
+}
+
+void sql(const std::filesystem::path& file, const std::string& text) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open(file.c_str(), &db) != SQLITE_OK) {
+    sqlite3_close(db);
+    throw std::runtime_error("cannot open " + file.string());
+  }
+  char* err = nullptr;
+  const int rc = sqlite3_exec(db, text.c_str(), nullptr, nullptr, &err);
+  const std::string why = err ? err : "";
+  sqlite3_free(err);
+  sqlite3_close(db);
+  if (rc != SQLITE_OK) throw std::runtime_error(file.string() + ": " + why);
 }
 
 std::string file_bytes(const std::filesystem::path& path) {
