@@ -1,12 +1,17 @@
 // pourlab report --out DIR [--trainee NAME]: the instructor's report of the training records,
 // a static site (game/records/report_site.hpp; docs/records.md, "The report"). Exit 0
 // written, 2 bad usage or a bad records file.
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
+#include <vector>
 #include <memory>
 #include <string>
 
 #include "app/commands.hpp"
 #include "core/text_quote.hpp"
+#include "pourlab/version.hpp"
+#include "records/course_script.hpp"
 #include "records/records_store.hpp"
 #include "records/report_site.hpp"
 
@@ -15,6 +20,7 @@ namespace {
 
 struct ReportArgs {
   std::string records, out, trainee;
+  std::vector<std::string> courses;  // --course NAME|FILE ...; none: every course of scripts/courses/
   std::size_t page_size = 100;
   bool json = false;
 };
@@ -26,6 +32,17 @@ int run_report(const ReportArgs& a) {
   o.out = a.out;
   o.trainee = a.trainee;
   o.page_size = a.page_size;
+  // The courses whose pass marks the progress plots draw; a broken course file is an error
+  // (exit 2, its file and line) rather than a plot without its mark.
+  std::vector<std::filesystem::path> files;
+  for (const auto& c : a.courses) files.push_back(records::course_file(c));
+  if (a.courses.empty()) {
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(kSourceRoot) / "scripts" / "courses", ec))
+      if (e.path().extension() == ".lua") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+  }
+  for (const auto& f : files) o.courses.push_back(records::load_course(f));
   const auto sum = records::write_report(store, o);
   const std::string index = (std::filesystem::absolute(a.out) / "index.html").string();
   if (a.json)
@@ -53,6 +70,9 @@ void register_report(CLI::App& app, Selected& selected) {
   cmd->add_option("--page-size", args->page_size, "Attempts per page of a trainee's list")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
+  cmd->add_option("--course", args->courses,
+                  "A course whose pass marks the progress plots draw (a name or a file; repeatable; default: every "
+                  "course in scripts/courses/)");
   cmd->add_flag("--json", args->json, "Print one JSON object: index, trainees, attempts, pages");
   cmd->callback([args, &selected] { selected.run = [args] { return run_report(*args); }; });
 }

@@ -295,6 +295,14 @@ nlohmann::json RecordsStore::curve(const std::string& id) const {
   return nlohmann::json::object();
 }
 
+void RecordsStore::each_curve(const std::string& trainee,
+                              const std::function<void(const std::string&, const std::string&)>& fn) const {
+  if (!db_) return;
+  Stmt s(*db_, "SELECT id, curve FROM attempts WHERE trainee = ?1 ORDER BY started, id");
+  s.bind(1, trainee);
+  while (s.step()) fn(s.column_text(0), s.column_text(1));
+}
+
 std::vector<std::string> RecordsStore::trainees() const {
   std::vector<std::string> out;
   if (!db_) return out;

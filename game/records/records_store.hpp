@@ -6,6 +6,7 @@
 // left untouched. Each attempt is written in one transaction; a writer that finds the
 // database busy (another station process recording) waits and retries, so both land.
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -53,6 +54,11 @@ class RecordsStore {
   std::string replay_bytes(const std::string& id) const;
   /// The pour curve of attempt `id` (an empty object when there is none).
   nlohmann::json curve(const std::string& id) const;
+  /// Every attempt of `trainee` with its pour curve's JSON text, oldest first, from one query
+  /// (the report: one statement per trainee, not one per attempt, and no more than one
+  /// curve parsed at a time).
+  void each_curve(const std::string& trainee,
+                  const std::function<void(const std::string& id, const std::string& curve_text)>& fn) const;
   /// Trainee names, sorted, each once.
   std::vector<std::string> trainees() const;
   /// Changes the recorded result of attempt `id` (records rescore --apply).

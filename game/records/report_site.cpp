@@ -1,6 +1,12 @@
 #include "records/report_site.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <map>
 
 #include "core/digest.hpp"
@@ -48,11 +54,36 @@ std::string shell_quoted(const std::string& s) {
   return out + "'";
 }
 
+// A page goes to a temporary file renamed into place (no reader sees half a page) but is not
+// flushed on its own: ten thousand fsyncs were most of the report's time, and a report can be
+// written again. write_report flushes the whole folder once at the end (syncfs).
 void write_page(const fs::path& path, const std::string& html, ReportSummary& sum) {
-  AtomicFileWriter w(path, "report page");
-  w.write(html);
-  w.commit();
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (f == nullptr) throw WriteError(at(quote(tmp.string(), 200), std::string("cannot write: ") + std::strerror(errno)));
+    const bool ok = std::fwrite(html.data(), 1, html.size(), f) == html.size();
+    const int err = errno;
+    if (std::fclose(f) != 0 || !ok) {
+      fs::remove(tmp);
+      throw WriteError(at(quote(path.string(), 200), std::string("cannot write: ") + std::strerror(ok ? errno : err)));
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw WriteError(at(quote(path.string(), 200), "cannot rename into place: " + ec.message()));
   ++sum.pages;
+}
+
+// The pages written since the report began, flushed to the disk in one call.
+void flush_folder(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0 || ::syncfs(fd) != 0) {
+    const int err = errno;
+    if (fd >= 0) ::close(fd);
+    throw WriteError(at(quote(dir.string(), 200), std::string("cannot flush the report: ") + std::strerror(err)));
+  }
+  ::close(fd);
 }
 
 std::string verdict(const Attempt& a) {
@@ -88,7 +119,18 @@ std::string index_page(const std::map<std::string, std::vector<const Attempt*>>&
   return page("Pourlab training records", o + "</table>");
 }
 
-std::string progress_plots(const std::vector<const Attempt*>& list) {
+// Each exercise's pass marks: a course's mark for a task it holds, with the course's title.
+using CourseMarks = std::map<std::string, std::vector<PlotMark>>;
+
+CourseMarks course_marks(const std::vector<Course>& courses) {
+  CourseMarks marks;
+  for (const auto& c : courses)
+    for (const auto& s : c.steps)
+      marks[s.task_name].push_back({s.pass_mark, "pass mark " + number_text(s.pass_mark, 0) + " (" + c.title + ")"});
+  return marks;
+}
+
+std::string progress_plots(const std::vector<const Attempt*>& list, const CourseMarks& marks) {
   std::map<std::string, std::vector<const Attempt*>> by_exercise;
   for (const Attempt* a : list) by_exercise[exercise_of(*a)].push_back(a);
   std::string o = "<h2>Progress</h2>";
@@ -108,12 +150,15 @@ std::string progress_plots(const std::vector<const Attempt*>& list) {
       s.filled.push_back(attempts[i]->passed);
     }
     p.series.push_back(std::move(s));
-    // The pass mark: the lowest score that passed this exercise (each task decides its own
-    // verdict; a course's pass mark replaces this when the courses come).
-    double lowest_pass = -1;
-    for (const Attempt* a : attempts)
-      if (a->passed && (lowest_pass < 0 || a->score < lowest_pass)) lowest_pass = a->score;
-    if (lowest_pass >= 0) p.marks.push_back({lowest_pass, "passed from " + number_text(lowest_pass, 1)});
+    // A course's pass mark where the exercise is in one; otherwise there is no mark to draw
+    // (the task decides each verdict from what happened, not from the score), so the plot
+    // says how many attempts passed.
+    if (const auto it = marks.find(exercise); it != marks.end()) {
+      p.marks = it->second;
+    } else {
+      const auto passed = std::count_if(attempts.begin(), attempts.end(), [](const Attempt* a) { return a->passed; });
+      p.title += "; passed attempts: " + std::to_string(passed) + " of " + std::to_string(attempts.size());
+    }
     p.y_min = 0;
     p.integer_x = true;
     o += svg_plot(p);
@@ -122,11 +167,11 @@ std::string progress_plots(const std::vector<const Attempt*>& list) {
 }
 
 std::string trainee_page_html(const std::string& name, const std::vector<const Attempt*>& list, std::size_t page_number,
-                              std::size_t page_size) {
+                              std::size_t page_size, const CourseMarks& marks) {
   const std::size_t pages = std::max<std::size_t>(1, (list.size() + page_size - 1) / page_size);
   std::string o = "<nav><a href=\"index.html\">all trainees</a></nav><h1 class=\"trainee-name\">" + html_escaped(name) +
                   "</h1><p>" + std::to_string(list.size()) + " attempts</p>";
-  if (page_number == 1) o += progress_plots(list);
+  if (page_number == 1) o += progress_plots(list, marks);
   // Newest first.
   std::vector<const Attempt*> newest(list.rbegin(), list.rend());
   const std::size_t from = (page_number - 1) * page_size, to = std::min(newest.size(), from + page_size);
@@ -245,15 +290,29 @@ ReportSummary write_report(const RecordsStore& store, const ReportOptions& opt) 
   sum.trainees = by_trainee.size();
   sum.attempts = attempts.size();
   const std::size_t size = std::max<std::size_t>(1, opt.page_size);
+  const CourseMarks marks = course_marks(opt.courses);
   write_page(opt.out / "index.html", index_page(by_trainee), sum);
   for (const auto& [name, list] : by_trainee) {
     const std::size_t pages = std::max<std::size_t>(1, (list.size() + size - 1) / size);
     for (std::size_t k = 1; k <= pages; ++k)
-      write_page(opt.out / trainee_page(name, k), trainee_page_html(name, list, k, size), sum);
+      write_page(opt.out / trainee_page(name, k), trainee_page_html(name, list, k, size, marks), sum);
+    // The trainee's attempt pages, their curves read by one statement.
+    std::map<std::string, const Attempt*> by_id;
+    for (const Attempt* a : list) by_id.emplace(a->id, a);
+    store.each_curve(name, [&](const std::string& id, const std::string& text) {
+      const auto it = by_id.find(id);
+      if (it == by_id.end()) return;
+      nlohmann::json curve = nlohmann::json::object();
+      try {
+        curve = nlohmann::json::parse(text);
+      } catch (const nlohmann::json::parse_error&) {
+        throw InputError(at(quote(store.path().string(), 200), "attempt " + id + " holds a pour curve that is not JSON (corrupt)"));
+      }
+      const Attempt& a = *it->second;
+      write_page(opt.out / attempt_page(a), attempt_page_html(a, curve, fs::absolute(replay_file(store, a.id))), sum);
+    });
   }
-  for (const auto& a : attempts)
-    write_page(opt.out / attempt_page(a), attempt_page_html(a, store.curve(a.id), fs::absolute(replay_file(store, a.id))),
-               sum);
+  flush_folder(opt.out);
   return sum;
 }
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "records/course.hpp"
 #include "records/records_store.hpp"
 
 namespace pourlab::records {
@@ -18,6 +19,9 @@ struct ReportOptions {
   std::filesystem::path out;     // the folder; made when missing
   std::string trainee;           // only this trainee (empty: everyone)
   std::size_t page_size = 100;   // attempts per page of a trainee's list
+  /// Courses whose pass marks the progress plots draw (an exercise in none shows how many
+  /// attempts passed instead: each task decides its own verdict, there is no mark to draw).
+  std::vector<Course> courses;
 };
 
 struct ReportSummary {

@@ -4,6 +4,7 @@
 // mark, unlocked in order, abandoned attempts counted but never passing).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <fstream>
 
 #include "core/errors.hpp"
@@ -123,7 +124,12 @@ INSTANTIATE_TEST_SUITE_P(
             "x.lua:2:", "exercize"},
         Bad{"a syntax error", "return course { title = 't' brief = 'b' }", "x.lua:1:", "expected"},
         Bad{"the sandbox", "local f = io.open('/etc/passwd')\nreturn f", "x.lua:1:", "sandbox"},
-        Bad{"an endless loop", "while true do end", "x.lua:1:", "time budget"}));
+        Bad{"an endless loop", "while true do end", "x.lua:1:", "time budget"}),
+    [](const ::testing::TestParamInfo<Bad>& p) {
+      std::string name;
+      for (const char c : std::string(p.param.what)) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
 
 TEST(Course, ACourseNameOrFileIsFoundOrRefused) {
   EXPECT_EQ(fs::canonical(records::course_file("basics")), fs::canonical(kScripts / "courses" / "basics.lua"));

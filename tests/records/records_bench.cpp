@@ -76,7 +76,7 @@ void report(benchmark::State& state) {
   const fs::path file = database_of(static_cast<std::size_t>(state.range(0)));
   const fs::path out = file.parent_path() / "site";
   ReportSummary sum;
-  for (auto _ : state) sum = write_report(RecordsStore::open_for_reading(file), {out, "", 100});
+  for (auto _ : state) sum = write_report(RecordsStore::open_for_reading(file), {out, "", 100, {}});
   std::uintmax_t largest = 0;
   for (const auto& e : fs::directory_iterator(out)) largest = std::max(largest, e.file_size());
   state.counters["pages"] = static_cast<double>(sum.pages);

@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <fstream>
 #include <thread>
 
 #include "core/errors.hpp"
 #include "records/records_schema.hpp"
+#include "records/report_site.hpp"
 #include "records/records_store.hpp"
 #include "records_test_support.hpp"
 
@@ -252,6 +254,45 @@ TEST(RecordsStore, ConcurrentWritersAllLand) {
     });
   for (auto& t : writers) t.join();
   EXPECT_EQ(RecordsStore::open_for_reading(file).attempts().size(), static_cast<std::size_t>(kWriters * kEach));
+}
+
+}  // namespace
+}  // namespace pourlab::records
+
+namespace pourlab::records {
+namespace {
+
+// The progress plot's line is a course's pass mark where the exercise is in a course; an
+// exercise in none gets no invented mark, only how many attempts passed.
+TEST(Report, DrawsACoursesPassMarkAndOtherwiseCountsPassedAttempts) {
+  const auto dir = fresh_dir("report-marks");
+  const auto file = dir / "records.sqlite";
+  {
+    auto store = RecordsStore::open_for_writing(file);
+    auto skim = sample_attempt("Ana", "scripts/tasks/skim.lua", 80);
+    skim.passed = true;
+    auto skim2 = sample_attempt("Ana", "scripts/tasks/skim.lua", 30);
+    skim2.passed = false;
+    store.add_all({sample_attempt("Ana", "scripts/tasks/catch.lua", 65), skim, skim2});
+  }
+  Course c;
+  c.title = "Pouring basics";
+  c.steps.push_back({"scripts/tasks/catch.lua", "catch", 70, 1});
+  ReportOptions o;
+  o.out = dir / "site";
+  o.courses = {c};
+  const auto sum = write_report(RecordsStore::open_for_reading(file), o);
+  EXPECT_EQ(sum.attempts, 3u);
+  std::string page;
+  for (const auto& e : fs::directory_iterator(o.out))
+    if (e.path().filename().string().rfind("trainee-", 0) == 0) page = file_bytes(e.path());
+  ASSERT_FALSE(page.empty());
+  EXPECT_NE(page.find("pass mark 70 (Pouring basics)"), std::string::npos);
+  EXPECT_NE(page.find("passed attempts: 1 of 2"), std::string::npos);
+  EXPECT_EQ(page.find("passed from"), std::string::npos) << "no mark made up from the scores";
+  EXPECT_EQ(std::count_if(fs::directory_iterator(o.out), fs::directory_iterator(),
+                          [](const fs::directory_entry& e) { return e.path().extension() == ".tmp"; }),
+            0) << "no temporary page left";
 }
 
 }  // namespace
