@@ -8,7 +8,9 @@ find_package(CURL REQUIRED)  # records export --lrs URL
 add_library(pourlab_records STATIC
   attempt.cpp
   attempt_id.cpp
+  course.cpp
   curve_target.cpp
+  display_width.cpp
   lrs_client.cpp
   html_text.cpp
   records_schema.cpp
@@ -24,7 +26,9 @@ pourlab_part_headers(pourlab_records
   PUBLIC
     attempt.hpp
     attempt_id.hpp
+    course.hpp
     curve_target.hpp
+    display_width.hpp
     html_text.hpp
     lrs_client.hpp
     records_schema.hpp
@@ -41,15 +45,19 @@ target_link_libraries(pourlab_records PUBLIC pourlab_core nlohmann_json::nlohman
 
 add_library(pourlab_records_session STATIC
   attempt_recording.cpp
+  attempt_signing.cpp
+  course_script.cpp
   pour_curve.cpp
   rescore.cpp
 )
 pourlab_part_headers(pourlab_records_session
   PUBLIC
     attempt_recording.hpp
+    attempt_signing.hpp
+    course_script.hpp
     pour_curve.hpp
     rescore.hpp
 )
 target_link_libraries(pourlab_records_session
   PUBLIC pourlab_records pourlab_task pourlab_replay pourlab_script pourlab_liquid pourlab_geometry
-  PRIVATE pourlab_version)
+  PRIVATE pourlab_data_dir pourlab_version)

@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <fstream>
 #include <thread>
 
 #include "core/errors.hpp"
 #include "records/records_schema.hpp"
+#include "records/report_site.hpp"
 #include "records/records_store.hpp"
 #include "records_test_support.hpp"
 
@@ -20,6 +22,7 @@ namespace fs = std::filesystem;
 using testing::file_bytes;
 using testing::fresh_dir;
 using testing::sample_attempt;
+using testing::sql;
 
 AttemptFilter only(std::string trainee, std::string task = "", std::string course = "", bool curve = false) {
   AttemptFilter f;
@@ -28,16 +31,6 @@ AttemptFilter only(std::string trainee, std::string task = "", std::string cours
   f.course = std::move(course);
   f.with_curve = curve;
   return f;
-}
-
-void sql(const fs::path& file, const std::string& text) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
-  char* err = nullptr;
-  const int rc = sqlite3_exec(db, text.c_str(), nullptr, nullptr, &err);
-  EXPECT_EQ(rc, SQLITE_OK) << (err ? err : "");
-  sqlite3_free(err);
-  sqlite3_close(db);
 }
 
 TEST(RecordsStore, KeepsEveryFieldOfAnAttempt) {
@@ -131,11 +124,54 @@ TEST(RecordsStore, MigratesAVersionOneDatabase) {
   EXPECT_FALSE(all[1].passed);
   EXPECT_EQ(all[1].outcome, "abandoned");
   EXPECT_EQ(store.replay_bytes(all[0].id), "replay one");
+  EXPECT_EQ(all[0].signature, kSignatureInvalid) << "unsigned before migration 3";
   auto a = sample_attempt("Ana Müller");
   a.course = "basics";
   EXPECT_TRUE(store.add(a));
   EXPECT_EQ(store.attempts(only("", "", "basics")).size(), 1u);
   EXPECT_EQ(RecordsStore::open_for_writing(file).schema_version(), schema_version()) << "a second open is a no-op";
+}
+
+// The attempt signing migration (3) from a database the schema-2 build wrote
+// (v2_records.sqlite, make_v2_fixture.sh): its attempts keep every field, and what their
+// unsigned replays say is "invalid" (no signature); an attempt added after it keeps its own.
+TEST(RecordsStore, MigratesAVersionTwoDatabase) {
+  const auto file = fresh_dir("migrate2") / "records.sqlite";
+  fs::copy_file(fs::path(POURLAB_RECORDS_TESTS) / "v2_records.sqlite", file);
+  const std::string before = file_bytes(file);
+  std::vector<Attempt> old;
+  {
+    auto reader = RecordsStore::open_for_reading(file);
+    EXPECT_EQ(reader.schema_version(), 2);
+    old = reader.attempts(only("", "", "", true));
+    ASSERT_EQ(old.size(), 2u);
+    EXPECT_EQ(old[0].trainee, "Ana Müller");
+    EXPECT_EQ(old[0].outcome, "timed_out");
+    EXPECT_EQ(old[1].outcome, "abandoned");
+    for (const auto& a : old) EXPECT_EQ(a.signature, kSignatureInvalid) << "read as it is, unmigrated";
+  }
+  EXPECT_EQ(file_bytes(file), before) << "reading does not migrate";
+
+  auto store = RecordsStore::open_for_writing(file);
+  EXPECT_EQ(store.schema_version(), 3);
+  const auto all = store.attempts(only("", "", "", true));
+  ASSERT_EQ(all.size(), 2u);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(all[i].id, old[i].id);
+    EXPECT_EQ(all[i].score, old[i].score);
+    EXPECT_EQ(all[i].breakdown, old[i].breakdown);
+    EXPECT_EQ(all[i].curve, old[i].curve);
+    EXPECT_EQ(all[i].signature, kSignatureInvalid);
+    EXPECT_EQ(attempt_summary_json(all[i])["signed"], false);
+    EXPECT_FALSE(store.replay_bytes(all[i].id).empty());
+  }
+  auto a = sample_attempt("Ben");
+  a.signature = kSignatureUnknownKey;
+  EXPECT_TRUE(store.add(a));
+  const auto ben = store.attempts(only("Ben"));
+  ASSERT_EQ(ben.size(), 1u);
+  EXPECT_EQ(ben[0].signature, kSignatureUnknownKey);
+  EXPECT_EQ(attempt_summary_json(ben[0])["signed"], "unknown key");
 }
 
 // Each refusal: an InputError naming the file, and the file unchanged, with no -wal beside it.
@@ -218,6 +254,45 @@ TEST(RecordsStore, ConcurrentWritersAllLand) {
     });
   for (auto& t : writers) t.join();
   EXPECT_EQ(RecordsStore::open_for_reading(file).attempts().size(), static_cast<std::size_t>(kWriters * kEach));
+}
+
+}  // namespace
+}  // namespace pourlab::records
+
+namespace pourlab::records {
+namespace {
+
+// The progress plot's line is a course's pass mark where the exercise is in a course; an
+// exercise in none gets no invented mark, only how many attempts passed.
+TEST(Report, DrawsACoursesPassMarkAndOtherwiseCountsPassedAttempts) {
+  const auto dir = fresh_dir("report-marks");
+  const auto file = dir / "records.sqlite";
+  {
+    auto store = RecordsStore::open_for_writing(file);
+    auto skim = sample_attempt("Ana", "scripts/tasks/skim.lua", 80);
+    skim.passed = true;
+    auto skim2 = sample_attempt("Ana", "scripts/tasks/skim.lua", 30);
+    skim2.passed = false;
+    store.add_all({sample_attempt("Ana", "scripts/tasks/catch.lua", 65), skim, skim2});
+  }
+  Course c;
+  c.title = "Pouring basics";
+  c.steps.push_back({"scripts/tasks/catch.lua", "catch", 70, 1});
+  ReportOptions o;
+  o.out = dir / "site";
+  o.courses = {c};
+  const auto sum = write_report(RecordsStore::open_for_reading(file), o);
+  EXPECT_EQ(sum.attempts, 3u);
+  std::string page;
+  for (const auto& e : fs::directory_iterator(o.out))
+    if (e.path().filename().string().rfind("trainee-", 0) == 0) page = file_bytes(e.path());
+  ASSERT_FALSE(page.empty());
+  EXPECT_NE(page.find("pass mark 70 (Pouring basics)"), std::string::npos);
+  EXPECT_NE(page.find("passed attempts: 1 of 2"), std::string::npos);
+  EXPECT_EQ(page.find("passed from"), std::string::npos) << "no mark made up from the scores";
+  EXPECT_EQ(std::count_if(fs::directory_iterator(o.out), fs::directory_iterator(),
+                          [](const fs::directory_entry& e) { return e.path().extension() == ".tmp"; }),
+            0) << "no temporary page left";
 }
 
 }  // namespace
