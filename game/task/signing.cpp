@@ -54,21 +54,28 @@ SigningKey parse_key(const std::string& text, const std::filesystem::path& path)
   return key_of(std::move(secret));
 }
 
-// Writes a new key with O_EXCL, so two first runs at once cannot each make their own: the
-// loser finds the winner's file. Returns false when the file already exists.
+// Writes a new key whole into a temporary file beside it, then links it into place: link()
+// fails if the name exists, so two first runs at once cannot each make their own, and the
+// loser finds the winner's file complete (created with O_EXCL and then written, a loser
+// could read it empty in between: three `play --trainee` at once on a fresh machine did).
+// Returns false when the file already exists.
 bool create_key_file(const std::filesystem::path& path, const std::string& text) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
-  if (fd < 0) {
-    if (errno == EEXIST) return false;
-    throw InputError(at(where(path), std::string("cannot create: ") + std::strerror(errno)));
-  }
-  const bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) && ::fsync(fd) == 0;
+  std::string tmp = path.string() + ".new-XXXXXX";
+  const int fd = ::mkostemp(tmp.data(), O_CLOEXEC);
+  if (fd < 0) throw InputError(at(where(path), std::string("cannot create: ") + std::strerror(errno)));
+  const bool ok = ::fchmod(fd, 0600) == 0 &&
+                  ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) && ::fsync(fd) == 0;
   const int saved = errno;
   if (::close(fd) != 0 || !ok) {
-    ::unlink(path.c_str());
+    ::unlink(tmp.c_str());
     throw InputError(at(where(path), std::string("cannot write: ") + std::strerror(ok ? errno : saved)));
   }
-  return true;
+  const int linked = ::link(tmp.c_str(), path.c_str());
+  const int link_errno = errno;
+  ::unlink(tmp.c_str());
+  if (linked == 0) return true;
+  if (link_errno == EEXIST) return false;
+  throw InputError(at(where(path), std::string("cannot create: ") + std::strerror(link_errno)));
 }
 
 }  // namespace

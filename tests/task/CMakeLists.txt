@@ -10,7 +10,8 @@ add_executable(task_tests
   kind_flows_test.cpp
   task_test_support.cpp
   data_dir_test.cpp
+  signing_key_test.cpp
 )
-target_link_libraries(task_tests PRIVATE pourlab_task pourlab_data_dir GTest::gtest_main)
+target_link_libraries(task_tests PRIVATE pourlab_task pourlab_replay pourlab_data_dir GTest::gtest_main)
 target_compile_definitions(task_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(task_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS task)
