@@ -10,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "app/support_numbers.hpp"
+#include "app/support_play.hpp"
 #include "task/session.hpp"
 #include "task/session_result.hpp"
 
@@ -27,6 +28,7 @@ int run_check(const CheckArgs& a) {
   task::SessionOptions opts;
   opts.task = a.task;
   opts.seed = a.seed;
+  print_to_terminal(opts);
   task::Session session(opts);
   if (session.has_demo()) session.set_input(session.demo_input());
   const double dt = session.world().def().dt;

@@ -155,6 +155,7 @@ int run_play(const PlayArgs& a) {
   task::SessionOptions opts;
   opts.task = a.task;
   opts.seed = a.seed;
+  print_to_terminal(opts);
   task::Session session(opts);
   session.set_input(make_input(a.input, session, display.get()));
   const Recording recording = start_recording(a, session);
@@ -175,7 +176,7 @@ void register_play(CLI::App& app, Selected& selected) {
   cmd->add_option("--tasks", args->tasks, "The menu's folder of task files (default: scripts/tasks)")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--input", args->input,
-                  "Who moves the held vessel: demo (the task's own demonstration), mouse, gamepad "
+                  "Who moves the held vessel: demo (the task's own demonstration), still (nobody: the idle trainee), mouse, gamepad "
                   "(the window), tracker:PORT (the serial tracker), replay:FILE (a recorded session)")
       ->capture_default_str();
   add_whole_option(*cmd, "--frames", args->frames,

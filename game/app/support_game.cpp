@@ -59,6 +59,7 @@ class Game {
     s.task = file;
     s.seed = o_.seed;
     s.scripts_dir = o_.scripts_dir;
+    print_to_terminal(s);
     return s;
   }
 

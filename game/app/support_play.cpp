@@ -8,12 +8,14 @@
 #include "core/text_quote.hpp"
 #include "pourlab/version.hpp"
 #include "task/input_replay.hpp"
+#include "task/input_still.hpp"
 #include "task/input_tracker.hpp"
 
 namespace pourlab::app {
 
 std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Session& session, view::Display* display) {
   if (spec == "demo") return session.demo_input();
+  if (spec == "still") return std::make_unique<task::StillInput>();
   if (spec == "mouse" || spec == "gamepad") {
     if (display == nullptr)
       throw InputError("--input " + quote(spec) + ": needs a window (run with a display, or --display window)");
@@ -22,7 +24,14 @@ std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Sessi
   if (spec.rfind("replay:", 0) == 0 && spec.size() > 7) return task::ReplayInput::open(spec.substr(7));
   if (spec.rfind("tracker:", 0) == 0 && spec.size() > 8) return task::make_tracker_input(spec, "", kSourceRoot);
   throw InputError("--input: invalid input " + quote(spec) +
-                   ", expected one of: demo, mouse, gamepad, tracker:PORT, replay:FILE");
+                   ", expected one of: demo, still, mouse, gamepad, tracker:PORT, replay:FILE");
+}
+
+void print_to_terminal(task::SessionOptions& options) {
+  options.print = [](std::string_view line) {
+    std::fwrite(line.data(), 1, line.size(), stderr);
+    std::fputc('\n', stderr);
+  };
 }
 
 view::Overlay overlay_for(const task::Session& s) {

@@ -20,10 +20,13 @@ struct PlayOutcome {
   bool quit = false;  // the trainee closed the window (esc) before the end
 };
 
-/// The input --input names: demo, mouse, gamepad, tracker:PORT, replay:FILE. Throws
+/// The input --input names: demo, still (the idle trainee), mouse, gamepad, tracker:PORT, replay:FILE. Throws
 /// InputError naming the value and the choices otherwise (exit 2). `display` may be null
 /// (headless), in which case mouse and gamepad are refused with a clear message.
 std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Session& session, view::Display* display);
+
+/// The task's print() goes to stderr ("file:line: text", capped: script_console.hpp).
+void print_to_terminal(task::SessionOptions& options);
 
 /// Runs the session until it finishes (time limit, scene:finish), the display quits, or
 /// `max_frames` frames (0 = no cap) have run; then scores it. Headless when `display` is

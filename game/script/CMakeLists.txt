@@ -27,6 +27,7 @@ add_library(pourlab_script_sandbox STATIC
   sandbox_table.cpp
   sandbox_pairs.cpp
   sandbox_path.cpp
+  script_console.cpp
   script_error.cpp
 )
 pourlab_part_headers(pourlab_script_sandbox
@@ -36,6 +37,7 @@ pourlab_part_headers(pourlab_script_sandbox
     lua_userdata.hpp
     sandbox.hpp
     sandbox_path.hpp
+    script_console.hpp
     script_error.hpp
   PRIVATE
     pattern_cost.hpp

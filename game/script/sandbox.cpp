@@ -248,8 +248,13 @@ int Sandbox::Hooks::message_handler(lua_State* L) {
   return 1;
 }
 
-void Sandbox::Hooks::print(Sandbox& box, std::string_view line) {
-  if (box.options_.print) box.options_.print(line);
+void Sandbox::Hooks::print(Sandbox& box, const Location& where, std::string_view line) {
+  if (!box.options_.print) return;
+  // "file:line: text", as errors read, so an editor jumps to the print that wrote it.
+  if (where.file.empty()) return box.options_.print(line);
+  std::string out = box.full_chunk_name(where.file) + ":" + std::to_string(where.line) + ": ";
+  out += line;
+  box.options_.print(out);
 }
 
 std::uint64_t Sandbox::Hooks::random_bits(Sandbox& box) {

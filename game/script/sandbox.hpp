@@ -83,7 +83,8 @@ struct SandboxOptions {
   /// math.randomseed is a sandbox error, because the engine owns the seed.
   std::function<void(std::uint64_t)> random_seed{};
   std::uint64_t seed = 0;
-  /// Where print() and warn() go, one line per call (no trailing newline). Empty: dropped.
+  /// Where print() and warn() go, one line per call (no trailing newline), prefixed with
+  /// where the script called it ("scripts/tasks/x.lua:12: "). Empty: dropped.
   std::function<void(std::string_view)> print{};
 };
 

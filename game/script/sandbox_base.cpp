@@ -46,7 +46,7 @@ int sandbox_print(lua_State* L) {
     lua_pop(L, 1);
   }
   return guarded(L, "print", [&] {
-    Sandbox::Hooks::print(Sandbox::from(L), line);
+    Sandbox::Hooks::print(Sandbox::from(L), script_location(L, 1), line);
     return 0;
   });
 }
@@ -58,7 +58,7 @@ int sandbox_warn(lua_State* L) {
   for (int i = 1; i <= n; ++i) msg += luaL_checkstring(L, i);
   if (n == 1 && !msg.empty() && msg[0] == '@') return 0;  // "@on"/"@off": control messages
   return guarded(L, "warn", [&] {
-    Sandbox::Hooks::print(Sandbox::from(L), "warning: " + msg);
+    Sandbox::Hooks::print(Sandbox::from(L), script_location(L, 1), "warning: " + msg);
     return 0;
   });
 }

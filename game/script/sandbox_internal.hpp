@@ -22,6 +22,11 @@ inline constexpr std::size_t kBytesPerInstruction = 64;
 // error message can still allocate; the hook stops the script within one instruction.
 inline constexpr std::size_t kMemoryHeadroom = 1u << 20;
 
+struct Location {
+  std::string file;  // short_src, e.g. scripts/tasks/x.lua
+  int line = 0;
+};
+
 struct Sandbox::Hooks {
   static void* alloc(Sandbox& box, void* ptr, std::size_t osize, std::size_t nsize);
   static void count_hook(lua_State* L, lua_Debug* ar);
@@ -29,7 +34,8 @@ struct Sandbox::Hooks {
   static bool aborting(const Sandbox& box) { return box.violation_.has_value(); }
   /// Re-raises the recorded violation (pcall in the script may not swallow it).
   [[noreturn]] static void raise_again(lua_State* L);
-  static void print(Sandbox& box, std::string_view line);
+  /// Passes a print()/warn() line on, prefixed "file:line: " where the script called it.
+  static void print(Sandbox& box, const Location& where, std::string_view line);
   static std::uint64_t random_bits(Sandbox& box);
   /// False when the engine gave no seed hook.
   static bool random_seed(Sandbox& box, std::uint64_t seed);
@@ -37,10 +43,6 @@ struct Sandbox::Hooks {
   static void loaded(Sandbox& box, std::string name) { box.chunk_names_.push_back(std::move(name)); }
 };
 
-struct Location {
-  std::string file;  // short_src, e.g. scripts/tasks/x.lua
-  int line = 0;
-};
 /// The innermost Lua function at or above `level`: where the script is.
 Location script_location(lua_State* L, int level);
 /// "stack traceback:\n\t..." from `level` up. Only reads the stack (safe in the allocator

@@ -9,7 +9,7 @@
 #                          (issue 7), with no Lua, so the format's tests need none.
 #   pourlab_task           the task runtime on top of them and game/script.
 add_library(pourlab_input INTERFACE)
-pourlab_part_headers(pourlab_input PUBLIC input.hpp)
+pourlab_part_headers(pourlab_input PUBLIC input.hpp input_still.hpp)
 target_link_libraries(pourlab_input INTERFACE pourlab_geometry)
 
 add_library(pourlab_input_tracker STATIC input_tracker.cpp)

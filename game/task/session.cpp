@@ -66,6 +66,7 @@ const std::string& Session::brief() const { return script_->brief(); }
 double Session::time_limit() const { return script_->time_limit(); }
 bool Session::has_demo() const { return script_->has_demo(); }
 const liquid::World& Session::world() const { return *scene_.world; }
+const script::ScriptConsole& Session::console() const { return script_->console(); }
 double Session::time() const { return scene_.world->time(); }
 
 std::unique_ptr<PoseInput> Session::demo_input() {

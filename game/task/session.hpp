@@ -22,6 +22,7 @@
 #include <string>
 
 #include "script/sandbox.hpp"
+#include "script/script_console.hpp"
 #include "script/wrap_scene.hpp"
 #include "task/input.hpp"
 #include "task/task_score.hpp"
@@ -37,7 +38,8 @@ struct SessionOptions {
   std::filesystem::path scripts_dir;
   std::uint64_t seed = 1;             // the world's generator, and math.random's
   script::Limits limits{};
-  /// Where print() in the script goes (one line per call). Empty: dropped.
+  /// Where print() in the script goes (one line per call, "file:line: text", capped per
+  /// session: script_console.hpp). Empty: only kept for console().
   std::function<void(std::string_view)> print;
 };
 
@@ -65,6 +67,8 @@ class Session {
   bool has_demo() const;
 
   const liquid::World& world() const;
+  /// What the task printed (the newest lines, for the window's console overlay).
+  const script::ScriptConsole& console() const;
   const script::SceneBinding& scene() const { return scene_; }
 
   // --- input and recording -------------------------------------------------------------

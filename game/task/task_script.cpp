@@ -55,6 +55,12 @@ double pose_field(lua_State* L, int table, const char* name, bool required, bool
   return v;
 }
 
+// The sandbox's print goes through the console, which caps it and passes it on.
+script::SandboxOptions printing_to(script::SandboxOptions options, script::ScriptConsole& console) {
+  options.print = [&console](std::string_view line) { console.add(line); };
+  return options;
+}
+
 }  // namespace
 
 TaskSource read_task_source(const std::filesystem::path& path, const std::filesystem::path& scripts_dir) {
@@ -80,7 +86,10 @@ const std::vector<std::string>& handler_names() {
 }
 
 TaskScript::TaskScript(const TaskSource& source, script::SandboxOptions options, script::SceneBinding& scene)
-    : file_(source.chunk_name), scene_(scene), box_(std::make_unique<script::Sandbox>(std::move(options))) {
+    : file_(source.chunk_name),
+      scene_(scene),
+      console_(std::make_unique<script::ScriptConsole>(options.print)),
+      box_(std::make_unique<script::Sandbox>(printing_to(std::move(options), *console_))) {
   lua_State* L = box_->state();
   script::open_scene_bindings(L);
   const int n = box_->run_string(source.text, file_, 1);

@@ -12,6 +12,7 @@
 
 #include "geometry/geometry.hpp"
 #include "script/lua_ref.hpp"
+#include "script/script_console.hpp"
 #include "script/sandbox.hpp"
 #include "script/wrap_scene.hpp"
 #include "task/task_score.hpp"
@@ -47,7 +48,8 @@ class TaskScript {
  public:
   /// Runs the file in a new sandbox and checks the returned table (title, brief,
   /// time_limit, setup, score, and the types of update, demo and on_*). `scene` must outlive
-  /// this object; math.random draws from `random_bits`.
+  /// this object; math.random draws from `random_bits`. print() goes through console():
+  /// `options.print` receives its capped lines.
   TaskScript(const TaskSource& source, script::SandboxOptions options, script::SceneBinding& scene);
   ~TaskScript();
   TaskScript(const TaskScript&) = delete;
@@ -70,6 +72,8 @@ class TaskScript {
   geometry::Pose demo(double t);
 
   script::Sandbox& sandbox() { return *box_; }
+  /// What print() and warn() wrote this session, capped (script_console.hpp).
+  const script::ScriptConsole& console() const { return *console_; }
 
  private:
   /// Pushes the task's field `name` (raw get: no metamethods). Stack: +1.
@@ -80,6 +84,7 @@ class TaskScript {
 
   std::string file_;
   script::SceneBinding& scene_;
+  std::unique_ptr<script::ScriptConsole> console_;  // before box_: the sandbox prints into it
   std::unique_ptr<script::Sandbox> box_;
   script::LuaRef task_;         // the task table (released before the sandbox closes)
   script::LuaRef scene_value_;  // the `scene` value every callback receives

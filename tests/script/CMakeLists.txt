@@ -7,6 +7,7 @@ add_executable(script_tests
   sandbox_path_test.cpp
   pattern_cost_test.cpp
   sandbox_test.cpp
+  script_console_test.cpp
 )
 target_link_libraries(script_tests PRIVATE pourlab_script_sandbox_internals GTest::gtest_main)
 target_compile_definitions(script_tests PRIVATE

@@ -82,10 +82,11 @@ TEST(Sandbox, PrintGoesToTheCallback) {
   SandboxOptions o = test_options();
   o.print = [&](std::string_view line) { lines.emplace_back(line); };
   Sandbox box(o);
-  box.run_string("print('a', 1, nil, true) warn('careful') warn('@on')", "test", 0);
+  box.run_string("print('a', 1, nil, true)\nwarn('careful') warn('@on')", "test.lua", 0);
   ASSERT_EQ(lines.size(), 2u);
-  EXPECT_EQ(lines[0], "a\t1\tnil\ttrue");
-  EXPECT_EQ(lines[1], "warning: careful");
+  // Prefixed with where the script called it, as errors are.
+  EXPECT_EQ(lines[0], "test.lua:1: a\t1\tnil\ttrue");
+  EXPECT_EQ(lines[1], "test.lua:2: warning: careful");
 }
 
 TEST(Sandbox, RandomComesFromTheEngineGenerator) {
