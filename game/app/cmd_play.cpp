@@ -194,7 +194,10 @@ void register_play(CLI::App& app, Selected& selected) {
                   "The records database (default $POURLAB_RECORDS, else $XDG_DATA_HOME/pourlab/records.sqlite, else "
                   "~/.local/share/pourlab/records.sqlite)");
   view::add_display_options(*cmd, args->display);
-  cmd->callback([args, &selected] { selected.run = [args] { return run_play(*args); }; });
+  cmd->callback([args, &selected] {
+    selected.run = [args] { return run_play(*args); };
+    selected.json = &args->json;
+  });
 }
 
 }  // namespace pourlab::app

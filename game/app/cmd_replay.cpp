@@ -265,7 +265,10 @@ void register_replay(CLI::App& app, Selected& selected) {
                 "Print one JSON object: what pourlab play --json prints, plus recorded (the recording's "
                 "result) and matches");
   view::add_display_options(*cmd, args->display);
-  cmd->callback([args, &selected] { selected.run = [args] { return run_replay(*args); }; });
+  cmd->callback([args, &selected] {
+    selected.run = [args] { return run_replay(*args); };
+    selected.json = &args->json;
+  });
 }
 
 }  // namespace pourlab::app

@@ -186,7 +186,10 @@ void register_sim(CLI::App& app, Selected& selected) {
   cmd->add_option("--set", args->set, "scene option KEY=VALUE (repeatable)");
   cmd->add_option("--trace", args->trace, "write a CSV trace, one row per 1/60 s frame");
   cmd->add_flag("--json", args->json, "one JSON object instead of the human form");
-  cmd->callback([args, &selected] { selected.run = [args] { return run_sim(*args); }; });
+  cmd->callback([args, &selected] {
+    selected.run = [args] { return run_sim(*args); };
+    selected.json = &args->json;
+  });
 }
 
 }  // namespace pourlab::app

@@ -19,6 +19,10 @@ using Runner = std::function<int()>;
 /// Where a subcommand stores the function main runs once the command line is parsed.
 struct Selected {
   Runner run;
+  /// The command's --json flag, when it has one that also covers failures: main then prints
+  /// a failure as one object {"error": {"file", "line", "message"}} on stdout (the exit
+  /// code unchanged), as well as the line on stderr.
+  const bool* json = nullptr;
 };
 
 #define POURLAB_COMMAND(name) void register_##name(CLI::App& app, Selected& selected);

@@ -2,12 +2,29 @@
 // codes (0 ok, 1 failed, 2 bad usage or input) and never lets an exception escape.
 #include <cstdio>
 #include <exception>
+#include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "app/commands.hpp"
 #include "core/errors.hpp"
 #include "pourlab/version.hpp"
 #include "script/script_error.hpp"
+
+namespace {
+
+// --json: a failure is one object on stdout too, so a tool reading stdout never gets
+// nothing. file and line are null when the error names no file (a bad option's value).
+void print_error_json(const pourlab::app::Selected& selected, const std::string& file, int line,
+                      const std::string& message) {
+  if (selected.json == nullptr || !*selected.json) return;
+  nlohmann::json e = {{"file", nullptr}, {"line", nullptr}, {"message", message}};
+  if (!file.empty()) e["file"] = file;
+  if (line > 0) e["line"] = line;
+  std::cout << nlohmann::json{{"error", e}}.dump(2) << "\n" << std::flush;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace pourlab;
@@ -39,17 +56,22 @@ int main(int argc, char** argv) {
   } catch (const script::ScriptError& e) {
     // A bad task: "file:line: message" alone, the form authors' editors and tools expect.
     std::fprintf(stderr, "%s\n", e.what());
+    print_error_json(selected, e.file(), e.line(),
+                     script::format_script_error("", 0, e.message(), e.context()));
     return 2;
   } catch (const WriteError& e) {
     // A file that could not be written (a full disk, /dev/full): a failure, exit 1.
     std::fprintf(stderr, "pourlab: %s\n", e.what());
+    print_error_json(selected, "", 0, e.what());
     return 1;
   } catch (const InputError& e) {
     std::fprintf(stderr, "pourlab: %s\n", e.what());
+    print_error_json(selected, "", 0, e.what());
     return 2;
   } catch (const std::exception& e) {
     // Anything else is our bug, not the user's; say so rather than crash.
     std::fprintf(stderr, "pourlab: internal error: %s\n", e.what());
+    print_error_json(selected, "", 0, std::string("internal error: ") + e.what());
     return 1;
   }
 }

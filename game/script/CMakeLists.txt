@@ -16,6 +16,7 @@
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4-c++)
 
 add_library(pourlab_script_sandbox STATIC
+  did_you_mean.cpp
   lua_checks.cpp
   lua_userdata.cpp
   pattern_cost.cpp
@@ -32,6 +33,7 @@ add_library(pourlab_script_sandbox STATIC
 )
 pourlab_part_headers(pourlab_script_sandbox
   PUBLIC
+    did_you_mean.hpp
     lua_checks.hpp
     lua_ref.hpp
     lua_userdata.hpp

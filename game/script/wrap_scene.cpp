@@ -11,6 +11,7 @@
 #include <set>
 
 #include "core/text_quote.hpp"
+#include "script/did_you_mean.hpp"
 #include "script/lua_checks.hpp"
 #include "script/lua_userdata.hpp"
 #include "script/sandbox.hpp"
@@ -92,7 +93,9 @@ void check_fields(lua_State* L, const char* fn, int arg, std::initializer_list<c
     if (!ok) {
       std::string list;
       for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      raise(L, fn, "unknown field '" + key + "' in argument " + std::to_string(arg) + "; the fields are: " + list);
+      const std::vector<std::string_view> names(known.begin(), known.end());
+      raise(L, fn, "unknown field '" + key + "' in argument " + std::to_string(arg) + did_you_mean(key, names) +
+                       "; the fields are: " + list);
     }
     lua_pop(L, 1);  // Stack: key
   }

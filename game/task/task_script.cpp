@@ -11,6 +11,7 @@
 #include "core/angles.hpp"
 #include "core/file_io.hpp"
 #include "core/hash.hpp"
+#include "script/did_you_mean.hpp"
 
 namespace pourlab::task {
 namespace {
@@ -109,6 +110,8 @@ TaskScript::TaskScript(const TaskSource& source, script::SandboxOptions options,
   task_ = script::LuaRef::pop(L);  // Stack: empty.
   script::push_scene(L, scene_);
   scene_value_ = script::LuaRef::pop(L);
+  // Unknown keys first: `tiem_limit` is better told as a typo than as a missing time_limit.
+  check_keys();
 
   auto need_string = [&](const char* key, std::string& out) {
     push_field(key);
@@ -148,31 +151,55 @@ TaskScript::TaskScript(const TaskSource& source, script::SandboxOptions options,
   function_field("score", true);
   has_update_ = function_field("update", false);
   has_demo_ = function_field("demo", false);
+}
 
-  // Every on_* key must be a known event handler: a typo (on_caugth) would otherwise be a
-  // handler that silently never runs.
+void TaskScript::check_keys() {
+  lua_State* L = box_->state();
+  // Every key must be one the runtime reads: a typo (`updat`, `dmeo`, `tiem_limit`,
+  // `on_caugth`) would otherwise be a field or handler that silently never counts.
+  std::vector<std::string> known_names = {"title", "brief", "time_limit", "setup", "update",
+                                          "score", "demo", "pass_rule"};
+  for (const auto& h : handler_names()) known_names.push_back("on_" + h);
+  const std::vector<std::string_view> known(known_names.begin(), known_names.end());
   task_.push(L);
   lua_pushnil(L);
-  std::vector<std::string> unknown;
-  while (lua_next(L, -2) != 0) {  // Stack: task, key, value
-    if (lua_type(L, -2) == LUA_TSTRING) {
+  std::string problem;
+  int line = 0;
+  while (problem.empty() && lua_next(L, -2) != 0) {  // Stack: task, key, value
+    const bool is_function = lua_type(L, -1) == LUA_TFUNCTION;
+    if (lua_type(L, -2) != LUA_TSTRING) {
+      problem = std::string("the task table has a key that is a ") + luaL_typename(L, -2) +
+                "; its keys are names (title, brief, time_limit, setup, ...)";
+    } else {
       const std::string key = lua_tostring(L, -2);
-      if (key.rfind("on_", 0) == 0) {
-        const auto name = key.substr(3);
-        const auto& known = handler_names();
-        if (std::find(known.begin(), known.end(), name) == known.end()) unknown.push_back(key);
-        else if (lua_type(L, -1) != LUA_TFUNCTION) unknown.push_back(key + " (not a function)");
-        else handlers_.push_back(name);
+      const bool handler = key.rfind("on_", 0) == 0;
+      if (std::find(known.begin(), known.end(), key) == known.end()) {
+        if (handler) {
+          std::string list;
+          for (const auto& k : handler_names()) list += (list.empty() ? "on_" : ", on_") + k;
+          problem = "unknown event handler '" + key + "'" + script::did_you_mean(key, known) +
+                    "; the handlers are " + list;
+        } else {
+          problem = "unknown key '" + key + "' in the task table" + script::did_you_mean(key, known) +
+                    "; the keys are title, brief, time_limit, setup, update, score, demo and on_... handlers "
+                    "(keep your own values in locals)";
+        }
+      } else if (handler && !is_function) {
+        problem = "the event handler '" + key + "' must be a function (it is a " + luaL_typename(L, -1) + ")";
+      } else if (handler) {
+        handlers_.push_back(key.substr(3));
       }
+    }
+    if (!problem.empty() && is_function) {
+      lua_Debug ar;
+      lua_pushvalue(L, -1);
+      lua_getinfo(L, ">S", &ar);  // pops the copy
+      line = ar.linedefined > 0 ? ar.linedefined : 0;
     }
     lua_pop(L, 1);  // Stack: task, key
   }
-  lua_pop(L, 1);  // Stack: empty
-  if (!unknown.empty()) {
-    std::string known;
-    for (const auto& k : handler_names()) known += (known.empty() ? "on_" : ", on_") + k;
-    api_error(nullptr, "unknown event handler '" + unknown.front() + "'; the handlers are " + known);
-  }
+  lua_settop(L, 0);
+  if (!problem.empty()) throw script::ScriptError(script::Rule::task_api, file_, line, problem);
 }
 
 TaskScript::~TaskScript() = default;

@@ -76,6 +76,9 @@ class TaskScript {
   const script::ScriptConsole& console() const { return *console_; }
 
  private:
+  /// Every key of the task table is one the runtime knows (a "did you mean" otherwise);
+  /// collects the handlers the task defines.
+  void check_keys();
   /// Pushes the task's field `name` (raw get: no metamethods). Stack: +1.
   void push_field(const char* name);
   /// "file:line" of the function in field `name` (where it was defined), for task-API errors.

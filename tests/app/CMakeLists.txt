@@ -2,6 +2,7 @@
 # file or argument) -> exit 2 with file:line on stderr, within 2 s, never a crash.
 add_executable(app_tests
   play_check_test.cpp
+  authoring_cli_test.cpp
   bad_tasks_test.cpp
   hardened_inputs_test.cpp
   cli_hardening_test.cpp

@@ -2,6 +2,7 @@
 # bad-input case of issue 4 that belongs to the sandbox (fixtures in data/scripts/).
 add_executable(script_tests
   bad_input_test.cpp
+  did_you_mean_test.cpp
   lua_checks_test.cpp
   sandbox_mix_test.cpp
   sandbox_path_test.cpp

@@ -44,10 +44,44 @@ TEST(TaskApi, MissingOrMistypedFields) {
                ": ", "'update'");
   expect_error("typo_handler",
                head() + "function task.setup() end function task.score() end function task.on_caugth() end" + kTail,
-               ": ", "unknown event handler 'on_caugth'");
+               ":2:", "unknown event handler 'on_caugth'");
 }
 
 const char* kOkScore = "function task.score(scene) return { score = 1, passed = false } end\n";
+
+// Strict task tables (issue 16): a misspelled key is an error with the nearest name, at the
+// line of the function when it is one.
+TEST(TaskApi, UnknownKeysSuggestTheNearest) {
+  expect_error("typo_update", head() + "function task.setup() end\n" + kOkScore + "function task.updat(scene, dt) end" + kTail,
+               ":4:", "unknown key 'updat' in the task table (did you mean 'update'?)");
+  expect_error("typo_demo", head() + "function task.setup() end\n" + kOkScore + "task.dmeo = function() end" + kTail,
+               ":4:", "(did you mean 'demo'?)");
+  expect_error("typo_limit", "return { title = 't', brief = 'b', tiem_limit = 3, setup = function() end, "
+                             "score = function() end }", ": ", "unknown key 'tiem_limit' in the task table (did you "
+                                                               "mean 'time_limit'?)");
+  expect_error("own_value", head() + "function task.setup() end\n" + kOkScore + "task.target = 200" + kTail, ": ",
+               "unknown key 'target' in the task table; the keys are");
+  expect_error("typo_handler2", head() + "function task.setup() end\n" + kOkScore + "function task.on_caugth() end" + kTail,
+               ":4:", "(did you mean 'on_caught'?)");
+}
+
+TEST(TaskApi, UnknownDefinitionFieldsAndMethodsSuggestTheNearest) {
+  expect_error("typo_field", head() + "function task.setup(scene)\n  scene:add_vessel { name = 'a', shape = 'box:w=3,h=3,d=3', "
+                                      "postion = {0, 0, 0} }\nend\n" + kOkScore + kTail,
+               ":3:", "unknown field 'postion' in argument 2 (did you mean 'position'?)");
+  expect_error("typo_tap", head() + "function task.setup(scene)\n  scene:add_tap { name = 't', rtae = 3 }\nend\n" + kOkScore + kTail,
+               ":3:", "(did you mean 'rate'?)");
+  expect_error("typo_settings", head() + "function task.setup(scene)\n  scene:settings { gravty = 900 }\nend\n" + kOkScore + kTail,
+               ":3:", "(did you mean 'gravity'?)");
+  expect_error("typo_method", head() + "function task.setup(scene)\n  local v = scene:add_vessel { name = 'a', shape = "
+                                       "'box:w=3,h=3,d=3' }\n  v:volumee()\nend\n" + kOkScore + kTail,
+               ":4:", "a vessel has no method or field 'volumee' (did you mean 'volume'?); its methods are add_mark,");
+  expect_error("typo_scene", head() + "function task.setup(scene)\n  scene:add_vesel {}\nend\n" + kOkScore + kTail, ":3:",
+               "a scene has no method or field 'add_vesel' (did you mean 'add_vessel'?); its methods are add_kind, add_tap,");
+  expect_error("typo_tap_method", head() + "function task.setup(scene)\n  scene:add_tap { name = 't' }:turn_of()\nend\n" +
+                                      kOkScore + kTail,
+               ":3:", "a tap has no method or field 'turn_of' (did you mean 'turn_off'?)");
+}
 
 TEST(TaskApi, RuntimeErrorInEachCallbackNamesItsLine) {
   expect_error("in_setup", head() + "function task.setup(scene)\n  error('boom')\nend\n" + kOkScore + kTail, ":3:",
