@@ -31,6 +31,24 @@ function scoring.graded(what, value, unit, max, best, worst, note)
   return scoring.item(what, value, unit, points, max, note)
 end
 
+-- Points that only doing the task earns: the item's points times `share` (0..1), how much
+-- of the task was done. "Nothing spilled" or "no overshoot" then pays nothing to a trainee
+-- who never poured (an idle trainee must score 10 or less: `pourlab check`).
+function scoring.scaled(item, share)
+  share = scoring.clamp(share, 0, 1)
+  item.points = item.points * share
+  if share < 1 then
+    item.note = item.note .. string.format(" (counts %.0f %%, as much as the task was done)", share * 100)
+  end
+  return item
+end
+
+-- Gives the item a hint -- how to earn the points it lost -- when it lost any.
+function scoring.hint(item, text)
+  if item.max and item.points and item.points < item.max - 0.05 then item.hint = text end
+  return item
+end
+
 -- Sum the items' points into a score (clamped to 0..100, rounded to one decimal) and
 -- build the result. `passed` is the task's own rule, not a points threshold, so a trainer
 -- can insist on what matters ("within 10 cc of the mark") whatever the other points say.

@@ -40,7 +40,20 @@ function task.update(scene, dt)
 end
 
 local told = false  -- said "target reached" already (once is enough)
+-- The three pours in the order they run, and what the cup caught of each: liquid of a pour
+-- lands before the next one starts, so the time it lands tells which pour it came from.
+local POURS = { { "left", LEFT[1] }, { "right", RIGHT[1] }, { "left", LEFT[2] } }
+local caught_of = { 0, 0, 0 }
+local function pour_at(t)
+  if t >= POURS[3][2][1] then return 3 end
+  if t >= POURS[2][2][1] then return 2 end
+  return 1
+end
 function task.on_caught(scene, e)
+  if e.vessel == "cup" then
+    local i = pour_at(e.time)
+    caught_of[i] = caught_of[i] + e.volume
+  end
   if e.vessel == "cup" and not told and scene:vessel("cup"):volume() >= TARGET then
     told = true
     scene:message("Target reached: " .. TARGET .. " cc in the cup")
@@ -50,17 +63,28 @@ end
 function task.score(scene)
   local caught = scene:vessel("cup"):volume()
   local led = scene:ledger()
-  local items = {
-    scoring.graded("caught", caught, "cc", 60, TARGET, 0,
-      string.format("%.0f cc caught of the %d cc asked", caught, TARGET)),
-    scoring.graded("spilled", led.spilled, "cc", 40, 0, 40,
-      string.format("%.0f cc fell beside the cup", led.spilled)),
-  }
-  return scoring.result(items, caught >= TARGET and led.spilled <= 20)
+  -- The task is following the stream: the pour caught worst decides, so a cup left under
+  -- one tap (which catches two of the three pours) earns nothing for catching.
+  local worst, worst_i = 1, 1
+  for i, p in ipairs(POURS) do
+    local share = caught_of[i] / ((p[2][2] - p[2][1]) * RATE)
+    if share < worst then worst, worst_i = share, i end
+  end
+  local share = scoring.linear(worst, TARGET / 170, 0)
+  local caught_item = scoring.item("caught", caught, "cc", 60 * share, 60,
+    string.format("%.0f cc caught of the %d cc asked; of the three pours %.0f, %.0f and %.0f cc",
+      caught, TARGET, caught_of[1], caught_of[2], caught_of[3]))
+  local p = POURS[worst_i]
+  scoring.hint(caught_item, string.format("you caught %.0f %% of pour %d (the %s tap, %.1f-%.1f s): be under " ..
+    "the %s tap before %.1f s", worst * 100, worst_i, p[1], p[2][1], p[2][2], p[1], p[2][1]))
+  local spilled_item = scoring.scaled(scoring.graded("spilled", led.spilled, "cc", 40, 0, 40,
+    string.format("%.0f cc fell beside the cup", led.spilled)), share)
+  scoring.hint(spilled_item, led.spilled > 1 and
+    string.format("%.0f cc fell beside the cup: move across while the taps change over, not while one runs",
+      led.spilled) or "catch every pour: these points count as much as you caught")
+  return scoring.result({ caught_item, spilled_item }, caught >= TARGET and led.spilled <= 20)
 end
 
--- The demo hand moves between the taps during the pauses (1 s each) and holds still while
--- one runs, a little above the cup's rest height so the stream has room to fall.
 local path = poses.keyframes {
   { t = 0.0, x = -10, y = CUP_Y, z = 0 },
   { t = 3.6, x = -10, y = CUP_Y, z = 0 },

@@ -53,18 +53,25 @@ function task.score(scene)
         r > 0 and 1 / r or 0)),
     scoring.graded("total", math.abs(total - TOTAL), "cc", 30, 1, 25,
       scoring.describe_error(total, TOTAL) .. string.format(" the %d cc mark", TOTAL)),
-    scoring.graded("spilled", spilled, "cc", 20, 0, 10,
-      string.format("%.1f cc of concentrate missed the flask", spilled)),
+    -- No spill counts only as far as the concentrate was added: an untouched beaker spills
+    -- nothing, and must not earn for it.
+    scoring.scaled(scoring.graded("spilled", spilled, "cc", 20, 0, 10,
+      string.format("%.1f cc of concentrate missed the flask", spilled)), c / WANT),
   }
   if r < RATIO then
     -- Too little concentrate scores by the same distance as too much.
     items[1] = scoring.graded("ratio", r, "c/w", 50, RATIO, RATIO - 0.15, items[1].note)
   end
+  scoring.hint(items[1], c < WANT and string.format("%.1f cc of concentrate is %.1f cc short of %d cc: add it " ..
+    "slowly up to the mark", c, WANT - c, WANT) or string.format("%.1f cc of concentrate is %.1f cc too much: " ..
+    "slow to a trickle in the last 10 cc", c, c - WANT))
+  scoring.hint(items[2], scoring.describe_error(total, TOTAL) .. string.format(" the %d cc mark: stop when the " ..
+    "surface touches the line", TOTAL))
+  scoring.hint(items[3], spilled > 0.1 and string.format("%.1f cc missed the flask: its neck is narrow, bring " ..
+    "the beaker's lip right over it", spilled) or "add the concentrate: these points count as much as you added")
   return scoring.result(items, math.abs(r - RATIO) <= RATIO_OK and spilled <= 5)
 end
 
--- The demo holds the beaker's lip over the flask's neck and pours a thin stream, slower
--- for the last 15 cc, tipping back when the beaker has given its 50 cc (poses.pourer).
 local pour = poses.pourer {
   vessel = "beaker", over = { 0, 0 }, y = 14, amount = WANT,
   start = 0.5, travel = 1.0, from = { -8, 0 }, fast = 25, slow = 6, near = 15,

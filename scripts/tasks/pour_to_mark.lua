@@ -72,21 +72,31 @@ function task.score(scene)
   local near = near_rate()
   local slow = 0
   if peak_rate > 0 and near_t then slow = scoring.linear(near / peak_rate, 0.5, 1.0) end
+  -- No overshoot and no spill count only as far as the beaker was filled: an untouched cup
+  -- neither overshoots nor spills, and must not earn for it.
+  local done = v / MARK
   local items = {
     scoring.graded("distance from the mark", miss, "cc", 45, 2, 40,
       scoring.describe_error(v, MARK) .. string.format(" the %d cc mark", MARK)),
-    scoring.graded("overshoot", over, "cc", 20, 0, 20,
-      string.format("%.0f cc above the mark", over)),
-    scoring.graded("spilled", led.spilled, "cc", 20, 0, 20,
-      string.format("%.0f cc missed the beaker", led.spilled)),
+    scoring.scaled(scoring.graded("overshoot", over, "cc", 20, 0, 20,
+      string.format("%.0f cc above the mark", over)), done),
+    scoring.scaled(scoring.graded("spilled", led.spilled, "cc", 20, 0, 20,
+      string.format("%.0f cc missed the beaker", led.spilled)), done),
     scoring.item("slowing near the mark", near, "cc/s", 15 * slow, 15,
       string.format("%.0f cc/s over the last %d cc against a peak of %.0f cc/s", near, NEAR, peak_rate)),
   }
+  scoring.hint(items[1], v < MARK and string.format("the beaker stopped %.0f cc short: keep pouring, slowly, up " ..
+    "to the %d cc line", MARK - v, MARK) or string.format("%.0f cc too much: tip back as the surface nears the line", over))
+  scoring.hint(items[2], over > 0 and string.format("you poured %.0f cc past the mark: at %.0f cc/s near the end, " ..
+    "tip back sooner", over, near) or "fill the beaker to the mark: these points count as much as you poured")
+  scoring.hint(items[3], led.spilled > 0.5 and string.format("%.0f cc missed: bring the cup's lip over the beaker " ..
+    "before tilting", led.spilled) or "fill the beaker to the mark: these points count as much as you poured")
+  scoring.hint(items[4], near_t and string.format("you were still pouring at %.0f cc/s over the last %d cc (peak " ..
+    "%.0f cc/s): slow down earlier", near, NEAR, peak_rate) or
+    string.format("the beaker never got within %d cc of the mark: pour more", NEAR))
   return scoring.result(items, miss <= TOLERANCE and led.spilled <= 10)
 end
 
--- The demo carries the cup over the beaker, pours fast, slows down for the last 30 cc and
--- tips back once the cup has given 200 cc (scripts/lib/poses.lua, pourer).
 local pour = poses.pourer {
   vessel = "cup", over = { BEAKER[1], BEAKER[3] }, y = 14, amount = MARK,
   start = 0.5, travel = 1.5, from = { -9, 0 }, fast = 50, slow = 10, near = NEAR + 10,

@@ -43,27 +43,35 @@ end
 function task.score(scene)
   local v = shares(scene)
   local lo, hi, total = math.huge, -math.huge, 0
-  for _, x in ipairs(v) do
-    lo = math.min(lo, x)
-    hi = math.max(hi, x)
+  local lo_i, hi_i = 1, 1
+  for i, x in ipairs(v) do
+    if x < lo then lo, lo_i = x, i end
+    if x > hi then hi, hi_i = x, i end
     total = total + x
   end
   local spread = hi - lo
   local spilled = scene:ledger().spilled
+  -- Even shares and no spill count only as far as the stock was served: three empty bowls
+  -- are perfectly even, and must not earn for it.
+  local done = total / STOCK
   local items = {
-    scoring.graded("spread of the shares", spread, "cc", 50, 5, 100,
+    scoring.scaled(scoring.graded("spread of the shares", spread, "cc", 50, 5, 100,
       string.format("shares %.0f, %.0f and %.0f cc: %.0f cc between the largest and the smallest",
-        v[1], v[2], v[3], spread)),
+        v[1], v[2], v[3], spread)), done),
     scoring.graded("served", total, "cc", 30, STOCK - 10, STOCK / 2,
       string.format("%.0f of %d cc served", total, STOCK)),
-    scoring.graded("spilled", spilled, "cc", 20, 0, 30, string.format("%.0f cc spilled", spilled)),
+    scoring.scaled(scoring.graded("spilled", spilled, "cc", 20, 0, 30, string.format("%.0f cc spilled", spilled)),
+      done),
   }
+  scoring.hint(items[1], spread > 5 and string.format("bowl %d got %.0f cc and bowl %d %.0f cc: stop each pour " ..
+    "near %d cc (watch the level against the other bowls)", hi_i, hi, lo_i, lo, SHARE) or
+    "serve all the stock: these points count as much as you served")
+  scoring.hint(items[2], string.format("%.0f cc is still in the saucepan: share it all out", STOCK - total - spilled))
+  scoring.hint(items[3], spilled > 0.5 and string.format("%.0f cc spilled: bring the lip over each bowl before " ..
+    "tilting, and tip back before moving on", spilled) or "serve all the stock: these points count as much as you served")
   return scoring.result(items, spread <= SPREAD_OK and total >= STOCK - 30 and spilled <= 15)
 end
 
--- The demo serves each bowl in turn with poses.pourer: the pan's lip over the bowl's
--- centre, fast at first, slowly for the last 30 cc, tipping back when the pan has given a
--- share; the last bowl gets what is left, so the pan is tipped right over.
 local bowl, pour, done = 0, nil, function() return true end
 local last = { x = -24, y = POUR_Y, z = 0 }
 function task.demo(scene, t)

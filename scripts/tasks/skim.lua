@@ -50,19 +50,27 @@ end
 function task.score(scene)
   local bowl = scene:vessel("bowl"):volume()
   local led = scene:ledger()
+  -- No spill and few trips count only as far as the bowl was filled: a ladle left on the
+  -- table neither spills nor dips.
+  local done = bowl / TARGET
   local items = {
     scoring.graded("in the bowl", bowl, "cc", 60, TARGET, 0,
       string.format("%.0f cc reached the bowl of the %d cc asked", bowl, TARGET)),
-    scoring.graded("spilled", led.spilled, "cc", 30, 0, 30,
-      string.format("%.0f cc fell outside the pot and bowl", led.spilled)),
-    scoring.graded("trips", dips, "dips", 10, 2, 5,
-      string.format("%d dips into the pot", dips)),
+    scoring.scaled(scoring.graded("spilled", led.spilled, "cc", 30, 0, 30,
+      string.format("%.0f cc fell outside the pot and bowl", led.spilled)), done),
+    scoring.scaled(scoring.graded("trips", dips, "dips", 10, 2, 5,
+      string.format("%d dips into the pot", dips)), done),
   }
+  scoring.hint(items[1], dips == 0 and "dip the ladle into the pot, lift it out full and pour it into the bowl"
+    or string.format("%.0f cc short after %d dips: fill the ladle deeper and carry it level", TARGET - bowl, dips))
+  scoring.hint(items[2], led.spilled > 0.5 and string.format("%.0f cc fell outside: hold the ladle over the bowl " ..
+    "before you tip it, and lift it out of the pot slowly", led.spilled) or
+    "fill the bowl: these points count as much as you served")
+  scoring.hint(items[3], dips > 2 and string.format("%d dips: a full ladle each time needs only 2", dips) or
+    "fill the bowl: these points count as much as you served")
   return scoring.result(items, bowl >= TARGET and led.spilled <= 15)
 end
 
--- Two round trips: over the pot, down until the ladle is under the surface, up, across to
--- the bowl, tip it over, back.
 local function trip(t0)
   return {
     { t = t0 + 0.0, x = 0, y = 12, z = 0 },

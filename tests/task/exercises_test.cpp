@@ -2,6 +2,7 @@
 // breakdowns report measured quantities.
 #include <gtest/gtest.h>
 
+#include "task/input_still.hpp"
 #include "task/session.hpp"
 #include "task_test_support.hpp"
 
@@ -33,6 +34,26 @@ TEST_P(Exercise, DemoPassesAndLedgerBalances) {
     EXPECT_FALSE(item.note.empty()) << item.what;
   }
   EXPECT_EQ(s.world().ledger().total.error(), 0);
+}
+
+// Doing nothing must not look like doing the task (issue 16): the idle trainee (--input
+// still) scores 10 or less, and every item that lost points says how to earn them.
+TEST_P(Exercise, AnIdleTraineeScoresTenOrLessAndGetsHints) {
+  SessionOptions o;
+  o.task = testing::scripts_dir() / "tasks" / (std::string(GetParam()) + ".lua");
+  o.scripts_dir = testing::scripts_dir();
+  Session s(o);
+  s.set_input(std::make_unique<StillInput>());
+  while (!s.finished()) s.run_steps(2);
+  EXPECT_EQ(s.finish_reason(), "time");
+  const TaskScore score = s.score();
+  EXPECT_LE(score.score, 10) << GetParam();
+  EXPECT_FALSE(score.passed);
+  for (const auto& item : score.breakdown) {
+    if (item.points && item.max && *item.points < *item.max) {
+      EXPECT_FALSE(item.hint.empty()) << GetParam() << ": " << item.what;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Tasks, Exercise,
