@@ -9,6 +9,7 @@ add_executable(task_tests
   script_random_test.cpp
   kind_flows_test.cpp
   task_test_support.cpp
+  types_file_test.cpp
 )
 target_link_libraries(task_tests PRIVATE pourlab_task pourlab_version GTest::gtest_main)
 gtest_discover_tests(task_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS task)

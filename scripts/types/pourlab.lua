@@ -1,0 +1,229 @@
+---@meta
+-- The task API for editors (LuaLS, the lua-language-server): completion and type checks in
+-- task files. Not loaded by the game. Point the server at this folder (a .luarc.json with
+-- "workspace.library": ["scripts/types"]) and annotate your task table with ---@type Task.
+-- tests/task/types_file_test.cpp fails when a bound method or a scripts/lib function is
+-- missing here, or when this names one that does not exist. Units: cm, cc, s, degrees.
+
+---@class Pose
+---@field x number cm
+---@field y number cm
+---@field z number cm
+---@field theta? number degrees (about z)
+---@field phi? number degrees (about x)
+---@field psi? number degrees (about y)
+
+---@class Event
+---@field type string "caught", "poured", ..., "finished"
+---@field vessel? string the vessel's name (none for spilled, drained, finished)
+---@field into? string the other vessel (dipped, undipped, inflow, submerged)
+---@field volume number cc
+---@field time number s
+---@field reason? string finished: "time", "task", "frames" or "quit"
+
+---@class BreakdownItem
+---@field what string
+---@field value? number the measured quantity
+---@field unit? string "cc", "s", ...
+---@field points? number
+---@field max? number
+---@field note? string what happened, in words
+---@field hint? string how to earn the points this item lost
+
+---@class Score
+---@field score number 0..100
+---@field passed boolean the task's own rule
+---@field breakdown? BreakdownItem[]
+
+---@class Ledger
+---@field initial number cc
+---@field emitted number
+---@field in_vessels number
+---@field in_flight number
+---@field drained number
+---@field spilled number
+---@field error number always 0
+---@field caught number
+---@field poured number
+
+---@class VesselDef
+---@field name string
+---@field shape string "cylinder:r=4,h=10,wall=0.3", "stack:...", or an .obj path under assets/
+---@field position? number[] {x, y, z} cm
+---@field theta? number
+---@field phi? number
+---@field psi? number
+---@field held? boolean
+---@field contents? table<string, number> cc per kind
+---@field pour_model? "instant"|"weir"
+
+---@class TapDef
+---@field name string
+---@field position? number[]
+---@field direction? number[]
+---@field radius? number cm
+---@field speed? number cm/s
+---@field rate? number cc/s
+---@field kind? string
+---@field on? boolean
+---@field schedule? number[][] {{start, stop}, ...} s
+
+---@class Settings
+---@field gravity? number cm/s^2
+---@field particles_per_cc? number
+---@field kill_height? number cm
+---@field spread? number cm
+---@field floor? number cm
+
+---@class KindDef
+---@field name string
+---@field colour number[] {r, g, b} 0..1
+
+---@class Scene
+local Scene = {}
+---@param s Settings
+function Scene:settings(s) end
+---@param k KindDef
+function Scene:add_kind(k) end
+---@param v VesselDef
+---@return Vessel
+function Scene:add_vessel(v) end
+---@param t TapDef
+---@return Tap
+function Scene:add_tap(t) end
+---@param name string
+---@return Vessel
+function Scene:vessel(name) end
+---@param name string
+---@return Tap
+function Scene:tap(name) end
+---@return Vessel|nil
+function Scene:held() end
+---@param v Vessel
+function Scene:hold(v) end
+---@return number seconds since the start
+function Scene:time() end
+---@param kind? string
+---@return Ledger
+function Scene:ledger(kind) end
+---@param ... string at most 16 lines
+function Scene:hud(...) end
+---@param text string
+function Scene:message(text) end
+---@param reason? string
+function Scene:finish(reason) end
+
+---@class Vessel
+local Vessel = {}
+---@return string
+function Vessel:name() end
+---@param kind? string
+---@return number cc
+function Vessel:volume(kind) end
+---@return table<string, number>
+function Vessel:kinds() end
+---@return number cm above C
+function Vessel:level() end
+---@return number cm
+function Vessel:depth() end
+---@return number cc at its present tilt
+function Vessel:capacity() end
+---@return number degrees
+function Vessel:tilt() end
+---@return number theta, number phi, number psi
+function Vessel:orientation() end
+---@return number x, number y, number z
+function Vessel:position() end
+---@return number x, number y, number z cm/s
+function Vessel:velocity() end
+---@return number x, number y, number z
+function Vessel:pour_point() end
+---@param kind? string
+---@return number cc
+function Vessel:caught(kind) end
+---@param kind? string
+---@return number cc
+function Vessel:poured(kind) end
+---@return boolean
+function Vessel:is_held() end
+---@return boolean
+function Vessel:is_dipped() end
+---@param volume number cc
+---@param label? string
+function Vessel:add_mark(volume, label) end
+
+---@class Tap
+local Tap = {}
+---@return string
+function Tap:name() end
+---@return boolean
+function Tap:is_on() end
+---@return number cc/s
+function Tap:rate() end
+function Tap:turn_on() end
+function Tap:turn_off() end
+---@param cc_s number
+function Tap:set_rate(cc_s) end
+
+---@class Task
+---@field title string
+---@field brief string
+---@field time_limit number seconds
+---@field pass_rule? any
+---@field setup fun(scene: Scene)
+---@field update? fun(scene: Scene, dt: number)
+---@field score fun(scene: Scene): Score
+---@field demo? fun(scene: Scene, t: number): Pose
+---@field on_caught? fun(scene: Scene, e: Event)
+---@field on_poured? fun(scene: Scene, e: Event)
+---@field on_spilled? fun(scene: Scene, e: Event)
+---@field on_overflowed? fun(scene: Scene, e: Event)
+---@field on_dipped? fun(scene: Scene, e: Event)
+---@field on_undipped? fun(scene: Scene, e: Event)
+---@field on_inflow? fun(scene: Scene, e: Event)
+---@field on_submerged? fun(scene: Scene, e: Event)
+---@field on_drained? fun(scene: Scene, e: Event)
+---@field on_finished? fun(scene: Scene, e: Event)
+
+-- scripts/lib/scoring.lua
+---@class scoring
+local scoring = {}
+---@return number
+function scoring.clamp(x, lo, hi) end
+---@return number share 0..1 of full credit
+function scoring.linear(value, best, worst) end
+---@return BreakdownItem
+function scoring.item(what, value, unit, points, max, note) end
+---@return BreakdownItem
+function scoring.graded(what, value, unit, max, best, worst, note) end
+---@param item BreakdownItem
+---@param share number 0..1: how much of the task was done
+---@return BreakdownItem
+function scoring.scaled(item, share) end
+---@param item BreakdownItem
+---@param text string
+---@return BreakdownItem
+function scoring.hint(item, text) end
+---@param items BreakdownItem[]
+---@param passed boolean
+---@return Score
+function scoring.result(items, passed) end
+---@return string
+function scoring.describe_error(volume, target, unit) end
+
+-- scripts/lib/poses.lua
+---@class poses
+local poses = {}
+---@return number
+function poses.smoothstep(u) end
+---@return Pose
+function poses.blend(a, b, u) end
+---@param keys table[] {t = s, x =, y =, z =, theta =, ...}
+---@return fun(t: number): Pose
+function poses.keyframes(keys) end
+---@return number
+function poses.approach(current, target, rate, dt) end
+---@param opts table vessel, over, y, amount, start, travel, fast, slow, near
+---@return fun(scene: Scene, t: number): Pose demo
+---@return fun(): boolean done
+function poses.pourer(opts) end
