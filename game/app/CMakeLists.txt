@@ -5,6 +5,7 @@
 set(pourlab_commands
   calibrate
   check
+  new
   play
   records
   replay

@@ -112,5 +112,24 @@ TEST(StillInput, KeepsTheCupWhereTheScenePutItAndReplays) {
   std::filesystem::remove(rec);
 }
 
+TEST(New, WritesAStartingTaskThatPassesTheCheckAndNeverOverwrites) {
+  const auto dir = std::filesystem::temp_directory_path() / "pourlab_new_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto file = (dir / "fill_glasses").string();
+  const auto r = run_pourlab({"new", file});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto check = run_pourlab({"check", file + ".lua", "--json"});
+  EXPECT_EQ(check.exit_code, 0) << check.err << check.out;
+  const auto again = run_pourlab({"new", file});
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("exists already"), std::string::npos) << again.err;
+  for (const char* bad : {"Bad Name", "../x y", "9lives", ""}) {
+    const auto b = run_pourlab({"new", (dir / bad).string()});
+    EXPECT_EQ(b.exit_code, 2) << bad;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace pourlab
