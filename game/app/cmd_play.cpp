@@ -184,6 +184,7 @@ int run_play(const PlayArgs& a) {
   task::SessionOptions opts;
   opts.task = a.task;
   opts.seed = a.seed;
+  print_to_terminal(opts);
   task::Session session(opts);
   session.set_input(make_input(a.input.empty() ? default_input(display.get()) : a.input, session, display.get()));
   const Recording recording = start_recording(a, session);
@@ -204,10 +205,10 @@ void register_play(CLI::App& app, Selected& selected) {
   cmd->add_option("--tasks", args->tasks, "The menu's folder of task files (default: the shipped exercises, DATA/scripts/tasks; docs/install.md)")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--input", args->input,
-                  "Who moves the held vessel: demo (the task's own demonstration), mouse, gamepad "
-                  "(the window), tracker:PORT (the serial tracker), replay:FILE (a recorded session). "
-                  "Default: in a window the tracker of $POURLAB_TRACKER, else a plugged-in gamepad, else the "
-                  "mouse; without a window the demo");
+                  "Who moves the held vessel: demo (the task's own demonstration), still (nobody: the idle "
+                  "trainee), mouse, gamepad (the window), tracker:PORT (the serial tracker), replay:FILE (a recorded "
+                  "session). Default: in a window the tracker of $POURLAB_TRACKER, else a plugged-in gamepad, else "
+                  "the mouse; without a window the demo");
   add_whole_option(*cmd, "--frames", args->frames,
                    "Stop after N frames (0 = at the task's time limit); in a window, N > 0 plays without the game's screens",
                    0, kMaxFrames);
@@ -230,6 +231,7 @@ void register_play(CLI::App& app, Selected& selected) {
       if (!a.task.empty()) a.task = task::resolve_task(a.task).string();  // "catch": the shipped exercise
       return run_play(a);
     };
+    selected.json = &args->json;
   });
 }
 

@@ -16,6 +16,7 @@
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4-c++)
 
 add_library(pourlab_script_sandbox STATIC
+  did_you_mean.cpp
   lua_checks.cpp
   lua_userdata.cpp
   pattern_cost.cpp
@@ -27,15 +28,18 @@ add_library(pourlab_script_sandbox STATIC
   sandbox_table.cpp
   sandbox_pairs.cpp
   sandbox_path.cpp
+  script_console.cpp
   script_error.cpp
 )
 pourlab_part_headers(pourlab_script_sandbox
   PUBLIC
+    did_you_mean.hpp
     lua_checks.hpp
     lua_ref.hpp
     lua_userdata.hpp
     sandbox.hpp
     sandbox_path.hpp
+    script_console.hpp
     script_error.hpp
   PRIVATE
     pattern_cost.hpp

@@ -2,11 +2,13 @@
 # bad-input case of issue 4 that belongs to the sandbox (fixtures in data/scripts/).
 add_executable(script_tests
   bad_input_test.cpp
+  did_you_mean_test.cpp
   lua_checks_test.cpp
   sandbox_mix_test.cpp
   sandbox_path_test.cpp
   pattern_cost_test.cpp
   sandbox_test.cpp
+  script_console_test.cpp
 )
 target_link_libraries(script_tests PRIVATE pourlab_script_sandbox_internals GTest::gtest_main)
 target_compile_definitions(script_tests PRIVATE
