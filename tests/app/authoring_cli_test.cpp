@@ -5,7 +5,6 @@
 
 #include <filesystem>
 
-#include "pourlab/version.hpp"
 #include "run_command.hpp"
 
 namespace pourlab {
