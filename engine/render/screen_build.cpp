@@ -266,7 +266,7 @@ ScreenBox build_screens(const Scene& scene, int width, int height, const Font& f
     // than that starts at the top.
     std::vector<Vertex2D> body, trial;
     float least = 1e30f;
-    for (const float want : {820.0f, 620.0f, 520.0f, 460.0f}) {
+    for (const float want : {820.0f, 620.0f, 520.0f, 500.0f, 480.0f, 460.0f}) {
       const float cw = std::min(W - 24, want);
       for (const float x : {std::floor((W - cw) * 0.5f), W - 12 - cw, 12.0f}) {
         trial.clear();
