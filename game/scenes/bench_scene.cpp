@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/angles.hpp"
+#include "scenes/rim_pivot.hpp"
 #include "scenes/scene.hpp"
 
 namespace pourlab::scenes {
@@ -48,8 +49,7 @@ class BenchScene : public Scene {
     jug.shape = geometry::parse_shape("cylinder:r=4,h=10,wall=0.3");
     jug.held = true;
     jug.contents_cc = {300};
-    for (const auto& q : jug.shape->rim()) rim_centre_ += q;
-    rim_centre_ /= static_cast<double>(std::max<std::size_t>(1, jug.shape->rim().size()));
+    rim_centre_ = rim_centre(*jug.shape);
     jug.pose = jug_pose(0);
     jug_ = world_.add_vessel(jug);
   }
@@ -79,10 +79,7 @@ class BenchScene : public Scene {
   /// The jug's mouth centre stays 10 cm above the target's rim while it tips towards -x:
   /// upright for 0.5 s, then 30 deg/s up to 110 deg.
   geometry::Pose jug_pose(double t) const {
-    geometry::Pose p;
-    p.orientation.theta = std::clamp((t - 0.5) * 30.0, 0.0, 110.0) * kDegree;
-    p.position = geometry::Vec3(0, 24, 25) - geometry::rotation(p.orientation) * rim_centre_;
-    return p;
+    return tipped_about_rim(std::clamp((t - 0.5) * 30.0, 0.0, 110.0) * kDegree, geometry::Vec3(0, 24, 25), rim_centre_);
   }
 
   liquid::World world_;

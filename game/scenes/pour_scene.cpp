@@ -9,6 +9,7 @@
 #include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "core/text_quote.hpp"
+#include "scenes/rim_pivot.hpp"
 #include "scenes/scene.hpp"
 
 namespace pourlab::scenes {
@@ -39,8 +40,7 @@ class PourScene : public Scene {
     cup.discharge_coefficient = o.number("cd", liquid::kLipDischargeCoefficient, 1e-3, 2.0);
     // The pivot is the centre of the rim, which the reference cup turns about: the centroid
     // of the mouth polygon in the vessel frame, kept 30 cm up so the stream has room to fall.
-    for (const auto& p : cup.shape->rim()) rim_centre_ += p;
-    if (!cup.shape->rim().empty()) rim_centre_ /= static_cast<double>(cup.shape->rim().size());
+    rim_centre_ = rim_centre(*cup.shape);
     cup.held = true;
     cup.contents_cc = {fill};
     cup.pose = pose_at(0);
@@ -57,12 +57,7 @@ class PourScene : public Scene {
  private:
   double tilt_deg(double t) const { return std::clamp((t - start_) * rate_, 0.0, to_); }
   /// Rotated by tilt_deg(t) about world z (the mouth tips towards -x), the rim centre fixed.
-  geometry::Pose pose_at(double t) const {
-    geometry::Pose p;
-    p.orientation.theta = tilt_deg(t) * kDegree;
-    p.position = pivot_ - geometry::rotation(p.orientation) * rim_centre_;
-    return p;
-  }
+  geometry::Pose pose_at(double t) const { return tipped_about_rim(tilt_deg(t) * kDegree, pivot_, rim_centre_); }
 
   liquid::World world_;
   liquid::VesselId cup_;
