@@ -11,7 +11,10 @@ trap 'rm -rf "$work"' EXIT
 fail() { echo "mouse_under_xvfb: $*" >&2; exit 1; }
 
 rc=0
-"$pourlab" play "$task" --input mouse --display window --size 640x480 --frames 240 \
+# 3000 frames: a frame with no step due waits 1 ms, so the session lasts some seconds however
+# fast this machine draws (240 frames took 4 s under load and 0.5 s alone, ending before the
+# drag began).
+"$pourlab" play "$task" --input mouse --display window --size 640x480 --frames 3000 \
   --record "$work/m.replay" --json >"$work/play.json" &
 pid=$!
 # Drag the cup about while the session runs: press, then move in steps.
@@ -20,6 +23,7 @@ win=$(xdotool search --sync --onlyvisible --pid "$pid" 2>/dev/null | head -1 || 
 sleep 0.5
 xdotool mousemove --window "$win" 320 240 mousedown 1 || true
 for i in $(seq 1 30); do
+  kill -0 "$pid" 2>/dev/null || break
   xdotool mousemove --window "$win" $((320 + 6 * i)) $((240 + 3 * i)) || true
   sleep 0.05
 done
