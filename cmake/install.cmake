@@ -2,16 +2,17 @@
 # tools/package). The layout (docs/install.md, "Layout"):
 #   PREFIX/bin/pourlab                     the command
 #   PREFIX/bin/fake-isotrak                the ISOTRAK II simulator (below)
+#   PREFIX/bin/fake-opentrack              an opentrack UDP sender (below)
 #   PREFIX/share/pourlab/scripts/          the exercises (tasks/), the authors' lib/, and every
 #                                          other folder of scripts/ (courses, types, ...)
 #   PREFIX/share/pourlab/assets/           meshes, the calibration default
 #   PREFIX/share/doc/pourlab/              README.md, docs/, scripts/README.md (the authors' guide)
 # at the same relative places the README's paths name, so its links hold in the doc folder.
 
-# fake-isotrak ships: an instructor tests a station (the tracker input, calibration, the
-# game) with it before the real device is plugged in, or when it is away for repair
-# (docs/tracker.md). The developers' tools (rebless, bench, replay-dump) stay in tools/.
-install(TARGETS pourlab fake-isotrak RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# fake-isotrak and fake-opentrack ship: an instructor tests a station (the tracker input,
+# calibration, the game) with them before the real device or opentrack is set up, or when it
+# is away for repair (docs/tracker.md). The developers' tools (rebless, bench, replay-dump) stay in tools/.
+install(TARGETS pourlab fake-isotrak fake-opentrack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Whole folders, read at install time: a new folder of scripts/ ships without a CMake change.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/ DESTINATION ${POURLAB_INSTALL_DATADIR}/scripts
         PATTERN README.md EXCLUDE)

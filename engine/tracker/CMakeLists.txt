@@ -1,4 +1,4 @@
-# engine/tracker: the Polhemus ISOTRAK II on a serial line -- record parser, serial line
+# engine/tracker: the Polhemus ISOTRAK II on a serial line and opentrack's UDP output -- record parser, serial line
 # (libserialport), protocol, the reader thread with its watchdog, calibration -- and the
 # device simulator on a pseudo terminal (tools/fake-isotrak, the tests, the benchmarks).
 pkg_check_modules(LIBSERIALPORT REQUIRED IMPORTED_TARGET libserialport)
@@ -16,15 +16,21 @@ add_library(pourlab_tracker STATIC
   hemisphere.cpp
   calibration_file.cpp
   silence.cpp
+  opentrack_packet.cpp
+  opentrack_tracker.cpp
+  pose_filter.cpp
 )
 pourlab_part_headers(pourlab_tracker
   PUBLIC
     tracker.hpp
     fake_isotrak.hpp
+    opentrack.hpp
+    pose_filter.hpp
   PRIVATE
     protocol.hpp
     record_encoder.hpp
     record_layout.hpp
+    sample_handoff.hpp
     seqlock.hpp
     serial_line.hpp
 )
@@ -34,3 +40,7 @@ target_link_libraries(pourlab_tracker PUBLIC pourlab_core pourlab_geometry Threa
 # The device simulator (tools/fake-isotrak builds and runs it).
 add_executable(fake-isotrak fake_isotrak_main.cpp)
 target_link_libraries(fake-isotrak PRIVATE pourlab_tracker CLI11::CLI11)
+
+# The opentrack sender (tools/fake-opentrack builds and runs it).
+add_executable(fake-opentrack fake_opentrack_main.cpp)
+target_link_libraries(fake-opentrack PRIVATE pourlab_tracker CLI11::CLI11)

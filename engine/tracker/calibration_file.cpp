@@ -102,20 +102,23 @@ void save_calibration(const Calibration& c, const std::string& path) {
 }
 
 
-std::string user_calibration_path() {
+std::string user_calibration_path(Device device) {
   const char* xdg = std::getenv("XDG_CONFIG_HOME");
   const char* home = std::getenv("HOME");
   const std::string base = xdg && *xdg ? std::string(xdg) : std::string(home && *home ? home : ".") + "/.config";
-  return base + "/pourlab/calibration.json";
+  return base + (device == Device::opentrack ? "/pourlab/calibration-opentrack.json" : "/pourlab/calibration.json");
 }
 
-std::string shipped_calibration_path(const std::string& root) { return root + "/assets/calibration/default.json"; }
+std::string shipped_calibration_path(const std::string& root, Device device) {
+  return root + (device == Device::opentrack ? "/assets/calibration/opentrack.json" : "/assets/calibration/default.json");
+}
 
-Calibration load_calibration_or_default(const std::string& path, const std::string& root, std::string* from) {
+Calibration load_calibration_or_default(const std::string& path, const std::string& root, std::string* from,
+                                        Device device) {
   std::string chosen = path;
   if (chosen.empty()) {
-    chosen = user_calibration_path();
-    if (!std::filesystem::exists(chosen)) chosen = shipped_calibration_path(root);
+    chosen = user_calibration_path(device);
+    if (!std::filesystem::exists(chosen)) chosen = shipped_calibration_path(root, device);
   }
   if (from) *from = chosen;
   return load_calibration(chosen);

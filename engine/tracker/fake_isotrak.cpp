@@ -38,25 +38,15 @@ using namespace std::chrono;
 namespace {
 
 std::vector<DevicePose> read_motion(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(at(escaped(path, 200), "cannot open the motion file"));
   std::vector<DevicePose> poses;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
-    std::istringstream s(line);
-    double v[6];
-    int n = 0;
-    while (n < 6 && s >> v[n]) ++n;
-    std::string rest;
-    if (n == 0 && !(s.clear(), s >> rest)) continue;  // blank or comment
-    if (n != 6 || (s >> rest) || !std::isfinite(v[0] + v[1] + v[2] + v[3] + v[4] + v[5]))
-      throw InputError(at(escaped(path, 200) + ":" + std::to_string(number), "expected six numbers: x y z (cm) az el roll (degrees)"));
+  int number = 0;
+  for (const auto& v : read_pose_lines(path, "x y z (cm) az el roll (degrees)")) {
+    ++number;
     if (std::abs(v[3]) > 180 || std::abs(v[4]) > 90 || std::abs(v[5]) > 180)
-      throw InputError(at(escaped(path, 200) + ":" + std::to_string(number), "angles out of range (|az|, |roll| <= 180, |el| <= 90)"));
+      throw InputError(at(escaped(path, 200) + ": pose " + std::to_string(number),
+                          "angles out of range (|az|, |roll| <= 180, |el| <= 90)"));
     poses.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
   }
-  if (poses.empty()) throw InputError(at(escaped(path, 200), "no pose in the motion file"));
   return poses;
 }
 
@@ -68,6 +58,27 @@ RecordFormat power_on_format() {
 }
 
 }  // namespace
+
+std::vector<std::array<double, 6>> read_pose_lines(const std::string& path, const std::string& columns) {
+  std::ifstream in(path);
+  if (!in) throw InputError(at(escaped(path, 200), "cannot open the motion file"));
+  std::vector<std::array<double, 6>> poses;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream s(line);
+    std::array<double, 6> v{};
+    int n = 0;
+    while (n < 6 && s >> v[static_cast<std::size_t>(n)]) ++n;
+    std::string rest;
+    if (n == 0 && !(s.clear(), s >> rest)) continue;  // blank or comment
+    if (n != 6 || (s >> rest) || !std::isfinite(v[0] + v[1] + v[2] + v[3] + v[4] + v[5]))
+      throw InputError(at(escaped(path, 200) + ":" + std::to_string(number), "expected six numbers: " + columns));
+    poses.push_back(v);
+  }
+  if (poses.empty()) throw InputError(at(escaped(path, 200), "no pose in the motion file"));
+  return poses;
+}
 
 DevicePose FakeIsotrak::built_in_motion(long n, double rate_hz) {
   const double t = static_cast<double>(n) / rate_hz;

@@ -5,11 +5,13 @@
 // (a developer with no tracker), the tests, and the benchmarks.
 #include <Eigen/Core>
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tracker/tracker.hpp"
 
@@ -60,6 +62,11 @@ struct FakeIsotrakStats {
   bool garbled = false;       // the line's speed is not the device's (or wrong_baud)
   RecordFormat format;        // what it sends now
 };
+
+/// A pose path file: one line of six numbers per pose, '#' starts a comment, blank lines
+/// skipped. Throws InputError naming the file and line for anything else (`columns` says
+/// what the six are, for the message). Shared with tools/fake-opentrack.
+std::vector<std::array<double, 6>> read_pose_lines(const std::string& path, const std::string& columns);
 
 class FakeIsotrak {
  public:

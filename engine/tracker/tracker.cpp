@@ -4,14 +4,12 @@
 //   connect:  open the port -> start_up -> configure       (retry every reconnect_interval)
 //   stream:   read (50 ms timeout) -> parse -> publish      (polled: send P as needed)
 //   watchdog: no valid record for `watchdog` -> lost: close, then connect again
-#include <deque>
-#include <mutex>
 #include <thread>
 
 #include "core/errors.hpp"
 #include "core/text_quote.hpp"
 #include "tracker/protocol.hpp"
-#include "tracker/seqlock.hpp"
+#include "tracker/sample_handoff.hpp"
 #include "tracker/serial_line.hpp"
 #include "tracker/tracker.hpp"
 
@@ -34,42 +32,17 @@ void validate(const TrackerConfig& c) {
 }
 
 struct Tracker::Impl {
+  explicit Impl(TrackerConfig c) : config(std::move(c)), handoff(config.queue_capacity, "connecting") {}
   TrackerConfig config;
-  SeqLock<Sample> newest;
+  SampleHandoff handoff;
   std::atomic<bool> stop{false};
   std::atomic<std::uint64_t> bytes{0};
-  std::atomic<std::uint64_t> records{0};
   std::atomic<std::uint64_t> rejected{0};
-  std::atomic<LinkState> atomic_state{LinkState::connecting};  // = state, readable lock-free
-  mutable std::mutex mutex;  // guards the fields below
-  LinkState state = LinkState::connecting;
-  std::string message = "connecting";
-  bool port_opened = false;
-  int connects = 0;
-  std::deque<Sample> queue;
   std::thread thread;
-
-  void set(LinkState s, std::string m) {
-    std::lock_guard lock(mutex);
-    state = s;
-    atomic_state.store(s);
-    message = std::move(m);
-  }
 
   void sleep_unless_stopped(milliseconds d) {
     const auto end = steady_clock::now() + d;
     while (!stop.load() && steady_clock::now() < end) std::this_thread::sleep_for(milliseconds(10));
-  }
-
-  void publish(const Record& r, Clock::time_point arrival) {
-    Sample s{r, arrival, records.load(std::memory_order_relaxed) + 1};
-    newest.store(s);
-    records.store(s.sequence, std::memory_order_release);
-    if (config.queue_capacity > 0) {
-      std::lock_guard lock(mutex);
-      if (queue.size() >= config.queue_capacity) queue.pop_front();
-      queue.push_back(s);
-    }
   }
 
   /// Streams until the watchdog fires or the line fails; returns why it stopped.
@@ -99,7 +72,7 @@ struct Tracker::Impl {
         if (config.station != 0 && r->station != config.station) continue;
         const Eigen::Vector3d p = sides[static_cast<std::size_t>(r->station) % sides.size()].unfold(r->position_cm());
         r->position = {p.x(), p.y(), p.z()};
-        publish(*r, arrival);
+        handoff.publish(*r, arrival);
         any = true;
       }
       const std::uint64_t rejected_now = parser.stats().rejected_total();
@@ -108,12 +81,7 @@ struct Tracker::Impl {
       if (any) {
         last_valid = arrival;
         awaiting = false;
-        std::unique_lock lock(mutex);
-        if (state != LinkState::streaming) {
-          state = LinkState::streaming;
-          atomic_state.store(state);
-          message = "streaming";
-        }
+        if (handoff.state() != LinkState::streaming) handoff.set(LinkState::streaming, "streaming");
       } else if (arrival - last_valid > config.watchdog) {
         const double s = duration<double>(config.watchdog).count();
         return "no valid record for " + std::to_string(s).substr(0, 4) + " s";
@@ -126,40 +94,38 @@ struct Tracker::Impl {
     while (!stop.load()) {
       try {
         SerialLine line({config.port, config.baud, config.flow_control});
-        {
-          std::lock_guard lock(mutex);
-          port_opened = true;
-          message = lost_before ? "reconnecting: starting up" : "starting up";
-        }
+        handoff.update([&](SampleHandoff::Link& l) {
+          l.port_opened = true;
+          l.message = lost_before ? "reconnecting: starting up" : "starting up";
+        });
         Link link(line, stop, bytes);
         start_up(link, config);
         configure(link, config);
         RecordParser parser(config.format);
-        {
-          std::lock_guard lock(mutex);
-          ++connects;
-          message = "waiting for the first record";
-        }
+        handoff.update([](SampleHandoff::Link& l) {
+          ++l.connects;
+          l.message = "waiting for the first record";
+        });
         const std::string why = stream(link, parser);
         lost_before = true;
-        set(LinkState::lost, "tracker lost: " + why + "; reconnecting");
+        handoff.set(LinkState::lost, "tracker lost: " + why + "; reconnecting");
       } catch (const Stopped&) {
         break;
       } catch (const std::exception& e) {  // SerialError, ProtocolError
-        std::unique_lock lock(mutex);
-        if (state == LinkState::streaming) state = LinkState::lost;
-        atomic_state.store(state);
-        message = (state == LinkState::lost ? "tracker lost: " : "") + std::string(e.what());
-        lost_before = lost_before || state == LinkState::lost;
+        handoff.update([&](SampleHandoff::Link& l) {
+          if (l.state == LinkState::streaming) l.state = LinkState::lost;
+          l.message = (l.state == LinkState::lost ? "tracker lost: " : "") + std::string(e.what());
+          lost_before = lost_before || l.state == LinkState::lost;
+        });
       }
       sleep_unless_stopped(config.reconnect_interval);
     }
   }
 };
 
-Tracker::Tracker(TrackerConfig config) : impl_(std::make_unique<Impl>()) {
+Tracker::Tracker(TrackerConfig config) {
   validate(config);
-  impl_->config = std::move(config);
+  impl_ = std::make_unique<Impl>(std::move(config));
   impl_->thread = std::thread([impl = impl_.get()] { impl->run(); });
 }
 
@@ -168,31 +134,21 @@ Tracker::~Tracker() {
   impl_->thread.join();
 }
 
-std::optional<Sample> Tracker::latest() const { return impl_->newest.load(); }
+std::optional<Sample> Tracker::latest() const { return impl_->handoff.latest(); }
 
-std::size_t Tracker::take_all(std::vector<Sample>& out) {
-  std::lock_guard lock(impl_->mutex);
-  const std::size_t n = impl_->queue.size();
-  out.insert(out.end(), impl_->queue.begin(), impl_->queue.end());
-  impl_->queue.clear();
-  return n;
-}
+std::size_t Tracker::take_all(std::vector<Sample>& out) { return impl_->handoff.take_all(out); }
 
 TrackerStatus Tracker::status() const {
-  TrackerStatus s;
-  s.bytes = impl_->bytes.load(std::memory_order_relaxed);
-  s.records = impl_->records.load(std::memory_order_acquire);
-  s.rejected = impl_->rejected.load(std::memory_order_relaxed);
-  std::lock_guard lock(impl_->mutex);
-  s.state = impl_->state;
-  s.message = impl_->message;
-  s.port_opened = impl_->port_opened;
-  s.connects = impl_->connects;
-  return s;
+  return impl_->handoff.status(impl_->bytes.load(std::memory_order_relaxed), impl_->rejected.load(std::memory_order_relaxed));
 }
 
-LinkState Tracker::state() const { return impl_->atomic_state.load(); }
+LinkState Tracker::state() const { return impl_->handoff.state(); }
 
 const TrackerConfig& Tracker::config() const { return impl_->config; }
+
+double Tracker::transfer_seconds() const {
+  // 8N1: ten bit times a byte.
+  return static_cast<double>(record_length(impl_->config.format)) * 10.0 / impl_->config.baud;
+}
 
 }  // namespace pourlab::tracker

@@ -215,22 +215,43 @@ struct TrackerStatus {
   int connects = 0;                // successful start-ups (1 + reconnections)
 };
 
-class Tracker {
+/// A pose device read on its own thread -- the ISOTRAK II on a serial line (Tracker) or
+/// opentrack's UDP output (OpentrackTracker, tracker/opentrack.hpp) -- as the game's tracker
+/// input, the calibration and `pourlab tracker` see it: the newest record without waiting,
+/// every record for a consumer that must see each, and the link's state in words.
+class PoseSource {
+ public:
+  virtual ~PoseSource() = default;
+  /// The newest record, or nothing before the first. Lock-free, wait-free for practical
+  /// purposes (a reader retries only while the writer is mid-copy of ~150 bytes).
+  virtual std::optional<Sample> latest() const = 0;
+  /// Moves the queued records (a queue capacity > 0) into `out`; returns how many.
+  virtual std::size_t take_all(std::vector<Sample>& out) = 0;
+  virtual TrackerStatus status() const = 0;
+  /// The link state alone, lock-free (for the simulation's every step).
+  virtual LinkState state() const = 0;
+  /// The device as the user named it: "/dev/ttyUSB0", "opentrack:4242".
+  virtual std::string where() const = 0;
+  /// Seconds one record spends on the wire before it arrives (a serial record's bytes at
+  /// the baud rate; a UDP datagram's is negligible): the part of the input's latency that
+  /// the arrival time cannot show (docs/tracker.md, "Smoothing and prediction").
+  virtual double transfer_seconds() const = 0;
+};
+
+class Tracker : public PoseSource {
  public:
   /// Validates `config` and starts the reader thread; never blocks on the device.
   explicit Tracker(TrackerConfig config);
-  ~Tracker();  // stops the thread (within about one read timeout) and closes the port
+  ~Tracker() override;  // stops the thread (within about one read timeout) and closes the port
   Tracker(const Tracker&) = delete;
   Tracker& operator=(const Tracker&) = delete;
 
-  /// The newest record, or nothing before the first. Lock-free, wait-free for practical
-  /// purposes (a reader retries only while the writer is mid-copy of ~150 bytes).
-  std::optional<Sample> latest() const;
-  /// Moves the queued records (queue_capacity > 0) into `out`; returns how many.
-  std::size_t take_all(std::vector<Sample>& out);
-  TrackerStatus status() const;
-  /// The link state alone, lock-free (for the simulation's every step).
-  LinkState state() const;
+  std::optional<Sample> latest() const override;
+  std::size_t take_all(std::vector<Sample>& out) override;
+  TrackerStatus status() const override;
+  LinkState state() const override;
+  std::string where() const override { return config().port; }
+  double transfer_seconds() const override;
   const TrackerConfig& config() const;
 
  private:
@@ -332,13 +353,16 @@ Calibration calibration_from_json(std::string_view text, const std::string& wher
 Calibration load_calibration(const std::string& path);
 /// Writes the file (creating its folder).
 void save_calibration(const Calibration& c, const std::string& path);
-/// Where `pourlab calibrate` saves by default: $XDG_CONFIG_HOME/pourlab/calibration.json,
-/// else ~/.config/pourlab/calibration.json.
-std::string user_calibration_path();
-/// The default shipped with the source: assets/calibration/default.json under `root`.
-std::string shipped_calibration_path(const std::string& root);
+/// Which device a calibration is for: each has its own frame, so its own file.
+enum class Device { isotrak, opentrack };
+/// Where `pourlab calibrate` saves by default: $XDG_CONFIG_HOME/pourlab/calibration.json
+/// (calibration-opentrack.json for opentrack), else under ~/.config.
+std::string user_calibration_path(Device device = Device::isotrak);
+/// The default shipped with the data: assets/calibration/default.json (opentrack.json) under `root`.
+std::string shipped_calibration_path(const std::string& root, Device device = Device::isotrak);
 /// `path` if given; else the user's file if it exists; else the shipped default. Returns
 /// the calibration and, in `from`, the file it came from.
-Calibration load_calibration_or_default(const std::string& path, const std::string& root, std::string* from = nullptr);
+Calibration load_calibration_or_default(const std::string& path, const std::string& root, std::string* from = nullptr,
+                                        Device device = Device::isotrak);
 
 }  // namespace pourlab::tracker

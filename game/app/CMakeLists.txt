@@ -31,10 +31,12 @@ add_library(pourlab_app_support STATIC
   support_game.cpp
   support_numbers.cpp
   support_play.cpp
+  support_tracker.cpp
 )
-pourlab_part_headers(pourlab_app_support PUBLIC screen_cards.hpp screen_sign_in.hpp support_game.hpp support_numbers.hpp support_play.hpp)
+pourlab_part_headers(pourlab_app_support PUBLIC screen_cards.hpp screen_sign_in.hpp support_game.hpp support_numbers.hpp
+  support_play.hpp support_tracker.hpp)
 target_link_libraries(pourlab_app_support
-  PUBLIC pourlab_task pourlab_view pourlab_input CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC pourlab_task pourlab_view pourlab_input pourlab_tracker CLI11::CLI11 nlohmann_json::nlohmann_json
          Threads::Threads
   PRIVATE pourlab_data_dir pourlab_input_tracker pourlab_replay pourlab_tracker pourlab_liquid
           pourlab_records_session)
@@ -42,6 +44,6 @@ target_link_libraries(pourlab_app_support
 add_executable(pourlab main.cpp ${command_sources})
 pourlab_part_headers(pourlab PRIVATE commands.hpp)
 target_include_directories(pourlab PRIVATE ${command_list_dir})
-target_link_libraries(pourlab PRIVATE pourlab_app_support pourlab_data_dir pourlab_scenes pourlab_task
+target_link_libraries(pourlab PRIVATE pourlab_app_support pourlab_data_dir pourlab_input_tracker pourlab_scenes pourlab_task
   pourlab_replay pourlab_tracker pourlab_liquid pourlab_geometry pourlab_script_sandbox
   pourlab_records_session pourlab_records pourlab_core pourlab_version CLI11::CLI11 nlohmann_json::nlohmann_json)

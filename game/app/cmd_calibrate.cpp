@@ -16,9 +16,11 @@
 
 #include "app/commands.hpp"
 #include "app/support_numbers.hpp"
+#include "app/support_tracker.hpp"
 #include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "core/text_quote.hpp"
+#include "tracker/opentrack.hpp"
 #include "tracker/tracker.hpp"
 
 namespace pourlab::app {
@@ -46,10 +48,12 @@ constexpr const char* kHelp =
     "unless --gain is given, the gain: scene distance / real distance (more than 1 makes the\n"
     "virtual cup move more than the real one). The file is JSON (docs/tracker.md); by default\n"
     "it goes to $XDG_CONFIG_HOME/pourlab/calibration.json (~/.config/...), which\n"
-    "`pourlab play --input tracker:PORT` loads; without it the shipped default is used.";
+    "`pourlab play --input tracker:PORT` loads; without it the shipped default is used.\n"
+    "PORT opentrack[:UDP] calibrates opentrack's output (calibration-opentrack.json, which\n"
+    "`--input opentrack:UDP` loads); --baud does not apply to it.";
 
 /// Averages the records of `seconds` (tracker::PoseAverage).
-tracker::PoseAverage measure(tracker::Tracker& device, double seconds) {
+tracker::PoseAverage measure(tracker::PoseSource& device, double seconds) {
   std::vector<tracker::Sample> all;
   device.take_all(all);
   all.clear();
@@ -76,11 +80,13 @@ Eigen::Vector3d vec3(const std::vector<double>& v, const char* name) {
 }
 
 int run_calibrate(const CalibrateArgs& a) {
-  tracker::TrackerConfig config;
-  config.port = a.port;
-  config.baud = a.baud;
-  config.queue_capacity = 100000;
-  tracker::validate(config);
+  tracker::TrackerConfig serial;
+  serial.baud = a.baud;
+  const bool opentrack = tracker::is_opentrack_spec(a.port);
+  if (!opentrack) {
+    serial.port = a.port;
+    tracker::validate(serial);
+  }
   if (!(a.measure > 0 && a.measure <= 10)) throw InputError("calibrate: --measure must be in (0, 10] seconds");
   if (!(a.silence > 0)) throw InputError("calibrate: --silence must be in (0, 3600) seconds");
   tracker::CalibrationMarks marks;
@@ -92,9 +98,11 @@ int run_calibrate(const CalibrateArgs& a) {
   // --gain 0 used to mean "from the marks" silently; a typed gain must be a real one.
   if (a.gain && !(*a.gain > 0)) 
     throw InputError("calibrate: --gain must be > 0 (leave it out to take the marks' distance ratio)");
-  const std::string out = a.out.empty() ? tracker::user_calibration_path() : a.out;
+  const tracker::Device kind = opentrack ? tracker::Device::opentrack : tracker::Device::isotrak;
+  const std::string out = a.out.empty() ? tracker::user_calibration_path(kind) : a.out;
 
-  tracker::Tracker device(config);
+  OpenedTracker opened = open_tracker(a.port, serial, 100000);
+  tracker::PoseSource& device = *opened.device;
   std::fprintf(stderr, "calibrate: waiting for the tracker on %s ...\n", escaped(a.port, 200).c_str());
   // Gives up as `pourlab tracker` does, with the same diagnosis (nothing there, a dead line,
   // garbage), rather than wait on a port that will never stream (/dev/null, a missing one).
@@ -103,7 +111,7 @@ int run_calibrate(const CalibrateArgs& a) {
   while (device.state() != tracker::LinkState::streaming) {
     if (tracker::Clock::now() - start >= std::chrono::duration<double>(a.silence)) {
       std::fprintf(stderr, "pourlab calibrate: %s\n",
-                   tracker::diagnose_silence(config, at_start, device.status(), a.silence).message.c_str());
+                   opened.diagnose(at_start, a.silence).message.c_str());
       return 1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -120,7 +128,9 @@ int run_calibrate(const CalibrateArgs& a) {
     std::fprintf(stderr, "pourlab calibrate: %s\n", e.what());
     return 1;
   }
-  const tracker::Calibration c = tracker::calibrate(marks, tracker::Calibration{}.axes, a.gain.value_or(0));
+  // Each device's own frame: the ISOTRAK's source (z down), opentrack's (y up, z towards the trainee).
+  const Eigen::Matrix3d axes = opentrack ? Eigen::Matrix3d::Identity() : tracker::Calibration{}.axes;
+  const tracker::Calibration c = tracker::calibrate(marks, axes, a.gain.value_or(0));
   tracker::save_calibration(c, out);
   if (a.json) {
     nlohmann::json j = nlohmann::json::parse(tracker::to_json(c));
@@ -141,7 +151,7 @@ void register_calibrate(CLI::App& app, Selected& selected) {
   auto args = std::make_shared<CalibrateArgs>();
   CLI::App* cmd = app.add_subcommand("calibrate", "calibrate the tracker: level, then two marks (at the terminal)");
   cmd->footer(kHelp);
-  cmd->add_option("PORT", args->port, "serial port, e.g. /dev/ttyUSB0")->required();
+  cmd->add_option("PORT", args->port, "serial port, e.g. /dev/ttyUSB0, or opentrack[:UDP]")->required();
   add_whole_option(*cmd, "--baud", args->baud, "baud rate", 1, std::numeric_limits<int>::max());
   cmd->add_option("--out", args->out, "calibration file to write (default: the user's, see below)");
   add_numbers_option(*cmd, "--scene-a", args->scene_a, 3, "scene position of mark A, X Y Z cm", -kMaxSceneCm, kMaxSceneCm);

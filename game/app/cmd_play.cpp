@@ -24,6 +24,7 @@
 #include "records/records_store.hpp"
 #include "records/trainee_name.hpp"
 #include "task/data_dir.hpp"
+#include "task/input_tracker.hpp"
 #include "task/recorder.hpp"
 #include "task/replay_outcome.hpp"
 #include "task/replay_session.hpp"
@@ -39,6 +40,7 @@ constexpr std::int64_t kMaxFrames = 1'000'000'000;
 struct PlayArgs {
   std::string task;
   std::string input;  // --input; empty = default_input(): the mouse in a window, else demo
+  bool raw_pose = false;  // --raw-pose: a tracker input without smoothing and prediction
   long frames = 0;
   std::uint64_t seed = 1;
   bool json = false;
@@ -49,6 +51,18 @@ struct PlayArgs {
   std::string records;  // --records FILE (default records::default_records_path())
   view::DisplayOptions display;
 };
+
+/// The input the session gets: --input, else the display's default; --raw-pose adds `raw`
+/// to a tracker's spec (tracker/pose_filter.hpp is then bypassed).
+std::string chosen_input(const PlayArgs& a, const view::Display* display) {
+  std::string spec = a.input.empty() ? default_input(display) : a.input;
+  if (a.raw_pose) {
+    if (!task::is_tracker_spec(spec))
+      throw InputError("--raw-pose: the input " + quote(spec) + " is not a tracker (tracker:PORT or opentrack[:PORT])");
+    spec += ",raw";
+  }
+  return spec;
+}
 
 // What a session keeps while it runs: its replay (for --record, and for the records, which
 // keep the replay's bytes) and, with --trainee, the attempt being recorded.
@@ -142,7 +156,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
     if (it == g.tasks.end()) it = g.tasks.insert(g.tasks.begin(), a.task);
     g.first = static_cast<int>(it - g.tasks.begin());
   }
-  g.input = a.input.empty() ? default_input(&display) : a.input;
+  g.input = chosen_input(a, &display);
   g.seed = a.seed;
   g.log = &std::cerr;
   const auto store = open_records(a);
@@ -186,7 +200,7 @@ int run_play(const PlayArgs& a) {
   opts.seed = a.seed;
   print_to_terminal(opts);
   task::Session session(opts);
-  session.set_input(make_input(a.input.empty() ? default_input(display.get()) : a.input, session, display.get()));
+  session.set_input(make_input(chosen_input(a, display.get()), session, display.get()));
   const Recording recording = start_recording(a, session);
   const PlayOutcome out = run_session(session, display.get(), a.frames);
   return finish_session(a, session, out, recording, store.get(), key ? &*key : nullptr);
@@ -206,9 +220,11 @@ void register_play(CLI::App& app, Selected& selected) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--input", args->input,
                   "Who moves the held vessel: demo (the task's own demonstration), still (nobody: the idle "
-                  "trainee), mouse, gamepad (the window), tracker:PORT (the serial tracker), replay:FILE (a recorded "
-                  "session). Default: in a window the tracker of $POURLAB_TRACKER, else a plugged-in gamepad, else "
+                  "trainee), mouse, gamepad (the window), tracker:PORT (the serial tracker), opentrack[:PORT] (opentrack's "
+                  "UDP output, port 4242 by default), replay:FILE (a recorded session). Default: in a window the tracker of $POURLAB_TRACKER, else a plugged-in gamepad, else "
                   "the mouse; without a window the demo");
+  cmd->add_flag("--raw-pose", args->raw_pose,
+                "A tracker input's pose as it comes: no smoothing (One Euro filter) and no prediction over its latency");
   add_whole_option(*cmd, "--frames", args->frames,
                    "Stop after N frames (0 = at the task's time limit); in a window, N > 0 plays without the game's screens",
                    0, kMaxFrames);

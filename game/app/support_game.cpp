@@ -16,6 +16,7 @@
 #include "task/calibration_step.hpp"
 #include "task/input_tracker.hpp"
 #include "task/session_result.hpp"
+#include "tracker/opentrack.hpp"
 #include "tracker/tracker.hpp"
 
 namespace pourlab::app {
@@ -278,7 +279,9 @@ class Game {
       }
       if (c.select) step.confirm();
       if (step.phase() == task::CalibrationStep::Phase::done) {
-        const std::string path = o_.calibration_path.empty() ? tracker::user_calibration_path() : o_.calibration_path;
+        const auto device = tracker::is_opentrack_spec(tracker_->device().where()) ? tracker::Device::opentrack
+                                                                                     : tracker::Device::isotrak;
+        const std::string path = o_.calibration_path.empty() ? tracker::user_calibration_path(device) : o_.calibration_path;
         try {
           tracker::save_calibration(step.result(), path);
           say("calibrated " + path + ": " + step.prompt());

@@ -23,9 +23,9 @@ std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Sessi
     return display->make_input(spec);
   }
   if (spec.rfind("replay:", 0) == 0 && spec.size() > 7) return task::ReplayInput::open(spec.substr(7));
-  if (spec.rfind("tracker:", 0) == 0 && spec.size() > 8) return task::make_tracker_input(spec, "", task::data_dir().string());
+  if (task::is_tracker_spec(spec)) return task::make_tracker_input(spec, "", task::data_dir().string());
   throw InputError("--input: invalid input " + quote(spec) +
-                   ", expected one of: demo, still, mouse, gamepad, tracker:PORT, replay:FILE");
+                   ", expected one of: demo, still, mouse, gamepad, tracker:PORT, opentrack[:PORT], replay:FILE");
 }
 
 void print_to_terminal(task::SessionOptions& options) {
@@ -37,6 +37,7 @@ void print_to_terminal(task::SessionOptions& options) {
 
 std::string input_kind(const std::string& spec) {
   if (spec.rfind("tracker:", 0) == 0) return "tracker";
+  if (spec.rfind("opentrack", 0) == 0) return "opentrack";
   if (spec.rfind("replay:", 0) == 0) return "replay";
   return spec;
 }
@@ -84,9 +85,15 @@ PlayOutcome run_session(task::Session& session, view::Display* display, long max
   const bool drawing = display != nullptr && display->wants_frame();
   WallClockFrames pace;
   bool paused = false;
+  // A live device (tracker:PORT, opentrack) streams in real time: headless, such a session
+  // keeps to one frame per 1/60 s of wall time instead of asking for poses faster than they
+  // come (it would run its frames out before the first record arrived).
+  const bool live = session.input() != nullptr && task::is_tracker_spec(session.input()->name());
+  const auto started = std::chrono::steady_clock::now();
   while (!session.finished() && (max_frames <= 0 || out.frames < max_frames)) {
     if (!drawing) {
-      session.run_steps(2);  // headless: 1/60 s of simulation per frame, no waiting
+      session.run_steps(2);  // headless: 1/60 s of simulation per frame
+      if (live) std::this_thread::sleep_until(started + std::chrono::microseconds(16667 * (out.frames + 1)));
     } else {
       const auto c = display->present(session.world(), pace.frame(session, *display, paused));
       if (c.pause_toggled) paused = !paused;

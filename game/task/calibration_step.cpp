@@ -8,7 +8,7 @@
 
 namespace pourlab::task {
 
-CalibrationStep::CalibrationStep(const tracker::Tracker& device, Options options)
+CalibrationStep::CalibrationStep(const tracker::PoseSource& device, Options options)
     : device_(device), options_(std::move(options)) {
   marks_.scene_a = options_.targets.scene_a;
   marks_.scene_b = options_.targets.scene_b;

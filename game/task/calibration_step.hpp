@@ -20,7 +20,7 @@ class CalibrationStep {
   };
   enum class Phase { level, mark_a, mark_b, done, failed };
 
-  CalibrationStep(const tracker::Tracker& device, Options options);
+  CalibrationStep(const tracker::PoseSource& device, Options options);
 
   Phase phase() const { return phase_; }
   bool measuring() const { return measuring_; }
@@ -39,7 +39,7 @@ class CalibrationStep {
  private:
   void finish_step();
 
-  const tracker::Tracker& device_;
+  const tracker::PoseSource& device_;
   Options options_;
   Phase phase_ = Phase::level;
   bool measuring_ = false;

@@ -1,37 +1,57 @@
 #pragma once
-// The `tracker:PORT` input: the real cup. The serial driver reads the ISOTRAK II on its own
-// thread; sample() takes the newest record without waiting (a seqlock), maps it through
-// the calibration to the vessel's pose in the scene, and while the tracker is lost says
-// so (valid = false), so the game pauses with the message and resumes by itself when the
-// driver has reconnected.
+// The tracker inputs: the real cup. `tracker:PORT` reads the ISOTRAK II on a serial line and
+// `opentrack[:PORT]` opentrack's UDP output, each on its own thread (tracker::PoseSource);
+// sample() takes the newest record without waiting (a seqlock), smooths it and predicts it
+// over the input's latency (tracker::PoseFilter, unless `raw`), maps it through the
+// calibration to the vessel's pose in the scene, and while the device is lost says so
+// (valid = false), so the game pauses with the message and resumes by itself when the
+// stream is back. What the world is given is what a recording keeps, so replays stay bit
+// for bit whatever the filter did.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "task/input.hpp"
+#include "tracker/pose_filter.hpp"
 #include "tracker/tracker.hpp"
 
 namespace pourlab::task {
 
 class TrackerInput : public PoseInput {
  public:
+  /// `filter`: nullopt = the raw pose (--raw-pose).
+  TrackerInput(std::unique_ptr<tracker::PoseSource> source, tracker::Calibration calibration,
+               std::optional<tracker::PoseFilterParams> filter = tracker::PoseFilterParams{});
+  /// The serial tracker with the raw pose (the tests' short form).
   TrackerInput(tracker::TrackerConfig config, tracker::Calibration calibration);
   std::string name() const override;
   InputSample sample(double t, const geometry::Pose& current) override;
-  const tracker::Tracker& device() const { return *tracker_; }
+  const tracker::PoseSource& device() const { return *source_; }
   const tracker::Calibration& calibration() const { return calibration_; }
   /// A new calibration (the in-game step's), used from the next sample on.
   void set_calibration(tracker::Calibration calibration);
+  /// The age of the record the last valid sample used, in seconds from its arrival (plus
+  /// its time on the wire) to the sample: the input's latency, for the HUD.
+  double last_latency() const { return last_latency_; }
+  bool filtered() const { return filter_.has_value(); }
 
  private:
-  std::unique_ptr<tracker::Tracker> tracker_;
+  std::unique_ptr<tracker::PoseSource> source_;
   tracker::Calibration calibration_;
+  std::optional<tracker::PoseFilter> filter_;
+  std::uint64_t filtered_sequence_ = 0;  // the newest record given to the filter
+  double last_latency_ = 0;
   geometry::Orientation previous_;  // keeps theta, psi continuous through singular poses
 };
 
-/// "tracker:PORT[,baud=B][,format=ascii|binary]" -> a TrackerInput with the calibration
-/// at `calibration_path` (empty: the user's from `pourlab calibrate`, else the shipped
-/// default under `root`). Throws InputError naming a bad spec or calibration file.
+/// "tracker:PORT[,baud=B][,format=ascii|binary][,raw]" or "opentrack[:PORT][,bind=ADDR][,raw]"
+/// -> a TrackerInput with the calibration at `calibration_path` (empty: the user's from
+/// `pourlab calibrate` for that device, else the shipped default under `root`). `raw` turns
+/// the smoothing and prediction off. Throws InputError naming a bad spec or calibration file.
 std::unique_ptr<PoseInput> make_tracker_input(const std::string& spec, const std::string& calibration_path,
                                               const std::string& root);
+
+/// Whether `spec` names a tracker input (tracker:PORT or opentrack...).
+bool is_tracker_spec(const std::string& spec);
 
 }  // namespace pourlab::task

@@ -23,8 +23,8 @@ std::vector<std::string> controls_help(const std::string& kind) {
            "triggers\traise and lower it",
            "A\tstand it level again; on a screen: go on",
            "Start / Back / B\tpause / start again / esc"};
-  } else if (kind == "tracker") {
-    out = {"Controls: tracker",
+  } else if (kind == "tracker" || kind == "opentrack") {
+    out = {"Controls: " + kind,
            "the real cup\tthe cup on screen follows it",
            "c\tcalibrate: hold it level, then on two marks",
            "a lost tracker\tpauses the exercise until it is back"};

@@ -22,8 +22,8 @@ run() { (cd "$scratch/work" && env -u POURLAB_DATA -u POURLAB_RECORDS -u POURLAB
 DESTDIR="$scratch/root" cmake --install "$build" --prefix /usr >"$scratch/install.log" ||
   fail "cmake --install failed: $(tail -3 "$scratch/install.log")"
 prefix=$scratch/root/usr
-for f in bin/pourlab bin/fake-isotrak share/pourlab/scripts/tasks/catch.lua share/pourlab/scripts/lib/scoring.lua \
-         share/pourlab/assets/calibration/default.json share/pourlab/assets/meshes/cup64.obj \
+for f in bin/pourlab bin/fake-isotrak bin/fake-opentrack share/pourlab/scripts/tasks/catch.lua share/pourlab/scripts/lib/scoring.lua \
+         share/pourlab/assets/calibration/default.json share/pourlab/assets/calibration/opentrack.json share/pourlab/assets/meshes/cup64.obj \
          share/doc/pourlab/README.md share/doc/pourlab/docs/install.md share/doc/pourlab/scripts/README.md; do
   [ -e "$prefix/$f" ] || fail "the install has no $f"
 done

@@ -5,8 +5,10 @@ add_executable(tracker_tests
   driver_test.cpp
   calibration_test.cpp
   hemisphere_test.cpp
+  opentrack_test.cpp
+  pose_filter_test.cpp
 )
-target_link_libraries(tracker_tests PRIVATE pourlab_tracker_internals GTest::gtest_main)
+target_link_libraries(tracker_tests PRIVATE pourlab_tracker_internals nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(tracker_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tracker_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracker)
 
@@ -49,3 +51,6 @@ gtest_discover_tests(tracker_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 add_test(NAME tracker.commands
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/commands_test.sh $<TARGET_FILE:pourlab> $<TARGET_FILE:fake-isotrak>)
 set_tests_properties(tracker.commands PROPERTIES LABELS tracker TIMEOUT 180)
+add_test(NAME tracker.opentrack_commands
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/opentrack_commands_test.sh $<TARGET_FILE:pourlab> $<TARGET_FILE:fake-opentrack>)
+set_tests_properties(tracker.opentrack_commands PROPERTIES LABELS tracker TIMEOUT 180)

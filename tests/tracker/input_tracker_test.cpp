@@ -1,9 +1,13 @@
-// The tracker:PORT input against the simulator: calibrated poses while streaming, an
-// invalid sample with the driver's message while lost, and bad specs.
+// The tracker inputs: tracker:PORT against the simulator (calibrated poses while streaming,
+// an invalid sample with the driver's message while lost, bad specs) and opentrack:PORT
+// against datagrams sent from the test.
 #include <gtest/gtest.h>
+
+#include <thread>
 
 #include "core/errors.hpp"
 #include "task/input_tracker.hpp"
+#include "tracker/opentrack.hpp"
 #include "test_support.hpp"
 
 using namespace pourlab;
@@ -52,4 +56,44 @@ TEST(TrackerInput, BadSpecsAreInputErrors) {
   auto input = task::make_tracker_input("tracker:/dev/pourlab-no-such-port,format=binary",
                                         shipped_calibration_path(root), root);
   EXPECT_FALSE(input->sample(0, {}).valid);
+}
+
+namespace {
+
+void send_pose(int port, const OpentrackPose& p) { UdpSender(port).send(p); }
+
+}  // namespace
+
+TEST(TrackerInput, OpentrackThroughItsShippedCalibrationSmoothedOrRaw) {
+  const std::string root = POURLAB_SOURCE_ROOT;
+  for (const bool raw : {false, true}) {
+    const int port = free_udp_port();
+    const std::string spec = "opentrack:" + std::to_string(port) + ",bind=127.0.0.1" + (raw ? ",raw" : "");
+    auto input = task::make_tracker_input(spec, shipped_calibration_path(root, Device::opentrack), root);
+    EXPECT_EQ(input->name(), "opentrack:" + std::to_string(port));
+    auto* tracker_input = dynamic_cast<task::TrackerInput*>(input.get());
+    ASSERT_NE(tracker_input, nullptr);
+    EXPECT_EQ(tracker_input->filtered(), !raw);
+    const task::InputSample before = input->sample(0, {});
+    EXPECT_FALSE(before.valid);
+    EXPECT_NE(before.message.find("opentrack:"), std::string::npos) << before.message;
+    // A still cup 2 cm right of opentrack's origin, its top tilted 30 degrees to the right
+    // (roll about the forward axis): the same pose every datagram, so smoothing and
+    // prediction leave it where it is.
+    ASSERT_TRUE(eventually([&] {
+      send_pose(port, {2, 0, 0, 0, 0, -30});
+      return input->sample(0, {}).valid;
+    })) << input->sample(0, {}).message;
+    for (int i = 0; i < 5; ++i) send_pose(port, {2, 0, 0, 0, 0, -30});
+    std::this_thread::sleep_for(50ms);
+    const task::InputSample s = input->sample(0, {});
+    EXPECT_NEAR(s.pose.position.x(), 2.0, 1e-9);   // opentrack x -> scene x
+    EXPECT_NEAR(s.pose.position.y(), 12.0, 1e-9);  // the shipped scene origin
+    EXPECT_NEAR(s.pose.position.z(), 0.0, 1e-9);
+    EXPECT_NEAR(s.pose.orientation.theta, -30 * M_PI / 180, 1e-6);  // roll about the forward axis
+    EXPECT_NEAR(s.pose.orientation.phi, 0, 1e-6);
+    EXPECT_LT(tracker_input->last_latency(), 1.0);
+  }
+  EXPECT_THROW(task::make_tracker_input("opentrack:0", "", root), InputError);
+  EXPECT_THROW(task::make_tracker_input("opentrack:4242,baud=9600", "", root), InputError);
 }

@@ -10,10 +10,52 @@
 #include <string>
 #include <thread>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include "tracker/fake_isotrak.hpp"
+#include "tracker/opentrack.hpp"
 #include "tracker/tracker.hpp"
 
 namespace pourlab::tracker::testing {
+
+/// A UDP port nobody listens on now (bound and released: another process could take it in
+/// between, which a test shows as a bind failure, not a wrong answer).
+inline int free_udp_port() {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t n = sizeof a;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+/// Sends datagrams to a port of this machine.
+class UdpSender {
+ public:
+  explicit UdpSender(int port) : fd_(::socket(AF_INET, SOCK_DGRAM, 0)) {
+    to_.sin_family = AF_INET;
+    to_.sin_port = htons(static_cast<std::uint16_t>(port));
+    to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  }
+  ~UdpSender() { ::close(fd_); }
+  UdpSender(const UdpSender&) = delete;
+  UdpSender& operator=(const UdpSender&) = delete;
+  template <class Bytes>
+  void send(const Bytes& b) {
+    ::sendto(fd_, b.data(), b.size(), 0, reinterpret_cast<const sockaddr*>(&to_), sizeof to_);
+  }
+  void send(const OpentrackPose& p) { send(encode_opentrack_packet(p)); }
+
+ private:
+  int fd_;
+  sockaddr_in to_{};
+};
 
 inline TrackerConfig fast_config(const std::string& port) {
   TrackerConfig c;
