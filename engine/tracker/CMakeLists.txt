@@ -19,6 +19,7 @@ add_library(pourlab_tracker STATIC
   opentrack_packet.cpp
   opentrack_tracker.cpp
   pose_filter.cpp
+  imu_fusion.cpp
 )
 pourlab_part_headers(pourlab_tracker
   PUBLIC
@@ -26,6 +27,7 @@ pourlab_part_headers(pourlab_tracker
     fake_isotrak.hpp
     opentrack.hpp
     pose_filter.hpp
+    imu_fusion.hpp
   PRIVATE
     protocol.hpp
     record_encoder.hpp

@@ -7,6 +7,7 @@ add_executable(tracker_tests
   hemisphere_test.cpp
   opentrack_test.cpp
   pose_filter_test.cpp
+  imu_fusion_test.cpp
 )
 target_link_libraries(tracker_tests PRIVATE pourlab_tracker_internals nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(tracker_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
