@@ -37,7 +37,8 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, libosmesa6")
 # The window (SDL2's GL) and the EGL context load Mesa's drivers at run time through glvnd.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1, libglx-mesa0, libegl-mesa0")
+# Japanese text is drawn with Noto Sans CJK; without it kana and kanji are boxes.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1, libglx-mesa0, libegl-mesa0, fonts-noto-cjk")
 # --video FILE.mp4 pipes frames to ffmpeg; everything else works without it.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "ffmpeg")
 # The long description (CPack puts the summary line above it and indents each line).

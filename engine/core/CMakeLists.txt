@@ -1,4 +1,4 @@
-# What every part shares: errors, hashing, progress, strict numbers, quoting, safe file
+# What every part shares: errors, hashing, progress, strict numbers, quoting, UTF-8 decoding, safe file
 # reading and writing, digests. Depends on nothing of the project; every header is public.
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 add_library(pourlab_core STATIC
@@ -6,6 +6,7 @@ add_library(pourlab_core STATIC
   file_io.cpp
   strict_number.cpp
   text_quote.cpp
+  utf8.cpp
 )
 pourlab_part_headers(pourlab_core PUBLIC
   angles.hpp
@@ -17,5 +18,6 @@ pourlab_part_headers(pourlab_core PUBLIC
   random.hpp
   strict_number.hpp
   text_quote.hpp
+  utf8.hpp
 )
 target_link_libraries(pourlab_core PRIVATE OpenSSL::Crypto)

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/utf8.hpp"
+
 namespace pourlab::render {
 
 void Painter::tri(float x0, float y0, float x1, float y1, float x2, float y2, const float c[4]) {
@@ -70,13 +72,46 @@ void Painter::panel(const std::vector<std::string>& lines, float x, float y, boo
   }
 }
 
+namespace {
+
+// Japanese runs without spaces: a line may break beside any wide character (kana, kanji,
+// fullwidth forms), but not before closing punctuation, which stays with what it closes.
+bool breaks_beside(char32_t c) {
+  return (c >= 0x2E80 && c <= 0x9FFF) || (c >= 0xF900 && c <= 0xFAFF) || (c >= 0xFF00 && c <= 0xFFEF);
+}
+bool closes(char32_t c) {
+  for (char32_t k : U"、。，．」』）】〕！？：；ー・ぁぃぅぇぉっゃゅょァィゥェォッャュョ")
+    if (c == k) return true;
+  return false;
+}
+
+// A word cut where a line may break inside it (beside wide characters).
+std::vector<std::string> break_pieces(const std::string& word) {
+  std::vector<std::string> pieces;
+  std::size_t start = 0;
+  char32_t before = 0;
+  for (std::size_t i = 0; i < word.size();) {
+    const std::size_t at = i;
+    const char32_t c = next_code_point(word, i);
+    if (at > start && (breaks_beside(c) || breaks_beside(before)) && !closes(c)) {
+      pieces.push_back(word.substr(start, at - start));
+      start = at;
+    }
+    before = c;
+  }
+  pieces.push_back(word.substr(start));
+  return pieces;
+}
+
+}  // namespace
+
 std::vector<std::string> wrap_pixels(const Font& font, const std::string& text, int size, float width) {
   std::vector<std::string> out;
   std::string line;
   std::size_t i = 0;
   while (i <= text.size()) {
     const std::size_t end = std::min(text.find_first_of(" \n", i), text.size());
-    std::string word = text.substr(i, end - i);
+    const std::string word = text.substr(i, end - i);
     if (word.empty()) {  // a run of spaces, or a line break right after one
       if (end < text.size() && text[end] == '\n' && !line.empty()) {
         out.push_back(line);
@@ -85,19 +120,24 @@ std::vector<std::string> wrap_pixels(const Font& font, const std::string& text, 
       i = end + 1;
       continue;
     }
-    const std::string joined = line.empty() ? word : line + " " + word;
-    if (!line.empty() && font.width(joined, size) > width) {
-      out.push_back(line);
-      line.clear();
+    bool first_piece = true;
+    for (std::string piece : break_pieces(word)) {
+      const std::string gap = first_piece && !line.empty() ? " " : "";
+      first_piece = false;
+      if (!line.empty() && font.width(line + gap + piece, size) > width) {
+        out.push_back(line);
+        line.clear();
+      }
+      // A piece wider than the line (a long path) is cut, at a character, where it stops fitting.
+      while (line.empty() && font.width(piece, size) > width) {
+        std::size_t n = previous_code_point_start(piece, piece.size());
+        while (n > 0 && font.width(std::string_view(piece).substr(0, n), size) > width) n = previous_code_point_start(piece, n);
+        if (n == 0) break;  // not even one character fits: it gets the line to itself
+        out.push_back(piece.substr(0, n));
+        piece.erase(0, n);
+      }
+      line += (line.empty() ? "" : gap) + piece;
     }
-    // A word wider than the line (a long path) is cut where it stops fitting.
-    while (line.empty() && word.size() > 1 && font.width(word, size) > width) {
-      std::size_t n = word.size() - 1;
-      while (n > 1 && font.width(word.substr(0, n), size) > width) --n;
-      out.push_back(word.substr(0, n));
-      word.erase(0, n);
-    }
-    line = line.empty() ? word : line + " " + word;
     if (end < text.size() && text[end] == '\n') {
       out.push_back(line);
       line.clear();

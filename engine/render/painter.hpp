@@ -31,8 +31,9 @@ struct Painter {
   ScreenBox panel_box(const std::vector<std::string>& lines, float x, float y, bool right, int size) const;
 };
 
-/// `text` broken into lines no wider than `width` pixels at `size`: greedy at spaces, a word
-/// wider than the line is cut where it stops fitting.
+/// `text` broken into lines no wider than `width` pixels at `size`: greedy at spaces and
+/// beside wide (CJK) characters, never before closing punctuation; a word wider than the line
+/// is cut, between characters, where it stops fitting.
 std::vector<std::string> wrap_pixels(const Font& font, const std::string& text, int size, float width);
 
 }  // namespace pourlab::render

@@ -50,13 +50,15 @@ struct Renderer::Impl {
   // again, which at 1e5 particles took more time than everything else on the CPU side.
   FrameGeometry frame;
   std::vector<Vertex2D> hud;
+  unsigned atlas_revision = 0;  // the font's revision the GPU atlas holds
 
   explicit Impl(Context& c) : ctx(c), active(c.can_draw()) {
     if (!active) return;
     ctx.make_current();
     gl = load_gl([this](const char* n) { return ctx.proc(n); });
-    font = std::make_unique<Font>(default_font_path(), 18.0f, 40.0f);
+    font = std::make_unique<Font>(default_font_paths(), 18.0f, 40.0f);
     gpu = make_gpu_resources(gl, *font);
+    atlas_revision = font->revision();
   }
 
   ~Impl() {
@@ -122,6 +124,13 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   upload(gl, gpu.triangles, frame.triangles.data(), frame.triangles.size() * sizeof(Vertex));
   upload(gl, gpu.particles, frame.particles.data(), frame.particles.size() * sizeof(float));
   upload(gl, gpu.hud, hud.data(), hud.size() * sizeof(Vertex2D));
+  if (font->revision() != atlas_revision) {  // text of this frame baked new glyphs
+    gl.BindTexture(GL_TEXTURE_2D, gpu.atlas);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, font->atlas_width(), font->atlas_height(), 0, GL_RED, GL_UNSIGNED_BYTE,
+                  font->atlas().data());
+    atlas_revision = font->revision();
+  }
   upload_kind_table(gl, gpu, frame.kind_table);
 
   shadow_mask_pass(gl, gpu, frame);

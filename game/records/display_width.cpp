@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/text_quote.hpp"
+#include "core/utf8.hpp"
 
 namespace pourlab::records {
 namespace {
@@ -48,28 +49,6 @@ bool in(const Range (&table)[N], char32_t c) {
   const auto it = std::upper_bound(std::begin(table), std::end(table), c,
                                    [](char32_t x, const Range& r) { return x < r.first; });
   return it != std::begin(table) && c <= std::prev(it)->last;
-}
-
-// Decodes the code point at text[i], advancing i; an invalid byte is returned as itself
-// (a column wide) and skipped alone.
-char32_t next_code_point(std::string_view text, std::size_t& i) {
-  const auto b0 = static_cast<unsigned char>(text[i]);
-  const std::size_t len = b0 < 0x80 ? 1 : (b0 >> 5) == 0x6 ? 2 : (b0 >> 4) == 0xE ? 3 : (b0 >> 3) == 0x1E ? 4 : 0;
-  if (len == 0 || i + len > text.size()) {
-    ++i;
-    return b0;
-  }
-  char32_t c = len == 1 ? b0 : len == 2 ? (b0 & 0x1Fu) : len == 3 ? (b0 & 0x0Fu) : (b0 & 0x07u);
-  for (std::size_t k = 1; k < len; ++k) {
-    const auto b = static_cast<unsigned char>(text[i + k]);
-    if ((b & 0xC0) != 0x80) {
-      ++i;
-      return b0;
-    }
-    c = (c << 6) | (b & 0x3Fu);
-  }
-  i += len;
-  return c;
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ void expect_clear(const task::Session& s, const view::Overlay& overlay, Size siz
   const render::FrameGeometry frame = render::frame_geometry(scene, size.w, size.h);
   const auto keep = render::keep_clear_boxes(scene, frame.vessel_boxes);
   ASSERT_FALSE(keep.empty()) << what << ": no held or target vessel on screen";
-  static const render::Font font(render::default_font_path(), 18.0f, 40.0f);
+  static const render::Font font(render::default_font_paths(), 18.0f, 40.0f);
   std::vector<render::Vertex2D> out;
   const auto panels = render::build_hud(scene, size.w, size.h, font, frame.labels, out, keep);
   ASSERT_FALSE(panels.empty()) << what;

@@ -77,7 +77,7 @@ deb=$(ls "$scratch/pkg"/pourlab_*.deb 2>/dev/null | head -1)
 [ -n "$deb" ] || fail "cpack made no pourlab_*.deb: $(tail -5 "$scratch/cpack.log")"
 dpkg-deb -I "$deb" >"$scratch/info"
 for field in '^ Package: pourlab$' '^ Section: education$' '^ Maintainer: .*<.*@.*>' '^ Depends: .*libc6' \
-             '^ Depends: .*fonts-dejavu-core' '^ Depends: .*libosmesa6' '^ Depends: .*liblua5\.4' '^ Depends: .*libsqlite3'; do
+             '^ Depends: .*fonts-dejavu-core' '^ Depends: .*libosmesa6' '^ Depends: .*liblua5\.4' '^ Depends: .*libsqlite3' '^ Recommends: .*fonts-noto-cjk'; do
   grep -qE "$field" "$scratch/info" || fail "the .deb's control has no line like '$field': $(cat "$scratch/info")"
 done
 dpkg-deb -x "$deb" "$scratch/deb"

@@ -1,5 +1,5 @@
 // The screens of the 2D layer (screen_build.hpp): the result card and the start card as
-// golden frames over the catch scene, and their layout without GL (centred above the keys,
+// golden frames over the catch scene (the start card also in Japanese), and their layout without GL (centred above the keys,
 // taller with more to say, wrapped text inside the card).
 #include <gtest/gtest.h>
 
@@ -55,6 +55,22 @@ Card start() {
   return c;
 }
 
+// The start card in Japanese, with an accented trainee name: every glyph beyond ASCII drawn
+// (kana and kanji from Noto Sans CJK, wrapped without spaces), none a box or '?'.
+Card start_ja() {
+  Card c;
+  c.kicker = "練習";
+  c.headline = "流れを受ける";
+  c.headline_note = "14 秒";
+  c.paragraphs = {"二つの蛇口が交互に出ます。出ている方の下にカップを置き、150 cc 以上受けてください。",
+                  "合格: 150 cc 以上受け、こぼすのは 20 cc まで。"};
+  c.hints_title = "操作（マウス）";
+  c.hints = {"左ドラッグ: カップを台の上で動かす", "ホイール、PageUp/PageDown: 上げ下げする",
+             "右ドラッグ、矢印キー: 傾けて注ぐ", "l: 水平に戻す"};
+  c.notes = {"研修生: Zoë Müller-Núñez"};
+  return c;
+}
+
 struct Screen {
   const char* name;
   Card (*card)();
@@ -84,12 +100,13 @@ TEST_P(GoldenScreens, MatchTheCommittedPicture) {
 
 INSTANTIATE_TEST_SUITE_P(Cards, GoldenScreens,
                          ::testing::Values(Screen{"result_card_960x720", result, "Enter: menu   r: play again   esc: menu   F3: details"},
-                                           Screen{"start_card_960x720", start, "space, Enter or click: start   esc: menu   ?: all controls"}),
+                                           Screen{"start_card_960x720", start, "space, Enter or click: start   esc: menu   ?: all controls"},
+                                           Screen{"start_card_ja_960x720", start_ja, "スペース、Enter、クリック: 開始   esc: メニュー   ?: すべての操作"}),
                          [](const auto& test) { return std::string(test.param.name); });
 
 class ScreenLayout : public ::testing::Test {
  protected:
-  Font font{default_font_path(), 18.0f, 40.0f};
+  Font font{default_font_paths(), 18.0f, 40.0f};
 };
 
 TEST_F(ScreenLayout, TheCardIsCentredAboveTheKeysAndGrowsWithWhatItSays) {
