@@ -23,12 +23,14 @@
 #include "records/attempt_signing.hpp"
 #include "records/records_store.hpp"
 #include "records/trainee_name.hpp"
+#include "script/language_text.hpp"
 #include "task/data_dir.hpp"
 #include "task/recorder.hpp"
 #include "task/replay_outcome.hpp"
 #include "task/replay_session.hpp"
 #include "task/session_result.hpp"
 #include "task/signing.hpp"
+#include "view/ui_words.hpp"
 
 namespace pourlab::app {
 namespace {
@@ -47,6 +49,7 @@ struct PlayArgs {
   std::string tasks;   // --tasks DIR: the menu's folder (default DATA/scripts/tasks, task/data_dir.hpp)
   std::string trainee;  // --trainee NAME (issue 15): record the attempt in the records
   std::string records;  // --records FILE (default records::default_records_path())
+  std::string lang;     // --lang CODE (default from LC_ALL / LC_MESSAGES / LANG, view/ui_words.hpp)
   view::DisplayOptions display;
 };
 
@@ -120,7 +123,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display);
 // the trainee chosen or typed there (leaving the sign-in leaves the game).
 int sign_in_then_play(const PlayArgs& a, view::Display& display) {
   std::vector<std::string> trainees = records::RecordsStore::open_for_writing(a.records).trainees();
-  const auto name = sign_in_screen(display, trainees, std::chrono::milliseconds(16));
+  const auto name = sign_in_screen(display, trainees, std::chrono::milliseconds(16), a.lang);
   if (!name) return 0;
   PlayArgs signed_in = a;
   signed_in.trainee = *name;
@@ -144,6 +147,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   }
   g.input = a.input.empty() ? default_input(&display) : a.input;
   g.seed = a.seed;
+  g.language = a.lang;
   g.log = &std::cerr;
   const auto store = open_records(a);
   Recording recording;
@@ -154,7 +158,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
     recorded.reset();
     code = finish_session(a, s, out, recording, store.get(), key ? &*key : nullptr, &recorded);
   };
-  if (store) g.menu_stats = [&](const std::filesystem::path& task) { return menu_stats(*store, a.trainee, task); };
+  if (store) g.menu_stats = [&](const std::filesystem::path& task) { return menu_stats(*store, a.trainee, task, a.lang); };
   g.history = [&]() -> std::optional<AttemptHistory> {
     if (!store || !recorded) return std::nullopt;
     return attempt_history(*store, *recorded);
@@ -184,6 +188,7 @@ int run_play(const PlayArgs& a) {
   task::SessionOptions opts;
   opts.task = a.task;
   opts.seed = a.seed;
+  opts.language = a.lang;
   print_to_terminal(opts);
   task::Session session(opts);
   session.set_input(make_input(a.input.empty() ? default_input(display.get()) : a.input, session, display.get()));
@@ -224,10 +229,16 @@ void register_play(CLI::App& app, Selected& selected) {
                   "The records database (default $POURLAB_RECORDS, else $XDG_DATA_HOME/pourlab/records.sqlite, else "
                   "~/.local/share/pourlab/records.sqlite); in a window without --trainee, a sign-in screen asks who "
                   "is training");
+  cmd->add_option("--lang", args->lang,
+                  "The language of the game's words and of the tasks' tables of languages: en or ja (a task may "
+                  "give others); default from LC_ALL, LC_MESSAGES or LANG (ja_JP.UTF-8: ja), else en");
   view::add_display_options(*cmd, args->display);
   cmd->callback([args, &selected] {
     selected.run = [args] {
       PlayArgs a = *args;
+      if (a.lang.empty()) a.lang = view::language_from_environment();
+      if (!script::is_language_code(a.lang))
+        throw InputError("play: --lang " + quote(a.lang) + " is not a language code (two or three lowercase letters: en, ja)");
       if (!a.task.empty()) a.task = task::resolve_task(a.task).string();  // "catch": the shipped exercise
       return run_play(a);
     };

@@ -8,10 +8,14 @@
 #include "records/attempt.hpp"
 #include "records/curve_target.hpp"
 #include "records/records_store.hpp"
+#include "view/ui_words.hpp"
 #include "view/view.hpp"
 
 namespace pourlab::app {
 namespace {
+
+using view::tr;
+using view::Word;
 
 // A quantity as a trainee reads it: whole numbers whole ("3 dips", "0 cc"), volumes to 0.1 cc,
 // small ratios with their digits.
@@ -32,27 +36,26 @@ std::string points(double v) {
 
 bool lost_points(const task::BreakdownItem& it) { return it.points && it.max && *it.points < *it.max - 0.05; }
 
-std::string how_it_ended(const task::Session& s, const PlayOutcome& out) {
-  char buf[160];
-  const std::string& r = s.finish_reason();
-  if (r == "quit" || out.quit) {
-    std::snprintf(buf, sizeof buf,
-                  "You stopped at %.1f s of %.0f s: scored as it stood, and kept as an abandoned attempt.",
-                  s.world().time(), s.time_limit());
-  } else if (r == "time") {
-    std::snprintf(buf, sizeof buf, "The time ran out (%.0f s).", s.time_limit());
-  } else if (r == "task") {
-    std::snprintf(buf, sizeof buf, "Finished at %.1f s of %.0f s.", s.world().time(), s.time_limit());
-  } else {
-    std::snprintf(buf, sizeof buf, "Stopped at %.1f s (--frames).", s.world().time());
-  }
+std::string fixed(double v, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
 }
 
+std::string how_it_ended(const task::Session& s, const PlayOutcome& out) {
+  const std::string& r = s.finish_reason();
+  const std::string& lang = s.language();
+  const std::string now = fixed(s.world().time(), 1), limit = fixed(s.time_limit(), 0);
+  if (r == "quit" || out.quit) return tr(Word::stopped_at, lang, {now, limit});
+  if (r == "time") return tr(Word::time_ran_out, lang, {limit});
+  if (r == "task") return tr(Word::finished_at, lang, {now, limit});
+  return tr(Word::stopped_frames, lang, {now});
+}
+
 // The controls of an input as "key: what it does" bullets (the `?` overlay's lines).
-std::vector<std::string> control_bullets(const std::string& kind) {
+std::vector<std::string> control_bullets(const std::string& kind, const std::string& lang) {
   std::vector<std::string> out;
-  for (const auto& line : view::controls_help(kind)) {
+  for (const auto& line : view::controls_help(kind, lang)) {
     if (line.empty()) break;  // the shared keys follow; the footer lists those
     const auto tab = line.find('\t');
     if (tab != std::string::npos) out.push_back(line.substr(0, tab) + ": " + line.substr(tab + 1));
@@ -62,39 +65,39 @@ std::vector<std::string> control_bullets(const std::string& kind) {
 
 }  // namespace
 
-std::string lost_points_hint(const task::BreakdownItem& it) {
+std::string lost_points_hint(const task::BreakdownItem& it, const std::string& lang) {
   if (!lost_points(it)) return {};
   if (!it.hint.empty()) return it.hint;
   // No hint from the task: say what was measured and what it cost, so the trainee knows
   // where the points went even when the author wrote no advice.
   std::string what = !it.note.empty() ? it.note : it.value ? it.what + " " + quantity(*it.value, it.unit) : it.what;
-  return what + ": lost " + points(*it.max - *it.points) + " of " + points(*it.max);
+  return tr(Word::lost_of, lang, {what, points(*it.max - *it.points), points(*it.max)});
 }
 
 render::Card start_card(const task::Session& s, const std::string& kind) {
   render::Card c;
-  c.kicker = "Exercise";
+  const std::string& lang = s.language();
+  c.kicker = tr(Word::exercise, lang);
   c.headline = s.title();
-  char limit[32];
-  std::snprintf(limit, sizeof limit, "%.0f s", s.time_limit());
-  c.headline_note = limit;
+  c.headline_note = tr(Word::seconds, lang, {fixed(s.time_limit(), 0)});
   c.paragraphs.push_back(s.brief());
-  if (!s.pass_rule().empty()) c.paragraphs.push_back("To pass: " + s.pass_rule());
-  c.hints_title = kind.empty() ? "Controls" : "Controls (" + kind + ")";
-  c.hints = control_bullets(kind);
+  if (!s.pass_rule().empty()) c.paragraphs.push_back(tr(Word::to_pass, lang, {s.pass_rule()}));
+  c.hints_title = kind.empty() ? tr(Word::controls, lang) : tr(Word::controls_of, lang, {view::input_name(kind, lang)});
+  c.hints = control_bullets(kind, lang);
   return c;
 }
 
 render::Card result_card(const task::Session& s, const PlayOutcome& out, const AttemptHistory* history) {
   render::Card c;
   const task::TaskScore& score = out.score;
+  const std::string& lang = s.language();
   c.kicker = s.title();
-  c.headline = score.passed ? "Passed" : "Not passed";
+  c.headline = tr(score.passed ? Word::passed : Word::not_passed, lang);
   c.tone = score.passed ? render::Tone::good : render::Tone::bad;
-  c.headline_note = points(score.score) + " / 100";
+  c.headline_note = tr(Word::out_of_100, lang, {points(score.score)});
   c.paragraphs.push_back(how_it_ended(s, out));
-  if (!s.pass_rule().empty()) c.paragraphs.push_back("To pass: " + s.pass_rule());
-  c.table_header = {"", "measured", "points"};
+  if (!s.pass_rule().empty()) c.paragraphs.push_back(tr(Word::to_pass, lang, {s.pass_rule()}));
+  c.table_header = {"", tr(Word::measured, lang), tr(Word::points, lang)};
   for (const auto& it : score.breakdown) {
     std::string item = it.what;
     if (!it.note.empty()) item += " (" + it.note + ")";
@@ -102,19 +105,19 @@ render::Card result_card(const task::Session& s, const PlayOutcome& out, const A
     if (it.points && it.max) pts += " / " + points(*it.max);
     c.table.push_back({item, it.value ? quantity(*it.value, it.unit) : "", pts});
     c.table_lost.push_back(lost_points(it));
-    if (auto h = lost_points_hint(it); !h.empty()) c.hints.push_back(std::move(h));
+    if (auto h = lost_points_hint(it, lang); !h.empty()) c.hints.push_back(std::move(h));
   }
-  c.hints_title = c.hints.empty() ? "" : "How to do better";
-  if (c.hints.empty() && !score.breakdown.empty()) c.notes.push_back("Every item earned its full points.");
+  c.hints_title = c.hints.empty() ? "" : tr(Word::how_to_do_better, lang);
+  if (c.hints.empty() && !score.breakdown.empty()) c.notes.push_back(tr(Word::full_points, lang));
   if (history != nullptr) {
     c.plot = history->curve;
-    char buf[160];
+    if (c.plot && !history->curve_vessel.empty()) c.plot->label = tr(Word::your_pour, lang, {history->curve_vessel});
     if (history->previous_best) {
-      std::snprintf(buf, sizeof buf, "Your best before: %s / 100 over %d attempt%s.", points(*history->previous_best).c_str(),
-                    history->previous_attempts, history->previous_attempts == 1 ? "" : "s");
-      c.notes.push_back(buf);
+      const int n = history->previous_attempts;
+      c.notes.push_back(tr(n == 1 ? Word::best_before_one : Word::best_before, lang,
+                           {points(*history->previous_best), std::to_string(n)}));
     } else {
-      c.notes.push_back("Your first attempt at this exercise.");
+      c.notes.push_back(tr(Word::first_attempt, lang));
     }
   }
   return c;
@@ -137,21 +140,23 @@ AttemptHistory attempt_history(const records::RecordsStore& store, const records
     p.t = target.t;
     p.value = target.volume;
     if (!target.marks.empty()) p.mark = target.marks.front().first;
-    p.label = "Your pour: the " + target.vessel + " (cc) against time";
+    p.label = tr(Word::your_pour, "en", {target.vessel});
+    h.curve_vessel = target.vessel;
     h.curve = std::move(p);
   }
   return h;
 }
 
-std::string menu_stats(const records::RecordsStore& store, const std::string& trainee, const std::filesystem::path& task) {
+std::string menu_stats(const records::RecordsStore& store, const std::string& trainee, const std::filesystem::path& task,
+                       const std::string& lang) {
   records::AttemptFilter f;
   f.trainee = trainee;
   f.task = task.filename().string();
   const auto attempts = store.attempts(f);
-  if (attempts.empty()) return "not tried yet";
+  if (attempts.empty()) return tr(Word::not_tried, lang);
   double best = 0;
   for (const auto& a : attempts) best = std::max(best, a.score);
-  return "best " + points(best) + " / 100 in " + std::to_string(attempts.size()) + (attempts.size() == 1 ? " attempt" : " attempts");
+  return tr(attempts.size() == 1 ? Word::best_in_one : Word::best_in, lang, {points(best), std::to_string(attempts.size())});
 }
 
 }  // namespace pourlab::app

@@ -5,6 +5,7 @@
 
 #include "liquid/liquid.hpp"
 #include "records/trainee_name.hpp"
+#include "view/ui_words.hpp"
 
 namespace pourlab::app {
 
@@ -18,7 +19,7 @@ std::string erase_characters(std::string text, int count) {
 }
 
 std::optional<std::string> sign_in_screen(view::Display& display, const std::vector<std::string>& trainees,
-                                          std::chrono::milliseconds frame) {
+                                          std::chrono::milliseconds frame, const std::string& language) {
   const liquid::World blank;
   std::string typed, problem;
   int chosen = 0;  // 0: the new name being typed; i > 0: trainees[i - 1]
@@ -27,12 +28,13 @@ std::optional<std::string> sign_in_screen(view::Display& display, const std::vec
   while (true) {
     view::Overlay hud;
     hud.screen = "sign-in";
-    hud.title = "Who is training?";
+    hud.language = language;
+    hud.title = view::tr(view::Word::who_is_training, language);
     hud.show_time = false;
-    hud.menu_heading = "Who is training?";
+    hud.menu_heading = hud.title;
     render::MenuItem fresh;
-    fresh.title = "New trainee: " + typed + "_";
-    fresh.brief = problem.empty() ? "Type your name (any letters, up to 200), then Enter." : "That name " + problem + ".";
+    fresh.title = view::tr(view::Word::new_trainee, language, {typed});
+    fresh.brief = problem.empty() ? view::tr(view::Word::type_your_name, language) : view::tr(view::Word::that_name, language, {problem});
     fresh.broken = !problem.empty();
     fresh.chosen = chosen == 0;
     hud.menu.push_back(std::move(fresh));
@@ -42,7 +44,7 @@ std::optional<std::string> sign_in_screen(view::Display& display, const std::vec
       t.chosen = chosen == i;
       hud.menu.push_back(std::move(t));
     }
-    hud.keys = "type: your name   up / down: choose a name   Enter: sign in   esc: quit";
+    hud.keys = view::tr(view::Word::keys_sign_in, language);
     const auto c = display.present(blank, hud);
     if (c.quit || c.back) return std::nullopt;
     if (!c.text.empty() || c.erase > 0) {

@@ -13,7 +13,7 @@ namespace pourlab::app {
 
 /// The name chosen or typed, or nullopt when the trainee left (esc, or the window closed).
 std::optional<std::string> sign_in_screen(view::Display& display, const std::vector<std::string>& trainees,
-                                          std::chrono::milliseconds frame);
+                                          std::chrono::milliseconds frame, const std::string& language = "en");
 
 /// `text` less its last `count` characters (UTF-8 code points, not bytes).
 std::string erase_characters(std::string text, int count);

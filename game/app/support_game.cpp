@@ -17,9 +17,13 @@
 #include "task/input_tracker.hpp"
 #include "task/session_result.hpp"
 #include "tracker/tracker.hpp"
+#include "view/ui_words.hpp"
 
 namespace pourlab::app {
 namespace {
+
+using view::tr;
+using view::Word;
 
 
 struct MenuEntry {
@@ -60,6 +64,7 @@ class Game {
     s.task = file;
     s.seed = o_.seed;
     s.scripts_dir = o_.scripts_dir;
+    s.language = o_.language;
     print_to_terminal(s);
     return s;
   }
@@ -94,21 +99,22 @@ class Game {
       if (shown != chosen_) display_.begin_scene();
       shown = chosen_;
       view::Overlay hud;
-      hud.title = "Pourlab: choose an exercise";
-      hud.instruction = e.error.empty() ? e.brief : "This task does not load.";
+      hud.language = o_.language;
+      hud.title = tr(Word::menu_title, o_.language);
+      hud.instruction = e.error.empty() ? e.brief : tr(Word::does_not_load, o_.language);
       hud.show_time = false;
-      hud.menu_heading = "Choose an exercise";
+      hud.menu_heading = tr(Word::choose_exercise, o_.language);
       for (std::size_t i = 0; i < entries_.size(); ++i) {
         render::MenuItem item;
         item.title = entries_[i].title;
-        item.brief = entries_[i].error.empty() ? entries_[i].brief : "This task does not load: Enter shows why.";
+        item.brief = entries_[i].error.empty() ? entries_[i].brief : tr(Word::does_not_load_why, o_.language);
         item.chosen = static_cast<int>(i) == chosen_;
         item.broken = !entries_[i].error.empty();
         if (o_.menu_stats && entries_[i].error.empty()) item.stats = o_.menu_stats(entries_[i].file);
         hud.menu.push_back(std::move(item));
       }
       hud.screen = "menu";
-      hud.keys = "up / down: choose   Enter: play   esc: quit   ?: controls";
+      hud.keys = tr(Word::keys_menu, o_.language);
       hud.input_kind = input_kind(o_.input);
       const liquid::World& backdrop = e.preview ? e.preview->world() : blank_;
       const auto c = display_.present(backdrop, hud);
@@ -168,7 +174,7 @@ class Game {
     hud.screen = "start";
     hud.input_kind = input_kind(o_.input);
     hud.card = start_card(s, hud.input_kind);
-    hud.keys = std::string("space, Enter or click: start   esc: ") + (o_.menu ? "menu" : "quit") + "   ?: all controls";
+    hud.keys = tr(o_.menu ? Word::keys_start_menu : Word::keys_start_quit, o_.language);
     while (true) {
       const auto c = display_.present(s.world(), hud);
       if (c.quit || (c.back && !o_.menu)) left_ = true;
@@ -188,12 +194,12 @@ class Game {
     WallClockFrames pace;
     bool paused = false;
     const std::string kind = input_kind(o_.input);
-    const std::string keys = std::string("space: pause   r: start again   ") + (tracker_ ? "c: calibrate the tracker   " : "") +
-                             "esc: stop and see the result   ?: controls   F3: details";
+    const std::string keys = tr(tracker_ ? Word::keys_play_tracker : Word::keys_play, o_.language);
     while (!s.finished()) {
       auto hud = pace.frame(s, display_, paused);
       hud.input_kind = kind;
       hud.keys = keys;
+      hud.language = o_.language;
       const auto c = display_.present(s.world(), hud);
       ++out.frames;
       if (c.quit) left_ = true;
@@ -236,8 +242,7 @@ class Game {
     std::istringstream report(task::session_report(s, out.score, out.frames));
     for (std::string line; std::getline(report, line);)
       if (line.rfind("liquid:", 0) == 0 || line.find(" frames, ") != std::string::npos) hud.debug.push_back(line);
-    const char* leave = o_.menu ? "menu" : "quit";
-    hud.keys = std::string("Enter: ") + leave + "   r: play again   esc: " + leave + "   F3: details";
+    hud.keys = tr(o_.menu ? Word::keys_result_menu : Word::keys_result_quit, o_.language);
     while (true) {
       const auto c = display_.present(s.world(), hud);
       if (c.quit) left_ = true;
@@ -264,12 +269,12 @@ class Game {
     while (true) {
       step.update();
       view::Overlay hud = overlay_for(s);
-      hud.title = "Calibrating the tracker";
+      hud.title = tr(Word::calibrating, o_.language);
       hud.instruction = step.prompt();
       hud.show_time = false;
       hud.lines = {step.readout()};
       hud.screen = "calibrate";
-      hud.keys = "Enter: measure this step   esc: cancel";
+      hud.keys = tr(Word::keys_calibrate, o_.language);
       const auto c = display_.present(s.world(), hud);
       if (c.quit) left_ = true;
       if (c.quit || c.back) {
@@ -296,12 +301,13 @@ class Game {
   void error_screen(const std::string& message) {
     display_.begin_scene();
     view::Overlay hud;
-    hud.title = "The exercise stopped: an error in its script";
-    hud.instruction = "Give this message to the exercise's author; the game goes on.";
+    hud.language = o_.language;
+    hud.title = tr(Word::script_error_title, o_.language);
+    hud.instruction = tr(Word::script_error_note, o_.language);
     hud.show_time = false;
     hud.lines = view::wrap_text(message, 80);
     hud.screen = "error";
-    hud.keys = o_.menu ? "Enter or esc: menu" : "Enter or esc: quit";
+    hud.keys = tr(o_.menu ? Word::keys_error_menu : Word::keys_error_quit, o_.language);
     while (true) {
       const auto c = display_.present(blank_, hud);
       if (c.quit) left_ = true;

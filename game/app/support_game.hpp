@@ -35,6 +35,8 @@ struct GameOptions {
   std::string input = "mouse";  // as --input, made anew for every session
   std::uint64_t seed = 1;
   std::filesystem::path scripts_dir;  // empty = the task's default (SessionOptions)
+  /// The language of the game's words and of the tasks' tables of languages (--lang).
+  std::string language = "en";
   /// The menu, result and error screens step nothing: one frame per this is plenty.
   std::chrono::milliseconds screen_frame{16};
   /// Where the in-game tracker calibration (c, with a tracker:PORT input) is saved; empty =

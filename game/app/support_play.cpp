@@ -50,6 +50,7 @@ std::string default_input(const view::Display* display) {
 
 view::Overlay overlay_for(const task::Session& s) {
   view::Overlay o;
+  o.language = s.language();
   const auto& scene = s.scene();
   o.title = s.title();
   o.instruction = s.brief();

@@ -17,6 +17,7 @@ pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4-c++)
 
 add_library(pourlab_script_sandbox STATIC
   did_you_mean.cpp
+  language_text.cpp
   lua_checks.cpp
   lua_userdata.cpp
   pattern_cost.cpp
@@ -34,6 +35,7 @@ add_library(pourlab_script_sandbox STATIC
 pourlab_part_headers(pourlab_script_sandbox
   PUBLIC
     did_you_mean.hpp
+    language_text.hpp
     lua_checks.hpp
     lua_ref.hpp
     lua_userdata.hpp

@@ -12,6 +12,7 @@
 
 #include "core/text_quote.hpp"
 #include "script/did_you_mean.hpp"
+#include "script/language_text.hpp"
 #include "script/lua_checks.hpp"
 #include "script/lua_userdata.hpp"
 #include "script/sandbox.hpp"
@@ -398,6 +399,15 @@ int l_ledger(lua_State* L) {
   });
 }
 
+// An argument the trainee reads: a string, or a table of languages in `language`.
+std::string check_words(lua_State* L, const char* fn, int arg, const char* name, const std::string& language) {
+  std::string problem;
+  auto text = language_text(L, arg, language, problem);
+  if (!problem.empty()) raise(L, fn, "argument " + std::to_string(arg) + " '" + name + "' " + problem);
+  if (!text) arg_error(L, fn, arg, name, "a string or a table of languages");
+  return std::move(*text);
+}
+
 // --- scene:hud(line, ...): the HUD's lines, replaced by each call; scene:message(text);
 //     scene:finish([reason]) ----------------------------------------------------------------
 int l_hud(lua_State* L) {
@@ -408,7 +418,7 @@ int l_hud(lua_State* L) {
     const int n = lua_gettop(L);
     if (n > 17) raise(L, fn, "at most 16 lines");
     for (int i = 2; i <= n; ++i) {
-      std::string line = check_string(L, fn, i, "line");
+      std::string line = check_words(L, fn, i, "line", s.language);
       if (line.size() > 200) line.resize(200);
       lines.push_back(std::move(line));
     }
@@ -421,7 +431,7 @@ int l_message(lua_State* L) {
   const char* fn = "scene:message";
   return bound(L, fn, [&] {
     SceneBinding& s = self(L, fn);
-    std::string text = check_string(L, fn, 2, "text");
+    std::string text = check_words(L, fn, 2, "text", s.language);
     if (text.size() > 200) text.resize(200);
     s.messages.push_back(std::move(text));
     if (s.messages.size() > 100) s.messages.erase(s.messages.begin());  // the HUD shows the newest few

@@ -60,7 +60,9 @@ struct SceneBinding {
   int held = -1;                          // index of the held vessel; -1 = none
   bool in_setup = true;                   // scene:settings and add_* only while true
 
-  // What the task tells the trainee.
+  // What the task tells the trainee, in this language where it gives a table of languages
+  // (script/language_text.hpp).
+  std::string language = "en";
   std::vector<std::string> hud;           // HUD lines, replaced by each scene:hud(...)
   std::vector<std::string> messages;      // messages so far, newest last
   std::optional<std::string> finish;      // scene:finish(reason) asked the session to end

@@ -50,6 +50,7 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   box.random_bits = [this] { return scene_.script_random_bits(); };
   box.print = options_.print;
   scene_.def.seed = options_.seed;
+  scene_.language = options_.language;
   script_ = std::make_unique<TaskScript>(source, std::move(box), scene_);
   script_->setup();
   scene_.ensure_world();  // a task with no vessels still gets its (empty) world

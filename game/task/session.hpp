@@ -41,6 +41,9 @@ struct SessionOptions {
   /// Where print() in the script goes (one line per call, "file:line: text", capped per
   /// session: script_console.hpp). Empty: only kept for console().
   std::function<void(std::string_view)> print;
+  /// The language the task's words are shown in where it gives a table of languages
+  /// ({en = ..., ja = ...}: script/language_text.hpp); English where it gives none for it.
+  std::string language = "en";
 };
 
 /// Called for every input sample, valid or not, in order; `step` is the index of the
@@ -62,6 +65,7 @@ class Session {
   std::uint64_t task_hash() const;        // FNV-1a 64 of the task file's bytes
   std::uint64_t seed() const { return options_.seed; }
   const std::string& title() const;
+  const std::string& language() const { return options_.language; }
   const std::string& brief() const;
   /// The task's `pass_rule`, what it takes to pass in words; empty when the task gives none.
   const std::string& pass_rule() const;

@@ -12,6 +12,7 @@
 #include "core/file_io.hpp"
 #include "core/hash.hpp"
 #include "script/did_you_mean.hpp"
+#include "script/language_text.hpp"
 
 namespace pourlab::task {
 namespace {
@@ -113,28 +114,21 @@ TaskScript::TaskScript(const TaskSource& source, script::SandboxOptions options,
   // Unknown keys first: `tiem_limit` is better told as a typo than as a missing time_limit.
   check_keys();
 
-  auto need_string = [&](const char* key, std::string& out) {
+  // The trainee's words: a string, or a table of languages of which the scene's is shown.
+  auto words = [&](const char* key, std::string& out, bool required) {
     push_field(key);
-    if (lua_type(L, -1) != LUA_TSTRING) {
-      const std::string type = luaL_typename(L, -1);
-      lua_pop(L, 1);
-      api_error(nullptr, std::string("the task table needs '") + key + "', a string (it is " + type + ")");
-    }
-    out = lua_tostring(L, -1);
+    std::string problem;
+    const auto text = script::language_text(L, -1, scene_.language, problem);
     lua_pop(L, 1);
+    if (!problem.empty()) api_error(nullptr, std::string("'") + key + "' in the task table " + problem);
+    if (!text && required)
+      api_error(nullptr, std::string("the task table needs '") + key + "', a string or a table of languages (it is missing)");
+    if (text) out = *text;
   };
-  need_string("title", title_);
-  need_string("brief", brief_);
+  words("title", title_, true);
+  words("brief", brief_, true);
   // What it takes to pass, in words, for the start card and the result screen (optional).
-  push_field("pass_rule");
-  if (lua_type(L, -1) == LUA_TSTRING) {
-    pass_rule_ = lua_tostring(L, -1);
-  } else if (lua_type(L, -1) != LUA_TNIL) {
-    const std::string type = luaL_typename(L, -1);
-    lua_pop(L, 1);
-    api_error(nullptr, "'pass_rule' in the task table must be a string (it is " + type + ")");
-  }
-  lua_pop(L, 1);
+  words("pass_rule", pass_rule_, false);
   push_field("time_limit");
   if (lua_type(L, -1) != LUA_TNUMBER || !(lua_tonumber(L, -1) > 0) || !std::isfinite(lua_tonumber(L, -1))) {
     lua_pop(L, 1);
@@ -333,12 +327,20 @@ TaskScore TaskScript::score() {
       const std::string where = "breakdown item " + std::to_string(i);
       if (!lua_istable(L, item)) api_error("score", where + " is not a table {what = ..., value = ..., unit = ...}");
       BreakdownItem b;
-      auto str = [&](const char* key, std::string& dst, bool required) {
+      // `translated`: the trainee reads it, so it may be a table of languages too.
+      auto str = [&](const char* key, std::string& dst, bool required, bool translated = false) {
         lua_pushstring(L, key);
         lua_rawget(L, item);
-        if (lua_type(L, -1) == LUA_TSTRING) dst = lua_tostring(L, -1);
-        else if (!lua_isnil(L, -1) || required)
-          api_error("score", where + "'s '" + key + "' must be a string");
+        std::string problem;
+        if (translated && lua_istable(L, -1)) {
+          const auto text = script::language_text(L, -1, scene_.language, problem);
+          if (!problem.empty()) api_error("score", where + "'s '" + key + "' " + problem);
+          dst = *text;
+        } else if (lua_type(L, -1) == LUA_TSTRING) {
+          dst = lua_tostring(L, -1);
+        } else if (!lua_isnil(L, -1) || required) {
+          api_error("score", where + "'s '" + key + "' must be a string" + (translated ? " or a table of languages" : ""));
+        }
         lua_pop(L, 1);
       };
       auto num = [&](const char* key, std::optional<double>& dst) {
@@ -353,13 +355,13 @@ TaskScore TaskScript::score() {
         }
         lua_pop(L, 1);
       };
-      str("what", b.what, true);
+      str("what", b.what, true, true);
       num("value", b.value);
       str("unit", b.unit, false);
       num("points", b.points);
       num("max", b.max);
-      str("note", b.note, false);
-      str("hint", b.hint, false);
+      str("note", b.note, false, true);
+      str("hint", b.hint, false, true);
       out.breakdown.push_back(std::move(b));
       lua_pop(L, 1);  // Stack: result, breakdown
     }

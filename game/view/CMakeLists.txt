@@ -7,12 +7,15 @@ add_library(pourlab_view STATIC
   display.cpp
   display_options.cpp
   scene_builder.cpp
+  ui_words.cpp
   video_writer.cpp
   window_input.cpp
   wrap_text.cpp
 )
 pourlab_part_headers(pourlab_view
   PUBLIC
+    ui_words.hpp
+    ui_words.inc
     view.hpp
   PRIVATE
     scene_builder.hpp

@@ -1,48 +1,42 @@
 // The `?` overlay's lines (view.hpp, controls_help): what each input's hand does, then the
-// keys every screen shares. A tab splits a line into its key and what it does (the renderer
-// draws them as two columns). The mouse and gamepad figures are window_input.hpp's gains.
+// keys every screen shares, in the words of ui_words.inc. A tab splits a line into its key
+// and what it does (the renderer draws them as two columns). The mouse and gamepad figures
+// are window_input.hpp's gains.
 #include <string>
 #include <vector>
 
+#include "view/ui_words.hpp"
 #include "view/view.hpp"
 
 namespace pourlab::view {
 
-std::vector<std::string> controls_help(const std::string& kind) {
-  std::vector<std::string> out;
+std::string input_name(const std::string& kind, const std::string& lang) {
+  if (kind == "mouse") return tr(Word::input_mouse, lang);
+  if (kind == "gamepad") return tr(Word::input_gamepad, lang);
+  if (kind == "tracker") return tr(Word::input_tracker, lang);
+  if (kind == "demo") return tr(Word::input_demo, lang);
+  if (kind == "replay") return tr(Word::input_replay, lang);
+  return kind;
+}
+
+std::vector<std::string> controls_help(const std::string& kind, const std::string& lang) {
+  std::vector<Word> words;
   if (kind == "mouse") {
-    out = {"Controls: mouse",
-           "left-drag\tmove the cup over the bench (0.05 cm per pixel)",
-           "wheel, PageUp/PageDown\traise and lower it (0.5 cm per notch)",
-           "right-drag, arrow keys\ttilt it to pour (left/right: sideways, up/down: to and fro)",
-           "l\tstand it level again"};
+    words = {Word::mouse_drag, Word::mouse_wheel, Word::mouse_tilt, Word::level_again};
   } else if (kind == "gamepad") {
-    out = {"Controls: gamepad",
-           "left stick\tmove the cup (20 cm/s at full deflection)",
-           "right stick\ttilt it to pour",
-           "triggers\traise and lower it",
-           "A\tstand it level again; on a screen: go on",
-           "Start / Back / B\tpause / start again / esc"};
+    words = {Word::pad_left, Word::pad_right, Word::pad_triggers, Word::pad_a, Word::pad_start};
   } else if (kind == "tracker") {
-    out = {"Controls: tracker",
-           "the real cup\tthe cup on screen follows it",
-           "c\tcalibrate: hold it level, then on two marks",
-           "a lost tracker\tpauses the exercise until it is back"};
+    words = {Word::tracker_cup, Word::tracker_c, Word::tracker_lost};
   } else if (kind == "demo") {
-    out = {"Controls: demo",
-           "the cup\tthe exercise's own demonstration moves it: watch",
-           "to play yourself\tpourlab play TASK --input mouse (or gamepad, tracker:PORT)"};
+    words = {Word::demo_cup, Word::demo_play};
   } else if (kind == "replay") {
-    out = {"Controls: replay", "the cup\ta recorded session moves it: watch"};
-  } else {
-    out = {"Controls"};
+    words = {Word::replay_cup};
   }
-  out.insert(out.end(), {"",
-                         "space\tpause and go on",
-                         "r\tstart the exercise again",
-                         "esc\tstop it and see the result",
-                         "?\tshow or hide this help",
-                         "F3\tdeveloper figures (frame times, steps, the ledger)"});
+  const bool known = !words.empty();
+  std::vector<std::string> out = {known ? tr(Word::controls_colon, lang, {input_name(kind, lang)}) : tr(Word::controls, lang)};
+  for (Word w : words) out.push_back(tr(w, lang));
+  out.push_back("");
+  for (Word w : {Word::key_space, Word::key_r, Word::key_esc, Word::key_help, Word::key_f3}) out.push_back(tr(w, lang));
   return out;
 }
 

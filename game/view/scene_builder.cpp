@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/angles.hpp"
+#include "view/ui_words.hpp"
 
 namespace pourlab::view {
 
@@ -89,7 +90,7 @@ void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, rende
   s.menu_heading = o.menu_heading;
   s.menu = o.menu;
   if (o.input_kind == "demo") s.tag = "DEMO";
-  if (toggles.help) s.help = controls_help(o.input_kind);
+  if (toggles.help) s.help = controls_help(o.input_kind, o.language);
   if (toggles.debug) {
     const double draw = o.times.drawing > 0 ? o.times.drawing : drawing_ms;
     s.hud_right = {format("input %.2f ms", o.times.input),
@@ -104,15 +105,15 @@ void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, rende
   if (!o.title.empty()) s.hud_left.push_back(o.title);
   for (auto& l : wrap_text(o.instruction, 64)) s.hud_left.push_back(std::move(l));
   if (o.show_time) {
-    s.hud_left.push_back(o.time_limit > 0 ? format("time %.1f / %.0f s", o.time, o.time_limit)
-                                          : format("time %.1f s", o.time));
+    s.hud_left.push_back(o.time_limit > 0 ? tr(Word::time_of, o.language, {format("%.1f", o.time), format("%.0f", o.time_limit)})
+                                          : tr(Word::time_only, o.language, {format("%.1f", o.time)}));
   }
   for (const auto& l : o.lines) s.hud_left.push_back(l);
   const std::size_t first = o.messages.size() > 4 ? o.messages.size() - 4 : 0;
   for (std::size_t i = first; i < o.messages.size(); ++i) s.hud_left.push_back("> " + o.messages[i]);
   if (!o.input_message.empty()) return;
   if (!o.score.empty()) s.banner = o.score;
-  else if (o.paused) s.banner = "PAUSED (space to go on)";
+  else if (o.paused) s.banner = tr(Word::paused, o.language);
 }
 
 render::Scene build_scene(const liquid::World& world, const Overlay& overlay,

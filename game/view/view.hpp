@@ -113,11 +113,16 @@ struct Overlay {
   std::string input_kind;
   /// Developer figures (frames, steps, ms per step, the ledger): only on the F3 overlay.
   std::vector<std::string> debug;
+  /// The language of the HUD's own words (time, PAUSED, the `?` overlay): view/ui_words.hpp.
+  std::string language = "en";
 };
 
 /// The lines of the `?` overlay for an input kind (as Overlay::input_kind): its controls,
-/// then the keys every screen shares. Unknown kinds get the shared keys only.
-std::vector<std::string> controls_help(const std::string& input_kind);
+/// then the keys every screen shares, in `language` (view/ui_words.hpp). Unknown kinds get the
+/// shared keys only.
+std::vector<std::string> controls_help(const std::string& input_kind, const std::string& language = "en");
+/// An input kind ("mouse") as the trainee reads it in `language` ("マウス").
+std::string input_name(const std::string& input_kind, const std::string& language);
 
 /// What the user did in the window since the last present().
 struct Controls {

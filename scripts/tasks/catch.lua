@@ -12,11 +12,18 @@ local RIGHT = { { 4.6, 7.0 } }
 local CUP_Y = 0
 
 local task = {
-  title = "Catch the stream",
-  brief = "Two taps take turns. Keep the cup under the running one and catch at least "
-    .. TARGET .. " cc. Every drop that misses the cup counts as spilled.",
+  title = {en = "Catch the stream", ja = "流れを受ける"},
+  brief = {
+    en = "Two taps take turns. Keep the cup under the running one and catch at least "
+      .. TARGET .. " cc. Every drop that misses the cup counts as spilled.",
+    ja = "二つの蛇口が交互に出ます。出ている方の下にカップを置き、" .. TARGET
+      .. " cc 以上受けてください。カップを外れた滴はすべてこぼれとして数えます。",
+  },
   time_limit = 14,
-  pass_rule = "Catch at least " .. TARGET .. " cc and spill no more than 20 cc.",
+  pass_rule = {
+    en = "Catch at least " .. TARGET .. " cc and spill no more than 20 cc.",
+    ja = TARGET .. " cc 以上受け、こぼすのは 20 cc まで。",
+  },
 }
 
 function task.setup(scene)

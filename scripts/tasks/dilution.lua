@@ -12,12 +12,20 @@ local TOTAL = WATER + WANT          -- 250 cc at the mark
 local RATIO_OK = 0.02               -- +- in the ratio that still passes (0.23 .. 0.27)
 
 local task = {
-  title = "A 1:4 dilution",
-  brief = "The flask holds " .. WATER .. " cc of water. Add concentrate until the flask holds "
-    .. "one part concentrate to four parts water (up to the " .. TOTAL .. " cc mark).",
+  title = {en = "A 1:4 dilution", ja = "1:4 の希釈"},
+  brief = {
+    en = "The flask holds " .. WATER .. " cc of water. Add concentrate until the flask holds "
+      .. "one part concentrate to four parts water (up to the " .. TOTAL .. " cc mark).",
+    ja = "フラスコには水が " .. WATER .. " cc 入っています。原液 1 に水 4 の割合になるまで（"
+      .. TOTAL .. " cc の印まで）原液を加えてください。",
+  },
   time_limit = 20,
-  pass_rule = "End with concentrate to water within " .. RATIO_OK .. " of 1:4 ("
-    .. (RATIO - RATIO_OK) .. " to " .. (RATIO + RATIO_OK) .. ") and spill no more than 5 cc.",
+  pass_rule = {
+    en = "End with concentrate to water within " .. RATIO_OK .. " of 1:4 ("
+      .. (RATIO - RATIO_OK) .. " to " .. (RATIO + RATIO_OK) .. ") and spill no more than 5 cc.",
+    ja = "原液と水の比が 1:4 から " .. RATIO_OK .. " 以内（" .. (RATIO - RATIO_OK) .. " から "
+      .. (RATIO + RATIO_OK) .. "）で終え、こぼすのは 5 cc まで。",
+  },
 }
 
 function task.setup(scene)

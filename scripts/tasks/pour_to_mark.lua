@@ -10,11 +10,18 @@ local NEAR = 30        -- cc below the mark where a careful pour slows down
 local BEAKER = { 0, 0, 0 }
 
 local task = {
-  title = "Pour to the mark",
-  brief = "Pour from your cup into the beaker up to the " .. MARK .. " cc mark. Slow down as "
-    .. "you get close; do not go over, do not spill.",
+  title = {en = "Pour to the mark", ja = "印まで注ぐ"},
+  brief = {
+    en = "Pour from your cup into the beaker up to the " .. MARK .. " cc mark. Slow down as "
+      .. "you get close; do not go over, do not spill.",
+    ja = "カップからビーカーへ " .. MARK .. " cc の印まで注いでください。近づいたらゆっくり。"
+      .. "印を越えず、こぼさないように。",
+  },
   time_limit = 20,
-  pass_rule = "End within " .. TOLERANCE .. " cc of the " .. MARK .. " cc mark and spill no more than 10 cc.",
+  pass_rule = {
+    en = "End within " .. TOLERANCE .. " cc of the " .. MARK .. " cc mark and spill no more than 10 cc.",
+    ja = MARK .. " cc の印から " .. TOLERANCE .. " cc 以内で終え、こぼすのは 10 cc まで。",
+  },
 }
 
 -- What the score needs about the approach, measured from update(): the fastest inflow into

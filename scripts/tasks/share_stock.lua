@@ -12,12 +12,20 @@ local BOWLS = { { "bowl 1", -14 }, { "bowl 2", 0 }, { "bowl 3", 14 } }
 local POUR_Y = 10          -- height of the saucepan's centre while pouring
 
 local task = {
-  title = "Share the stock",
-  brief = "Share the " .. STOCK .. " cc of stock in your saucepan equally between the three "
-    .. "bowls. Serve it all; spill none.",
+  title = {en = "Share the stock", ja = "スープを分ける"},
+  brief = {
+    en = "Share the " .. STOCK .. " cc of stock in your saucepan equally between the three "
+      .. "bowls. Serve it all; spill none.",
+    ja = "片手鍋のスープ " .. STOCK .. " cc を三つの器に等しく分けてください。"
+      .. "全部よそい、こぼさないように。",
+  },
   time_limit = 30,
-  pass_rule = "Bowls within " .. SPREAD_OK .. " cc of each other, at least " .. (STOCK - 30)
-    .. " cc served, no more than 15 cc spilled.",
+  pass_rule = {
+    en = "Bowls within " .. SPREAD_OK .. " cc of each other, at least " .. (STOCK - 30)
+      .. " cc served, no more than 15 cc spilled.",
+    ja = "器どうしの差は " .. SPREAD_OK .. " cc 以内、" .. (STOCK - 30)
+      .. " cc 以上よそい、こぼすのは 15 cc まで。",
+  },
 }
 
 local function shares(scene)

@@ -9,11 +9,18 @@ local POT = { 0, 0, 0 }
 local BOWL = { 22, -3, 0 }
 
 local task = {
-  title = "Skim with a ladle",
-  brief = "Dip the ladle into the pot, lift it out full and pour it into the bowl. Put at "
-    .. "least " .. TARGET .. " cc into the bowl without spilling.",
+  title = {en = "Skim with a ladle", ja = "お玉ですくう"},
+  brief = {
+    en = "Dip the ladle into the pot, lift it out full and pour it into the bowl. Put at "
+      .. "least " .. TARGET .. " cc into the bowl without spilling.",
+    ja = "お玉を鍋に入れ、いっぱいにして持ち上げ、器に注いでください。こぼさずに器へ "
+      .. TARGET .. " cc 以上入れること。",
+  },
   time_limit = 22,
-  pass_rule = "Put at least " .. TARGET .. " cc into the bowl and spill no more than 15 cc.",
+  pass_rule = {
+    en = "Put at least " .. TARGET .. " cc into the bowl and spill no more than 15 cc.",
+    ja = "器へ " .. TARGET .. " cc 以上入れ、こぼすのは 15 cc まで。",
+  },
 }
 
 local dips = 0          -- how many times the ladle went into the pot

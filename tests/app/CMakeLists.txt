@@ -16,11 +16,13 @@ add_dependencies(app_tests pourlab)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 
 # The game's screens (menu, error screen, restart, result) against a scripted display.
-add_executable(game_tests game_test.cpp screen_cards_test.cpp hud_clearance_test.cpp)
+add_executable(game_tests game_test.cpp screen_cards_test.cpp hud_clearance_test.cpp languages_test.cpp)
 target_link_libraries(game_tests PRIVATE pourlab_app_support pourlab_task pourlab_tracker
                       pourlab_liquid pourlab_records pourlab_script pourlab_view_internals
                       pourlab_render_internals pourlab_version GTest::gtest_main)
-target_compile_definitions(game_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(game_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
+  POURLAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/render/golden")
+target_include_directories(game_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)  # golden_check.hpp
 gtest_discover_tests(game_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 
 # The same in a real window under a virtual X server, with xdotool's keys.

@@ -166,6 +166,15 @@ TEST_F(Cli, TrackerSpecAndCalibrateOptionsAreStrict) {
   expect_refused(run_pourlab({"calibrate", "/dev/null", "--baud", "19200.5"}), "--baud: '19200.5'");
 }
 
+TEST_F(Cli, PlaySpeaksTheLanguageAskedForAndRefusesABadCode) {
+  expect_refused(run_pourlab({"play", task_path("catch"), "--lang", "JA"}), "--lang 'JA' is not a language code");
+  expect_refused(run_pourlab({"play", task_path("catch"), "--lang", "ja_JP"}), "--lang 'ja_JP'");
+  const auto ja = run_pourlab({"play", task_path("catch"), "--lang", "ja", "--frames", "10"});
+  EXPECT_NE(ja.out.find("流れを受ける"), std::string::npos) << ja.out << ja.err;
+  const auto en = run_pourlab({"play", task_path("catch"), "--lang", "en", "--frames", "10"});
+  EXPECT_NE(en.out.find("Catch the stream"), std::string::npos) << en.out << en.err;
+}
+
 TEST_F(Cli, GoodNumbersStillReadAsBefore) {
   // The whole range of a seed, negative angles, an explicit plus.
   const auto seed = run_pourlab({"sim", "paper", "--steps", "2", "--seed", "18446744073709551615", "--json"});

@@ -44,6 +44,8 @@ CommandResult run_pourlab(const std::vector<std::string>& args) {
     if (!freopen(out.c_str(), "w", stdout) || !freopen(err.c_str(), "w", stderr)) _exit(127);
     ::unsetenv("DISPLAY");
     ::unsetenv("WAYLAND_DISPLAY");
+    // The tests read the game's English words; a developer's LANG=ja_JP.UTF-8 would change them.
+    for (const char* v : {"LC_ALL", "LC_MESSAGES", "LANG"}) ::unsetenv(v);
     execv(bin.c_str(), argv.data());
     _exit(127);
   }

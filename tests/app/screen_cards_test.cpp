@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/screen_cards.hpp"
+#include "temp_task.hpp"
 #include "app/screen_sign_in.hpp"
 #include "core/errors.hpp"
 #include "records/attempt.hpp"
@@ -22,20 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TempTask {
-  fs::path file;
-  explicit TempTask(const std::string& text) {
-    file = fs::temp_directory_path() /
-           ("pourlab_cards_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".lua");
-    std::ofstream(file) << text;
-  }
-  ~TempTask() { fs::remove(file); }
-  task::SessionOptions options() const {
-    task::SessionOptions o;
-    o.task = file;
-    o.scripts_dir = fs::path(POURLAB_SOURCE_ROOT) / "scripts";
-    return o;
-  }
+// A task file for this test.
+struct TempTask : testing::TempTask {
+  explicit TempTask(const std::string& text) : testing::TempTask("pourlab_cards_", text) {}
 };
 
 const char* kTask = R"(local task = { title = "Fill it", brief = "Pour to the mark.", time_limit = 5,
