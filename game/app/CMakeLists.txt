@@ -31,8 +31,10 @@ add_library(pourlab_app_support STATIC
   support_game.cpp
   support_numbers.cpp
   support_play.cpp
+  task_watch.cpp
 )
-pourlab_part_headers(pourlab_app_support PUBLIC screen_cards.hpp screen_sign_in.hpp support_game.hpp support_numbers.hpp support_play.hpp)
+pourlab_part_headers(pourlab_app_support PUBLIC screen_cards.hpp screen_sign_in.hpp support_game.hpp support_numbers.hpp support_play.hpp
+                     task_watch.hpp)
 target_link_libraries(pourlab_app_support
   PUBLIC pourlab_task pourlab_view pourlab_input CLI11::CLI11 nlohmann_json::nlohmann_json
          Threads::Threads

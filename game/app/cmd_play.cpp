@@ -3,7 +3,10 @@
 // 1 not passed, 2 bad usage or a bad task (file:line: message on stderr). In a window (and
 // with no --frames cap) it is the game of support_game.hpp: restart, a result screen, a
 // script's error on screen, and with --menu (or without TASK) the menu of exercises.
+#include <signal.h>
+
 #include <algorithm>
+#include <csignal>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -17,12 +20,14 @@
 #include "app/support_game.hpp"
 #include "app/support_numbers.hpp"
 #include "app/support_play.hpp"
+#include "app/task_watch.hpp"
 #include "core/errors.hpp"
 #include "core/text_quote.hpp"
 #include "records/attempt_recording.hpp"
 #include "records/attempt_signing.hpp"
 #include "records/records_store.hpp"
 #include "records/trainee_name.hpp"
+#include "script/script_error.hpp"
 #include "script/language_text.hpp"
 #include "task/data_dir.hpp"
 #include "task/recorder.hpp"
@@ -49,6 +54,8 @@ struct PlayArgs {
   std::string tasks;   // --tasks DIR: the menu's folder (default DATA/scripts/tasks, task/data_dir.hpp)
   std::string trainee;  // --trainee NAME (issue 15): record the attempt in the records
   std::string records;  // --records FILE (default records::default_records_path())
+  bool watch = false;     // --watch: play again on every save of the task (or a lib/ file)
+  long watch_count = 0;   // --watch-count N: end after N plays (0 = at SIGINT / SIGTERM)
   std::string lang;     // --lang CODE (default from LC_ALL / LC_MESSAGES / LANG, view/ui_words.hpp)
   view::DisplayOptions display;
 };
@@ -168,6 +175,61 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   return g.menu || !last ? 0 : code;
 }
 
+// Set by SIGINT / SIGTERM while --watch waits: the watch ends cleanly, exit 0.
+volatile std::sig_atomic_t watch_stop = 0;
+extern "C" void stop_watching(int) { watch_stop = 1; }
+
+// One play of --watch: its result on stdout (the report, or one JSON line), or the task's
+// file:line: message on stderr (and as {"error": ...} with --json); never thrown, so the watch
+// goes on to the next save.
+void play_once_for_watch(const PlayArgs& a, view::Display* display) {
+  try {
+    task::SessionOptions opts;
+    opts.task = a.task;
+    opts.seed = a.seed;
+    opts.language = a.lang;
+    print_to_terminal(opts);
+    task::Session session(opts);
+    session.set_input(make_input(a.input.empty() ? "demo" : a.input, session, display));
+    const PlayOutcome out = run_session(session, display, a.frames);
+    if (a.json) std::cout << task::session_json(session, out.score, out.frames).dump() << "\n";
+    else std::cout << task::session_report(session, out.score, out.frames);
+  } catch (const script::ScriptError& e) {
+    std::cerr << e.what() << "\n";
+    if (a.json)
+      std::cout << nlohmann::json{{"error", {{"file", e.file()}, {"line", e.line()}, {"message", script::format_script_error("", 0, e.message(), e.context())}}}}.dump() << "\n";
+  } catch (const InputError& e) {
+    std::cerr << "pourlab: " << e.what() << "\n";
+    if (a.json) std::cout << nlohmann::json{{"error", {{"file", nullptr}, {"line", nullptr}, {"message", e.what()}}}}.dump() << "\n";
+  }
+  std::cout << std::flush;
+}
+
+// Headless --watch: plays at once and again on every save of the task or of a lib/ file,
+// with the same seed, until SIGINT / SIGTERM or --watch-count plays.
+int watch_headless(const PlayArgs& a, view::Display* display) {
+  TaskWatch watch(a.task, task::default_scripts_dir(a.task));
+  struct sigaction stop {};
+  stop.sa_handler = stop_watching;  // no SA_RESTART: the wait's poll returns at once
+  sigemptyset(&stop.sa_mask);
+  struct sigaction old_int {}, old_term {};
+  sigaction(SIGINT, &stop, &old_int);
+  sigaction(SIGTERM, &stop, &old_term);
+  watch_stop = 0;
+  long plays = 0;
+  play_once_for_watch(a, display);
+  ++plays;
+  while (watch_stop == 0 && (a.watch_count == 0 || plays < a.watch_count)) {
+    if (!watch.wait(std::chrono::milliseconds(200))) continue;
+    std::cerr << "pourlab: " << quote(watch.changed(), 200) << " saved: playing again\n";
+    play_once_for_watch(a, display);
+    ++plays;
+  }
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  return 0;
+}
+
 int run_play(const PlayArgs& a) {
   std::unique_ptr<view::Display> display;
   // The demo plays headless unless a window or pictures are asked for; every other
@@ -183,6 +245,7 @@ int run_play(const PlayArgs& a) {
   if (a.task.empty() || a.menu)
     throw InputError("play: the menu needs a window (a display, or --display window); "
                      "give a TASK to play headless");
+  if (a.watch) return watch_headless(a, display.get());
   const auto store = open_records(a);
   const auto key = signing_key(a);
   task::SessionOptions opts;
@@ -229,6 +292,10 @@ void register_play(CLI::App& app, Selected& selected) {
                   "The records database (default $POURLAB_RECORDS, else $XDG_DATA_HOME/pourlab/records.sqlite, else "
                   "~/.local/share/pourlab/records.sqlite); in a window without --trainee, a sign-in screen asks who "
                   "is training");
+  cmd->add_flag("--watch", args->watch,
+                "Play again whenever the task file, or a file of the scripts' lib/, is saved (same seed); headless, "
+                "print each result (or the file:line: message of a broken save); ends on SIGINT / SIGTERM");
+  add_whole_option(*cmd, "--watch-count", args->watch_count, "With --watch: end after N plays (0 = never)", 0, kMaxFrames);
   cmd->add_option("--lang", args->lang,
                   "The language of the game's words and of the tasks' tables of languages: en or ja (a task may "
                   "give others); default from LC_ALL, LC_MESSAGES or LANG (ja_JP.UTF-8: ja), else en");
@@ -237,6 +304,10 @@ void register_play(CLI::App& app, Selected& selected) {
     selected.run = [args] {
       PlayArgs a = *args;
       if (a.lang.empty()) a.lang = view::language_from_environment();
+      if (a.watch && a.task.empty()) throw InputError("play: --watch needs a TASK to watch");
+      if (a.watch && (!a.record.empty() || !a.trainee.empty() || !a.records.empty()))
+        throw InputError("play: --watch is for authors: it records nothing (no --record, --trainee or --records)");
+      if (a.watch_count > 0 && !a.watch) throw InputError("play: --watch-count needs --watch");
       if (!script::is_language_code(a.lang))
         throw InputError("play: --lang " + quote(a.lang) + " is not a language code (two or three lowercase letters: en, ja)");
       if (!a.task.empty()) a.task = task::resolve_task(a.task).string();  // "catch": the shipped exercise

@@ -18,13 +18,6 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-std::filesystem::path default_scripts_dir(const std::filesystem::path& task) {
-  std::error_code ec;
-  const auto abs = std::filesystem::weakly_canonical(task, ec);
-  if (!ec && abs.parent_path().filename() == "tasks") return abs.parent_path().parent_path();
-  return data_dir() / "scripts";
-}
-
 bool finite(const geometry::Pose& p) {
   return std::isfinite(p.position.x()) && std::isfinite(p.position.y()) && std::isfinite(p.position.z()) &&
          std::isfinite(p.orientation.theta) && std::isfinite(p.orientation.phi) &&
@@ -32,6 +25,13 @@ bool finite(const geometry::Pose& p) {
 }
 
 }  // namespace
+
+std::filesystem::path default_scripts_dir(const std::filesystem::path& task) {
+  std::error_code ec;
+  const auto abs = std::filesystem::weakly_canonical(task, ec);
+  if (!ec && abs.parent_path().filename() == "tasks") return abs.parent_path().parent_path();
+  return data_dir() / "scripts";
+}
 
 Session::Session(SessionOptions options) : options_(std::move(options)) {
   if (options_.scripts_dir.empty()) options_.scripts_dir = default_scripts_dir(options_.task);

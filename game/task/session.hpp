@@ -46,6 +46,10 @@ struct SessionOptions {
   std::string language = "en";
 };
 
+/// The scripts folder a task uses when SessionOptions::scripts_dir is empty: the task's
+/// grandparent when the task lies in a tasks/ folder, else DATA/scripts.
+std::filesystem::path default_scripts_dir(const std::filesystem::path& task);
+
 /// Called for every input sample, valid or not, in order; `step` is the index of the
 /// simulation step the sample is for (unchanged across invalid samples).
 using StepHook = std::function<void(long step, const InputSample& sample)>;

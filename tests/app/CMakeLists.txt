@@ -15,6 +15,10 @@ target_compile_definitions(app_tests PRIVATE POURLAB_BIN="$<TARGET_FILE:pourlab>
 add_dependencies(app_tests pourlab)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 
+# --watch, headless: saves while it runs (a shell script, for the concurrency).
+add_test(NAME app.watch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/watch_test.sh $<TARGET_FILE:pourlab>)
+set_tests_properties(app.watch PROPERTIES LABELS app TIMEOUT 120)
+
 # The game's screens (menu, error screen, restart, result) against a scripted display.
 add_executable(game_tests game_test.cpp screen_cards_test.cpp hud_clearance_test.cpp languages_test.cpp)
 target_link_libraries(game_tests PRIVATE pourlab_app_support pourlab_task pourlab_tracker

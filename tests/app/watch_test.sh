@@ -1,0 +1,62 @@
+#!/bin/sh
+# pourlab play TASK --watch, headless (issue 16): a good save plays again and prints its result,
+# a broken save prints its file:line: message and the watch goes on, the next good save plays
+# again, and so does a save of a lib/ file; --watch-count ends it, and so does SIGTERM (exit 0 both ways, within seconds).
+set -eu
+bin=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+task() {  # a task whose score says which save it is
+  cat > "$dir/t.lua" <<LUA
+local task = { title = "Watched", brief = "b", time_limit = 0.25 }
+function task.setup(scene) scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = {0, 0, 0}, held = true } end
+function task.score(scene) return { score = $1, passed = true, breakdown = {} } end
+function task.demo(scene, t) return { x = 0, y = 0, z = 0 } end
+return task
+LUA
+}
+# Waits until FILE has at least N lines matching PATTERN (10 s at most).
+await() {
+  i=0
+  while [ "$(grep -c -- "$3" "$1" 2>/dev/null || true)" -lt "$2" ]; do
+    i=$((i + 1)); [ $i -lt 100 ] || fail "no $2 lines like '$3' in $1: $(cat "$1")"; sleep 0.1
+  done
+}
+
+task 11
+"$bin" play "$dir/t.lua" --watch --watch-count 3 --json > "$dir/out" 2> "$dir/err" &
+pid=$!
+await "$dir/out" 1 '"score":11'
+printf 'local task = {\n  title = "Watched",\n  brief = \n' > "$dir/t.lua"   # a broken save
+await "$dir/err" 1 "t.lua:[0-9]*:"
+task 42
+await "$dir/out" 2 '"state_hash"'
+i=0; while kill -0 $pid 2>/dev/null; do i=$((i + 1)); [ $i -lt 100 ] || fail "--watch-count 3 did not end it"; sleep 0.1; done
+wait $pid || fail "exit $? after --watch-count"
+[ "$(grep -c '"state_hash"' "$dir/out")" -eq 2 ] || fail "not two results: $(cat "$dir/out")"
+[ "$(grep -c '^{"error"' "$dir/out")" -eq 1 ] || fail "not one error between them: $(cat "$dir/out")"
+sed -n 1p "$dir/out" | grep -q '"score":11' || fail "the first result is not the first save's"
+sed -n 2p "$dir/out" | grep -q '^{"error":{"file":"[^"]*t.lua","line":[0-9]' || fail "the second line is not the broken save's error"
+sed -n 3p "$dir/out" | grep -q '"score":42' || fail "the third line is not the good save's result"
+grep -q 'saved: playing again' "$dir/err" || fail "no word of the save on stderr: $(cat "$dir/err")"
+
+# A save of a lib/ file the task requires plays again too.
+mkdir -p "$dir/s/tasks" "$dir/s/lib"
+echo 'return { points = 5 }' > "$dir/s/lib/w.lua"
+sed 's/score = 42/score = require("w").points/' "$dir/t.lua" > "$dir/s/tasks/t.lua"
+"$bin" play "$dir/s/tasks/t.lua" --watch --watch-count 2 --json > "$dir/out3" 2> "$dir/err3" &
+pid=$!
+await "$dir/out3" 1 '"score":5'
+echo 'return { points = 7 }' > "$dir/s/lib/w.lua"
+await "$dir/out3" 1 '"score":7'
+wait $pid || fail "exit $? after a lib save: $(cat "$dir/err3")"
+
+# SIGTERM ends a watch without --watch-count at once, exit 0.
+"$bin" play "$dir/t.lua" --watch > "$dir/out2" 2> "$dir/err2" &
+pid=$!
+await "$dir/out2" 1 'Watched'
+kill -TERM $pid
+i=0; while kill -0 $pid 2>/dev/null; do i=$((i + 1)); [ $i -lt 30 ] || fail "SIGTERM did not end the watch"; sleep 0.1; done
+wait $pid || fail "exit $? after SIGTERM"
+echo "watch: ok"
