@@ -87,6 +87,21 @@ std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, cons
     p.panel(scene.hud_right, W - 10, 10, true, 0);
     drawn.push_back(right);
   }
+  if (!scene.console.empty()) {
+    // Long prints are cut to a third of the window: the console is a glance, the terminal has it all.
+    std::vector<std::string> lines;
+    for (const auto& l : scene.console) {
+      const auto wrapped = wrap_pixels(font, l, 0, std::max(200.0f, W / 3));
+      lines.push_back(wrapped.empty() ? std::string() : wrapped.front());
+    }
+    const ScreenBox b = p.panel_box(lines, 10, 0, false, 0);
+    const float h = b.y1 - b.y0, w = b.x1 - b.x0;
+    std::vector<ScreenBox> avoid = keep_clear;  // and the task's panel
+    avoid.insert(avoid.end(), drawn.begin(), drawn.end());
+    const ScreenBox at = place({moved(b, 10, bottom - h - 10), moved(b, W - w - 10, bottom - h - 10)}, avoid);
+    p.panel(lines, at.x0, at.y0, false, 0);
+    drawn.push_back(at);
+  }
 
   if (scene.level.shown) {
     const float r = std::clamp(H * 0.09f, 30.0f, 90.0f);

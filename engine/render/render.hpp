@@ -155,7 +155,7 @@ struct Scene {
   /// default_light_direction().
   Eigen::Vector3d light_direction = default_light_direction();
   LevelIndicator level;
-  /// HUD text (top left, top right, centre bottom large); plain ASCII, one line each.
+  /// HUD text (top left, top right, centre bottom large); UTF-8, one line each.
   std::vector<std::string> hud_left;
   std::vector<std::string> hud_right;
   std::string banner;
@@ -170,6 +170,9 @@ struct Scene {
   std::vector<MenuItem> menu;
   /// The controls overlay (`?`): lines drawn in a panel over everything; empty = hidden.
   std::vector<std::string> help;
+  /// The author's console (F2): the task's newest print() lines in a small panel at the
+  /// bottom (left, else right, whichever covers no vessel); empty = hidden.
+  std::vector<std::string> console;
 };
 
 /// A picture, rows top first, RGBA 8-bit.

@@ -156,6 +156,11 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   g.seed = a.seed;
   g.language = a.lang;
   g.log = &std::cerr;
+  std::unique_ptr<TaskWatch> watch;
+  if (a.watch) {
+    watch = std::make_unique<TaskWatch>(a.task, task::default_scripts_dir(a.task));
+    g.saved = [&watch] { return watch->wait(std::chrono::milliseconds(0)); };
+  }
   const auto store = open_records(a);
   Recording recording;
   g.on_start = [&](task::Session& s) { recording = start_recording(a, s); };
@@ -175,6 +180,17 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   return g.menu || !last ? 0 : code;
 }
 
+// The session of a play without the game's screens: TASK, the seed, the language, print()
+// to the terminal.
+task::SessionOptions headless_options(const PlayArgs& a) {
+  task::SessionOptions opts;
+  opts.task = a.task;
+  opts.seed = a.seed;
+  opts.language = a.lang;
+  print_to_terminal(opts);
+  return opts;
+}
+
 // Set by SIGINT / SIGTERM while --watch waits: the watch ends cleanly, exit 0.
 volatile std::sig_atomic_t watch_stop = 0;
 extern "C" void stop_watching(int) { watch_stop = 1; }
@@ -184,12 +200,7 @@ extern "C" void stop_watching(int) { watch_stop = 1; }
 // goes on to the next save.
 void play_once_for_watch(const PlayArgs& a, view::Display* display) {
   try {
-    task::SessionOptions opts;
-    opts.task = a.task;
-    opts.seed = a.seed;
-    opts.language = a.lang;
-    print_to_terminal(opts);
-    task::Session session(opts);
+    task::Session session(headless_options(a));
     session.set_input(make_input(a.input.empty() ? "demo" : a.input, session, display));
     const PlayOutcome out = run_session(session, display, a.frames);
     if (a.json) std::cout << task::session_json(session, out.score, out.frames).dump() << "\n";
@@ -248,12 +259,7 @@ int run_play(const PlayArgs& a) {
   if (a.watch) return watch_headless(a, display.get());
   const auto store = open_records(a);
   const auto key = signing_key(a);
-  task::SessionOptions opts;
-  opts.task = a.task;
-  opts.seed = a.seed;
-  opts.language = a.lang;
-  print_to_terminal(opts);
-  task::Session session(opts);
+  task::Session session(headless_options(a));
   session.set_input(make_input(a.input.empty() ? default_input(display.get()) : a.input, session, display.get()));
   const Recording recording = start_recording(a, session);
   const PlayOutcome out = run_session(session, display.get(), a.frames);

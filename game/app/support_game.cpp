@@ -130,6 +130,7 @@ class Game {
         if (!picked.error.empty()) {
           say("error " + picked.error);
           error_screen(picked.error);
+          reloading_ = false;  // a save seen there reloads nothing: the menu lists what it loaded
           if (left_) return -1;
           say("menu");
           continue;
@@ -150,7 +151,9 @@ class Game {
       display_.begin_scene();
       // The start card before the input is made: a mouse dragged on the card does not move
       // the cup (the input starts from a still hand).
-      if (!start_screen(*session)) return false;
+      if (reloading_) say("go");  // a reload goes straight on, as the author left it
+      else if (!start_screen(*session)) return false;
+      reloading_ = false;
       auto input = make_input(o_.input, *session, &display_);
       tracker_ = dynamic_cast<task::TrackerInput*>(input.get());
       session->set_input(std::move(input));
@@ -158,12 +161,14 @@ class Game {
       return run_to_end(*session);
     } catch (const script::ScriptError& e) {
       say(std::string("error ") + e.what());  // file:line: message, for the author too
+      reloading_ = false;
       error_screen(e.what());
     } catch (const InputError& e) {
       say(std::string("error ") + e.what());
+      reloading_ = false;
       error_screen(e.what());
     }
-    return false;
+    return reloading_;  // a save while the error showed: load it again
   }
 
   // The start card over the session's scene as set up, until space, Enter or a click (true)
@@ -212,6 +217,7 @@ class Game {
         say("restart");
         return true;
       }
+      if (save_seen()) return true;
       if (c.pause_toggled) paused = !paused;
       if (c.calibrate) calibrate_screen(s);
       if (left_) {
@@ -246,7 +252,7 @@ class Game {
     while (true) {
       const auto c = display_.present(s.world(), hud);
       if (c.quit) left_ = true;
-      if (c.restart) return true;
+      if (c.restart || save_seen()) return true;
       if (c.quit || c.select || c.back) {
         if (!o_.menu) left_ = true;
         return false;
@@ -316,12 +322,25 @@ class Game {
         display_.begin_scene();
         return;
       }
+      if (save_seen()) {  // the author fixed it: play() loads it again
+        display_.begin_scene();
+        return;
+      }
       std::this_thread::sleep_for(o_.screen_frame);
     }
   }
 
+  // --watch: a save asks for the task again, without its start card.
+  bool save_seen() {
+    if (!o_.saved || !o_.saved()) return false;
+    say("reload");
+    reloading_ = true;
+    return true;
+  }
+
   const GameOptions& o_;
   view::Display& display_;
+  bool reloading_ = false;
   std::vector<MenuEntry> entries_;
   int chosen_ = 0;
   bool left_ = false;

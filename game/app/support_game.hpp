@@ -53,6 +53,10 @@ struct GameOptions {
   /// With training records and a trainee: the menu card's line for an exercise ("best 82 /
   /// 100 in 3 attempts"); unset = none.
   std::function<std::string(const std::filesystem::path&)> menu_stats;
+  /// With --watch: true when the task (or a lib/ file) was saved since the last call. The
+  /// game then loads it again at once with the same seed, from play, its result or its error
+  /// screen, without the start card ("reload"); unset = never.
+  std::function<bool()> saved;
   /// One line per thing that happened ("menu", "play scripts/tasks/catch.lua", "card" (the
   /// start card), "go" (the exercise runs), "result 100 passed", "error scripts/x.lua:3:
   /// ...", "quit"): for the terminal and for tests.

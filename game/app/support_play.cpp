@@ -48,9 +48,13 @@ std::string default_input(const view::Display* display) {
   return display->preferred_input();
 }
 
+// The console overlay's height: enough for a few prints in a row, small beside the scene.
+constexpr std::size_t kConsoleOverlayLines = 8;
+
 view::Overlay overlay_for(const task::Session& s) {
   view::Overlay o;
   o.language = s.language();
+  o.console = s.console().last(kConsoleOverlayLines);
   const auto& scene = s.scene();
   o.title = s.title();
   o.instruction = s.brief();

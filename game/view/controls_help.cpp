@@ -36,7 +36,7 @@ std::vector<std::string> controls_help(const std::string& kind, const std::strin
   std::vector<std::string> out = {known ? tr(Word::controls_colon, lang, {input_name(kind, lang)}) : tr(Word::controls, lang)};
   for (Word w : words) out.push_back(tr(w, lang));
   out.push_back("");
-  for (Word w : {Word::key_space, Word::key_r, Word::key_esc, Word::key_help, Word::key_f3}) out.push_back(tr(w, lang));
+  for (Word w : {Word::key_space, Word::key_r, Word::key_esc, Word::key_help, Word::key_console, Word::key_f3}) out.push_back(tr(w, lang));
   return out;
 }
 

@@ -97,6 +97,7 @@ class GlDisplay final : public Display {
     if (window_) poll(c);
     if (c.help_toggled) toggles_.help = !toggles_.help;
     if (c.debug_toggled) toggles_.debug = !toggles_.debug;
+    if (c.console_toggled) toggles_.console = !toggles_.console;
     if (!renderer_ || !wants_frame()) return c;
     draw(world, overlay);
     if (window_) renderer_->present_to_window();

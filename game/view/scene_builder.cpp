@@ -91,6 +91,7 @@ void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, rende
   s.menu = o.menu;
   if (o.input_kind == "demo") s.tag = "DEMO";
   if (toggles.help) s.help = controls_help(o.input_kind, o.language);
+  if (toggles.console) s.console = o.console.empty() ? std::vector<std::string>{tr(Word::console_empty, o.language)} : o.console;
   if (toggles.debug) {
     const double draw = o.times.drawing > 0 ? o.times.drawing : drawing_ms;
     s.hud_right = {format("input %.2f ms", o.times.input),

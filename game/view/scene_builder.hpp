@@ -22,6 +22,7 @@ double mark_height(const geometry::Shape& shape, double volume);
 struct ViewToggles {
   bool help = false;   // ?: the controls overlay of the overlay's input
   bool debug = false;  // F3: the frame-time split and the overlay's developer figures
+  bool console = false;  // F2: the task's print() lines (the author's console)
 };
 
 /// Everything drawn this frame. `drawing_ms` is the last frame's draw time for the HUD.

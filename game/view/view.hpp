@@ -113,6 +113,8 @@ struct Overlay {
   std::string input_kind;
   /// Developer figures (frames, steps, ms per step, the ledger): only on the F3 overlay.
   std::vector<std::string> debug;
+  /// The newest lines the task printed (Session::console()), for the F2 console overlay.
+  std::vector<std::string> console;
   /// The language of the HUD's own words (time, PAUSED, the `?` overlay): view/ui_words.hpp.
   std::string language = "en";
 };
@@ -136,6 +138,7 @@ struct Controls {
   bool click = false;          // a left click (press and release without a drag): go on
   bool help_toggled = false;   // ?: the controls overlay (the Display keeps it shown)
   bool debug_toggled = false;  // F3: the developer figures (the Display keeps them shown)
+  bool console_toggled = false;  // F2 or `: the task's print() lines (the Display keeps them shown)
   std::string text;            // text typed since the last present() (UTF-8), for the sign-in
   int erase = 0;               // backspaces pressed since then
 };

@@ -38,6 +38,8 @@ void handle_event(const SDL_Event& e, HandState& hand, const HandGains& g, Contr
         case SDLK_QUESTION:
         case SDLK_F1: if (!e.key.repeat) c.help_toggled = !c.help_toggled; break;
         case SDLK_F3: if (!e.key.repeat) c.debug_toggled = !c.debug_toggled; break;
+        case SDLK_F2:
+        case SDLK_BACKQUOTE: if (!e.key.repeat) c.console_toggled = !c.console_toggled; break;
         case SDLK_BACKSPACE: ++c.erase; break;
         default: break;
       }

@@ -289,6 +289,34 @@ TEST(Game, WithoutAMenuTheResultLeavesTheGame) {
   EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"play", "card", "go", "result", "quit"}));
 }
 
+TEST(Game, ASaveDuringPlayReloadsWithoutTheCardAndABrokenSaveWaitsOnItsErrorScreen) {
+  TaskFolder f;
+  std::ostringstream log;
+  GameOptions g = f.options(log);
+  g.tasks = {f.dir / "a_good.lua"};
+  g.menu = false;
+  g.first = 0;
+  const std::string good = [&] {
+    std::ifstream in(g.tasks[0]);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  }();
+  // The author's saves, as --watch's inotify would report them: at the 3rd poll a broken
+  // file, at the 6th the good one again.
+  int polls = 0;
+  g.saved = [&] {
+    ++polls;
+    if (polls == 3) f.write("a_good.lua", "local task = {\n  title = \n");
+    if (polls == 6) f.write("a_good.lua", good);
+    return polls == 3 || polls == 6;
+  };
+  ScriptedDisplay d({{[](const view::Overlay& o) { return titled(o, "error") && any_line(o, "a_good.lua:3:"); }, {}},
+                     {banner, key(&view::Controls::select)}});
+  run_game(g, d);
+  EXPECT_TRUE(d.script_done());
+  EXPECT_EQ(lines_of(log.str()),
+            (std::vector<std::string>{"play", "card", "go", "reload", "play", "error", "reload", "play", "go", "result", "quit"}));
+}
+
 TEST(Game, ClosingTheWindowLeavesFromPlay) {
   TaskFolder f;
   std::ostringstream log;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "golden_check.hpp"
+#include "render/hud_build.hpp"
 #include "render/painter.hpp"
 #include "render/render.hpp"
 #include "render/screen_build.hpp"
@@ -128,6 +129,25 @@ TEST_F(ScreenLayout, TheCardIsCentredAboveTheKeysAndGrowsWithWhatItSays) {
   out.clear();
   const ScreenBox b = build_screens(s, 1280, 720, font, out);
   EXPECT_GT(b.y1 - b.y0, (a.y1 - a.y0) + 2 * font.line_height(0) - 1) << "two more lines at least";
+}
+
+TEST_F(ScreenLayout, TheConsoleSitsAtTheBottomClearOfTheVesselsAndCutsLongPrints) {
+  Scene s;
+  s.footer = "space: pause";
+  s.console = {"scripts/tasks/x.lua:12: level 3.5", std::string(400, 'x')};
+  std::vector<Vertex2D> out;
+  const auto left = build_hud(s, 1280, 720, font, {}, out, {});
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_NEAR(left[0].x0, 10, 0.5) << "bottom left by default";
+  EXPECT_GT(left[0].y0, 720 / 2);
+  EXPECT_LT(left[0].y1, 720 - font.line_height(0)) << "above the keys";
+  EXPECT_LE(left[0].x1 - left[0].x0, 1280 / 3 + 20) << "a long print is cut to a third of the window";
+  const ScreenBox vessel{0, 360, 500, 720};  // a vessel at the bottom left: the console moves right
+  out.clear();
+  const auto right = build_hud(s, 1280, 720, font, {}, out, {vessel});
+  ASSERT_EQ(right.size(), 1u);
+  EXPECT_EQ(right[0].overlap(vessel), 0.0f);
+  EXPECT_GT(right[0].x0, 640);
 }
 
 TEST_F(ScreenLayout, NoCardNoBoxAndWrappedLinesFitTheirWidth) {

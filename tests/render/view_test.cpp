@@ -11,6 +11,7 @@
 #include "core/errors.hpp"
 #include "liquid/liquid.hpp"
 #include "view/scene_builder.hpp"
+#include "view/ui_words.hpp"
 #include "view/video_writer.hpp"
 #include "view/view.hpp"
 
@@ -415,18 +416,52 @@ TEST(SceneBuilderTest, TheDemoIsTaggedACardReplacesThePanelAndALostInputIsABanne
   EXPECT_EQ(l.banner, lost.input_message);
 }
 
+TEST(SceneBuilderTest, TheConsoleShowsThePrintedLinesOnlyWithF2) {
+  Overlay o;
+  o.title = "Catch";
+  o.console = {"scripts/tasks/x.lua:12: level 3.5", "scripts/tasks/x.lua:12: level 3.6"};
+  render::Scene plain;
+  hud_lines(o, 1.0, 10, plain);
+  EXPECT_TRUE(plain.console.empty()) << "hidden until F2";
+  ViewToggles t;
+  t.console = true;
+  render::Scene shown;
+  hud_lines(o, 1.0, 10, shown, t);
+  EXPECT_EQ(shown.console, o.console);
+  Overlay quiet;
+  quiet.language = "ja";
+  render::Scene none;
+  hud_lines(quiet, 1.0, 10, none, t);
+  ASSERT_EQ(none.console.size(), 1u) << "an open console with nothing printed says so";
+  EXPECT_EQ(none.console[0], tr(Word::console_empty, "ja"));
+}
+
+TEST(ControlsHelp, JapaneseListsTheSameKeysInJapanese) {
+  const auto en = controls_help("mouse", "en");
+  const auto ja = controls_help("mouse", "ja");
+  ASSERT_EQ(en.size(), ja.size());
+  EXPECT_EQ(ja[0], "操作: マウス");
+  for (std::size_t i = 0; i < en.size(); ++i) {
+    EXPECT_EQ(en[i].empty(), ja[i].empty()) << i;
+    if (!en[i].empty()) {
+      EXPECT_NE(en[i], ja[i]) << i;
+    }
+  }
+}
+
 TEST(ControlsHelp, EveryInputListsItsHandAndTheSharedKeys) {
   for (const std::string kind : {"mouse", "gamepad", "tracker", "demo", "replay"}) {
     const auto lines = controls_help(kind);
     ASSERT_GE(lines.size(), 7u) << kind;
     EXPECT_NE(lines[0].find(kind), std::string::npos) << kind;
-    bool esc = false, help = false, debug = false;
+    bool esc = false, help = false, debug = false, console = false;
     for (const auto& l : lines) {
       esc = esc || l.rfind("esc\t", 0) == 0;
       help = help || l.rfind("?\t", 0) == 0;
       debug = debug || l.rfind("F3\t", 0) == 0;
+      console = console || l.rfind("F2\t", 0) == 0;
     }
-    EXPECT_TRUE(esc && help && debug) << kind;
+    EXPECT_TRUE(esc && help && debug && console) << kind;
   }
 }
 
