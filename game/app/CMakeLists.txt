@@ -32,9 +32,10 @@ add_library(pourlab_app_support STATIC
   support_numbers.cpp
   support_play.cpp
   support_tracker.cpp
+  task_watch.cpp
 )
 pourlab_part_headers(pourlab_app_support PUBLIC screen_cards.hpp screen_sign_in.hpp support_game.hpp support_numbers.hpp
-  support_play.hpp support_tracker.hpp)
+  support_play.hpp support_tracker.hpp task_watch.hpp)
 target_link_libraries(pourlab_app_support
   PUBLIC pourlab_task pourlab_view pourlab_input pourlab_tracker CLI11::CLI11 nlohmann_json::nlohmann_json
          Threads::Threads

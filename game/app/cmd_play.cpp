@@ -3,7 +3,10 @@
 // 1 not passed, 2 bad usage or a bad task (file:line: message on stderr). In a window (and
 // with no --frames cap) it is the game of support_game.hpp: restart, a result screen, a
 // script's error on screen, and with --menu (or without TASK) the menu of exercises.
+#include <signal.h>
+
 #include <algorithm>
+#include <csignal>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -17,12 +20,15 @@
 #include "app/support_game.hpp"
 #include "app/support_numbers.hpp"
 #include "app/support_play.hpp"
+#include "app/task_watch.hpp"
 #include "core/errors.hpp"
 #include "core/text_quote.hpp"
 #include "records/attempt_recording.hpp"
 #include "records/attempt_signing.hpp"
 #include "records/records_store.hpp"
 #include "records/trainee_name.hpp"
+#include "script/script_error.hpp"
+#include "script/language_text.hpp"
 #include "task/data_dir.hpp"
 #include "task/input_tracker.hpp"
 #include "task/recorder.hpp"
@@ -30,6 +36,7 @@
 #include "task/replay_session.hpp"
 #include "task/session_result.hpp"
 #include "task/signing.hpp"
+#include "view/ui_words.hpp"
 
 namespace pourlab::app {
 namespace {
@@ -49,6 +56,9 @@ struct PlayArgs {
   std::string tasks;   // --tasks DIR: the menu's folder (default DATA/scripts/tasks, task/data_dir.hpp)
   std::string trainee;  // --trainee NAME (issue 15): record the attempt in the records
   std::string records;  // --records FILE (default records::default_records_path())
+  bool watch = false;     // --watch: play again on every save of the task (or a lib/ file)
+  long watch_count = 0;   // --watch-count N: end after N plays (0 = at SIGINT / SIGTERM)
+  std::string lang;     // --lang CODE (default from LC_ALL / LC_MESSAGES / LANG, view/ui_words.hpp)
   view::DisplayOptions display;
 };
 
@@ -134,7 +144,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display);
 // the trainee chosen or typed there (leaving the sign-in leaves the game).
 int sign_in_then_play(const PlayArgs& a, view::Display& display) {
   std::vector<std::string> trainees = records::RecordsStore::open_for_writing(a.records).trainees();
-  const auto name = sign_in_screen(display, trainees, std::chrono::milliseconds(16));
+  const auto name = sign_in_screen(display, trainees, std::chrono::milliseconds(16), a.lang);
   if (!name) return 0;
   PlayArgs signed_in = a;
   signed_in.trainee = *name;
@@ -158,7 +168,13 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   }
   g.input = chosen_input(a, &display);
   g.seed = a.seed;
+  g.language = a.lang;
   g.log = &std::cerr;
+  std::unique_ptr<TaskWatch> watch;
+  if (a.watch) {
+    watch = std::make_unique<TaskWatch>(a.task, task::default_scripts_dir(a.task));
+    g.saved = [&watch] { return watch->wait(std::chrono::milliseconds(0)); };
+  }
   const auto store = open_records(a);
   Recording recording;
   g.on_start = [&](task::Session& s) { recording = start_recording(a, s); };
@@ -168,7 +184,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
     recorded.reset();
     code = finish_session(a, s, out, recording, store.get(), key ? &*key : nullptr, &recorded);
   };
-  if (store) g.menu_stats = [&](const std::filesystem::path& task) { return menu_stats(*store, a.trainee, task); };
+  if (store) g.menu_stats = [&](const std::filesystem::path& task) { return menu_stats(*store, a.trainee, task, a.lang); };
   g.history = [&]() -> std::optional<AttemptHistory> {
     if (!store || !recorded) return std::nullopt;
     return attempt_history(*store, *recorded);
@@ -176,6 +192,67 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   const auto last = run_game(g, display);
   // A trainee leaving the menu ends a game, not a failed test; one exercise keeps play's codes.
   return g.menu || !last ? 0 : code;
+}
+
+// The session of a play without the game's screens: TASK, the seed, the language, print()
+// to the terminal.
+task::SessionOptions headless_options(const PlayArgs& a) {
+  task::SessionOptions opts;
+  opts.task = a.task;
+  opts.seed = a.seed;
+  opts.language = a.lang;
+  print_to_terminal(opts);
+  return opts;
+}
+
+// Set by SIGINT / SIGTERM while --watch waits: the watch ends cleanly, exit 0.
+volatile std::sig_atomic_t watch_stop = 0;
+extern "C" void stop_watching(int) { watch_stop = 1; }
+
+// One play of --watch: its result on stdout (the report, or one JSON line), or the task's
+// file:line: message on stderr (and as {"error": ...} with --json); never thrown, so the watch
+// goes on to the next save.
+void play_once_for_watch(const PlayArgs& a, view::Display* display) {
+  try {
+    task::Session session(headless_options(a));
+    session.set_input(make_input(a.input.empty() ? "demo" : a.input, session, display));
+    const PlayOutcome out = run_session(session, display, a.frames);
+    if (a.json) std::cout << task::session_json(session, out.score, out.frames).dump() << "\n";
+    else std::cout << task::session_report(session, out.score, out.frames);
+  } catch (const script::ScriptError& e) {
+    std::cerr << e.what() << "\n";
+    if (a.json)
+      std::cout << nlohmann::json{{"error", {{"file", e.file()}, {"line", e.line()}, {"message", script::format_script_error("", 0, e.message(), e.context())}}}}.dump() << "\n";
+  } catch (const InputError& e) {
+    std::cerr << "pourlab: " << e.what() << "\n";
+    if (a.json) std::cout << nlohmann::json{{"error", {{"file", nullptr}, {"line", nullptr}, {"message", e.what()}}}}.dump() << "\n";
+  }
+  std::cout << std::flush;
+}
+
+// Headless --watch: plays at once and again on every save of the task or of a lib/ file,
+// with the same seed, until SIGINT / SIGTERM or --watch-count plays.
+int watch_headless(const PlayArgs& a, view::Display* display) {
+  TaskWatch watch(a.task, task::default_scripts_dir(a.task));
+  struct sigaction stop {};
+  stop.sa_handler = stop_watching;  // no SA_RESTART: the wait's poll returns at once
+  sigemptyset(&stop.sa_mask);
+  struct sigaction old_int {}, old_term {};
+  sigaction(SIGINT, &stop, &old_int);
+  sigaction(SIGTERM, &stop, &old_term);
+  watch_stop = 0;
+  long plays = 0;
+  play_once_for_watch(a, display);
+  ++plays;
+  while (watch_stop == 0 && (a.watch_count == 0 || plays < a.watch_count)) {
+    if (!watch.wait(std::chrono::milliseconds(200))) continue;
+    std::cerr << "pourlab: " << quote(watch.changed(), 200) << " saved: playing again\n";
+    play_once_for_watch(a, display);
+    ++plays;
+  }
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  return 0;
 }
 
 int run_play(const PlayArgs& a) {
@@ -193,13 +270,10 @@ int run_play(const PlayArgs& a) {
   if (a.task.empty() || a.menu)
     throw InputError("play: the menu needs a window (a display, or --display window); "
                      "give a TASK to play headless");
+  if (a.watch) return watch_headless(a, display.get());
   const auto store = open_records(a);
   const auto key = signing_key(a);
-  task::SessionOptions opts;
-  opts.task = a.task;
-  opts.seed = a.seed;
-  print_to_terminal(opts);
-  task::Session session(opts);
+  task::Session session(headless_options(a));
   session.set_input(make_input(chosen_input(a, display.get()), session, display.get()));
   const Recording recording = start_recording(a, session);
   const PlayOutcome out = run_session(session, display.get(), a.frames);
@@ -240,10 +314,24 @@ void register_play(CLI::App& app, Selected& selected) {
                   "The records database (default $POURLAB_RECORDS, else $XDG_DATA_HOME/pourlab/records.sqlite, else "
                   "~/.local/share/pourlab/records.sqlite); in a window without --trainee, a sign-in screen asks who "
                   "is training");
+  cmd->add_flag("--watch", args->watch,
+                "Play again whenever the task file, or a file of the scripts' lib/, is saved (same seed); headless, "
+                "print each result (or the file:line: message of a broken save); ends on SIGINT / SIGTERM");
+  add_whole_option(*cmd, "--watch-count", args->watch_count, "With --watch: end after N plays (0 = never)", 0, kMaxFrames);
+  cmd->add_option("--lang", args->lang,
+                  "The language of the game's words and of the tasks' tables of languages: en or ja (a task may "
+                  "give others); default from LC_ALL, LC_MESSAGES or LANG (ja_JP.UTF-8: ja), else en");
   view::add_display_options(*cmd, args->display);
   cmd->callback([args, &selected] {
     selected.run = [args] {
       PlayArgs a = *args;
+      if (a.lang.empty()) a.lang = view::language_from_environment();
+      if (a.watch && a.task.empty()) throw InputError("play: --watch needs a TASK to watch");
+      if (a.watch && (!a.record.empty() || !a.trainee.empty() || !a.records.empty()))
+        throw InputError("play: --watch is for authors: it records nothing (no --record, --trainee or --records)");
+      if (a.watch_count > 0 && !a.watch) throw InputError("play: --watch-count needs --watch");
+      if (!script::is_language_code(a.lang))
+        throw InputError("play: --lang " + quote(a.lang) + " is not a language code (two or three lowercase letters: en, ja)");
       if (!a.task.empty()) a.task = task::resolve_task(a.task).string();  // "catch": the shipped exercise
       return run_play(a);
     };

@@ -18,9 +18,13 @@
 #include "task/session_result.hpp"
 #include "tracker/opentrack.hpp"
 #include "tracker/tracker.hpp"
+#include "view/ui_words.hpp"
 
 namespace pourlab::app {
 namespace {
+
+using view::tr;
+using view::Word;
 
 
 struct MenuEntry {
@@ -61,6 +65,7 @@ class Game {
     s.task = file;
     s.seed = o_.seed;
     s.scripts_dir = o_.scripts_dir;
+    s.language = o_.language;
     print_to_terminal(s);
     return s;
   }
@@ -95,21 +100,22 @@ class Game {
       if (shown != chosen_) display_.begin_scene();
       shown = chosen_;
       view::Overlay hud;
-      hud.title = "Pourlab: choose an exercise";
-      hud.instruction = e.error.empty() ? e.brief : "This task does not load.";
+      hud.language = o_.language;
+      hud.title = tr(Word::menu_title, o_.language);
+      hud.instruction = e.error.empty() ? e.brief : tr(Word::does_not_load, o_.language);
       hud.show_time = false;
-      hud.menu_heading = "Choose an exercise";
+      hud.menu_heading = tr(Word::choose_exercise, o_.language);
       for (std::size_t i = 0; i < entries_.size(); ++i) {
         render::MenuItem item;
         item.title = entries_[i].title;
-        item.brief = entries_[i].error.empty() ? entries_[i].brief : "This task does not load: Enter shows why.";
+        item.brief = entries_[i].error.empty() ? entries_[i].brief : tr(Word::does_not_load_why, o_.language);
         item.chosen = static_cast<int>(i) == chosen_;
         item.broken = !entries_[i].error.empty();
         if (o_.menu_stats && entries_[i].error.empty()) item.stats = o_.menu_stats(entries_[i].file);
         hud.menu.push_back(std::move(item));
       }
       hud.screen = "menu";
-      hud.keys = "up / down: choose   Enter: play   esc: quit   ?: controls";
+      hud.keys = tr(Word::keys_menu, o_.language);
       hud.input_kind = input_kind(o_.input);
       const liquid::World& backdrop = e.preview ? e.preview->world() : blank_;
       const auto c = display_.present(backdrop, hud);
@@ -125,6 +131,7 @@ class Game {
         if (!picked.error.empty()) {
           say("error " + picked.error);
           error_screen(picked.error);
+          reloading_ = false;  // a save seen there reloads nothing: the menu lists what it loaded
           if (left_) return -1;
           say("menu");
           continue;
@@ -145,7 +152,9 @@ class Game {
       display_.begin_scene();
       // The start card before the input is made: a mouse dragged on the card does not move
       // the cup (the input starts from a still hand).
-      if (!start_screen(*session)) return false;
+      if (reloading_) say("go");  // a reload goes straight on, as the author left it
+      else if (!start_screen(*session)) return false;
+      reloading_ = false;
       auto input = make_input(o_.input, *session, &display_);
       tracker_ = dynamic_cast<task::TrackerInput*>(input.get());
       session->set_input(std::move(input));
@@ -153,12 +162,14 @@ class Game {
       return run_to_end(*session);
     } catch (const script::ScriptError& e) {
       say(std::string("error ") + e.what());  // file:line: message, for the author too
+      reloading_ = false;
       error_screen(e.what());
     } catch (const InputError& e) {
       say(std::string("error ") + e.what());
+      reloading_ = false;
       error_screen(e.what());
     }
-    return false;
+    return reloading_;  // a save while the error showed: load it again
   }
 
   // The start card over the session's scene as set up, until space, Enter or a click (true)
@@ -169,7 +180,7 @@ class Game {
     hud.screen = "start";
     hud.input_kind = input_kind(o_.input);
     hud.card = start_card(s, hud.input_kind);
-    hud.keys = std::string("space, Enter or click: start   esc: ") + (o_.menu ? "menu" : "quit") + "   ?: all controls";
+    hud.keys = tr(o_.menu ? Word::keys_start_menu : Word::keys_start_quit, o_.language);
     while (true) {
       const auto c = display_.present(s.world(), hud);
       if (c.quit || (c.back && !o_.menu)) left_ = true;
@@ -189,12 +200,12 @@ class Game {
     WallClockFrames pace;
     bool paused = false;
     const std::string kind = input_kind(o_.input);
-    const std::string keys = std::string("space: pause   r: start again   ") + (tracker_ ? "c: calibrate the tracker   " : "") +
-                             "esc: stop and see the result   ?: controls   F3: details";
+    const std::string keys = tr(tracker_ ? Word::keys_play_tracker : Word::keys_play, o_.language);
     while (!s.finished()) {
       auto hud = pace.frame(s, display_, paused);
       hud.input_kind = kind;
       hud.keys = keys;
+      hud.language = o_.language;
       const auto c = display_.present(s.world(), hud);
       ++out.frames;
       if (c.quit) left_ = true;
@@ -207,6 +218,7 @@ class Game {
         say("restart");
         return true;
       }
+      if (save_seen()) return true;
       if (c.pause_toggled) paused = !paused;
       if (c.calibrate) calibrate_screen(s);
       if (left_) {
@@ -237,12 +249,11 @@ class Game {
     std::istringstream report(task::session_report(s, out.score, out.frames));
     for (std::string line; std::getline(report, line);)
       if (line.rfind("liquid:", 0) == 0 || line.find(" frames, ") != std::string::npos) hud.debug.push_back(line);
-    const char* leave = o_.menu ? "menu" : "quit";
-    hud.keys = std::string("Enter: ") + leave + "   r: play again   esc: " + leave + "   F3: details";
+    hud.keys = tr(o_.menu ? Word::keys_result_menu : Word::keys_result_quit, o_.language);
     while (true) {
       const auto c = display_.present(s.world(), hud);
       if (c.quit) left_ = true;
-      if (c.restart) return true;
+      if (c.restart || save_seen()) return true;
       if (c.quit || c.select || c.back) {
         if (!o_.menu) left_ = true;
         return false;
@@ -265,12 +276,12 @@ class Game {
     while (true) {
       step.update();
       view::Overlay hud = overlay_for(s);
-      hud.title = "Calibrating the tracker";
+      hud.title = tr(Word::calibrating, o_.language);
       hud.instruction = step.prompt();
       hud.show_time = false;
       hud.lines = {step.readout()};
       hud.screen = "calibrate";
-      hud.keys = "Enter: measure this step   esc: cancel";
+      hud.keys = tr(Word::keys_calibrate, o_.language);
       const auto c = display_.present(s.world(), hud);
       if (c.quit) left_ = true;
       if (c.quit || c.back) {
@@ -299,12 +310,13 @@ class Game {
   void error_screen(const std::string& message) {
     display_.begin_scene();
     view::Overlay hud;
-    hud.title = "The exercise stopped: an error in its script";
-    hud.instruction = "Give this message to the exercise's author; the game goes on.";
+    hud.language = o_.language;
+    hud.title = tr(Word::script_error_title, o_.language);
+    hud.instruction = tr(Word::script_error_note, o_.language);
     hud.show_time = false;
     hud.lines = view::wrap_text(message, 80);
     hud.screen = "error";
-    hud.keys = o_.menu ? "Enter or esc: menu" : "Enter or esc: quit";
+    hud.keys = tr(o_.menu ? Word::keys_error_menu : Word::keys_error_quit, o_.language);
     while (true) {
       const auto c = display_.present(blank_, hud);
       if (c.quit) left_ = true;
@@ -313,12 +325,25 @@ class Game {
         display_.begin_scene();
         return;
       }
+      if (save_seen()) {  // the author fixed it: play() loads it again
+        display_.begin_scene();
+        return;
+      }
       std::this_thread::sleep_for(o_.screen_frame);
     }
   }
 
+  // --watch: a save asks for the task again, without its start card.
+  bool save_seen() {
+    if (!o_.saved || !o_.saved()) return false;
+    say("reload");
+    reloading_ = true;
+    return true;
+  }
+
   const GameOptions& o_;
   view::Display& display_;
+  bool reloading_ = false;
   std::vector<MenuEntry> entries_;
   int chosen_ = 0;
   bool left_ = false;

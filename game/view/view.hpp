@@ -113,11 +113,18 @@ struct Overlay {
   std::string input_kind;
   /// Developer figures (frames, steps, ms per step, the ledger): only on the F3 overlay.
   std::vector<std::string> debug;
+  /// The newest lines the task printed (Session::console()), for the F2 console overlay.
+  std::vector<std::string> console;
+  /// The language of the HUD's own words (time, PAUSED, the `?` overlay): view/ui_words.hpp.
+  std::string language = "en";
 };
 
 /// The lines of the `?` overlay for an input kind (as Overlay::input_kind): its controls,
-/// then the keys every screen shares. Unknown kinds get the shared keys only.
-std::vector<std::string> controls_help(const std::string& input_kind);
+/// then the keys every screen shares, in `language` (view/ui_words.hpp). Unknown kinds get the
+/// shared keys only.
+std::vector<std::string> controls_help(const std::string& input_kind, const std::string& language = "en");
+/// An input kind ("mouse") as the trainee reads it in `language` ("マウス").
+std::string input_name(const std::string& input_kind, const std::string& language);
 
 /// What the user did in the window since the last present().
 struct Controls {
@@ -131,6 +138,7 @@ struct Controls {
   bool click = false;          // a left click (press and release without a drag): go on
   bool help_toggled = false;   // ?: the controls overlay (the Display keeps it shown)
   bool debug_toggled = false;  // F3: the developer figures (the Display keeps them shown)
+  bool console_toggled = false;  // F2 or `: the task's print() lines (the Display keeps them shown)
   std::string text;            // text typed since the last present() (UTF-8), for the sign-in
   int erase = 0;               // backspaces pressed since then
 };

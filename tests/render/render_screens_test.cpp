@@ -1,5 +1,5 @@
 // The screens of the 2D layer (screen_build.hpp): the result card and the start card as
-// golden frames over the catch scene, and their layout without GL (centred above the keys,
+// golden frames over the catch scene (the start card also in Japanese), and their layout without GL (centred above the keys,
 // taller with more to say, wrapped text inside the card).
 #include <gtest/gtest.h>
 
@@ -7,6 +7,7 @@
 #include <string>
 
 #include "golden_check.hpp"
+#include "render/hud_build.hpp"
 #include "render/painter.hpp"
 #include "render/render.hpp"
 #include "render/screen_build.hpp"
@@ -55,6 +56,22 @@ Card start() {
   return c;
 }
 
+// The start card in Japanese, with an accented trainee name: every glyph beyond ASCII drawn
+// (kana and kanji from Noto Sans CJK, wrapped without spaces), none a box or '?'.
+Card start_ja() {
+  Card c;
+  c.kicker = "練習";
+  c.headline = "流れを受ける";
+  c.headline_note = "14 秒";
+  c.paragraphs = {"二つの蛇口が交互に出ます。出ている方の下にカップを置き、150 cc 以上受けてください。",
+                  "合格: 150 cc 以上受け、こぼすのは 20 cc まで。"};
+  c.hints_title = "操作（マウス）";
+  c.hints = {"左ドラッグ: カップを台の上で動かす", "ホイール、PageUp/PageDown: 上げ下げする",
+             "右ドラッグ、矢印キー: 傾けて注ぐ", "l: 水平に戻す"};
+  c.notes = {"研修生: Zoë Müller-Núñez"};
+  return c;
+}
+
 struct Screen {
   const char* name;
   Card (*card)();
@@ -84,12 +101,13 @@ TEST_P(GoldenScreens, MatchTheCommittedPicture) {
 
 INSTANTIATE_TEST_SUITE_P(Cards, GoldenScreens,
                          ::testing::Values(Screen{"result_card_960x720", result, "Enter: menu   r: play again   esc: menu   F3: details"},
-                                           Screen{"start_card_960x720", start, "space, Enter or click: start   esc: menu   ?: all controls"}),
+                                           Screen{"start_card_960x720", start, "space, Enter or click: start   esc: menu   ?: all controls"},
+                                           Screen{"start_card_ja_960x720", start_ja, "スペース、Enter、クリック: 開始   esc: メニュー   ?: すべての操作"}),
                          [](const auto& test) { return std::string(test.param.name); });
 
 class ScreenLayout : public ::testing::Test {
  protected:
-  Font font{default_font_path(), 18.0f, 40.0f};
+  Font font{default_font_paths(), 18.0f, 40.0f};
 };
 
 TEST_F(ScreenLayout, TheCardIsCentredAboveTheKeysAndGrowsWithWhatItSays) {
@@ -111,6 +129,25 @@ TEST_F(ScreenLayout, TheCardIsCentredAboveTheKeysAndGrowsWithWhatItSays) {
   out.clear();
   const ScreenBox b = build_screens(s, 1280, 720, font, out);
   EXPECT_GT(b.y1 - b.y0, (a.y1 - a.y0) + 2 * font.line_height(0) - 1) << "two more lines at least";
+}
+
+TEST_F(ScreenLayout, TheConsoleSitsAtTheBottomClearOfTheVesselsAndCutsLongPrints) {
+  Scene s;
+  s.footer = "space: pause";
+  s.console = {"scripts/tasks/x.lua:12: level 3.5", std::string(400, 'x')};
+  std::vector<Vertex2D> out;
+  const auto left = build_hud(s, 1280, 720, font, {}, out, {});
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_NEAR(left[0].x0, 10, 0.5) << "bottom left by default";
+  EXPECT_GT(left[0].y0, 720 / 2);
+  EXPECT_LT(left[0].y1, 720 - font.line_height(0)) << "above the keys";
+  EXPECT_LE(left[0].x1 - left[0].x0, 1280 / 3 + 20) << "a long print is cut to a third of the window";
+  const ScreenBox vessel{0, 360, 500, 720};  // a vessel at the bottom left: the console moves right
+  out.clear();
+  const auto right = build_hud(s, 1280, 720, font, {}, out, {vessel});
+  ASSERT_EQ(right.size(), 1u);
+  EXPECT_EQ(right[0].overlap(vessel), 0.0f);
+  EXPECT_GT(right[0].x0, 640);
 }
 
 TEST_F(ScreenLayout, NoCardNoBoxAndWrappedLinesFitTheirWidth) {
