@@ -23,6 +23,8 @@ add_library(pourlab_render STATIC
   painter.cpp
   renderer.cpp
   screen_build.cpp
+  set_build.cpp
+  set_shaders.cpp
   shaders.cpp
 )
 pourlab_part_headers(pourlab_render
@@ -40,6 +42,7 @@ pourlab_part_headers(pourlab_render
     painter.hpp
     screen_box.hpp
     screen_build.hpp
+    set_build.hpp
     shaders.hpp
 )
 target_link_libraries(pourlab_render PUBLIC pourlab_core pourlab_geometry

@@ -180,16 +180,41 @@ void find_shadow(const Scene& scene, FrameGeometry& f) {
   s.rect = {x_min + s.x0 * t, z_min + s.z0 * t, x_min + s.x1 * t, z_min + s.z1 * t};
 }
 
+// The set's boxes, part by part, and its sink for the floor program.
+void add_set(const Scene& scene, Triangles& part, FrameGeometry& f) {
+  f.set = scene.set.kind;
+  part.clear();
+  std::array<int, kSetParts> first{}, count{};
+  add_set_boxes(scene.set, scene.floor.y, part, first, count);
+  const int base = static_cast<int>(f.triangles.size());
+  for (int k = 0; k < kSetParts; ++k) f.set_parts[static_cast<std::size_t>(k)] = {base + first[k], count[k]};
+  append(f.triangles, part);
+  const Sink& k = scene.set.sink;
+  f.sink = f.set == SetKind::none || k.empty()
+               ? std::array<float, 4>{0, 0, 0, 0}
+               : std::array<float, 4>{static_cast<float>(k.x0), static_cast<float>(k.z0),
+                                      static_cast<float>(k.x1), static_cast<float>(k.z1)};
+}
+
 // The floor square as a 3 x 3 grid of cells around the shadows' rectangle (the grid shares
-// all its edges, so no T-junction can leave a crack).
+// all its edges, so no T-junction can leave a crack). With a set the outer cells reach out
+// to the counter's ends, back to its splashback and forward only to its front edge.
 void add_floor(const Scene& scene, Triangles& part, FrameGeometry& f) {
   const FloorRect& shade = f.shadow.rect;
   const float fy = f.shadow.floor_y;
   const double hs = scene.floor.half_size;
   const double cx = scene.floor.centre.x(), cz = scene.floor.centre.y();
   const bool any = !shade.empty();
-  const double xs[4] = {cx - hs, any ? shade.x0 : cx, any ? shade.x1 : cx, cx + hs};
-  const double zs[4] = {cz - hs, any ? shade.z0 : cz, any ? shade.z1 : cz, cz + hs};
+  double xs[4] = {cx - hs, any ? shade.x0 : cx, any ? shade.x1 : cx, cx + hs};
+  double zs[4] = {cz - hs, any ? shade.z0 : cz, any ? shade.z1 : cz, cz + hs};
+  if (scene.set.kind != SetKind::none) {
+    const SetDraw& s = scene.set;
+    xs[0] = std::min(xs[0], s.x0);
+    xs[3] = std::max(xs[3], s.x1);
+    zs[0] = std::min(zs[0], s.back_z);
+    zs[3] = s.front_z;
+    for (double& z : zs) z = std::min(z, s.front_z);
+  }
   auto P = [&](double x, double z) {
     return Vertex{static_cast<float>(x), fy, static_cast<float>(z), 0, 1, 0};
   };
@@ -310,10 +335,15 @@ void build_frame_geometry(const Scene& scene, int w, int h, FrameGeometry& f) {
   find_vessel_boxes(f);
   part.clear();
   for (const auto& t : scene.taps) {
+    if (scene.set.kind != SetKind::none) {
+      add_tap_body(t, scene.set, scene.floor.y, part);
+      continue;
+    }
     const Eigen::Vector3d dir = t.direction.norm() > 0 ? t.direction.normalized() : Eigen::Vector3d(0, -1, 0);
     add_tube(t.position - dir * std::max(3.0, 2.0 * t.radius), t.position, t.radius, part);
   }
   f.taps = append(f.triangles, part);
+  add_set(scene, part, f);
   add_marks(scene, eye_d, pixel_at, part, f);
   add_particles(scene, f);
   find_shadow(scene, f);

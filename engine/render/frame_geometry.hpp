@@ -14,6 +14,7 @@
 #include "render/screen_box.hpp"
 #include "render/mesh_build.hpp"
 #include "render/render.hpp"
+#include "render/set_build.hpp"
 
 namespace pourlab::render {
 
@@ -77,6 +78,11 @@ struct FrameGeometry {
   Triangles triangles;  // every triangle of the frame, world coordinates
   std::vector<VesselGeometry> vessels;  // one per Scene::vessels, same order
   Range taps, marks;
+  /// The scene set (none: all empty): one range per SetPart, and the sink laid into the
+  /// counter top (x0, z0, x1, z1; x0 >= x1 = none), which the floor program draws.
+  SetKind set = SetKind::none;
+  std::array<Range, kSetParts> set_parts{};
+  std::array<float, 4> sink{0, 0, 0, 0};
   /// The floor square as a 3 x 3 grid of cells around the shadows' rectangle: the middle
   /// cell is drawn with the shadow mask, the eight others without.
   Range floor_shaded, floor_bare;

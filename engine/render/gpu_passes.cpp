@@ -1,6 +1,8 @@
 // The GL passes of a frame (gpu_passes.hpp).
 #include "render/gpu_passes.hpp"
 
+#include <algorithm>
+
 namespace pourlab::render {
 
 namespace {
@@ -106,12 +108,31 @@ void begin_frame(const Gl& gl, GLuint framebuffer, const FrameGeometry& f) {
   gl.DepthFunc(GL_LEQUAL);
 }
 
+// The ambient of the set's surfaces; the floor program lights its counter top to match.
+constexpr float kSetAmbient = 0.55f;
+
+void set_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+  if (f.set == SetKind::none) return;
+  const SetProgram& p = r.programs.set;
+  gl.Disable(GL_BLEND);
+  use_lit(gl, p.lit, r, f);
+  gl.Uniform1i(p.set, static_cast<GLint>(f.set));
+  gl.Uniform1f(p.lit.ambient, kSetAmbient);
+  for (int k = 0; k < kSetParts; ++k) {
+    const bool steel = k == static_cast<int>(SetPart::steel);
+    gl.Uniform1i(p.part, k);
+    gl.Uniform1f(p.lit.specular, steel ? 0.7f : (k == static_cast<int>(SetPart::splashback) ? 0.25f : 0.08f));
+    draw(gl, GL_TRIANGLES, f.set_parts[static_cast<std::size_t>(k)]);
+    if (steel) draw(gl, GL_TRIANGLES, f.taps);  // the taps' bodies are steel too
+  }
+}
+
 void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   const LitProgram& p = r.programs.lit;
   gl.Disable(GL_BLEND);
   use_lit(gl, p, r, f);
   set_material(gl, p, {0.55f, 0.56f, 0.6f}, 0.3f, 0.38f);
-  draw(gl, GL_TRIANGLES, f.taps);
+  if (f.set == SetKind::none) draw(gl, GL_TRIANGLES, f.taps);  // a set drew them in steel
   for (const auto& v : f.vessels) {
     if (v.body.count == 0 && v.cap.count == 0) continue;
     // Liquid glows a little (high ambient) so its sides read through the glass.
@@ -166,6 +187,9 @@ void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
     gl.UniformMatrix4fv(p->viewproj, 1, GL_FALSE, f.view_projection.data());
     gl.Uniform2f(p->centre, s.centre_x, s.centre_z);
     gl.Uniform1f(p->half, s.half);
+    gl.Uniform1i(p->set, static_cast<GLint>(f.set));
+    gl.Uniform4f(p->sink, f.sink[0], f.sink[1], f.sink[2], f.sink[3]);
+    gl.Uniform1f(p->top_light, kSetAmbient + (1.0f - kSetAmbient) * std::max(0.0f, -s.light.y()));
     draw(gl, GL_TRIANGLES, p == &r.programs.floor_shadowed ? f.floor_shaded : f.floor_bare);
   }
 }

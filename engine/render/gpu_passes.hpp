@@ -4,6 +4,7 @@
 //                     droplets, which add up)
 //   blur_pass         the mask blurred (soft shadows), inside the shadows' rectangle only
 //   begin_frame       the frame's framebuffer cleared
+//   set_pass          a scene set's boxes and steel taps (opaque; nothing without a set)
 //   liquid_pass       taps, liquid bodies, surfaces (dipped vessels stencilled out)
 //   particle_pass     droplets as sphere sprites
 //   floor_pass        the floor, after the opaque things so depth rejects what they cover
@@ -23,6 +24,7 @@ void shadow_mask_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& 
 void blur_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 /// Binds `framebuffer` at the frame's size and clears colour, depth and stencil.
 void begin_frame(const Gl& gl, GLuint framebuffer, const FrameGeometry& f);
+void set_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 void particle_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);

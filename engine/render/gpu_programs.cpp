@@ -25,13 +25,15 @@ GLint uniform(const Gl& gl, GLuint program, const char* program_name, const char
   return at;
 }
 
-LitProgram lit_program(const Gl& gl, const char* name, const std::string& fragment) {
+// `with_colour`: the set's program takes its colours from its materials, not u_color.
+LitProgram lit_program(const Gl& gl, const char* name, const std::string& fragment, bool with_colour = true,
+                       const char* vertex = kLitVertex) {
   LitProgram p;
-  p.id = build_program(gl, name, kLitVertex, fragment.c_str(), {"a_pos", "a_normal"});
+  p.id = build_program(gl, name, vertex, fragment.c_str(), {"a_pos", "a_normal"});
   p.viewproj = uniform(gl, p.id, name, "u_viewproj");
   p.to_light = uniform(gl, p.id, name, "u_to_light");
   p.eye = uniform(gl, p.id, name, "u_eye");
-  p.color = uniform(gl, p.id, name, "u_color");
+  if (with_colour) p.color = uniform(gl, p.id, name, "u_color");
   p.specular = uniform(gl, p.id, name, "u_specular");
   p.ambient = uniform(gl, p.id, name, "u_ambient");
   return p;
@@ -44,6 +46,9 @@ FloorProgram floor_program(const Gl& gl, bool shadowed) {
   p.viewproj = uniform(gl, p.id, name, "u_viewproj");
   p.centre = uniform(gl, p.id, name, "u_centre");
   p.half = uniform(gl, p.id, name, "u_half");
+  p.set = uniform(gl, p.id, name, "u_set");
+  p.sink = uniform(gl, p.id, name, "u_sink");
+  p.top_light = uniform(gl, p.id, name, "u_top_light");
   if (shadowed) {
     gl.UseProgram(p.id);
     gl.Uniform1i(uniform(gl, p.id, name, "u_mask"), 0);
@@ -59,6 +64,9 @@ Programs build_programs(const Gl& gl) {
   Programs ps;
   ps.lit = lit_program(gl, "lit", lit_fragment());
   ps.line = lit_program(gl, "line", line_fragment());
+  ps.set.lit = lit_program(gl, "set", set_fragment(), false, kSetVertex);
+  ps.set.part = uniform(gl, ps.set.lit.id, "set", "u_part");
+  ps.set.set = uniform(gl, ps.set.lit.id, "set", "u_set");
 
   GlassProgram& g = ps.glass;
   g.id = build_program(gl, "glass", kGlassVertex, kGlassFragment, {"a_pos", "a_normal"});
@@ -103,7 +111,7 @@ Programs build_programs(const Gl& gl) {
 }
 
 void delete_programs(const Gl& gl, const Programs& ps) {
-  for (GLuint id : {ps.lit.id, ps.line.id, ps.glass.id, ps.floor_shadowed.id, ps.floor_plain.id,
+  for (GLuint id : {ps.lit.id, ps.line.id, ps.set.lit.id, ps.glass.id, ps.floor_shadowed.id, ps.floor_plain.id,
                     ps.shadow.id, ps.blur.id, ps.particle.id, ps.hud.id})
     gl.DeleteProgram(id);
 }

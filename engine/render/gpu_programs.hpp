@@ -17,10 +17,15 @@ struct GlassProgram {
   GLuint id = 0;
   GLint viewproj = -1, to_light = -1, eye = -1, color = -1, facing = -1;
 };
-/// The floor, with or without the shadow mask.
+/// A scene set's boxes: the lit program's uniforms, the part (its material) and the set.
+struct SetProgram {
+  LitProgram lit;
+  GLint part = -1, set = -1;
+};
+/// The floor (a set's counter top, with its sink), with or without the shadow mask.
 struct FloorProgram {
   GLuint id = 0;
-  GLint viewproj = -1, centre = -1, half = -1;
+  GLint viewproj = -1, centre = -1, half = -1, set = -1, sink = -1, top_light = -1;
 };
 /// Shadow casters projected onto the floor square, into the mask.
 struct ShadowProgram {
@@ -45,6 +50,7 @@ struct HudProgram {
 
 struct Programs {
   LitProgram lit, line;
+  SetProgram set;
   GlassProgram glass;
   FloorProgram floor_shadowed, floor_plain;
   ShadowProgram shadow;

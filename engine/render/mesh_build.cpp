@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <numbers>
 
 namespace pourlab::render {
 
@@ -158,6 +159,46 @@ void add_tube(const Vec3& a, const Vec3& b, double radius, Triangles& out) {
   push_triangle(out, a0 + ring[0], a0 + ring[3], a0 + ring[2]);
   push_triangle(out, b0 + ring[0], b0 + ring[1], b0 + ring[2]);
   push_triangle(out, b0 + ring[0], b0 + ring[2], b0 + ring[3]);
+}
+
+void add_box(const Vec3& lo, const Vec3& hi, Triangles& out) {
+  // The eight corners, index bit 0 = x, 1 = y, 2 = z at hi; each face wound outwards.
+  auto c = [&](int i) {
+    return Vec3((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+  };
+  constexpr int faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                               {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (const auto& f : faces) {
+    push_triangle(out, c(f[0]), c(f[1]), c(f[2]));
+    push_triangle(out, c(f[0]), c(f[2]), c(f[3]));
+  }
+}
+
+void add_cylinder(const Vec3& a, const Vec3& b, double radius, int segments, Triangles& out) {
+  const Vec3 axis = b - a;
+  const double len = axis.norm();
+  if (!(len > 1e-9) || segments < 3) return;
+  const Vec3 t = axis / len;
+  const Vec3 helper = std::abs(t.y()) < 0.9 ? Vec3::UnitY() : Vec3::UnitX();
+  const Vec3 u = t.cross(helper).normalized();
+  const Vec3 v = t.cross(u);
+  auto dir = [&](int k) {
+    const double phi = 2.0 * std::numbers::pi * k / segments;
+    return Vec3(std::cos(phi) * u + std::sin(phi) * v);
+  };
+  for (int k = 0; k < segments; ++k) {
+    const Vec3 n0 = dir(k), n1 = dir(k + 1);
+    const Vec3 p0 = a + n0 * radius, p1 = a + n1 * radius, q0 = b + n0 * radius, q1 = b + n1 * radius;
+    // Smooth side: each vertex's normal is its own radial direction.
+    push(out, p0, n0);
+    push(out, q0, n0);
+    push(out, q1, n1);
+    push(out, p0, n0);
+    push(out, q1, n1);
+    push(out, p1, n1);
+    push_triangle(out, a, p1, p0);
+    push_triangle(out, b, q0, q1);
+  }
 }
 
 void add_ribbon(const Vec3& a, const Vec3& b, double radius, const Vec3& eye,

@@ -43,6 +43,12 @@ void add_section(const std::vector<Segment>& segments, double y, Triangles& out)
 /// A square tube of half-width `radius` from a to b (a line that stays visible at any width
 /// the core profile allows, which is only 1 px).
 void add_tube(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, Triangles& out);
+/// An axis-aligned box from `lo` to `hi` (world), its six faces with outward flat normals.
+void add_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Triangles& out);
+/// A closed round cylinder of `radius` from a to b with `segments` sides, smooth normals on
+/// its side and flat caps (the sets' tap bodies and handles: steel shows its roundness).
+void add_cylinder(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int segments,
+                  Triangles& out);
 /// A thin round tube from a to b drawn as a ribbon facing `eye` (two triangles; ends
 /// extended by the radius so a polyline's pieces overlap at the joints), `pad(p)` wider on
 /// each side than the tube (one pixel's width in world units at p) so that the edge pixels

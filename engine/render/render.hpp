@@ -135,6 +135,29 @@ struct MenuItem {
   bool broken = false;  // the task does not load: drawn in red
 };
 
+/// The room around the exercise (docs/rendering.md, "Scene sets"): none is the grey floor
+/// with its grid; a lab bench and a kitchen counter are simple boxes with textures computed
+/// in the shaders (tiles, wood, brushed steel). Drawing only: the floor's height stays the
+/// world's, so no set changes what the liquid does.
+enum class SetKind { none, lab, kitchen };
+
+/// A basin let into the counter top (world x, z; empty when x0 >= x1): brushed steel with a
+/// drain, under the taps, still darkened by the shadows.
+struct Sink {
+  double x0 = 0, z0 = 0, x1 = 0, z1 = 0;
+  bool empty() const { return !(x0 < x1 && z0 < z1); }
+};
+
+/// Where the set stands. Its counter top is the floor plane (Scene::floor.y), from the
+/// splashback at z = back_z to the front edge at z = front_z, from x0 to x1; the cabinets
+/// hang below the front edge. The view fits these to the world (game/view).
+struct SetDraw {
+  SetKind kind = SetKind::none;
+  double x0 = -150, x1 = 150;
+  double back_z = -40, front_z = 20;
+  Sink sink;
+};
+
 /// A whole frame, as plain data.
 struct Scene {
   std::vector<VesselDraw> vessels;
@@ -149,6 +172,7 @@ struct Scene {
   /// number of them; a particle whose kind has no entry here is drawn grey.
   std::vector<Rgb> kind_colours = std::vector<Rgb>(1, kDefaultLiquidColour);
   Floor floor;
+  SetDraw set;  // the room around it: none = the bare floor
   Camera camera;
   /// Direction the light travels (towards the floor); shadows fall along it. Any length; one
   /// whose y is not below -0.05 (its shadows would not reach the floor) is replaced by

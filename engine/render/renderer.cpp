@@ -127,6 +127,7 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   shadow_mask_pass(gl, gpu, frame);
   blur_pass(gl, gpu, frame);
   begin_frame(gl, ms_fbo != 0 ? ms_fbo : fbo, frame);
+  set_pass(gl, gpu, frame);
   liquid_pass(gl, gpu, frame);
   particle_pass(gl, gpu, frame);
   floor_pass(gl, gpu, frame);

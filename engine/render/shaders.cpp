@@ -164,20 +164,32 @@ void main() {
 // (1 - a)(1 - b) of the light. Where the mask is known to be empty the program without
 // FLOOR_SHADOW draws the floor without the texture read, llvmpipe's dearest operation here.
 std::string floor_fragment(bool shadowed) {
-  return std::string("#version 330 core\n") + (shadowed ? "#define FLOOR_SHADOW\n" : "") + R"(
+  return std::string("#version 330 core\n") + (shadowed ? "#define FLOOR_SHADOW\n" : "") + kSetMaterials + R"(
 in vec3 v_pos;
 uniform sampler2D u_mask;
 uniform vec2 u_centre;
 uniform float u_half;
 uniform float u_strength;
 uniform float u_stream_gain;
+uniform vec4 u_sink;
+uniform float u_top_light;
 out vec4 o_color;
 void main() {
   vec2 uv = (v_pos.xz - u_centre) / u_half * 0.5 + 0.5;
-  vec2 cell = abs(fract(v_pos.xz / 5.0 + 0.5) - 0.5) * 5.0;
-  float line = 1.0 - smoothstep(0.04, 0.1, min(cell.x, cell.y));
-  float fade = 1.0 - smoothstep(0.6, 1.0, length(uv * 2.0 - 1.0));
-  vec3 base = mix(vec3(0.34, 0.35, 0.37), vec3(0.78, 0.76, 0.72) - 0.08 * line, fade);
+  vec3 base;
+  if (u_set != 0) {
+    // A set's counter top (set_shaders.cpp) and its sink, lit as the set's boxes are from
+    // above, a little darker far from the middle (a softer spotlight than the bare floor's).
+    float inside;
+    vec3 sink = set_sink(v_pos.xz, u_sink, inside);
+    base = mix(set_top(v_pos.xz), sink, inside) * u_top_light;
+    base *= 1.0 - 0.22 * smoothstep(0.5, 1.6, length(uv * 2.0 - 1.0));
+  } else {
+    vec2 cell = abs(fract(v_pos.xz / 5.0 + 0.5) - 0.5) * 5.0;
+    float line = 1.0 - smoothstep(0.04, 0.1, min(cell.x, cell.y));
+    float fade = 1.0 - smoothstep(0.6, 1.0, length(uv * 2.0 - 1.0));
+    base = mix(vec3(0.34, 0.35, 0.37), vec3(0.78, 0.76, 0.72) - 0.08 * line, fade);
+  }
 #ifdef FLOOR_SHADOW
   vec2 m = texture(u_mask, uv).rg;
   float shadow = 1.0 - (1.0 - m.r) * (1.0 - min(1.0, u_stream_gain * m.g));

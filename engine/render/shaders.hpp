@@ -11,6 +11,11 @@ namespace pourlab::render {
 GLuint build_program(const Gl& gl, const char* name, const char* vertex, const char* fragment,
                      std::initializer_list<const char*> attributes);
 
+// The sets' procedural materials (set_shaders.cpp): GLSL functions, no version line.
+extern const char* const kSetMaterials;
+// A set's boxes: lit per vertex, each pixel its part's material (set_shaders.cpp).
+extern const char* const kSetVertex;
+std::string set_fragment();
 // Lit opaque triangles: liquid, rims, marks, taps.
 extern const char* const kLitVertex;
 std::string lit_fragment();

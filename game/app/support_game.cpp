@@ -110,6 +110,7 @@ class Game {
       hud.screen = "menu";
       hud.keys = "up / down: choose   Enter: play   esc: quit   ?: controls";
       hud.input_kind = input_kind(o_.input);
+      if (e.preview) hud.set = e.preview->set();
       const liquid::World& backdrop = e.preview ? e.preview->world() : blank_;
       const auto c = display_.present(backdrop, hud);
       if (c.quit || c.back) {

@@ -65,6 +65,8 @@ class Session {
   const std::string& brief() const;
   /// The task's `pass_rule`, what it takes to pass in words; empty when the task gives none.
   const std::string& pass_rule() const;
+  /// The task's scene set ("lab", "kitchen"; empty: the bare floor): drawing only.
+  const std::string& set() const;
   double time_limit() const;
   bool has_demo() const;
 

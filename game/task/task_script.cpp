@@ -6,11 +6,13 @@
 #include <lua.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/angles.hpp"
 #include "core/file_io.hpp"
 #include "core/hash.hpp"
+#include "core/text_quote.hpp"
 #include "script/did_you_mean.hpp"
 
 namespace pourlab::task {
@@ -135,6 +137,7 @@ TaskScript::TaskScript(const TaskSource& source, script::SandboxOptions options,
     api_error(nullptr, "'pass_rule' in the task table must be a string (it is " + type + ")");
   }
   lua_pop(L, 1);
+  read_set();
   push_field("time_limit");
   if (lua_type(L, -1) != LUA_TNUMBER || !(lua_tonumber(L, -1) > 0) || !std::isfinite(lua_tonumber(L, -1))) {
     lua_pop(L, 1);
@@ -163,12 +166,36 @@ TaskScript::TaskScript(const TaskSource& source, script::SandboxOptions options,
   has_demo_ = function_field("demo", false);
 }
 
+// The scene set to draw the exercise in (docs/rendering.md, "Scene sets"): drawing only,
+// so it changes no result; a name that is not a set is refused rather than drawn bare.
+void TaskScript::read_set() {
+  lua_State* L = box_->state();
+  static constexpr std::array<std::string_view, 2> kSets = {"lab", "kitchen"};
+  push_field("set");
+  const int type = lua_type(L, -1);
+  if (type == LUA_TNIL) {
+    lua_pop(L, 1);
+    return;
+  }
+  if (type != LUA_TSTRING) {
+    const std::string tname = luaL_typename(L, -1);
+    lua_pop(L, 1);
+    api_error(nullptr, "'set' in the task table must be a string, \"lab\" or \"kitchen\" (it is a " + tname + ")");
+  }
+  std::string name = lua_tostring(L, -1);
+  lua_pop(L, 1);
+  if (std::find(kSets.begin(), kSets.end(), name) == kSets.end())
+    api_error(nullptr, "unknown set " + quote(name) + " in the task table" + script::did_you_mean(name, kSets) +
+                           "; the sets are \"lab\" and \"kitchen\"");
+  set_ = std::move(name);
+}
+
 void TaskScript::check_keys() {
   lua_State* L = box_->state();
   // Every key must be one the runtime reads: a typo (`updat`, `dmeo`, `tiem_limit`,
   // `on_caugth`) would otherwise be a field or handler that silently never counts.
   std::vector<std::string> known_names = {"title", "brief", "time_limit", "setup", "update",
-                                          "score", "demo", "pass_rule"};
+                                          "score", "demo", "pass_rule", "set"};
   for (const auto& h : handler_names()) known_names.push_back("on_" + h);
   const std::vector<std::string_view> known(known_names.begin(), known_names.end());
   task_.push(L);

@@ -58,6 +58,8 @@ class TaskScript {
   const std::string& title() const { return title_; }
   const std::string& brief() const { return brief_; }
   const std::string& pass_rule() const { return pass_rule_; }  // empty: the task gives none
+  /// The scene set the exercise is drawn in ("lab", "kitchen"); empty: the bare floor.
+  const std::string& set() const { return set_; }
   double time_limit() const { return time_limit_; }
   bool has_demo() const { return has_demo_; }
   bool has_handler(const std::string& type) const;
@@ -80,6 +82,7 @@ class TaskScript {
   /// Every key of the task table is one the runtime knows (a "did you mean" otherwise);
   /// collects the handlers the task defines.
   void check_keys();
+  void read_set();
   /// Pushes the task's field `name` (raw get: no metamethods). Stack: +1.
   void push_field(const char* name);
   /// "file:line" of the function in field `name` (where it was defined), for task-API errors.
@@ -92,7 +95,7 @@ class TaskScript {
   std::unique_ptr<script::Sandbox> box_;
   script::LuaRef task_;         // the task table (released before the sandbox closes)
   script::LuaRef scene_value_;  // the `scene` value every callback receives
-  std::string title_, brief_, pass_rule_;
+  std::string title_, brief_, pass_rule_, set_;
   double time_limit_ = 0;
   bool has_demo_ = false;
   bool has_update_ = false;

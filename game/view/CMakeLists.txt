@@ -7,6 +7,7 @@ add_library(pourlab_view STATIC
   display.cpp
   display_options.cpp
   scene_builder.cpp
+  set_layout.cpp
   video_writer.cpp
   window_input.cpp
   wrap_text.cpp

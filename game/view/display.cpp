@@ -171,13 +171,16 @@ class GlDisplay final : public Display {
     if (!camera_) {
       camera_ = frame_camera(world);
       floor_ = frame_floor(world);
+      set_ = fit_set(world, overlay.set, floor_);
     }
     int w = opts_.width, h = opts_.height;
     // In a window without frames or video to keep at --size, draw at the window's size.
     if (window_ && opts_.frames_dir.empty() && !video_) context_->drawable_size(w, h);
     w = std::max(w, 16);
     h = std::max(h, 16);
-    renderer_->draw(build_scene(world, overlay, *camera_, floor_, drawing_ms_, toggles_), w, h);
+    render::Scene scene = build_scene(world, overlay, *camera_, floor_, drawing_ms_, toggles_);
+    scene.set = set_;
+    renderer_->draw(scene, w, h);
     drawing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
 
@@ -203,6 +206,7 @@ class GlDisplay final : public Display {
   ViewToggles toggles_;  // ? and F3: kept across screens until pressed again
   std::optional<render::Camera> camera_;
   render::Floor floor_;
+  render::SetDraw set_;  // fitted with the camera, once per scene
 };
 
 }  // namespace

@@ -15,6 +15,14 @@ render::Camera frame_camera(const liquid::World& world);
 /// vessel; wide enough to catch the shadows.
 render::Floor frame_floor(const liquid::World& world);
 
+/// The set an exercise names (Overlay::set): "lab", "kitchen"; anything else is none (the
+/// task runtime refuses other names before they get here).
+render::SetKind set_kind(std::string_view name);
+/// The set fitted around the world: the counter top is the floor plane, its front edge just
+/// in front of every vessel and tap, the splashback behind the taps' risers, a sink under
+/// the taps. Computed once per session with the camera (it must not move with the cup).
+render::SetDraw fit_set(const liquid::World& world, std::string_view name, const render::Floor& floor);
+
 /// The mark's height on its vessel's wall: the level that holds `volume` upright.
 double mark_height(const geometry::Shape& shape, double volume);
 

@@ -111,6 +111,8 @@ struct Overlay {
   /// Who moves the held vessel: "mouse", "gamepad", "tracker", "demo", "replay" (or empty):
   /// the `?` overlay lists its controls, and "demo" is tagged DEMO for the whole session.
   std::string input_kind;
+  /// The exercise's scene set (the task's `set`: "lab", "kitchen"; empty = the bare floor).
+  std::string set;
   /// Developer figures (frames, steps, ms per step, the ledger): only on the F3 overlay.
   std::vector<std::string> debug;
 };

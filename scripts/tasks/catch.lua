@@ -16,6 +16,7 @@ local task = {
   brief = "Two taps take turns. Keep the cup under the running one and catch at least "
     .. TARGET .. " cc. Every drop that misses the cup counts as spilled.",
   time_limit = 14,
+  set = "kitchen",  -- drawn on the kitchen counter (drawing only)
   pass_rule = "Catch at least " .. TARGET .. " cc and spill no more than 20 cc.",
 }
 

@@ -16,6 +16,7 @@ local task = {
   brief = "The flask holds " .. WATER .. " cc of water. Add concentrate until the flask holds "
     .. "one part concentrate to four parts water (up to the " .. TOTAL .. " cc mark).",
   time_limit = 20,
+  set = "lab",  -- drawn on the lab bench (drawing only)
   pass_rule = "End with concentrate to water within " .. RATIO_OK .. " of 1:4 ("
     .. (RATIO - RATIO_OK) .. " to " .. (RATIO + RATIO_OK) .. ") and spill no more than 5 cc.",
 }

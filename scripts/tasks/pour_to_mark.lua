@@ -14,6 +14,7 @@ local task = {
   brief = "Pour from your cup into the beaker up to the " .. MARK .. " cc mark. Slow down as "
     .. "you get close; do not go over, do not spill.",
   time_limit = 20,
+  set = "lab",  -- drawn on the lab bench (drawing only)
   pass_rule = "End within " .. TOLERANCE .. " cc of the " .. MARK .. " cc mark and spill no more than 10 cc.",
 }
 

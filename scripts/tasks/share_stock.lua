@@ -16,6 +16,7 @@ local task = {
   brief = "Share the " .. STOCK .. " cc of stock in your saucepan equally between the three "
     .. "bowls. Serve it all; spill none.",
   time_limit = 30,
+  set = "kitchen",  -- drawn on the kitchen counter (drawing only)
   pass_rule = "Bowls within " .. SPREAD_OK .. " cc of each other, at least " .. (STOCK - 30)
     .. " cc served, no more than 15 cc spilled.",
 }

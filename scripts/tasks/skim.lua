@@ -13,6 +13,7 @@ local task = {
   brief = "Dip the ladle into the pot, lift it out full and pour it into the bowl. Put at "
     .. "least " .. TARGET .. " cc into the bowl without spilling.",
   time_limit = 22,
+  set = "kitchen",  -- drawn on the kitchen counter (drawing only)
   pass_rule = "Put at least " .. TARGET .. " cc into the bowl and spill no more than 15 cc.",
 }
 

@@ -170,6 +170,7 @@ function Tap:set_rate(cc_s) end
 ---@field brief string
 ---@field time_limit number seconds
 ---@field pass_rule? any
+---@field set? "lab"|"kitchen" the room the exercise is drawn in (drawing only)
 ---@field setup fun(scene: Scene)
 ---@field update? fun(scene: Scene, dt: number)
 ---@field score fun(scene: Scene): Score

@@ -22,10 +22,10 @@ double process_cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
-void frame(benchmark::State& state, bool readback, int samples = 1) {
+void frame(benchmark::State& state, bool readback, int samples = 1, SetKind set = SetKind::none) {
   const int particles = static_cast<int>(state.range(0));
   testing::Shapes shapes;
-  const Scene scene = testing::catch_scene(shapes, particles);
+  const Scene scene = set == SetKind::none ? testing::catch_scene(shapes, particles) : testing::set_scene(shapes, set, particles);
   auto ctx = make_offscreen_context();
   Renderer r(*ctx);
   r.set_samples(samples);
@@ -57,10 +57,16 @@ void BM_Frame(benchmark::State& state) { frame(state, false); }
 void BM_FrameWithReadback(benchmark::State& state) { frame(state, true); }
 // Multisample antialiasing (Renderer::set_samples(4)), the option docs/rendering.md weighs.
 void BM_FrameMsaa4(benchmark::State& state) { frame(state, false, 4); }
+// The same scene in each scene set (docs/rendering.md, "Scene sets"): what the set's boxes,
+// steel taps and computed textures cost against BM_Frame.
+void BM_FrameLab(benchmark::State& state) { frame(state, false, 1, SetKind::lab); }
+void BM_FrameKitchen(benchmark::State& state) { frame(state, false, 1, SetKind::kitchen); }
 
 BENCHMARK(BM_Frame)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameWithReadback)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameMsaa4)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameLab)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameKitchen)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -111,6 +111,64 @@ TEST(FrameGeometry, FloorCellsTileTheFloorSquare) {
     EXPECT_FLOAT_EQ(f.triangles[k].py, static_cast<float>(sc.floor.y));
 }
 
+float min_y(const FrameGeometry& f, Range r) {
+  float y = 1e30f;
+  for (int k = r.first; k < r.first + r.count; ++k) y = std::min(y, f.triangles[k].py);
+  return y;
+}
+
+TEST(SetGeometry, NoSetDrawsNoPartAndKeepsThePosts) {
+  Shapes s;
+  const Scene sc = testing::catch_scene(s, 2000);
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  EXPECT_EQ(f.set, SetKind::none);
+  for (const Range& r : f.set_parts) EXPECT_EQ(r.count, 0);
+  EXPECT_EQ(f.taps.count, 36);  // one square post: 4 sides and 2 caps of 2 triangles
+  EXPECT_GT(min_y(f, f.taps), 30.0f);  // it hangs from nowhere above the floor
+}
+
+TEST(SetGeometry, EveryPartIsDrawnAndTheTapStandsOnTheCounter) {
+  Shapes s;
+  for (SetKind kind : {SetKind::lab, SetKind::kitchen}) {
+    const Scene sc = testing::set_scene(s, kind);
+    const FrameGeometry f = frame_geometry(sc, kW, kH);
+    EXPECT_EQ(f.set, kind);
+    for (std::size_t k = 0; k < f.set_parts.size(); ++k) EXPECT_GT(f.set_parts[k].count, 0) << "part " << k;
+    // The tap's body reaches down to the counter top (its riser's base) and its nozzle still
+    // ends at the mouth the stream leaves from.
+    EXPECT_FLOAT_EQ(min_y(f, f.taps), static_cast<float>(sc.floor.y));
+    bool mouth = false;
+    for (int k = f.taps.first; k < f.taps.first + f.taps.count; ++k)
+      mouth = mouth || std::abs(f.triangles[k].py - 40.0f) < 1e-4f;
+    EXPECT_TRUE(mouth);
+    EXPECT_EQ(f.sink, (std::array<float, 4>{-10, -9, 10, 9}));
+    // The shadows' rectangle still holds every caster's shadow, the taps' bodies included.
+    EXPECT_GT(expect_shadows_inside(sc, f), 0);
+  }
+}
+
+TEST(SetGeometry, CounterTopReachesTheEndsAndStopsAtTheFrontEdge) {
+  Shapes s;
+  const Scene sc = testing::set_scene(s, SetKind::lab);
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  float x0 = 1e30f, x1 = -1e30f, z0 = 1e30f, z1 = -1e30f;
+  for (Range r : {f.floor_shaded, f.floor_bare})
+    for (int k = r.first; k < r.first + r.count; ++k) {
+      x0 = std::min(x0, f.triangles[k].px);
+      x1 = std::max(x1, f.triangles[k].px);
+      z0 = std::min(z0, f.triangles[k].pz);
+      z1 = std::max(z1, f.triangles[k].pz);
+    }
+  EXPECT_FLOAT_EQ(x0, static_cast<float>(sc.set.x0));
+  EXPECT_FLOAT_EQ(x1, static_cast<float>(sc.set.x1));
+  // The floor square reaches z = -4 - 45 behind the splashback, which hides it; in front it
+  // would reach 41 but stops at the edge, where the cabinets hang.
+  EXPECT_FLOAT_EQ(z0, static_cast<float>(sc.floor.centre.y() - sc.floor.half_size));
+  EXPECT_FLOAT_EQ(z1, static_cast<float>(sc.set.front_z));
+  const double width = sc.set.x1 - sc.set.x0, depth = sc.set.front_z - z0;
+  EXPECT_NEAR(area_xz(f, f.floor_shaded) + area_xz(f, f.floor_bare), width * depth, 1e-1);
+}
+
 TEST(FrameGeometry, DrawsMatchTheScene) {
   Shapes s;
   Scene sc = testing::catch_scene(s, 2000);

@@ -30,6 +30,20 @@ TEST_P(GoldenFrames, MatchTheCommittedPicture) {
   testing::expect_golden(r.read(), g.name);
 }
 
+// One golden per scene set: the catch scene on the lab bench and on the kitchen counter.
+class GoldenSets : public ::testing::TestWithParam<SetKind> {};
+
+TEST_P(GoldenSets, MatchTheCommittedPicture) {
+  testing::Shapes shapes;
+  auto ctx = make_offscreen_context();
+  Renderer r(*ctx);
+  r.draw(testing::set_scene(shapes, GetParam()), 640, 360);
+  testing::expect_golden(r.read(), GetParam() == SetKind::lab ? "set_lab_640x360" : "set_kitchen_640x360");
+}
+
+INSTANTIATE_TEST_SUITE_P(Sets, GoldenSets, ::testing::Values(SetKind::lab, SetKind::kitchen),
+                         [](const auto& test) { return std::string(test.param == SetKind::lab ? "lab" : "kitchen"); });
+
 INSTANTIATE_TEST_SUITE_P(Scenes, GoldenFrames,
                          ::testing::Values(Golden{"catch_640x360", 2000, 250, 640, 360},
                                            Golden{"catch_full_320x240", 300, 480, 320, 240}),

@@ -14,9 +14,8 @@
 namespace pourlab {
 namespace {
 
-TEST(WindowPath, SameFrameAsOffscreen) {
-  render::testing::Shapes shapes;
-  const auto scene = render::testing::catch_scene(shapes, 1500);
+// The same pixels in a window as offscreen, for the bare floor and for each scene set.
+void expect_window_matches_offscreen(const render::Scene& scene) {
   render::Image offscreen;
   {
     auto ctx = render::make_offscreen_context();
@@ -32,6 +31,17 @@ TEST(WindowPath, SameFrameAsOffscreen) {
   const auto d = render::testing::compare(windowed, offscreen, 16);
   EXPECT_LT(d.mean_abs, 1.0);
   EXPECT_LT(d.fraction_over, 0.005);
+}
+
+TEST(WindowPath, SameFrameAsOffscreen) {
+  render::testing::Shapes shapes;
+  expect_window_matches_offscreen(render::testing::catch_scene(shapes, 1500));
+}
+
+TEST(WindowPath, SameFrameAsOffscreenInEachSet) {
+  render::testing::Shapes shapes;
+  for (auto kind : {render::SetKind::lab, render::SetKind::kitchen})
+    expect_window_matches_offscreen(render::testing::set_scene(shapes, kind, 1500));
 }
 
 void push_key(SDL_Keycode key) {

@@ -142,4 +142,16 @@ inline Scene catch_scene(const Shapes& s, int particles, double cup_volume = 250
   return sc;
 }
 
+/// The catch scene in a set: the counter top at the floor (y 0) from a splashback at z -28
+/// to a front edge at z 16, a sink under the tap (the view fits the same around a world:
+/// game/view/set_layout.cpp).
+inline Scene set_scene(const Shapes& s, SetKind kind, int particles = 2000) {
+  Scene sc = catch_scene(s, particles);
+  sc.set.kind = kind;
+  sc.set.back_z = -28;
+  sc.set.front_z = 16;
+  sc.set.sink = {-10, -9, 10, 9};
+  return sc;
+}
+
 }  // namespace pourlab::render::testing

@@ -359,6 +359,51 @@ TEST(SceneBuilderTest, DrawsWhatTheWorldHolds) {
   EXPECT_EQ(s.hud_right[3], "drawing 3.00 ms");
 }
 
+TEST(SetLayout, TheCounterFitsAroundTheWorldWithASinkUnderTheTap) {
+  const auto w = cup_world();
+  const auto floor = frame_floor(w);
+  EXPECT_EQ(fit_set(w, "", floor).kind, render::SetKind::none);
+  EXPECT_EQ(fit_set(w, "kitchen", floor).kind, render::SetKind::kitchen);
+  const render::SetDraw s = fit_set(w, "lab", floor);
+  EXPECT_EQ(s.kind, render::SetKind::lab);
+  // The cup (at z 0) and the tap (z 0) stand on the counter, its splashback behind the
+  // tap's riser, and the picture's width is counter.
+  const double r = w.shape(w.vessel_id(0)).radius();  // the cup's bounding radius
+  EXPECT_GE(s.front_z, r);
+  EXPECT_LE(s.front_z, r + 5.0);
+  EXPECT_LE(s.back_z, -24.0);
+  EXPECT_LE(s.x0, floor.centre.x() - 150);
+  EXPECT_GE(s.x1, floor.centre.x() + 150);
+  ASSERT_FALSE(s.sink.empty());
+  EXPECT_LT(s.sink.x0, 0.0);
+  EXPECT_GT(s.sink.x1, 0.0);
+  EXPECT_LT(s.sink.z0, 0.0);
+  EXPECT_GT(s.sink.z1, 0.0);
+  EXPECT_GT(s.sink.z0, s.back_z);
+  EXPECT_LT(s.sink.z1, s.front_z);
+}
+
+// The overlay's set reaches the picture (the task's `set`, through Display::present).
+TEST(SetLayout, TheOverlaysSetIsDrawn) {
+  const auto w = cup_world();
+  std::vector<render::Image> pictures;
+  for (const char* set : {"", "kitchen"}) {
+    const fs::path out = fs::path(::testing::TempDir()) / (std::string("set_") + set + ".png");
+    DisplayOptions o;
+    o.mode = DisplayMode::offscreen;
+    o.snapshot = out.string();
+    o.width = 160;
+    o.height = 90;
+    Overlay hud;
+    hud.set = set;
+    auto d = Display::open(o);
+    d->close(w, hud);
+    pictures.push_back(render::read_png(out.string()));
+  }
+  ASSERT_EQ(pictures[0].rgba.size(), pictures[1].rgba.size());
+  EXPECT_NE(pictures[0].rgba, pictures[1].rgba);
+}
+
 TEST(SceneBuilderTest, ScoreAndPauseShowAsTheBanner) {
   Overlay o;
   render::Scene s;

@@ -65,6 +65,19 @@ TEST(TaskApi, UnknownKeysSuggestTheNearest) {
                ":4:", "(did you mean 'on_caught'?)");
 }
 
+// The scene set (docs/rendering.md, "Scene sets"): one of the names, or nothing at all.
+TEST(TaskApi, SetIsOneOfTheSets) {
+  const std::string body = "function task.setup() end\n" + std::string(kOkScore);
+  expect_error("set_typo", head() + "task.set = 'labb'\n" + body + kTail, ": ",
+               "unknown set 'labb' in the task table (did you mean 'lab'?); the sets are \"lab\" and \"kitchen\"");
+  expect_error("set_number", head() + "task.set = 3\n" + body + kTail, ": ",
+               "'set' in the task table must be a string, \"lab\" or \"kitchen\" (it is a number)");
+  expect_error("set_none", head() + "task.set = 'none'\n" + body + kTail, ": ", "unknown set 'none'");
+  EXPECT_EQ(testing::make_session("set_kitchen", head() + "task.set = 'kitchen'\n" + body + kTail)->set(), "kitchen");
+  EXPECT_EQ(testing::make_session("set_lab", head() + "task.set = 'lab'\n" + body + kTail)->set(), "lab");
+  EXPECT_EQ(testing::make_session("set_unset", head() + body + kTail)->set(), "");
+}
+
 TEST(TaskApi, UnknownDefinitionFieldsAndMethodsSuggestTheNearest) {
   expect_error("typo_field", head() + "function task.setup(scene)\n  scene:add_vessel { name = 'a', shape = 'box:w=3,h=3,d=3', "
                                       "postion = {0, 0, 0} }\nend\n" + kOkScore + kTail,
