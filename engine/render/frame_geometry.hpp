@@ -84,7 +84,8 @@ struct FrameGeometry {
   std::array<Range, kSetParts> set_parts{};
   std::array<float, 4> sink{0, 0, 0, 0};
   /// The floor square as a 3 x 3 grid of cells around the shadows' rectangle: the middle
-  /// cell is drawn with the shadow mask, the eight others without.
+  /// cell is drawn with the shadow mask, the eight others without; floor_bare follows
+  /// floor_shaded in the buffer (a set's still picture draws both as one range).
   Range floor_shaded, floor_bare;
   std::vector<float> particles;  // x, y, z, kind for each particle, as uploaded
   int particle_count = 0;

@@ -174,7 +174,20 @@ void particle_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) 
   gl.DrawArrays(GL_POINTS, 0, f.particle_count);
 }
 
-void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+void begin_frame_from(const Gl& gl, GLuint still, GLuint framebuffer, const FrameGeometry& f) {
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, still);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  gl.BlitFramebuffer(0, 0, f.width, f.height, 0, 0, f.width, f.height,
+                     GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  gl.Viewport(0, 0, f.width, f.height);
+  gl.DepthMask(GL_TRUE);
+  gl.StencilMask(0xff);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LEQUAL);
+}
+
+void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f, FloorCells cells) {
   // After the opaque things, so that where they cover it the depth test rejects its pixels
   // before shading (llvmpipe tests depth early for shaders without discard). Only the cell
   // the shadows can reach reads the mask.
@@ -182,7 +195,13 @@ void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_2D, r.mask_tex[0]);
   const ShadowGeometry& s = f.shadow;
+  if (cells == FloorCells::shaded_only) {
+    gl.Enable(GL_POLYGON_OFFSET_FILL);
+    gl.PolygonOffset(-1.0f, -1.0f);
+  }
   for (const FloorProgram* p : {&r.programs.floor_shadowed, &r.programs.floor_plain}) {
+    const bool shaded = p == &r.programs.floor_shadowed;
+    if ((cells == FloorCells::shaded_only && !shaded) || (cells == FloorCells::still && shaded)) continue;
     gl.UseProgram(p->id);
     gl.UniformMatrix4fv(p->viewproj, 1, GL_FALSE, f.view_projection.data());
     gl.Uniform2f(p->centre, s.centre_x, s.centre_z);
@@ -190,8 +209,11 @@ void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
     gl.Uniform1i(p->set, static_cast<GLint>(f.set));
     gl.Uniform4f(p->sink, f.sink[0], f.sink[1], f.sink[2], f.sink[3]);
     gl.Uniform1f(p->top_light, kSetAmbient + (1.0f - kSetAmbient) * std::max(0.0f, -s.light.y()));
-    draw(gl, GL_TRIANGLES, p == &r.programs.floor_shadowed ? f.floor_shaded : f.floor_bare);
+    // The still picture's floor is both ranges at once (they are adjacent in the buffer).
+    const Range all{f.floor_shaded.first, f.floor_shaded.count + f.floor_bare.count};
+    draw(gl, GL_TRIANGLES, cells == FloorCells::still ? all : (shaded ? f.floor_shaded : f.floor_bare));
   }
+  gl.Disable(GL_POLYGON_OFFSET_FILL);
 }
 
 void rim_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {

@@ -27,7 +27,17 @@ void begin_frame(const Gl& gl, GLuint framebuffer, const FrameGeometry& f);
 void set_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 void particle_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
-void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
+/// Which of the floor's cells a floor pass draws.
+enum class FloorCells {
+  all,          // the shaded cell with the mask, the others without (no still picture)
+  shaded_only,  // over a set's still picture: only the cell the shadows reach, pulled a
+                // hair towards the eye (polygon offset) so it wins over the still floor there
+  still,        // into a set's still picture: every cell without shadows
+};
+void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f, FloorCells cells = FloorCells::all);
+/// Binds `framebuffer` and copies the set's still picture (colour, depth, stencil) into it,
+/// in place of begin_frame's clear.
+void begin_frame_from(const Gl& gl, GLuint still, GLuint framebuffer, const FrameGeometry& f);
 void rim_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 void glass_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 void mark_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);

@@ -25,6 +25,22 @@ double droplet_radius(double particles_per_cc) {
 
 namespace {
 
+// Everything a set's still picture depends on: the set, the floor, the camera, the light,
+// the taps and the picture's size. Not the vessels, particles or shadows: the still picture
+// holds only the set's boxes, the taps' bodies and the counter top without shadows.
+void still_key(const Scene& s, int w, int h, std::vector<double>& key) {
+  key.clear();
+  const SetDraw& t = s.set;
+  key.insert(key.end(), {static_cast<double>(t.kind), t.x0, t.x1, t.back_z, t.front_z, t.sink.x0, t.sink.z0,
+                         t.sink.x1, t.sink.z1, s.floor.y, s.floor.centre.x(), s.floor.centre.y(), s.floor.half_size,
+                         s.camera.fov_y_deg, static_cast<double>(w), static_cast<double>(h)});
+  for (const Eigen::Vector3d& v : {s.camera.eye, s.camera.target, s.light_direction})
+    key.insert(key.end(), {v.x(), v.y(), v.z()});
+  for (const auto& tap : s.taps)
+    key.insert(key.end(), {tap.position.x(), tap.position.y(), tap.position.z(), tap.direction.x(),
+                           tap.direction.y(), tap.direction.z(), tap.radius});
+}
+
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -44,6 +60,12 @@ struct Renderer::Impl {
   GLuint ms_fbo = 0, ms_color = 0, ms_depth = 0;
   int samples = 1, fb_samples = 1;
   int fb_w = 0, fb_h = 0;
+  // A set's still part (its boxes, the taps' bodies, the counter top without shadows) is the
+  // same in every frame of a session but covers the whole picture, which llvmpipe would
+  // shade again each frame: drawn once into this framebuffer and copied into each frame
+  // (docs/rendering.md, "Scene sets"). Without a set, or with multisampling, not used.
+  GLuint still_fbo = 0, still_color = 0, still_depth = 0;
+  std::vector<double> still_drawn, still_wanted;  // the key of what it holds, of this frame
   DrawStats stats;
   std::vector<std::uint8_t> row_scratch;  // one row, for flipping a read picture
   // Kept between frames: a fresh multi-megabyte vector each frame costs its page faults
@@ -67,11 +89,12 @@ struct Renderer::Impl {
   }
 
   void release_fbo() {
-    for (GLuint* f : {&fbo, &ms_fbo})
+    for (GLuint* f : {&fbo, &ms_fbo, &still_fbo})
       if (*f != 0) gl.DeleteFramebuffers(1, f);
-    for (GLuint* r : {&rb_color, &rb_depth, &ms_color, &ms_depth})
+    for (GLuint* r : {&rb_color, &rb_depth, &ms_color, &ms_depth, &still_color, &still_depth})
       if (*r != 0) gl.DeleteRenderbuffers(1, r);
-    fbo = rb_color = rb_depth = ms_fbo = ms_color = ms_depth = 0;
+    fbo = rb_color = rb_depth = ms_fbo = ms_color = ms_depth = still_fbo = still_color = still_depth = 0;
+    still_drawn.clear();
   }
 
   // A framebuffer of colour and depth-stencil renderbuffers with `n` samples (1 = plain).
@@ -126,11 +149,24 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
 
   shadow_mask_pass(gl, gpu, frame);
   blur_pass(gl, gpu, frame);
-  begin_frame(gl, ms_fbo != 0 ? ms_fbo : fbo, frame);
-  set_pass(gl, gpu, frame);
+  const bool still = frame.set != SetKind::none && ms_fbo == 0;
+  if (still) {
+    if (still_fbo == 0) make_fbo(w, h, 1, still_fbo, still_color, still_depth);
+    still_key(scene, w, h, still_wanted);
+    if (still_wanted != still_drawn) {
+      begin_frame(gl, still_fbo, frame);
+      set_pass(gl, gpu, frame);
+      floor_pass(gl, gpu, frame, FloorCells::still);
+      still_drawn.swap(still_wanted);
+    }
+    begin_frame_from(gl, still_fbo, fbo, frame);
+  } else {
+    begin_frame(gl, ms_fbo != 0 ? ms_fbo : fbo, frame);
+    set_pass(gl, gpu, frame);
+  }
   liquid_pass(gl, gpu, frame);
   particle_pass(gl, gpu, frame);
-  floor_pass(gl, gpu, frame);
+  floor_pass(gl, gpu, frame, still ? FloorCells::shaded_only : FloorCells::all);
   rim_pass(gl, gpu, frame);
   glass_pass(gl, gpu, frame);
   mark_pass(gl, gpu, frame);

@@ -3,6 +3,7 @@
 // geometry (CPU: clipping, meshes, uploads), gpu (GL until glFinish) and readback
 // (glReadPixels, paid only for --snapshot/--frames-dir/--video). Target: 60 frames/s at 1e4
 // particles on the 2-core CI machine (docs/rendering.md has the numbers and the command).
+// BM_FrameLab and BM_FrameKitchen: the same scene in each scene set.
 #include <benchmark/benchmark.h>
 
 #include <ctime>
