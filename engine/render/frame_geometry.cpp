@@ -125,6 +125,46 @@ void add_marks(const Scene& scene, const Eigen::Vector3d& eye,
   f.marks = append(f.triangles, part);
 }
 
+// Graduations: on each vessel's front (+z in its own frame, within kArc of it) a tick of the
+// cavity's ring at each height, labelled ones longer with their number beside the tick's
+// right end.
+void add_graduations(const Scene& scene, const Eigen::Vector3d& eye,
+                     const std::function<double(const Eigen::Vector3d&)>& pixel_at, Triangles& part,
+                     FrameGeometry& f) {
+  part.clear();
+  for (const auto& g : scene.graduations) {
+    if (g.vessel < 0 || static_cast<std::size_t>(g.vessel) >= scene.vessels.size() || !scene.vessels[g.vessel].shape)
+      continue;
+    const auto& v = scene.vessels[g.vessel];
+    const geometry::Mat3 r = geometry::rotation(v.pose.orientation);
+    const double tr = std::clamp(v.shape->radius() * 0.01, 0.06, 0.25);
+    for (std::size_t i = 0; i < g.heights.size(); ++i) {
+      const bool major = i < g.labels.size() && !g.labels[i].empty();
+      // Half the arc's angle as its sine: about 17 degrees for a labelled tick, 9 for a minor.
+      const double arc = major ? 0.3 : 0.15;
+      float best_x = -1e30f, best_y = 0;
+      for (const auto& s : slice_vessel(v.shape->cavity_mesh(), v.pose, g.heights[i])) {
+        const Eigen::Vector3d m = r.transpose() * (0.5 * (s[0] + s[1]) - v.pose.position);
+        const double around = std::hypot(m.x(), m.z());
+        if (!(m.z() > 0 && std::abs(m.x()) < arc * around)) continue;
+        add_ribbon(s[0], s[1], tr, eye, pixel_at, part);
+        for (const auto& p : s) {
+          const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                                                         static_cast<float>(p.z()), 1.0f);
+          if (!(c.w() > 0)) continue;
+          const float sx = (c.x() / c.w() * 0.5f + 0.5f) * static_cast<float>(f.width);
+          if (sx > best_x) {
+            best_x = sx;
+            best_y = (0.5f - c.y() / c.w() * 0.5f) * static_cast<float>(f.height);
+          }
+        }
+      }
+      if (major && best_x > -1e29f) f.labels.push_back({best_x, best_y, g.labels[i], true});
+    }
+  }
+  f.graduations = append(f.triangles, part);
+}
+
 // Each vessel's wall projected to the screen: the box of its vertices in front of the eye.
 void find_vessel_boxes(FrameGeometry& f) {
   f.vessel_boxes.assign(f.vessels.size(), ScreenBox{});
@@ -345,6 +385,7 @@ void build_frame_geometry(const Scene& scene, int w, int h, FrameGeometry& f) {
   f.taps = append(f.triangles, part);
   add_set(scene, part, f);
   add_marks(scene, eye_d, pixel_at, part, f);
+  add_graduations(scene, eye_d, pixel_at, part, f);
   add_particles(scene, f);
   find_shadow(scene, f);
   add_floor(scene, part, f);

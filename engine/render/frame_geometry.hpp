@@ -78,6 +78,7 @@ struct FrameGeometry {
   Triangles triangles;  // every triangle of the frame, world coordinates
   std::vector<VesselGeometry> vessels;  // one per Scene::vessels, same order
   Range taps, marks;
+  Range graduations;  // the printed graduations' ticks (drawn with the marks, in white)
   /// The scene set (none: all empty): one range per SetPart, and the sink laid into the
   /// counter top (x0, z0, x1, z1; x0 >= x1 = none), which the floor program draws.
   SetKind set = SetKind::none;

@@ -258,6 +258,8 @@ void mark_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   blend_over(gl);
   set_material(gl, p, {0.85f, 0.12f, 0.08f}, 0.2f, 0.6f);
   draw(gl, GL_TRIANGLES, f.marks);
+  set_material(gl, p, {0.96f, 0.96f, 0.94f}, 0.1f, 0.85f);  // printed graduations: white enamel
+  draw(gl, GL_TRIANGLES, f.graduations);
   gl.Disable(GL_BLEND);
 }
 

@@ -66,6 +66,12 @@ std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, cons
     const float fg[4] = {0.55f, 0.08f, 0.05f, 1.0f};
     const float tw = font.width(l.text, 0);
     const float lh = font.line_height(0);
+    if (l.printed) {  // white with a dark halo, like enamel print read against any background
+      const float halo[4] = {0.0f, 0.0f, 0.0f, 0.55f}, ink[4] = {0.97f, 0.97f, 0.95f, 1.0f};
+      font.add_text(l.text, l.x + 5, l.y - lh * 0.5f + 1, 0, halo, out);
+      font.add_text(l.text, l.x + 4, l.y - lh * 0.5f, 0, ink, out);
+      continue;
+    }
     p.rect(l.x + 4, l.y - lh * 0.5f - 2, l.x + tw + 12, l.y + lh * 0.5f + 2, bg);
     font.add_text(l.text, l.x + 8, l.y - lh * 0.5f, 0, fg, out);
   }

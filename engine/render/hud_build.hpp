@@ -16,6 +16,7 @@ namespace pourlab::render {
 struct ScreenLabel {
   float x = 0, y = 0;
   std::string text;
+  bool printed = false;  // a graduation's number, printed on the glass: no box, quieter
 };
 
 /// Appends the whole 2D layer for `scene` at width x height. The task's panel and the bubble

@@ -70,6 +70,15 @@ struct MarkDraw {
   std::string label;
 };
 
+/// Graduations printed on a vessel's wall: a short arc at each height (vessel frame, along
+/// its own y axis, relative to C) on the vessel's front (its +z side, so they turn with it),
+/// each with its label (empty = a minor tick, drawn shorter and without a number).
+struct GraduationDraw {
+  int vessel = 0;
+  std::vector<double> heights;
+  std::vector<std::string> labels;  // as long as heights
+};
+
 struct TapDraw {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();   // the nozzle's mouth
   Eigen::Vector3d direction = -Eigen::Vector3d::UnitY();  // initial velocity direction
@@ -168,6 +177,7 @@ struct Scene {
   double particle_radius = 0.29;
   std::vector<TapDraw> taps;
   std::vector<MarkDraw> marks;
+  std::vector<GraduationDraw> graduations;
   /// Colour of each liquid kind (index = the kind, as in `kinds` and VesselDraw::mix): any
   /// number of them; a particle whose kind has no entry here is drawn grey.
   std::vector<Rgb> kind_colours = std::vector<Rgb>(1, kDefaultLiquidColour);

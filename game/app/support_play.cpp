@@ -60,6 +60,7 @@ view::Overlay overlay_for(const task::Session& s) {
   o.messages.assign(scene.messages.begin() + static_cast<long>(first), scene.messages.end());
   o.lines = scene.hud;
   for (const auto& m : scene.marks) o.marks.push_back({m.vessel, m.volume_cc, m.label});
+  for (const auto& g : scene.graduations) o.graduations.push_back({g.vessel, g.step_cc});
   o.held = scene.held;
   o.times.input = s.last_input_ms();
   o.times.simulation = s.last_sim_ms();

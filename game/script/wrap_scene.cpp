@@ -5,6 +5,7 @@
 #include "script/wrap_scene.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <lua.hpp>
@@ -202,14 +203,16 @@ int l_add_kind(lua_State* L) {
 }
 
 // --- scene:add_vessel{name, shape, position = {x, y, z}, theta, phi, psi, held,
-//                      contents = {kind = cc, ...}, pour_model = "instant"|"weir"} -> vessel
+//                      contents = {kind = cc, ...}, pour_model = "instant"|"weir",
+//                      graduations = cc} -> vessel
 int l_add_vessel(lua_State* L) {
   const char* fn = "scene:add_vessel";
   return bound(L, fn, [&] {
     SceneBinding& s = self(L, fn);
     require_setup(L, s, fn);
     check_table(L, fn, 2, "vessel");
-    check_fields(L, fn, 2, {"name", "shape", "position", "theta", "phi", "psi", "held", "contents", "pour_model"});
+    check_fields(L, fn, 2, {"name", "shape", "position", "theta", "phi", "psi", "held", "contents", "pour_model",
+                               "graduations"});
     liquid::VesselDef def = liquid::default_vessel_def();
     def.name = field_string(L, fn, 2, "name");
     if (def.name.empty()) raise(L, fn, "field 'name' must not be empty");
@@ -253,9 +256,28 @@ int l_add_vessel(lua_State* L) {
     if (total > cap + 1e-9)
       raise(L, fn, "field 'contents': " + std::to_string(total) + " cc does not fit; '" + def.name + "' holds " +
                        std::to_string(cap) + " cc as placed");
+    // Marks printed on the glass every `graduations` cc (the view draws them): at most
+    // kMaxGraduations of them up to the vessel's upright capacity.
+    double step = 0;
+    if (push_field(L, 2, "graduations") != LUA_TNIL) {
+      const double upright = def.shape->capacity(geometry::Orientation{});
+      const double finest = upright / kMaxGraduations;
+      if (lua_type(L, -1) != LUA_TNUMBER) raise(L, fn, std::string("field 'graduations' must be a step in cc, got ") + luaL_typename(L, -1));
+      step = lua_tonumber(L, -1);
+      if (!(step >= finest && step <= upright)) {
+        char range[120];
+        std::snprintf(range, sizeof range, "field 'graduations' must be between %.4g and %.4g cc (at most %d marks on ",
+                      finest, upright, kMaxGraduations);
+        char got[40];
+        std::snprintf(got, sizeof got, "), got %.4g", step);
+        raise(L, fn, range + quote(def.name) + got);
+      }
+    }
+    lua_pop(L, 1);
     w.add_vessel(def);
     s.vessel_lines.push_back(caller_line(L));
     const int index = static_cast<int>(w.vessel_count()) - 1;
+    if (step > 0) s.graduations.push_back({index, step});
     if (def.held) s.held = index;
     push_vessel(L, s, index);
     return 1;  // Stack: +1 (the vessel)

@@ -31,6 +31,16 @@ struct MarkSpec {
   std::string label;
 };
 
+/// scene:add_vessel's `graduations`: marks printed on the glass every `step_cc` (drawing only).
+struct GraduationSpec {
+  int vessel = 0;  // index in the world
+  double step_cc = 0;
+};
+
+/// A vessel's graduations are at most this many marks: a finer step is refused (it would
+/// print a smear, not a scale).
+constexpr int kMaxGraduations = 40;
+
 /// When a tap runs: [start, stop) intervals in seconds, in order. Empty = the script
 /// turns it on and off itself (tap:turn_on / tap:turn_off clear a schedule).
 struct TapSchedule {
@@ -57,6 +67,7 @@ struct SceneBinding {
   };
   std::vector<ScriptLine> tap_lines, vessel_lines;
   std::vector<MarkSpec> marks;
+  std::vector<GraduationSpec> graduations;
   int held = -1;                          // index of the held vessel; -1 = none
   bool in_setup = true;                   // scene:settings and add_* only while true
 

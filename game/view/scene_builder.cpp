@@ -83,6 +83,19 @@ double mark_height(const geometry::Shape& shape, double volume) {
   return shape.level(geometry::Orientation{}, volume);
 }
 
+render::GraduationDraw graduation_draw(const geometry::Shape& shape, int vessel, double step) {
+  render::GraduationDraw g;
+  g.vessel = vessel;
+  if (!(step > 0)) return g;
+  const double capacity = shape.capacity(geometry::Orientation{});
+  const int n = static_cast<int>(std::floor(capacity / step + 1e-9));
+  for (int k = 1; k <= n; ++k) {
+    g.heights.push_back(mark_height(shape, k * step));
+    g.labels.push_back(n <= 5 || k % 2 == 0 ? format("%.0f", k * step) : std::string());
+  }
+  return g;
+}
+
 void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, render::Scene& s, ViewToggles toggles) {
   s.card = o.card;
   s.footer = o.keys;
@@ -163,6 +176,10 @@ render::Scene build_scene(const liquid::World& world, const Overlay& overlay,
   for (const auto& m : overlay.marks) {
     if (m.vessel < 0 || static_cast<std::size_t>(m.vessel) >= n) continue;
     s.marks.push_back({m.vessel, mark_height(*s.vessels[m.vessel].shape, m.volume), m.label});
+  }
+  for (const auto& g : overlay.graduations) {
+    if (g.vessel < 0 || static_cast<std::size_t>(g.vessel) >= n) continue;
+    s.graduations.push_back(graduation_draw(*s.vessels[g.vessel].shape, g.vessel, g.step));
   }
   hud_lines(overlay, drawing_ms, p.size(), s, toggles);
   if (s.card || !s.menu.empty()) s.level.shown = false;  // no cup in hand on a card or the menu

@@ -26,6 +26,11 @@ render::SetDraw fit_set(const liquid::World& world, std::string_view name, const
 /// The mark's height on its vessel's wall: the level that holds `volume` upright.
 double mark_height(const geometry::Shape& shape, double volume);
 
+/// A vessel's graduations every `step` cc: the heights that hold step, 2 step, ... upright,
+/// up to its capacity, each labelled with its volume when there are at most five of them,
+/// else every second one (the others are minor ticks).
+render::GraduationDraw graduation_draw(const geometry::Shape& shape, int vessel, double step);
+
 /// What the window's keys have switched on (the Display keeps them across screens).
 struct ViewToggles {
   bool help = false;   // ?: the controls overlay of the overlay's input

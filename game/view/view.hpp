@@ -76,6 +76,13 @@ struct Mark {
   std::string label;  // e.g. "150 ml"; empty = no label
 };
 
+/// Graduations printed on a vessel's wall every `step` cc up to its upright capacity, at the
+/// heights that hold those volumes upright (the view converts with the vessel's shape).
+struct Graduation {
+  int vessel = 0;  // index of the vessel in the world
+  double step = 0;
+};
+
 /// Where the frame's wall-clock time went, in milliseconds (the paper's split). The runtime
 /// measures input, simulation and script; the display fills `drawing` of the previous frame
 /// through Display::last_drawing_ms().
@@ -96,6 +103,7 @@ struct Overlay {
   std::vector<std::string> messages;  // messages from the task to the trainee (newest last)
   std::vector<std::string> lines;     // extra HUD lines (volumes, hints)
   std::vector<Mark> marks;
+  std::vector<Graduation> graduations;
   std::string score;        // shown large when non-empty (the end of the task)
   int held = -1;            // index of the held vessel in the world; -1 = none
   FrameTimes times;

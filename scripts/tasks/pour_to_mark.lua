@@ -38,6 +38,7 @@ function task.setup(scene)
   scene:settings { gravity = 981, particles_per_cc = 10, kill_height = -20, floor = -7.2 }
   local beaker = scene:add_vessel {
     name = "beaker", shape = "cylinder:r=4.5,h=14,wall=0.2", position = BEAKER,
+    graduations = 50,  -- printed every 50 cc, like a real beaker's scale
   }
   beaker:add_mark(MARK, MARK .. " cc")
   scene:add_vessel {

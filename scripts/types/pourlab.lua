@@ -56,6 +56,7 @@
 ---@field held? boolean
 ---@field contents? table<string, number> cc per kind
 ---@field pour_model? "instant"|"weir"
+---@field graduations? number cc between the marks printed on the glass (drawing only)
 
 ---@class TapDef
 ---@field name string

@@ -169,6 +169,35 @@ TEST(SetGeometry, CounterTopReachesTheEndsAndStopsAtTheFrontEdge) {
   EXPECT_NEAR(area_xz(f, f.floor_shaded) + area_xz(f, f.floor_bare), width * depth, 1e-1);
 }
 
+// Printed graduations: ticks only on the vessel's front (its own +z side, so they turn with
+// it), at their heights, numbers only beside the labelled ones.
+TEST(Graduations, TicksOnTheVesselsFrontAtTheirHeightsTurningWithIt) {
+  Shapes s;
+  for (double psi : {0.0, 1.2}) {
+    Scene sc = testing::catch_scene(s, 0);
+    sc.vessels[0].pose.orientation = {0.0, 0.0, psi};
+    const double h[3] = {s.cup.level({}, 100), s.cup.level({}, 200), s.cup.level({}, 300)};
+    sc.graduations.push_back({0, {h[0], h[1], h[2]}, {"", "200", ""}});
+    const FrameGeometry f = frame_geometry(sc, kW, kH);
+    ASSERT_GT(f.graduations.count, 0);
+    const auto& pose = sc.vessels[0].pose;
+    const geometry::Mat3 r = geometry::rotation(pose.orientation);
+    int at[3] = {0, 0, 0};
+    for (int k = f.graduations.first; k < f.graduations.first + f.graduations.count; ++k) {
+      const auto& t = f.triangles[k];
+      const Eigen::Vector3d m = r.transpose() * (Eigen::Vector3d(t.px, t.py, t.pz) - pose.position);
+      EXPECT_GT(m.z(), 0.0) << "a tick behind the vessel at psi " << psi;
+      for (int i = 0; i < 3; ++i) at[i] += std::abs(m.y() - h[i]) < 0.5 ? 1 : 0;
+    }
+    EXPECT_GT(at[0], 0);
+    EXPECT_GT(at[2], 0);
+    EXPECT_GT(at[1], at[0]) << "the labelled tick is longer";
+    int printed = 0;
+    for (const auto& l : f.labels) printed += l.printed ? 1 : 0;
+    EXPECT_EQ(printed, 1);
+  }
+}
+
 TEST(FrameGeometry, DrawsMatchTheScene) {
   Shapes s;
   Scene sc = testing::catch_scene(s, 2000);

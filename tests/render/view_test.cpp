@@ -384,6 +384,27 @@ TEST(SetLayout, TheCounterFitsAroundTheWorldWithASinkUnderTheTap) {
 }
 
 // The overlay's set reaches the picture (the task's `set`, through Display::present).
+TEST(SceneBuilderTest, GraduationsAtTheHeightsThatHoldTheirVolumes) {
+  const auto w = cup_world();
+  const auto& shape = w.shape(w.vessel_id(0));
+  const double capacity = shape.capacity(geometry::Orientation{});
+  const auto g = graduation_draw(shape, 0, 50);
+  const auto n = static_cast<std::size_t>(std::floor(capacity / 50));
+  ASSERT_EQ(g.heights.size(), n);
+  ASSERT_EQ(g.labels.size(), n);
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_NEAR(g.heights[k], shape.level({}, 50.0 * static_cast<double>(k + 1)), 1e-12);
+    EXPECT_EQ(g.labels[k], k % 2 == 1 ? std::to_string(50 * (k + 1)) : "") << k;  // every 100 cc
+  }
+  EXPECT_EQ(graduation_draw(shape, 0, capacity / 3).labels[0], std::to_string(static_cast<int>(std::lround(capacity / 3))));
+  // From the overlay into the scene, a missing vessel dropped.
+  Overlay hud;
+  hud.graduations = {{0, 100}, {5, 100}};
+  const auto s = build_scene(w, hud, frame_camera(w), frame_floor(w), 0);
+  ASSERT_EQ(s.graduations.size(), 1u);
+  EXPECT_EQ(s.graduations[0].heights.size(), static_cast<std::size_t>(std::floor(capacity / 100)));
+}
+
 TEST(SetLayout, TheOverlaysSetIsDrawn) {
   const auto w = cup_world();
   std::vector<render::Image> pictures;

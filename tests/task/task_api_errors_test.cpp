@@ -78,6 +78,23 @@ TEST(TaskApi, SetIsOneOfTheSets) {
   EXPECT_EQ(testing::make_session("set_unset", head() + body + kTail)->set(), "");
 }
 
+// A vessel's printed graduations (scripts/README.md): a step in cc, from capacity / 40 to the
+// capacity (a 10 x 10 x 10 box holds 1000 cc upright).
+TEST(TaskApi, GraduationsAreAStepInCc) {
+  auto with = [](const std::string& value) {
+    return head() + "function task.setup(scene)\n  scene:add_vessel { name = 'a', shape = 'box:w=10,h=10,d=10', "
+                    "graduations = " + value + " }\nend\n" + kOkScore + kTail;
+  };
+  expect_error("grad_fine", with("10"), ":3:",
+               "field 'graduations' must be between 25 and 1000 cc (at most 40 marks on 'a'), got 10");
+  expect_error("grad_nan", with("0/0"), ":3:", "field 'graduations' must be between 25 and 1000 cc");
+  expect_error("grad_string", with("'50'"), ":3:", "field 'graduations' must be a step in cc, got string");
+  auto s = testing::make_session("grad_ok", with("100"));
+  ASSERT_EQ(s->scene().graduations.size(), 1u);
+  EXPECT_EQ(s->scene().graduations[0].vessel, 0);
+  EXPECT_DOUBLE_EQ(s->scene().graduations[0].step_cc, 100.0);
+}
+
 TEST(TaskApi, UnknownDefinitionFieldsAndMethodsSuggestTheNearest) {
   expect_error("typo_field", head() + "function task.setup(scene)\n  scene:add_vessel { name = 'a', shape = 'box:w=3,h=3,d=3', "
                                       "postion = {0, 0, 0} }\nend\n" + kOkScore + kTail,
