@@ -125,6 +125,46 @@ void add_marks(const Scene& scene, const Eigen::Vector3d& eye,
   f.marks = append(f.triangles, part);
 }
 
+// Graduations: on each vessel's front (+z in its own frame, within kArc of it) a tick of the
+// cavity's ring at each height, labelled ones longer with their number beside the tick's
+// right end.
+void add_graduations(const Scene& scene, const Eigen::Vector3d& eye,
+                     const std::function<double(const Eigen::Vector3d&)>& pixel_at, Triangles& part,
+                     FrameGeometry& f) {
+  part.clear();
+  for (const auto& g : scene.graduations) {
+    if (g.vessel < 0 || static_cast<std::size_t>(g.vessel) >= scene.vessels.size() || !scene.vessels[g.vessel].shape)
+      continue;
+    const auto& v = scene.vessels[g.vessel];
+    const geometry::Mat3 r = geometry::rotation(v.pose.orientation);
+    const double tr = std::clamp(v.shape->radius() * 0.01, 0.06, 0.25);
+    for (std::size_t i = 0; i < g.heights.size(); ++i) {
+      const bool major = i < g.labels.size() && !g.labels[i].empty();
+      // Half the arc's angle as its sine: about 17 degrees for a labelled tick, 9 for a minor.
+      const double arc = major ? 0.3 : 0.15;
+      float best_x = -1e30f, best_y = 0;
+      for (const auto& s : slice_vessel(v.shape->cavity_mesh(), v.pose, g.heights[i])) {
+        const Eigen::Vector3d m = r.transpose() * (0.5 * (s[0] + s[1]) - v.pose.position);
+        const double around = std::hypot(m.x(), m.z());
+        if (!(m.z() > 0 && std::abs(m.x()) < arc * around)) continue;
+        add_ribbon(s[0], s[1], tr, eye, pixel_at, part);
+        for (const auto& p : s) {
+          const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                                                         static_cast<float>(p.z()), 1.0f);
+          if (!(c.w() > 0)) continue;
+          const float sx = (c.x() / c.w() * 0.5f + 0.5f) * static_cast<float>(f.width);
+          if (sx > best_x) {
+            best_x = sx;
+            best_y = (0.5f - c.y() / c.w() * 0.5f) * static_cast<float>(f.height);
+          }
+        }
+      }
+      if (major && best_x > -1e29f) f.labels.push_back({best_x, best_y, g.labels[i], true});
+    }
+  }
+  f.graduations = append(f.triangles, part);
+}
+
 // Each vessel's wall projected to the screen: the box of its vertices in front of the eye.
 void find_vessel_boxes(FrameGeometry& f) {
   f.vessel_boxes.assign(f.vessels.size(), ScreenBox{});
@@ -180,16 +220,41 @@ void find_shadow(const Scene& scene, FrameGeometry& f) {
   s.rect = {x_min + s.x0 * t, z_min + s.z0 * t, x_min + s.x1 * t, z_min + s.z1 * t};
 }
 
+// The set's boxes, part by part, and its sink for the floor program.
+void add_set(const Scene& scene, Triangles& part, FrameGeometry& f) {
+  f.set = scene.set.kind;
+  part.clear();
+  std::array<int, kSetParts> first{}, count{};
+  add_set_boxes(scene.set, scene.floor.y, part, first, count);
+  const int base = static_cast<int>(f.triangles.size());
+  for (int k = 0; k < kSetParts; ++k) f.set_parts[static_cast<std::size_t>(k)] = {base + first[k], count[k]};
+  append(f.triangles, part);
+  const Sink& k = scene.set.sink;
+  f.sink = f.set == SetKind::none || k.empty()
+               ? std::array<float, 4>{0, 0, 0, 0}
+               : std::array<float, 4>{static_cast<float>(k.x0), static_cast<float>(k.z0),
+                                      static_cast<float>(k.x1), static_cast<float>(k.z1)};
+}
+
 // The floor square as a 3 x 3 grid of cells around the shadows' rectangle (the grid shares
-// all its edges, so no T-junction can leave a crack).
+// all its edges, so no T-junction can leave a crack). With a set the outer cells reach out
+// to the counter's ends, back to its splashback and forward only to its front edge.
 void add_floor(const Scene& scene, Triangles& part, FrameGeometry& f) {
   const FloorRect& shade = f.shadow.rect;
   const float fy = f.shadow.floor_y;
   const double hs = scene.floor.half_size;
   const double cx = scene.floor.centre.x(), cz = scene.floor.centre.y();
   const bool any = !shade.empty();
-  const double xs[4] = {cx - hs, any ? shade.x0 : cx, any ? shade.x1 : cx, cx + hs};
-  const double zs[4] = {cz - hs, any ? shade.z0 : cz, any ? shade.z1 : cz, cz + hs};
+  double xs[4] = {cx - hs, any ? shade.x0 : cx, any ? shade.x1 : cx, cx + hs};
+  double zs[4] = {cz - hs, any ? shade.z0 : cz, any ? shade.z1 : cz, cz + hs};
+  if (scene.set.kind != SetKind::none) {
+    const SetDraw& s = scene.set;
+    xs[0] = std::min(xs[0], s.x0);
+    xs[3] = std::max(xs[3], s.x1);
+    zs[0] = std::min(zs[0], s.back_z);
+    zs[3] = s.front_z;
+    for (double& z : zs) z = std::min(z, s.front_z);
+  }
   auto P = [&](double x, double z) {
     return Vertex{static_cast<float>(x), fy, static_cast<float>(z), 0, 1, 0};
   };
@@ -310,11 +375,17 @@ void build_frame_geometry(const Scene& scene, int w, int h, FrameGeometry& f) {
   find_vessel_boxes(f);
   part.clear();
   for (const auto& t : scene.taps) {
+    if (scene.set.kind != SetKind::none) {
+      add_tap_body(t, scene.set, scene.floor.y, part);
+      continue;
+    }
     const Eigen::Vector3d dir = t.direction.norm() > 0 ? t.direction.normalized() : Eigen::Vector3d(0, -1, 0);
     add_tube(t.position - dir * std::max(3.0, 2.0 * t.radius), t.position, t.radius, part);
   }
   f.taps = append(f.triangles, part);
+  add_set(scene, part, f);
   add_marks(scene, eye_d, pixel_at, part, f);
+  add_graduations(scene, eye_d, pixel_at, part, f);
   add_particles(scene, f);
   find_shadow(scene, f);
   add_floor(scene, part, f);

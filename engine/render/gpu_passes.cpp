@@ -1,6 +1,8 @@
 // The GL passes of a frame (gpu_passes.hpp).
 #include "render/gpu_passes.hpp"
 
+#include <algorithm>
+
 namespace pourlab::render {
 
 namespace {
@@ -106,12 +108,31 @@ void begin_frame(const Gl& gl, GLuint framebuffer, const FrameGeometry& f) {
   gl.DepthFunc(GL_LEQUAL);
 }
 
+// The ambient of the set's surfaces; the floor program lights its counter top to match.
+constexpr float kSetAmbient = 0.55f;
+
+void set_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+  if (f.set == SetKind::none) return;
+  const SetProgram& p = r.programs.set;
+  gl.Disable(GL_BLEND);
+  use_lit(gl, p.lit, r, f);
+  gl.Uniform1i(p.set, static_cast<GLint>(f.set));
+  gl.Uniform1f(p.lit.ambient, kSetAmbient);
+  for (int k = 0; k < kSetParts; ++k) {
+    const bool steel = k == static_cast<int>(SetPart::steel);
+    gl.Uniform1i(p.part, k);
+    gl.Uniform1f(p.lit.specular, steel ? 0.7f : (k == static_cast<int>(SetPart::splashback) ? 0.25f : 0.08f));
+    draw(gl, GL_TRIANGLES, f.set_parts[static_cast<std::size_t>(k)]);
+    if (steel) draw(gl, GL_TRIANGLES, f.taps);  // the taps' bodies are steel too
+  }
+}
+
 void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   const LitProgram& p = r.programs.lit;
   gl.Disable(GL_BLEND);
   use_lit(gl, p, r, f);
   set_material(gl, p, {0.55f, 0.56f, 0.6f}, 0.3f, 0.38f);
-  draw(gl, GL_TRIANGLES, f.taps);
+  if (f.set == SetKind::none) draw(gl, GL_TRIANGLES, f.taps);  // a set drew them in steel
   for (const auto& v : f.vessels) {
     if (v.body.count == 0 && v.cap.count == 0) continue;
     // Liquid glows a little (high ambient) so its sides read through the glass.
@@ -153,7 +174,20 @@ void particle_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) 
   gl.DrawArrays(GL_POINTS, 0, f.particle_count);
 }
 
-void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+void begin_frame_from(const Gl& gl, GLuint still, GLuint framebuffer, const FrameGeometry& f) {
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, still);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  gl.BlitFramebuffer(0, 0, f.width, f.height, 0, 0, f.width, f.height,
+                     GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  gl.Viewport(0, 0, f.width, f.height);
+  gl.DepthMask(GL_TRUE);
+  gl.StencilMask(0xff);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LEQUAL);
+}
+
+void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f, FloorCells cells) {
   // After the opaque things, so that where they cover it the depth test rejects its pixels
   // before shading (llvmpipe tests depth early for shaders without discard). Only the cell
   // the shadows can reach reads the mask.
@@ -161,13 +195,25 @@ void floor_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_2D, r.mask_tex[0]);
   const ShadowGeometry& s = f.shadow;
+  if (cells == FloorCells::shaded_only) {
+    gl.Enable(GL_POLYGON_OFFSET_FILL);
+    gl.PolygonOffset(-1.0f, -1.0f);
+  }
   for (const FloorProgram* p : {&r.programs.floor_shadowed, &r.programs.floor_plain}) {
+    const bool shaded = p == &r.programs.floor_shadowed;
+    if ((cells == FloorCells::shaded_only && !shaded) || (cells == FloorCells::still && shaded)) continue;
     gl.UseProgram(p->id);
     gl.UniformMatrix4fv(p->viewproj, 1, GL_FALSE, f.view_projection.data());
     gl.Uniform2f(p->centre, s.centre_x, s.centre_z);
     gl.Uniform1f(p->half, s.half);
-    draw(gl, GL_TRIANGLES, p == &r.programs.floor_shadowed ? f.floor_shaded : f.floor_bare);
+    gl.Uniform1i(p->set, static_cast<GLint>(f.set));
+    gl.Uniform4f(p->sink, f.sink[0], f.sink[1], f.sink[2], f.sink[3]);
+    gl.Uniform1f(p->top_light, kSetAmbient + (1.0f - kSetAmbient) * std::max(0.0f, -s.light.y()));
+    // The still picture's floor is both ranges at once (they are adjacent in the buffer).
+    const Range all{f.floor_shaded.first, f.floor_shaded.count + f.floor_bare.count};
+    draw(gl, GL_TRIANGLES, cells == FloorCells::still ? all : (shaded ? f.floor_shaded : f.floor_bare));
   }
+  gl.Disable(GL_POLYGON_OFFSET_FILL);
 }
 
 void rim_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
@@ -212,6 +258,8 @@ void mark_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   blend_over(gl);
   set_material(gl, p, {0.85f, 0.12f, 0.08f}, 0.2f, 0.6f);
   draw(gl, GL_TRIANGLES, f.marks);
+  set_material(gl, p, {0.96f, 0.96f, 0.94f}, 0.1f, 0.85f);  // printed graduations: white enamel
+  draw(gl, GL_TRIANGLES, f.graduations);
   gl.Disable(GL_BLEND);
 }
 

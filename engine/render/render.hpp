@@ -70,6 +70,15 @@ struct MarkDraw {
   std::string label;
 };
 
+/// Graduations printed on a vessel's wall: a short arc at each height (vessel frame, along
+/// its own y axis, relative to C) on the vessel's front (its +z side, so they turn with it),
+/// each with its label (empty = a minor tick, drawn shorter and without a number).
+struct GraduationDraw {
+  int vessel = 0;
+  std::vector<double> heights;
+  std::vector<std::string> labels;  // as long as heights
+};
+
 struct TapDraw {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();   // the nozzle's mouth
   Eigen::Vector3d direction = -Eigen::Vector3d::UnitY();  // initial velocity direction
@@ -135,6 +144,29 @@ struct MenuItem {
   bool broken = false;  // the task does not load: drawn in red
 };
 
+/// The room around the exercise (docs/rendering.md, "Scene sets"): none is the grey floor
+/// with its grid; a lab bench and a kitchen counter are simple boxes with textures computed
+/// in the shaders (tiles, wood, brushed steel). Drawing only: the floor's height stays the
+/// world's, so no set changes what the liquid does.
+enum class SetKind { none, lab, kitchen };
+
+/// A basin let into the counter top (world x, z; empty when x0 >= x1): brushed steel with a
+/// drain, under the taps, still darkened by the shadows.
+struct Sink {
+  double x0 = 0, z0 = 0, x1 = 0, z1 = 0;
+  bool empty() const { return !(x0 < x1 && z0 < z1); }
+};
+
+/// Where the set stands. Its counter top is the floor plane (Scene::floor.y), from the
+/// splashback at z = back_z to the front edge at z = front_z, from x0 to x1; the cabinets
+/// hang below the front edge. The view fits these to the world (game/view).
+struct SetDraw {
+  SetKind kind = SetKind::none;
+  double x0 = -150, x1 = 150;
+  double back_z = -40, front_z = 20;
+  Sink sink;
+};
+
 /// A whole frame, as plain data.
 struct Scene {
   std::vector<VesselDraw> vessels;
@@ -145,10 +177,12 @@ struct Scene {
   double particle_radius = 0.29;
   std::vector<TapDraw> taps;
   std::vector<MarkDraw> marks;
+  std::vector<GraduationDraw> graduations;
   /// Colour of each liquid kind (index = the kind, as in `kinds` and VesselDraw::mix): any
   /// number of them; a particle whose kind has no entry here is drawn grey.
   std::vector<Rgb> kind_colours = std::vector<Rgb>(1, kDefaultLiquidColour);
   Floor floor;
+  SetDraw set;  // the room around it: none = the bare floor
   Camera camera;
   /// Direction the light travels (towards the floor); shadows fall along it. Any length; one
   /// whose y is not below -0.05 (its shadows would not reach the floor) is replaced by

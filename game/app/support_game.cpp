@@ -117,6 +117,7 @@ class Game {
       hud.screen = "menu";
       hud.keys = tr(Word::keys_menu, o_.language);
       hud.input_kind = input_kind(o_.input);
+      if (e.preview) hud.set = e.preview->set();
       const liquid::World& backdrop = e.preview ? e.preview->world() : blank_;
       const auto c = display_.present(backdrop, hud);
       if (c.quit || c.back) {

@@ -8,6 +8,7 @@ add_library(pourlab_view STATIC
   display_options.cpp
   scene_builder.cpp
   ui_words.cpp
+  set_layout.cpp
   video_writer.cpp
   window_input.cpp
   wrap_text.cpp

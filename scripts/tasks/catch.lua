@@ -20,6 +20,7 @@ local task = {
       .. " cc 以上受けてください。カップを外れた滴はすべてこぼれとして数えます。",
   },
   time_limit = 14,
+  set = "kitchen",  -- drawn on the kitchen counter (drawing only)
   pass_rule = {
     en = "Catch at least " .. TARGET .. " cc and spill no more than 20 cc.",
     ja = TARGET .. " cc 以上受け、こぼすのは 20 cc まで。",

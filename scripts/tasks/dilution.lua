@@ -20,6 +20,7 @@ local task = {
       .. TOTAL .. " cc の印まで）原液を加えてください。",
   },
   time_limit = 20,
+  set = "lab",  -- drawn on the lab bench (drawing only)
   pass_rule = {
     en = "End with concentrate to water within " .. RATIO_OK .. " of 1:4 ("
       .. (RATIO - RATIO_OK) .. " to " .. (RATIO + RATIO_OK) .. ") and spill no more than 5 cc.",

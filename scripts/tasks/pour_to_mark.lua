@@ -18,6 +18,7 @@ local task = {
       .. "印を越えず、こぼさないように。",
   },
   time_limit = 20,
+  set = "lab",  -- drawn on the lab bench (drawing only)
   pass_rule = {
     en = "End within " .. TOLERANCE .. " cc of the " .. MARK .. " cc mark and spill no more than 10 cc.",
     ja = MARK .. " cc の印から " .. TOLERANCE .. " cc 以内で終え、こぼすのは 10 cc まで。",
@@ -44,6 +45,7 @@ function task.setup(scene)
   scene:settings { gravity = 981, particles_per_cc = 10, kill_height = -20, floor = -7.2 }
   local beaker = scene:add_vessel {
     name = "beaker", shape = "cylinder:r=4.5,h=14,wall=0.2", position = BEAKER,
+    graduations = 50,  -- printed every 50 cc, like a real beaker's scale
   }
   beaker:add_mark(MARK, MARK .. " cc")
   scene:add_vessel {

@@ -20,6 +20,7 @@ local task = {
       .. "全部よそい、こぼさないように。",
   },
   time_limit = 30,
+  set = "kitchen",  -- drawn on the kitchen counter (drawing only)
   pass_rule = {
     en = "Bowls within " .. SPREAD_OK .. " cc of each other, at least " .. (STOCK - 30)
       .. " cc served, no more than 15 cc spilled.",

@@ -17,6 +17,7 @@ local task = {
       .. TARGET .. " cc 以上入れること。",
   },
   time_limit = 22,
+  set = "kitchen",  -- drawn on the kitchen counter (drawing only)
   pass_rule = {
     en = "Put at least " .. TARGET .. " cc into the bowl and spill no more than 15 cc.",
     ja = "器へ " .. TARGET .. " cc 以上入れ、こぼすのは 15 cc まで。",

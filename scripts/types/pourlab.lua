@@ -56,6 +56,7 @@
 ---@field held? boolean
 ---@field contents? table<string, number> cc per kind
 ---@field pour_model? "instant"|"weir"
+---@field graduations? number cc between the marks printed on the glass (drawing only)
 
 ---@class TapDef
 ---@field name string
@@ -170,6 +171,7 @@ function Tap:set_rate(cc_s) end
 ---@field brief string
 ---@field time_limit number seconds
 ---@field pass_rule? any
+---@field set? "lab"|"kitchen" the room the exercise is drawn in (drawing only)
 ---@field setup fun(scene: Scene)
 ---@field update? fun(scene: Scene, dt: number)
 ---@field score fun(scene: Scene): Score

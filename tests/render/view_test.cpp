@@ -360,6 +360,72 @@ TEST(SceneBuilderTest, DrawsWhatTheWorldHolds) {
   EXPECT_EQ(s.hud_right[3], "drawing 3.00 ms");
 }
 
+TEST(SetLayout, TheCounterFitsAroundTheWorldWithASinkUnderTheTap) {
+  const auto w = cup_world();
+  const auto floor = frame_floor(w);
+  EXPECT_EQ(fit_set(w, "", floor).kind, render::SetKind::none);
+  EXPECT_EQ(fit_set(w, "kitchen", floor).kind, render::SetKind::kitchen);
+  const render::SetDraw s = fit_set(w, "lab", floor);
+  EXPECT_EQ(s.kind, render::SetKind::lab);
+  // The cup (at z 0) and the tap (z 0) stand on the counter, its splashback behind the
+  // tap's riser, and the picture's width is counter.
+  const double r = w.shape(w.vessel_id(0)).radius();  // the cup's bounding radius
+  EXPECT_GE(s.front_z, r);
+  EXPECT_LE(s.front_z, r + 5.0);
+  EXPECT_LE(s.back_z, -24.0);
+  EXPECT_LE(s.x0, floor.centre.x() - 150);
+  EXPECT_GE(s.x1, floor.centre.x() + 150);
+  ASSERT_FALSE(s.sink.empty());
+  EXPECT_LT(s.sink.x0, 0.0);
+  EXPECT_GT(s.sink.x1, 0.0);
+  EXPECT_LT(s.sink.z0, 0.0);
+  EXPECT_GT(s.sink.z1, 0.0);
+  EXPECT_GT(s.sink.z0, s.back_z);
+  EXPECT_LT(s.sink.z1, s.front_z);
+}
+
+// The overlay's set reaches the picture (the task's `set`, through Display::present).
+TEST(SceneBuilderTest, GraduationsAtTheHeightsThatHoldTheirVolumes) {
+  const auto w = cup_world();
+  const auto& shape = w.shape(w.vessel_id(0));
+  const double capacity = shape.capacity(geometry::Orientation{});
+  const auto g = graduation_draw(shape, 0, 50);
+  const auto n = static_cast<std::size_t>(std::floor(capacity / 50));
+  ASSERT_EQ(g.heights.size(), n);
+  ASSERT_EQ(g.labels.size(), n);
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_NEAR(g.heights[k], shape.level({}, 50.0 * static_cast<double>(k + 1)), 1e-12);
+    EXPECT_EQ(g.labels[k], k % 2 == 1 ? std::to_string(50 * (k + 1)) : "") << k;  // every 100 cc
+  }
+  EXPECT_EQ(graduation_draw(shape, 0, capacity / 3).labels[0], std::to_string(static_cast<int>(std::lround(capacity / 3))));
+  // From the overlay into the scene, a missing vessel dropped.
+  Overlay hud;
+  hud.graduations = {{0, 100}, {5, 100}};
+  const auto s = build_scene(w, hud, frame_camera(w), frame_floor(w), 0);
+  ASSERT_EQ(s.graduations.size(), 1u);
+  EXPECT_EQ(s.graduations[0].heights.size(), static_cast<std::size_t>(std::floor(capacity / 100)));
+}
+
+TEST(SetLayout, TheOverlaysSetIsDrawn) {
+  const auto w = cup_world();
+  std::vector<render::Image> pictures;
+  for (const char* set : {"", "kitchen"}) {
+    const fs::path out = fs::path(::testing::TempDir()) / (std::string("set_") + set + ".png");
+    DisplayOptions o;
+    o.mode = DisplayMode::offscreen;
+    o.snapshot = out.string();
+    o.width = 160;
+    o.height = 90;
+    Overlay hud;
+    hud.set = set;
+    auto d = Display::open(o);
+    d->close(w, hud);
+    pictures.push_back(render::read_png(out.string()));
+  }
+  ASSERT_EQ(pictures[0].rgba.size(), pictures[1].rgba.size());
+  EXPECT_NE(pictures[0].rgba, pictures[1].rgba);
+}
+
 TEST(SceneBuilderTest, ScoreAndPauseShowAsTheBanner) {
   Overlay o;
   render::Scene s;
