@@ -1,6 +1,7 @@
 """Reading and writing pourlab replays (docs/replay-format.md) in plain Python, for
 tools/replay-dump and tools/replay-edit. A sample is a tuple of six floats (x, y, z, theta,
-phi, psi) or a string (an invalid sample's message). Values are exact: a token decodes to the
+phi, psi), then one float per control the header declares ("controls", in its order), or a
+string (an invalid sample's message). Values are exact: a token decodes to the
 very double the C++ writer wrote, and the writer emits repr(), which reads back exactly."""
 import json
 import struct
@@ -63,16 +64,21 @@ def read(path):
             block = offset + len(line) + 1
         offset += len(line) + 1
     header = json.loads(lines[1])
-    cols = [[0, 0] for _ in range(6)]
+    # A recording of a task with controls carries their values after the pose (a replay
+    # without "controls" has six tokens a line, as before).
+    cols = [[0, 0] for _ in range(6 + len(header.get("controls", [])))]
     samples = []
-    for line in lines[3:-1]:
+    for n, line in enumerate(lines[3:-1], 4):
         text = line.decode()
         if text.startswith("check "):
             continue
         if text.startswith("! "):
             samples.append(json.loads(text[2:]))
         else:
-            samples.append(tuple(_value(t, c) for t, c in zip(text.split(" "), cols)))
+            tokens = text.split(" ")
+            if len(tokens) != len(cols):
+                raise ReplayError(f"{path}: line {n}: expected {len(cols)} values, found {len(tokens)}")
+            samples.append(tuple(_value(t, c) for t, c in zip(tokens, cols)))
     return header, samples
 
 
@@ -98,3 +104,8 @@ def write(path, header, samples):
             start = seal(start, i)
     with open(path, "wb") as f:
         f.write(out)
+
+
+def columns(header):
+    """The names of a sample's values: the pose's six, then the declared controls'."""
+    return ["x", "y", "z", "theta", "phi", "psi"] + [c["name"] for c in header.get("controls", [])]

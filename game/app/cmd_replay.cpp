@@ -163,7 +163,7 @@ int run_replay(const ReplayArgs& a) {
                                     std::to_string(session.world().def().dt) +
                                     " s: the samples would not line up with the steps"));
   }
-  auto input = std::make_unique<task::ReplayInput>(recording.samples, a.file);
+  auto input = std::make_unique<task::ReplayInput>(recording.samples, a.file, recording.header.controls);
   const task::ReplayInput& in = *input;
   std::unique_ptr<view::Display> display;
   if (a.display.mode == view::DisplayMode::window || a.display.wants_pictures())

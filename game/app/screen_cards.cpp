@@ -50,9 +50,9 @@ std::string how_it_ended(const task::Session& s, const PlayOutcome& out) {
 }
 
 // The controls of an input as "key: what it does" bullets (the `?` overlay's lines).
-std::vector<std::string> control_bullets(const std::string& kind) {
+std::vector<std::string> control_bullets(const std::string& kind, const std::vector<task::ControlDecl>& controls) {
   std::vector<std::string> out;
-  for (const auto& line : view::controls_help(kind)) {
+  for (const auto& line : view::controls_help(kind, controls)) {
     if (line.empty()) break;  // the shared keys follow; the footer lists those
     const auto tab = line.find('\t');
     if (tab != std::string::npos) out.push_back(line.substr(0, tab) + ": " + line.substr(tab + 1));
@@ -81,7 +81,7 @@ render::Card start_card(const task::Session& s, const std::string& kind) {
   c.paragraphs.push_back(s.brief());
   if (!s.pass_rule().empty()) c.paragraphs.push_back("To pass: " + s.pass_rule());
   c.hints_title = kind.empty() ? "Controls" : "Controls (" + kind + ")";
-  c.hints = control_bullets(kind);
+  c.hints = control_bullets(kind, s.controls());
   return c;
 }
 

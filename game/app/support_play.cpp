@@ -65,6 +65,7 @@ view::Overlay overlay_for(const task::Session& s) {
   o.times.script = s.last_script_ms();
   o.input_message = s.input_message();
   if (s.input() != nullptr) o.input_kind = input_kind(s.input()->name());
+  o.task_controls = s.controls();
   return o;
 }
 

@@ -19,7 +19,7 @@ Rescored rescore_attempt(const Attempt& attempt, const std::string& replay_bytes
   task::Session session(opts);
   if (session.world().def().dt != recording.header.dt)
     throw InputError(at(name, "recorded at another step than " + opts.task.string() + " takes"));
-  auto input = std::make_unique<task::ReplayInput>(recording.samples, name);
+  auto input = std::make_unique<task::ReplayInput>(recording.samples, name, recording.header.controls);
   const task::ReplayInput& in = *input;
   session.set_input(std::move(input));
   // As `pourlab replay` does: a recording the trainee left ends where it was left.

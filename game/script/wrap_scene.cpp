@@ -19,6 +19,27 @@
 
 namespace pourlab::script {
 
+// --- helpers shared by the wrap files --------------------------------------------------------
+
+/// Fails on a key of the table at `arg` that is not in `known`: a typo ("postion") must not
+/// silently leave a default in place.
+void check_fields(lua_State* L, const char* fn, int arg, std::initializer_list<const char*> known) {
+  lua_pushnil(L);
+  while (lua_next(L, arg) != 0) {  // Stack: key, value
+    bool ok = false;
+    std::string key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : std::string("(") + luaL_typename(L, -2) + ")";
+    for (const char* k : known) ok = ok || key == k;
+    if (!ok) {
+      std::string list;
+      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      const std::vector<std::string_view> names(known.begin(), known.end());
+      raise(L, fn, "unknown field '" + key + "' in argument " + std::to_string(arg) + did_you_mean(key, names) +
+                       "; the fields are: " + list);
+    }
+    lua_pop(L, 1);  // Stack: key
+  }
+}
+
 // --- SceneBinding -------------------------------------------------------------------------
 
 liquid::World& SceneBinding::ensure_world() {
@@ -70,6 +91,18 @@ liquid::KindId SceneBinding::kind(const std::string& name) {
   return static_cast<liquid::KindId>(def.kinds.size() - 1);
 }
 
+geometry::Pose VesselMove::at(double t) const {
+  const double u = seconds > 0 ? std::clamp((t - start) / seconds, 0.0, 1.0) : 1.0;
+  // Smoothstep: zero speed at both ends, so the contents do not slosh over at the start.
+  const double e = u * u * (3 - 2 * u);
+  geometry::Pose p;
+  p.position = from.position + (to.position - from.position) * e;
+  p.orientation.theta = from.orientation.theta + (to.orientation.theta - from.orientation.theta) * e;
+  p.orientation.phi = from.orientation.phi + (to.orientation.phi - from.orientation.phi) * e;
+  p.orientation.psi = from.orientation.psi + (to.orientation.psi - from.orientation.psi) * e;
+  return u >= 1 ? to : p;
+}
+
 liquid::VesselId SceneBinding::vessel_id(int index) const { return world->vessel_id(static_cast<std::size_t>(index)); }
 
 // --- helpers -------------------------------------------------------------------------------
@@ -80,25 +113,6 @@ SceneBinding& self(lua_State* L, const char* fn) { return *check_udata<SceneHand
 
 void require_setup(lua_State* L, SceneBinding& s, const char* fn) {
   if (!s.in_setup) raise(L, fn, "only in setup(scene): the scene is built before the task starts");
-}
-
-/// Fails on a key of the table at `arg` that is not in `known`: a typo ("postion") must not
-/// silently leave a default in place.
-void check_fields(lua_State* L, const char* fn, int arg, std::initializer_list<const char*> known) {
-  lua_pushnil(L);
-  while (lua_next(L, arg) != 0) {  // Stack: key, value
-    bool ok = false;
-    std::string key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : std::string("(") + luaL_typename(L, -2) + ")";
-    for (const char* k : known) ok = ok || key == k;
-    if (!ok) {
-      std::string list;
-      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      const std::vector<std::string_view> names(known.begin(), known.end());
-      raise(L, fn, "unknown field '" + key + "' in argument " + std::to_string(arg) + did_you_mean(key, names) +
-                       "; the fields are: " + list);
-    }
-    lua_pop(L, 1);  // Stack: key
-  }
 }
 
 /// A field {x, y, z} of the table at `table` (or `fallback` when absent).
@@ -367,7 +381,10 @@ int l_hold(lua_State* L) {
     SceneBinding& s = self(L, fn);
     const VesselHandle& v = check_udata<VesselHandle>(L, fn, 2, kVesselType, "vessel");
     if (v.scene != &s) raise(L, fn, "argument 2 'vessel' belongs to another scene");
+    if (s.held != v.index) s.held_changed = true;
     s.held = v.index;
+    // The hand takes it from here: a move_to under way stops where the vessel is.
+    std::erase_if(s.moves, [&](const VesselMove& m) { return m.vessel == v.index; });
     return 0;  // Stack: unchanged
   });
 }
@@ -439,6 +456,48 @@ int l_finish(lua_State* L) {
   });
 }
 
+// --- scene:control(name) -> 0..1; scene:pressed(name) -> boolean ------------------------------
+/// The declared control `name` of the wanted kind, by index; a message naming the declared
+/// ones (with a "did you mean") otherwise.
+std::size_t control_index(lua_State* L, const char* fn, const SceneBinding& s, bool button) {
+  const std::string name = check_string(L, fn, 2, "name");
+  std::vector<std::string_view> names;
+  for (std::size_t i = 0; i < s.controls.size(); ++i) {
+    if (s.controls[i].name == name) {
+      if (s.controls[i].button != button)
+        raise(L, fn, "control '" + name + "' is " + (button ? "analog: read it with scene:control" : "a button: read it with scene:pressed"));
+      return i;
+    }
+    names.push_back(s.controls[i].name);
+  }
+  std::string list;
+  for (const auto& c : s.controls) list += (list.empty() ? "" : ", ") + c.name;
+  raise(L, fn, "no control named " + quote(name) + did_you_mean(name, names) + "; the task's controls are: " +
+                   (list.empty() ? "(none: declare them in the task table, controls = {valve = \"analog\"})" : list));
+}
+
+double control_value(const SceneBinding& s, std::size_t i) {
+  return i < s.control_values.size() ? s.control_values[i] : 0.0;
+}
+
+int l_control(lua_State* L) {
+  const char* fn = "scene:control";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    lua_pushnumber(L, control_value(s, control_index(L, fn, s, false)));
+    return 1;  // Stack: +1
+  });
+}
+
+int l_pressed(lua_State* L) {
+  const char* fn = "scene:pressed";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    lua_pushboolean(L, control_value(s, control_index(L, fn, s, true)) >= 0.5);
+    return 1;  // Stack: +1
+  });
+}
+
 int l_tostring(lua_State* L) {
   lua_pushstring(L, "scene");
   return 1;
@@ -452,7 +511,8 @@ void open_scene_bindings(lua_State* L) {
       {"add_tap", l_add_tap},   {"vessel", l_vessel},     {"tap", l_tap},
       {"held", l_held},         {"hold", l_hold},         {"time", l_time},
       {"ledger", l_ledger},     {"hud", l_hud},           {"message", l_message},
-      {"finish", l_finish},     {nullptr, nullptr}};
+      {"finish", l_finish},     {"control", l_control},   {"pressed", l_pressed},
+      {nullptr, nullptr}};
   static const luaL_Reg meta[] = {{"__tostring", l_tostring}, {nullptr, nullptr}};
   register_type<SceneHandle>(L, kSceneType, methods, meta);
   register_vessel_type(L);

@@ -8,6 +8,7 @@
 // radians. Names are plain and consistent: scene:add_vessel / scene:vessel(name) /
 // vessel:volume(kind) / tap:turn_on() -- scripts/README.md documents every one.
 #include <array>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,6 +43,27 @@ struct TapSchedule {
   }
 };
 
+/// A control the task table declares (`controls = {valve = "analog", drop = "button"}`).
+struct ControlSpec {
+  std::string name;
+  bool button = false;
+};
+/// At most this many controls, of which at most kMaxAnalogControls analog and
+/// kMaxButtonControls buttons: what the window can bind (scripts/README.md, "Controls").
+inline constexpr int kMaxAnalogControls = 2;
+inline constexpr int kMaxButtonControls = 3;
+
+/// A vessel moving by vessel:move_to: from `from` at `start` to `to` at start + seconds,
+/// eased (zero speed at both ends). The session sets the pose each step before the world
+/// steps, so the motion is swept like the held vessel's.
+struct VesselMove {
+  int vessel = 0;
+  geometry::Pose from, to;
+  double start = 0, seconds = 0;
+  /// The pose at time t (clamped to the ends).
+  geometry::Pose at(double t) const;
+};
+
 /// Everything a task script can see and change. The world is made by the first
 /// scene:add_vessel / add_tap / add_kind (scene:settings must come before it: gravity,
 /// N and the kill height are fixed when a world is made).
@@ -58,6 +80,10 @@ struct SceneBinding {
   std::vector<ScriptLine> tap_lines, vessel_lines;
   std::vector<MarkSpec> marks;
   int held = -1;                          // index of the held vessel; -1 = none
+  bool held_changed = false;              // scene:hold since the session last re-anchored
+  std::vector<ControlSpec> controls;      // the task's controls, by name (sorted)
+  std::vector<double> control_values;     // this step's values, in the order of `controls`
+  std::vector<VesselMove> moves;          // vessels moving by move_to (at most one each)
   bool in_setup = true;                   // scene:settings and add_* only while true
 
   // What the task tells the trainee.
@@ -103,6 +129,14 @@ inline constexpr double kMaxTimeLimitSeconds = 3600;
 inline constexpr const char* kSceneType = "Scene";
 inline constexpr const char* kVesselType = "Vessel";
 inline constexpr const char* kTapType = "Tap";
+
+/// Fails on a key of the table at `arg` that is not in `known` (with a "did you mean"): a
+/// typo ("postion") must not silently leave a default in place.
+void check_fields(lua_State* L, const char* fn, int arg, std::initializer_list<const char*> known);
+
+/// How far from the origin vessel:move_to may send a vessel (cm, each axis), and the
+/// longest move (s): within the scene a task can build (docs/sandbox.md, "Limits").
+inline constexpr double kMaxMoveCm = 1000;
 
 /// Registers the metatables of scene, vessel and tap values. Once per state.
 void open_scene_bindings(lua_State* L);

@@ -1,6 +1,7 @@
 // `vessel` values of a task script: queries of one vessel (volume per kind, level, tilt,
 // position, velocity, ...) and its marks. Degrees and cm/cc here; radians in the world.
 #include <cmath>
+#include <vector>
 #include <lua.hpp>
 
 #include "script/lua_checks.hpp"
@@ -205,6 +206,54 @@ int l_add_mark(lua_State* L) {
   });
 }
 
+// vessel:move_to({x =, y =, z = (cm), theta =, phi =, psi = (degrees)}, seconds): moves a
+// vessel that is not held there, eased, over `seconds` of simulation time from the next step
+// (a field left out keeps the vessel's value). The session sets the pose each step, so the
+// motion is swept like the held vessel's; a new move_to replaces one under way.
+int l_move_to(lua_State* L) {
+  const char* fn = "vessel:move_to";
+  return bound(L, fn, [&] {
+    auto b = self(L, fn);
+    VesselHandle& v = check_udata<VesselHandle>(L, fn, 1, kVesselType);
+    check_table(L, fn, 2, "pose");
+    check_fields(L, fn, 2, {"x", "y", "z", "theta", "phi", "psi"});
+    const double seconds = check_number_in(L, fn, 3, "seconds", 0, kMaxTimeLimitSeconds);
+    if (!(seconds > 0)) raise(L, fn, "argument 3 'seconds' must be more than 0 (a move takes time)");
+    if (b.scene.held == v.index)
+      raise(L, fn, "'" + b.world.vessel(b.id).name + "' is held: the trainee's hand moves it (scene:hold another first)");
+    const geometry::Pose now = b.world.vessel(b.id).pose;
+    geometry::Pose to = now;
+    to.position.x() = field_number(L, fn, 2, "x", now.position.x());
+    to.position.y() = field_number(L, fn, 2, "y", now.position.y());
+    to.position.z() = field_number(L, fn, 2, "z", now.position.z());
+    for (int i = 0; i < 3; ++i)
+      if (!(std::abs(to.position[i]) <= kMaxMoveCm))
+        raise(L, fn, "the pose's position must lie within " + std::to_string(static_cast<int>(kMaxMoveCm)) +
+                         " cm of the origin on each axis");
+    to.orientation.theta = field_number(L, fn, 2, "theta", now.orientation.theta / kDegree) * kDegree;
+    to.orientation.phi = field_number(L, fn, 2, "phi", now.orientation.phi / kDegree) * kDegree;
+    to.orientation.psi = field_number(L, fn, 2, "psi", now.orientation.psi / kDegree) * kDegree;
+    for (double a : {to.orientation.theta, to.orientation.phi, to.orientation.psi})
+      if (!(std::abs(a) <= 4 * kPi)) raise(L, fn, "the pose's angles must lie within 720 degrees");
+    std::erase_if(b.scene.moves, [&](const VesselMove& m) { return m.vessel == v.index; });
+    b.scene.moves.push_back({v.index, now, to, b.world.time(), seconds});
+    return 0;  // Stack: unchanged
+  });
+}
+
+// vessel:is_moving() -> true while a move_to is under way
+int l_is_moving(lua_State* L) {
+  const char* fn = "vessel:is_moving";
+  return bound(L, fn, [&] {
+    auto b = self(L, fn);
+    VesselHandle& v = check_udata<VesselHandle>(L, fn, 1, kVesselType);
+    bool moving = false;
+    for (const auto& m : b.scene.moves) moving = moving || m.vessel == v.index;
+    lua_pushboolean(L, moving);
+    return 1;  // Stack: +1
+  });
+}
+
 int l_tostring(lua_State* L) {
   VesselHandle* v = test_udata<VesselHandle>(L, 1, kVesselType);
   if (v && v->scene->world)
@@ -230,7 +279,8 @@ void register_vessel_type(lua_State* L) {
       {"tilt", l_tilt},         {"orientation", l_orientation}, {"position", l_position},
       {"velocity", l_velocity}, {"pour_point", l_pour_point}, {"caught", l_caught},
       {"poured", l_poured},     {"is_held", l_is_held},     {"is_dipped", l_is_dipped},
-      {"add_mark", l_add_mark}, {nullptr, nullptr}};
+      {"add_mark", l_add_mark}, {"move_to", l_move_to},     {"is_moving", l_is_moving},
+      {nullptr, nullptr}};
   static const luaL_Reg meta[] = {{"__tostring", l_tostring}, {"__eq", l_eq}, {nullptr, nullptr}};
   register_type<VesselHandle>(L, kVesselType, methods, meta);
 }

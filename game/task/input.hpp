@@ -5,10 +5,20 @@
 // cares who is at the controls, and a recording captures any of them the same way.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "geometry/geometry.hpp"
 
 namespace pourlab::task {
+
+/// A control the task declares besides the held vessel's pose (`controls = {valve =
+/// "analog", drop = "button"}`, scripts/README.md "Controls"): an analog one reads 0..1, a
+/// button 0 (up) or 1 (down).
+struct ControlDecl {
+  std::string name;
+  bool button = false;
+  bool operator==(const ControlDecl&) const = default;
+};
 
 struct InputSample {
   geometry::Pose pose;  // the held vessel's target pose (world frame, cm, radians)
@@ -16,6 +26,9 @@ struct InputSample {
   /// pauses the simulation and shows `message` instead of moving the vessel.
   bool valid = true;
   std::string message;
+  /// The declared controls' values, in the order of declare_controls (analog 0..1, a button
+  /// 0 or 1). A source that gives fewer leaves the rest at 0: not turned, not pressed.
+  std::vector<double> controls;
 };
 
 class PoseInput {
@@ -27,6 +40,13 @@ class PoseInput {
   /// per simulation step on the simulation thread; must never block (a device is read on
   /// its own thread and this returns the newest sample).
   virtual InputSample sample(double t, const geometry::Pose& current) = 0;
+  /// The task's controls, in the order sample() gives them; called once before the first
+  /// sample. A source without controls ignores it.
+  virtual void declare_controls(const std::vector<ControlDecl>& controls) { (void)controls; }
+  /// scene:hold changed the held vessel, which stands at `pose`: a hand-driven source takes
+  /// it as where the hand now is, so the vessel does not jump on the next sample. A source
+  /// that gives absolute poses (demo, replay) ignores it.
+  virtual void re_anchor(const geometry::Pose& pose) { (void)pose; }
 };
 
 }  // namespace pourlab::task

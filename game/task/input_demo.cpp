@@ -6,7 +6,7 @@ namespace pourlab::task {
 
 InputSample DemoInput::sample(double t, const geometry::Pose&) {
   InputSample s;
-  s.pose = script_.demo(t);
+  s.pose = script_.demo(t, &s.controls);
   return s;
 }
 

@@ -15,13 +15,17 @@ namespace pourlab::task {
 
 class ReplayInput : public PoseInput {
  public:
-  /// `file` names the source in name() ("replay:FILE").
-  ReplayInput(std::vector<InputSample> samples, std::string file);
+  /// `file` names the source in name() ("replay:FILE"); `recorded` the controls the samples
+  /// carry (the header's), matched by name to the ones the task declares.
+  ReplayInput(std::vector<InputSample> samples, std::string file, std::vector<ControlDecl> recorded = {});
   /// Loads FILE (throws InputError for a missing or bad file).
   static std::unique_ptr<ReplayInput> open(const std::string& file);
 
   std::string name() const override { return "replay:" + file_; }
   InputSample sample(double t, const geometry::Pose& current) override;
+  /// A recorded control feeds the declared one of the same name; one the recording lacks
+  /// reads 0 (a task revised to declare a new control, replayed with --task).
+  void declare_controls(const std::vector<ControlDecl>& controls) override;
 
   /// Samples handed out so far, and whether all have been.
   long position() const { return static_cast<long>(next_); }
@@ -32,6 +36,8 @@ class ReplayInput : public PoseInput {
   std::vector<InputSample> samples_;
   std::string file_;
   std::size_t next_ = 0;
+  std::vector<ControlDecl> recorded_;
+  std::vector<long> from_;  // per declared control, its recorded column, or -1
   bool have_last_ = false;
   geometry::Pose last_;  // the last valid pose handed out
 };

@@ -11,7 +11,7 @@ namespace pourlab::task {
 class StillInput : public PoseInput {
  public:
   std::string name() const override { return "still"; }
-  InputSample sample(double /*t*/, const geometry::Pose& current) override { return {current, true, {}}; }
+  InputSample sample(double /*t*/, const geometry::Pose& current) override { return {current, true, {}, {}}; }
 };
 
 }  // namespace pourlab::task

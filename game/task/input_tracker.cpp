@@ -34,6 +34,11 @@ InputSample TrackerInput::sample(double, const geometry::Pose& current) {
   }
   out.pose = calibration_.vessel_pose(newest->record, previous_);
   previous_ = out.pose.orientation;
+  if (anchor_) {
+    offset_ = anchor_->position - out.pose.position;
+    anchor_.reset();
+  }
+  out.pose.position += offset_;
   return out;
 }
 

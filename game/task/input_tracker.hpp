@@ -5,6 +5,7 @@
 // so (valid = false), so the game pauses with the message and resumes by itself when the
 // driver has reconnected.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "task/input.hpp"
@@ -17,6 +18,10 @@ class TrackerInput : public PoseInput {
   TrackerInput(tracker::TrackerConfig config, tracker::Calibration calibration);
   std::string name() const override;
   InputSample sample(double t, const geometry::Pose& current) override;
+  /// The next streaming record is taken as the hand at `pose`'s position: from then on the
+  /// vessel is offset by the difference, so a hand-over does not jump (the real cup's tilt
+  /// stays absolute: it is the hand's).
+  void re_anchor(const geometry::Pose& pose) override { anchor_ = pose; }
   const tracker::Tracker& device() const { return *tracker_; }
   const tracker::Calibration& calibration() const { return calibration_; }
   /// A new calibration (the in-game step's), used from the next sample on.
@@ -25,7 +30,9 @@ class TrackerInput : public PoseInput {
  private:
   std::unique_ptr<tracker::Tracker> tracker_;
   tracker::Calibration calibration_;
-  geometry::Orientation previous_;  // keeps theta, psi continuous through singular poses
+  geometry::Orientation previous_;
+  std::optional<geometry::Pose> anchor_;           // a hand-over waiting for the next record
+  geometry::Vec3 offset_ = geometry::Vec3::Zero();  // added to the calibrated position  // keeps theta, psi continuous through singular poses
 };
 
 /// "tracker:PORT[,baud=B][,format=ascii|binary]" -> a TrackerInput with the calibration

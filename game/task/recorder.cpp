@@ -7,13 +7,14 @@ namespace pourlab::task {
 
 Recorder::Recorder(ReplayHeader header) { replay_.header = std::move(header); }
 
-void Recorder::record_step(long step, const geometry::Pose& pose) {
+void Recorder::record_step(long step, const geometry::Pose& pose, const std::vector<double>& controls) {
   if (step != steps_) {
     throw std::logic_error("recorder: step " + std::to_string(step) + " given, expected " +
                            std::to_string(steps_) + " (every step must be recorded, in order)");
   }
   InputSample s;
   s.pose = pose;
+  s.controls = controls;
   replay_.samples.push_back(std::move(s));
   ++steps_;
 }
@@ -27,7 +28,7 @@ void Recorder::record_lost(const std::string& message) {
 
 void Recorder::record(long step, const InputSample& sample) {
   if (sample.valid) {
-    record_step(step, sample.pose);
+    record_step(step, sample.pose, sample.controls);
   } else {
     record_lost(sample.message);
   }

@@ -5,6 +5,7 @@
 // Replay is saved. Samples stay in memory until then (a 10-minute session at 120 steps/s is
 // 72,000 samples, about 4 MB), so a session that ends in an error leaves no half file.
 #include <string>
+#include <vector>
 
 #include "task/input.hpp"
 #include "task/replay_file.hpp"
@@ -17,9 +18,9 @@ class Recorder {
   explicit Recorder(ReplayHeader header);
 
   /// The hook: step is the simulation step's index (0, 1, 2, ...), pose what the world was
-  /// given for it. Throws std::logic_error when a step is skipped or repeated (a session bug
+  /// given for it, controls the declared controls' values (header.controls' order). Throws std::logic_error when a step is skipped or repeated (a session bug
   /// that would make the recording unreplayable).
-  void record_step(long step, const geometry::Pose& pose);
+  void record_step(long step, const geometry::Pose& pose, const std::vector<double>& controls = {});
   /// An invalid sample: the session paused instead of stepping.
   void record_lost(const std::string& message);
   /// Either of the above, by the sample's validity; `step` is ignored when invalid.

@@ -25,15 +25,18 @@ namespace {
 
 constexpr std::string_view kMagic = "pourlab-replay ";
 constexpr std::string_view kSignature = "signature ";
-constexpr int kColumns = 6;
+constexpr int kColumns = 6;  // the pose's; the declared controls' columns follow
 constexpr std::array<const char*, kColumns> kColumnNames{"x", "y", "z", "theta", "phi", "psi"};
 
-std::array<double, kColumns> columns_of(const geometry::Pose& p) {
-  return {p.position.x(), p.position.y(), p.position.z(),
-          p.orientation.theta, p.orientation.phi, p.orientation.psi};
+std::vector<double> columns_of(const InputSample& s, std::size_t controls) {
+  const auto& p = s.pose;
+  std::vector<double> v{p.position.x(), p.position.y(), p.position.z(),
+                        p.orientation.theta, p.orientation.phi, p.orientation.psi};
+  for (std::size_t i = 0; i < controls; ++i) v.push_back(i < s.controls.size() ? s.controls[i] : 0.0);
+  return v;
 }
 
-geometry::Pose pose_of(const std::array<double, kColumns>& v) {
+geometry::Pose pose_of(const std::vector<double>& v) {
   geometry::Pose p;
   p.position = geometry::Vec3(v[0], v[1], v[2]);
   p.orientation = {v[3], v[4], v[5]};
@@ -254,6 +257,18 @@ ReplayHeader parse_header(const Line& line, int version, const std::string& name
     throw bad("dt", "a positive number (seconds)");
   }
   h.dt = dt.get<double>();
+  if (const auto it = j.find("controls"); it != j.end()) {
+    const auto want = "a list of {\"name\": NAME, \"kind\": \"analog\" or \"button\"}";
+    if (!it->is_array() || it->size() > 64) throw bad("controls", want);
+    for (const auto& c : *it) {
+      if (!c.is_object() || !c.contains("name") || !c["name"].is_string() || c["name"].get<std::string>().empty() ||
+          !c.contains("kind") || !c["kind"].is_string())
+        throw bad("controls", want);
+      const std::string kind = c["kind"].get<std::string>();
+      if (kind != "analog" && kind != "button") throw bad("controls", want);
+      h.controls.push_back({c["name"].get<std::string>(), kind == "button"});
+    }
+  }
   counts.samples = count_field("samples");
   counts.steps = count_field("steps");
   if (counts.steps > counts.samples) throw bad("steps", "at most 'samples'");
@@ -263,8 +278,8 @@ ReplayHeader parse_header(const Line& line, int version, const std::string& name
   return h;
 }
 
-InputSample parse_sample(const Line& line, std::array<replay_values::Column, kColumns>& cols,
-                         const std::string& name) {
+InputSample parse_sample(const Line& line, std::vector<replay_values::Column>& cols,
+                         const std::vector<ControlDecl>& controls, const std::string& name) {
   InputSample s;
   if (line.text.starts_with("! ")) {
     nlohmann::json msg;
@@ -280,29 +295,35 @@ InputSample parse_sample(const Line& line, std::array<replay_values::Column, kCo
     s.message = msg.get<std::string>();
     return s;
   }
-  std::array<double, kColumns> v{};
+  const int columns = static_cast<int>(cols.size());
+  std::vector<double> v(cols.size());
   std::size_t pos = 0;
-  for (int c = 0; c < kColumns; ++c) {
+  for (int c = 0; c < columns; ++c) {
     const auto space = line.text.find(' ', pos);
-    const bool last = c == kColumns - 1;
+    const bool last = c == columns - 1;
     if ((space == std::string_view::npos) != last) {
       // Count the tokens for the message.
       int n = 1;
       for (char ch : line.text) n += ch == ' ';
-      throw InputError(at(name, where(line) + ": expected " + std::to_string(kColumns) +
-                                    " values 'x y z theta phi psi' or '! \"message\"', found " +
+      std::string names = "x y z theta phi psi";
+      for (const auto& k : controls) names += " " + k.name;
+      throw InputError(at(name, where(line) + ": expected " + std::to_string(columns) + " values '" + names +
+                                    "' or '! \"message\"', found " +
                                     std::to_string(line.text.empty() ? 0 : n) + " tokens"));
     }
     const auto token = line.text.substr(pos, last ? std::string_view::npos : space - pos);
     const auto value = replay_values::decode(token, cols[c]);
     if (!value) {
-      throw InputError(at(name, where(line, pos) + ": " + kColumnNames[c] + " '" + std::string(token) +
+      const std::string column = c < kColumns ? kColumnNames[static_cast<std::size_t>(c)]
+                                              : "control " + controls[static_cast<std::size_t>(c - kColumns)].name;
+      throw InputError(at(name, where(line, pos) + ": " + column + " '" + std::string(token) +
                                     "' is not a finite number, '=', '~D' or '^D' (D base 36)"));
     }
-    v[c] = *value;
+    v[static_cast<std::size_t>(c)] = *value;
     pos = space + 1;
   }
   s.pose = pose_of(v);
+  s.controls.assign(v.begin() + kColumns, v.end());
   return s;
 }
 
@@ -334,6 +355,12 @@ std::string encode_replay(const Replay& r) {
   j["seed"] = h.seed;
   j["input"] = h.input;
   j["dt"] = h.dt;
+  // Only when there are controls: a recording without them is byte for byte what it was.
+  if (!h.controls.empty()) {
+    j["controls"] = nlohmann::ordered_json::array();
+    for (const auto& c : h.controls)
+      j["controls"].push_back({{"name", c.name}, {"kind", c.button ? "button" : "analog"}});
+  }
   j["samples"] = r.samples.size();
   j["steps"] = r.steps();
   j["result"] = nlohmann::ordered_json::parse(h.result.dump());
@@ -346,14 +373,14 @@ std::string encode_replay(const Replay& r) {
   out += j.dump() + "\n";
   out += check_line(0, out);
 
-  std::array<replay_values::Column, kColumns> cols{};
+  std::vector<replay_values::Column> cols(kColumns + h.controls.size());
   long count = 0;
   block_start = out.size();
   for (const auto& s : r.samples) {
     if (s.valid) {
-      const auto v = columns_of(s.pose);
-      for (int c = 0; c < kColumns; ++c) {
-        if (!std::isfinite(v[c])) throw std::invalid_argument("replay: non-finite pose in sample " + std::to_string(count));
+      const auto v = columns_of(s, h.controls.size());
+      for (std::size_t c = 0; c < v.size(); ++c) {
+        if (!std::isfinite(v[c])) throw std::invalid_argument("replay: non-finite value in sample " + std::to_string(count));
         if (c > 0) out += ' ';
         replay_values::encode(v[c], cols[c], out);
       }
@@ -422,7 +449,7 @@ Replay decode_replay(std::string_view whole, const std::string& name) {
   const auto lines = static_cast<long>(std::count(text.begin(), text.end(), '\n'));
   r.samples.reserve(static_cast<std::size_t>(std::min(counts.samples, lines)));
 
-  std::array<replay_values::Column, kColumns> cols{};
+  std::vector<replay_values::Column> cols(kColumns + r.header.controls.size());
   while (!blocks.at_end()) {
     const Block b = blocks.next(kReplayBlock, "a block of samples");
     for (const auto& line : b.lines) {
@@ -430,7 +457,7 @@ Replay decode_replay(std::string_view whole, const std::string& name) {
         throw InputError(at(name, where(line) + ": more samples than the header's " +
                                       std::to_string(counts.samples)));
       }
-      r.samples.push_back(parse_sample(line, cols, name));
+      r.samples.push_back(parse_sample(line, cols, r.header.controls, name));
     }
     if (b.count != static_cast<long>(r.samples.size())) {
       throw InputError(at(name, "line " + std::to_string(blocks.line_number()) + ": the check line counts " +

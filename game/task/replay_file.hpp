@@ -42,6 +42,9 @@ struct ReplayHeader {
   std::uint64_t seed = 0;      // the world's seed
   std::string input;           // what was at the controls: "demo", "mouse", "tracker:..."
   double dt = 0;               // the fixed simulation step (s); > 0
+  /// The task's controls, whose values follow the pose on every valid sample line, in this
+  /// order. Empty: none (the header has no "controls" and lines carry the pose only).
+  std::vector<ControlDecl> controls;
   /// What the session ended with: the object `pourlab play --json` prints (score, passed,
   /// ledger, state_hash, ...). Must be a JSON object.
   nlohmann::json result = nlohmann::json::object();

@@ -19,6 +19,7 @@ ReplayHeader replay_header(const Session& s) {
   h.seed = s.seed();
   h.input = s.input() ? s.input()->name() : "none";
   h.dt = s.world().def().dt;
+  h.controls = s.controls();
   return h;
 }
 

@@ -3,6 +3,7 @@
 #include "task/session.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include "task/data_dir.hpp"
@@ -54,6 +55,7 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   script_->setup();
   scene_.ensure_world();  // a task with no vessels still gets its (empty) world
   scene_.in_setup = false;
+  scene_.held_changed = false;  // a hold in setup is where the hand starts, not a hand-over
 }
 
 Session::~Session() = default;
@@ -77,7 +79,33 @@ std::unique_ptr<PoseInput> Session::demo_input() {
   return std::make_unique<DemoInput>(*script_);
 }
 
-void Session::set_input(std::unique_ptr<PoseInput> input) { input_ = std::move(input); }
+void Session::set_input(std::unique_ptr<PoseInput> input) {
+  input_ = std::move(input);
+  if (input_) input_->declare_controls(controls());
+}
+
+std::vector<ControlDecl> Session::controls() const {
+  std::vector<ControlDecl> out;
+  for (const auto& c : scene_.controls) out.push_back({c.name, c.button});
+  return out;
+}
+
+void Session::normalise_controls(InputSample& sample) const {
+  sample.controls.resize(scene_.controls.size(), 0.0);
+  for (std::size_t i = 0; i < sample.controls.size(); ++i) {
+    double& v = sample.controls[i];
+    if (!std::isfinite(v))
+      throw InputError(at(input_ ? escaped(input_->name(), 200) : "input",
+                          "gave control '" + scene_.controls[i].name + "' a value that is not finite"));
+    v = scene_.controls[i].button ? (v >= 0.5 ? 1.0 : 0.0) : std::clamp(v, 0.0, 1.0);
+  }
+}
+
+void Session::advance_moves(double t) {
+  liquid::World& w = *scene_.world;
+  for (const auto& m : scene_.moves) w.set_pose(scene_.vessel_id(m.vessel), m.at(t));
+  std::erase_if(scene_.moves, [&](const script::VesselMove& m) { return t >= m.start + m.seconds; });
+}
 
 int Session::run_steps(int slots) {
   last_input_ms_ = last_sim_ms_ = last_script_ms_ = 0;
@@ -110,8 +138,12 @@ bool Session::one_slot() {
   InputSample sample;
   if (held.valid()) {
     sample.pose = w.vessel(held).pose;
+    // scene:hold handed over: the hand now holds this vessel where it stands (no jump).
+    if (scene_.held_changed && input_) input_->re_anchor(sample.pose);
+    scene_.held_changed = false;
     if (input_) sample = input_->sample(w.time() + dt, sample.pose);
   }
+  normalise_controls(sample);
   last_input_ms_ += ms_since(t0);
   if (hook_) hook_(steps_, sample);
   if (!sample.valid) {
@@ -125,6 +157,8 @@ bool Session::one_slot() {
                                                                std::to_string(w.time() + dt) + " s"));
     w.set_pose(held, sample.pose);
   }
+  scene_.control_values = sample.controls;
+  advance_moves(w.time() + dt);
   for (std::size_t i = 0; i < scene_.schedules.size(); ++i)
     if (!scene_.schedules[i].intervals.empty())
       w.set_tap(w.tap_id(i), scene_.schedules[i].on_at(w.time()));

@@ -20,6 +20,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "script/sandbox.hpp"
 #include "script/script_console.hpp"
@@ -77,7 +78,10 @@ class Session {
   /// The task's demo as an input (throws ScriptError when the task has none).
   std::unique_ptr<PoseInput> demo_input();
   /// Who moves the held vessel. Default: none (the vessel stays where setup put it).
+  /// The input is told the task's controls (PoseInput::declare_controls).
   void set_input(std::unique_ptr<PoseInput> input);
+  /// The task's declared controls, in the order samples carry them (sorted by name).
+  std::vector<ControlDecl> controls() const;
   const PoseInput* input() const { return input_.get(); }
   void set_step_hook(StepHook hook) { hook_ = std::move(hook); }
 
@@ -111,6 +115,11 @@ class Session {
 
  private:
   bool one_slot();
+  /// The sample's controls made what the task declared: one value each, analog in 0..1,
+  /// a button 0 or 1 (a source giving fewer leaves 0). Throws InputError on a non-finite one.
+  void normalise_controls(InputSample& sample) const;
+  /// The vessels moving by move_to take their pose for time t; finished moves are dropped.
+  void advance_moves(double t);
   void dispatch_events();
   void check_finished();
 

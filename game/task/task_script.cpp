@@ -159,6 +159,7 @@ TaskScript::TaskScript(const TaskSource& source, script::SandboxOptions options,
   };
   function_field("setup", true);
   function_field("score", true);
+  read_controls();
   has_update_ = function_field("update", false);
   has_demo_ = function_field("demo", false);
 }
@@ -168,7 +169,7 @@ void TaskScript::check_keys() {
   // Every key must be one the runtime reads: a typo (`updat`, `dmeo`, `tiem_limit`,
   // `on_caugth`) would otherwise be a field or handler that silently never counts.
   std::vector<std::string> known_names = {"title", "brief", "time_limit", "setup", "update",
-                                          "score", "demo", "pass_rule"};
+                                          "score", "demo", "pass_rule", "controls"};
   for (const auto& h : handler_names()) known_names.push_back("on_" + h);
   const std::vector<std::string_view> known(known_names.begin(), known_names.end());
   task_.push(L);
@@ -191,7 +192,7 @@ void TaskScript::check_keys() {
                     "; the handlers are " + list;
         } else {
           problem = "unknown key '" + key + "' in the task table" + script::did_you_mean(key, known) +
-                    "; the keys are title, brief, time_limit, setup, update, score, demo and on_... handlers "
+                    "; the keys are title, brief, pass_rule, time_limit, controls, setup, update, score, demo and on_... handlers "
                     "(keep your own values in locals)";
         }
       } else if (handler && !is_function) {
@@ -210,6 +211,56 @@ void TaskScript::check_keys() {
   }
   lua_settop(L, 0);
   if (!problem.empty()) throw script::ScriptError(script::Rule::task_api, file_, line, problem);
+}
+
+void TaskScript::read_controls() {
+  lua_State* L = box_->state();
+  push_field("controls");
+  if (lua_isnil(L, -1)) {
+    lua_pop(L, 1);
+    return;
+  }
+  if (!lua_istable(L, -1)) {
+    const std::string type = luaL_typename(L, -1);
+    lua_pop(L, 1);
+    api_error(nullptr, "'controls' in the task table must be a table {name = \"analog\" | \"button\", ...} (it is " +
+                           type + ")");
+  }
+  std::vector<script::ControlSpec> controls;
+  std::string problem;
+  lua_pushnil(L);
+  while (problem.empty() && lua_next(L, -2) != 0) {  // Stack: controls, name, kind
+    const bool named = lua_type(L, -2) == LUA_TSTRING;
+    const std::string name = named ? lua_tostring(L, -2) : std::string();
+    const bool word = !name.empty() && name.size() <= 32 &&
+                      std::all_of(name.begin(), name.end(), [](char c) {
+                        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+                      }) && !(name[0] >= '0' && name[0] <= '9');
+    const std::string kind = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : std::string();
+    if (!word) {
+      problem = "'controls': a control's name must be a word of lower-case letters, digits and _ (at most 32), "
+                "as in controls = {valve = \"analog\"}";
+    } else if (kind != "analog" && kind != "button") {
+      const std::vector<std::string_view> kinds{"analog", "button"};
+      problem = "'controls': control '" + name + "' must be \"analog\" (0..1) or \"button\"" +
+                (kind.empty() ? std::string() : script::did_you_mean(kind, kinds));
+    } else {
+      controls.push_back({name, kind == "button"});
+    }
+    lua_pop(L, 1);  // Stack: controls, name
+  }
+  lua_settop(L, 0);
+  if (!problem.empty()) api_error(nullptr, problem);
+  // By name: a table has no order, and a replay's header and the window's bindings need one.
+  std::sort(controls.begin(), controls.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  const auto buttons = std::count_if(controls.begin(), controls.end(), [](const auto& c) { return c.button; });
+  const auto analog = static_cast<long>(controls.size()) - buttons;
+  if (analog > script::kMaxAnalogControls || buttons > script::kMaxButtonControls)
+    api_error(nullptr, "'controls': at most " + std::to_string(script::kMaxAnalogControls) + " analog controls and " +
+                           std::to_string(script::kMaxButtonControls) + " buttons (the window binds no more); it declares " +
+                           std::to_string(analog) + " and " + std::to_string(buttons));
+  scene_.controls = std::move(controls);
+  scene_.control_values.assign(scene_.controls.size(), 0.0);
 }
 
 TaskScript::~TaskScript() = default;
@@ -368,7 +419,7 @@ TaskScore TaskScript::score() {
   return out;
 }
 
-geometry::Pose TaskScript::demo(double t) {
+geometry::Pose TaskScript::demo(double t, std::vector<double>* controls) {
   lua_State* L = box_->state();
   if (!has_demo_) api_error(nullptr, "the task has no demo(scene, t) to play");
   push_field("demo");
@@ -389,9 +440,49 @@ geometry::Pose TaskScript::demo(double t) {
   pose.orientation.theta = pose_field(L, p, "theta", false, ok, problem) * kDegree;
   pose.orientation.phi = pose_field(L, p, "phi", false, ok, problem) * kDegree;
   pose.orientation.psi = pose_field(L, p, "psi", false, ok, problem) * kDegree;
+  if (ok && controls) demo_controls(p, *controls, problem);
+  ok = ok && problem.empty();
   lua_settop(L, p - 1);
   if (!ok) api_error("demo", "demo() at t = " + std::to_string(t) + " s: " + problem);
   return pose;
+}
+
+void TaskScript::demo_controls(int pose, std::vector<double>& out, std::string& problem) {
+  lua_State* L = box_->state();
+  out.assign(scene_.controls.size(), 0.0);
+  lua_pushstring(L, "controls");
+  lua_rawget(L, pose);
+  if (lua_isnil(L, -1)) {
+    lua_pop(L, 1);
+    return;
+  }
+  if (!lua_istable(L, -1)) {
+    problem = std::string("the pose's 'controls' must be a table {name = value} (it is a ") + luaL_typename(L, -1) + ")";
+    lua_pop(L, 1);
+    return;
+  }
+  const int table = lua_gettop(L);
+  lua_pushnil(L);
+  while (problem.empty() && lua_next(L, table) != 0) {  // Stack: ..., controls, name, value
+    const std::string name = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : std::string("?");
+    const auto it = std::find_if(scene_.controls.begin(), scene_.controls.end(),
+                                 [&](const auto& c) { return c.name == name; });
+    if (it == scene_.controls.end()) {
+      std::vector<std::string_view> names;
+      for (const auto& c : scene_.controls) names.push_back(c.name);
+      problem = "the pose's 'controls' names '" + name + "', which the task does not declare" +
+                script::did_you_mean(name, names);
+    } else if (it->button) {
+      if (lua_type(L, -1) != LUA_TBOOLEAN) problem = "the pose's control '" + name + "' is a button: true or false";
+      else out[static_cast<std::size_t>(it - scene_.controls.begin())] = lua_toboolean(L, -1) ? 1.0 : 0.0;
+    } else {
+      const double v = lua_type(L, -1) == LUA_TNUMBER ? lua_tonumber(L, -1) : -1;
+      if (!(v >= 0 && v <= 1)) problem = "the pose's control '" + name + "' is analog: a number in 0..1";
+      else out[static_cast<std::size_t>(it - scene_.controls.begin())] = v;
+    }
+    lua_pop(L, 1);  // Stack: ..., controls, name
+  }
+  lua_settop(L, table - 1);
 }
 
 }  // namespace pourlab::task

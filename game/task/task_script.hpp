@@ -69,8 +69,10 @@ class TaskScript {
   /// Calls score(scene) and checks what it returned (a table; score a number in 0..100;
   /// passed a boolean; breakdown a list of items) -- ScriptError(task_api) otherwise.
   TaskScore score();
-  /// The demo's pose at time t (degrees in Lua, radians here); x, y, z required.
-  geometry::Pose demo(double t);
+  /// The demo's pose at time t (degrees in Lua, radians here); x, y, z required. With
+  /// `controls`, the pose's optional `controls = {valve = 0.2, drop = true}` fills it, in
+  /// the order of the task's declared controls (undeclared names are an error).
+  geometry::Pose demo(double t, std::vector<double>* controls = nullptr);
 
   script::Sandbox& sandbox() { return *box_; }
   /// What print() and warn() wrote this session, capped (script_console.hpp).
@@ -80,6 +82,10 @@ class TaskScript {
   /// Every key of the task table is one the runtime knows (a "did you mean" otherwise);
   /// collects the handlers the task defines.
   void check_keys();
+  /// The task's `controls` table into the scene's declared controls (sorted by name).
+  void read_controls();
+  /// The demo pose's `controls` (the table at stack index `pose`) into `out`.
+  void demo_controls(int pose, std::vector<double>& out, std::string& problem);
   /// Pushes the task's field `name` (raw get: no metamethods). Stack: +1.
   void push_field(const char* name);
   /// "file:line" of the function in field `name` (where it was defined), for task-API errors.

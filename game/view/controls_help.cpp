@@ -8,7 +8,35 @@
 
 namespace pourlab::view {
 
-std::vector<std::string> controls_help(const std::string& kind) {
+namespace {
+
+// The bindings of the task's controls (window_input.hpp): the n-th analog one and the n-th
+// button, by the declared order.
+void task_control_lines(const std::string& kind, const std::vector<task::ControlDecl>& controls,
+                        std::vector<std::string>& out) {
+  static const char* analog_mouse[] = {"] / [ (shift: faster), ctrl+wheel", "' / ; (shift: faster), shift+wheel"};
+  static const char* analog_pad[] = {"right trigger (or ] / [)", "left trigger (or ' / ;)"};
+  static const char* button_mouse[] = {"b, middle button", "n", "m"};
+  static const char* button_pad[] = {"X (or b)", "Y (or n)", "d-pad right (or m)"};
+  std::size_t analog = 0, button = 0;
+  for (const auto& c : controls) {
+    if (kind == "demo" || kind == "replay") {
+      out.push_back(c.name + "	turned by the " + kind);
+    } else if (c.button && button < 3) {
+      out.push_back(std::string(kind == "gamepad" ? button_pad[button] : button_mouse[button]) + "	hold: " + c.name);
+      ++button;
+    } else if (!c.button && analog < 2) {
+      out.push_back(std::string(kind == "gamepad" ? analog_pad[analog] : analog_mouse[analog]) + "	open / close: " +
+                    c.name + " (0.02 a press)");
+      ++analog;
+    }
+  }
+  if (kind == "gamepad" && analog > 0) out.push_back("shoulder buttons	raise and lower the cup (the triggers turn " + controls.front().name + ")");
+}
+
+}  // namespace
+
+std::vector<std::string> controls_help(const std::string& kind, const std::vector<task::ControlDecl>& task_controls) {
   std::vector<std::string> out;
   if (kind == "mouse") {
     out = {"Controls: mouse",
@@ -37,6 +65,7 @@ std::vector<std::string> controls_help(const std::string& kind) {
   } else {
     out = {"Controls"};
   }
+  if (kind != "tracker") task_control_lines(kind, task_controls, out);
   out.insert(out.end(), {"",
                          "space\tpause and go on",
                          "r\tstart the exercise again",

@@ -137,6 +137,7 @@ class GlDisplay final : public Display {
       std::lock_guard lock(hand_->mutex);
       hand_->offset.setZero();
       hand_->theta = hand_->phi = 0;
+      hand_->analog = {};  // a restarted exercise starts with its valves closed
       hand_->level_requested = false;
     }
     if (name == "mouse") return make_mouse_input(hand_);

@@ -89,7 +89,7 @@ void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, rende
   s.menu_heading = o.menu_heading;
   s.menu = o.menu;
   if (o.input_kind == "demo") s.tag = "DEMO";
-  if (toggles.help) s.help = controls_help(o.input_kind);
+  if (toggles.help) s.help = controls_help(o.input_kind, o.task_controls);
   if (toggles.debug) {
     const double draw = o.times.drawing > 0 ? o.times.drawing : drawing_ms;
     s.hud_right = {format("input %.2f ms", o.times.input),

@@ -111,13 +111,17 @@ struct Overlay {
   /// Who moves the held vessel: "mouse", "gamepad", "tracker", "demo", "replay" (or empty):
   /// the `?` overlay lists its controls, and "demo" is tagged DEMO for the whole session.
   std::string input_kind;
+  /// The task's controls beyond the pose (Session::controls): the `?` overlay lists their keys.
+  std::vector<task::ControlDecl> task_controls;
   /// Developer figures (frames, steps, ms per step, the ledger): only on the F3 overlay.
   std::vector<std::string> debug;
 };
 
 /// The lines of the `?` overlay for an input kind (as Overlay::input_kind): its controls,
-/// then the keys every screen shares. Unknown kinds get the shared keys only.
-std::vector<std::string> controls_help(const std::string& input_kind);
+/// then the task's own controls' bindings (mouse and gamepad: window_input.hpp), then the keys
+/// every screen shares. Unknown kinds get the shared keys only.
+std::vector<std::string> controls_help(const std::string& input_kind,
+                                       const std::vector<task::ControlDecl>& task_controls = {});
 
 /// What the user did in the window since the last present().
 struct Controls {

@@ -7,8 +7,30 @@
 
 namespace pourlab::view {
 
+namespace {
+
+// A task control's key: ] [ ' ; turn the analog ones, b n m hold the buttons.
+void control_key(HandState& hand, SDL_Keycode key, Uint16 mod, bool down) {
+  const double step = (mod & KMOD_SHIFT) ? 5 * kControlStep : kControlStep;
+  auto turn = [&](std::size_t i, double by) { hand.analog[i] = std::clamp(hand.analog[i] + by, 0.0, 1.0); };
+  switch (key) {
+    case SDLK_RIGHTBRACKET: if (down) turn(0, step); break;
+    case SDLK_LEFTBRACKET: if (down) turn(0, -step); break;
+    case SDLK_QUOTE: if (down) turn(1, step); break;
+    case SDLK_SEMICOLON: if (down) turn(1, -step); break;
+    case SDLK_b: hand.button_keys[0] = down; break;
+    case SDLK_n: hand.button_keys[1] = down; break;
+    case SDLK_m: hand.button_keys[2] = down; break;
+    default: break;
+  }
+}
+
+}  // namespace
+
 void handle_event(const SDL_Event& e, HandState& hand, const HandGains& g, Controls& c) {
   std::lock_guard lock(hand.mutex);
+  if (e.type == SDL_KEYDOWN || e.type == SDL_KEYUP)
+    control_key(hand, e.key.keysym.sym, e.key.keysym.mod, e.type == SDL_KEYDOWN);
   switch (e.type) {
     case SDL_QUIT:
       c.quit = true;
@@ -59,10 +81,22 @@ void handle_event(const SDL_Event& e, HandState& hand, const HandGains& g, Contr
       break;
     case SDL_MOUSEBUTTONDOWN:
       if (e.button.button == SDL_BUTTON_LEFT) c.click = true;
+      if (e.button.button == SDL_BUTTON_MIDDLE) hand.button_keys[0] = true;
       break;
-    case SDL_MOUSEWHEEL:
-      hand.offset.y() += g.cm_per_wheel_notch * e.wheel.y;
+    case SDL_MOUSEBUTTONUP:
+      if (e.button.button == SDL_BUTTON_MIDDLE) hand.button_keys[0] = false;
       break;
+    case SDL_MOUSEWHEEL: {
+      // ctrl+wheel turns analog control 1, shift+wheel control 2; the plain wheel lifts.
+      const SDL_Keymod mod = SDL_GetModState();
+      if (mod & (KMOD_CTRL | KMOD_SHIFT)) {
+        const std::size_t i = (mod & KMOD_CTRL) ? 0 : 1;
+        hand.analog[i] = std::clamp(hand.analog[i] + kControlStep * e.wheel.y, 0.0, 1.0);
+      } else {
+        hand.offset.y() += g.cm_per_wheel_notch * e.wheel.y;
+      }
+      break;
+    }
     case SDL_CONTROLLERBUTTONDOWN:
       if (e.cbutton.button == SDL_CONTROLLER_BUTTON_A) {
         hand.level_requested = true;
@@ -116,6 +150,13 @@ void Gamepads::read(HandState& hand) const {
   hand.tilt_theta = -axis(p, SDL_CONTROLLER_AXIS_RIGHTX);
   hand.tilt_phi = axis(p, SDL_CONTROLLER_AXIS_RIGHTY);
   hand.lift = axis(p, SDL_CONTROLLER_AXIS_TRIGGERRIGHT) - axis(p, SDL_CONTROLLER_AXIS_TRIGGERLEFT);
+  hand.trigger = {std::max(0.0, axis(p, SDL_CONTROLLER_AXIS_TRIGGERRIGHT)),
+                  std::max(0.0, axis(p, SDL_CONTROLLER_AXIS_TRIGGERLEFT))};
+  auto held = [&](SDL_GameControllerButton b) { return SDL_GameControllerGetButton(p, b) != 0; };
+  hand.button_pad = {held(SDL_CONTROLLER_BUTTON_X), held(SDL_CONTROLLER_BUTTON_Y),
+                     held(SDL_CONTROLLER_BUTTON_DPAD_RIGHT)};
+  hand.shoulder_lift = (held(SDL_CONTROLLER_BUTTON_RIGHTSHOULDER) ? 1.0 : 0.0) -
+                       (held(SDL_CONTROLLER_BUTTON_LEFTSHOULDER) ? 1.0 : 0.0);
 }
 
 namespace {
@@ -126,6 +167,9 @@ class HandInput : public task::PoseInput {
   HandInput(std::shared_ptr<HandState> hand, bool gamepad, HandGains gains)
       : hand_(std::move(hand)), gamepad_(gamepad), gains_(gains) {}
   std::string name() const override { return gamepad_ ? "gamepad" : "mouse"; }
+  void declare_controls(const std::vector<task::ControlDecl>& controls) override { controls_ = controls; }
+  // The next sample anchors on the newly held vessel where it stands, as the first did.
+  void re_anchor(const geometry::Pose&) override { base_.reset(); }
 
   task::InputSample sample(double t, const geometry::Pose& current) override {
     std::lock_guard lock(hand_->mutex);
@@ -148,7 +192,9 @@ class HandInput : public task::PoseInput {
       const double dt = std::clamp(t - last_t_, 0.0, 0.1);
       hand_->offset.x() += gains_.gamepad_cm_per_s * hand_->move_x * dt;
       hand_->offset.z() += gains_.gamepad_cm_per_s * hand_->move_z * dt;
-      hand_->offset.y() += gains_.gamepad_cm_per_s * 0.5 * hand_->lift * dt;
+      // With analog controls the triggers turn them; the shoulders lift instead.
+      const double lift = analog_count() > 0 ? hand_->shoulder_lift : hand_->lift;
+      hand_->offset.y() += gains_.gamepad_cm_per_s * 0.5 * lift * dt;
       hand_->theta = std::clamp(hand_->theta + gains_.gamepad_rad_per_s * hand_->tilt_theta * dt, -3.0, 3.0);
       hand_->phi = std::clamp(hand_->phi + gains_.gamepad_rad_per_s * hand_->tilt_phi * dt, -3.0, 3.0);
     }
@@ -159,6 +205,7 @@ class HandInput : public task::PoseInput {
     }
     s.pose.position = base_->position + hand_->offset;
     s.pose.orientation = {hand_->theta, hand_->phi, base_->orientation.psi};
+    s.controls = control_values();
     return s;
   }
 
@@ -168,6 +215,28 @@ class HandInput : public task::PoseInput {
   HandGains gains_;
   std::optional<geometry::Pose> base_;
   double last_t_ = 0;
+  std::vector<task::ControlDecl> controls_;
+
+  std::size_t analog_count() const {
+    return static_cast<std::size_t>(std::count_if(controls_.begin(), controls_.end(), [](const auto& c) { return !c.button; }));
+  }
+  // The declared controls from the hand state (its lock held): the n-th analog control from
+  // its keys or its trigger, whichever is further open; the n-th button from its key or pad.
+  std::vector<double> control_values() const {
+    std::vector<double> out;
+    std::size_t analog = 0, button = 0;
+    for (const auto& c : controls_) {
+      if (c.button) {
+        const bool down = button < 3 && (hand_->button_keys[button] || (gamepad_ && hand_->button_pad[button]));
+        out.push_back(down ? 1.0 : 0.0);
+        ++button;
+      } else {
+        out.push_back(analog < 2 ? std::max(hand_->analog[analog], hand_->trigger[analog]) : 0.0);
+        ++analog;
+      }
+    }
+    return out;
+  }
 };
 
 }  // namespace

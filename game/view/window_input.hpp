@@ -8,8 +8,16 @@
 //          (theta about z, phi about x), l levels it.
 // gamepad: the left stick moves it in the horizontal plane, the right stick tilts it, the
 //          triggers raise and lower it, A levels it.
+// A task's controls (scripts/README.md, "Controls"; the ? overlay lists them), by their
+// order (sorted by name): analog 1 opens with ] and closes with [ (0.02 a press, 0.1 with
+// shift) or ctrl+wheel, and follows the gamepad's right trigger while it is pressed;
+// analog 2 the same with ' and ; , shift+wheel and the left trigger (with analog controls
+// the gamepad raises and lowers the vessel with the shoulder buttons instead). Buttons 1-3
+// are held down with b, n and m, or with the gamepad's X, Y and d-pad right; the middle
+// mouse button is button 1 too.
 #include <SDL2/SDL.h>
 
+#include <array>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -30,7 +38,16 @@ struct HandState {
   // Gamepad rates, in [-1, 1] per axis (already dead-zoned).
   double move_x = 0, move_z = 0, lift = 0, tilt_theta = 0, tilt_phi = 0;
   bool gamepad_connected = false;
+  // A task's controls (by their order among the analog ones / the buttons).
+  std::array<double, 2> analog{};             // set by keys and ctrl/shift+wheel, 0..1, stays set
+  std::array<double, 2> trigger{};            // the gamepad's right and left trigger, 0..1
+  std::array<bool, 3> button_keys{};          // b, n, m (and the middle mouse button: 0)
+  std::array<bool, 3> button_pad{};           // X, Y, d-pad right
+  double shoulder_lift = 0;                   // right shoulder - left shoulder: -1, 0, 1
 };
+
+/// How much one press of ] or [ (or a ctrl+wheel notch) turns an analog control; shift: 5x.
+inline constexpr double kControlStep = 0.02;
 
 /// Gains of the controls (cm per pixel, radians per pixel, ...).
 struct HandGains {

@@ -12,6 +12,7 @@
 ---@field theta? number degrees (about z)
 ---@field phi? number degrees (about x)
 ---@field psi? number degrees (about y)
+---@field controls? table<string, number|boolean> a demo's controls: analog 0..1, a button true/false
 
 ---@class Event
 ---@field type string "caught", "poured", ..., "finished"
@@ -112,6 +113,12 @@ function Scene:hud(...) end
 function Scene:message(text) end
 ---@param reason? string
 function Scene:finish(reason) end
+---@param name string an analog control the task declares
+---@return number 0 (closed) .. 1 (fully open)
+function Scene:control(name) end
+---@param name string a button the task declares
+---@return boolean held down this step
+function Scene:pressed(name) end
 
 ---@class Vessel
 local Vessel = {}
@@ -151,6 +158,11 @@ function Vessel:is_dipped() end
 ---@param volume number cc
 ---@param label? string
 function Vessel:add_mark(volume, label) end
+---@param pose table {x =, y =, z = (cm), theta =, phi =, psi = (degrees)}; a field left out stays
+---@param seconds number how long the eased move takes (> 0)
+function Vessel:move_to(pose, seconds) end
+---@return boolean a move_to is under way
+function Vessel:is_moving() end
 
 ---@class Tap
 local Tap = {}
@@ -170,6 +182,7 @@ function Tap:set_rate(cc_s) end
 ---@field brief string
 ---@field time_limit number seconds
 ---@field pass_rule? any
+---@field controls? table<string, "analog"|"button"> at most 2 analog and 3 buttons
 ---@field setup fun(scene: Scene)
 ---@field update? fun(scene: Scene, dt: number)
 ---@field score fun(scene: Scene): Score

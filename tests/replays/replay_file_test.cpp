@@ -2,6 +2,8 @@
 // a message naming the file and the line or byte where the trouble is.
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -130,6 +132,61 @@ TEST(ReplayFile, RoundTripsBitForBit) {
   expect_same(r, decode_replay(text, kName));
   // And encoding is a function of the content: same replay, same bytes.
   EXPECT_EQ(encode_replay(decode_replay(text, kName)), text);
+}
+
+// A task's controls (docs/replay-format.md, "Controls"): declared in the header, their values
+// after the pose on every valid line, in the same exact encoding.
+Replay with_controls(long n) {
+  Replay r = sample_replay(n);
+  r.header.controls = {{"drop", true}, {"valve", false}};
+  long i = 0;
+  for (auto& s : r.samples) {
+    if (!s.valid) continue;
+    const double t = static_cast<double>(i++) / 120.0;
+    s.controls = {i % 50 < 5 ? 1.0 : 0.0, std::min(1.0, 0.01 * t * t + 1.0 / 3.0)};
+  }
+  return r;
+}
+
+TEST(ReplayFile, ControlsRoundTripBitForBit) {
+  const Replay r = with_controls(600);
+  const std::string text = encode_replay(r);
+  EXPECT_NE(text.find(R"("dt":0.008333333333333333,"controls":[{"name":"drop","kind":"button"},{"name":"valve","kind":"analog"}],"samples")"),
+            std::string::npos);
+  const Replay back = decode_replay(text, kName);
+  expect_same(r, back);
+  ASSERT_EQ(back.header.controls, r.header.controls);
+  for (std::size_t i = 0; i < r.samples.size(); ++i) {
+    ASSERT_EQ(back.samples[i].controls.size(), r.samples[i].valid ? 2u : 0u) << i;
+    for (std::size_t k = 0; k < back.samples[i].controls.size(); ++k)
+      ASSERT_EQ(bits(back.samples[i].controls[k]), bits(r.samples[i].controls[k])) << i;
+  }
+  EXPECT_EQ(encode_replay(back), text);
+}
+
+TEST(ReplayFile, WithoutControlsTheFileIsWhatItWas) {
+  // No "controls" in the header and six tokens a line: a recording of a task without
+  // controls is byte for byte what an older pourlab wrote (the suite's files read unchanged).
+  const std::string text = encode_replay(sample_replay(20, false));
+  EXPECT_EQ(text.find("controls"), std::string::npos);
+  const Replay back = decode_replay(text, kName);
+  EXPECT_TRUE(back.header.controls.empty());
+  EXPECT_TRUE(back.samples[3].controls.empty());
+}
+
+TEST(ReplayFile, BadControlLinesAndHeadersAreNamed) {
+  const std::string text = encode_replay(with_controls(20));
+  std::string msg = error_of(reseal(replace_line(text, 6, "1 2 3 4 5 6 0")));
+  EXPECT_NE(msg.find("expected 8 values 'x y z theta phi psi drop valve' or '! \"message\"', found 7 tokens"),
+            std::string::npos) << msg;
+  msg = error_of(reseal(replace_line(text, 6, "1 2 3 4 5 6 0 inf")));
+  EXPECT_NE(msg.find("control valve 'inf' is not a finite number"), std::string::npos) << msg;
+  std::string head = text.substr(text.find('\n') + 1);
+  head = head.substr(0, head.find('\n'));
+  const std::string bad = std::regex_replace(head, std::regex(R"("kind":"analog")"), R"("kind":"dial")");
+  msg = error_of(reseal(replace_line(text, 2, bad)));
+  EXPECT_NE(msg.find("header field 'controls' must be a list of {\"name\": NAME, \"kind\": \"analog\" or \"button\"}"),
+            std::string::npos) << msg;
 }
 
 TEST(ReplayFile, EmptySessionRoundTrips) {

@@ -12,6 +12,7 @@ add_executable(task_tests
   data_dir_test.cpp
   signing_key_test.cpp
   types_file_test.cpp
+  controls_test.cpp
 )
 target_link_libraries(task_tests PRIVATE pourlab_task pourlab_replay pourlab_data_dir GTest::gtest_main)
 target_compile_definitions(task_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
