@@ -22,6 +22,7 @@
 #include "app/support_play.hpp"
 #include "records/course_script.hpp"
 #include "task/data_dir.hpp"
+#include "task/input_speed_check.hpp"
 #include "task/input_still.hpp"
 #include "task/session.hpp"
 #include "task/session_result.hpp"
@@ -44,6 +45,12 @@ struct CheckArgs {
 std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
+std::string seconds_text(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", t);
   return buf;
 }
 
@@ -124,9 +131,22 @@ int run_check(const CheckArgs& a) {
     return check_course(as_course);
   }
   task::Session session(options(a));
-  if (session.has_demo()) session.set_input(session.demo_input());
+  const task::SpeedCheck* speed = nullptr;
+  if (session.has_demo()) {
+    auto checked = std::make_unique<task::SpeedCheck>(session.demo_input(), session.world().def().dt,
+                                                      task::kMaxHandSpeedCmPerS);
+    speed = checked.get();
+    session.set_input(std::move(checked));
+  }
   const task::TaskScore score = play(session, a.quick ? a.seconds : 0, session.has_demo() ? "the demo" : "a still run");
   const auto& file = session.task_file();
+  if (speed && speed->violation())
+    throw script::ScriptError(script::Rule::task_api, file, 0,
+                              "the demo moves the held vessel at " + number(speed->violation()->speed / 100) +
+                                  " m/s at t = " + seconds_text(speed->violation()->time) + " s, faster than a hand (" +
+                                  number(task::kMaxHandSpeedCmPerS / 100) +
+                                  " m/s): start from where setup puts it and move it smoothly (poses.keyframes, poses.approach)",
+                              "demo()");
   if (!a.quick && session.has_demo() && !score.passed)
     throw script::ScriptError(script::Rule::task_api, file, 0,
                               "the demo does not pass: it scores " + number(score.score) + "; it lost most on " +

@@ -18,7 +18,7 @@ target_link_libraries(pourlab_data_dir PUBLIC pourlab_core)
 target_compile_definitions(pourlab_data_dir PRIVATE POURLAB_DATA_FROM_BIN="${POURLAB_DATA_FROM_BIN}")
 
 add_library(pourlab_input INTERFACE)
-pourlab_part_headers(pourlab_input PUBLIC input.hpp input_still.hpp)
+pourlab_part_headers(pourlab_input PUBLIC input.hpp input_still.hpp input_speed_check.hpp)
 target_link_libraries(pourlab_input INTERFACE pourlab_geometry)
 
 add_library(pourlab_input_tracker STATIC input_tracker.cpp)

@@ -67,6 +67,8 @@ function poses.pourer(opts)
   local start, travel = opts.start or 0, opts.travel or 2
   local tilt, rate, last_t, last_volume, given = 0, 0, nil, nil, 0
   local offset_x, offset_z = 0, 0
+  local sx, sy, sz     -- where the vessel stood when the hand took it (the first call)
+  local hx, hz         -- where the hand was the step before, once it is in place
   local done = false
   local function pose(scene, t)
     local v = scene:vessel(opts.vessel)
@@ -81,15 +83,22 @@ function poses.pourer(opts)
     last_volume = volume
     -- Where the pour point sits relative to the vessel's centre at its present tilt.
     local px, _, pz = v:pour_point()
-    local cx, _, cz = v:position()
+    local cx, cy, cz = v:position()
+    if not sx then sx, sy, sz = cx, cy, cz end
     if tilt > 1 then offset_x, offset_z = px - cx, pz - cz end
     local x, z = opts.over[1] - offset_x, opts.over[2] - offset_z
     if t < start + travel then
-      local from = opts.from or { cx, cz }
+      -- From where the vessel stands (height too), so the first step is no jump.
+      local from = opts.from or { sx, sz }
       local u = poses.smoothstep((t - start) / travel)
       if t < start then u = 0 end
-      return { x = from[1] + (x - from[1]) * u, y = opts.y, z = from[2] + (z - from[2]) * u, theta = 0 }
+      hx, hz = from[1] + (x - from[1]) * u, from[2] + (z - from[2]) * u
+      return { x = hx, y = sy + (opts.y - sy) * u, z = hz, theta = 0 }
     end
+    -- Holding the pour point over the target: the point moves to the rim as the vessel
+    -- tips, and the hand follows at a hand's pace (20 cm/s), never in one step.
+    hx, hz = poses.approach(hx or x, x, 20, dt), poses.approach(hz or z, z, 20, dt)
+    x, z = hx, hz
     local remaining = opts.amount - given
     if remaining <= math.max(0.5, 0.005 * opts.amount) then done = true end
     local target_tilt

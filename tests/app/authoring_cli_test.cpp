@@ -89,6 +89,30 @@ TEST(CheckWholeDemo, ADemoThatDoesNotPassFailsNamingTheItems) {
   EXPECT_NE(r.err.find("style 0.0/5.0"), std::string::npos) << r.err;
 }
 
+TEST(CheckWholeDemo, ADemoFasterThanAHandFailsWithItsTime) {
+  // The cup is carried 24 cm in one step at 3 s: 28.8 m/s.
+  const std::string jumpy = R"(local task = { title = "t", brief = "b", time_limit = 5 }
+function task.setup(scene)
+  scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = { 0, 0, 0 }, held = true }
+end
+function task.demo(scene, t) return { x = t < 3 and 0 or 24, y = 0, z = 0 } end
+function task.score(scene)
+  local x = scene:vessel("cup"):position()
+  return { score = x > 20 and 50 or 0, passed = x > 20 }
+end
+return task
+)";
+  const auto r = run_pourlab({"check", write_temp_task("jumpy", jumpy)});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find("jumpy.lua: the demo moves the held vessel at 28.8 m/s at t = 3.00 s, faster than a hand (2.0 m/s)"),
+            std::string::npos) << r.err;
+  // A smooth one of the same distance passes (smoothstep over 1 s: at most 0.36 m/s).
+  std::string smooth = jumpy;
+  smooth.replace(smooth.find("t < 3 and 0 or 24"), 17, "24 * require('poses').smoothstep(t - 2.5)");
+  const auto ok = run_pourlab({"check", write_temp_task("smooth", smooth)});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
 TEST(CheckWholeDemo, AnIdleTraineeWhoScoresFails) {
   const auto r = run_pourlab({"check", write_temp_task("generous", task_with("", R"(local s = 100 - math.abs(v - 100) * 0.1
     return { score = s, passed = v > 80, breakdown = { { what = "nothing spilled", points = s, max = 100 } } })"))});
