@@ -136,10 +136,12 @@ bool Session::one_slot() {
 
   auto t0 = Clock::now();
   InputSample sample;
-  if (held.valid()) {
-    sample.pose = w.vessel(held).pose;
+  // A task with controls asks the input every step even when no vessel is held (a conveyor
+  // of glasses under a tap the trainee opens): the pose is then unused.
+  if (held.valid() || !scene_.controls.empty()) {
+    if (held.valid()) sample.pose = w.vessel(held).pose;
     // scene:hold handed over: the hand now holds this vessel where it stands (no jump).
-    if (scene_.held_changed && input_) input_->re_anchor(sample.pose);
+    if (scene_.held_changed && input_ && held.valid()) input_->re_anchor(sample.pose);
     scene_.held_changed = false;
     if (input_) sample = input_->sample(w.time() + dt, sample.pose);
   }

@@ -19,7 +19,8 @@ TEST_P(Exercise, DemoPassesAndLedgerBalances) {
   ASSERT_TRUE(s.has_demo());
   s.set_input(s.demo_input());
   while (!s.finished()) s.run_steps(2);
-  EXPECT_EQ(s.finish_reason(), "time");
+  // The time limit, or the task itself (the titration ends when done is pressed).
+  EXPECT_TRUE(s.finish_reason() == "time" || s.finish_reason() == "task") << s.finish_reason();
   const TaskScore score = s.score();
   std::string lines;
   for (const auto& l : breakdown_lines(score.breakdown)) lines += l + "\n";
@@ -57,7 +58,8 @@ TEST_P(Exercise, AnIdleTraineeScoresTenOrLessAndGetsHints) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Tasks, Exercise,
-                         ::testing::Values("catch", "pour_to_mark", "skim", "share_stock", "dilution"));
+                         ::testing::Values("catch", "pour_to_mark", "skim", "share_stock", "dilution", "titration",
+                                           "fill_line"));
 
 // A demo that does nothing fails catch: the scoring measures the pour, not attendance.
 TEST(Exercise, CatchFailsWithAStillCup) {
