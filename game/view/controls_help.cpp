@@ -31,7 +31,8 @@ void task_control_lines(const std::string& kind, const std::vector<task::Control
       ++analog;
     }
   }
-  if (kind == "gamepad" && analog > 0) out.push_back("shoulder buttons	raise and lower the cup (the triggers turn " + controls.front().name + ")");
+  if (kind == "gamepad" && analog > 0)
+    out.push_back("shoulder buttons\traise and lower the cup (the triggers turn the controls above)");
 }
 
 }  // namespace

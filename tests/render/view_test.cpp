@@ -4,6 +4,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -413,6 +414,24 @@ TEST(SceneBuilderTest, TheDemoIsTaggedACardReplacesThePanelAndALostInputIsABanne
   render::Scene l;
   hud_lines(lost, 0, 0, l);
   EXPECT_EQ(l.banner, lost.input_message);
+}
+
+TEST(ControlsHelp, ListsTheTasksControlsWithTheirBindings) {
+  const std::vector<task::ControlDecl> controls{{"done", true}, {"valve", false}};
+  auto has = [](const std::vector<std::string>& lines, const std::string& line) {
+    return std::find(lines.begin(), lines.end(), line) != lines.end();
+  };
+  const auto mouse = controls_help("mouse", controls);
+  EXPECT_TRUE(has(mouse, "b, middle button\thold: done"));
+  EXPECT_TRUE(has(mouse, "] / [ (shift: faster), ctrl+wheel\topen / close: valve (0.02 a press)"));
+  const auto pad = controls_help("gamepad", controls);
+  EXPECT_TRUE(has(pad, "X (or b)\thold: done"));
+  EXPECT_TRUE(has(pad, "right trigger (or ] / [)\topen / close: valve (0.02 a press)"));
+  EXPECT_TRUE(has(pad, "shoulder buttons\traise and lower the cup (the triggers turn the controls above)"));
+  EXPECT_TRUE(has(controls_help("demo", controls), "valve\tturned by the demo"));
+  // Without controls the overlay is what it was (the start card's golden images hold).
+  EXPECT_EQ(controls_help("mouse", {}), controls_help("mouse"));
+  EXPECT_EQ(controls_help("mouse", controls).size(), controls_help("mouse").size() + 2);
 }
 
 TEST(ControlsHelp, EveryInputListsItsHandAndTheSharedKeys) {
