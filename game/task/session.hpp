@@ -7,7 +7,8 @@
 //     sample = input.sample(t + dt, current pose)     -- the ONE point every pose passes:
 //     step_hook(step, sample)                          --   recording (issue 7) hooks here
 //     invalid sample (tracker lost): pause, no step
-//     world.set_pose(held, sample.pose); taps follow their schedules; world.step()
+//     world.set_pose(held, sample.pose); the task's controls take the sample's values;
+//     vessels moving by move_to take their pose; taps follow their schedules; world.step()
 //     event handlers (on_caught, ...) for the step's events, then update(scene, dt)
 //   the time limit or scene:finish() ends the session; score(scene) scores it.
 //
