@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 class StillInput final : public task::PoseInput {
  public:
   std::string name() const override { return "mouse"; }
-  task::InputSample sample(double, const geometry::Pose& current) override { return {current, true, {}}; }
+  task::InputSample sample(double, const geometry::Pose& current) override { return {current, true, {}, {}}; }
 };
 
 // One step of the script: when a presented overlay satisfies `when`, answer `press`.
