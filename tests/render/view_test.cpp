@@ -14,6 +14,7 @@
 #include "view/scene_builder.hpp"
 #include "view/video_writer.hpp"
 #include "view/view.hpp"
+#include "view/window_input.hpp"
 
 namespace pourlab::view {
 namespace {
@@ -447,6 +448,67 @@ TEST(ControlsHelp, EveryInputListsItsHandAndTheSharedKeys) {
     }
     EXPECT_TRUE(esc && help && debug) << kind;
   }
+}
+
+}  // namespace
+}  // namespace pourlab::view
+
+// The window's bindings of a task's controls and the hand-over, without a window: SDL events
+// made by hand go through handle_event into the hand state the mouse input samples.
+namespace pourlab::view {
+namespace {
+
+SDL_Event key_event(SDL_Keycode key, bool down, Uint16 mod = 0) {
+  SDL_Event e{};
+  e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
+  e.key.keysym.sym = key;
+  e.key.keysym.mod = mod;
+  return e;
+}
+
+TEST(WindowControls, KeysTurnTheAnalogControlAndHoldTheButton) {
+  auto hand = std::make_shared<HandState>();
+  Controls c;
+  auto input = make_mouse_input(hand);
+  input->declare_controls({{"done", true}, {"valve", false}});
+  geometry::Pose at;
+  for (int i = 0; i < 3; ++i) handle_event(key_event(SDLK_RIGHTBRACKET, true), *hand, HandGains{}, c);
+  handle_event(key_event(SDLK_RIGHTBRACKET, true, KMOD_LSHIFT), *hand, HandGains{}, c);
+  handle_event(key_event(SDLK_LEFTBRACKET, true), *hand, HandGains{}, c);
+  handle_event(key_event(SDLK_b, true), *hand, HandGains{}, c);
+  auto s = input->sample(0.01, at);
+  ASSERT_EQ(s.controls.size(), 2u);
+  EXPECT_EQ(s.controls[0], 1.0);                 // done: b held
+  EXPECT_NEAR(s.controls[1], 0.02 * 3 + 0.1 - 0.02, 1e-12);  // valve: three presses, one with shift, one back
+  handle_event(key_event(SDLK_b, false), *hand, HandGains{}, c);
+  for (int i = 0; i < 20; ++i) handle_event(key_event(SDLK_LEFTBRACKET, true, KMOD_LSHIFT), *hand, HandGains{}, c);
+  s = input->sample(0.02, at);
+  EXPECT_EQ(s.controls[0], 0.0);
+  EXPECT_EQ(s.controls[1], 0.0);                 // closed, not below
+}
+
+TEST(WindowControls, AHandOverReAnchorsTheMouseOnTheNewVessel) {
+  auto hand = std::make_shared<HandState>();
+  Controls c;
+  auto input = make_mouse_input(hand);
+  geometry::Pose cup;
+  cup.position = {-10, 0, 0};
+  input->sample(0.01, cup);
+  SDL_Event drag{};
+  drag.type = SDL_MOUSEMOTION;
+  drag.motion.state = SDL_BUTTON_LMASK;
+  drag.motion.xrel = 100;  // 5 cm to the right
+  handle_event(drag, *hand, HandGains{}, c);
+  EXPECT_NEAR(input->sample(0.02, cup).pose.position.x(), -5, 1e-9);
+  geometry::Pose jar;
+  jar.position = {24, 3, 0};
+  input->re_anchor(jar);
+  // The next sample is the jar where it stands: no jump to the hand's old place.
+  const auto s = input->sample(0.03, jar);
+  EXPECT_EQ(s.pose.position.x(), 24);
+  EXPECT_EQ(s.pose.position.y(), 3);
+  handle_event(drag, *hand, HandGains{}, c);
+  EXPECT_NEAR(input->sample(0.04, jar).pose.position.x(), 29, 1e-9);  // and the hand carries it on
 }
 
 }  // namespace
