@@ -21,12 +21,12 @@ void task_control_lines(const std::string& kind, const std::vector<task::Control
   std::size_t analog = 0, button = 0;
   for (const auto& c : controls) {
     if (kind == "demo" || kind == "replay") {
-      out.push_back(c.name + "	turned by the " + kind);
+      out.push_back(c.name + "\tturned by the " + kind);
     } else if (c.button && button < 3) {
-      out.push_back(std::string(kind == "gamepad" ? button_pad[button] : button_mouse[button]) + "	hold: " + c.name);
+      out.push_back(std::string(kind == "gamepad" ? button_pad[button] : button_mouse[button]) + "\thold: " + c.name);
       ++button;
     } else if (!c.button && analog < 2) {
-      out.push_back(std::string(kind == "gamepad" ? analog_pad[analog] : analog_mouse[analog]) + "	open / close: " +
+      out.push_back(std::string(kind == "gamepad" ? analog_pad[analog] : analog_mouse[analog]) + "\topen / close: " +
                     c.name + " (0.02 a press)");
       ++analog;
     }
@@ -52,8 +52,8 @@ std::vector<std::string> controls_help(const std::string& kind, const std::vecto
            "triggers\traise and lower it",
            "A\tstand it level again; on a screen: go on",
            "Start / Back / B\tpause / start again / esc"};
-  } else if (kind == "tracker") {
-    out = {"Controls: tracker",
+  } else if (kind == "tracker" || kind == "opentrack") {
+    out = {"Controls: " + kind,
            "the real cup\tthe cup on screen follows it",
            "c\tcalibrate: hold it level, then on two marks",
            "a lost tracker\tpauses the exercise until it is back"};
