@@ -53,9 +53,10 @@ std::string how_it_ended(const task::Session& s, const PlayOutcome& out) {
 }
 
 // The controls of an input as "key: what it does" bullets (the `?` overlay's lines).
-std::vector<std::string> control_bullets(const std::string& kind, const std::string& lang) {
+std::vector<std::string> control_bullets(const std::string& kind, const std::string& lang,
+                                         const std::vector<task::ControlDecl>& controls) {
   std::vector<std::string> out;
-  for (const auto& line : view::controls_help(kind, lang)) {
+  for (const auto& line : view::controls_help(kind, lang, controls)) {
     if (line.empty()) break;  // the shared keys follow; the footer lists those
     const auto tab = line.find('\t');
     if (tab != std::string::npos) out.push_back(line.substr(0, tab) + ": " + line.substr(tab + 1));
@@ -83,7 +84,7 @@ render::Card start_card(const task::Session& s, const std::string& kind) {
   c.paragraphs.push_back(s.brief());
   if (!s.pass_rule().empty()) c.paragraphs.push_back(tr(Word::to_pass, lang, {s.pass_rule()}));
   c.hints_title = kind.empty() ? tr(Word::controls, lang) : tr(Word::controls_of, lang, {view::input_name(kind, lang)});
-  c.hints = control_bullets(kind, lang);
+  c.hints = control_bullets(kind, lang, s.controls());
   return c;
 }
 

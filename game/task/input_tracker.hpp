@@ -26,6 +26,10 @@ class TrackerInput : public PoseInput {
   TrackerInput(tracker::TrackerConfig config, tracker::Calibration calibration);
   std::string name() const override;
   InputSample sample(double t, const geometry::Pose& current) override;
+  /// The next streaming record is taken as the hand at `pose`'s position: from then on the
+  /// vessel is offset by the difference, so a hand-over does not jump (the real cup's tilt
+  /// stays absolute: it is the hand's).
+  void re_anchor(const geometry::Pose& pose) override { anchor_ = pose; }
   const tracker::PoseSource& device() const { return *source_; }
   const tracker::Calibration& calibration() const { return calibration_; }
   /// A new calibration (the in-game step's), used from the next sample on.
@@ -42,6 +46,8 @@ class TrackerInput : public PoseInput {
   std::uint64_t filtered_sequence_ = 0;  // the newest record given to the filter
   double last_latency_ = 0;
   geometry::Orientation previous_;  // keeps theta, psi continuous through singular poses
+  std::optional<geometry::Pose> anchor_;           // a hand-over waiting for the next record
+  geometry::Vec3 offset_ = geometry::Vec3::Zero();  // added to the calibrated position
 };
 
 /// "tracker:PORT[,baud=B][,format=ascii|binary][,raw]" or "opentrack[:PORT][,bind=ADDR][,raw]"

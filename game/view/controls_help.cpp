@@ -20,7 +20,37 @@ std::string input_name(const std::string& kind, const std::string& lang) {
   return kind;
 }
 
-std::vector<std::string> controls_help(const std::string& kind, const std::string& lang) {
+namespace {
+
+// The bindings of the task's controls (window_input.hpp): the n-th analog one and the n-th
+// button, by the declared order.
+void task_control_lines(const std::string& kind, const std::vector<task::ControlDecl>& controls,
+                        std::vector<std::string>& out) {
+  static const char* analog_mouse[] = {"] / [ (shift: faster), ctrl+wheel", "' / ; (shift: faster), shift+wheel"};
+  static const char* analog_pad[] = {"right trigger (or ] / [)", "left trigger (or ' / ;)"};
+  static const char* button_mouse[] = {"b, middle button", "n", "m"};
+  static const char* button_pad[] = {"X (or b)", "Y (or n)", "d-pad right (or m)"};
+  std::size_t analog = 0, button = 0;
+  for (const auto& c : controls) {
+    if (kind == "demo" || kind == "replay") {
+      out.push_back(c.name + "\tturned by the " + kind);
+    } else if (c.button && button < 3) {
+      out.push_back(std::string(kind == "gamepad" ? button_pad[button] : button_mouse[button]) + "\thold: " + c.name);
+      ++button;
+    } else if (!c.button && analog < 2) {
+      out.push_back(std::string(kind == "gamepad" ? analog_pad[analog] : analog_mouse[analog]) + "\topen / close: " +
+                    c.name + " (0.02 a press)");
+      ++analog;
+    }
+  }
+  if (kind == "gamepad" && analog > 0)
+    out.push_back("shoulder buttons\traise and lower the cup (the triggers turn the controls above)");
+}
+
+}  // namespace
+
+std::vector<std::string> controls_help(const std::string& kind, const std::string& lang,
+                                       const std::vector<task::ControlDecl>& task_controls) {
   std::vector<Word> words;
   if (kind == "mouse") {
     words = {Word::mouse_drag, Word::mouse_wheel, Word::mouse_tilt, Word::level_again};
@@ -36,6 +66,8 @@ std::vector<std::string> controls_help(const std::string& kind, const std::strin
   const bool known = !words.empty();
   std::vector<std::string> out = {known ? tr(Word::controls_colon, lang, {input_name(kind, lang)}) : tr(Word::controls, lang)};
   for (Word w : words) out.push_back(tr(w, lang));
+  // The task's own controls' keys (English for now: the keys' names are the same in both).
+  if (kind != "tracker" && kind != "opentrack") task_control_lines(kind, task_controls, out);
   out.push_back("");
   for (Word w : {Word::key_space, Word::key_r, Word::key_esc, Word::key_help, Word::key_console, Word::key_f3}) out.push_back(tr(w, lang));
   return out;

@@ -121,6 +121,8 @@ struct Overlay {
   std::string input_kind;
   /// The exercise's scene set (the task's `set`: "lab", "kitchen"; empty = the bare floor).
   std::string set;
+  /// The task's controls beyond the pose (Session::controls): the `?` overlay lists their keys.
+  std::vector<task::ControlDecl> task_controls;
   /// Developer figures (frames, steps, ms per step, the ledger): only on the F3 overlay.
   std::vector<std::string> debug;
   /// The newest lines the task printed (Session::console()), for the F2 console overlay.
@@ -130,9 +132,10 @@ struct Overlay {
 };
 
 /// The lines of the `?` overlay for an input kind (as Overlay::input_kind): its controls,
-/// then the keys every screen shares, in `language` (view/ui_words.hpp). Unknown kinds get the
-/// shared keys only.
-std::vector<std::string> controls_help(const std::string& input_kind, const std::string& language = "en");
+/// then the task's own controls' bindings (mouse and gamepad: window_input.hpp), then the keys
+/// every screen shares, in `language` (view/ui_words.hpp). Unknown kinds get the shared keys only.
+std::vector<std::string> controls_help(const std::string& input_kind, const std::string& language = "en",
+                                       const std::vector<task::ControlDecl>& task_controls = {});
 /// An input kind ("mouse") as the trainee reads it in `language` ("マウス").
 std::string input_name(const std::string& input_kind, const std::string& language);
 
