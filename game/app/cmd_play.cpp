@@ -261,7 +261,7 @@ int run_play(const PlayArgs& a) {
   // input needs the window's events or a device, and a window when there is a display.
   // Without --input that is the demo's rule; a window, once open, defaults to the mouse.
   const std::string input = a.input.empty() ? "demo" : a.input;
-  const bool needs_window = input == "mouse" || input == "gamepad" || a.menu || a.task.empty();
+  const bool needs_window = input == "mouse" || input == "gamepad" || input == "gyro" || a.menu || a.task.empty();
   if (needs_window || a.display.mode == view::DisplayMode::window || a.display.wants_pictures() ||
       (a.display.mode == view::DisplayMode::automatic && input != "demo" && input.rfind("replay:", 0) != 0))
     display = view::Display::open(a.display);
@@ -294,7 +294,7 @@ void register_play(CLI::App& app, Selected& selected) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--input", args->input,
                   "Who moves the held vessel: demo (the task's own demonstration), still (nobody: the idle "
-                  "trainee), mouse, gamepad (the window), tracker:PORT (the serial tracker), opentrack[:PORT] (opentrack's "
+                  "trainee), mouse, gamepad, gyro (a motion-sensing gamepad held like a cup; the window), tracker:PORT (the serial tracker), opentrack[:PORT] (opentrack's "
                   "UDP output, port 4242 by default), replay:FILE (a recorded session). Default: in a window the tracker of $POURLAB_TRACKER, else a plugged-in gamepad, else "
                   "the mouse; without a window the demo");
   cmd->add_flag("--raw-pose", args->raw_pose,

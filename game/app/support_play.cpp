@@ -17,7 +17,7 @@ namespace pourlab::app {
 std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Session& session, view::Display* display) {
   if (spec == "demo") return session.demo_input();
   if (spec == "still") return std::make_unique<task::StillInput>();
-  if (spec == "mouse" || spec == "gamepad") {
+  if (spec == "mouse" || spec == "gamepad" || spec == "gyro") {
     if (display == nullptr)
       throw InputError("--input " + quote(spec) + ": needs a window (run with a display, or --display window)");
     return display->make_input(spec);
@@ -25,7 +25,7 @@ std::unique_ptr<task::PoseInput> make_input(const std::string& spec, task::Sessi
   if (spec.rfind("replay:", 0) == 0 && spec.size() > 7) return task::ReplayInput::open(spec.substr(7));
   if (task::is_tracker_spec(spec)) return task::make_tracker_input(spec, "", task::data_dir().string());
   throw InputError("--input: invalid input " + quote(spec) +
-                   ", expected one of: demo, still, mouse, gamepad, tracker:PORT, opentrack[:PORT], replay:FILE");
+                   ", expected one of: demo, still, mouse, gamepad, gyro, tracker:PORT, opentrack[:PORT], replay:FILE");
 }
 
 void print_to_terminal(task::SessionOptions& options) {

@@ -23,5 +23,5 @@ pourlab_part_headers(pourlab_view
     video_writer.hpp
     window_input.hpp
 )
-target_link_libraries(pourlab_view PUBLIC pourlab_core pourlab_input pourlab_render pourlab_liquid
+target_link_libraries(pourlab_view PUBLIC pourlab_core pourlab_input pourlab_render pourlab_liquid pourlab_tracker
                       CLI11::CLI11 PRIVATE PkgConfig::VIEW_SDL2)

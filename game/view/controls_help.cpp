@@ -15,6 +15,7 @@ std::string input_name(const std::string& kind, const std::string& lang) {
   if (kind == "gamepad") return tr(Word::input_gamepad, lang);
   if (kind == "tracker") return tr(Word::input_tracker, lang);
   if (kind == "opentrack") return "opentrack";  // a name, the same in every language
+  if (kind == "gyro") return tr(Word::input_gyro, lang);
   if (kind == "demo") return tr(Word::input_demo, lang);
   if (kind == "replay") return tr(Word::input_replay, lang);
   return kind;
@@ -31,19 +32,20 @@ void task_control_lines(const std::string& kind, const std::vector<task::Control
   static const char* button_mouse[] = {"b, middle button", "n", "m"};
   static const char* button_pad[] = {"X (or b)", "Y (or n)", "d-pad right (or m)"};
   std::size_t analog = 0, button = 0;
+  const bool pad = kind == "gamepad" || kind == "gyro";
   for (const auto& c : controls) {
     if (kind == "demo" || kind == "replay") {
       out.push_back(c.name + "\tturned by the " + kind);
     } else if (c.button && button < 3) {
-      out.push_back(std::string(kind == "gamepad" ? button_pad[button] : button_mouse[button]) + "\thold: " + c.name);
+      out.push_back(std::string(pad ? button_pad[button] : button_mouse[button]) + "\thold: " + c.name);
       ++button;
     } else if (!c.button && analog < 2) {
-      out.push_back(std::string(kind == "gamepad" ? analog_pad[analog] : analog_mouse[analog]) + "\topen / close: " +
+      out.push_back(std::string(pad ? analog_pad[analog] : analog_mouse[analog]) + "\topen / close: " +
                     c.name + " (0.02 a press)");
       ++analog;
     }
   }
-  if (kind == "gamepad" && analog > 0)
+  if (pad && analog > 0)
     out.push_back("shoulder buttons\traise and lower the cup (the triggers turn the controls above)");
 }
 
@@ -56,6 +58,8 @@ std::vector<std::string> controls_help(const std::string& kind, const std::strin
     words = {Word::mouse_drag, Word::mouse_wheel, Word::mouse_tilt, Word::level_again};
   } else if (kind == "gamepad") {
     words = {Word::pad_left, Word::pad_right, Word::pad_triggers, Word::pad_a, Word::pad_start};
+  } else if (kind == "gyro") {
+    words = {Word::gyro_tilt, Word::pad_left, Word::pad_triggers, Word::gyro_recentre, Word::pad_start};
   } else if (kind == "tracker" || kind == "opentrack") {
     words = {Word::tracker_cup, Word::tracker_c, Word::tracker_lost};
   } else if (kind == "demo") {

@@ -127,8 +127,8 @@ class GlDisplay final : public Display {
   }
 
   std::unique_ptr<task::PoseInput> make_input(std::string_view name) override {
-    if (name != "mouse" && name != "gamepad") {
-      throw InputError("--input " + quote(name) + ": the display offers only mouse and gamepad");
+    if (name != "mouse" && name != "gamepad" && name != "gyro") {
+      throw InputError("--input " + quote(name) + ": the display offers only mouse, gamepad and gyro");
     }
     if (!window_) {
       throw InputError("--input " + quote(name) + ": needs a window (a display, or "
@@ -142,6 +142,7 @@ class GlDisplay final : public Display {
       hand_->level_requested = false;
     }
     if (name == "mouse") return make_mouse_input(hand_);
+    if (name == "gyro") return make_gyro_input(hand_, HandGains{});
     return make_gamepad_input(hand_, HandGains{});
   }
 

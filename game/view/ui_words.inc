@@ -61,6 +61,7 @@ X(paused, "PAUSED (space to go on)", "一時停止中（スペースで再開）
 X(input_mouse, "mouse", "マウス")
 X(input_gamepad, "gamepad", "ゲームパッド")
 X(input_tracker, "tracker", "トラッカー")
+X(input_gyro, "gamepad held like a cup", "カップのように持ったゲームパッド")
 X(input_demo, "demo", "デモ")
 X(input_replay, "replay", "再生")
 X(controls_colon, "Controls: {1}", "操作: {1}")
@@ -75,6 +76,9 @@ X(pad_triggers, "triggers\traise and lower it", "トリガー\t上げ下げす�
 X(pad_a, "A\tstand it level again; on a screen: go on", "A\t水平に戻す。画面では: 先へ進む")
 X(pad_start, "Start / Back / B\tpause / start again / esc", "Start / Back / B\t一時停止 / やり直す / esc")
 X(tracker_cup, "the real cup\tthe cup on screen follows it", "本物のカップ\t画面のカップがそれに従う")
+X(gyro_tilt, "tilt the gamepad\tthe cup tilts with it (hold it upright: the cup stands level)",
+  "ゲームパッドを傾ける\tカップも一緒に傾く（まっすぐ立てて持つとカップは水平）")
+X(gyro_recentre, "left stick click\tface the cup forward again", "左スティック押し込み\tカップの向きを正面に戻す")
 X(tracker_c, "c\tcalibrate: hold it level, then on two marks", "c\t較正: 水平に持ち、次に二つの印で")
 X(tracker_lost, "a lost tracker\tpauses the exercise until it is back", "トラッカーを見失うと\t戻るまで練習は一時停止")
 X(demo_cup, "the cup\tthe exercise's own demonstration moves it: watch", "カップ\t練習のお手本が動かします: 見てください")

@@ -1,6 +1,8 @@
 // Window events and the mouse and gamepad inputs (window_input.hpp).
 #include "view/window_input.hpp"
 
+#include "tracker/tracker.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -124,8 +126,26 @@ Gamepads::~Gamepads() {
 
 void Gamepads::on_event(const SDL_Event& e) {
   if (e.type == SDL_CONTROLLERDEVICEADDED) {
-    if (auto* p = SDL_GameControllerOpen(e.cdevice.which)) pads_.push_back(p);
+    if (auto* p = SDL_GameControllerOpen(e.cdevice.which)) {
+      pads_.push_back(p);
+      for (SDL_SensorType t : {SDL_SENSOR_GYRO, SDL_SENSOR_ACCEL})
+        if (SDL_GameControllerHasSensor(p, t)) SDL_GameControllerSetSensorEnabled(p, t, SDL_TRUE);
+    }
+  } else if (e.type == SDL_CONTROLLERSENSORUPDATE && !pads_.empty() &&
+             SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(pads_.front())) == e.csensor.which) {
+    const Eigen::Vector3d v(e.csensor.data[0], e.csensor.data[1], e.csensor.data[2]);
+    if (e.csensor.sensor == SDL_SENSOR_ACCEL) {
+      last_accel_ = v;
+    } else if (e.csensor.sensor == SDL_SENSOR_GYRO) {
+      // The hardware's microseconds where it gives them, else SDL's milliseconds.
+      const std::uint64_t us = e.csensor.timestamp_us != 0 ? e.csensor.timestamp_us : std::uint64_t{e.csensor.timestamp} * 1000;
+      if (last_gyro_us_ != 0 && us > last_gyro_us_) fusion_.update(static_cast<double>(us - last_gyro_us_) * 1e-6, v, last_accel_);
+      else if (last_gyro_us_ == 0) fusion_.update(0.004, Eigen::Vector3d::Zero(), last_accel_);  // the first: tilt from gravity
+      last_gyro_us_ = us;
+    }
   } else if (e.type == SDL_CONTROLLERDEVICEREMOVED) {
+    fusion_ = tracker::ImuFusion{};
+    last_gyro_us_ = 0;
     for (auto it = pads_.begin(); it != pads_.end(); ++it) {
       if (SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(*it)) == e.cdevice.which) {
         SDL_GameControllerClose(*it);
@@ -136,7 +156,7 @@ void Gamepads::on_event(const SDL_Event& e) {
   }
 }
 
-void Gamepads::read(HandState& hand) const {
+void Gamepads::read(HandState& hand) {
   // A stick at rest reads a few hundred counts off zero; ignore the inner 15 %.
   auto axis = [](SDL_GameController* p, SDL_GameControllerAxis a) {
     const double v = SDL_GameControllerGetAxis(p, a) / 32767.0;
@@ -159,6 +179,12 @@ void Gamepads::read(HandState& hand) const {
                      held(SDL_CONTROLLER_BUTTON_DPAD_RIGHT)};
   hand.shoulder_lift = (held(SDL_CONTROLLER_BUTTON_RIGHTSHOULDER) ? 1.0 : 0.0) -
                        (held(SDL_CONTROLLER_BUTTON_LEFTSHOULDER) ? 1.0 : 0.0);
+  hand.motion_sensors = SDL_GameControllerHasSensor(p, SDL_SENSOR_GYRO) && SDL_GameControllerHasSensor(p, SDL_SENSOR_ACCEL);
+  const bool recentre = held(SDL_CONTROLLER_BUTTON_LEFTSTICK);
+  if (recentre && !recentre_held_) fusion_.recentre();
+  recentre_held_ = recentre;
+  hand.attitude_known = fusion_.started();
+  hand.pad_attitude = fusion_.attitude();
 }
 
 namespace {
@@ -166,9 +192,9 @@ namespace {
 // Both inputs: the vessel's pose when the input first sampled, plus the hand's offsets.
 class HandInput : public task::PoseInput {
  public:
-  HandInput(std::shared_ptr<HandState> hand, bool gamepad, HandGains gains)
-      : hand_(std::move(hand)), gamepad_(gamepad), gains_(gains) {}
-  std::string name() const override { return gamepad_ ? "gamepad" : "mouse"; }
+  HandInput(std::shared_ptr<HandState> hand, bool gamepad, HandGains gains, bool gyro = false)
+      : hand_(std::move(hand)), gamepad_(gamepad || gyro), gyro_(gyro), gains_(gains) {}
+  std::string name() const override { return gyro_ ? "gyro" : gamepad_ ? "gamepad" : "mouse"; }
   void declare_controls(const std::vector<task::ControlDecl>& controls) override { controls_ = controls; }
   // The next sample anchors on the newly held vessel where it stands, as the first did.
   void re_anchor(const geometry::Pose&) override { base_.reset(); }
@@ -184,9 +210,15 @@ class HandInput : public task::PoseInput {
     }
     task::InputSample s;
     if (gamepad_) {
-      if (!hand_->gamepad_connected) {
+      const char* missing = !hand_->gamepad_connected ? "no gamepad: plug one in (or use --input mouse)"
+                            : gyro_ && !hand_->motion_sensors
+                                ? "this gamepad has no gyroscope and accelerometer (DualShock 4, DualSense, Switch Pro and "
+                                  "Steam controllers have them): use --input gamepad"
+                            : gyro_ && !hand_->attitude_known ? "waiting for the gamepad's motion sensors"
+                                                              : nullptr;
+      if (missing != nullptr) {
         s.valid = false;
-        s.message = "no gamepad: plug one in (or use --input mouse)";
+        s.message = missing;
         last_t_ = t;
         s.pose = current;
         return s;
@@ -207,6 +239,11 @@ class HandInput : public task::PoseInput {
     }
     s.pose.position = base_->position + hand_->offset;
     s.pose.orientation = {hand_->theta, hand_->phi, base_->orientation.psi};
+    if (gyro_) {
+      // The pad is the cup: its attitude (pad frame = the vessel's, y up) is the vessel's.
+      s.pose.orientation = tracker::decompose(hand_->pad_attitude.toRotationMatrix(), previous_);
+      previous_ = s.pose.orientation;
+    }
     s.controls = control_values();
     return s;
   }
@@ -214,7 +251,9 @@ class HandInput : public task::PoseInput {
  private:
   std::shared_ptr<HandState> hand_;
   bool gamepad_;
+  bool gyro_ = false;
   HandGains gains_;
+  geometry::Orientation previous_;  // keeps the gyro's angles continuous
   std::optional<geometry::Pose> base_;
   double last_t_ = 0;
   std::vector<task::ControlDecl> controls_;
@@ -250,6 +289,10 @@ std::unique_ptr<task::PoseInput> make_mouse_input(std::shared_ptr<HandState> han
 std::unique_ptr<task::PoseInput> make_gamepad_input(std::shared_ptr<HandState> hand,
                                                     HandGains gains) {
   return std::make_unique<HandInput>(std::move(hand), true, gains);
+}
+
+std::unique_ptr<task::PoseInput> make_gyro_input(std::shared_ptr<HandState> hand, HandGains gains) {
+  return std::make_unique<HandInput>(std::move(hand), true, gains, true);
 }
 
 }  // namespace pourlab::view

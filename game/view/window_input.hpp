@@ -8,6 +8,9 @@
 //          (theta about z, phi about x), l levels it.
 // gamepad: the left stick moves it in the horizontal plane, the right stick tilts it, the
 //          triggers raise and lower it, A levels it.
+// gyro:    the gamepad held like a cup: its own attitude (gyroscope and accelerometer) is
+//          the vessel's; the sticks and triggers move it as for the gamepad; a click of the
+//          left stick re-centres the heading.
 // A task's controls (scripts/README.md, "Controls"; the ? overlay lists them), by their
 // order (sorted by name): analog 1 opens with ] and closes with [ (0.02 a press, 0.1 with
 // shift) or ctrl+wheel, and follows the gamepad's right trigger while it is pressed;
@@ -23,6 +26,7 @@
 #include <vector>
 
 #include "core/angles.hpp"
+#include "tracker/imu_fusion.hpp"
 #include "task/input.hpp"
 #include "view/view.hpp"
 
@@ -44,6 +48,10 @@ struct HandState {
   std::array<bool, 3> button_keys{};          // b, n, m (and the middle mouse button: 0)
   std::array<bool, 3> button_pad{};           // X, Y, d-pad right
   double shoulder_lift = 0;                   // right shoulder - left shoulder: -1, 0, 1
+  // The pad's own attitude (gyro input): from its gyroscope and accelerometer, world frame.
+  bool motion_sensors = false;                // the first pad has both sensors
+  bool attitude_known = false;                // ... and they have spoken
+  Eigen::Quaterniond pad_attitude = Eigen::Quaterniond::Identity();
 };
 
 /// How much one press of ] or [ (or a ctrl+wheel notch) turns an analog control; shift: 5x.
@@ -64,7 +72,10 @@ void handle_event(const SDL_Event& event, HandState& hand, const HandGains& gain
                   Controls& controls);
 
 /// Opens and closes game controllers as they come and go, and reads their sticks into the
-/// hand state. Owns the SDL_GameController handles.
+/// hand state. Owns the SDL_GameController handles. A pad with a gyroscope and an
+/// accelerometer (DualShock 4, DualSense, Switch Pro, Steam controller) has them switched on,
+/// and its sensor events are fused into its attitude (tracker::ImuFusion); a click of the
+/// left stick re-centres the heading.
 class Gamepads {
  public:
   Gamepads() = default;
@@ -72,14 +83,20 @@ class Gamepads {
   Gamepads(const Gamepads&) = delete;
   Gamepads& operator=(const Gamepads&) = delete;
   void on_event(const SDL_Event& event);
-  void read(HandState& hand) const;
+  void read(HandState& hand);
 
  private:
   std::vector<SDL_GameController*> pads_;
+  tracker::ImuFusion fusion_;
+  Eigen::Vector3d last_accel_ = Eigen::Vector3d::Zero();
+  std::uint64_t last_gyro_us_ = 0;  // the last gyroscope reading's time (0: none yet)
+  bool recentre_held_ = false;
 };
 
 std::unique_ptr<task::PoseInput> make_mouse_input(std::shared_ptr<HandState> hand);
 std::unique_ptr<task::PoseInput> make_gamepad_input(std::shared_ptr<HandState> hand,
                                                     HandGains gains);
+/// The gamepad held like a cup: its attitude turns the vessel, the sticks still move it.
+std::unique_ptr<task::PoseInput> make_gyro_input(std::shared_ptr<HandState> hand, HandGains gains);
 
 }  // namespace pourlab::view

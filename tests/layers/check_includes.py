@@ -20,7 +20,8 @@ import subprocess
 import sys
 import tempfile
 
-# What each part may include, besides itself: the layers, lowest first. The view links only
+# What each part may include, besides itself: the layers, lowest first. The view takes the
+# tracker part for the gamepad's motion sensors (tracker/imu_fusion.hpp). The view links only
 # game/task's input interface (task/input.hpp), not the task runtime.
 ALLOWED = {
     "engine/core": [],
@@ -31,7 +32,7 @@ ALLOWED = {
     "game/script": ["core", "geometry", "liquid"],
     "game/scenes": ["core", "geometry", "liquid"],
     "game/task": ["core", "geometry", "liquid", "tracker", "script"],
-    "game/view": ["core", "geometry", "liquid", "render"],
+    "game/view": ["core", "geometry", "liquid", "tracker", "render"],
     "game/app": ["core", "geometry", "liquid", "tracker", "render", "script", "scenes", "task", "view"],
 }
 # One public header of each part (what a part above it includes), the one every library of

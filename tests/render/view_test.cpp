@@ -551,6 +551,39 @@ TEST(ControlsHelp, EveryInputListsItsHandAndTheSharedKeys) {
   }
 }
 
+TEST(WindowControls, TheGyroInputTurnsTheCupWithThePadAndSaysWhatIsMissing) {
+  auto hand = std::make_shared<HandState>();
+  auto input = make_gyro_input(hand, HandGains{});
+  EXPECT_EQ(input->name(), "gyro");
+  geometry::Pose cup;
+  cup.position = {3, 12, 0};
+  auto s = input->sample(0.01, cup);
+  EXPECT_FALSE(s.valid);
+  EXPECT_NE(s.message.find("no gamepad"), std::string::npos) << s.message;
+  {
+    std::lock_guard lock(hand->mutex);
+    hand->gamepad_connected = true;  // a pad without motion sensors
+  }
+  s = input->sample(0.02, cup);
+  EXPECT_FALSE(s.valid);
+  EXPECT_NE(s.message.find("no gyroscope"), std::string::npos) << s.message;
+  {
+    std::lock_guard lock(hand->mutex);
+    hand->motion_sensors = hand->attitude_known = true;
+    // The pad tipped 30 degrees to the right (its top towards +x: about -z).
+    hand->pad_attitude = Eigen::Quaterniond(Eigen::AngleAxisd(-30 * kDegree, Eigen::Vector3d::UnitZ()));
+  }
+  s = input->sample(0.03, cup);
+  ASSERT_TRUE(s.valid) << s.message;
+  EXPECT_NEAR(s.pose.orientation.theta, -30 * kDegree, 1e-9);
+  EXPECT_NEAR(s.pose.orientation.phi, 0, 1e-9);
+  EXPECT_EQ(s.pose.position.x(), 3);  // the sticks, not the tilt, move it
+  EXPECT_EQ(s.pose.position.y(), 12);
+  // The overlay lists the pad's own lines.
+  const auto help = controls_help("gyro");
+  EXPECT_NE(std::find(help.begin(), help.end(), tr(Word::gyro_tilt, "en")), help.end());
+}
+
 }  // namespace
 }  // namespace pourlab::view
 
