@@ -26,13 +26,14 @@ file(CONFIGURE OUTPUT ${command_list_dir}/pourlab/command_list.inc CONTENT "${co
 # What the commands share (the play loop, the game's screens): a library of its own, so the
 # tests can drive it with a scripted display.
 add_library(pourlab_app_support STATIC
+  attempt_replay_path.cpp
   screen_cards.cpp
   screen_sign_in.cpp
   support_game.cpp
   support_numbers.cpp
   support_play.cpp
 )
-pourlab_part_headers(pourlab_app_support PUBLIC screen_cards.hpp screen_sign_in.hpp support_game.hpp support_numbers.hpp support_play.hpp)
+pourlab_part_headers(pourlab_app_support PUBLIC attempt_replay_path.hpp screen_cards.hpp screen_sign_in.hpp support_game.hpp support_numbers.hpp support_play.hpp)
 target_link_libraries(pourlab_app_support
   PUBLIC pourlab_task pourlab_view pourlab_input CLI11::CLI11 nlohmann_json::nlohmann_json
          Threads::Threads

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "app/attempt_replay_path.hpp"
 #include "app/commands.hpp"
 #include "app/screen_cards.hpp"
 #include "app/screen_sign_in.hpp"
@@ -42,7 +43,7 @@ struct PlayArgs {
   long frames = 0;
   std::uint64_t seed = 1;
   bool json = false;
-  std::string record;  // --record FILE (issue 7): write the session as a replay
+  std::string record;  // --record FILE (issue 7) or DIR (one replay per attempt: app/attempt_replay_path.hpp)
   bool menu = false;   // --menu: the menu of exercises after TASK (or at once without TASK)
   std::string tasks;   // --tasks DIR: the menu's folder (default DATA/scripts/tasks, task/data_dir.hpp)
   std::string trainee;  // --trainee NAME (issue 15): record the attempt in the records
@@ -55,6 +56,7 @@ struct PlayArgs {
 struct Recording {
   std::unique_ptr<task::Recorder> replay;
   std::unique_ptr<records::AttemptRecording> attempt;
+  std::chrono::system_clock::time_point started;  // names the replay file of --record DIR
 };
 
 // The records --trainee writes to, opened (and checked) before anything is played, so a bad
@@ -72,6 +74,7 @@ Recording start_recording(const PlayArgs& a, task::Session& session) {
   Recording r;
   if (a.record.empty() && a.trainee.empty()) return r;
   r.replay = std::make_unique<task::Recorder>(task::replay_header(session));
+  r.started = std::chrono::system_clock::now();
   if (!a.trainee.empty()) r.attempt = std::make_unique<records::AttemptRecording>(session, a.trainee);
   session.set_step_hook([rep = r.replay.get(), att = r.attempt.get(), &session](long step, const task::InputSample& x) {
     rep->record(step, x);
@@ -87,9 +90,13 @@ int finish_session(const PlayArgs& a, const task::Session& session, const PlayOu
                    records::RecordsStore* store, const task::SigningKey* key, std::optional<records::Attempt>* added = nullptr) {
   const nlohmann::json result = task::session_json(session, out.score, out.frames);
   if (rec.replay && !a.record.empty()) {
+    const bool folder = is_record_folder(a.record);
+    const std::string file =
+        folder ? attempt_replay_path(a.record, session.task_path(), rec.started).string() : a.record;
     // Signed with the installation's key, so `pourlab replay` can tell an edited file.
-    rec.replay->save(a.record, task::recordable_result(result),
+    rec.replay->save(file, task::recordable_result(result),
                      [key](std::string_view text) { return task::sign(*key, text); });
+    if (folder) std::cerr << "recorded replay " << quote(file, 300) << "\n";
   }
   if (rec.attempt && store) {
     const auto replay = task::encode_replay(rec.replay->finish(task::recordable_result(result)));
@@ -216,7 +223,9 @@ void register_play(CLI::App& app, Selected& selected) {
   cmd->add_flag("--json", args->json,
                 "Print one JSON object: task, score, passed, breakdown, ledger, frames, sim_ms_per_step, ...");
   cmd->add_option("--record", args->record,
-                  "Record the session as a replay FILE (docs/replay-format.md; play it with pourlab replay FILE)");
+                  "Record the session as a replay FILE (docs/replay-format.md; play it with pourlab replay FILE), or "
+                  "with an existing DIR (or one ending in /) every attempt, restarts included, as "
+                  "DIR/UTCTIME-TASK.replay");
   cmd->add_option("--trainee", args->trainee,
                   "Record the attempt in the training records under this trainee's name (any Unicode, at most 200 "
                   "characters; docs/records.md)");

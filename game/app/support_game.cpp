@@ -202,8 +202,11 @@ class Game {
         s.end("quit");
         break;
       }
-      if (c.restart) {
+      if (c.restart) {  // its own attempt, abandoned: scored and recorded, no result screen
         say("restart");
+        out.quit = true;
+        s.end("quit");
+        end_attempt(s, out);
         return true;
       }
       if (c.pause_toggled) paused = !paused;
@@ -214,15 +217,20 @@ class Game {
         break;
       }
     }
-    out.score = s.score();
-    last_ = out;
-    if (o_.on_end) o_.on_end(s, out);
+    end_attempt(s, out);
     const std::optional<AttemptHistory> history = o_.history ? o_.history() : std::nullopt;
     char banner[64];
     std::snprintf(banner, sizeof banner, "%.0f / 100 %s", out.score.score, out.score.passed ? "passed" : "not passed");
     say(std::string("result ") + banner + (out.quit ? " (stopped)" : ""));
     if (left_) return false;  // the window closed: nobody is there to read the result
     return result_screen(s, out, banner, history ? &*history : nullptr);
+  }
+
+  // A session that ended (its time, the task, esc, or a restart): scored and handed to on_end.
+  void end_attempt(task::Session& s, PlayOutcome& out) {
+    out.score = s.score();
+    last_ = out;
+    if (o_.on_end) o_.on_end(s, out);
   }
 
   bool result_screen(const task::Session& s, const PlayOutcome& out, const std::string& banner,

@@ -42,8 +42,8 @@ struct GameOptions {
   std::string calibration_path;
   /// Called with every session made, after its input is set (the recorder hooks here).
   std::function<void(task::Session&)> on_start;
-  /// Called once per session that ended (finished, or left with esc) with its outcome; not
-  /// for one abandoned by a restart or a script error.
+  /// Called once per session that ended (finished, left with esc, or abandoned by r during
+  /// play: each is its own attempt) with its outcome; not for one a script error stopped.
   std::function<void(task::Session&, const PlayOutcome&)> on_end;
   /// With training records: called after on_end for what the result screen shows of the
   /// trainee's history (the pour curve, the previous best); unset or nullopt = nothing.

@@ -16,7 +16,7 @@ add_dependencies(app_tests pourlab)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
 
 # The game's screens (menu, error screen, restart, result) against a scripted display.
-add_executable(game_tests game_test.cpp screen_cards_test.cpp hud_clearance_test.cpp)
+add_executable(game_tests game_test.cpp screen_cards_test.cpp hud_clearance_test.cpp attempt_replay_path_test.cpp)
 target_link_libraries(game_tests PRIVATE pourlab_app_support pourlab_task pourlab_tracker
                       pourlab_liquid pourlab_records pourlab_script pourlab_view_internals
                       pourlab_render_internals pourlab_version GTest::gtest_main)
@@ -33,4 +33,8 @@ if(XVFB_RUN)
   add_test(NAME app.screens_under_xvfb
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/screens_under_xvfb.sh $<TARGET_FILE:pourlab>)
   set_tests_properties(app.screens_under_xvfb PROPERTIES LABELS app TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  # Every attempt of a window session (restarts, the menu's exercises) recorded with its own replay.
+  add_test(NAME app.record_under_xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/record_under_xvfb.sh $<TARGET_FILE:pourlab>)
+  set_tests_properties(app.record_under_xvfb PROPERTIES LABELS app TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endif()

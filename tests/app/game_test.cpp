@@ -255,7 +255,7 @@ return task
   });
   run_game(g, d);
   EXPECT_TRUE(d.script_done());
-  EXPECT_EQ(ended, 1);  // the restarted attempt is not a result
+  EXPECT_EQ(ended, 2);  // the restarted attempt is an attempt of its own (abandoned), with no result screen
   bool result_shown = false;
   for (const auto& o : d.seen) {
     if (o.screen != "result") continue;
