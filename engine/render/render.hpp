@@ -133,6 +133,8 @@ struct MenuItem {
   std::string stats;   // e.g. "best 82 / 100 in 3 attempts"; empty = none
   bool chosen = false;
   bool broken = false;  // the task does not load: drawn in red
+  bool passed = false;  // passed in its course: a tick at the card's right
+  bool locked = false;  // locked in its course: drawn muted
 };
 
 /// A whole frame, as plain data.

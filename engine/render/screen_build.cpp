@@ -193,13 +193,17 @@ void lay_out_menu(const Scene& scene, Painter& p, float W, float footer_top) {
     p.rect(x, y, x + w, y + h, bg);
     if (item.chosen) p.rect(x, y, x + 5, y + h, kAccent);
     float ty = y + 10;
-    p.text(item.title, x + 16, ty, 0, item.broken ? kBad : item.chosen ? kAccent : kText);
+    p.text(item.title, x + 16, ty, 0, item.broken ? kBad : item.locked ? kMuted : item.chosen ? kAccent : kText);
+    if (item.passed) {  // a tick, drawn: the HUD font has no check-mark glyph
+      p.line(x + w - 30, ty + ls * 0.5f, x + w - 24, ty + ls * 0.8f, 3, kGood);
+      p.line(x + w - 24, ty + ls * 0.8f, x + w - 12, ty + ls * 0.15f, 3, kGood);
+    }
     ty += ls;
     for (const auto& l : brief) {
       p.text(l, x + 16, ty, 0, kMuted);
       ty += ls;
     }
-    if (!item.stats.empty()) p.text(item.stats, x + 16, ty, 0, kGood);
+    if (!item.stats.empty()) p.text(item.stats, x + 16, ty, 0, item.locked ? kMuted : kGood);
     y += h + 8;
   }
 }

@@ -27,15 +27,16 @@ file(CONFIGURE OUTPUT ${command_list_dir}/pourlab/command_list.inc CONTENT "${co
 # tests can drive it with a scripted display.
 add_library(pourlab_app_support STATIC
   attempt_replay_path.cpp
+  course_menu.cpp
   screen_cards.cpp
   screen_sign_in.cpp
   support_game.cpp
   support_numbers.cpp
   support_play.cpp
 )
-pourlab_part_headers(pourlab_app_support PUBLIC attempt_replay_path.hpp screen_cards.hpp screen_sign_in.hpp support_game.hpp support_numbers.hpp support_play.hpp)
+pourlab_part_headers(pourlab_app_support PUBLIC attempt_replay_path.hpp course_menu.hpp screen_cards.hpp screen_sign_in.hpp support_game.hpp support_numbers.hpp support_play.hpp)
 target_link_libraries(pourlab_app_support
-  PUBLIC pourlab_task pourlab_view pourlab_input CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC pourlab_task pourlab_view pourlab_input pourlab_records CLI11::CLI11 nlohmann_json::nlohmann_json
          Threads::Threads
   PRIVATE pourlab_data_dir pourlab_input_tracker pourlab_replay pourlab_tracker pourlab_liquid
           pourlab_records_session)

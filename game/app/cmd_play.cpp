@@ -13,6 +13,7 @@
 
 #include "app/attempt_replay_path.hpp"
 #include "app/commands.hpp"
+#include "app/course_menu.hpp"
 #include "app/screen_cards.hpp"
 #include "app/screen_sign_in.hpp"
 #include "app/support_game.hpp"
@@ -22,6 +23,7 @@
 #include "core/text_quote.hpp"
 #include "records/attempt_recording.hpp"
 #include "records/attempt_signing.hpp"
+#include "records/course_script.hpp"
 #include "records/records_store.hpp"
 #include "records/trainee_name.hpp"
 #include "task/data_dir.hpp"
@@ -48,6 +50,7 @@ struct PlayArgs {
   std::string tasks;   // --tasks DIR: the menu's folder (default DATA/scripts/tasks, task/data_dir.hpp)
   std::string trainee;  // --trainee NAME (issue 15): record the attempt in the records
   std::string records;  // --records FILE (default records::default_records_path())
+  std::string course;   // --course NAME|FILE|none: the signed-in trainee's menu (default basics)
   view::DisplayOptions display;
 };
 
@@ -70,12 +73,13 @@ std::unique_ptr<records::RecordsStore> open_records(const PlayArgs& a) {
 
 // Every sample the session takes passes the step hook into the recorder (and the attempt's
 // pour curve); the replay file is written once, with the result, when the session has ended.
-Recording start_recording(const PlayArgs& a, task::Session& session) {
+// `course`: the course the attempt is played in (its name, the attempt's `course` column).
+Recording start_recording(const PlayArgs& a, task::Session& session, const std::string& course = {}) {
   Recording r;
   if (a.record.empty() && a.trainee.empty()) return r;
   r.replay = std::make_unique<task::Recorder>(task::replay_header(session));
   r.started = std::chrono::system_clock::now();
-  if (!a.trainee.empty()) r.attempt = std::make_unique<records::AttemptRecording>(session, a.trainee);
+  if (!a.trainee.empty()) r.attempt = std::make_unique<records::AttemptRecording>(session, a.trainee, course);
   session.set_step_hook([rep = r.replay.get(), att = r.attempt.get(), &session](long step, const task::InputSample& x) {
     rep->record(step, x);
     if (att) att->on_step(session);
@@ -123,6 +127,15 @@ std::optional<task::SigningKey> signing_key(const PlayArgs& a) {
 
 int run_windowed_game(const PlayArgs& a, view::Display& display);
 
+// The course of a signed-in trainee's menu: --course, else the shipped `basics` when the menu
+// is the shipped exercises (no --tasks); none without a trainee, with --course none, or
+// without a menu.
+std::optional<records::Course> menu_course(const PlayArgs& a, bool menu) {
+  if (!menu || a.trainee.empty() || a.course == "none" || (a.course.empty() && !a.tasks.empty())) return std::nullopt;
+  const std::filesystem::path scripts = task::data_dir() / "scripts";
+  return records::load_course(records::course_file(a.course.empty() ? "basics" : a.course, scripts), scripts);
+}
+
 // In a window with --records and no --trainee: the sign-in screen first, then the game as
 // the trainee chosen or typed there (leaving the sign-in leaves the game).
 int sign_in_then_play(const PlayArgs& a, view::Display& display) {
@@ -139,7 +152,10 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   const auto key = signing_key(a);
   GameOptions g;
   g.menu = a.menu || a.task.empty();
-  if (g.menu) {
+  const std::optional<records::Course> course = menu_course(a, g.menu);
+  if (course) {
+    for (const auto& step : course->steps) g.tasks.push_back(step.task_path);
+  } else if (g.menu) {
     g.tasks = tasks_in(a.tasks.empty() ? task::data_dir() / "scripts" / "tasks" : std::filesystem::path(a.tasks));
   }
   if (!a.task.empty()) {
@@ -154,7 +170,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   g.log = &std::cerr;
   const auto store = open_records(a);
   Recording recording;
-  g.on_start = [&](task::Session& s) { recording = start_recording(a, s); };
+  g.on_start = [&](task::Session& s) { recording = start_recording(a, s, course ? course->name : std::string()); };
   int code = 0;
   std::optional<records::Attempt> recorded;  // the attempt just added, for the result screen
   g.on_end = [&](task::Session& s, const PlayOutcome& out) {
@@ -162,6 +178,12 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
     code = finish_session(a, s, out, recording, store.get(), key ? &*key : nullptr, &recorded);
   };
   if (store) g.menu_stats = [&](const std::filesystem::path& task) { return menu_stats(*store, a.trainee, task); };
+  if (store && course) {
+    g.course = [&] {
+      const records::CourseStanding standing = records::course_standing(*store, *course, a.trainee);
+      return course_menu(*course, &standing);
+    };
+  }
   g.history = [&]() -> std::optional<AttemptHistory> {
     if (!store || !recorded) return std::nullopt;
     return attempt_history(*store, *recorded);
@@ -233,6 +255,10 @@ void register_play(CLI::App& app, Selected& selected) {
                   "The records database (default $POURLAB_RECORDS, else $XDG_DATA_HOME/pourlab/records.sqlite, else "
                   "~/.local/share/pourlab/records.sqlite); in a window without --trainee, a sign-in screen asks who "
                   "is training");
+  cmd->add_option("--course", args->course,
+                  "In a window with a trainee: the menu is this course (a name under scripts/courses/ or a file), in "
+                  "order, passed exercises ticked and the ones after the next unpassed one locked (default: basics "
+                  "for the shipped exercises; none: the plain folder)");
   view::add_display_options(*cmd, args->display);
   cmd->callback([args, &selected] {
     selected.run = [args] {

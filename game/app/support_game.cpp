@@ -89,6 +89,7 @@ class Game {
       return -1;
     }
     int shown = -1;
+    const std::vector<CourseMenuEntry> course = o_.course ? o_.course() : std::vector<CourseMenuEntry>{};
     while (true) {
       const MenuEntry& e = entries_[static_cast<std::size_t>(chosen_)];
       if (shown != chosen_) display_.begin_scene();
@@ -104,7 +105,13 @@ class Game {
         item.brief = entries_[i].error.empty() ? entries_[i].brief : "This task does not load: Enter shows why.";
         item.chosen = static_cast<int>(i) == chosen_;
         item.broken = !entries_[i].error.empty();
-        if (o_.menu_stats && entries_[i].error.empty()) item.stats = o_.menu_stats(entries_[i].file);
+        if (i < course.size()) {
+          item.stats = course[i].stats;
+          item.passed = course[i].passed;
+          item.locked = course[i].locked;
+        } else if (o_.menu_stats && entries_[i].error.empty()) {
+          item.stats = o_.menu_stats(entries_[i].file);
+        }
         hud.menu.push_back(std::move(item));
       }
       hud.screen = "menu";
@@ -128,8 +135,33 @@ class Game {
           say("menu");
           continue;
         }
+        if (static_cast<std::size_t>(chosen_) < course.size() && course[static_cast<std::size_t>(chosen_)].locked) {
+          say("locked " + picked.file.string());
+          locked_screen(picked, course[static_cast<std::size_t>(chosen_)]);
+          if (left_) return -1;
+          say("menu");
+          continue;
+        }
         return chosen_;
       }
+      std::this_thread::sleep_for(o_.screen_frame);
+    }
+  }
+
+  // A locked exercise of the course: the card says what to pass first, until Enter or esc.
+  void locked_screen(const MenuEntry& e, const CourseMenuEntry& why) {
+    view::Overlay hud;
+    hud.title = e.title;
+    hud.show_time = false;
+    hud.screen = "locked";
+    hud.input_kind = input_kind(o_.input);
+    hud.card = locked_card(e.title, why);
+    hud.keys = "Enter or esc: menu";
+    const liquid::World& backdrop = e.preview ? e.preview->world() : blank_;
+    while (true) {
+      const auto c = display_.present(backdrop, hud);
+      if (c.quit) left_ = true;
+      if (c.quit || c.back || c.select || c.click) return;
       std::this_thread::sleep_for(o_.screen_frame);
     }
   }

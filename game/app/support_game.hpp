@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "app/course_menu.hpp"
 #include "app/screen_cards.hpp"
 #include "app/support_play.hpp"
 
@@ -51,8 +52,12 @@ struct GameOptions {
   /// With training records and a trainee: the menu card's line for an exercise ("best 82 /
   /// 100 in 3 attempts"); unset = none.
   std::function<std::string(const std::filesystem::path&)> menu_stats;
+  /// With a course and a signed-in trainee: one entry per task (in `tasks`' order) for the
+  /// menu, asked for each time the menu shows (an attempt may have passed a step); its stats
+  /// replace menu_stats, a locked entry shows why instead of starting. Unset = a plain folder.
+  std::function<std::vector<CourseMenuEntry>()> course;
   /// One line per thing that happened ("menu", "play scripts/tasks/catch.lua", "card" (the
-  /// start card), "go" (the exercise runs), "result 100 passed", "error scripts/x.lua:3:
+  /// start card), "go" (the exercise runs), "result 100 passed", "locked TASK" (a locked exercise chosen), "error scripts/x.lua:3:
   /// ...", "quit"): for the terminal and for tests.
   std::ostream* log = nullptr;
 };

@@ -272,6 +272,64 @@ return task
   EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "card", "go", "restart", "play", "card", "go", "result", "menu", "quit"}));
 }
 
+// A course's menu: the entries' stats, ticks and locks on the menu's cards; Enter on a locked
+// exercise shows the card saying why (no session is made), esc goes back; the open one plays,
+// and the course is asked again when the menu comes back (an attempt may have passed a step).
+TEST(Game, ACourseMenuTicksLocksAndRefusesToStartALockedExercise) {
+  TaskFolder f;
+  std::ostringstream log;
+  auto g = f.options(log);
+  g.tasks = {f.dir / "a_good.lua", f.dir / "c_fails_later.lua"};
+  int asked = 0;
+  g.course = [&] {
+    ++asked;
+    std::vector<CourseMenuEntry> e(2);
+    e[0].task = g.tasks[0];
+    e[0].stats = "best 80 / 100 in 1 attempt, passed";
+    e[0].passed = true;
+    e[1].task = g.tasks[1];
+    e[1].stats = "locked: pass a_good first";
+    e[1].locked = true;
+    e[1].locked_why = "Pass a_good with 70 or more first.";
+    return e;
+  };
+  int started = 0;
+  g.on_start = [&](task::Session&) { ++started; };
+  ScriptedDisplay d({
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::down)},
+      {[](const view::Overlay& o) { return o.menu.size() == 2 && o.menu[1].chosen; }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return o.screen == "locked"; }, key(&view::Controls::back)},
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::up)},
+      {[](const view::Overlay& o) { return o.menu.size() == 2 && o.menu[0].chosen; }, key(&view::Controls::select)},
+      {banner, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::back)},
+  });
+  run_game(g, d);
+  EXPECT_TRUE(d.script_done());
+  const auto& menu = d.seen.front().menu;
+  ASSERT_EQ(menu.size(), 2u);
+  EXPECT_TRUE(menu[0].passed);
+  EXPECT_FALSE(menu[0].locked);
+  EXPECT_EQ(menu[0].stats, "best 80 / 100 in 1 attempt, passed");
+  EXPECT_TRUE(menu[1].locked);
+  EXPECT_EQ(menu[1].stats, "locked: pass a_good first");
+  bool card_shown = false;
+  for (const auto& o : d.seen) {
+    if (o.screen != "locked") continue;
+    card_shown = true;
+    ASSERT_TRUE(o.card.has_value());
+    EXPECT_EQ(o.card->headline, "Locked");
+    EXPECT_EQ(o.card->kicker, "Fails later");
+    EXPECT_EQ(o.card->paragraphs, (std::vector<std::string>{"Pass a_good with 70 or more first."}));
+    EXPECT_EQ(o.keys, "Enter or esc: menu");
+  }
+  EXPECT_TRUE(card_shown);
+  EXPECT_EQ(started, 1) << "the locked exercise must not start";
+  EXPECT_EQ(asked, 2) << "the course is asked each time the menu comes back from an exercise";
+  EXPECT_EQ(lines_of(log.str()),
+            (std::vector<std::string>{"menu", "locked", "menu", "play", "card", "go", "result", "menu", "quit"}));
+}
+
 TEST(Game, WithoutAMenuTheResultLeavesTheGame) {
   TaskFolder f;
   std::ostringstream log;
