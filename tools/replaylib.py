@@ -67,8 +67,8 @@ def read(path):
     samples = []
     for line in lines[3:-1]:
         text = line.decode()
-        if text.startswith("check "):
-            continue
+        if text.startswith("check ") or text.startswith("pause "):
+            continue  # a pause (docs/replay-format.md, "Pauses") is no sample: no step ran in it
         if text.startswith("! "):
             samples.append(json.loads(text[2:]))
         else:

@@ -171,6 +171,9 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   const auto store = open_records(a);
   Recording recording;
   g.on_start = [&](task::Session& s) { recording = start_recording(a, s, course ? course->name : std::string()); };
+  g.on_pause = [&](task::Session&, double seconds) {
+    if (recording.replay) recording.replay->record_pause(seconds);
+  };
   int code = 0;
   std::optional<records::Attempt> recorded;  // the attempt just added, for the result screen
   g.on_end = [&](task::Session& s, const PlayOutcome& out) {

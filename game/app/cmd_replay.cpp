@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "app/support_play.hpp"
@@ -84,12 +86,37 @@ void rebless_recording(const std::string& path, task::Replay recording, std::uin
   task::save_replay(recording, path);
 }
 
+// The recorded pauses for --json: [{"at_s": session time, "seconds": how long}].
+nlohmann::json pauses_json(const std::vector<task::ReplayPause>& pauses, double dt) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : pauses) out.push_back({{"at_s", static_cast<double>(p.at_sample) * dt}, {"seconds", p.seconds}});
+  return out;
+}
+
+// "paused 2 times, 5.5 s in all: at 3.2 s for 2.0 s, at 9.0 s for 3.5 s" (the first five).
+std::string pauses_text(const std::vector<task::ReplayPause>& pauses, double dt) {
+  double total = 0;
+  for (const auto& p : pauses) total += p.seconds;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "paused %zu %s, %.1f s in all:", pauses.size(), pauses.size() == 1 ? "time" : "times", total);
+  std::string out = buf;
+  for (std::size_t i = 0; i < pauses.size() && i < 5; ++i) {
+    std::snprintf(buf, sizeof buf, "%s at %.1f s for %.1f s", i ? "," : "", static_cast<double>(pauses[i].at_sample) * dt,
+                  pauses[i].seconds);
+    out += buf;
+  }
+  if (pauses.size() > 5) out += ", ...";
+  return out;
+}
+
 // Plays the replay's samples: headless as fast as the machine goes (with progress on a
 // terminal); with pictures two slots a frame (1/60 s of simulation, as play does offscreen);
-// in a window paced by the wall clock. The result does not depend on which: the replay hands
-// out one sample per slot, in order, whatever the frame rate. Returns the frames.
+// in a window paced by the wall clock, where the trainee's pauses are held for as long as
+// they lasted ("paused here by the trainee" on screen). The result does not depend on which:
+// the replay hands out one sample per slot, in order, whatever the frame rate. Returns the
+// frames (paused ones not counted, as play counts them).
 long play_replay(task::Session& session, const task::ReplayInput& input, view::Display* display,
-                 const std::string& end_reason) {
+                 const std::string& end_reason, const std::vector<task::ReplayPause>& pauses) {
   if (display == nullptr || !display->wants_frame()) {
     Progress progress("replay", input.size());
     while (!session.finished() && !input.finished()) {
@@ -107,22 +134,37 @@ long play_replay(task::Session& session, const task::ReplayInput& input, view::D
   double owed = 0;
   bool paused = false;
   long frames = 0;
+  std::size_t next_pause = 0;
+  std::optional<Clock::time_point> held_until;  // a recorded pause being shown
+  std::string held_note;
   while (!session.finished()) {
     long slots = 2;
     if (paced) {
       const auto now = Clock::now();
-      owed += paused ? 0.0 : std::chrono::duration<double>(now - last).count();
+      if (held_until && now >= *held_until) held_until.reset();
+      if (!held_until && next_pause < pauses.size() && pauses[next_pause].at_sample <= input.position()) {
+        const double seconds = pauses[next_pause++].seconds;
+        held_until = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+        char note[96];
+        std::snprintf(note, sizeof note, "paused here by the trainee for %.1f s", seconds);
+        held_note = note;
+      }
+      owed += paused || held_until ? 0.0 : std::chrono::duration<double>(now - last).count();
       last = now;
       slots = std::min<long>(static_cast<long>(std::floor(owed / dt)), cap);
       owed = slots == cap ? 0.0 : owed - static_cast<double>(slots) * dt;
+      // Never past the next pause: it is shown at the very sample it came before.
+      if (next_pause < pauses.size()) slots = std::min(slots, std::max(0L, pauses[next_pause].at_sample - input.position()));
       if (slots == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    if (!paused) task::run_replay_slots(session, input, slots, end_reason);
+    const bool still = paused || held_until.has_value();
+    if (!still) task::run_replay_slots(session, input, slots, end_reason);
     auto overlay = overlay_for(session);
-    overlay.paused = paused;
+    overlay.paused = still;
+    if (held_until) overlay.messages.push_back(held_note);
     overlay.times.drawing = display->last_drawing_ms();
     const auto c = display->present(session.world(), overlay);
-    ++frames;
+    if (!still) ++frames;
     if (c.pause_toggled) paused = !paused;
     if (c.quit || c.back) {
       session.end("quit");
@@ -173,7 +215,7 @@ int run_replay(const ReplayArgs& a) {
   // A recording stopped before the task's end (--frames, the window closed) stops there.
   const std::string recorded_end = head.result.value("finished", std::string());
   const std::string end_reason = recorded_end == "quit" ? "quit" : "frames";
-  const long frames = play_replay(session, in, display.get(), end_reason);
+  const long frames = play_replay(session, in, display.get(), end_reason, recording.pauses);
   const task::TaskScore score = session.score();
   if (display) {
     auto overlay = overlay_for(session);
@@ -190,6 +232,7 @@ int run_replay(const ReplayArgs& a) {
   result["matches"] = differences.empty();
   result["differences"] = differences;
   result["signed"] = task::signed_json(signature);
+  if (!recording.pauses.empty()) result["pauses"] = pauses_json(recording.pauses, head.dt);
   if (rescore) {
     result["rescored"] = {{"task", session.task_file()},
                           {"task_hash", task::hex64(session.task_hash())},
@@ -214,6 +257,7 @@ int run_replay(const ReplayArgs& a) {
     std::cout << "replay of " << a.file << ": " << recording.samples.size() << " samples, seed " << head.seed
               << ", " << escaped(head.input) << " input, recorded by pourlab " << escaped(head.engine) << "\n"
               << task::signed_text(signature) << "\n";
+    if (!recording.pauses.empty()) std::cout << pauses_text(recording.pauses, head.dt) << "\n";
     if (rescore) {
       std::cout << "rescored under " << session.task_file() << " (hash " << task::hex64(session.task_hash())
                 << "); the recording was of " << head.task_file << " (hash " << task::hex64(head.task_hash)

@@ -219,6 +219,14 @@ class Game {
     PlayOutcome out;
     WallClockFrames pace;
     bool paused = false;
+    std::chrono::steady_clock::time_point paused_at;
+    // A pause ends (space again, or the session ends in it): its length goes to on_pause.
+    const auto end_pause = [&] {
+      if (!paused) return;
+      paused = false;
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - paused_at).count();
+      if (o_.on_pause) o_.on_pause(s, seconds);
+    };
     const std::string kind = input_kind(o_.input);
     const std::string keys = std::string("space: pause   r: start again   ") + (tracker_ ? "c: calibrate the tracker   " : "") +
                              "esc: stop and see the result   ?: controls   F3: details";
@@ -227,8 +235,9 @@ class Game {
       hud.input_kind = kind;
       hud.keys = keys;
       const auto c = display_.present(s.world(), hud);
-      ++out.frames;
+      if (!paused) ++out.frames;  // the frames of play: a paused one shows the same moment
       if (c.quit) left_ = true;
+      if (c.quit || c.back || c.restart) end_pause();
       if (c.quit || c.back) {
         out.quit = true;
         s.end("quit");
@@ -241,14 +250,24 @@ class Game {
         end_attempt(s, out);
         return true;
       }
-      if (c.pause_toggled) paused = !paused;
+      if (c.pause_toggled) {
+        if (paused) {
+          end_pause();
+        } else {
+          paused = true;
+          paused_at = std::chrono::steady_clock::now();
+          say("pause");
+        }
+      }
       if (c.calibrate) calibrate_screen(s);
       if (left_) {
+        end_pause();
         out.quit = true;
         s.end("quit");
         break;
       }
     }
+    end_pause();  // the time ran out while paused: cannot happen today, kept for safety
     end_attempt(s, out);
     const std::optional<AttemptHistory> history = o_.history ? o_.history() : std::nullopt;
     char banner[64];

@@ -46,6 +46,9 @@ struct GameOptions {
   /// Called once per session that ended (finished, left with esc, or abandoned by r during
   /// play: each is its own attempt) with its outcome; not for one a script error stopped.
   std::function<void(task::Session&, const PlayOutcome&)> on_end;
+  /// Called when a pause (space) of a session ends -- unpaused, or the session ended in it --
+  /// with its wall-clock length; the recorder keeps it in the replay (docs/replay-format.md).
+  std::function<void(task::Session&, double seconds)> on_pause;
   /// With training records: called after on_end for what the result screen shows of the
   /// trainee's history (the pour curve, the previous best); unset or nullopt = nothing.
   std::function<std::optional<AttemptHistory>()> history;

@@ -1,6 +1,7 @@
 // Recording a session (recorder.hpp).
 #include "task/recorder.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace pourlab::task {
@@ -23,6 +24,11 @@ void Recorder::record_lost(const std::string& message) {
   s.valid = false;
   s.message = message;
   replay_.samples.push_back(std::move(s));
+}
+
+void Recorder::record_pause(double seconds) {
+  if (!(seconds > 0) || !std::isfinite(seconds)) return;
+  replay_.pauses.push_back({static_cast<long>(replay_.samples.size()), seconds});
 }
 
 void Recorder::record(long step, const InputSample& sample) {

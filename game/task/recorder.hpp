@@ -22,6 +22,8 @@ class Recorder {
   void record_step(long step, const geometry::Pose& pose);
   /// An invalid sample: the session paused instead of stepping.
   void record_lost(const std::string& message);
+  /// A pause of `seconds` (wall clock) before the next sample; ignored when not > 0.
+  void record_pause(double seconds);
   /// Either of the above, by the sample's validity; `step` is ignored when invalid.
   void record(long step, const InputSample& sample);
 

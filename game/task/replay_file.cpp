@@ -25,6 +25,7 @@ namespace {
 
 constexpr std::string_view kMagic = "pourlab-replay ";
 constexpr std::string_view kSignature = "signature ";
+constexpr std::string_view kPause = "pause ";
 constexpr int kColumns = 6;
 constexpr std::array<const char*, kColumns> kColumnNames{"x", "y", "z", "theta", "phi", "psi"};
 
@@ -306,6 +307,18 @@ InputSample parse_sample(const Line& line, std::array<replay_values::Column, kCo
   return s;
 }
 
+// "pause SECONDS" (docs/replay-format.md, "Pauses"): a positive, finite number of seconds.
+ReplayPause parse_pause(const Line& line, long at_sample, const std::string& name) {
+  const std::string_view token = line.text.substr(kPause.size());
+  double seconds = 0;
+  const auto r = std::from_chars(token.data(), token.data() + token.size(), seconds);
+  if (token.empty() || r.ec != std::errc{} || r.ptr != token.data() + token.size() || !(seconds > 0) ||
+      !std::isfinite(seconds)) {
+    throw InputError(at(name, where(line, kPause.size()) + ": a pause must last a positive number of seconds, as in: pause 2.5"));
+  }
+  return {at_sample, seconds};
+}
+
 }  // namespace
 
 long Replay::steps() const {
@@ -348,8 +361,30 @@ std::string encode_replay(const Replay& r) {
 
   std::array<replay_values::Column, kColumns> cols{};
   long count = 0;
+  // Blocks are counted in lines (samples and pause lines); without pauses that is samples,
+  // so a file without pauses is byte for byte what it was before pauses existed.
+  long in_block = 0;
+  std::size_t pause = 0;
+  const auto end_line = [&](bool last) {
+    out += '\n';
+    if (++in_block == kReplayBlock || last) {
+      out += check_line(count, std::string_view(out).substr(block_start));
+      block_start = out.size();
+      in_block = 0;
+    }
+  };
+  const auto pauses_before = [&](long sample, bool nothing_after) {
+    for (; pause < r.pauses.size() && r.pauses[pause].at_sample <= sample; ++pause) {
+      const double sec = r.pauses[pause].seconds;
+      if (!(sec > 0) || !std::isfinite(sec)) throw std::invalid_argument("replay: a pause must last a positive time");
+      out += kPause;
+      out += nlohmann::json(sec).dump();
+      end_line(nothing_after && pause + 1 == r.pauses.size());
+    }
+  };
   block_start = out.size();
   for (const auto& s : r.samples) {
+    pauses_before(count, false);
     if (s.valid) {
       const auto v = columns_of(s.pose);
       for (int c = 0; c < kColumns; ++c) {
@@ -360,14 +395,11 @@ std::string encode_replay(const Replay& r) {
     } else {
       out += "! " + nlohmann::json(s.message).dump();
     }
-    out += '\n';
     ++count;
-    if (count % kReplayBlock == 0 || count == static_cast<long>(r.samples.size())) {
-      const std::string check = check_line(count, std::string_view(out).substr(block_start));
-      out += check;
-      block_start = out.size();
-    }
+    end_line(count == static_cast<long>(r.samples.size()) && pause == r.pauses.size());  // pauses left come after it
   }
+  pauses_before(count, true);
+  if (pause != r.pauses.size()) throw std::invalid_argument("replay: a pause after the last sample or out of order");
   return out;
 }
 
@@ -426,6 +458,10 @@ Replay decode_replay(std::string_view whole, const std::string& name) {
   while (!blocks.at_end()) {
     const Block b = blocks.next(kReplayBlock, "a block of samples");
     for (const auto& line : b.lines) {
+      if (line.text.starts_with(kPause)) {
+        r.pauses.push_back(parse_pause(line, static_cast<long>(r.samples.size()), name));
+        continue;
+      }
       if (static_cast<long>(r.samples.size()) == counts.samples) {
         throw InputError(at(name, where(line) + ": more samples than the header's " +
                                       std::to_string(counts.samples)));

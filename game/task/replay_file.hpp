@@ -47,11 +47,22 @@ struct ReplayHeader {
   nlohmann::json result = nlohmann::json::object();
 };
 
+/// A pause (space in the window): the trainee stopped the session for `seconds` of wall-clock
+/// time before sample `at_sample` (the session's time then: at_sample's steps * dt). No step
+/// runs in a pause, so a replay reproduces the same result with or without it; it is kept so
+/// whoever replays the attempt can see it (docs/replay-format.md, "Pauses").
+struct ReplayPause {
+  long at_sample = 0;  // sample lines before it (0 .. samples.size())
+  double seconds = 0;  // > 0, finite
+};
+
 /// A recorded session: the header and every sample the input gave, in order. Invalid samples
 /// (tracker lost) are kept: the session paused on them, so a replay must pause there too.
 struct Replay {
   ReplayHeader header;
   std::vector<InputSample> samples;
+  /// The session's pauses, in order (at_sample not decreasing); none in files from before.
+  std::vector<ReplayPause> pauses;
   /// The signature trailer (docs/replay-format.md, "Signature"): "hmac-sha256 KEYID HEX"
   /// as the file's last line gave it after "signature ", or empty for an unsigned file.
   /// task/signing.hpp tells whether it is right.

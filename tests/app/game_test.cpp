@@ -123,6 +123,13 @@ return task
   }
 };
 
+// A task that runs for a minute: long enough to restart, pause or stop it by hand.
+constexpr const char* kLongTask = R"(local task = { title = "Long task", brief = "b", time_limit = 60 }
+function task.setup(scene) scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = { 0, 0, 0 }, held = true } end
+function task.score(scene) return { score = 10, passed = false, breakdown = {} } end
+return task
+)";
+
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
@@ -232,11 +239,7 @@ TEST(Game, PlayToTheEndShowsTheResultThenRestartPlaysAgain) {
 
 TEST(Game, RestartDuringPlayAbandonsTheAttemptAndEscStopsIt) {
   TaskFolder f;
-  f.write("a_good.lua", R"(local task = { title = "Long task", brief = "b", time_limit = 60 }
-function task.setup(scene) scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = { 0, 0, 0 }, held = true } end
-function task.score(scene) return { score = 10, passed = false, breakdown = {} } end
-return task
-)");
+  f.write("a_good.lua", kLongTask);
   std::ostringstream log;
   int ended = 0;
   auto g = f.options(log);
@@ -328,6 +331,49 @@ TEST(Game, ACourseMenuTicksLocksAndRefusesToStartALockedExercise) {
   EXPECT_EQ(asked, 2) << "the course is asked each time the menu comes back from an exercise";
   EXPECT_EQ(lines_of(log.str()),
             (std::vector<std::string>{"menu", "locked", "menu", "play", "card", "go", "result", "menu", "quit"}));
+}
+
+// A pause is part of the session: on_pause hears its wall-clock length when it ends, and the
+// frames counted are the frames of play, not the paused ones.
+TEST(Game, APauseIsReportedWithItsLengthAndItsFramesAreNotCounted) {
+  TaskFolder f;
+  f.write("a_good.lua", kLongTask);
+  std::ostringstream log;
+  auto g = f.options(log);
+  std::vector<double> pauses;
+  long frames = -1;
+  g.on_pause = [&](task::Session& s, double seconds) {
+    pauses.push_back(seconds);
+    EXPECT_GT(s.time(), 0.0);
+  };
+  g.on_end = [&](task::Session&, const PlayOutcome& out) { frames = out.frames; };
+  auto since = std::make_shared<std::optional<std::chrono::steady_clock::time_point>>();
+  ScriptedDisplay d({
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return o.screen == "play" && o.time > 0.05; }, key(&view::Controls::pause_toggled)},
+      {[since](const view::Overlay& o) {  // paused for 150 ms of wall clock
+         if (!o.paused) return false;
+         if (!*since) *since = std::chrono::steady_clock::now();
+         return std::chrono::steady_clock::now() - **since > std::chrono::milliseconds(150);
+       },
+       key(&view::Controls::pause_toggled)},
+      {[](const view::Overlay& o) { return o.screen == "play" && !o.paused && o.time > 0.2; }, key(&view::Controls::pause_toggled)},
+      {[](const view::Overlay& o) { return o.paused; }, key(&view::Controls::back)},  // esc while paused
+      {[](const view::Overlay& o) { return o.screen == "result"; }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::back)},
+  });
+  run_game(g, d);
+  EXPECT_TRUE(d.script_done());
+  ASSERT_EQ(pauses.size(), 2u) << "the second pause ends with the session";
+  EXPECT_GE(pauses[0], 0.15);
+  EXPECT_LT(pauses[0], 5.0);
+  long play = 0, paused = 0;
+  for (const auto& o : d.seen) {
+    if (o.screen != "play") continue;
+    (o.paused ? paused : play) += 1;
+  }
+  EXPECT_GT(paused, 2);
+  EXPECT_EQ(frames, play) << "frames counted exclude the paused ones (" << paused << " paused)";
 }
 
 TEST(Game, WithoutAMenuTheResultLeavesTheGame) {

@@ -3,9 +3,10 @@
 # "Every attempt recorded"). In a real window on a virtual X server, driven by xdotool: the
 # menu, a short task's start card, space starts it, r abandons it and starts again, the
 # second attempt runs to its time limit, its result, the menu, the second task played to its
-# end, esc leaves. With --record DIR and --trainee: three replay files named
-# UTCTIME-TASK.replay, each of which `pourlab replay` reproduces, and three rows in the
-# records (one abandoned), each with its own replay. Run under xvfb-run (ctest does). Skips
+# end with a pause of a second (space, space), esc leaves. With --record DIR and --trainee:
+# three replay files named UTCTIME-TASK.replay, each of which `pourlab replay` reproduces,
+# and three rows in the records (one abandoned), each with its own replay; the second task's
+# replay holds its pause (docs/replay-format.md, "Pauses"). Run under xvfb-run (ctest does). Skips
 # (exit 77) without xdotool.
 set -euo pipefail
 pourlab=$1
@@ -14,8 +15,10 @@ work=$(mktemp -d)
 trap 'kill "$pid" 2>/dev/null || true; rm -rf "$work"' EXIT
 fail() { echo "record_under_xvfb: $*" >&2; echo "--- log:" >&2; cat "$work/log" >&2; exit 1; }
 for name in a_short b_other; do
-  cat >"$work/$name.lua" <<'LUA'
-local task = { title = "Short", brief = "Hold it.", time_limit = 1 }
+  limit=1
+  [ $name = b_other ] && limit=4  # long enough to pause in
+  cat >"$work/$name.lua" <<LUA
+local task = { title = "Short", brief = "Hold it.", time_limit = $limit }
 function task.setup(scene)
   scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = { 0, 0, 0 }, held = true }
 end
@@ -45,6 +48,11 @@ wait_for menu
 press Down Return
 wait_for card
 press space
+wait_for go
+press space
+wait_for pause
+sleep 1
+press space
 wait_for result
 press Return
 wait_for menu
@@ -61,6 +69,17 @@ for f in "${files[@]}"; do
     fail "pourlab replay $f does not reproduce its attempt"
 done
 [ "$(ls "$work/replays" | grep -c a_short)" = 2 ] || fail "the restart did not keep its own replay: ${files[*]}"
+other=$(ls "$work/replays" | grep b_other)
+grep -q '^pause ' "$work/replays/$other" || fail "the pause is not in the replay"
+"$pourlab" replay "$work/replays/$other" --task "$work/b_other.lua" >"$work/replayed"
+grep -q "^paused 1 time, " "$work/replayed" || fail "the replay does not show the pause: $(cat "$work/replayed")"
+"$pourlab" replay "$work/replays/$other" --task "$work/b_other.lua" --json | python3 -c '
+import json, sys
+j = json.load(sys.stdin)
+(p,) = j["pauses"]
+assert 0.9 <= p["seconds"] < 10 and 0 < p["at_s"] < 4, p
+assert j["matches"], j["differences"]
+' || fail "the replay JSON does not hold the pause"
 "$pourlab" records --records "$work/records.sqlite" --json >"$work/records.json"
 python3 - "$work/records.json" <<'PY' || fail "the records do not hold the three attempts"
 import json, sys
