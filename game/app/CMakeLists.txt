@@ -28,13 +28,14 @@ file(CONFIGURE OUTPUT ${command_list_dir}/pourlab/command_list.inc CONTENT "${co
 add_library(pourlab_app_support STATIC
   attempt_replay_path.cpp
   course_menu.cpp
+  instructor_settings.cpp
   screen_cards.cpp
   screen_sign_in.cpp
   support_game.cpp
   support_numbers.cpp
   support_play.cpp
 )
-pourlab_part_headers(pourlab_app_support PUBLIC attempt_replay_path.hpp course_menu.hpp screen_cards.hpp screen_sign_in.hpp support_game.hpp support_numbers.hpp support_play.hpp)
+pourlab_part_headers(pourlab_app_support PUBLIC attempt_replay_path.hpp course_menu.hpp instructor_settings.hpp screen_cards.hpp screen_sign_in.hpp support_game.hpp support_numbers.hpp support_play.hpp)
 target_link_libraries(pourlab_app_support
   PUBLIC pourlab_task pourlab_view pourlab_input pourlab_records CLI11::CLI11 nlohmann_json::nlohmann_json
          Threads::Threads

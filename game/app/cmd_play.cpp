@@ -14,6 +14,7 @@
 #include "app/attempt_replay_path.hpp"
 #include "app/commands.hpp"
 #include "app/course_menu.hpp"
+#include "app/instructor_settings.hpp"
 #include "app/screen_cards.hpp"
 #include "app/screen_sign_in.hpp"
 #include "app/support_game.hpp"
@@ -51,6 +52,9 @@ struct PlayArgs {
   std::string trainee;  // --trainee NAME (issue 15): record the attempt in the records
   std::string records;  // --records FILE (default records::default_records_path())
   std::string course;   // --course NAME|FILE|none: the signed-in trainee's menu (default basics)
+  std::string settings;  // --settings FILE (app/instructor_settings.hpp); the flags below win
+  bool hide_volumes = false, no_pause = false;
+  int max_attempts = -1;  // -1: the file's (or none)
   view::DisplayOptions display;
 };
 
@@ -127,6 +131,15 @@ std::optional<task::SigningKey> signing_key(const PlayArgs& a) {
 
 int run_windowed_game(const PlayArgs& a, view::Display& display);
 
+// --settings FILE, then the flags over it.
+InstructorSettings instructor_settings(const PlayArgs& a) {
+  InstructorSettings s = a.settings.empty() ? InstructorSettings{} : load_settings(a.settings);
+  if (a.hide_volumes) s.hide_volumes = true;
+  if (a.no_pause) s.allow_pause = false;
+  if (a.max_attempts >= 0) s.max_attempts = a.max_attempts;
+  return s;
+}
+
 // The course of a signed-in trainee's menu: --course, else the shipped `basics` when the menu
 // is the shipped exercises (no --tasks); none without a trainee, with --course none, or
 // without a menu.
@@ -165,6 +178,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
     if (it == g.tasks.end()) it = g.tasks.insert(g.tasks.begin(), a.task);
     g.first = static_cast<int>(it - g.tasks.begin());
   }
+  g.settings = instructor_settings(a);
   g.input = a.input.empty() ? default_input(&display) : a.input;
   g.seed = a.seed;
   g.log = &std::cerr;
@@ -181,6 +195,14 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
     code = finish_session(a, s, out, recording, store.get(), key ? &*key : nullptr, &recorded);
   };
   if (store) g.menu_stats = [&](const std::filesystem::path& task) { return menu_stats(*store, a.trainee, task); };
+  if (store) {
+    g.attempts_at = [&](const std::filesystem::path& task) {
+      records::AttemptFilter f;
+      f.trainee = a.trainee;
+      f.task = task.filename().string();
+      return static_cast<int>(store->attempts(f).size());
+    };
+  }
   if (store && course) {
     g.course = [&] {
       const records::CourseStanding standing = records::course_standing(*store, *course, a.trainee);
@@ -197,6 +219,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
 }
 
 int run_play(const PlayArgs& a) {
+  (void)instructor_settings(a);  // a bad --settings file is refused before anything opens
   std::unique_ptr<view::Display> display;
   // The demo plays headless unless a window or pictures are asked for; every other
   // input needs the window's events or a device, and a window when there is a display.
@@ -262,7 +285,14 @@ void register_play(CLI::App& app, Selected& selected) {
                   "In a window with a trainee: the menu is this course (a name under scripts/courses/ or a file), in "
                   "order, passed exercises ticked and the ones after the next unpassed one locked (default: basics "
                   "for the shipped exercises; none: the plain folder)");
-  view::add_display_options(*cmd, args->display);
+  cmd->add_option("--settings", args->settings,
+                  "The instructor's settings, a JSON object: {\"hide_volumes\": true, \"allow_pause\": false, "
+                  "\"max_attempts\": 3} (docs/rendering.md, \"Instructor settings\"); the flags below win over it");
+  cmd->add_flag("--hide-volumes", args->hide_volumes, "In a window: the HUD shows no exact volume, only the marks");
+  cmd->add_flag("--no-pause", args->no_pause, "In a window: space does not pause an exercise");
+  add_whole_option(*cmd, "--max-attempts", args->max_attempts,
+                   "In a window: attempts per exercise (with --trainee, counting the recorded ones; 0 = no limit)", 0,
+                   kMaxAttemptsLimit);
   cmd->callback([args, &selected] {
     selected.run = [args] {
       PlayArgs a = *args;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -137,7 +138,7 @@ class Game {
         }
         if (static_cast<std::size_t>(chosen_) < course.size() && course[static_cast<std::size_t>(chosen_)].locked) {
           say("locked " + picked.file.string());
-          locked_screen(picked, course[static_cast<std::size_t>(chosen_)]);
+          locked_screen(picked, locked_card(picked.title, course[static_cast<std::size_t>(chosen_)]));
           if (left_) return -1;
           say("menu");
           continue;
@@ -149,21 +150,34 @@ class Game {
   }
 
   // A locked exercise of the course: the card says what to pass first, until Enter or esc.
-  void locked_screen(const MenuEntry& e, const CourseMenuEntry& why) {
+  // (Also an exercise whose attempts are used up: settings.max_attempts.)
+  void locked_screen(const std::string& title, const liquid::World& backdrop, render::Card card) {
     view::Overlay hud;
-    hud.title = e.title;
+    hud.title = title;
     hud.show_time = false;
     hud.screen = "locked";
     hud.input_kind = input_kind(o_.input);
-    hud.card = locked_card(e.title, why);
-    hud.keys = "Enter or esc: menu";
-    const liquid::World& backdrop = e.preview ? e.preview->world() : blank_;
+    hud.card = std::move(card);
+    hud.keys = o_.menu ? "Enter or esc: menu" : "Enter or esc: quit";
     while (true) {
       const auto c = display_.present(backdrop, hud);
       if (c.quit) left_ = true;
+      if (c.quit || (!o_.menu && (c.back || c.select || c.click))) left_ = true;
       if (c.quit || c.back || c.select || c.click) return;
       std::this_thread::sleep_for(o_.screen_frame);
     }
+  }
+  void locked_screen(const MenuEntry& e, render::Card card) {
+    locked_screen(e.title, e.preview ? e.preview->world() : blank_, std::move(card));
+  }
+
+  // Attempts at `file` so far: the records' (with a trainee) or this game's.
+  int attempts_at(const std::filesystem::path& file) {
+    return o_.attempts_at ? o_.attempts_at(file) : used_[file.string()];
+  }
+  // Whether settings.max_attempts leaves no attempt at `file` beyond `extra` more.
+  bool attempts_used_up(const std::filesystem::path& file, int extra = 0) {
+    return o_.settings.max_attempts > 0 && attempts_at(file) + extra >= o_.settings.max_attempts;
   }
 
   // Plays tasks[index] once; returns true when the trainee asked to play it again.
@@ -174,6 +188,17 @@ class Game {
     try {
       session = std::make_unique<task::Session>(session_options(file));
       display_.begin_scene();
+      if (attempts_used_up(session->task_path())) {
+        say("no attempts left " + file.string());
+        render::Card card;
+        card.kicker = session->title();
+        card.headline = "No attempts left";
+        card.paragraphs = {"The instructor allows " + std::to_string(o_.settings.max_attempts) +
+                           (o_.settings.max_attempts == 1 ? " attempt" : " attempts") +
+                           " at this exercise, and all have been used. Ask the instructor for more."};
+        locked_screen(session->title(), session->world(), std::move(card));
+        return false;
+      }
       // The start card before the input is made: a mouse dragged on the card does not move
       // the cup (the input starts from a still hand).
       if (!start_screen(*session)) return false;
@@ -228,12 +253,19 @@ class Game {
       if (o_.on_pause) o_.on_pause(s, seconds);
     };
     const std::string kind = input_kind(o_.input);
-    const std::string keys = std::string("space: pause   r: start again   ") + (tracker_ ? "c: calibrate the tracker   " : "") +
+    const bool can_pause = o_.settings.allow_pause;
+    const bool can_restart = !attempts_used_up(s.task_path(), 1);  // this attempt is one
+    const std::string keys = std::string(can_pause ? "space: pause   " : "") + (can_restart ? "r: start again   " : "") +
+                             (tracker_ ? "c: calibrate the tracker   " : "") +
                              "esc: stop and see the result   ?: controls   F3: details";
     while (!s.finished()) {
       auto hud = pace.frame(s, display_, paused);
       hud.input_kind = kind;
       hud.keys = keys;
+      if (o_.settings.hide_volumes) {  // only the marks, as on real glassware
+        hud.lines = hide_volumes(hud.lines, hud.marks);
+        hud.messages = hide_volumes(hud.messages, hud.marks);
+      }
       const auto c = display_.present(s.world(), hud);
       if (!paused) ++out.frames;  // the frames of play: a paused one shows the same moment
       if (c.quit) left_ = true;
@@ -243,14 +275,14 @@ class Game {
         s.end("quit");
         break;
       }
-      if (c.restart) {  // its own attempt, abandoned: scored and recorded, no result screen
+      if (c.restart && can_restart) {  // its own attempt, abandoned: scored and recorded, no result screen
         say("restart");
         out.quit = true;
         s.end("quit");
         end_attempt(s, out);
         return true;
       }
-      if (c.pause_toggled) {
+      if (c.pause_toggled && can_pause) {
         if (paused) {
           end_pause();
         } else {
@@ -279,6 +311,7 @@ class Game {
 
   // A session that ended (its time, the task, esc, or a restart): scored and handed to on_end.
   void end_attempt(task::Session& s, PlayOutcome& out) {
+    ++used_[s.task_path().string()];
     out.score = s.score();
     last_ = out;
     if (o_.on_end) o_.on_end(s, out);
@@ -379,6 +412,7 @@ class Game {
   int chosen_ = 0;
   bool left_ = false;
   std::optional<PlayOutcome> last_;
+  std::map<std::string, int> used_;  // attempts per task file in this game
   task::TrackerInput* tracker_ = nullptr;  // the session's input when it is the tracker
   liquid::World blank_;
 };

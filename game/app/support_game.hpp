@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "app/course_menu.hpp"
+#include "app/instructor_settings.hpp"
 #include "app/screen_cards.hpp"
 #include "app/support_play.hpp"
 
@@ -59,8 +60,14 @@ struct GameOptions {
   /// menu, asked for each time the menu shows (an attempt may have passed a step); its stats
   /// replace menu_stats, a locked entry shows why instead of starting. Unset = a plain folder.
   std::function<std::vector<CourseMenuEntry>()> course;
+  /// The instructor's settings (app/instructor_settings.hpp): volumes hidden on the HUD, no
+  /// pause, attempts per exercise.
+  InstructorSettings settings;
+  /// With records: the trainee's recorded attempts at a task (for settings.max_attempts);
+  /// unset = the attempts of this game only.
+  std::function<int(const std::filesystem::path&)> attempts_at;
   /// One line per thing that happened ("menu", "play scripts/tasks/catch.lua", "card" (the
-  /// start card), "go" (the exercise runs), "result 100 passed", "locked TASK" (a locked exercise chosen), "error scripts/x.lua:3:
+  /// start card), "go" (the exercise runs), "result 100 passed", "locked TASK" (a locked exercise chosen), "no attempts left TASK", "pause", "error scripts/x.lua:3:
   /// ...", "quit"): for the terminal and for tests.
   std::ostream* log = nullptr;
 };
