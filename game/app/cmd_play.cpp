@@ -293,6 +293,7 @@ void register_play(CLI::App& app, Selected& selected) {
   add_whole_option(*cmd, "--max-attempts", args->max_attempts,
                    "In a window: attempts per exercise (with --trainee, counting the recorded ones; 0 = no limit)", 0,
                    kMaxAttemptsLimit);
+  view::add_display_options(*cmd, args->display);
   cmd->callback([args, &selected] {
     selected.run = [args] {
       PlayArgs a = *args;
