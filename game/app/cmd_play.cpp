@@ -3,7 +3,10 @@
 // 1 not passed, 2 bad usage or a bad task (file:line: message on stderr). In a window (and
 // with no --frames cap) it is the game of support_game.hpp: restart, a result screen, a
 // script's error on screen, and with --menu (or without TASK) the menu of exercises.
+#include <signal.h>
+
 #include <algorithm>
+#include <csignal>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -20,6 +23,7 @@
 #include "app/support_game.hpp"
 #include "app/support_numbers.hpp"
 #include "app/support_play.hpp"
+#include "app/task_watch.hpp"
 #include "core/errors.hpp"
 #include "core/text_quote.hpp"
 #include "records/attempt_recording.hpp"
@@ -27,12 +31,16 @@
 #include "records/course_script.hpp"
 #include "records/records_store.hpp"
 #include "records/trainee_name.hpp"
+#include "script/script_error.hpp"
+#include "script/language_text.hpp"
 #include "task/data_dir.hpp"
+#include "task/input_tracker.hpp"
 #include "task/recorder.hpp"
 #include "task/replay_outcome.hpp"
 #include "task/replay_session.hpp"
 #include "task/session_result.hpp"
 #include "task/signing.hpp"
+#include "view/ui_words.hpp"
 
 namespace pourlab::app {
 namespace {
@@ -43,6 +51,7 @@ constexpr std::int64_t kMaxFrames = 1'000'000'000;
 struct PlayArgs {
   std::string task;
   std::string input;  // --input; empty = default_input(): the mouse in a window, else demo
+  bool raw_pose = false;  // --raw-pose: a tracker input without smoothing and prediction
   long frames = 0;
   std::uint64_t seed = 1;
   bool json = false;
@@ -55,8 +64,23 @@ struct PlayArgs {
   std::string settings;  // --settings FILE (app/instructor_settings.hpp); the flags below win
   bool hide_volumes = false, no_pause = false;
   int max_attempts = -1;  // -1: the file's (or none)
+  bool watch = false;     // --watch: play again on every save of the task (or a lib/ file)
+  long watch_count = 0;   // --watch-count N: end after N plays (0 = at SIGINT / SIGTERM)
+  std::string lang;     // --lang CODE (default from LC_ALL / LC_MESSAGES / LANG, view/ui_words.hpp)
   view::DisplayOptions display;
 };
+
+/// The input the session gets: --input, else the display's default; --raw-pose adds `raw`
+/// to a tracker's spec (tracker/pose_filter.hpp is then bypassed).
+std::string chosen_input(const PlayArgs& a, const view::Display* display) {
+  std::string spec = a.input.empty() ? default_input(display) : a.input;
+  if (a.raw_pose) {
+    if (!task::is_tracker_spec(spec))
+      throw InputError("--raw-pose: the input " + quote(spec) + " is not a tracker (tracker:PORT or opentrack[:PORT])");
+    spec += ",raw";
+  }
+  return spec;
+}
 
 // What a session keeps while it runs: its replay (for --record, and for the records, which
 // keep the replay's bytes) and, with --trainee, the attempt being recorded.
@@ -153,7 +177,7 @@ std::optional<records::Course> menu_course(const PlayArgs& a, bool menu) {
 // the trainee chosen or typed there (leaving the sign-in leaves the game).
 int sign_in_then_play(const PlayArgs& a, view::Display& display) {
   std::vector<std::string> trainees = records::RecordsStore::open_for_writing(a.records).trainees();
-  const auto name = sign_in_screen(display, trainees, std::chrono::milliseconds(16));
+  const auto name = sign_in_screen(display, trainees, std::chrono::milliseconds(16), a.lang);
   if (!name) return 0;
   PlayArgs signed_in = a;
   signed_in.trainee = *name;
@@ -179,9 +203,15 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
     g.first = static_cast<int>(it - g.tasks.begin());
   }
   g.settings = instructor_settings(a);
-  g.input = a.input.empty() ? default_input(&display) : a.input;
+  g.input = chosen_input(a, &display);
   g.seed = a.seed;
+  g.language = a.lang;
   g.log = &std::cerr;
+  std::unique_ptr<TaskWatch> watch;
+  if (a.watch) {
+    watch = std::make_unique<TaskWatch>(a.task, task::default_scripts_dir(a.task));
+    g.saved = [&watch] { return watch->wait(std::chrono::milliseconds(0)); };
+  }
   const auto store = open_records(a);
   Recording recording;
   g.on_start = [&](task::Session& s) { recording = start_recording(a, s, course ? course->name : std::string()); };
@@ -194,7 +224,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
     recorded.reset();
     code = finish_session(a, s, out, recording, store.get(), key ? &*key : nullptr, &recorded);
   };
-  if (store) g.menu_stats = [&](const std::filesystem::path& task) { return menu_stats(*store, a.trainee, task); };
+  if (store) g.menu_stats = [&](const std::filesystem::path& task) { return menu_stats(*store, a.trainee, task, a.lang); };
   if (store) {
     g.attempts_at = [&](const std::filesystem::path& task) {
       records::AttemptFilter f;
@@ -218,6 +248,67 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   return g.menu || !last ? 0 : code;
 }
 
+// The session of a play without the game's screens: TASK, the seed, the language, print()
+// to the terminal.
+task::SessionOptions headless_options(const PlayArgs& a) {
+  task::SessionOptions opts;
+  opts.task = a.task;
+  opts.seed = a.seed;
+  opts.language = a.lang;
+  print_to_terminal(opts);
+  return opts;
+}
+
+// Set by SIGINT / SIGTERM while --watch waits: the watch ends cleanly, exit 0.
+volatile std::sig_atomic_t watch_stop = 0;
+extern "C" void stop_watching(int) { watch_stop = 1; }
+
+// One play of --watch: its result on stdout (the report, or one JSON line), or the task's
+// file:line: message on stderr (and as {"error": ...} with --json); never thrown, so the watch
+// goes on to the next save.
+void play_once_for_watch(const PlayArgs& a, view::Display* display) {
+  try {
+    task::Session session(headless_options(a));
+    session.set_input(make_input(a.input.empty() ? "demo" : a.input, session, display));
+    const PlayOutcome out = run_session(session, display, a.frames);
+    if (a.json) std::cout << task::session_json(session, out.score, out.frames).dump() << "\n";
+    else std::cout << task::session_report(session, out.score, out.frames);
+  } catch (const script::ScriptError& e) {
+    std::cerr << e.what() << "\n";
+    if (a.json)
+      std::cout << nlohmann::json{{"error", {{"file", e.file()}, {"line", e.line()}, {"message", script::format_script_error("", 0, e.message(), e.context())}}}}.dump() << "\n";
+  } catch (const InputError& e) {
+    std::cerr << "pourlab: " << e.what() << "\n";
+    if (a.json) std::cout << nlohmann::json{{"error", {{"file", nullptr}, {"line", nullptr}, {"message", e.what()}}}}.dump() << "\n";
+  }
+  std::cout << std::flush;
+}
+
+// Headless --watch: plays at once and again on every save of the task or of a lib/ file,
+// with the same seed, until SIGINT / SIGTERM or --watch-count plays.
+int watch_headless(const PlayArgs& a, view::Display* display) {
+  TaskWatch watch(a.task, task::default_scripts_dir(a.task));
+  struct sigaction stop {};
+  stop.sa_handler = stop_watching;  // no SA_RESTART: the wait's poll returns at once
+  sigemptyset(&stop.sa_mask);
+  struct sigaction old_int {}, old_term {};
+  sigaction(SIGINT, &stop, &old_int);
+  sigaction(SIGTERM, &stop, &old_term);
+  watch_stop = 0;
+  long plays = 0;
+  play_once_for_watch(a, display);
+  ++plays;
+  while (watch_stop == 0 && (a.watch_count == 0 || plays < a.watch_count)) {
+    if (!watch.wait(std::chrono::milliseconds(200))) continue;
+    std::cerr << "pourlab: " << quote(watch.changed(), 200) << " saved: playing again\n";
+    play_once_for_watch(a, display);
+    ++plays;
+  }
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  return 0;
+}
+
 int run_play(const PlayArgs& a) {
   (void)instructor_settings(a);  // a bad --settings file is refused before anything opens
   std::unique_ptr<view::Display> display;
@@ -234,14 +325,11 @@ int run_play(const PlayArgs& a) {
   if (a.task.empty() || a.menu)
     throw InputError("play: the menu needs a window (a display, or --display window); "
                      "give a TASK to play headless");
+  if (a.watch) return watch_headless(a, display.get());
   const auto store = open_records(a);
   const auto key = signing_key(a);
-  task::SessionOptions opts;
-  opts.task = a.task;
-  opts.seed = a.seed;
-  print_to_terminal(opts);
-  task::Session session(opts);
-  session.set_input(make_input(a.input.empty() ? default_input(display.get()) : a.input, session, display.get()));
+  task::Session session(headless_options(a));
+  session.set_input(make_input(chosen_input(a, display.get()), session, display.get()));
   const Recording recording = start_recording(a, session);
   const PlayOutcome out = run_session(session, display.get(), a.frames);
   return finish_session(a, session, out, recording, store.get(), key ? &*key : nullptr);
@@ -261,9 +349,11 @@ void register_play(CLI::App& app, Selected& selected) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--input", args->input,
                   "Who moves the held vessel: demo (the task's own demonstration), still (nobody: the idle "
-                  "trainee), mouse, gamepad (the window), tracker:PORT (the serial tracker), replay:FILE (a recorded "
-                  "session). Default: in a window the tracker of $POURLAB_TRACKER, else a plugged-in gamepad, else "
+                  "trainee), mouse, gamepad (the window), tracker:PORT (the serial tracker), opentrack[:PORT] (opentrack's "
+                  "UDP output, port 4242 by default), replay:FILE (a recorded session). Default: in a window the tracker of $POURLAB_TRACKER, else a plugged-in gamepad, else "
                   "the mouse; without a window the demo");
+  cmd->add_flag("--raw-pose", args->raw_pose,
+                "A tracker input's pose as it comes: no smoothing (One Euro filter) and no prediction over its latency");
   add_whole_option(*cmd, "--frames", args->frames,
                    "Stop after N frames (0 = at the task's time limit); in a window, N > 0 plays without the game's screens",
                    0, kMaxFrames);
@@ -293,10 +383,24 @@ void register_play(CLI::App& app, Selected& selected) {
   add_whole_option(*cmd, "--max-attempts", args->max_attempts,
                    "In a window: attempts per exercise (with --trainee, counting the recorded ones; 0 = no limit)", 0,
                    kMaxAttemptsLimit);
+  cmd->add_flag("--watch", args->watch,
+                "Play again whenever the task file, or a file of the scripts' lib/, is saved (same seed); headless, "
+                "print each result (or the file:line: message of a broken save); ends on SIGINT / SIGTERM");
+  add_whole_option(*cmd, "--watch-count", args->watch_count, "With --watch: end after N plays (0 = never)", 0, kMaxFrames);
+  cmd->add_option("--lang", args->lang,
+                  "The language of the game's words and of the tasks' tables of languages: en or ja (a task may "
+                  "give others); default from LC_ALL, LC_MESSAGES or LANG (ja_JP.UTF-8: ja), else en");
   view::add_display_options(*cmd, args->display);
   cmd->callback([args, &selected] {
     selected.run = [args] {
       PlayArgs a = *args;
+      if (a.lang.empty()) a.lang = view::language_from_environment();
+      if (a.watch && a.task.empty()) throw InputError("play: --watch needs a TASK to watch");
+      if (a.watch && (!a.record.empty() || !a.trainee.empty() || !a.records.empty()))
+        throw InputError("play: --watch is for authors: it records nothing (no --record, --trainee or --records)");
+      if (a.watch_count > 0 && !a.watch) throw InputError("play: --watch-count needs --watch");
+      if (!script::is_language_code(a.lang))
+        throw InputError("play: --lang " + quote(a.lang) + " is not a language code (two or three lowercase letters: en, ja)");
       if (!a.task.empty()) a.task = task::resolve_task(a.task).string();  // "catch": the shipped exercise
       return run_play(a);
     };

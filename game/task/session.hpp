@@ -41,7 +41,14 @@ struct SessionOptions {
   /// Where print() in the script goes (one line per call, "file:line: text", capped per
   /// session: script_console.hpp). Empty: only kept for console().
   std::function<void(std::string_view)> print;
+  /// The language the task's words are shown in where it gives a table of languages
+  /// ({en = ..., ja = ...}: script/language_text.hpp); English where it gives none for it.
+  std::string language = "en";
 };
+
+/// The scripts folder a task uses when SessionOptions::scripts_dir is empty: the task's
+/// grandparent when the task lies in a tasks/ folder, else DATA/scripts.
+std::filesystem::path default_scripts_dir(const std::filesystem::path& task);
 
 /// Called for every input sample, valid or not, in order; `step` is the index of the
 /// simulation step the sample is for (unchanged across invalid samples).
@@ -62,6 +69,7 @@ class Session {
   std::uint64_t task_hash() const;        // FNV-1a 64 of the task file's bytes
   std::uint64_t seed() const { return options_.seed; }
   const std::string& title() const;
+  const std::string& language() const { return options_.language; }
   const std::string& brief() const;
   /// The task's `pass_rule`, what it takes to pass in words; empty when the task gives none.
   const std::string& pass_rule() const;

@@ -22,8 +22,8 @@ run() { (cd "$scratch/work" && env -u POURLAB_DATA -u POURLAB_RECORDS -u POURLAB
 DESTDIR="$scratch/root" cmake --install "$build" --prefix /usr >"$scratch/install.log" ||
   fail "cmake --install failed: $(tail -3 "$scratch/install.log")"
 prefix=$scratch/root/usr
-for f in bin/pourlab bin/fake-isotrak share/pourlab/scripts/tasks/catch.lua share/pourlab/scripts/lib/scoring.lua \
-         share/pourlab/assets/calibration/default.json share/pourlab/assets/meshes/cup64.obj \
+for f in bin/pourlab bin/fake-isotrak bin/fake-opentrack share/pourlab/scripts/tasks/catch.lua share/pourlab/scripts/lib/scoring.lua \
+         share/pourlab/assets/calibration/default.json share/pourlab/assets/calibration/opentrack.json share/pourlab/assets/meshes/cup64.obj \
          share/doc/pourlab/README.md share/doc/pourlab/docs/install.md share/doc/pourlab/scripts/README.md; do
   [ -e "$prefix/$f" ] || fail "the install has no $f"
 done
@@ -77,7 +77,7 @@ deb=$(ls "$scratch/pkg"/pourlab_*.deb 2>/dev/null | head -1)
 [ -n "$deb" ] || fail "cpack made no pourlab_*.deb: $(tail -5 "$scratch/cpack.log")"
 dpkg-deb -I "$deb" >"$scratch/info"
 for field in '^ Package: pourlab$' '^ Section: education$' '^ Maintainer: .*<.*@.*>' '^ Depends: .*libc6' \
-             '^ Depends: .*fonts-dejavu-core' '^ Depends: .*libosmesa6' '^ Depends: .*liblua5\.4' '^ Depends: .*libsqlite3'; do
+             '^ Depends: .*fonts-dejavu-core' '^ Depends: .*libosmesa6' '^ Depends: .*liblua5\.4' '^ Depends: .*libsqlite3' '^ Recommends: .*fonts-noto-cjk'; do
   grep -qE "$field" "$scratch/info" || fail "the .deb's control has no line like '$field': $(cat "$scratch/info")"
 done
 dpkg-deb -x "$deb" "$scratch/deb"
