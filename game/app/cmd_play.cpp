@@ -14,7 +14,10 @@
 #include <optional>
 #include <string>
 
+#include "app/attempt_replay_path.hpp"
 #include "app/commands.hpp"
+#include "app/course_menu.hpp"
+#include "app/instructor_settings.hpp"
 #include "app/screen_cards.hpp"
 #include "app/screen_sign_in.hpp"
 #include "app/support_game.hpp"
@@ -25,6 +28,7 @@
 #include "core/text_quote.hpp"
 #include "records/attempt_recording.hpp"
 #include "records/attempt_signing.hpp"
+#include "records/course_script.hpp"
 #include "records/records_store.hpp"
 #include "records/trainee_name.hpp"
 #include "script/script_error.hpp"
@@ -51,11 +55,15 @@ struct PlayArgs {
   long frames = 0;
   std::uint64_t seed = 1;
   bool json = false;
-  std::string record;  // --record FILE (issue 7): write the session as a replay
+  std::string record;  // --record FILE (issue 7) or DIR (one replay per attempt: app/attempt_replay_path.hpp)
   bool menu = false;   // --menu: the menu of exercises after TASK (or at once without TASK)
   std::string tasks;   // --tasks DIR: the menu's folder (default DATA/scripts/tasks, task/data_dir.hpp)
   std::string trainee;  // --trainee NAME (issue 15): record the attempt in the records
   std::string records;  // --records FILE (default records::default_records_path())
+  std::string course;   // --course NAME|FILE|none: the signed-in trainee's menu (default basics)
+  std::string settings;  // --settings FILE (app/instructor_settings.hpp); the flags below win
+  bool hide_volumes = false, no_pause = false;
+  int max_attempts = -1;  // -1: the file's (or none)
   bool watch = false;     // --watch: play again on every save of the task (or a lib/ file)
   long watch_count = 0;   // --watch-count N: end after N plays (0 = at SIGINT / SIGTERM)
   std::string lang;     // --lang CODE (default from LC_ALL / LC_MESSAGES / LANG, view/ui_words.hpp)
@@ -79,6 +87,7 @@ std::string chosen_input(const PlayArgs& a, const view::Display* display) {
 struct Recording {
   std::unique_ptr<task::Recorder> replay;
   std::unique_ptr<records::AttemptRecording> attempt;
+  std::chrono::system_clock::time_point started;  // names the replay file of --record DIR
 };
 
 // The records --trainee writes to, opened (and checked) before anything is played, so a bad
@@ -92,11 +101,13 @@ std::unique_ptr<records::RecordsStore> open_records(const PlayArgs& a) {
 
 // Every sample the session takes passes the step hook into the recorder (and the attempt's
 // pour curve); the replay file is written once, with the result, when the session has ended.
-Recording start_recording(const PlayArgs& a, task::Session& session) {
+// `course`: the course the attempt is played in (its name, the attempt's `course` column).
+Recording start_recording(const PlayArgs& a, task::Session& session, const std::string& course = {}) {
   Recording r;
   if (a.record.empty() && a.trainee.empty()) return r;
   r.replay = std::make_unique<task::Recorder>(task::replay_header(session));
-  if (!a.trainee.empty()) r.attempt = std::make_unique<records::AttemptRecording>(session, a.trainee);
+  r.started = std::chrono::system_clock::now();
+  if (!a.trainee.empty()) r.attempt = std::make_unique<records::AttemptRecording>(session, a.trainee, course);
   session.set_step_hook([rep = r.replay.get(), att = r.attempt.get(), &session](long step, const task::InputSample& x) {
     rep->record(step, x);
     if (att) att->on_step(session);
@@ -111,9 +122,13 @@ int finish_session(const PlayArgs& a, const task::Session& session, const PlayOu
                    records::RecordsStore* store, const task::SigningKey* key, std::optional<records::Attempt>* added = nullptr) {
   const nlohmann::json result = task::session_json(session, out.score, out.frames);
   if (rec.replay && !a.record.empty()) {
+    const bool folder = is_record_folder(a.record);
+    const std::string file =
+        folder ? attempt_replay_path(a.record, session.task_path(), rec.started).string() : a.record;
     // Signed with the installation's key, so `pourlab replay` can tell an edited file.
-    rec.replay->save(a.record, task::recordable_result(result),
+    rec.replay->save(file, task::recordable_result(result),
                      [key](std::string_view text) { return task::sign(*key, text); });
+    if (folder) std::cerr << "recorded replay " << quote(file, 300) << "\n";
   }
   if (rec.attempt && store) {
     const auto replay = task::encode_replay(rec.replay->finish(task::recordable_result(result)));
@@ -140,6 +155,24 @@ std::optional<task::SigningKey> signing_key(const PlayArgs& a) {
 
 int run_windowed_game(const PlayArgs& a, view::Display& display);
 
+// --settings FILE, then the flags over it.
+InstructorSettings instructor_settings(const PlayArgs& a) {
+  InstructorSettings s = a.settings.empty() ? InstructorSettings{} : load_settings(a.settings);
+  if (a.hide_volumes) s.hide_volumes = true;
+  if (a.no_pause) s.allow_pause = false;
+  if (a.max_attempts >= 0) s.max_attempts = a.max_attempts;
+  return s;
+}
+
+// The course of a signed-in trainee's menu: --course, else the shipped `basics` when the menu
+// is the shipped exercises (no --tasks); none without a trainee, with --course none, or
+// without a menu.
+std::optional<records::Course> menu_course(const PlayArgs& a, bool menu) {
+  if (!menu || a.trainee.empty() || a.course == "none" || (a.course.empty() && !a.tasks.empty())) return std::nullopt;
+  const std::filesystem::path scripts = task::data_dir() / "scripts";
+  return records::load_course(records::course_file(a.course.empty() ? "basics" : a.course, scripts), scripts);
+}
+
 // In a window with --records and no --trainee: the sign-in screen first, then the game as
 // the trainee chosen or typed there (leaving the sign-in leaves the game).
 int sign_in_then_play(const PlayArgs& a, view::Display& display) {
@@ -156,7 +189,10 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   const auto key = signing_key(a);
   GameOptions g;
   g.menu = a.menu || a.task.empty();
-  if (g.menu) {
+  const std::optional<records::Course> course = menu_course(a, g.menu);
+  if (course) {
+    for (const auto& step : course->steps) g.tasks.push_back(step.task_path);
+  } else if (g.menu) {
     g.tasks = tasks_in(a.tasks.empty() ? task::data_dir() / "scripts" / "tasks" : std::filesystem::path(a.tasks));
   }
   if (!a.task.empty()) {
@@ -166,6 +202,7 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
     if (it == g.tasks.end()) it = g.tasks.insert(g.tasks.begin(), a.task);
     g.first = static_cast<int>(it - g.tasks.begin());
   }
+  g.settings = instructor_settings(a);
   g.input = chosen_input(a, &display);
   g.seed = a.seed;
   g.language = a.lang;
@@ -177,7 +214,10 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   }
   const auto store = open_records(a);
   Recording recording;
-  g.on_start = [&](task::Session& s) { recording = start_recording(a, s); };
+  g.on_start = [&](task::Session& s) { recording = start_recording(a, s, course ? course->name : std::string()); };
+  g.on_pause = [&](task::Session&, double seconds) {
+    if (recording.replay) recording.replay->record_pause(seconds);
+  };
   int code = 0;
   std::optional<records::Attempt> recorded;  // the attempt just added, for the result screen
   g.on_end = [&](task::Session& s, const PlayOutcome& out) {
@@ -185,6 +225,20 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
     code = finish_session(a, s, out, recording, store.get(), key ? &*key : nullptr, &recorded);
   };
   if (store) g.menu_stats = [&](const std::filesystem::path& task) { return menu_stats(*store, a.trainee, task, a.lang); };
+  if (store) {
+    g.attempts_at = [&](const std::filesystem::path& task) {
+      records::AttemptFilter f;
+      f.trainee = a.trainee;
+      f.task = task.filename().string();
+      return static_cast<int>(store->attempts(f).size());
+    };
+  }
+  if (store && course) {
+    g.course = [&] {
+      const records::CourseStanding standing = records::course_standing(*store, *course, a.trainee);
+      return course_menu(*course, &standing);
+    };
+  }
   g.history = [&]() -> std::optional<AttemptHistory> {
     if (!store || !recorded) return std::nullopt;
     return attempt_history(*store, *recorded);
@@ -256,6 +310,7 @@ int watch_headless(const PlayArgs& a, view::Display* display) {
 }
 
 int run_play(const PlayArgs& a) {
+  (void)instructor_settings(a);  // a bad --settings file is refused before anything opens
   std::unique_ptr<view::Display> display;
   // The demo plays headless unless a window or pictures are asked for; every other
   // input needs the window's events or a device, and a window when there is a display.
@@ -306,7 +361,9 @@ void register_play(CLI::App& app, Selected& selected) {
   cmd->add_flag("--json", args->json,
                 "Print one JSON object: task, score, passed, breakdown, ledger, frames, sim_ms_per_step, ...");
   cmd->add_option("--record", args->record,
-                  "Record the session as a replay FILE (docs/replay-format.md; play it with pourlab replay FILE)");
+                  "Record the session as a replay FILE (docs/replay-format.md; play it with pourlab replay FILE), or "
+                  "with an existing DIR (or one ending in /) every attempt, restarts included, as "
+                  "DIR/UTCTIME-TASK.replay");
   cmd->add_option("--trainee", args->trainee,
                   "Record the attempt in the training records under this trainee's name (any Unicode, at most 200 "
                   "characters; docs/records.md)");
@@ -314,6 +371,18 @@ void register_play(CLI::App& app, Selected& selected) {
                   "The records database (default $POURLAB_RECORDS, else $XDG_DATA_HOME/pourlab/records.sqlite, else "
                   "~/.local/share/pourlab/records.sqlite); in a window without --trainee, a sign-in screen asks who "
                   "is training");
+  cmd->add_option("--course", args->course,
+                  "In a window with a trainee: the menu is this course (a name under scripts/courses/ or a file), in "
+                  "order, passed exercises ticked and the ones after the next unpassed one locked (default: basics "
+                  "for the shipped exercises; none: the plain folder)");
+  cmd->add_option("--settings", args->settings,
+                  "The instructor's settings, a JSON object: {\"hide_volumes\": true, \"allow_pause\": false, "
+                  "\"max_attempts\": 3} (docs/rendering.md, \"Instructor settings\"); the flags below win over it");
+  cmd->add_flag("--hide-volumes", args->hide_volumes, "In a window: the HUD shows no exact volume, only the marks");
+  cmd->add_flag("--no-pause", args->no_pause, "In a window: space does not pause an exercise");
+  add_whole_option(*cmd, "--max-attempts", args->max_attempts,
+                   "In a window: attempts per exercise (with --trainee, counting the recorded ones; 0 = no limit)", 0,
+                   kMaxAttemptsLimit);
   cmd->add_flag("--watch", args->watch,
                 "Play again whenever the task file, or a file of the scripts' lib/, is saved (same seed); headless, "
                 "print each result (or the file:line: message of a broken save); ends on SIGINT / SIGTERM");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -95,6 +96,7 @@ class Game {
       return -1;
     }
     int shown = -1;
+    const std::vector<CourseMenuEntry> course = o_.course ? o_.course() : std::vector<CourseMenuEntry>{};
     while (true) {
       const MenuEntry& e = entries_[static_cast<std::size_t>(chosen_)];
       if (shown != chosen_) display_.begin_scene();
@@ -111,7 +113,13 @@ class Game {
         item.brief = entries_[i].error.empty() ? entries_[i].brief : tr(Word::does_not_load_why, o_.language);
         item.chosen = static_cast<int>(i) == chosen_;
         item.broken = !entries_[i].error.empty();
-        if (o_.menu_stats && entries_[i].error.empty()) item.stats = o_.menu_stats(entries_[i].file);
+        if (i < course.size()) {
+          item.stats = course[i].stats;
+          item.passed = course[i].passed;
+          item.locked = course[i].locked;
+        } else if (o_.menu_stats && entries_[i].error.empty()) {
+          item.stats = o_.menu_stats(entries_[i].file);
+        }
         hud.menu.push_back(std::move(item));
       }
       hud.screen = "menu";
@@ -137,10 +145,48 @@ class Game {
           say("menu");
           continue;
         }
+        if (static_cast<std::size_t>(chosen_) < course.size() && course[static_cast<std::size_t>(chosen_)].locked) {
+          say("locked " + picked.file.string());
+          locked_screen(picked, locked_card(picked.title, course[static_cast<std::size_t>(chosen_)]));
+          if (left_) return -1;
+          say("menu");
+          continue;
+        }
         return chosen_;
       }
       std::this_thread::sleep_for(o_.screen_frame);
     }
+  }
+
+  // A locked exercise of the course: the card says what to pass first, until Enter or esc.
+  // (Also an exercise whose attempts are used up: settings.max_attempts.)
+  void locked_screen(const std::string& title, const liquid::World& backdrop, render::Card card) {
+    view::Overlay hud;
+    hud.title = title;
+    hud.show_time = false;
+    hud.screen = "locked";
+    hud.input_kind = input_kind(o_.input);
+    hud.card = std::move(card);
+    hud.keys = o_.menu ? "Enter or esc: menu" : "Enter or esc: quit";
+    while (true) {
+      const auto c = display_.present(backdrop, hud);
+      if (c.quit) left_ = true;
+      if (c.quit || (!o_.menu && (c.back || c.select || c.click))) left_ = true;
+      if (c.quit || c.back || c.select || c.click) return;
+      std::this_thread::sleep_for(o_.screen_frame);
+    }
+  }
+  void locked_screen(const MenuEntry& e, render::Card card) {
+    locked_screen(e.title, e.preview ? e.preview->world() : blank_, std::move(card));
+  }
+
+  // Attempts at `file` so far: the records' (with a trainee) or this game's.
+  int attempts_at(const std::filesystem::path& file) {
+    return o_.attempts_at ? o_.attempts_at(file) : used_[file.string()];
+  }
+  // Whether settings.max_attempts leaves no attempt at `file` beyond `extra` more.
+  bool attempts_used_up(const std::filesystem::path& file, int extra = 0) {
+    return o_.settings.max_attempts > 0 && attempts_at(file) + extra >= o_.settings.max_attempts;
   }
 
   // Plays tasks[index] once; returns true when the trainee asked to play it again.
@@ -151,6 +197,17 @@ class Game {
     try {
       session = std::make_unique<task::Session>(session_options(file));
       display_.begin_scene();
+      if (attempts_used_up(session->task_path())) {
+        say("no attempts left " + file.string());
+        render::Card card;
+        card.kicker = session->title();
+        card.headline = "No attempts left";
+        card.paragraphs = {"The instructor allows " + std::to_string(o_.settings.max_attempts) +
+                           (o_.settings.max_attempts == 1 ? " attempt" : " attempts") +
+                           " at this exercise, and all have been used. Ask the instructor for more."};
+        locked_screen(session->title(), session->world(), std::move(card));
+        return false;
+      }
       // The start card before the input is made: a mouse dragged on the card does not move
       // the cup (the input starts from a still hand).
       if (reloading_) say("go");  // a reload goes straight on, as the author left it
@@ -200,43 +257,82 @@ class Game {
     PlayOutcome out;
     WallClockFrames pace;
     bool paused = false;
+    std::chrono::steady_clock::time_point paused_at;
+    // A pause ends (space again, or the session ends in it): its length goes to on_pause.
+    const auto end_pause = [&] {
+      if (!paused) return;
+      paused = false;
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - paused_at).count();
+      if (o_.on_pause) o_.on_pause(s, seconds);
+    };
     const std::string kind = input_kind(o_.input);
-    const std::string keys = tr(tracker_ ? Word::keys_play_tracker : Word::keys_play, o_.language);
+    const bool can_pause = o_.settings.allow_pause;
+    const bool can_restart = !attempts_used_up(s.task_path(), 1);  // this attempt is one
+    // The instructor's settings take keys away: then the line is built from what is left.
+    const std::string keys = can_pause && can_restart
+                                 ? tr(tracker_ ? Word::keys_play_tracker : Word::keys_play, o_.language)
+                                 : std::string(can_pause ? "space: pause   " : "") + (can_restart ? "r: start again   " : "") +
+                                       (tracker_ ? "c: calibrate the tracker   " : "") +
+                                       "esc: stop and see the result   ?: controls   F3: details";
     while (!s.finished()) {
       auto hud = pace.frame(s, display_, paused);
       hud.input_kind = kind;
       hud.keys = keys;
+      if (o_.settings.hide_volumes) {  // only the marks, as on real glassware
+        hud.lines = hide_volumes(hud.lines, hud.marks);
+        hud.messages = hide_volumes(hud.messages, hud.marks);
+      }
       hud.language = o_.language;
       const auto c = display_.present(s.world(), hud);
-      ++out.frames;
+      if (!paused) ++out.frames;  // the frames of play: a paused one shows the same moment
       if (c.quit) left_ = true;
+      if (c.quit || c.back || c.restart) end_pause();
       if (c.quit || c.back) {
         out.quit = true;
         s.end("quit");
         break;
       }
-      if (c.restart) {
+      if (c.restart && can_restart) {  // its own attempt, abandoned: scored and recorded, no result screen
         say("restart");
+        out.quit = true;
+        s.end("quit");
+        end_attempt(s, out);
         return true;
       }
       if (save_seen()) return true;
-      if (c.pause_toggled) paused = !paused;
+      if (c.pause_toggled && can_pause) {
+        if (paused) {
+          end_pause();
+        } else {
+          paused = true;
+          paused_at = std::chrono::steady_clock::now();
+          say("pause");
+        }
+      }
       if (c.calibrate) calibrate_screen(s);
       if (left_) {
+        end_pause();
         out.quit = true;
         s.end("quit");
         break;
       }
     }
-    out.score = s.score();
-    last_ = out;
-    if (o_.on_end) o_.on_end(s, out);
+    end_pause();  // the time ran out while paused: cannot happen today, kept for safety
+    end_attempt(s, out);
     const std::optional<AttemptHistory> history = o_.history ? o_.history() : std::nullopt;
     char banner[64];
     std::snprintf(banner, sizeof banner, "%.0f / 100 %s", out.score.score, out.score.passed ? "passed" : "not passed");
     say(std::string("result ") + banner + (out.quit ? " (stopped)" : ""));
     if (left_) return false;  // the window closed: nobody is there to read the result
     return result_screen(s, out, banner, history ? &*history : nullptr);
+  }
+
+  // A session that ended (its time, the task, esc, or a restart): scored and handed to on_end.
+  void end_attempt(task::Session& s, PlayOutcome& out) {
+    ++used_[s.task_path().string()];
+    out.score = s.score();
+    last_ = out;
+    if (o_.on_end) o_.on_end(s, out);
   }
 
   bool result_screen(const task::Session& s, const PlayOutcome& out, const std::string& banner,
@@ -349,6 +445,7 @@ class Game {
   int chosen_ = 0;
   bool left_ = false;
   std::optional<PlayOutcome> last_;
+  std::map<std::string, int> used_;  // attempts per task file in this game
   task::TrackerInput* tracker_ = nullptr;  // the session's input when it is the tracker
   liquid::World blank_;
 };

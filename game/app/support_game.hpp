@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "app/course_menu.hpp"
+#include "app/instructor_settings.hpp"
 #include "app/screen_cards.hpp"
 #include "app/support_play.hpp"
 
@@ -44,21 +46,34 @@ struct GameOptions {
   std::string calibration_path;
   /// Called with every session made, after its input is set (the recorder hooks here).
   std::function<void(task::Session&)> on_start;
-  /// Called once per session that ended (finished, or left with esc) with its outcome; not
-  /// for one abandoned by a restart or a script error.
+  /// Called once per session that ended (finished, left with esc, or abandoned by r during
+  /// play: each is its own attempt) with its outcome; not for one a script error stopped.
   std::function<void(task::Session&, const PlayOutcome&)> on_end;
+  /// Called when a pause (space) of a session ends -- unpaused, or the session ended in it --
+  /// with its wall-clock length; the recorder keeps it in the replay (docs/replay-format.md).
+  std::function<void(task::Session&, double seconds)> on_pause;
   /// With training records: called after on_end for what the result screen shows of the
   /// trainee's history (the pour curve, the previous best); unset or nullopt = nothing.
   std::function<std::optional<AttemptHistory>()> history;
   /// With training records and a trainee: the menu card's line for an exercise ("best 82 /
   /// 100 in 3 attempts"); unset = none.
   std::function<std::string(const std::filesystem::path&)> menu_stats;
+  /// With a course and a signed-in trainee: one entry per task (in `tasks`' order) for the
+  /// menu, asked for each time the menu shows (an attempt may have passed a step); its stats
+  /// replace menu_stats, a locked entry shows why instead of starting. Unset = a plain folder.
+  std::function<std::vector<CourseMenuEntry>()> course;
+  /// The instructor's settings (app/instructor_settings.hpp): volumes hidden on the HUD, no
+  /// pause, attempts per exercise.
+  InstructorSettings settings;
+  /// With records: the trainee's recorded attempts at a task (for settings.max_attempts);
+  /// unset = the attempts of this game only.
+  std::function<int(const std::filesystem::path&)> attempts_at;
   /// With --watch: true when the task (or a lib/ file) was saved since the last call. The
   /// game then loads it again at once with the same seed, from play, its result or its error
   /// screen, without the start card ("reload"); unset = never.
   std::function<bool()> saved;
   /// One line per thing that happened ("menu", "play scripts/tasks/catch.lua", "card" (the
-  /// start card), "go" (the exercise runs), "result 100 passed", "error scripts/x.lua:3:
+  /// start card), "go" (the exercise runs), "result 100 passed", "locked TASK" (a locked exercise chosen), "no attempts left TASK", "pause", "error scripts/x.lua:3:
   /// ...", "quit"): for the terminal and for tests.
   std::ostream* log = nullptr;
 };

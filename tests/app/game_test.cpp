@@ -123,6 +123,13 @@ return task
   }
 };
 
+// A task that runs for a minute: long enough to restart, pause or stop it by hand.
+constexpr const char* kLongTask = R"(local task = { title = "Long task", brief = "b", time_limit = 60 }
+function task.setup(scene) scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = { 0, 0, 0 }, held = true } end
+function task.score(scene) return { score = 10, passed = false, breakdown = {} } end
+return task
+)";
+
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
@@ -232,11 +239,7 @@ TEST(Game, PlayToTheEndShowsTheResultThenRestartPlaysAgain) {
 
 TEST(Game, RestartDuringPlayAbandonsTheAttemptAndEscStopsIt) {
   TaskFolder f;
-  f.write("a_good.lua", R"(local task = { title = "Long task", brief = "b", time_limit = 60 }
-function task.setup(scene) scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = { 0, 0, 0 }, held = true } end
-function task.score(scene) return { score = 10, passed = false, breakdown = {} } end
-return task
-)");
+  f.write("a_good.lua", kLongTask);
   std::ostringstream log;
   int ended = 0;
   auto g = f.options(log);
@@ -255,7 +258,7 @@ return task
   });
   run_game(g, d);
   EXPECT_TRUE(d.script_done());
-  EXPECT_EQ(ended, 1);  // the restarted attempt is not a result
+  EXPECT_EQ(ended, 2);  // the restarted attempt is an attempt of its own (abandoned), with no result screen
   bool result_shown = false;
   for (const auto& o : d.seen) {
     if (o.screen != "result") continue;
@@ -270,6 +273,107 @@ return task
   }
   EXPECT_TRUE(result_shown) << "esc during play must show the result, not skip it";
   EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "play", "card", "go", "restart", "play", "card", "go", "result", "menu", "quit"}));
+}
+
+// A course's menu: the entries' stats, ticks and locks on the menu's cards; Enter on a locked
+// exercise shows the card saying why (no session is made), esc goes back; the open one plays,
+// and the course is asked again when the menu comes back (an attempt may have passed a step).
+TEST(Game, ACourseMenuTicksLocksAndRefusesToStartALockedExercise) {
+  TaskFolder f;
+  std::ostringstream log;
+  auto g = f.options(log);
+  g.tasks = {f.dir / "a_good.lua", f.dir / "c_fails_later.lua"};
+  int asked = 0;
+  g.course = [&] {
+    ++asked;
+    std::vector<CourseMenuEntry> e(2);
+    e[0].task = g.tasks[0];
+    e[0].stats = "best 80 / 100 in 1 attempt, passed";
+    e[0].passed = true;
+    e[1].task = g.tasks[1];
+    e[1].stats = "locked: pass a_good first";
+    e[1].locked = true;
+    e[1].locked_why = "Pass a_good with 70 or more first.";
+    return e;
+  };
+  int started = 0;
+  g.on_start = [&](task::Session&) { ++started; };
+  ScriptedDisplay d({
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::down)},
+      {[](const view::Overlay& o) { return o.menu.size() == 2 && o.menu[1].chosen; }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return o.screen == "locked"; }, key(&view::Controls::back)},
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::up)},
+      {[](const view::Overlay& o) { return o.menu.size() == 2 && o.menu[0].chosen; }, key(&view::Controls::select)},
+      {banner, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::back)},
+  });
+  run_game(g, d);
+  EXPECT_TRUE(d.script_done());
+  const auto& menu = d.seen.front().menu;
+  ASSERT_EQ(menu.size(), 2u);
+  EXPECT_TRUE(menu[0].passed);
+  EXPECT_FALSE(menu[0].locked);
+  EXPECT_EQ(menu[0].stats, "best 80 / 100 in 1 attempt, passed");
+  EXPECT_TRUE(menu[1].locked);
+  EXPECT_EQ(menu[1].stats, "locked: pass a_good first");
+  bool card_shown = false;
+  for (const auto& o : d.seen) {
+    if (o.screen != "locked") continue;
+    card_shown = true;
+    ASSERT_TRUE(o.card.has_value());
+    EXPECT_EQ(o.card->headline, "Locked");
+    EXPECT_EQ(o.card->kicker, "Fails later");
+    EXPECT_EQ(o.card->paragraphs, (std::vector<std::string>{"Pass a_good with 70 or more first."}));
+    EXPECT_EQ(o.keys, "Enter or esc: menu");
+  }
+  EXPECT_TRUE(card_shown);
+  EXPECT_EQ(started, 1) << "the locked exercise must not start";
+  EXPECT_EQ(asked, 2) << "the course is asked each time the menu comes back from an exercise";
+  EXPECT_EQ(lines_of(log.str()),
+            (std::vector<std::string>{"menu", "locked", "menu", "play", "card", "go", "result", "menu", "quit"}));
+}
+
+// A pause is part of the session: on_pause hears its wall-clock length when it ends, and the
+// frames counted are the frames of play, not the paused ones.
+TEST(Game, APauseIsReportedWithItsLengthAndItsFramesAreNotCounted) {
+  TaskFolder f;
+  f.write("a_good.lua", kLongTask);
+  std::ostringstream log;
+  auto g = f.options(log);
+  std::vector<double> pauses;
+  long frames = -1;
+  g.on_pause = [&](task::Session& s, double seconds) {
+    pauses.push_back(seconds);
+    EXPECT_GT(s.time(), 0.0);
+  };
+  g.on_end = [&](task::Session&, const PlayOutcome& out) { frames = out.frames; };
+  auto since = std::make_shared<std::optional<std::chrono::steady_clock::time_point>>();
+  ScriptedDisplay d({
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return o.screen == "play" && o.time > 0.05; }, key(&view::Controls::pause_toggled)},
+      {[since](const view::Overlay& o) {  // paused for 150 ms of wall clock
+         if (!o.paused) return false;
+         if (!*since) *since = std::chrono::steady_clock::now();
+         return std::chrono::steady_clock::now() - **since > std::chrono::milliseconds(150);
+       },
+       key(&view::Controls::pause_toggled)},
+      {[](const view::Overlay& o) { return o.screen == "play" && !o.paused && o.time > 0.2; }, key(&view::Controls::pause_toggled)},
+      {[](const view::Overlay& o) { return o.paused; }, key(&view::Controls::back)},  // esc while paused
+      {[](const view::Overlay& o) { return o.screen == "result"; }, key(&view::Controls::select)},
+      {[](const view::Overlay& o) { return titled(o, "choose"); }, key(&view::Controls::back)},
+  });
+  run_game(g, d);
+  EXPECT_TRUE(d.script_done());
+  ASSERT_EQ(pauses.size(), 2u) << "the second pause ends with the session";
+  EXPECT_GE(pauses[0], 0.15);
+  EXPECT_LT(pauses[0], 5.0);
+  long play = 0, paused = 0;
+  for (const auto& o : d.seen) {
+    if (o.screen != "play") continue;
+    (o.paused ? paused : play) += 1;
+  }
+  EXPECT_GT(paused, 2);
+  EXPECT_EQ(frames, play) << "frames counted exclude the paused ones (" << paused << " paused)";
 }
 
 TEST(Game, WithoutAMenuTheResultLeavesTheGame) {
