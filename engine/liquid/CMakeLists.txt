@@ -13,6 +13,8 @@ add_library(pourlab_liquid STATIC
   lip_flow.cpp
   pour_model.cpp
   run_taps.cpp
+  slosh.cpp
+  slosh_vessels.cpp
   step.cpp
   vessel_cache.cpp
   world.cpp
@@ -30,6 +32,7 @@ pourlab_part_headers(pourlab_liquid
     particles.hpp
     pour_model.hpp
     random.hpp
+    slosh.hpp
     vessel_cache.hpp
     vessel_set.hpp
     world_data.hpp

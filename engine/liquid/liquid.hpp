@@ -89,7 +89,14 @@ inline constexpr int kMaxKinds = 255;
 struct LiquidKind {
   std::string name = "water";
   std::array<float, 3> colour{0.35f, 0.55f, 0.95f};  // linear RGB in [0, 1], for drawing
+  /// Dynamic viscosity (mPa s) and density (g/cm^3); the defaults are water at 20 C (CRC
+  /// Handbook of Chemistry and Physics). Their ratio, the kinematic viscosity, sets the
+  /// slosh damping (docs/slosh.md). Both finite and > 0.
+  double viscosity = 1.002;
+  double density = 0.998;
 };
+/// nu = mu / rho in cm^2/s (1 mPa s over 1 g/cm^3 is 0.01 cm^2/s).
+inline double kinematic_viscosity(const LiquidKind& k) { return 0.01 * k.viscosity / k.density; }
 
 struct WorldDef {
   double dt = 1.0 / 120.0;           // fixed simulation step (s)
@@ -119,6 +126,9 @@ struct WorldDef {
                                      //   no per-step work (docs/liquid.md, "Still vessels");
                                      //   false: every stage visits every vessel (the same
                                      //   results, kept to test and measure the sleeping)
+  bool slosh = true;                 // the resting liquid's surface sloshes (docs/slosh.md):
+                                     //   its plane tilts with the vessel's accelerations;
+                                     //   false: always level, exactly as before issue 17
 };
 /// The defaults above: 1/120 s, 981 cm/s^2 down, N = 10, one kind "water".
 WorldDef default_world_def();
@@ -201,6 +211,11 @@ struct VesselState {
   bool submerged = false;           // filled under another vessel's surface (not drawn)
   VesselId dipped_into;             // invalid unless dipped
   PourModel pour = PourModel::instant;
+  /// The liquid's surface plane (docs/slosh.md): its normal (world; up while it is still)
+  /// and its tilt from level (rad). `level` is the plane's height above C along world y at
+  /// C's x and z: the plane is n . (p - C - (0, level, 0)) = 0.
+  Vec3 surface_normal = Vec3::UnitY();
+  double slosh_angle = 0.0;
 };
 
 /// Structure-of-arrays view of the falling particles, valid until the next mutation.

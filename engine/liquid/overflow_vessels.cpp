@@ -19,7 +19,7 @@ constexpr double kVolumeEps = 1e-9;  // cc: one quantum
 Vec3 spawn_point(const VesselSlot& v, Vec3& out_dir) {
   const geometry::Shape& s = *v.def.shape;
   const geometry::Mat3& r = v.cache.rot;
-  const Vec3 f_local = r.transpose() * v.cache.pour_point;
+  const Vec3 f_local = r.transpose() * v.cache.liquid_pour_point;
   Vec3 d = f_local - v.catch_shape->mouth_centre;
   d -= d.dot(v.catch_shape->mouth_normal) * v.catch_shape->mouth_normal;
   if (d.squaredNorm() < 1e-18) d = v.catch_shape->mouth_u;
@@ -42,7 +42,8 @@ void overflow_vessels(WorldData& w) {
   for (std::uint32_t i : visit.sorted()) {
     auto& v = w.vessels[i];
     const double held = to_cc(v.total);
-    const double excess = held + v.displaced - v.cache.capacity;
+    // The sloshing plane's capacity (docs/slosh.md): the vessel's own while the surface is still.
+    const double excess = held + v.displaced - v.cache.liquid_capacity;
     if (!(excess > kVolumeEps) || v.total == 0) {
       v.over_capacity = false;
       std::fill(v.pour_owed.begin(), v.pour_owed.end(), 0);
@@ -52,8 +53,8 @@ void overflow_vessels(WorldData& w) {
     v.over_capacity = true;
     PourInput in;
     in.shape = v.def.shape.get();
-    in.orientation = v.pose.orientation;
-    in.previous_orientation = v.prev_pose.orientation;
+    in.orientation = v.cache.liquid;
+    in.previous_orientation = v.cache.liquid_step == w.steps ? v.cache.prev_liquid : v.prev_pose.orientation;
     in.excess_cc = excess;
     in.gravity = g;
     in.dt = w.def.dt;
@@ -72,15 +73,15 @@ void overflow_vessels(WorldData& w) {
     // Sub-particle remainders stay in the vessel (owed to a later step), unless the vessel
     // can no longer hold even one particle's worth: then they leave as a smaller particle,
     // so an upturned cup ends empty. Never pour below capacity (the budget).
-    const bool flush = v.cache.capacity - v.displaced < to_cc(w.qpp);
+    const bool flush = v.cache.liquid_capacity - v.displaced < to_cc(w.qpp);
     Vec3 out_dir;
     const Vec3 start = spawn_point(v, out_dir);
-    const Vec3 local_f = v.cache.rot.transpose() * v.cache.pour_point;
+    const Vec3 local_f = v.cache.rot.transpose() * v.cache.liquid_pour_point;
     const Vec3 vel = point_velocity(w, v, local_f) + out_dir * out.lip_speed;
     const Vec3 tangent = out_dir.cross(Vec3::UnitY()).squaredNorm() > 1e-12
                              ? Vec3(out_dir.cross(Vec3::UnitY()).normalized())
                              : Vec3(Vec3::UnitX());
-    const double lip = std::max(0.1, v.def.shape->lip_width(v.pose.orientation, std::max(out.head_cm, 0.05)));
+    const double lip = std::max(0.1, v.def.shape->lip_width(v.cache.liquid, std::max(out.head_cm, 0.05)));
     Quanta poured = 0;
     for (;;) {
       std::size_t k = 0;

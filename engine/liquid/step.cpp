@@ -62,8 +62,23 @@ void place_vessels(WorldData& w, double f) {
       w.moved.add(i);
       w.touched.add(i);
     }
+    if (w.def.slosh) {
+      slosh_vessel(w, i);
+    } else {
+      v.cache.liquid = v.pose.orientation;
+      v.cache.liquid_capacity = v.cache.capacity;
+      v.cache.liquid_pour_point = v.cache.pour_point;
+    }
   }
   w.moving.keep_if([&](std::uint32_t i) { return w.vessels[i].has_target || w.moved.contains(i); });
+  // A surface still swinging in a vessel that stands still (docs/slosh.md): it settles.
+  if (w.def.slosh) {
+    for (std::uint32_t i : w.sloshing.sorted())
+      if (!w.placed.contains(i)) slosh_vessel(w, i);
+    for (std::uint32_t i : w.placed.sorted())
+      if (w.vessels[i].slosh.active) w.sloshing.add(i);
+    w.sloshing.keep_if([&](std::uint32_t i) { return w.vessels[i].slosh.active; });
+  }
 }
 
 template <class F>

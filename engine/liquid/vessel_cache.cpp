@@ -30,7 +30,9 @@ void refresh_cache(const WorldData& w, VesselSlot& v) {
 // step (at 1e4 particles over 100 cups the solves were a third of the step).
 void update_level(VesselSlot& v) {
   VesselPoseCache& c = v.cache;
-  const VesselPoseCache::LevelInput in{v.pose.orientation, to_cc(v.total) + v.displaced};
+  // The sloshing plane's level (docs/slosh.md): at the liquid orientation, the vessel's own
+  // while the surface is still.
+  const VesselPoseCache::LevelInput in{v.cache.liquid, to_cc(v.total) + v.displaced};
   if (c.level_for == in) return;
   v.level = v.def.shape->level(in.orientation, in.volume);
   c.level_for = in;

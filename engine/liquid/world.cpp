@@ -20,6 +20,13 @@ bool finite(const Pose& p) {
          std::isfinite(p.orientation.phi) && std::isfinite(p.orientation.psi);
 }
 
+/// A kind's physics: the slosh damping divides by the density and takes a root of nu.
+void check_kind(const LiquidKind& k) {
+  const auto ok = [](double x) { return std::isfinite(x) && x > 0.0 && x <= 1e9; };
+  if (!ok(k.viscosity)) throw LiquidError("liquid kind '" + k.name + "': viscosity must be in (0, 1e9] mPa s");
+  if (!ok(k.density)) throw LiquidError("liquid kind '" + k.name + "': density must be in (0, 1e9] g/cm^3");
+}
+
 void check_def(const WorldDef& d) {
   const auto fail = [](const std::string& what) { throw LiquidError("world definition: " + what); };
   if (!(std::isfinite(d.dt) && d.dt > 0.0 && d.dt <= 1.0)) fail("dt must be in (0, 1] s, got " + std::to_string(d.dt));
@@ -31,6 +38,7 @@ void check_def(const WorldDef& d) {
   if (!(std::isfinite(d.spread) && d.spread >= 0.0)) fail("spread must be >= 0");
   if (d.kinds.empty() || d.kinds.size() > static_cast<std::size_t>(kMaxKinds))
     fail("needs 1 to 255 liquid kinds, got " + std::to_string(d.kinds.size()));
+  for (const auto& k : d.kinds) check_kind(k);
 }
 
 }  // namespace
@@ -73,6 +81,7 @@ World::~World() = default;
 
 KindId World::add_kind(const LiquidKind& kind) {
   if (d_->def.kinds.size() >= static_cast<std::size_t>(kMaxKinds)) throw LiquidError("too many liquid kinds (at most 255)");
+  check_kind(kind);
   for (const auto& k : d_->def.kinds)
     if (k.name == kind.name) throw LiquidError("liquid kind '" + kind.name + "' exists already");
   d_->def.kinds.push_back(kind);
@@ -113,11 +122,14 @@ VesselId World::add_vessel(const VesselDef& def) {
   v.flow = KindFlows{};
   v.flow.resize(d_->def.kinds.size());
   refresh_cache(*d_, v);
+  v.cache.liquid = v.pose.orientation;
+  v.cache.liquid_capacity = v.cache.capacity;
+  v.cache.liquid_pour_point = v.cache.pour_point;
   d_->vessel_names.emplace(v.def.name, static_cast<std::uint32_t>(d_->vessels.size()));
   d_->vessels.push_back(std::move(v));
   // New: every stage sees it at once (and the dip stage looks at every vessel again).
   const std::size_t n = d_->vessels.size();
-  for (VesselSet* s : {&d_->moving, &d_->placed, &d_->moved, &d_->touched, &d_->overflowing, &d_->caught_into})
+  for (VesselSet* s : {&d_->moving, &d_->placed, &d_->moved, &d_->touched, &d_->overflowing, &d_->caught_into, &d_->sloshing})
     s->resize(n);
   d_->moving.add(n - 1);
   d_->touched.add(n - 1);
@@ -235,6 +247,10 @@ VesselState World::vessel(VesselId id) const {
   s.submerged = v.submerged;
   if (v.dipped_into >= 0) s.dipped_into = VesselId{static_cast<std::uint32_t>(v.dipped_into)};
   s.pour = v.def.pour;
+  if (v.slosh.active) {
+    s.surface_normal = (Vec3::UnitY() + v.slosh.slope).normalized();
+    s.slosh_angle = std::atan(v.slosh.slope.norm());
+  }
   return s;
 }
 
@@ -322,6 +338,14 @@ std::uint64_t World::state_hash() const {
     h.add(static_cast<int>(v.submerged));
     h.add(static_cast<int>(v.def.pour));
     for (Quanta q : v.pour_owed) h.add(q);
+    // The slosh's state, only where it is not still, so a world whose vessels never moved
+    // (or with WorldDef::slosh off) hashes as before issue 17.
+    const SloshSlot& s = v.slosh;
+    if (s.active || s.ref_velocity != Vec3::Zero()) {
+      for (const Vec3* x : {&s.slope, &s.rate, &s.ref_velocity}) {
+        h.add(x->x()); h.add(x->y()); h.add(x->z());
+      }
+    }
   }
   for (const auto& t : d_->taps) {
     h.add(t.carry);

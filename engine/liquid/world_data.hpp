@@ -1,6 +1,7 @@
 #pragma once
 // The world's state, private to engine/liquid. A plain value: copying it snapshots the world
 // (shapes and their derived catch geometry are immutable and shared).
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "liquid/liquid.hpp"
 #include "liquid/particles.hpp"
 #include "liquid/random.hpp"
+#include "liquid/slosh.hpp"
 #include "liquid/vessel_set.hpp"
 
 namespace pourlab::liquid {
@@ -35,6 +37,27 @@ struct VesselPoseCache {
     bool operator==(const LevelInput&) const = default;
   };
   std::optional<LevelInput> level_for;
+  // The liquid's orientation (docs/slosh.md): the vessel's, turned so that the sloshing
+  // plane is level, and the capacity and pour point (world axes, relative to C) there. The
+  // overflow stage pours from these; with a still surface they are the values above.
+  geometry::Orientation liquid = {};
+  double liquid_capacity = 0;
+  Vec3 liquid_pour_point = Vec3::Zero();
+  geometry::Orientation prev_liquid = {};  // at the start of the step it was derived in
+  std::uint64_t liquid_step = ~std::uint64_t{0};  // that step (run_step's count), or none
+};
+
+/// A vessel's sloshing surface (slosh_vessels.cpp): the state of (S) and the mode it uses.
+struct SloshSlot {
+  Vec3 slope = Vec3::Zero();         // horizontal (world): normal = normalize(up + slope)
+  Vec3 rate = Vec3::Zero();          // d slope / dt (1/s)
+  Vec3 ref_velocity = Vec3::Zero();  // of the surface centre's vessel-fixed point last step
+  bool active = false;               // slope or rate non-zero
+  // The mode for a quantised (orientation, volume): a pure function of the key, so it is
+  // the same whichever steps asked (the sleeping and the never-sleeping world agree).
+  std::array<std::int64_t, 4> mode_key{};
+  bool has_mode = false;
+  SloshMode mode;
 };
 
 /// A vessel's flows over the world's life, per kind (index = KindId); the ledger's totals
@@ -58,6 +81,7 @@ struct VesselSlot {
   std::vector<Quanta> contents;  // per kind; invariant: sum == total
   Quanta total = 0;
   VesselPoseCache cache;
+  SloshSlot slosh;
   // Dipping: what vessels dipped into this one displace, and this one's relation.
   double displaced = 0;      // U (cc)
   double level = 0;          // H (cc) of contents + U
@@ -165,6 +189,7 @@ struct WorldData {
   VesselSet touched;      // contents, displacement or pose changed this step
   VesselSet overflowing;  // over_capacity
   VesselSet caught_into;  // have amounts in step_catch this step
+  VesselSet sloshing;     // their surface moves (SloshSlot::active): place_vessels visits them
   std::vector<VesselBounds> catch_bounds;  // per vessel, for its last step's motion
   DipState dip;
 };
@@ -184,6 +209,9 @@ void settle_catches(WorldData& w);
 void dip_vessels(WorldData& w);
 void overflow_vessels(WorldData& w);
 void run_taps(WorldData& w);
+/// After a vessel's pose for the step is set (place_vessels): advances its sloshing surface
+/// one step and derives its liquid orientation (slosh_vessels.cpp).
+void slosh_vessel(WorldData& w, std::uint32_t index);
 
 /// Adds q quanta of kind k to a vessel (keeps the total invariant).
 inline void vessel_add(VesselSlot& v, KindId k, Quanta q) {

@@ -14,7 +14,7 @@
 namespace pourlab::scenes {
 namespace {
 
-constexpr const char* kKeys = "still, sleep";
+constexpr const char* kKeys = "still, sleep, slosh";
 
 class BenchScene : public Scene {
  public:
@@ -67,6 +67,7 @@ class BenchScene : public Scene {
     d.floor_height = 0.0;
     // 0: every stage visits every vessel (the same results; to measure the sleeping).
     d.sleep_still_vessels = o.integer("sleep", 1, 0, 1) != 0;
+    d.slosh = read_slosh(o);
     return d;
   }
   void add_beaker(const std::string& name, const liquid::Vec3& base) {

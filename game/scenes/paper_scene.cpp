@@ -84,6 +84,7 @@ class PaperScene : public Scene {
     d.gravity = liquid::Vec3(0, -o.number("gravity", 57.6, 1.0, 1e4), 0);
     d.particles_per_cc = o.number("particles_per_cc", 10.0, 0.01, 1000.0);
     d.spread = o.number("spread", 0.0, 0.0, 1.0);
+    d.slosh = read_slosh(o);
     d.has_floor = true;  // "particles below the fixed vessel are removed": they land on the table
     d.floor_height = 0.0;
     return d;
@@ -104,7 +105,7 @@ std::unique_ptr<Scene> make_paper(SceneOptions& o) { return std::make_unique<Pap
 SceneInfo paper_scene_info() {
   return {"paper",
           "the paper's experiment: a hemisphere catches from the tap, holds, pours into the cube, skims from it",
-          "gravity, particles_per_cc, spread, pour, cube_cc, tap_cc_s", &make_paper};
+          "gravity, particles_per_cc, spread, pour, cube_cc, tap_cc_s, slosh", &make_paper};
 }
 
 }  // namespace pourlab::scenes

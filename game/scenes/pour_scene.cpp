@@ -15,11 +15,11 @@
 namespace pourlab::scenes {
 namespace {
 
-constexpr const char* kKeys = "shape, fill, start, rate, to, until, pour, cd";
+constexpr const char* kKeys = "shape, fill, start, rate, to, until, pour, cd, slosh";
 
 class PourScene : public Scene {
  public:
-  explicit PourScene(SceneOptions& o) {
+  explicit PourScene(SceneOptions& o) : world_(make_def(o)) {
     const std::string spec = o.text("shape", "cylinder:r=4,h=10");
     liquid::VesselDef cup = liquid::default_vessel_def();
     cup.name = "cup";
@@ -55,6 +55,11 @@ class PourScene : public Scene {
   void before_step(double t) override { world_.set_pose(cup_, pose_at(t)); }
 
  private:
+  static liquid::WorldDef make_def(SceneOptions& o) {
+    liquid::WorldDef d = liquid::default_world_def();
+    d.slosh = read_slosh(o);
+    return d;
+  }
   double tilt_deg(double t) const { return std::clamp((t - start_) * rate_, 0.0, to_); }
   /// Rotated by tilt_deg(t) about world z (the mouth tips towards -x), the rim centre fixed.
   geometry::Pose pose_at(double t) const { return tipped_about_rim(tilt_deg(t) * kDegree, pivot_, rim_centre_); }
@@ -71,7 +76,7 @@ class PourScene : public Scene {
 SceneInfo pour_scene_info() {
   return {"pour",
           "a held vessel (default cylinder:r=4,h=10 with 300 cc, or full when it holds less) turned about its rim centre: upright until "
-          "start s, then rate deg/s up to to deg, held until until s; pour=weir|instant, cd = weir Cd "
+          "start s, then rate deg/s up to to deg, held until until s; pour=weir|instant, cd = weir Cd, slosh=0|1 "
           "(docs/pour-realism.md)",
           kKeys, [](SceneOptions& o) -> std::unique_ptr<Scene> { return std::make_unique<PourScene>(o); }};
 }

@@ -88,6 +88,7 @@ class RainScene : public Scene {
     d.vertical_columns = o.integer("columns", 1, 0, 1) != 0;
     // 0: every stage visits every vessel (the same results; to measure the sleeping).
     d.sleep_still_vessels = o.integer("sleep", 1, 0, 1) != 0;
+    d.slosh = read_slosh(o);
     d.has_floor = true;
     d.floor_height = 0.0;
     return d;
@@ -103,7 +104,7 @@ std::unique_ptr<Scene> make_rain(SceneOptions& o) { return std::make_unique<Rain
 
 SceneInfo rain_scene_info() {
   return {"rain", "a benchmark: --set particles=N fall over --set vessels=M cups in a grid",
-          "particles, vessels, shape, particles_per_cc, spread, columns, sleep", &make_rain};
+          "particles, vessels, shape, particles_per_cc, spread, columns, sleep, slosh", &make_rain};
 }
 
 }  // namespace pourlab::scenes

@@ -40,6 +40,10 @@ class SceneOptions {
   std::vector<bool> used_;
 };
 
+/// `--set slosh=0|1` (default 1), every scene's: the resting liquid's surface sloshes
+/// (liquid::WorldDef::slosh, docs/slosh.md); 0 keeps it level, as before issue 17.
+inline bool read_slosh(SceneOptions& o) { return o.integer("slosh", 1, 0, 1) != 0; }
+
 class Scene {
  public:
   virtual ~Scene() = default;

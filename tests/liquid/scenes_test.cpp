@@ -24,19 +24,29 @@ std::uint64_t run(Scene& s, std::uint64_t steps) {
 }
 
 TEST(Scenes, PaperCatchesPoursAndSkims) {
-  auto s = make("paper", 1);
-  liquid::World& w = s->world();
-  const liquid::VesselId cup = w.find_vessel("hemisphere"), cube = w.find_vessel("cube");
-  run(*s, 5 * 120);  // caught and holding
-  const double caught = w.vessel(cup).volume_cc;
-  EXPECT_NEAR(caught, 24.0 * 3.5, 1.0);  // the tap ran 3.5 s at 24 cc/s, all into the cup
-  run(*s, 7 * 120);  // poured into the cube, upright again
-  EXPECT_LT(w.vessel(cup).volume_cc, 1.0);
-  EXPECT_NEAR(w.vessel(cube).volume_cc, 10800.0 + caught, 1.0);
-  run(*s, 6 * 120);  // dipped, filled, lifted out
-  EXPECT_NEAR(w.vessel(cup).volume_cc, w.shape(cup).capacity({}), 0.2);
-  EXPECT_FALSE(w.vessel(cup).dipped);
-  liquid::testing::expect_exact_ledger(w);
+  // With the surface level (the paper's model) all the cup caught goes into the cube. With
+  // it sloshing, the hand's move over the cube at the paper's gravity (57.6 cm/s^2: the
+  // move's 40 cm/s^2 tilts the surface by 35 degrees, where the hemisphere holds 61 cc of its
+  // 84) washes some over the rim on the way, onto the table (docs/slosh.md).
+  for (const char* slosh : {"0", "1"}) {
+    SCOPED_TRACE(std::string("slosh=") + slosh);
+    auto s = make("paper", 1, {{"slosh", slosh}});
+    liquid::World& w = s->world();
+    const liquid::VesselId cup = w.find_vessel("hemisphere"), cube = w.find_vessel("cube");
+    run(*s, 5 * 120);  // caught and holding
+    const double caught = w.vessel(cup).volume_cc;
+    EXPECT_NEAR(caught, 24.0 * 3.5, 1.0);  // the tap ran 3.5 s at 24 cc/s, all into the cup
+    run(*s, 7 * 120);  // poured into the cube, upright again
+    EXPECT_LT(w.vessel(cup).volume_cc, 1.0);
+    const double spilled = liquid::to_cc(w.ledger().total.spilled);
+    if (slosh[0] == '0') EXPECT_EQ(spilled, 0.0);
+    else EXPECT_GT(spilled, 5.0);
+    EXPECT_NEAR(w.vessel(cube).volume_cc + spilled, 10800.0 + caught, 1.0);
+    run(*s, 6 * 120);  // dipped, filled, lifted out
+    EXPECT_NEAR(w.vessel(cup).volume_cc, w.shape(cup).capacity({}), 0.2);
+    EXPECT_FALSE(w.vessel(cup).dipped);
+    liquid::testing::expect_exact_ledger(w);
+  }
 }
 
 TEST(Scenes, SameSeedSameHash) {

@@ -1,0 +1,144 @@
+// The sloshing surface in the world (docs/slosh.md): after place_vessels sets a vessel's pose
+// for the step, its surface's slope takes one step of (S) (slosh.hpp), driven by the
+// acceleration of the vessel-fixed point at the surface's centre, and the liquid orientation
+// the overflow stage pours from is derived from it. A vessel whose surface is still and that
+// does not accelerate keeps the values of its pose: nothing changes for it, and it leaves the
+// `sloshing` set, so a still vessel costs nothing.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "liquid/vessel_cache.hpp"
+#include "liquid/world_data.hpp"
+
+namespace pourlab::liquid {
+
+namespace {
+
+// Below these the surface is still (docs/slosh.md, "Still surfaces"): a slope of 1e-6 moves
+// the edge of a 10 cm surface by 5e-6 cm, a rate of 1e-5 /s decays under it within a step.
+constexpr double kStillSlope = 1e-6;
+constexpr double kStillRate = 1e-5;
+constexpr double kStillDrive = 1e-6;  // |a_h| / g
+// A pose change implying more than 10 g across is a placement (a script or a test putting the
+// vessel somewhere, a snapshot's pose), not a hand's motion: a hand shaking hard reaches 2-5
+// g, a 5 cm swing at 20 rad/s 2 g. It does not drive the surface.
+constexpr double kPlacementDrive = 10.0;
+
+// The mode is derived for the orientation rounded to 1/256 rad and the volume to 1/32 of an
+// octave: a tilting hand changes it every few steps, not every step, and the result is a
+// pure function of the key (so the sleeping and never-sleeping worlds agree bit for bit).
+constexpr double kAngleQuantum = 1.0 / 256.0;
+constexpr double kVolumeSteps = 32.0;
+
+double volume_nu(const WorldData& w, const VesselSlot& v) {
+  // A mixture's kinematic viscosity: the kinds' in proportion to their volumes.
+  if (v.contents.size() == 1) return kinematic_viscosity(w.def.kinds[0]);
+  double sum = 0;
+  for (std::size_t k = 0; k < v.contents.size(); ++k)
+    sum += static_cast<double>(v.contents[k]) * kinematic_viscosity(w.def.kinds[k]);
+  return v.total > 0 ? sum / static_cast<double>(v.total) : kinematic_viscosity(w.def.kinds[0]);
+}
+
+const SloshMode& mode_for(const WorldData& w, VesselSlot& v, double g) {
+  const auto& o = v.pose.orientation;
+  const double vol = to_cc(v.total);
+  const std::array<std::int64_t, 4> key{std::llround(o.theta / kAngleQuantum), std::llround(o.phi / kAngleQuantum),
+                                        std::llround(o.psi / kAngleQuantum),
+                                        std::llround(std::log2(std::max(vol, 1e-9)) * kVolumeSteps)};
+  SloshSlot& s = v.slosh;
+  if (!s.has_mode || s.mode_key != key) {
+    const geometry::Orientation q{static_cast<double>(key[0]) * kAngleQuantum,
+                                  static_cast<double>(key[1]) * kAngleQuantum,
+                                  static_cast<double>(key[2]) * kAngleQuantum};
+    const double qv = std::exp2(static_cast<double>(key[3]) / kVolumeSteps);
+    s.mode = slosh_mode(*v.def.shape, q, qv, g, volume_nu(w, v));
+    s.mode_key = key;
+    s.has_mode = true;
+  }
+  return s.mode;
+}
+
+void still(VesselSlot& v) {
+  v.slosh.slope = Vec3::Zero();
+  v.slosh.rate = Vec3::Zero();
+  v.slosh.active = false;
+}
+
+bool same_bits(const geometry::Orientation& a, const geometry::Orientation& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+}  // namespace
+
+void slosh_vessel(WorldData& w, std::uint32_t index) {
+  VesselSlot& v = w.vessels[index];
+  VesselPoseCache& c = v.cache;
+  SloshSlot& s = v.slosh;
+  const geometry::Orientation before = c.liquid;
+  c.prev_liquid = before;
+  c.liquid_step = w.steps + 1;  // the step about to run (run_step counts it first)
+  const double g = w.def.gravity.norm();
+  const SloshMode* mode = nullptr;
+  if (v.total > 0 && g > 0) {
+    mode = &mode_for(w, v, g);
+    if (!mode->valid) mode = nullptr;
+  }
+  if (!mode) {
+    still(v);
+    s.ref_velocity = Vec3::Zero();
+  } else {
+    const Vec3 vel = point_velocity(w, v, mode->centre_local);
+    Vec3 acc = (vel - s.ref_velocity) / w.def.dt;
+    s.ref_velocity = vel;
+    acc.y() = 0;
+    Vec3 eq = acc / g;
+    if (!(eq.norm() <= kPlacementDrive)) eq = Vec3::Zero();  // also NaN or infinite
+    if (!(std::isfinite(vel.x()) && std::isfinite(vel.y()) && std::isfinite(vel.z()))) {
+      still(v);
+      s.ref_velocity = Vec3::Zero();
+    } else if (s.active || eq.norm() > kStillDrive) {
+      Vec3 slope = Vec3::Zero(), rate = Vec3::Zero();
+      for (int i = 0; i < 2; ++i) {
+        const Vec3& e = mode->axis[i];
+        double x = s.slope.dot(e), r = s.rate.dot(e);
+        const double target = std::clamp(eq.dot(e), -kMaxSloshSlope, kMaxSloshSlope);
+        slosh_axis_step(x, r, mode->omega[i], mode->zeta[i], target, w.def.dt);
+        slope += x * e;
+        rate += r * e;
+      }
+      // Past the largest slope the surface would break: hold it there, and stop its motion
+      // outwards (it can swing back at once).
+      const double n = slope.norm();
+      if (n > kMaxSloshSlope) {
+        const Vec3 dir = slope / n;
+        slope = dir * kMaxSloshSlope;
+        rate -= std::max(0.0, rate.dot(dir)) * dir;
+      }
+      s.slope = slope;
+      s.rate = rate;
+      s.active = true;
+      if (!(std::isfinite(slope.x()) && std::isfinite(slope.z()) && std::isfinite(rate.x()) && std::isfinite(rate.z())))
+        still(v);
+      else if (slope.norm() < kStillSlope && rate.norm() < kStillRate && eq.norm() <= kStillDrive)
+        still(v);
+    }
+  }
+  if (!s.active) {
+    c.liquid = v.pose.orientation;
+    c.liquid_capacity = c.capacity;
+    c.liquid_pour_point = c.pour_point;
+  } else {
+    const geometry::Shape& shape = *v.def.shape;
+    const Vec3 n = (Vec3::UnitY() + s.slope).normalized();
+    c.liquid = liquid_orientation(c.rot, n);
+    c.liquid_capacity = shape.capacity(c.liquid);
+    // F at the liquid orientation is in the frame where the plane is level; the same point of
+    // the vessel in world axes.
+    const Vec3 f_local = geometry::rotation(c.liquid).transpose() * shape.pour_point(c.liquid);
+    c.liquid_pour_point = c.rot * f_local;
+  }
+  if (!same_bits(before, c.liquid)) w.touched.add(index);
+}
+
+}  // namespace pourlab::liquid
