@@ -45,7 +45,7 @@ class Trace {
   Trace(const std::string& path, liquid::World& w, liquid::VesselId held) : world_(w), held_(held) {
     if (path.empty()) return;
     out_.emplace(path, "--trace");
-    buffer_ = "t_s,tilt_deg";
+    buffer_ = "t_s,tilt_deg,slosh_deg";  // the held vessel's tilt and its surface's (docs/slosh.md)
     if (w.vessel_count() == 1) {
       buffer_ += ",volume_cc";
     } else {
@@ -71,10 +71,14 @@ class Trace {
  private:
   void row() {
     last_frame_ = static_cast<long>(std::floor(world_.time() * 60.0 + 1e-6));
-    double tilt = 0;
-    if (held_.valid()) tilt = geometry::tilt_angle(world_.vessel(held_).pose.orientation) * 180.0 / kPi;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6f,%.6f", world_.time(), tilt);
+    double tilt = 0, slosh = 0;
+    if (held_.valid()) {
+      const liquid::VesselState h = world_.vessel(held_);
+      tilt = geometry::tilt_angle(h.pose.orientation) * 180.0 / kPi;
+      slosh = h.slosh_angle * 180.0 / kPi;
+    }
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.6f,%.6f,%.6f", world_.time(), tilt, slosh);
     buffer_ += buf;
     for (std::size_t i = 0; i < world_.vessel_count(); ++i) {
       std::snprintf(buf, sizeof buf, ",%.9f", world_.vessel(world_.vessel_id(i)).volume_cc);
@@ -176,7 +180,7 @@ void register_sim(CLI::App& app, Selected& selected) {
   scenes_help +=
       "Prints steps, the ledger (cc), each vessel's volume (cc) and level (cm above its C), the\n"
       "state hash and ms_per_step (mean wall time of one step). Exit 1 if the ledger does not\n"
-      "balance. --trace FILE.csv writes t_s, tilt_deg of the held vessel and each vessel's volume\n"
+      "balance. --trace FILE.csv writes t_s, tilt_deg, slosh_deg of the held vessel and each vessel's volume\n"
       "(volume_cc, or NAME_cc with several vessels) at 60 frames per simulated second.";
   CLI::App* cmd = app.add_subcommand("sim", "run a scene of the liquid world headless (ledger, hash, speed)");
   cmd->footer(scenes_help);

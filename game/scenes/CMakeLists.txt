@@ -2,6 +2,7 @@
 # registry; a new scene is its NAME_scene.cpp, one line below and one line in scene_list.inc.
 add_library(pourlab_scenes STATIC
   bench_scene.cpp
+  carry_scene.cpp
   paper_scene.cpp
   pour_scene.cpp
   rain_scene.cpp

@@ -49,6 +49,28 @@ TEST(Scenes, PaperCatchesPoursAndSkims) {
   }
 }
 
+/// What the carry scene's cup lost (cc) over its whole schedule.
+double carry_spill(const std::string& accel, const std::string& slosh = "1") {
+  auto s = make("carry", 1, {{"accel", accel}, {"slosh", slosh}});
+  liquid::World& w = s->world();
+  const liquid::VesselId cup = s->held();
+  const double before = w.vessel(cup).volume_cc;
+  run(*s, s->default_steps());
+  liquid::testing::expect_exact_ledger(w);
+  // The carry ends where it should, still, and with a still surface settling.
+  EXPECT_NEAR(w.vessel(cup).pose.position.x(), 40.0, 1e-9);
+  return before - w.vessel(cup).volume_cc;
+}
+
+TEST(Scenes, AGentleCarrySpillsNothingAndAHardOneSpillsMoreTheHarderItIs) {
+  EXPECT_LT(carry_spill("20"), 1e-6);
+  const double hard = carry_spill("150"), harder = carry_spill("400");
+  EXPECT_GT(hard, 0.5);
+  EXPECT_GT(harder, hard + 0.5);
+  // With the surface kept level no carry spills (the paper's model).
+  EXPECT_LT(carry_spill("400", "0"), 1e-6);
+}
+
 TEST(Scenes, SameSeedSameHash) {
   auto a = make("paper", 5), b = make("paper", 5);
   EXPECT_EQ(run(*a, 600), run(*b, 600));
