@@ -8,5 +8,5 @@ add_library(pourlab_scenes STATIC
   rain_scene.cpp
   registry.cpp
 )
-pourlab_part_headers(pourlab_scenes PUBLIC scene.hpp PRIVATE rim_pivot.hpp scene_list.inc)
+pourlab_part_headers(pourlab_scenes PUBLIC scene.hpp PRIVATE held_cup.hpp rim_pivot.hpp scene_list.inc)
 target_link_libraries(pourlab_scenes PUBLIC pourlab_core pourlab_liquid pourlab_geometry)

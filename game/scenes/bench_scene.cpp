@@ -61,13 +61,9 @@ class BenchScene : public Scene {
 
  private:
   static liquid::WorldDef make_def(SceneOptions& o) {
-    liquid::WorldDef d = liquid::default_world_def();
-    d.seed = o.seed();
-    d.has_floor = true;
-    d.floor_height = 0.0;
+    liquid::WorldDef d = table_world_def(o);
     // 0: every stage visits every vessel (the same results; to measure the sleeping).
     d.sleep_still_vessels = o.integer("sleep", 1, 0, 1) != 0;
-    d.slosh = read_slosh(o);
     return d;
   }
   void add_beaker(const std::string& name, const liquid::Vec3& base) {

@@ -5,8 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/errors.hpp"
-#include "core/text_quote.hpp"
+#include "scenes/held_cup.hpp"
 #include "scenes/scene.hpp"
 
 namespace pourlab::scenes {
@@ -17,15 +16,8 @@ constexpr double kStart = 0.5;  // s of rest before the carry, so the trace show
 
 class CarryScene : public Scene {
  public:
-  explicit CarryScene(SceneOptions& o) : world_(make_def(o)) {
-    const std::string spec = o.text("shape", "cylinder:r=4,h=10");
-    liquid::VesselDef cup = liquid::default_vessel_def();
-    cup.name = "cup";
-    try {
-      cup.shape = geometry::parse_shape(spec);
-    } catch (const geometry::GeometryError& e) {
-      throw InputError("carry scene: --set shape=" + escaped(spec) + ": " + e.what());
-    }
+  explicit CarryScene(SceneOptions& o) : world_(table_world_def(o)) {
+    liquid::VesselDef cup = held_cup(o, "carry");
     const double upright = cup.shape->capacity(geometry::Orientation{});
     // "Full": 90 % of what it holds upright (1 cm under the brim of the default cup).
     const double fill = o.number("fill", 0.9 * upright, 0.0, upright);
@@ -34,7 +26,6 @@ class CarryScene : public Scene {
     hold_ = o.number("hold", 3.0, 0.0, 3600.0);
     cup.pour = liquid::parse_pour_model(o.text("pour", "weir"));
     cup.discharge_coefficient = liquid::kLipDischargeCoefficient;
-    cup.held = true;
     cup.contents_cc = {fill};
     // Its lowest point 20 cm over the table, so what washes over lands there (spilled).
     start_ = geometry::Vec3(0.0, 20.0 - cup.shape->lowest({}), 0.0);
@@ -54,14 +45,6 @@ class CarryScene : public Scene {
   }
 
  private:
-  static liquid::WorldDef make_def(SceneOptions& o) {
-    liquid::WorldDef d = liquid::default_world_def();
-    d.seed = o.seed();
-    d.has_floor = true;
-    d.floor_height = 0.0;
-    d.slosh = read_slosh(o);
-    return d;
-  }
   /// Each half of the way at constant acceleration: d/2 = a T^2 / 2.
   double half_time() const { return std::sqrt(distance_ / accel_); }
   /// x along the way at time t: speeding up, then braking, then there.

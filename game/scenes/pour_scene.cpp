@@ -9,6 +9,7 @@
 #include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "core/text_quote.hpp"
+#include "scenes/held_cup.hpp"
 #include "scenes/rim_pivot.hpp"
 #include "scenes/scene.hpp"
 
@@ -20,14 +21,7 @@ constexpr const char* kKeys = "shape, fill, start, rate, to, until, pour, cd, sl
 class PourScene : public Scene {
  public:
   explicit PourScene(SceneOptions& o) : world_(make_def(o)) {
-    const std::string spec = o.text("shape", "cylinder:r=4,h=10");
-    liquid::VesselDef cup = liquid::default_vessel_def();
-    cup.name = "cup";
-    try {
-      cup.shape = geometry::parse_shape(spec);
-    } catch (const geometry::GeometryError& e) {
-      throw InputError("pour scene: --set shape=" + escaped(spec) + ": " + e.what());
-    }
+    liquid::VesselDef cup = held_cup(o, "pour");
     const double upright = cup.shape->capacity(geometry::Orientation{});
     // 300 cc (the reference pour's), or the upright capacity when the vessel holds less
     // (hemisphere:r=5 holds 261.8 cc): the default always fits, as a given fill must.
@@ -41,7 +35,6 @@ class PourScene : public Scene {
     // The pivot is the centre of the rim, which the reference cup turns about: the centroid
     // of the mouth polygon in the vessel frame, kept 30 cm up so the stream has room to fall.
     rim_centre_ = rim_centre(*cup.shape);
-    cup.held = true;
     cup.contents_cc = {fill};
     cup.pose = pose_at(0);
     cup_ = world_.add_vessel(cup);

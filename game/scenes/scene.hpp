@@ -43,6 +43,15 @@ class SceneOptions {
 /// `--set slosh=0|1` (default 1), every scene's: the resting liquid's surface sloshes
 /// (liquid::WorldDef::slosh, docs/slosh.md); 0 keeps it level, as before issue 17.
 inline bool read_slosh(SceneOptions& o) { return o.integer("slosh", 1, 0, 1) != 0; }
+/// The default world with the command's seed, a table top at y = 0 and `--set slosh=`.
+inline liquid::WorldDef table_world_def(SceneOptions& o) {
+  liquid::WorldDef d = liquid::default_world_def();
+  d.seed = o.seed();
+  d.has_floor = true;
+  d.floor_height = 0.0;
+  d.slosh = read_slosh(o);
+  return d;
+}
 
 class Scene {
  public:
