@@ -10,6 +10,7 @@ add_library(pourlab_liquid STATIC
   move_particles.cpp
   overflow_vessels.cpp
   particle_pass.cpp
+  kinds.cpp
   lip_flow.cpp
   pour_model.cpp
   run_taps.cpp

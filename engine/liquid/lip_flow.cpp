@@ -152,8 +152,12 @@ double weir_discharge(const geometry::Shape& shape, const geometry::Orientation&
     const double st = std::sin(t), ct = std::cos(t);
     integral += w * half * shape.lip_width(o, head_cm * st * st) * st * ct * ct;
   }
-  return params.discharge_coefficient * std::sqrt(2.0 * params.gravity) * 2.0 * head_cm *
-         std::sqrt(head_cm) * integral;
+  const double weir = params.discharge_coefficient * std::sqrt(2.0 * params.gravity) * 2.0 * head_cm *
+                      std::sqrt(head_cm) * integral;
+  const double extra_nu = params.kinematic_viscosity - kWaterKinematicViscosity;
+  if (!(extra_nu > 0) || !(weir > 0)) return weir;
+  const double film = params.gravity * shape.lip_width(o, head_cm) * head_cm * head_cm * head_cm / (3.0 * extra_nu);
+  return film > 0 ? weir * film / (weir + film) : 0.0;
 }
 
 // ---- one step -----------------------------------------------------------------------------

@@ -45,6 +45,10 @@ namespace pourlab::liquid {
 struct LipFlowParams {
   double discharge_coefficient = kLipDischargeCoefficient;  // Cd of (W), > 0
   double gravity = 981.0;                                   // |g| (cm/s^2), > 0
+  /// The liquid's kinematic viscosity (cm^2/s). Cd is fitted on water, so it holds water's
+  /// own losses; a more viscous liquid pours through (W) in series with a viscous film
+  /// (weir_discharge), which takes the viscosity beyond water's.
+  double kinematic_viscosity = kWaterKinematicViscosity;
 };
 
 /// The liquid standing above the pour point at one orientation: S(dz), the volume of the
@@ -82,6 +86,11 @@ class LipHead {
 };
 
 /// (W): the rate (cc/s) over the lip at head h (cm). 0 for h <= 0; non-decreasing in h.
+/// The low-Reynolds correction: a liquid more viscous than water also has to run as a
+/// film down the lip, and a gravity-driven film of thickness h carries q = g h^3 / (3 nu) per
+/// unit width (Nusselt's film flow); the two in series, 1/Q = 1/Q_W + 1/Q_film with
+/// Q_film = g w(h) h^3 / (3 (nu - nu_water)), so water pours exactly as (W) and honey (nu ~
+/// 70 cm^2/s) at a few per cent of it (docs/slosh.md, "Liquid kinds").
 double weir_discharge(const geometry::Shape& shape, const geometry::Orientation& o, double head_cm,
                       const LipFlowParams& params);
 

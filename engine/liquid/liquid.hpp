@@ -21,6 +21,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -97,6 +98,13 @@ struct LiquidKind {
 };
 /// nu = mu / rho in cm^2/s (1 mPa s over 1 g/cm^3 is 0.01 cm^2/s).
 inline double kinematic_viscosity(const LiquidKind& k) { return 0.01 * k.viscosity / k.density; }
+/// Water's at 20 C, the default kind's (0.01004 cm^2/s).
+inline const double kWaterKinematicViscosity = kinematic_viscosity(LiquidKind{});
+/// The built-in kinds with their physics at 20 C (docs/slosh.md, "Liquid kinds" cites each):
+/// water, milk, oil, syrup, honey. None for another name.
+std::optional<LiquidKind> builtin_kind(const std::string& name);
+/// Their names, in that order.
+const std::vector<std::string>& builtin_kind_names();
 
 struct WorldDef {
   double dt = 1.0 / 120.0;           // fixed simulation step (s)

@@ -59,6 +59,7 @@ void overflow_vessels(WorldData& w) {
     in.gravity = g;
     in.dt = w.def.dt;
     in.discharge_coefficient = v.def.discharge_coefficient;
+    in.kinematic_viscosity = mixture_viscosity(w, v);
     const PourOutput out = pour_outflow(v.def.pour, in);
     // This step's amount, split among the kinds in proportion, adds to what each kind is
     // owed: a rate model's flow under one particle per step is carried (issue 8) rather than

@@ -23,6 +23,7 @@ PourOutput weir_outflow(const PourInput& in) {
   step.dt = in.dt;
   step.params.discharge_coefficient = in.discharge_coefficient;
   step.params.gravity = in.gravity;
+  step.params.kinematic_viscosity = in.kinematic_viscosity;
   const LipFlowResult r = lip_outflow(step);
   PourOutput out;
   out.volume_cc = r.volume_cc;

@@ -17,6 +17,7 @@ struct PourInput {
   double gravity = 981;          // |g| (cm/s^2)
   double dt = 1.0 / 120.0;
   double discharge_coefficient = 0.6;
+  double kinematic_viscosity = kWaterKinematicViscosity;  // cm^2/s (lip_flow.hpp)
 };
 
 struct PourOutput {

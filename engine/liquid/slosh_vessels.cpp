@@ -25,34 +25,27 @@ constexpr double kStillDrive = 1e-6;  // |a_h| / g
 // g, a 5 cm swing at 20 rad/s 2 g. It does not drive the surface.
 constexpr double kPlacementDrive = 10.0;
 
-// The mode is derived for the orientation rounded to 1/256 rad and the volume to 1/32 of an
-// octave: a tilting hand changes it every few steps, not every step, and the result is a
+// The mode is derived for the orientation rounded to 1/256 rad and the volume and viscosity
+// to 1/32 of an octave: a tilting hand changes it every few steps, not every step, and the result is a
 // pure function of the key (so the sleeping and never-sleeping worlds agree bit for bit).
 constexpr double kAngleQuantum = 1.0 / 256.0;
 constexpr double kVolumeSteps = 32.0;
 
-double volume_nu(const WorldData& w, const VesselSlot& v) {
-  // A mixture's kinematic viscosity: the kinds' in proportion to their volumes.
-  if (v.contents.size() == 1) return kinematic_viscosity(w.def.kinds[0]);
-  double sum = 0;
-  for (std::size_t k = 0; k < v.contents.size(); ++k)
-    sum += static_cast<double>(v.contents[k]) * kinematic_viscosity(w.def.kinds[k]);
-  return v.total > 0 ? sum / static_cast<double>(v.total) : kinematic_viscosity(w.def.kinds[0]);
-}
-
 const SloshMode& mode_for(const WorldData& w, VesselSlot& v, double g) {
   const auto& o = v.pose.orientation;
   const double vol = to_cc(v.total);
-  const std::array<std::int64_t, 4> key{std::llround(o.theta / kAngleQuantum), std::llround(o.phi / kAngleQuantum),
+  const double nu = mixture_viscosity(w, v);
+  const std::array<std::int64_t, 5> key{std::llround(o.theta / kAngleQuantum), std::llround(o.phi / kAngleQuantum),
                                         std::llround(o.psi / kAngleQuantum),
-                                        std::llround(std::log2(std::max(vol, 1e-9)) * kVolumeSteps)};
+                                        std::llround(std::log2(std::max(vol, 1e-9)) * kVolumeSteps),
+                                        std::llround(std::log2(nu) * kVolumeSteps)};
   SloshSlot& s = v.slosh;
   if (!s.has_mode || s.mode_key != key) {
     const geometry::Orientation q{static_cast<double>(key[0]) * kAngleQuantum,
                                   static_cast<double>(key[1]) * kAngleQuantum,
                                   static_cast<double>(key[2]) * kAngleQuantum};
     const double qv = std::exp2(static_cast<double>(key[3]) / kVolumeSteps);
-    s.mode = slosh_mode(*v.def.shape, q, qv, g, volume_nu(w, v));
+    s.mode = slosh_mode(*v.def.shape, q, qv, g, std::exp2(static_cast<double>(key[4]) / kVolumeSteps));
     s.mode_key = key;
     s.has_mode = true;
   }

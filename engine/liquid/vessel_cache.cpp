@@ -67,6 +67,14 @@ std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount) {
   return share;
 }
 
+double mixture_viscosity(const WorldData& w, const VesselSlot& v) {
+  if (v.contents.size() == 1 || v.total <= 0) return kinematic_viscosity(w.def.kinds[0]);
+  double sum = 0;
+  for (std::size_t k = 0; k < v.contents.size(); ++k)
+    sum += static_cast<double>(v.contents[k]) * kinematic_viscosity(w.def.kinds[k]);
+  return sum / static_cast<double>(v.total);
+}
+
 Vec3 point_velocity(const WorldData& w, const VesselSlot& v, const Vec3& local) {
   const Vec3 now = v.pose.position + v.cache.rot * local;
   const Vec3 before = v.prev_pose.position + v.cache.prev_rot * local;

@@ -12,4 +12,8 @@ void refresh_cache(const WorldData& w, VesselSlot& v);
 /// World::vessel()).
 void update_level(VesselSlot& v);
 
+/// A vessel's liquid's kinematic viscosity (cm^2/s): its kinds' in proportion to their
+/// volumes (the first kind's when it is empty).
+double mixture_viscosity(const WorldData& w, const VesselSlot& v);
+
 }  // namespace pourlab::liquid

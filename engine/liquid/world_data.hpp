@@ -55,7 +55,7 @@ struct SloshSlot {
   bool active = false;               // slope or rate non-zero
   // The mode for a quantised (orientation, volume): a pure function of the key, so it is
   // the same whichever steps asked (the sleeping and the never-sleeping world agree).
-  std::array<std::int64_t, 4> mode_key{};
+  std::array<std::int64_t, 5> mode_key{};
   bool has_mode = false;
   SloshMode mode;
 };

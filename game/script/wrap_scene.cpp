@@ -44,14 +44,12 @@ std::optional<liquid::KindId> SceneBinding::find_kind(const std::string& name) c
 
 namespace {
 
-// Colours of the kinds exercises use; any other name gets one from its hash, so the same
+// Colours of the kinds exercises use beyond the built-in ones (liquid::builtin_kind); any
+// other name gets one from its hash, so the same
 // name is always drawn alike.
 std::array<float, 3> colour_for(const std::string& name) {
-  if (name == "water") return {0.35f, 0.55f, 0.95f};
   if (name == "stock") return {0.80f, 0.55f, 0.20f};
   if (name == "concentrate") return {0.85f, 0.15f, 0.30f};
-  if (name == "oil") return {0.95f, 0.85f, 0.25f};
-  if (name == "milk") return {0.95f, 0.95f, 0.92f};
   std::uint32_t h = 2166136261u;
   for (unsigned char c : name) h = (h ^ c) * 16777619u;
   return {0.3f + 0.6f * static_cast<float>(h & 0xff) / 255.f, 0.3f + 0.6f * static_cast<float>((h >> 8) & 0xff) / 255.f,
@@ -60,9 +58,19 @@ std::array<float, 3> colour_for(const std::string& name) {
 
 }  // namespace
 
+/// A kind named in a script: a built-in one with its physics (water, milk, oil, syrup,
+/// honey; docs/slosh.md), or a new name with water's physics and a colour of its own.
+liquid::LiquidKind named_kind(const std::string& name) {
+  if (auto k = liquid::builtin_kind(name)) return *k;
+  liquid::LiquidKind kind;
+  kind.name = name;
+  kind.colour = colour_for(name);
+  return kind;
+}
+
 liquid::KindId SceneBinding::kind(const std::string& name) {
   if (auto k = find_kind(name)) return *k;
-  liquid::LiquidKind kind{name, colour_for(name)};
+  liquid::LiquidKind kind = named_kind(name);
   if (world) return world->add_kind(kind);
   if (def.kinds.size() >= static_cast<std::size_t>(liquid::kMaxKinds))
     throw InputError("too many liquid kinds (at most 255)");
@@ -182,11 +190,16 @@ int l_add_kind(lua_State* L) {
     SceneBinding& s = self(L, fn);
     require_setup(L, s, fn);
     check_table(L, fn, 2, "kind");
-    check_fields(L, fn, 2, {"name", "colour"});
+    check_fields(L, fn, 2, {"name", "colour", "viscosity", "density"});
     const std::string name = field_string(L, fn, 2, "name");
     if (name.empty()) raise(L, fn, "field 'name' must not be empty");
     if (s.find_kind(name)) raise(L, fn, "kind '" + name + "' exists already");
-    liquid::LiquidKind kind{name, colour_for(name)};
+    liquid::LiquidKind kind = named_kind(name);
+    // Physics (docs/slosh.md): mPa s and g/cm^3, the built-in kind's or water's by default.
+    kind.viscosity = field_number(L, fn, 2, "viscosity", kind.viscosity);
+    kind.density = field_number(L, fn, 2, "density", kind.density);
+    if (!(kind.viscosity > 0 && kind.viscosity <= 1e9)) raise(L, fn, "field 'viscosity' must be in (0, 1e9] mPa s");
+    if (!(kind.density > 0 && kind.density <= 1e9)) raise(L, fn, "field 'density' must be in (0, 1e9] g/cm^3");
     if (push_field(L, 2, "colour") != LUA_TNIL) {
       const auto c = check_number_array(L, fn, lua_gettop(L), "colour", 3);
       for (int i = 0; i < 3; ++i) {

@@ -78,6 +78,8 @@
 ---@class KindDef
 ---@field name string
 ---@field colour number[] {r, g, b} 0..1
+---@field viscosity? number mPa s (a built-in kind's, else water's 1.002)
+---@field density? number g/cm^3 (a built-in kind's, else water's 0.998)
 
 ---@class Scene
 local Scene = {}

@@ -19,6 +19,7 @@ add_executable(liquid_tests
   taps_test.cpp
   vessel_cache_test.cpp
   slosh_test.cpp
+  kinds_test.cpp
 )
 target_link_libraries(liquid_tests PRIVATE pourlab_liquid_internals pourlab_scenes GTest::gtest_main)
 gtest_discover_tests(liquid_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS liquid)

@@ -52,6 +52,31 @@ TEST(KindFlows, PerKindFlowsAddUpToTheTotals) {
   EXPECT_EQ(v(8), 0);
 }
 
+TEST(KindFlows, BuiltInKindsHaveTheirPhysicsAndAddKindSetsIt) {
+  auto s = testing::make_session("physics", R"(
+local task = { title = "physics", brief = "b", time_limit = 0.1 }
+function task.setup(scene)
+  scene:add_kind { name = "glycerol", viscosity = 1412, density = 1.261 }
+  scene:add_kind { name = "honey" }
+  scene:add_vessel { name = "cup", shape = "cylinder:r=2,h=2", position = { 0, 0, 0 }, contents = { oil = 1 } }
+end
+function task.score(scene) return { score = 0, passed = true, breakdown = {} } end
+return task
+)");
+  const auto& kinds = s->world().kinds();
+  const auto find = [&](const std::string& name) {
+    for (const auto& k : kinds)
+      if (k.name == name) return k;
+    ADD_FAILURE() << "no kind " << name;
+    return liquid::LiquidKind{};
+  };
+  EXPECT_DOUBLE_EQ(find("glycerol").viscosity, 1412);
+  EXPECT_DOUBLE_EQ(find("glycerol").density, 1.261);
+  EXPECT_DOUBLE_EQ(find("honey").viscosity, liquid::builtin_kind("honey")->viscosity);
+  EXPECT_DOUBLE_EQ(find("oil").density, liquid::builtin_kind("oil")->density);  // named in contents
+  EXPECT_DOUBLE_EQ(find("water").viscosity, liquid::LiquidKind{}.viscosity);
+}
+
 TEST(KindFlows, AnUnknownKindIsAnErrorNamingIt) {
   const auto e = testing::error_of("unknown_kind", R"(
 local task = { title = "k", brief = "b", time_limit = 0.1 }
