@@ -25,11 +25,13 @@ constexpr double kStillDrive = 1e-6;  // |a_h| / g
 // g, a 5 cm swing at 20 rad/s 2 g. It does not drive the surface.
 constexpr double kPlacementDrive = 10.0;
 
-// The mode is derived for the orientation rounded to 1/256 rad and the volume and viscosity
-// to 1/32 of an octave: a tilting hand changes it every few steps, not every step, and the result is a
-// pure function of the key (so the sleeping and never-sleeping worlds agree bit for bit).
-constexpr double kAngleQuantum = 1.0 / 256.0;
-constexpr double kVolumeSteps = 32.0;
+// The mode is derived for the orientation rounded to 1/64 rad (0.9 degrees) and the volume
+// and viscosity to 1/16 of an octave (4.4 %; w moves by at most half that, in a shallow
+// fill): a tilting hand re-derives it every few dozen steps, not every step (the mesh pass
+// was a quarter of the paper scene's step at 1/256 rad), and the result is a pure function
+// of the key (so the sleeping and never-sleeping worlds agree bit for bit).
+constexpr double kAngleQuantum = 1.0 / 64.0;
+constexpr double kVolumeSteps = 16.0;
 
 const SloshMode& mode_for(const WorldData& w, VesselSlot& v, double g) {
   const auto& o = v.pose.orientation;

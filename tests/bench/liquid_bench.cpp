@@ -144,12 +144,12 @@ void BM_WorldStep(benchmark::State& state) { world_step(state, "1"); }
 void BM_WorldStepGeneral(benchmark::State& state) { world_step(state, "0"); }
 void BM_WorldStepAwake(benchmark::State& state) { world_step(state, "1", "0"); }
 
-/// The `bench` scene (issue 24) whole, 720 steps from its start a run: `still` glasses
-/// standing by, sleep on or off. Against BM_BenchScene/0/1 (only the vessels touched) it
-/// measures what the still ones cost.
-void BM_BenchScene(benchmark::State& state) {
-  scenes::SceneOptions o("bench", 1, {{"still", std::to_string(state.range(0))}, {"sleep", std::to_string(state.range(1))}});
-  auto scene = scenes::make_scene("bench", o);
+/// A scene's whole default schedule from its start per iteration, stepped as `pourlab sim`
+/// steps it; counter us_per_step.
+void scene_steps(benchmark::State& state, const std::string& name,
+                 std::vector<std::pair<std::string, std::string>> set) {
+  scenes::SceneOptions o(name, 1, std::move(set));
+  auto scene = scenes::make_scene(name, o);
   const liquid::World start = scene->world();
   double steps = 0;
   for (auto _ : state) {
@@ -166,7 +166,22 @@ void BM_BenchScene(benchmark::State& state) {
   }
   state.counters["us_per_step"] = benchmark::Counter(steps * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+
+/// The `bench` scene (issue 24) whole, 720 steps from its start a run: `still` glasses
+/// standing by, sleep on or off. Against BM_BenchScene/0/1 (only the vessels touched) it
+/// measures what the still ones cost.
+void BM_BenchScene(benchmark::State& state) {
+  scene_steps(state, "bench", {{"still", std::to_string(state.range(0))}, {"sleep", std::to_string(state.range(1))}});
+}
 BENCHMARK(BM_BenchScene)->Args({0, 1})->Args({36, 1})->Args({36, 0})->Args({400, 1})->Unit(benchmark::kMillisecond);
+
+/// What the sloshing surface costs (docs/slosh.md): the whole schedule of scene paper (0),
+/// bench (1) or pour (2) with `--set slosh=` 0 or 1.
+void BM_Slosh(benchmark::State& state) {
+  const char* const names[] = {"paper", "bench", "pour"};
+  scene_steps(state, names[state.range(0)], {{"slosh", std::to_string(state.range(1))}});
+}
+BENCHMARK(BM_Slosh)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 /// The speed rows, size by size: the bare loop, the pass's move and the steps of one size
 /// run one after another, so the ratios the report reads come from the same minute (the
