@@ -250,6 +250,9 @@ VesselState World::vessel(VesselId id) const {
   if (v.slosh.active) {
     s.surface_normal = (Vec3::UnitY() + v.slosh.slope).normalized();
     s.slosh_angle = std::atan(v.slosh.slope.norm());
+    // The level solved at the liquid orientation is the plane's offset along its normal
+    // from C; the height above C on the vertical through it is that over n.y (>= cos 45).
+    s.level = v.level / s.surface_normal.y();
   }
   return s;
 }

@@ -79,7 +79,11 @@ void add_vessels(const Scene& scene, const Eigen::Vector3d& eye,
                     std::min(1.0f, c.b * 1.05f + 0.05f)};
     Triangles body, cap;
     const double y = v.pose.position.y() + v.level;
-    add_clipped_below(v.shape->cavity_mesh(), v.pose, y, body, cap);
+    if (v.surface_normal == Eigen::Vector3d::UnitY())
+      add_clipped_below(v.shape->cavity_mesh(), v.pose, y, body, cap);
+    else
+      add_clipped_below_plane(v.shape->cavity_mesh(), v.pose, v.pose.position + Eigen::Vector3d(0, v.level, 0),
+                              v.surface_normal.normalized(), body, cap);
     g.body = append(f.triangles, body);
     if (!v.submerged) g.cap = append(f.triangles, cap);
     // Footprints of the vessels dipped into this liquid, cut out of its surface.

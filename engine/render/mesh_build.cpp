@@ -84,23 +84,52 @@ void add_posed_mesh(const geometry::Mesh& mesh, const geometry::Pose& pose, Tria
   for (const auto& t : mesh.triangles) push_triangle(out, w[t[0]], w[t[1]], w[t[2]]);
 }
 
-void add_section(const std::vector<Segment>& segments, double y, Triangles& out) {
-  if (segments.empty()) return;
-  Vec3 c = Vec3::Zero();
-  for (const auto& s : segments) c += s[0] + s[1];
-  c /= 2.0 * static_cast<double>(segments.size());
-  c.y() = y;
-  const Vec3 up = Vec3::UnitY();
+namespace {
+
+/// The segments fanned from c, each triangle wound counter-clockwise seen from along n
+/// (whatever the segment's order) and facing n.
+void add_fan(const std::vector<Segment>& segments, const Vec3& c, const Vec3& n, Triangles& out) {
   for (const auto& s : segments) {
-    // Wind each fan triangle counter-clockwise seen from above, whatever the segment's order.
-    const bool ccw = (s[0] - c).cross(s[1] - c).y() > 0;
+    const bool ccw = (s[0] - c).cross(s[1] - c).dot(n) > 0;
     const Vec3& a = ccw ? s[0] : s[1];
     const Vec3& b = ccw ? s[1] : s[0];
     if ((a - c).cross(b - c).norm() < 1e-12) continue;
-    push(out, c, up);
-    push(out, a, up);
-    push(out, b, up);
+    push(out, c, n);
+    push(out, a, n);
+    push(out, b, n);
   }
+}
+
+Vec3 centroid(const std::vector<Segment>& segments) {
+  Vec3 c = Vec3::Zero();
+  for (const auto& s : segments) c += s[0] + s[1];
+  return c / (2.0 * static_cast<double>(segments.size()));
+}
+
+}  // namespace
+
+void add_section(const std::vector<Segment>& segments, double y, Triangles& out) {
+  if (segments.empty()) return;
+  Vec3 c = centroid(segments);
+  c.y() = y;
+  add_fan(segments, c, Vec3::UnitY(), out);
+}
+
+void add_clipped_below_plane(const geometry::Mesh& mesh, const geometry::Pose& pose, const Vec3& point,
+                             const Vec3& normal, Triangles& body, Triangles& cap) {
+  const auto w = posed_vertices(mesh, pose);
+  std::vector<Segment> segs;
+  for (const auto& t : mesh.triangles) {
+    const std::array<Vec3, 3> p{w[t[0]], w[t[1]], w[t[2]]};
+    const auto c = clip_triangle(p, {normal.dot(p[0] - point), normal.dot(p[1] - point), normal.dot(p[2] - point)});
+    for (std::size_t i = 1; i + 1 < c.kept.size(); ++i) push_triangle(body, c.kept[0], c.kept[i], c.kept[i + 1]);
+    if (c.cut) segs.push_back(c.segment);
+  }
+  if (segs.empty()) return;
+  // The cap: the cut's segments fanned from their centroid, on the plane, facing along normal.
+  Vec3 c = centroid(segs);
+  c -= normal.dot(c - point) * normal;
+  add_fan(segs, c, normal, cap);
 }
 
 void add_clipped_below(const geometry::Mesh& mesh, const geometry::Pose& pose, double level,

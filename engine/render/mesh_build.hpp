@@ -29,6 +29,12 @@ void add_posed_mesh(const geometry::Mesh& mesh, const geometry::Pose& pose, Tria
 void add_clipped_below(const geometry::Mesh& mesh, const geometry::Pose& pose, double level,
                        Triangles& body, Triangles& cap);
 
+/// The same below any plane (through `point`, unit `normal` pointing out of the liquid): a
+/// sloshing surface (docs/slosh.md). add_clipped_below is kept for the level plane, so a
+/// still surface is drawn exactly as before.
+void add_clipped_below_plane(const geometry::Mesh& mesh, const geometry::Pose& pose, const Eigen::Vector3d& point,
+                             const Eigen::Vector3d& normal, Triangles& body, Triangles& cap);
+
 /// The segments where the posed mesh crosses world y = level.
 std::vector<Segment> slice_world(const geometry::Mesh& mesh, const geometry::Pose& pose,
                                  double level);

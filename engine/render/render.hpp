@@ -51,6 +51,9 @@ struct VesselDraw {
   /// Liquid surface: level H above C along world y (geometry's convention). Drawn when
   /// `volume > 0`; the liquid body is the cavity cut by the plane y = C.y + level.
   double level = 0;
+  /// The surface's normal (world, unit): up while it is still; tilted while it sloshes
+  /// (docs/slosh.md), when the surface is the plane through C + (0, level, 0) across it.
+  Eigen::Vector3d surface_normal = Eigen::Vector3d::UnitY();
   double volume = 0;
   /// Proportion of each liquid kind (index into Scene::kind_colours); need not sum to 1.
   std::vector<double> mix;

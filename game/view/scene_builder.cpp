@@ -134,6 +134,7 @@ render::Scene build_scene(const liquid::World& world, const Overlay& overlay,
     v.shape = &world.shape(world.vessel_id(i));
     v.pose = st.pose;
     v.level = st.level;
+    v.surface_normal = st.surface_normal;
     v.volume = st.volume_cc;
     v.mix = st.volume_by_kind_cc;
     v.submerged = st.submerged;
