@@ -30,7 +30,9 @@ void refresh_cache(const WorldData& w, VesselSlot& v) {
 // step (at 1e4 particles over 100 cups the solves were a third of the step).
 void update_level(VesselSlot& v) {
   VesselPoseCache& c = v.cache;
-  const VesselPoseCache::LevelInput in{v.pose.orientation, to_cc(v.total) + v.displaced};
+  // The sloshing plane's level (docs/slosh.md): at the liquid orientation, the vessel's own
+  // while the surface is still.
+  const VesselPoseCache::LevelInput in{v.cache.liquid, to_cc(v.total) + v.displaced};
   if (c.level_for == in) return;
   v.level = v.def.shape->level(in.orientation, in.volume);
   c.level_for = in;
@@ -63,6 +65,14 @@ std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount) {
     }
   }
   return share;
+}
+
+double mixture_viscosity(const WorldData& w, const VesselSlot& v) {
+  if (v.contents.size() == 1 || v.total <= 0) return kinematic_viscosity(w.def.kinds[0]);
+  double sum = 0;
+  for (std::size_t k = 0; k < v.contents.size(); ++k)
+    sum += static_cast<double>(v.contents[k]) * kinematic_viscosity(w.def.kinds[k]);
+  return sum / static_cast<double>(v.total);
 }
 
 Vec3 point_velocity(const WorldData& w, const VesselSlot& v, const Vec3& local) {

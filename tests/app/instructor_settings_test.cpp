@@ -100,7 +100,7 @@ return task
     std::unique_ptr<task::PoseInput> make_input(std::string_view) override {
       struct Still final : task::PoseInput {
         std::string name() const override { return "mouse"; }
-        task::InputSample sample(double, const geometry::Pose& p) override { return {p, true, {}}; }
+        task::InputSample sample(double, const geometry::Pose& p) override { return {p, true, {}, {}}; }
       };
       return std::make_unique<Still>();
     }
