@@ -208,9 +208,19 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   g.language = a.lang;
   g.log = &std::cerr;
   std::unique_ptr<TaskWatch> watch;
-  if (a.watch) {
+  if (a.watch && g.menu) {
+    // The menu's folder: a save of the exercise being played, or of a lib/ file, reloads it;
+    // a save of another exercise is read when that one is chosen.
+    const std::filesystem::path folder = g.tasks.empty() ? std::filesystem::path(a.tasks) : g.tasks.back().parent_path();
+    watch = std::make_unique<TaskWatch>(folder, task::default_scripts_dir(folder / "any.lua"));
+    g.saved = [&watch](const std::filesystem::path& playing) {
+      if (!watch->wait(std::chrono::milliseconds(0))) return false;
+      std::error_code ec;
+      return watch->changed_lib() || std::filesystem::equivalent(watch->changed(), playing, ec);
+    };
+  } else if (a.watch) {
     watch = std::make_unique<TaskWatch>(a.task, task::default_scripts_dir(a.task));
-    g.saved = [&watch] { return watch->wait(std::chrono::milliseconds(0)); };
+    g.saved = [&watch](const std::filesystem::path&) { return watch->wait(std::chrono::milliseconds(0)); };
   }
   const auto store = open_records(a);
   Recording recording;
@@ -385,7 +395,8 @@ void register_play(CLI::App& app, Selected& selected) {
                    kMaxAttemptsLimit);
   cmd->add_flag("--watch", args->watch,
                 "Play again whenever the task file, or a file of the scripts' lib/, is saved (same seed); headless, "
-                "print each result (or the file:line: message of a broken save); ends on SIGINT / SIGTERM");
+                "print each result (or the file:line: message of a broken save); ends on SIGINT / SIGTERM. In the "
+                "menu: the exercise being played reloads when it (or lib/) is saved");
   add_whole_option(*cmd, "--watch-count", args->watch_count, "With --watch: end after N plays (0 = never)", 0, kMaxFrames);
   cmd->add_option("--lang", args->lang,
                   "The language of the game's words and of the tasks' tables of languages: en or ja (a task may "
@@ -395,7 +406,6 @@ void register_play(CLI::App& app, Selected& selected) {
     selected.run = [args] {
       PlayArgs a = *args;
       if (a.lang.empty()) a.lang = view::language_from_environment();
-      if (a.watch && a.task.empty()) throw InputError("play: --watch needs a TASK to watch");
       if (a.watch && (!a.record.empty() || !a.trainee.empty() || !a.records.empty()))
         throw InputError("play: --watch is for authors: it records nothing (no --record, --trainee or --records)");
       if (a.watch_count > 0 && !a.watch) throw InputError("play: --watch-count needs --watch");

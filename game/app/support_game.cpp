@@ -192,6 +192,7 @@ class Game {
   // Plays tasks[index] once; returns true when the trainee asked to play it again.
   bool play(int index) {
     const auto& file = o_.tasks[static_cast<std::size_t>(index)];
+    playing_ = file;
     say("play " + file.string());
     std::unique_ptr<task::Session> session;
     try {
@@ -432,7 +433,7 @@ class Game {
 
   // --watch: a save asks for the task again, without its start card.
   bool save_seen() {
-    if (!o_.saved || !o_.saved()) return false;
+    if (!o_.saved || !o_.saved(playing_)) return false;
     say("reload");
     reloading_ = true;
     return true;
@@ -441,6 +442,7 @@ class Game {
   const GameOptions& o_;
   view::Display& display_;
   bool reloading_ = false;
+  std::filesystem::path playing_;  // the exercise play() last loaded (what --watch reloads)
   std::vector<MenuEntry> entries_;
   int chosen_ = 0;
   bool left_ = false;

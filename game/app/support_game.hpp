@@ -68,10 +68,11 @@ struct GameOptions {
   /// With records: the trainee's recorded attempts at a task (for settings.max_attempts);
   /// unset = the attempts of this game only.
   std::function<int(const std::filesystem::path&)> attempts_at;
-  /// With --watch: true when the task (or a lib/ file) was saved since the last call. The
-  /// game then loads it again at once with the same seed, from play, its result or its error
-  /// screen, without the start card ("reload"); unset = never.
-  std::function<bool()> saved;
+  /// With --watch: true when the exercise being played (its file is the argument) or a lib/
+  /// file was saved since the last call. The game then loads it again at once with the same
+  /// seed, from play, its result or its error screen, without the start card ("reload");
+  /// unset = never.
+  std::function<bool(const std::filesystem::path& playing)> saved;
   /// One line per thing that happened ("menu", "play scripts/tasks/catch.lua", "card" (the
   /// start card), "go" (the exercise runs), "result 100 passed", "locked TASK" (a locked exercise chosen), "no attempts left TASK", "pause", "error scripts/x.lua:3:
   /// ...", "quit"): for the terminal and for tests.

@@ -71,6 +71,7 @@ view::Overlay overlay_for(const task::Session& s) {
   o.times.input = s.last_input_ms();
   o.times.simulation = s.last_sim_ms();
   o.times.script = s.last_script_ms();
+  if (const auto* t = dynamic_cast<const task::TrackerInput*>(s.input())) o.times.pose_age = t->last_latency() * 1e3;
   o.input_message = s.input_message();
   if (s.input() != nullptr) o.input_kind = input_kind(s.input()->name());
   o.task_controls = s.controls();

@@ -20,8 +20,10 @@ constexpr std::uint32_t kSaved = IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE;
 
 TaskWatch::TaskWatch(const std::filesystem::path& task, const std::filesystem::path& scripts_dir) {
   const std::filesystem::path abs = std::filesystem::absolute(task).lexically_normal();
-  task_dir_ = abs.parent_path();
-  task_name_ = abs.filename().string();
+  std::error_code is_dir_error;
+  const bool folder = std::filesystem::is_directory(abs, is_dir_error);
+  task_dir_ = folder ? abs : abs.parent_path();
+  task_name_ = folder ? std::string() : abs.filename().string();
   lib_dir_ = (std::filesystem::absolute(scripts_dir) / "lib").lexically_normal();
   fd_ = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
   if (fd_ < 0) throw InputError(std::string("play --watch: cannot watch files (inotify: ") + std::strerror(errno) + ")");
@@ -49,11 +51,13 @@ bool TaskWatch::read_events() {
     for (ssize_t off = 0; off < n;) {
       const auto* e = reinterpret_cast<const inotify_event*>(buf.data() + off);
       const std::string name = e->len > 0 ? std::string(e->name) : std::string();
-      const bool ours = (e->wd == task_dir_watch_ && name == task_name_) ||
-                        (e->wd == lib_watch_ && name.size() > 4 && name.ends_with(".lua"));
-      if (ours) {
+      const bool lua = name.size() > 4 && name.ends_with(".lua");
+      const bool task = e->wd == task_dir_watch_ && (task_name_.empty() ? lua : name == task_name_);
+      const bool lib = e->wd == lib_watch_ && lua;
+      if (task || lib) {
         saved = true;
-        changed_ = ((e->wd == task_dir_watch_ ? task_dir_ : lib_dir_) / name).string();
+        changed_lib_ = lib;
+        changed_ = ((lib ? lib_dir_ : task_dir_) / name).string();
       }
       off += static_cast<ssize_t>(sizeof(inotify_event) + e->len);
     }

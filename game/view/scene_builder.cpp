@@ -111,6 +111,9 @@ void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, rende
                    format("simulation %.2f ms", o.times.simulation),
                    format("script %.2f ms", o.times.script), format("drawing %.2f ms", draw),
                    format("particles %.0f", static_cast<double>(particles))};
+    // The pose on screen is as old as its record when the step took it plus this frame's
+    // drawing (to the swap).
+    if (o.times.pose_age >= 0) s.hud_right.push_back(format("pose age %.1f ms", o.times.pose_age + draw));
     s.hud_right.insert(s.hud_right.end(), o.debug.begin(), o.debug.end());
   }
   // The lost input is a banner with its reason, over any screen: nothing moves until it is back.

@@ -91,6 +91,9 @@ struct FrameTimes {
   double simulation = 0;
   double script = 0;
   double drawing = 0;
+  /// A tracker input's pose age when the step took it (its record's time on the wire plus
+  /// the time since it arrived), ms; < 0: the input is not a tracker.
+  double pose_age = -1;
 };
 
 /// What the task runtime tells the trainee this frame.

@@ -18,6 +18,7 @@ local task = {
     "the pour button (b, the middle mouse button, or X on a gamepad) to fill it to the %d cc mark. " ..
     "Let go before the belt moves on.", TARGET),
   time_limit = 21,
+  set = "kitchen",  -- drawn on the kitchen counter (drawing only)
   pass_rule = string.format("Every glass within 8 cc of %d cc, and less than 10 cc spilled.", TARGET),
   controls = { pour = "button" },
 }

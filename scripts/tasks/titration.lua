@@ -18,6 +18,7 @@ local task = {
     "then close it at the end point: %.2f cc. Below a third open it gives single drops of %.2f cc. " ..
     "Press done (b, or X) when you have finished. Keep the flask under the burette.", END_POINT, DROP),
   time_limit = 60,
+  set = "lab",  -- drawn on the lab bench (drawing only)
   pass_rule = string.format("Stop within 0.10 cc of %.2f cc, and press done.", END_POINT),
   controls = { valve = "analog", done = "button" },
 }

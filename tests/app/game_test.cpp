@@ -407,7 +407,8 @@ TEST(Game, ASaveDuringPlayReloadsWithoutTheCardAndABrokenSaveWaitsOnItsErrorScre
   // The author's saves, as --watch's inotify would report them: at the 3rd poll a broken
   // file, at the 6th the good one again.
   int polls = 0;
-  g.saved = [&] {
+  g.saved = [&](const std::filesystem::path& playing) {
+    EXPECT_EQ(playing, g.tasks[0]);
     ++polls;
     if (polls == 3) f.write("a_good.lua", "local task = {\n  title = \n");
     if (polls == 6) f.write("a_good.lua", good);

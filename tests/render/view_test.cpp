@@ -457,6 +457,14 @@ TEST(SceneBuilderTest, DeveloperFiguresOnlyWithF3AndControlsOnlyWithQuestionMark
   ASSERT_FALSE(both.help.empty());
   EXPECT_EQ(both.help[0], "Controls: mouse");
   EXPECT_EQ(both.help[1].rfind("left-drag\t", 0), 0u) << both.help[1];
+  // A tracker's pose age joins the figures: its record's age plus this frame's drawing.
+  EXPECT_TRUE(std::none_of(both.hud_right.begin(), both.hud_right.end(),
+                           [](const std::string& l) { return l.rfind("pose age", 0) == 0; }));
+  o.times.pose_age = 12.0;
+  o.times.drawing = 3.0;
+  render::Scene tracked;
+  hud_lines(o, 1.0, 10, tracked, ViewToggles{false, true});
+  EXPECT_NE(std::find(tracked.hud_right.begin(), tracked.hud_right.end(), "pose age 15.0 ms"), tracked.hud_right.end());
 }
 
 TEST(SceneBuilderTest, TheDemoIsTaggedACardReplacesThePanelAndALostInputIsABanner) {
