@@ -23,6 +23,11 @@ option(POURLAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # the same state hash, so no fused multiply-add contraction and no fast-math anywhere. The
 # x86-64 level (cmake/x86_64_level.cmake) then changes speed, not results.
 add_compile_options(-ffp-contract=off -fno-fast-math)
+# Eigen's own SIMD code calls fused multiply-adds by intrinsic where the level has FMA (3x3
+# products, for one) and picks its packet width from the level, which -ffp-contract cannot
+# stop: its explicit vectorization is off, so an Eigen expression is the same scalar IEEE
+# operations at every level (engine/geometry/geometry.hpp refuses to compile otherwise).
+add_compile_definitions(EIGEN_DONT_VECTORIZE)
 include(cmake/x86_64_level.cmake)
 include(cmake/warnings.cmake)
 

@@ -17,6 +17,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // Vec3::cross for every user
 
+// Results must not depend on the x86-64 level (docs/liquid.md, "Determinism"); Eigen's
+// explicit vectorization would make them (top CMakeLists.txt defines EIGEN_DONT_VECTORIZE).
+#ifdef EIGEN_VECTORIZE
+#error "Eigen's explicit vectorization must be off: build with EIGEN_DONT_VECTORIZE"
+#endif
+
 #include <array>
 #include <functional>
 #include <memory>
