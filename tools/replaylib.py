@@ -70,8 +70,8 @@ def read(path):
     samples = []
     for n, line in enumerate(lines[3:-1], 4):
         text = line.decode()
-        if text.startswith("check ") or text.startswith("pause "):
-            continue  # a pause (docs/replay-format.md, "Pauses") is no sample: no step ran in it
+        if text.startswith("check ") or text.startswith("pause ") or text.startswith("age "):
+            continue  # a pause or a pose age (docs/replay-format.md) is no sample: no step ran in it
         if text.startswith("! "):
             samples.append(json.loads(text[2:]))
         else:

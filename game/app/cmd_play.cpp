@@ -228,6 +228,9 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   g.on_pause = [&](task::Session&, double seconds) {
     if (recording.replay) recording.replay->record_pause(seconds);
   };
+  g.on_pose_age = [&](task::Session&, double ms) {
+    if (recording.replay) recording.replay->record_pose_age(ms);
+  };
   int code = 0;
   std::optional<records::Attempt> recorded;  // the attempt just added, for the result screen
   g.on_end = [&](task::Session& s, const PlayOutcome& out) {

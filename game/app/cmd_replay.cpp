@@ -109,6 +109,19 @@ std::string pauses_text(const std::vector<task::ReplayPause>& pauses, double dt)
   return out;
 }
 
+// The pose ages (docs/replay-format.md, "Pose ages") for --json and in words.
+nlohmann::json pose_ages_json(const std::vector<task::ReplayPoseAge>& ages) {
+  const auto s = task::summarize_pose_ages(ages);
+  return {{"frames", s.frames}, {"median", s.median}, {"p95", s.p95}, {"max", s.max}};
+}
+std::string pose_ages_text(const std::vector<task::ReplayPoseAge>& ages) {
+  const auto s = task::summarize_pose_ages(ages);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "pose age at the swap: median %.1f ms, 95th percentile %.1f ms, at most %.1f ms (%zu frames)",
+                s.median, s.p95, s.max, s.frames);
+  return buf;
+}
+
 // Plays the replay's samples: headless as fast as the machine goes (with progress on a
 // terminal); with pictures two slots a frame (1/60 s of simulation, as play does offscreen);
 // in a window paced by the wall clock, where the trainee's pauses are held for as long as
@@ -233,6 +246,7 @@ int run_replay(const ReplayArgs& a) {
   result["differences"] = differences;
   result["signed"] = task::signed_json(signature);
   if (!recording.pauses.empty()) result["pauses"] = pauses_json(recording.pauses, head.dt);
+  if (!recording.pose_ages.empty()) result["pose_age_ms"] = pose_ages_json(recording.pose_ages);
   if (rescore) {
     result["rescored"] = {{"task", session.task_file()},
                           {"task_hash", task::hex64(session.task_hash())},
@@ -258,6 +272,7 @@ int run_replay(const ReplayArgs& a) {
               << ", " << escaped(head.input) << " input, recorded by pourlab " << escaped(head.engine) << "\n"
               << task::signed_text(signature) << "\n";
     if (!recording.pauses.empty()) std::cout << pauses_text(recording.pauses, head.dt) << "\n";
+    if (!recording.pose_ages.empty()) std::cout << pose_ages_text(recording.pose_ages) << "\n";
     if (rescore) {
       std::cout << "rescored under " << session.task_file() << " (hash " << task::hex64(session.task_hash())
                 << "); the recording was of " << head.task_file << " (hash " << task::hex64(head.task_hash)

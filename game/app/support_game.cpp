@@ -97,6 +97,10 @@ class Game {
     }
     int shown = -1;
     const std::vector<CourseMenuEntry> course = o_.course ? o_.course() : std::vector<CourseMenuEntry>{};
+    // The records are asked once per showing of the menu, not per card per frame.
+    std::vector<std::string> stats(entries_.size());
+    for (std::size_t i = course.size(); o_.menu_stats && i < entries_.size(); ++i)
+      if (entries_[i].error.empty()) stats[i] = o_.menu_stats(entries_[i].file);
     while (true) {
       const MenuEntry& e = entries_[static_cast<std::size_t>(chosen_)];
       if (shown != chosen_) display_.begin_scene();
@@ -117,8 +121,8 @@ class Game {
           item.stats = course[i].stats;
           item.passed = course[i].passed;
           item.locked = course[i].locked;
-        } else if (o_.menu_stats && entries_[i].error.empty()) {
-          item.stats = o_.menu_stats(entries_[i].file);
+        } else {
+          item.stats = stats[i];
         }
         hud.menu.push_back(std::move(item));
       }
@@ -276,7 +280,9 @@ class Game {
                                        (tracker_ ? "c: calibrate the tracker   " : "") +
                                        "esc: stop and see the result   ?: controls   F3: details";
     while (!s.finished()) {
+      const long steps_before = s.steps();
       auto hud = pace.frame(s, display_, paused);
+      const auto stepped = std::chrono::steady_clock::now();  // the frame's pose was taken by now
       hud.input_kind = kind;
       hud.keys = keys;
       if (o_.settings.hide_volumes) {  // only the marks, as on real glassware
@@ -285,6 +291,11 @@ class Game {
       }
       hud.language = o_.language;
       const auto c = display_.present(s.world(), hud);
+      // Only a frame that stepped shows a pose taken this frame (none while the tracker is lost).
+      if (o_.on_pose_age && hud.times.pose_age >= 0 && s.steps() > steps_before) {
+        o_.on_pose_age(s, hud.times.pose_age +
+                              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - stepped).count());
+      }
       if (!paused) ++out.frames;  // the frames of play: a paused one shows the same moment
       if (c.quit) left_ = true;
       if (c.quit || c.back || c.restart) end_pause();

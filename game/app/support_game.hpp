@@ -52,6 +52,10 @@ struct GameOptions {
   /// Called when a pause (space) of a session ends -- unpaused, or the session ended in it --
   /// with its wall-clock length; the recorder keeps it in the replay (docs/replay-format.md).
   std::function<void(task::Session&, double seconds)> on_pause;
+  /// Called after each frame of play whose pose came from a live pose input (tracker:PORT,
+  /// opentrack) with that pose's age at the swap, ms: the record's age when the step took it
+  /// plus the time to the swap; the recorder keeps it (docs/replay-format.md, "Pose ages").
+  std::function<void(task::Session&, double ms)> on_pose_age;
   /// With training records: called after on_end for what the result screen shows of the
   /// trainee's history (the pour curve, the previous best); unset or nullopt = nothing.
   std::function<std::optional<AttemptHistory>()> history;

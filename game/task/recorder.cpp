@@ -32,6 +32,11 @@ void Recorder::record_pause(double seconds) {
   replay_.pauses.push_back({static_cast<long>(replay_.samples.size()), seconds});
 }
 
+void Recorder::record_pose_age(double ms) {
+  if (!(ms >= 0) || !std::isfinite(ms)) return;
+  replay_.pose_ages.push_back({static_cast<long>(replay_.samples.size()), ms});
+}
+
 void Recorder::record(long step, const InputSample& sample) {
   if (sample.valid) {
     record_step(step, sample.pose, sample.controls);

@@ -25,6 +25,9 @@ class Recorder {
   void record_lost(const std::string& message);
   /// A pause of `seconds` (wall clock) before the next sample; ignored when not > 0.
   void record_pause(double seconds);
+  /// The age of the pose a frame showed, ms, after the samples so far (docs/replay-format.md,
+  /// "Pose ages"); ignored when not finite or negative.
+  void record_pose_age(double ms);
   /// Either of the above, by the sample's validity; `step` is ignored when invalid.
   void record(long step, const InputSample& sample);
 

@@ -26,6 +26,7 @@ namespace {
 constexpr std::string_view kMagic = "pourlab-replay ";
 constexpr std::string_view kSignature = "signature ";
 constexpr std::string_view kPause = "pause ";
+constexpr std::string_view kPoseAge = "age ";
 constexpr int kColumns = 6;  // the pose's; the declared controls' columns follow
 constexpr std::array<const char*, kColumns> kColumnNames{"x", "y", "z", "theta", "phi", "psi"};
 
@@ -340,12 +341,62 @@ ReplayPause parse_pause(const Line& line, long at_sample, const std::string& nam
   return {at_sample, seconds};
 }
 
+// "age MS" (docs/replay-format.md, "Pose ages"): a finite number of milliseconds, >= 0.
+ReplayPoseAge parse_pose_age(const Line& line, long at_sample, const std::string& name) {
+  const std::string_view token = line.text.substr(kPoseAge.size());
+  double ms = -1;
+  const auto r = std::from_chars(token.data(), token.data() + token.size(), ms);
+  if (token.empty() || r.ec != std::errc{} || r.ptr != token.data() + token.size() || !(ms >= 0) || !std::isfinite(ms)) {
+    throw InputError(at(name, where(line, kPoseAge.size()) +
+                                  ": a pose age must be a number of milliseconds, 0 or more, as in: age 12.5"));
+  }
+  return {at_sample, ms};
+}
+
+// The lines between samples that are no samples (pauses, pose ages), each with the sample
+// lines before it, in the order they are written: by place, a frame's age before a pause
+// that starts after it. Throws std::invalid_argument for a value no session records.
+struct ExtraLine {
+  long at_sample;
+  std::string text;
+};
+std::vector<ExtraLine> extra_lines(const Replay& r) {
+  std::vector<ExtraLine> out;
+  out.reserve(r.pauses.size() + r.pose_ages.size());
+  for (const auto& a : r.pose_ages) {
+    if (!(a.ms >= 0) || !std::isfinite(a.ms)) throw std::invalid_argument("replay: a pose age must be finite and >= 0");
+    out.push_back({a.at_sample, std::string(kPoseAge) + nlohmann::json(a.ms).dump()});
+  }
+  for (const auto& p : r.pauses) {
+    if (!(p.seconds > 0) || !std::isfinite(p.seconds)) throw std::invalid_argument("replay: a pause must last a positive time");
+    out.push_back({p.at_sample, std::string(kPause) + nlohmann::json(p.seconds).dump()});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const ExtraLine& a, const ExtraLine& b) { return a.at_sample < b.at_sample; });
+  return out;
+}
+
 }  // namespace
 
 long Replay::steps() const {
   long n = 0;
   for (const auto& s : samples) n += s.valid ? 1 : 0;
   return n;
+}
+
+PoseAgeSummary summarize_pose_ages(const std::vector<ReplayPoseAge>& ages) {
+  PoseAgeSummary out;
+  out.frames = ages.size();
+  if (ages.empty()) return out;
+  std::vector<double> ms;
+  ms.reserve(ages.size());
+  for (const auto& a : ages) ms.push_back(a.ms);
+  std::sort(ms.begin(), ms.end());
+  // Nearest rank: the smallest value with at least p of the values at or below it.
+  const auto rank = [&](double p) { return ms[static_cast<std::size_t>(std::ceil(p * static_cast<double>(ms.size()))) - 1]; };
+  out.median = rank(0.5);
+  out.p95 = rank(0.95);
+  out.max = ms.back();
+  return out;
 }
 
 std::uint64_t content_hash(std::string_view bytes) { return hash_bytes(bytes); }
@@ -388,10 +439,11 @@ std::string encode_replay(const Replay& r) {
 
   std::vector<replay_values::Column> cols(kColumns + h.controls.size());
   long count = 0;
-  // Blocks are counted in lines (samples and pause lines); without pauses that is samples,
-  // so a file without pauses is byte for byte what it was before pauses existed.
+  // Blocks are counted in lines (samples, pause and age lines); without those that is
+  // samples, so a file without them is byte for byte what it was before they existed.
   long in_block = 0;
-  std::size_t pause = 0;
+  const std::vector<ExtraLine> extras = extra_lines(r);
+  std::size_t extra = 0;
   const auto end_line = [&](bool last) {
     out += '\n';
     if (++in_block == kReplayBlock || last) {
@@ -400,18 +452,15 @@ std::string encode_replay(const Replay& r) {
       in_block = 0;
     }
   };
-  const auto pauses_before = [&](long sample, bool nothing_after) {
-    for (; pause < r.pauses.size() && r.pauses[pause].at_sample <= sample; ++pause) {
-      const double sec = r.pauses[pause].seconds;
-      if (!(sec > 0) || !std::isfinite(sec)) throw std::invalid_argument("replay: a pause must last a positive time");
-      out += kPause;
-      out += nlohmann::json(sec).dump();
-      end_line(nothing_after && pause + 1 == r.pauses.size());
+  const auto extras_before = [&](long sample, bool nothing_after) {
+    for (; extra < extras.size() && extras[extra].at_sample <= sample; ++extra) {
+      out += extras[extra].text;
+      end_line(nothing_after && extra + 1 == extras.size());
     }
   };
   block_start = out.size();
   for (const auto& s : r.samples) {
-    pauses_before(count, false);
+    extras_before(count, false);
     if (s.valid) {
       const auto v = columns_of(s, h.controls.size());
       for (std::size_t c = 0; c < v.size(); ++c) {
@@ -423,10 +472,10 @@ std::string encode_replay(const Replay& r) {
       out += "! " + nlohmann::json(s.message).dump();
     }
     ++count;
-    end_line(count == static_cast<long>(r.samples.size()) && pause == r.pauses.size());  // pauses left come after it
+    end_line(count == static_cast<long>(r.samples.size()) && extra == extras.size());  // extra lines left come after it
   }
-  pauses_before(count, true);
-  if (pause != r.pauses.size()) throw std::invalid_argument("replay: a pause after the last sample or out of order");
+  extras_before(count, true);
+  if (extra != extras.size()) throw std::invalid_argument("replay: a pause or pose age after the last sample or out of order");
   return out;
 }
 
@@ -487,6 +536,10 @@ Replay decode_replay(std::string_view whole, const std::string& name) {
     for (const auto& line : b.lines) {
       if (line.text.starts_with(kPause)) {
         r.pauses.push_back(parse_pause(line, static_cast<long>(r.samples.size()), name));
+        continue;
+      }
+      if (line.text.starts_with(kPoseAge)) {
+        r.pose_ages.push_back(parse_pose_age(line, static_cast<long>(r.samples.size()), name));
         continue;
       }
       if (static_cast<long>(r.samples.size()) == counts.samples) {

@@ -59,6 +59,15 @@ struct ReplayPause {
   double seconds = 0;  // > 0, finite
 };
 
+/// How old the pose on screen was (docs/replay-format.md, "Pose ages"): a frame of a live
+/// pose input (tracker:PORT, opentrack) was swapped `ms` milliseconds after the record its
+/// pose came from arrived (plus the record's time on the wire), after `at_sample` sample
+/// lines. Not an input: a replay reproduces the same result with or without it.
+struct ReplayPoseAge {
+  long at_sample = 0;  // sample lines before it (0 .. samples.size())
+  double ms = 0;       // >= 0, finite
+};
+
 /// A recorded session: the header and every sample the input gave, in order. Invalid samples
 /// (tracker lost) are kept: the session paused on them, so a replay must pause there too.
 struct Replay {
@@ -66,6 +75,9 @@ struct Replay {
   std::vector<InputSample> samples;
   /// The session's pauses, in order (at_sample not decreasing); none in files from before.
   std::vector<ReplayPause> pauses;
+  /// The age of each frame's pose, in order (at_sample not decreasing); only a live pose
+  /// input's window session has them.
+  std::vector<ReplayPoseAge> pose_ages;
   /// The signature trailer (docs/replay-format.md, "Signature"): "hmac-sha256 KEYID HEX"
   /// as the file's last line gave it after "signature ", or empty for an unsigned file.
   /// task/signing.hpp tells whether it is right.
@@ -74,6 +86,14 @@ struct Replay {
   /// The number of valid samples: the simulation steps the session ran.
   long steps() const;
 };
+
+/// The pose ages of a recording in figures: the median, the 95th percentile (nearest rank)
+/// and the largest, ms; all 0 when frames == 0.
+struct PoseAgeSummary {
+  std::size_t frames = 0;
+  double median = 0, p95 = 0, max = 0;
+};
+PoseAgeSummary summarize_pose_ages(const std::vector<ReplayPoseAge>& ages);
 
 /// FNV-1a 64 of a file's bytes, as the header's task_hash stores it.
 std::uint64_t content_hash(std::string_view bytes);

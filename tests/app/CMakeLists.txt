@@ -44,4 +44,9 @@ if(XVFB_RUN)
   add_test(NAME app.record_under_xvfb
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/record_under_xvfb.sh $<TARGET_FILE:pourlab>)
   set_tests_properties(app.record_under_xvfb PROPERTIES LABELS app TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  # A live tracker's window session keeps each frame's pose age in its replay.
+  add_test(NAME app.pose_age_under_xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/pose_age_under_xvfb.sh
+                   $<TARGET_FILE:pourlab> $<TARGET_FILE:fake-opentrack>)
+  set_tests_properties(app.pose_age_under_xvfb PROPERTIES LABELS app TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endif()

@@ -158,6 +158,27 @@ TEST(Game, TheMenuListsTheTasksInOrderWithTheBrokenOneMarked) {
   EXPECT_EQ(lines_of(log.str()), (std::vector<std::string>{"menu", "quit"}));
 }
 
+// The records are asked for the cards' stats once per showing of the menu, not per frame:
+// many frames of moving the choice about, one question per exercise that loads.
+TEST(Game, TheMenuAsksTheRecordsOncePerShowing) {
+  TaskFolder f;
+  std::ostringstream log;
+  GameOptions g = f.options(log);
+  int asked = 0;
+  g.menu_stats = [&](const fs::path& task) {
+    ++asked;
+    return "best of " + task.filename().string();
+  };
+  int frames = 0;
+  ScriptedDisplay d({{[&](const view::Overlay&) { return ++frames > 30; }, key(&view::Controls::back)}});
+  run_game(g, d);
+  ASSERT_GT(d.seen.size(), 30u);
+  EXPECT_EQ(asked, 2);  // a_good and c_fails_later; b_broken does not load
+  EXPECT_EQ(d.seen.back().menu[0].stats, "best of a_good.lua");
+  EXPECT_TRUE(d.seen.back().menu[1].stats.empty());
+  EXPECT_EQ(d.seen.back().menu[2].stats, "best of c_fails_later.lua");
+}
+
 TEST(Game, ABrokenTaskShowsItsErrorOnScreenAndTheGameGoesBackToTheMenu) {
   TaskFolder f;
   std::ostringstream log;
@@ -440,6 +461,21 @@ TEST(Game, ClosingTheWindowLeavesFromPlay) {
 namespace pourlab::app {
 namespace {
 
+// The game without a menu on a_good.lua of `f`, with the device simulator as tracker:PORT
+// and the calibration file in the folder.
+GameOptions tracker_game(const TaskFolder& f, const tracker::FakeIsotrak& device, std::ostringstream& log) {
+  GameOptions g;
+  g.tasks = {f.dir / "a_good.lua"};
+  g.menu = false;
+  g.first = 0;
+  g.input = "tracker:" + device.path();
+  g.scripts_dir = fs::path(POURLAB_SOURCE_ROOT) / "scripts";
+  g.calibration_path = (f.dir / "calibration.json").string();
+  g.log = &log;
+  g.screen_frame = std::chrono::milliseconds(2);
+  return g;
+}
+
 // The in-game calibration against the device simulator on a pseudo terminal: c during play,
 // the cup held level, then on mark A, then on mark B, each confirmed with Enter; the file is
 // saved and the input uses it at once (the held vessel at mark B's scene position).
@@ -459,15 +495,7 @@ return task
       at_b{{30, 4, -5}, {10, 0, 0}};
   device.hold(level);
   std::ostringstream log;
-  GameOptions g;
-  g.tasks = {f.dir / "a_good.lua"};
-  g.menu = false;
-  g.first = 0;
-  g.input = "tracker:" + device.path();
-  g.scripts_dir = fs::path(POURLAB_SOURCE_ROOT) / "scripts";
-  g.calibration_path = (f.dir / "calibration.json").string();
-  g.log = &log;
-  g.screen_frame = std::chrono::milliseconds(2);
+  GameOptions g = tracker_game(f, device, log);
   // Each step: put the cup where it should be, let a few records pass, then Enter.
   auto put = [&](const std::string& step, const tracker::DevicePose& pose) {
     auto since = std::make_shared<std::optional<std::chrono::steady_clock::time_point>>();
@@ -508,6 +536,47 @@ return task
   EXPECT_NEAR(held_at_end.position.y(), 12, 0.05);
   EXPECT_NEAR(held_at_end.position.z(), 0, 0.05);
   EXPECT_NEAR(held_at_end.orientation.phi, 0, 1e-3);
+}
+
+// A session with a live tracker hands each frame that stepped its pose's age at the swap
+// (the replay's "age" lines, docs/replay-format.md): one a frame that stepped, none of a
+// paused one, each the input's latency and a little more, not an age since the start.
+TEST(Game, ATrackerSessionReportsEachFramesPoseAge) {
+  TaskFolder f;
+  f.write("a_good.lua", kLongTask);
+  tracker::FakeIsotrakConfig dc;
+  dc.rate_hz = 120;
+  tracker::FakeIsotrak device(dc);
+  device.hold({{30, 0, -5}, {10, 0, 0}});
+  std::ostringstream log;
+  GameOptions g = tracker_game(f, device, log);
+  std::vector<double> ages;
+  g.on_pose_age = [&](task::Session&, double ms) { ages.push_back(ms); };
+  long paused_frames = 0;
+  ScriptedDisplay d({
+      {[](const view::Overlay& o) { return titled(o, "Long task") && o.time > 0.3; }, key(&view::Controls::pause_toggled)},
+      {[&](const view::Overlay& o) { return o.paused && ++paused_frames > 20; }, key(&view::Controls::pause_toggled)},
+      {[](const view::Overlay& o) { return !o.paused && o.time > 0.6; }, key(&view::Controls::back)},
+  });
+  run_game(g, d);
+  ASSERT_TRUE(d.script_done()) << log.str();
+  // Frames come faster than steps here (nothing is drawn): a frame stepped when its time
+  // moved on.
+  long stepped = 0, paused = 0;
+  double last_time = 0;
+  for (const auto& o : d.seen) {
+    if (o.screen != "play") continue;
+    if (o.paused) ++paused;
+    if (o.time > last_time) ++stepped;
+    last_time = o.time;
+  }
+  ASSERT_GT(paused, 20);
+  EXPECT_EQ(static_cast<long>(ages.size()), stepped);
+  ASSERT_GT(ages.size(), 10u) << log.str();
+  for (double ms : ages) {
+    EXPECT_GE(ms, 0);
+    EXPECT_LT(ms, 250);  // a record is taken within a frame or two of its arrival
+  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@ add_executable(replay_format_tests
   replay_values_test.cpp
   replay_file_test.cpp
   replay_pause_test.cpp
+  replay_pose_age_test.cpp
   replay_input_test.cpp
   replay_dump_test.cpp
   replay_outcome_test.cpp

@@ -8,6 +8,7 @@
 #include "core/errors.hpp"
 #include "task/recorder.hpp"
 #include "task/replay_file.hpp"
+#include "replay_text_edit.hpp"
 
 using namespace pourlab::task;
 
@@ -94,30 +95,11 @@ TEST(ReplayPause, ARecorderIgnoresAPauseOfNoTime) {
 TEST(ReplayPause, ABadPauseLineIsNamed) {
   // A pause the reader refuses, its checksum made right again so the line itself is judged.
   for (const std::string bad : {"pause -1", "pause 0", "pause x", "pause ", "pause inf", "pause 1e999"}) {
-    Replay r = moving(3, {{1, 1.25}});
-    std::string text = encode_replay(r);
-    const auto at = text.find("pause 1.25");
-    ASSERT_NE(at, std::string::npos);
-    text.replace(at, 10, bad);
-    // Recompute the block's check line (everything after "check 0 ..." up to the last check).
-    const auto block = text.find('\n', text.find("check 0 ")) + 1;
-    const auto check = text.rfind("check ");
-    std::string head = text.substr(0, block);
-    std::string body = text.substr(block, check - block);
-    // The hash of encode_replay is FNV-1a 64 of the body: rebuild the file through the same
-    // rule by hand.
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (unsigned char c : body) h = (h ^ c) * 0x100000001b3ULL;
-    const std::string fixed = head + body + "check 3 " + hex64(h) + "\n";
-    try {
-      decode_replay(fixed, "p.replay");
-      ADD_FAILURE() << bad << " was read";
-    } catch (const pourlab::InputError& e) {
-      const std::string m = e.what();
-      EXPECT_NE(m.find("p.replay"), std::string::npos) << m;
-      EXPECT_NE(m.find("line 5"), std::string::npos) << m;
-      EXPECT_NE(m.find("a pause must last a positive number of seconds"), std::string::npos) << m;
-    }
+    const std::string text = encode_replay(moving(3, {{1, 1.25}}));
+    const std::string m = test::decode_error(test::with_line_replaced(text, "pause 1.25", bad), "p.replay");
+    EXPECT_NE(m.find("p.replay"), std::string::npos) << bad << ": " << m;
+    EXPECT_NE(m.find("line 5"), std::string::npos) << m;
+    EXPECT_NE(m.find("a pause must last a positive number of seconds"), std::string::npos) << m;
   }
 }
 
