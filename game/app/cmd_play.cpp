@@ -312,7 +312,14 @@ int watch_headless(const PlayArgs& a, view::Display* display) {
   play_once_for_watch(a, display);
   ++plays;
   while (watch_stop == 0 && (a.watch_count == 0 || plays < a.watch_count)) {
-    if (!watch.wait(std::chrono::milliseconds(200))) continue;
+    if (!watch.wait(std::chrono::milliseconds(200))) {
+      if (!watch.gone()) continue;
+      std::cerr << "pourlab: the folder of " << quote(a.task, 200)
+                << " was removed or moved: nothing left to watch, the watch stops\n";
+      sigaction(SIGINT, &old_int, nullptr);
+      sigaction(SIGTERM, &old_term, nullptr);
+      return 1;
+    }
     std::cerr << "pourlab: " << quote(watch.changed(), 200) << " saved: playing again\n";
     play_once_for_watch(a, display);
     ++plays;

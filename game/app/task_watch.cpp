@@ -16,6 +16,8 @@ namespace pourlab::app {
 namespace {
 // A save: written and closed, or renamed into place (or a new file made there).
 constexpr std::uint32_t kSaved = IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE;
+// The task's folder itself removed or moved away: nothing there can be saved any more.
+constexpr std::uint32_t kFolderGone = IN_DELETE_SELF | IN_MOVE_SELF;
 }  // namespace
 
 TaskWatch::TaskWatch(const std::filesystem::path& task, const std::filesystem::path& scripts_dir) {
@@ -27,7 +29,7 @@ TaskWatch::TaskWatch(const std::filesystem::path& task, const std::filesystem::p
   lib_dir_ = (std::filesystem::absolute(scripts_dir) / "lib").lexically_normal();
   fd_ = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
   if (fd_ < 0) throw InputError(std::string("play --watch: cannot watch files (inotify: ") + std::strerror(errno) + ")");
-  task_dir_watch_ = inotify_add_watch(fd_, task_dir_.c_str(), kSaved);
+  task_dir_watch_ = inotify_add_watch(fd_, task_dir_.c_str(), kSaved | kFolderGone);
   if (task_dir_watch_ < 0) {
     const std::string why = std::strerror(errno);
     close(fd_);
@@ -54,6 +56,7 @@ bool TaskWatch::read_events() {
       const bool lua = name.size() > 4 && name.ends_with(".lua");
       const bool task = e->wd == task_dir_watch_ && (task_name_.empty() ? lua : name == task_name_);
       const bool lib = e->wd == lib_watch_ && lua;
+      if (e->wd == task_dir_watch_ && (e->mask & (kFolderGone | IN_IGNORED)) != 0) gone_ = true;
       if (task || lib) {
         saved = true;
         changed_lib_ = lib;
@@ -66,6 +69,7 @@ bool TaskWatch::read_events() {
 }
 
 bool TaskWatch::wait(std::chrono::milliseconds timeout, std::chrono::milliseconds settle) {
+  if (gone_) return false;
   pollfd p{fd_, POLLIN, 0};
   if (poll(&p, 1, static_cast<int>(timeout.count())) <= 0) return false;  // timeout, or a signal
   if (!read_events()) return false;

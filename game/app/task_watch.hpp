@@ -29,6 +29,8 @@ class TaskWatch {
   const std::string& changed() const { return changed_; }
   /// Whether the last save was of a lib/ file (which any task may require).
   bool changed_lib() const { return changed_lib_; }
+  /// Whether the task's folder was removed or moved away (wait() then returns false at once).
+  bool gone() const { return gone_; }
 
  private:
   bool read_events();  // true when an event named a watched file
@@ -37,6 +39,7 @@ class TaskWatch {
   int task_dir_watch_ = -1, lib_watch_ = -1;
   std::string task_name_, changed_;  // task_name_ empty: any *.lua of the folder
   bool changed_lib_ = false;
+  bool gone_ = false;
   std::filesystem::path task_dir_, lib_dir_;
 };
 

@@ -59,5 +59,23 @@ TEST(TaskWatch, AFolderSeesEveryTaskSavedInItAndNamesIt) {
   EXPECT_TRUE(w.changed_lib());
 }
 
+// The task's folder removed (or moved away) while watched: the watch says so, and waits no
+// more, so --watch can stop with a message instead of waiting for ever on nothing.
+TEST(TaskWatch, AFolderThatGoesAwayIsGone) {
+  for (const bool moved : {false, true}) {
+    Scripts s;
+    s.save("tasks/a.lua");
+    TaskWatch w(s.root / "tasks" / "a.lua", s.root);
+    EXPECT_FALSE(w.gone());
+    if (moved) fs::rename(s.root / "tasks", s.root / "elsewhere");
+    else fs::remove_all(s.root / "tasks");
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_FALSE(w.wait(2000ms));
+    EXPECT_TRUE(w.gone()) << (moved ? "moved" : "removed");
+    EXPECT_FALSE(w.wait(2000ms));
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, 1500ms) << "a gone folder is not waited on";
+  }
+}
+
 }  // namespace
 }  // namespace pourlab::app

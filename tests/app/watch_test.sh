@@ -5,7 +5,8 @@
 set -eu
 bin=$1
 dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+pid=
+trap 'kill $pid 2>/dev/null || true; rm -rf "$dir"' EXIT  # no watch left running after a failure
 fail() { echo "FAIL: $*" >&2; exit 1; }
 task() {  # a task whose score says which save it is
   cat > "$dir/t.lua" <<LUA
@@ -16,11 +17,12 @@ function task.demo(scene, t) return { x = 0, y = 0, z = 0 } end
 return task
 LUA
 }
-# Waits until FILE has at least N lines matching PATTERN (10 s at most).
+# Waits until FILE has at least N lines matching PATTERN (30 s at most: CI's two cores may
+# be building or testing beside it).
 await() {
   i=0
   while [ "$(grep -c -- "$3" "$1" 2>/dev/null || true)" -lt "$2" ]; do
-    i=$((i + 1)); [ $i -lt 100 ] || fail "no $2 lines like '$3' in $1: $(cat "$1")"; sleep 0.1
+    i=$((i + 1)); [ $i -lt 300 ] || fail "no $2 lines like '$3' in $1: $(cat "$1")"; sleep 0.1
   done
 }
 
@@ -59,4 +61,15 @@ await "$dir/out2" 1 'Watched'
 kill -TERM $pid
 i=0; while kill -0 $pid 2>/dev/null; do i=$((i + 1)); [ $i -lt 30 ] || fail "SIGTERM did not end the watch"; sleep 0.1; done
 wait $pid || fail "exit $? after SIGTERM"
+# The task's folder removed while watched: a message naming it, exit 1, at once.
+mkdir "$dir/gone"
+cp "$dir/t.lua" "$dir/gone/t.lua"
+"$bin" play "$dir/gone/t.lua" --watch > "$dir/out4" 2> "$dir/err4" &
+pid=$!
+sleep 1
+rm -rf "$dir/gone"
+i=0; while kill -0 $pid 2>/dev/null; do i=$((i + 1)); [ $i -lt 30 ] || fail "a removed folder did not end the watch"; sleep 0.1; done
+rc=0; wait $pid || rc=$?
+[ $rc = 1 ] || fail "exit $rc when the watched folder went away (expected 1)"
+grep -q "was removed or moved: nothing left to watch" "$dir/err4" || fail "no message for the removed folder: $(cat "$dir/err4")"
 echo "watch: ok"

@@ -14,15 +14,7 @@ using namespace pourlab::task;
 
 namespace {
 
-ReplayHeader header() {
-  ReplayHeader h;
-  h.engine = "0.1.0";
-  h.task_file = "scripts/tasks/catch.lua";
-  h.input = "mouse";
-  h.dt = 1.0 / 120.0;
-  h.result = {{"score", 50}};
-  return h;
-}
+ReplayHeader header() { return test::header("mouse"); }
 
 // `n` steps of a cup moving along x, with the pauses given (before sample at, seconds).
 Replay moving(long n, std::vector<ReplayPause> pauses = {}) {

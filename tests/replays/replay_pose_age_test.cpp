@@ -17,15 +17,7 @@ using namespace pourlab::task;
 
 namespace {
 
-ReplayHeader header() {
-  ReplayHeader h;
-  h.engine = "0.1.0";
-  h.task_file = "scripts/tasks/catch.lua";
-  h.input = "opentrack:4242";
-  h.dt = 1.0 / 120.0;
-  h.result = {{"score", 50}};
-  return h;
-}
+ReplayHeader header() { return test::header("opentrack:4242"); }
 
 // `n` steps of a cup moving along x, two a frame, each frame's age 5 + frame / 4 ms; a
 // pause of 1.5 s after frame 3.

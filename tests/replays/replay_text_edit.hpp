@@ -1,5 +1,6 @@
 #pragma once
-// Editing a replay's text in tests: one line replaced with its block's check line made right
+// Replays in tests: a header as a session of catch.lua at 120 steps/s writes it; editing a
+// replay's text: one line replaced with its block's check line made right
 // again, so the reader judges the line itself and not the checksum; and the reader's message.
 #include <cstdint>
 #include <string>
@@ -8,6 +9,17 @@
 #include "task/replay_file.hpp"
 
 namespace pourlab::task::test {
+
+/// A session's header: catch.lua, 1/120 s steps, `input` at the controls, a score of 50.
+inline ReplayHeader header(const std::string& input) {
+  ReplayHeader h;
+  h.engine = "0.1.0";
+  h.task_file = "scripts/tasks/catch.lua";
+  h.input = input;
+  h.dt = 1.0 / 120.0;
+  h.result = {{"score", 50}};
+  return h;
+}
 
 /// `text` (one block of samples after the header) with the first `from` replaced by `to`
 /// and the last check line's hash recomputed (FNV-1a 64 of the block, as encode_replay).
