@@ -270,21 +270,27 @@ class Game {
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - paused_at).count();
       if (o_.on_pause) o_.on_pause(s, seconds);
     };
-    const std::string kind = input_kind(o_.input);
+    std::string kind = input_kind(o_.input);
     const bool can_pause = o_.settings.allow_pause;
     const bool can_restart = !attempts_used_up(s.task_path(), 1);  // this attempt is one
     // The instructor's settings take keys away: then the line is built from what is left.
-    const std::string keys = can_pause && can_restart
-                                 ? tr(tracker_ ? Word::keys_play_tracker : Word::keys_play, o_.language)
-                                 : std::string(can_pause ? "space: pause   " : "") + (can_restart ? "r: start again   " : "") +
-                                       (tracker_ ? "c: calibrate the tracker   " : "") +
-                                       "esc: stop and see the result   ?: controls   F3: details";
+    const auto keys_line = [&] {
+      return can_pause && can_restart
+                 ? tr(tracker_ ? Word::keys_play_tracker : Word::keys_play, o_.language)
+                 : std::string(can_pause ? "space: pause   " : "") + (can_restart ? "r: start again   " : "") +
+                       (tracker_ ? "c: calibrate the tracker   " : "") +
+                       "esc: stop and see the result   ?: controls   F3: details";
+    };
+    std::string keys = keys_line();
     while (!s.finished()) {
       const long steps_before = s.steps();
       auto hud = pace.frame(s, display_, paused);
       const auto stepped = std::chrono::steady_clock::now();  // the frame's pose was taken by now
       hud.input_kind = kind;
       hud.keys = keys;
+      // A tracker that is lost (unplugged, its stream stopped) need not end the attempt.
+      const bool lost = tracker_ != nullptr && !hud.input_message.empty();
+      if (lost) hud.keys = tr(Word::keys_lost_tracker, o_.language) + "   " + keys;
       if (o_.settings.hide_volumes) {  // only the marks, as on real glassware
         hud.lines = hide_volumes(hud.lines, hud.marks);
         hud.messages = hide_volumes(hud.messages, hud.marks);
@@ -322,6 +328,11 @@ class Game {
         }
       }
       if (c.calibrate) calibrate_screen(s);
+      if (c.use_mouse && lost) {
+        take_over_with_mouse(s);
+        kind = "mouse";
+        keys = keys_line();
+      }
       if (left_) {
         end_pause();
         out.quit = true;
@@ -337,6 +348,15 @@ class Game {
     say(std::string("result ") + banner + (out.quit ? " (stopped)" : ""));
     if (left_) return false;  // the window closed: nobody is there to read the result
     return result_screen(s, out, banner, history ? &*history : nullptr);
+  }
+
+  // The mouse goes on from where the lost tracker left the vessel (the input starts from the
+  // session's current pose, as at the start of an attempt); the replay goes on recording
+  // the poses the world is given, so the attempt still replays bit for bit.
+  void take_over_with_mouse(task::Session& s) {
+    say("mouse: takes over from the lost tracker");
+    tracker_ = nullptr;
+    s.set_input(display_.make_input("mouse"));
   }
 
   // A session that ended (its time, the task, esc, or a restart): scored and handed to on_end.

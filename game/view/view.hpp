@@ -151,6 +151,7 @@ struct Controls {
   bool up = false, down = false;  // arrow keys up and down (d-pad): the menu's choice
   bool select = false;         // Enter (gamepad A): choose, go on
   bool calibrate = false;      // c: the in-game tracker calibration
+  bool use_mouse = false;      // tab: the mouse takes over from a tracker that is lost
   bool click = false;          // a left click (press and release without a drag): go on
   bool help_toggled = false;   // ?: the controls overlay (the Display keeps it shown)
   bool debug_toggled = false;  // F3: the developer figures (the Display keeps them shown)

@@ -45,6 +45,7 @@ void handle_event(const SDL_Event& e, HandState& hand, const HandGains& g, Contr
         case SDLK_ESCAPE: if (!e.key.repeat) c.back = true; break;
         case SDLK_r: if (!e.key.repeat) c.restart = true; break;
         case SDLK_c: if (!e.key.repeat) c.calibrate = true; break;
+        case SDLK_TAB: if (!e.key.repeat) c.use_mouse = true; break;
         case SDLK_RETURN:
         case SDLK_KP_ENTER: if (!e.key.repeat) c.select = true; break;
         case SDLK_SPACE: if (!e.key.repeat) c.pause_toggled = !c.pause_toggled; break;

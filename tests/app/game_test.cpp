@@ -538,18 +538,31 @@ return task
   EXPECT_NEAR(held_at_end.orientation.phi, 0, 1e-3);
 }
 
+// The long task played with the device simulator at 120 records/s, held still.
+struct LongTrackerGame {
+  TaskFolder f;
+  tracker::FakeIsotrak device{config()};
+  std::ostringstream log;
+  GameOptions g;
+  LongTrackerGame() {
+    f.write("a_good.lua", kLongTask);
+    device.hold({{30, 0, -5}, {10, 0, 0}});
+    g = tracker_game(f, device, log);
+  }
+  static tracker::FakeIsotrakConfig config() {
+    tracker::FakeIsotrakConfig dc;
+    dc.rate_hz = 120;
+    return dc;
+  }
+};
+
 // A session with a live tracker hands each frame that stepped its pose's age at the swap
 // (the replay's "age" lines, docs/replay-format.md): one a frame that stepped, none of a
 // paused one, each the input's latency and a little more, not an age since the start.
 TEST(Game, ATrackerSessionReportsEachFramesPoseAge) {
-  TaskFolder f;
-  f.write("a_good.lua", kLongTask);
-  tracker::FakeIsotrakConfig dc;
-  dc.rate_hz = 120;
-  tracker::FakeIsotrak device(dc);
-  device.hold({{30, 0, -5}, {10, 0, 0}});
-  std::ostringstream log;
-  GameOptions g = tracker_game(f, device, log);
+  LongTrackerGame t;
+  auto& log = t.log;
+  auto& g = t.g;
   std::vector<double> ages;
   g.on_pose_age = [&](task::Session&, double ms) { ages.push_back(ms); };
   long paused_frames = 0;
@@ -577,6 +590,43 @@ TEST(Game, ATrackerSessionReportsEachFramesPoseAge) {
     EXPECT_GE(ms, 0);
     EXPECT_LT(ms, 250);  // a record is taken within a frame or two of its arrival
   }
+}
+
+// A tracker that dies mid-attempt is a banner and the attempt waits; tab hands the vessel
+// to the mouse, which goes on from where it is, and the attempt runs on (issue 20: "a device
+// that vanishes mid-session is shown on screen and the session can go on with the mouse").
+TEST(Game, TheMouseGoesOnWhenTheTrackerIsLost) {
+  LongTrackerGame t;
+  auto& device = t.device;
+  auto& log = t.log;
+  auto& g = t.g;
+  double lost_at = -1;
+  std::string keys_when_lost, keys_after;
+  ScriptedDisplay d({
+      {[&](const view::Overlay& o) {
+         if (titled(o, "Long task") && o.time > 0.2) device.set_dead(true);
+         return !o.input_message.empty();
+       },
+       {}},
+      {[&](const view::Overlay& o) {
+         lost_at = o.time;
+         keys_when_lost = o.keys;
+         return true;
+       },
+       key(&view::Controls::use_mouse)},
+      {[&](const view::Overlay& o) {
+         keys_after = o.keys;
+         return o.input_message.empty() && o.time > lost_at + 0.3;  // the attempt runs on
+       },
+       key(&view::Controls::back)},
+  });
+  run_game(g, d);
+  ASSERT_TRUE(d.script_done()) << log.str();
+  EXPECT_NE(keys_when_lost.find("tab: go on with the mouse"), std::string::npos) << keys_when_lost;
+  EXPECT_NE(log.str().find("mouse: takes over from the lost tracker"), std::string::npos) << log.str();
+  EXPECT_NE(keys_after.find("esc: stop"), std::string::npos) << keys_after;
+  EXPECT_EQ(keys_after.find("calibrate"), std::string::npos) << "the mouse is not calibrated: " << keys_after;
+  EXPECT_EQ(keys_after.find("tab:"), std::string::npos) << keys_after;
 }
 
 }  // namespace
