@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/angles.hpp"
 
@@ -61,15 +62,26 @@ SloshMode slosh_mode(const geometry::Shape& shape, const geometry::Orientation& 
   const double level = shape.level_up(u, volume_cc);
   const double area = shape.surface_area_up(u, level);
   // The surface polygon: where the cavity's triangles cross the level plane u.p = level.
+  // Each vertex's height over the plane is computed once (a vertex is shared by about six
+  // triangles, and the edge loop computed it at each of its edges' ends: most of the mode's
+  // cost), and a triangle wholly on one side is skipped; the crossings, their order and so
+  // their sum are exactly those of the loop over every edge.
   const geometry::Mesh& mesh = shape.cavity_mesh();
+  std::vector<double> height(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) height[i] = u.dot(mesh.vertices[i]) - level;
   double lo0 = 1e300, hi0 = -1e300, lo1 = 1e300, hi1 = -1e300;
   Vec3 sum = Vec3::Zero();
   int count = 0;
   for (const auto& t : mesh.triangles) {
+    const std::size_t ix[3] = {static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
+                               static_cast<std::size_t>(t[2])};
+    const bool below0 = height[ix[0]] < 0;
+    if (below0 == (height[ix[1]] < 0) && below0 == (height[ix[2]] < 0)) continue;
     for (int i = 0; i < 3; ++i) {
-      const Vec3& p = mesh.vertices[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])];
-      const Vec3& q = mesh.vertices[static_cast<std::size_t>(t[static_cast<std::size_t>((i + 1) % 3)])];
-      const double dp = u.dot(p) - level, dq = u.dot(q) - level;
+      const std::size_t a = ix[i], b = ix[(i + 1) % 3];
+      const Vec3& p = mesh.vertices[a];
+      const Vec3& q = mesh.vertices[b];
+      const double dp = height[a], dq = height[b];
       if ((dp < 0) == (dq < 0)) continue;
       const Vec3 x = p + (dp / (dp - dq)) * (q - p);
       const double s0 = a0.dot(x), s1 = a1.dot(x);

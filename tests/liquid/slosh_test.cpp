@@ -3,7 +3,10 @@
 // and a still vessel exactly as without the slosh.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <string>
 #include <numbers>
 #include <vector>
 
@@ -96,6 +99,67 @@ TEST(SloshMode, NeverNaNAndNoModeWithoutLiquid) {
       EXPECT_TRUE(std::isfinite(m.zeta[k]));
     }
   }
+}
+
+/// The surface polygon as slosh_mode derived it before it skipped triangles (every edge of
+/// every triangle, both ends' heights computed at each edge): widths along the mode's axes
+/// and the mean of the crossings.
+struct EdgeLoop {
+  double width[2];
+  geometry::Vec3 centre;
+};
+EdgeLoop every_edge(const geometry::Shape& shape, const geometry::Orientation& o, double volume, const SloshMode& m) {
+  const geometry::Mat3 rot = geometry::rotation(o);
+  const geometry::Vec3 u = rot.transpose() * geometry::Vec3::UnitY();
+  const geometry::Vec3 a0 = rot.transpose() * m.axis[0], a1 = rot.transpose() * m.axis[1];
+  const double level = shape.level_up(u, volume);
+  const geometry::Mesh& mesh = shape.cavity_mesh();
+  double lo0 = 1e300, hi0 = -1e300, lo1 = 1e300, hi1 = -1e300;
+  geometry::Vec3 sum = geometry::Vec3::Zero();
+  int count = 0;
+  for (const auto& t : mesh.triangles)
+    for (int i = 0; i < 3; ++i) {
+      const geometry::Vec3& p = mesh.vertices[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])];
+      const geometry::Vec3& q = mesh.vertices[static_cast<std::size_t>(t[static_cast<std::size_t>((i + 1) % 3)])];
+      const double dp = u.dot(p) - level, dq = u.dot(q) - level;
+      if ((dp < 0) == (dq < 0)) continue;
+      const geometry::Vec3 x = p + (dp / (dp - dq)) * (q - p);
+      lo0 = std::min(lo0, a0.dot(x));
+      hi0 = std::max(hi0, a0.dot(x));
+      lo1 = std::min(lo1, a1.dot(x));
+      hi1 = std::max(hi1, a1.dot(x));
+      sum += x;
+      ++count;
+    }
+  return {{hi0 - lo0, hi1 - lo1}, sum / static_cast<double>(count)};
+}
+
+// The mode's mesh pass computes each vertex's height once and skips triangles wholly on one
+// side of the plane (docs/slosh.md, "Cost"): the same crossings in the same order, so the
+// widths and the centre are bit for bit those of the loop over every edge.
+TEST(SloshMode, TheSurfacePolygonIsTheEveryEdgeLoopsBitForBit) {
+  std::uint64_t seed = 17;
+  auto next = [&] {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(seed >> 11) / 9007199254740992.0;
+  };
+  int compared = 0;
+  for (const char* text : {"hemisphere:r=5", "cylinder:r=4,h=10", "box:w=8,h=10,d=6", "frustum:r0=3,r1=4.5,h=10"}) {
+    const auto shape = geometry::parse_shape(text);
+    for (int i = 0; i < 40; ++i) {
+      const geometry::Orientation o{(next() - 0.5) * 1.2, (next() - 0.5) * 1.2, next() * 6.0};
+      const double volume = shape->capacity(o) * (0.05 + 0.9 * next());
+      const SloshMode m = slosh_mode(*shape, o, volume, kG, kWaterNu);
+      if (!m.valid) continue;
+      SCOPED_TRACE(std::string(text) + " case " + std::to_string(i));
+      const EdgeLoop ref = every_edge(*shape, o, volume, m);
+      EXPECT_EQ(m.width[0], ref.width[0]);
+      EXPECT_EQ(m.width[1], ref.width[1]);
+      EXPECT_EQ(m.centre_local, ref.centre);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 120);
 }
 
 TEST(SloshOrientation, TheAnglesOfARotationGiveItBack) {
