@@ -60,6 +60,7 @@ view::Overlay overlay_for(const task::Session& s) {
   o.title = s.title();
   o.instruction = s.brief();
   o.set = s.set();
+  o.bubble_level = s.bubble_level();
   o.time = s.time();
   o.time_limit = s.time_limit();
   const std::size_t first = scene.messages.size() > 4 ? scene.messages.size() - 4 : 0;

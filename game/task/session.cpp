@@ -68,6 +68,7 @@ const std::string& Session::title() const { return script_->title(); }
 const std::string& Session::brief() const { return script_->brief(); }
 const std::string& Session::pass_rule() const { return script_->pass_rule(); }
 const std::string& Session::set() const { return script_->set(); }
+bool Session::bubble_level() const { return script_->bubble_level(); }
 double Session::time_limit() const { return script_->time_limit(); }
 bool Session::has_demo() const { return script_->has_demo(); }
 const liquid::World& Session::world() const { return *scene_.world; }

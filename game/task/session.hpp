@@ -77,6 +77,8 @@ class Session {
   const std::string& pass_rule() const;
   /// The task's scene set ("lab", "kitchen"; empty: the bare floor): drawing only.
   const std::string& set() const;
+  /// The task's `bubble_level`: the HUD shows the held vessel's bubble level (drawing only).
+  bool bubble_level() const;
   double time_limit() const;
   bool has_demo() const;
 

@@ -132,6 +132,7 @@ TaskScript::TaskScript(const TaskSource& source, script::SandboxOptions options,
   // What it takes to pass, in words, for the start card and the result screen (optional).
   words("pass_rule", pass_rule_, false);
   read_set();
+  read_bubble_level();
   push_field("time_limit");
   if (lua_type(L, -1) != LUA_TNUMBER || !(lua_tonumber(L, -1) > 0) || !std::isfinite(lua_tonumber(L, -1))) {
     lua_pop(L, 1);
@@ -185,12 +186,33 @@ void TaskScript::read_set() {
   set_ = std::move(name);
 }
 
+// Whether the HUD shows the held vessel's bubble level (docs/rendering.md): only a task whose
+// skill includes keeping the vessel level asks for it (catch, carry_soup); in a pour the
+// trainee tilts on purpose and the dial would only nag. Drawing only, like `set`.
+void TaskScript::read_bubble_level() {
+  lua_State* L = box_->state();
+  push_field("bubble_level");
+  const int type = lua_type(L, -1);
+  if (type == LUA_TNIL) {
+    lua_pop(L, 1);
+    return;
+  }
+  if (type != LUA_TBOOLEAN) {
+    const std::string tname = luaL_typename(L, -1);
+    lua_pop(L, 1);
+    api_error(nullptr, "'bubble_level' in the task table must be true or false (it is a " + tname + ")");
+  }
+  bubble_level_ = lua_toboolean(L, -1) != 0;
+  lua_pop(L, 1);
+}
+
 void TaskScript::check_keys() {
   lua_State* L = box_->state();
   // Every key must be one the runtime reads: a typo (`updat`, `dmeo`, `tiem_limit`,
   // `on_caugth`) would otherwise be a field or handler that silently never counts.
   std::vector<std::string> known_names = {"title", "brief", "time_limit", "setup", "update",
-                                          "score", "demo", "pass_rule", "set", "controls"};
+                                          "score", "demo", "pass_rule", "set", "controls",
+                                          "bubble_level"};
   for (const auto& h : handler_names()) known_names.push_back("on_" + h);
   const std::vector<std::string_view> known(known_names.begin(), known_names.end());
   task_.push(L);
@@ -213,7 +235,8 @@ void TaskScript::check_keys() {
                     "; the handlers are " + list;
         } else {
           problem = "unknown key '" + key + "' in the task table" + script::did_you_mean(key, known) +
-                    "; the keys are title, brief, pass_rule, time_limit, controls, setup, update, score, demo and on_... handlers "
+                    "; the keys are title, brief, pass_rule, time_limit, set, bubble_level, controls, setup, update, score, demo "
+                    "and on_... handlers "
                     "(keep your own values in locals)";
         }
       } else if (handler && !is_function) {

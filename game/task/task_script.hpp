@@ -60,6 +60,8 @@ class TaskScript {
   const std::string& pass_rule() const { return pass_rule_; }  // empty: the task gives none
   /// The scene set the exercise is drawn in ("lab", "kitchen"); empty: the bare floor.
   const std::string& set() const { return set_; }
+  /// The task's `bubble_level`: the HUD shows the held vessel's bubble level (default false).
+  bool bubble_level() const { return bubble_level_; }
   double time_limit() const { return time_limit_; }
   bool has_demo() const { return has_demo_; }
   bool has_handler(const std::string& type) const;
@@ -85,6 +87,7 @@ class TaskScript {
   /// collects the handlers the task defines.
   void check_keys();
   void read_set();
+  void read_bubble_level();
   /// The task's `controls` table into the scene's declared controls (sorted by name).
   void read_controls();
   /// The demo pose's `controls` (the table at stack index `pose`) into `out`.
@@ -104,6 +107,7 @@ class TaskScript {
   std::string title_, brief_, pass_rule_, set_;
   double time_limit_ = 0;
   bool has_demo_ = false;
+  bool bubble_level_ = false;
   bool has_update_ = false;
   std::vector<std::string> handlers_;  // the on_* the task defines, without "on_"
 };

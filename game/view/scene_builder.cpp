@@ -162,7 +162,7 @@ render::Scene build_scene(const liquid::World& world, const Overlay& overlay,
         v.dipped.push_back(static_cast<int>(j));
       }
     }
-    if (v.held) {
+    if (v.held && overlay.bubble_level) {  // only where the task asks for it
       s.level.shown = true;
       s.level.orientation = st.pose.orientation;
     }

@@ -124,6 +124,8 @@ struct Overlay {
   std::string input_kind;
   /// The exercise's scene set (the task's `set`: "lab", "kitchen"; empty = the bare floor).
   std::string set;
+  /// The task's `bubble_level`: the held vessel's bubble level is drawn (default: not).
+  bool bubble_level = false;
   /// The task's controls beyond the pose (Session::controls): the `?` overlay lists their keys.
   std::vector<task::ControlDecl> task_controls;
   /// Developer figures (frames, steps, ms per step, the ledger): only on the F3 overlay.

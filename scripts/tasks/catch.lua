@@ -21,6 +21,7 @@ local task = {
   },
   time_limit = 14,
   set = "kitchen",  -- drawn on the kitchen counter (drawing only)
+  bubble_level = true,  -- the HUD shows the cup's bubble level: keeping it level is the skill
   pass_rule = {
     en = "Catch at least " .. TARGET .. " cc and spill no more than 20 cc.",
     ja = TARGET .. " cc 以上受け、こぼすのは 20 cc まで。",

@@ -186,6 +186,7 @@ function Tap:set_rate(cc_s) end
 ---@field time_limit number seconds
 ---@field pass_rule? any
 ---@field set? "lab"|"kitchen" the room the exercise is drawn in (drawing only)
+---@field bubble_level? boolean the HUD shows the held vessel's bubble level (default false; drawing only)
 ---@field controls? table<string, "analog"|"button"> at most 2 analog and 3 buttons
 ---@field setup fun(scene: Scene)
 ---@field update? fun(scene: Scene, dt: number)

@@ -334,6 +334,7 @@ TEST(SceneBuilderTest, DrawsWhatTheWorldHolds) {
   const auto w = cup_world();
   Overlay hud;
   hud.held = 0;
+  hud.bubble_level = true;
   hud.marks = {{0, 300, "300 ml"}, {7, 10, "no such vessel"}};
   hud.time = 1.5;
   hud.time_limit = 60;
@@ -346,6 +347,9 @@ TEST(SceneBuilderTest, DrawsWhatTheWorldHolds) {
   EXPECT_DOUBLE_EQ(s.vessels[0].level, st.level);
   EXPECT_TRUE(s.vessels[0].held);
   EXPECT_TRUE(s.level.shown);
+  // Only where the task asks for it (its `bubble_level`; catch and carry_soup do, a pour not).
+  hud.bubble_level = false;
+  EXPECT_FALSE(build_scene(w, hud, cam, frame_floor(w), 3.0, ViewToggles{false, true}).level.shown);
   EXPECT_EQ(s.particles.size(), w.particles().size());
   EXPECT_GT(s.particles.size(), 0u) << "the tap has been running for half a second";
   ASSERT_EQ(s.marks.size(), 1u) << "a mark on a missing vessel is dropped";

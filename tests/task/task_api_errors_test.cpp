@@ -78,6 +78,20 @@ TEST(TaskApi, SetIsOneOfTheSets) {
   EXPECT_EQ(testing::make_session("set_unset", head() + body + kTail)->set(), "");
 }
 
+// The bubble level (docs/rendering.md): shown only where the task asks, with true or false.
+TEST(TaskApi, BubbleLevelIsTrueOrFalseAndOffByDefault) {
+  const std::string body = "function task.setup() end\n" + std::string(kOkScore);
+  expect_error("level_string", head() + "task.bubble_level = 'yes'\n" + body + kTail, ": ",
+               "'bubble_level' in the task table must be true or false (it is a string)");
+  expect_error("level_number", head() + "task.bubble_level = 1\n" + body + kTail, ": ",
+               "'bubble_level' in the task table must be true or false (it is a number)");
+  expect_error("level_typo", head() + "task.bubble_levle = true\n" + body + kTail, ": ",
+               "unknown key 'bubble_levle' in the task table (did you mean 'bubble_level'?)");
+  EXPECT_TRUE(testing::make_session("level_on", head() + "task.bubble_level = true\n" + body + kTail)->bubble_level());
+  EXPECT_FALSE(testing::make_session("level_off", head() + "task.bubble_level = false\n" + body + kTail)->bubble_level());
+  EXPECT_FALSE(testing::make_session("level_unset", head() + body + kTail)->bubble_level());
+}
+
 // A vessel's printed graduations (scripts/README.md): a step in cc, from capacity / 40 to the
 // capacity (a 10 x 10 x 10 box holds 1000 cc upright).
 TEST(TaskApi, GraduationsAreAStepInCc) {
