@@ -2,6 +2,9 @@
 // (catch, hold, pour into the cube, skim), rain balances, and both are deterministic.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "core/errors.hpp"
 #include "scenes/scene.hpp"
 #include "world_helpers.hpp"
@@ -50,15 +53,15 @@ TEST(Scenes, PaperCatchesPoursAndSkims) {
 }
 
 /// What the carry scene's cup lost (cc) over its whole schedule.
-double carry_spill(const std::string& accel, const std::string& slosh = "1") {
-  auto s = make("carry", 1, {{"accel", accel}, {"slosh", slosh}});
+double carry_spill(const std::string& accel, const std::string& slosh = "1", const std::string& distance = "40") {
+  auto s = make("carry", 1, {{"accel", accel}, {"slosh", slosh}, {"distance", distance}});
   liquid::World& w = s->world();
   const liquid::VesselId cup = s->held();
   const double before = w.vessel(cup).volume_cc;
   run(*s, s->default_steps());
   liquid::testing::expect_exact_ledger(w);
   // The carry ends where it should, still, and with a still surface settling.
-  EXPECT_NEAR(w.vessel(cup).pose.position.x(), 40.0, 1e-9);
+  EXPECT_NEAR(w.vessel(cup).pose.position.x(), std::stod(distance), 1e-9);
   return before - w.vessel(cup).volume_cc;
 }
 
@@ -69,6 +72,25 @@ TEST(Scenes, AGentleCarrySpillsNothingAndAHardOneSpillsMoreTheHarderItIs) {
   EXPECT_GT(harder, hard + 0.5);
   // With the surface kept level no carry spills (the paper's model).
   EXPECT_LT(carry_spill("400", "0"), 1e-6);
+}
+
+// The spill grows smoothly with the acceleration (docs/slosh.md, "A carry"). Over a fixed
+// distance it need not: the braking meets the surface at another phase of its swing at each
+// acceleration (the linear swing after it is (a/g) sqrt(5 - 4 cos wT), T the time spent
+// accelerating). At a fixed T (distance = a T^2, T = 0.447 s, the worst phase) the linear
+// swing is proportional to a, so more drive must never spill less, and the growth must come
+// in steps, not one jump.
+TEST(Scenes, AtAFixedAccelerationTimeTheSpillGrowsSmoothlyWithTheAcceleration) {
+  const std::vector<int> accels = {60, 80, 100, 120, 140, 160, 180, 200, 250};
+  std::vector<double> spill;
+  for (int a : accels) spill.push_back(carry_spill(std::to_string(a), "1", std::to_string(a / 5)));
+  EXPECT_LT(spill.front(), 1e-6) << "60 cm/s^2 keeps the surface under the rim";
+  EXPECT_GT(spill.back(), 30.0);
+  for (std::size_t i = 1; i < spill.size(); ++i) {
+    SCOPED_TRACE(accels[i]);
+    EXPECT_GE(spill[i], spill[i - 1]);
+    EXPECT_LT(spill[i] - spill[i - 1], 0.4 * spill.back()) << "no jump";
+  }
 }
 
 TEST(Scenes, SameSeedSameHash) {
