@@ -64,11 +64,6 @@ bool same_bits(const geometry::Orientation& a, const geometry::Orientation& b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-bool same_pose_bits(const Pose& a, const Pose& b) {
-  return std::memcmp(&a.position, &b.position, sizeof a.position) == 0 &&
-         std::memcmp(&a.orientation, &b.orientation, sizeof a.orientation) == 0;
-}
-
 }  // namespace
 
 void slosh_vessel(WorldData& w, std::uint32_t index) {

@@ -2,7 +2,6 @@
 // move particles -> catch -> dip and inflow -> overflow -> taps; and advance(), which turns
 // frame time into fixed steps with a cap on catch-up after a hitch.
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -29,13 +28,6 @@ Pose lerp(const Pose& a, const Pose& b, double f) {
   p.orientation.phi = angle_lerp(a.orientation.phi, b.orientation.phi, f);
   p.orientation.psi = angle_lerp(a.orientation.psi, b.orientation.psi, f);
   return p;
-}
-
-/// Bit for bit the same pose (a sleeping vessel must be exactly where a pass over it would
-/// have left it; == would let -0.0 stand for 0.0).
-bool same_pose_bits(const Pose& a, const Pose& b) {
-  return std::memcmp(&a.position, &b.position, sizeof a.position) == 0 &&
-         std::memcmp(&a.orientation, &b.orientation, sizeof a.orientation) == 0;
 }
 
 /// Moves every vessel to its pose for this step: a fraction `f` of the way from where its
