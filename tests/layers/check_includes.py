@@ -29,11 +29,12 @@ ALLOWED = {
     "engine/liquid": ["core", "geometry"],
     "engine/tracker": ["core", "geometry"],
     "engine/render": ["core", "geometry"],
+    "engine/audio": ["core", "geometry", "liquid"],
     "game/script": ["core", "geometry", "liquid"],
     "game/scenes": ["core", "geometry", "liquid"],
     "game/task": ["core", "geometry", "liquid", "tracker", "script"],
     "game/view": ["core", "geometry", "liquid", "tracker", "render"],
-    "game/app": ["core", "geometry", "liquid", "tracker", "render", "script", "scenes", "task", "view"],
+    "game/app": ["core", "geometry", "liquid", "tracker", "render", "audio", "script", "scenes", "task", "view"],
 }
 # One public header of each part (what a part above it includes), the one every library of
 # the part sees.
@@ -43,6 +44,7 @@ PUBLIC = {
     "liquid": "liquid/liquid.hpp",
     "tracker": "tracker/tracker.hpp",
     "render": "render/render.hpp",
+    "audio": "audio/audio.hpp",
     "script": "script/sandbox.hpp",
     "scenes": "scenes/scene.hpp",
     "task": "task/session.hpp",
@@ -60,6 +62,7 @@ PRIVATE = {
     "liquid": ["liquid/world_data.hpp", "liquid/random.hpp", "liquid/lip_flow.hpp"],
     "tracker": ["tracker/serial_line.hpp", "tracker/protocol.hpp"],
     "render": ["render/gl_api.hpp"],
+    "audio": ["audio/biquad.hpp"],
     "script": ["script/sandbox_internal.hpp", "script/pattern_cost.hpp"],
     "scenes": ["scenes/scene_list.inc"],
     "task": ["task/task_script.hpp", "task/input_demo.hpp"],
