@@ -27,10 +27,12 @@ file(CONFIGURE OUTPUT ${command_list_dir}/pourlab/command_list.inc CONTENT "${co
 # tests can drive it with a scripted display.
 add_library(pourlab_app_support STATIC
   attempt_replay_path.cpp
+  audio_device.cpp
   course_menu.cpp
   instructor_settings.cpp
   screen_cards.cpp
   screen_sign_in.cpp
+  session_sound.cpp
   support_game.cpp
   support_numbers.cpp
   support_play.cpp
@@ -38,7 +40,11 @@ add_library(pourlab_app_support STATIC
   task_watch.cpp
 )
 pourlab_part_headers(pourlab_app_support PUBLIC attempt_replay_path.hpp course_menu.hpp instructor_settings.hpp
-  screen_cards.hpp screen_sign_in.hpp support_game.hpp support_numbers.hpp support_play.hpp support_tracker.hpp task_watch.hpp)
+  screen_cards.hpp screen_sign_in.hpp session_sound.hpp support_game.hpp support_numbers.hpp support_play.hpp support_tracker.hpp task_watch.hpp
+  PRIVATE audio_device.hpp)
+# The window's sound (audio_device.cpp): SDL2 audio, beside the view's SDL2 video.
+pkg_check_modules(APP_SDL2 REQUIRED IMPORTED_TARGET sdl2)
+target_link_libraries(pourlab_app_support PUBLIC pourlab_audio PRIVATE PkgConfig::APP_SDL2)
 target_link_libraries(pourlab_app_support
   PUBLIC pourlab_task pourlab_view pourlab_input pourlab_tracker pourlab_records CLI11::CLI11 nlohmann_json::nlohmann_json
          Threads::Threads

@@ -20,6 +20,7 @@
 #include "app/instructor_settings.hpp"
 #include "app/screen_cards.hpp"
 #include "app/screen_sign_in.hpp"
+#include "app/session_sound.hpp"
 #include "app/support_game.hpp"
 #include "app/support_numbers.hpp"
 #include "app/support_play.hpp"
@@ -66,6 +67,8 @@ struct PlayArgs {
   int max_attempts = -1;  // -1: the file's (or none)
   bool watch = false;     // --watch: play again on every save of the task (or a lib/ file)
   long watch_count = 0;   // --watch-count N: end after N plays (0 = at SIGINT / SIGTERM)
+  std::string audio_out;  // --audio-out FILE.wav: the session's sound (docs/audio.md)
+  bool mute = false;      // --mute: no sound device in the window
   std::string lang;     // --lang CODE (default from LC_ALL / LC_MESSAGES / LANG, view/ui_words.hpp)
   view::DisplayOptions display;
 };
@@ -256,7 +259,14 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
     if (!store || !recorded) return std::nullopt;
     return attempt_history(*store, *recorded);
   };
+  SessionSound sound(SoundOptions{a.audio_out, !a.mute, a.seed});
+  g.on_start = [&, recorder = g.on_start](task::Session& s) {
+    sound.start();
+    recorder(s);
+  };
+  g.on_frame = [&](const task::Session& s) { sound.frame(s.world()); };
   const auto last = run_game(g, display);
+  sound.finish();
   // A trainee leaving the menu ends a game, not a failed test; one exercise keeps play's codes.
   return g.menu || !last ? 0 : code;
 }
@@ -351,7 +361,15 @@ int run_play(const PlayArgs& a) {
   task::Session session(headless_options(a));
   session.set_input(make_input(chosen_input(a, display.get()), session, display.get()));
   const Recording recording = start_recording(a, session);
-  const PlayOutcome out = run_session(session, display.get(), a.frames);
+  // The sound: a WAV with --audio-out; in a window the device too, unless --mute.
+  const bool window = display && display->describe() == "window";
+  std::unique_ptr<SessionSound> sound;
+  if (!a.audio_out.empty() || (window && !a.mute))
+    sound = std::make_unique<SessionSound>(SoundOptions{a.audio_out, window && !a.mute, a.seed});
+  const PlayOutcome out = run_session(session, display.get(), a.frames, [&sound](const task::Session& s) {
+    if (sound) sound->frame(s.world());
+  });
+  if (sound) sound->finish();
   return finish_session(a, session, out, recording, store.get(), key ? &*key : nullptr);
 }
 
@@ -411,6 +429,10 @@ void register_play(CLI::App& app, Selected& selected) {
   cmd->add_option("--lang", args->lang,
                   "The language of the game's words and of the tasks' tables of languages: en or ja (a task may "
                   "give others); default from LC_ALL, LC_MESSAGES or LANG (ja_JP.UTF-8: ja), else en");
+  cmd->add_option("--audio-out", args->audio_out,
+                  "Write the session's sound to FILE.wav (16-bit PCM, 48 kHz, mono; the same inputs give the same bytes; "
+                  "docs/audio.md)");
+  cmd->add_flag("--mute", args->mute, "In a window: no sound (no audio device is opened)");
   view::add_display_options(*cmd, args->display);
   cmd->callback([args, &selected] {
     selected.run = [args] {
@@ -419,6 +441,9 @@ void register_play(CLI::App& app, Selected& selected) {
       if (a.watch && (!a.record.empty() || !a.trainee.empty() || !a.records.empty()))
         throw InputError("play: --watch is for authors: it records nothing (no --record, --trainee or --records)");
       if (a.watch_count > 0 && !a.watch) throw InputError("play: --watch-count needs --watch");
+      if (!a.audio_out.empty() && (a.watch || a.mute))
+        throw InputError(std::string("play: --audio-out writes one session's sound: not with ") + (a.watch ? "--watch" : "--mute"));
+      if (!a.audio_out.empty()) audio::check_wav_path(a.audio_out, "--audio-out");
       if (!script::is_language_code(a.lang))
         throw InputError("play: --lang " + quote(a.lang) + " is not a language code (two or three lowercase letters: en, ja)");
       if (!a.task.empty()) a.task = task::resolve_task(a.task).string();  // "catch": the shipped exercise

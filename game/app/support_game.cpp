@@ -296,6 +296,7 @@ class Game {
         o_.on_pose_age(s, hud.times.pose_age +
                               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - stepped).count());
       }
+      if (o_.on_frame) o_.on_frame(s);
       if (!paused) ++out.frames;  // the frames of play: a paused one shows the same moment
       if (c.quit) left_ = true;
       if (c.quit || c.back || c.restart) end_pause();

@@ -56,6 +56,8 @@ struct GameOptions {
   /// opentrack) with that pose's age at the swap, ms: the record's age when the step took it
   /// plus the time to the swap; the recorder keeps it (docs/replay-format.md, "Pose ages").
   std::function<void(task::Session&, double ms)> on_pose_age;
+  /// Called after each frame of play (paused ones too: no time passed), for the sound.
+  std::function<void(const task::Session&)> on_frame;
   /// With training records: called after on_end for what the result screen shows of the
   /// trainee's history (the pour curve, the previous best); unset or nullopt = nothing.
   std::function<std::optional<AttemptHistory>()> history;

@@ -89,7 +89,8 @@ view::Overlay WallClockFrames::frame(task::Session& session, const view::Display
   return overlay;
 }
 
-PlayOutcome run_session(task::Session& session, view::Display* display, long max_frames) {
+PlayOutcome run_session(task::Session& session, view::Display* display, long max_frames,
+                        const std::function<void(const task::Session&)>& on_frame) {
   PlayOutcome out;
   const bool drawing = display != nullptr && display->wants_frame();
   WallClockFrames pace;
@@ -112,6 +113,7 @@ PlayOutcome run_session(task::Session& session, view::Display* display, long max
         break;
       }
     }
+    if (on_frame) on_frame(session);
     ++out.frames;
   }
   out.score = session.score();

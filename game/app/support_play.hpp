@@ -4,6 +4,7 @@
 // display (steps due by the wall clock, drawing once per batch). Also the input names of
 // --input and the HUD overlay of a session.
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -40,7 +41,9 @@ void print_to_terminal(task::SessionOptions& options);
 /// Runs the session until it finishes (time limit, scene:finish), the display quits, or
 /// `max_frames` frames (0 = no cap) have run; then scores it. Headless when `display` is
 /// null or draws nothing per frame: each frame is two fixed steps (1/60 s of simulation).
-PlayOutcome run_session(task::Session& session, view::Display* display, long max_frames);
+/// `on_frame`, when set, is called after each frame with the session (the sound listens there).
+PlayOutcome run_session(task::Session& session, view::Display* display, long max_frames,
+                        const std::function<void(const task::Session&)>& on_frame = {});
 
 /// Paces a session in a window by the wall clock: each frame() runs the steps due since the
 /// last (none while paused; a 1 ms nap when none was due, so a fast machine does not spin)

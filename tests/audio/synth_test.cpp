@@ -2,7 +2,9 @@
 // catch rate, silence without a stream, determinism; the WAV bytes, the path check, the ring.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 #include "audio/audio.hpp"
@@ -41,13 +43,16 @@ TEST(Resonance, IsTheQuarterWaveWithEndCorrection) {
 // The unit test of the issue: the dominant frequency of the synthesised sound for fixed L and
 // r against c / (4 (L + 0.61 r)), within 3 %, from a deep cup (600 Hz) to a nearly full one.
 TEST(Synth, DominantFrequencyIsTheFormulasWithinThreePercent) {
+  double worst = 0;
   for (const auto& [l, r] : std::vector<std::pair<double, double>>{{14, 3}, {10, 4}, {6, 3}, {3, 2.5}, {1, 3}, {0.3, 1.5}}) {
     const auto x = render_one(l, r, 20, 1.0);
     const std::span<const float> settled(x.data() + kSampleRate / 10, x.size() - kSampleRate / 10);
     const double want = resonance_hz(l, r);
     const double got = audio_test::dominant_hz(settled, kSampleRate, 100, 12000);
     EXPECT_NEAR(got, want, 0.03 * want) << "L " << l << " r " << r;
+    worst = std::max(worst, std::abs(got / want - 1));
   }
+  std::printf("worst pitch error %.2f %%\n", 100 * worst);  // docs/audio.md quotes it
 }
 
 TEST(Synth, SameCuesAndSeedSameSamplesAnotherSeedOthers) {
