@@ -3,11 +3,39 @@
 
 #include <SDL.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <string>
 
 namespace pourlab::app {
 
+namespace {
+// Whether anything could play sound: a sound card (/dev/snd), a sound server's socket
+// (PulseAudio, PipeWire) or a driver the user chose (SDL_AUDIODRIVER). Without one (a CI
+// runner, a headless box under Xvfb) SDL's ALSA backend would print its own lines before
+// failing; we say it once and go on silent.
+bool sound_system_present() {
+  auto set = [](const char* name) {
+    const char* v = std::getenv(name);
+    return v != nullptr && *v != '\0';
+  };
+  if (set("SDL_AUDIODRIVER") || set("PULSE_SERVER")) return true;
+  std::error_code ec;
+  if (std::filesystem::exists("/dev/snd", ec)) return true;
+  if (const char* run = std::getenv("XDG_RUNTIME_DIR"); run != nullptr && *run != '\0') {
+    const std::filesystem::path dir(run);
+    if (std::filesystem::exists(dir / "pulse" / "native", ec) || std::filesystem::exists(dir / "pipewire-0", ec)) return true;
+  }
+  return false;
+}
+}  // namespace
+
 std::unique_ptr<AudioDevice> AudioDevice::open(int sample_rate) {
+  if (!sound_system_present()) {
+    std::cerr << "pourlab: no sound card or sound server: playing on silent\n";
+    return nullptr;
+  }
   if (SDL_InitSubSystem(SDL_INIT_AUDIO) != 0) {
     std::cerr << "pourlab: no audio (" << SDL_GetError() << "): playing on silent\n";
     return nullptr;

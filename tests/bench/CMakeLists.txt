@@ -2,12 +2,13 @@
 # libraries below), built, and smoke-run by ctest (below).
 # Run them with tools/bench; each docs/ report names the exact command behind its numbers.
 # White-box suites link a part's _internals (they time its stages on their own).
+set(bench_libraries_audio_bench pourlab_audio)
 set(bench_libraries_geometry_bench pourlab_geometry)
 set(bench_libraries_liquid_bench pourlab_liquid_internals pourlab_scenes)
 set(bench_libraries_render_bench pourlab_render)
 set(bench_libraries_replay_bench pourlab_task pourlab_replay pourlab_view)
 set(bench_libraries_tracker_bench pourlab_tracker_internals)
-set(bench_names geometry_bench liquid_bench render_bench replay_bench tracker_bench)
+set(bench_names audio_bench geometry_bench liquid_bench render_bench replay_bench tracker_bench)
 foreach(name IN LISTS bench_names)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${bench_libraries_${name}} benchmark::benchmark)
