@@ -22,9 +22,9 @@ constexpr std::size_t kBlock = 32;
 // resonance is the loudest part, the splash and the floor's patter sit below it (a listener
 // hears the pitch first; the test of the pitch reads the loudest peak).
 constexpr double kFullRateCcS = 20.0;
-constexpr double kResonanceRms = 0.22;
-constexpr double kSplashRms = 0.06;
-constexpr double kFloorRms = 0.08;
+constexpr double kResonanceRms = 0.15;
+constexpr double kSplashRms = 0.045;
+constexpr double kFloorRms = 0.06;
 // Glides: the pitch follows the level in 15 ms, the loudness the catch rate in 80 ms (a
 // frame's catch is a handful of particles: 0.1 cc each at the default 10 per cc, so the
 // rate read over one 1/60 s frame jumps by 6 cc/s; 80 ms averages about five frames).

@@ -432,7 +432,7 @@ void register_play(CLI::App& app, Selected& selected) {
   cmd->add_option("--audio-out", args->audio_out,
                   "Write the session's sound to FILE.wav (16-bit PCM, 48 kHz, mono; the same inputs give the same bytes; "
                   "docs/audio.md)");
-  cmd->add_flag("--mute", args->mute, "In a window: no sound (no audio device is opened)");
+  cmd->add_flag("--mute", args->mute, "In a window: no sound device is opened (--audio-out still writes its file)");
   view::add_display_options(*cmd, args->display);
   cmd->callback([args, &selected] {
     selected.run = [args] {
@@ -441,8 +441,7 @@ void register_play(CLI::App& app, Selected& selected) {
       if (a.watch && (!a.record.empty() || !a.trainee.empty() || !a.records.empty()))
         throw InputError("play: --watch is for authors: it records nothing (no --record, --trainee or --records)");
       if (a.watch_count > 0 && !a.watch) throw InputError("play: --watch-count needs --watch");
-      if (!a.audio_out.empty() && (a.watch || a.mute))
-        throw InputError(std::string("play: --audio-out writes one session's sound: not with ") + (a.watch ? "--watch" : "--mute"));
+      if (!a.audio_out.empty() && a.watch) throw InputError("play: --audio-out writes one session's sound: not with --watch");
       if (!a.audio_out.empty()) audio::check_wav_path(a.audio_out, "--audio-out");
       if (!script::is_language_code(a.lang))
         throw InputError("play: --lang " + quote(a.lang) + " is not a language code (two or three lowercase letters: en, ja)");

@@ -22,6 +22,7 @@ void SessionSound::start() {
 }
 
 void SessionSound::frame(const liquid::World& world) {
+  if (options_.wav_path.empty() && !device_) return;  // muted, or no device opened: nobody listens
   // The samples due by the simulation's clock: round(t fs) in all since the session began,
   // so no frame's rounding accumulates and the count depends on the world's steps alone.
   const auto due = static_cast<std::int64_t>(std::llround(world.time() * audio::kSampleRate));

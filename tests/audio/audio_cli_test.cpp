@@ -96,6 +96,11 @@ TEST(AudioOut, TwoRunsSameBytesAndTheSoundChangesNoResult) {
   const auto ra = run_pourlab({"play", kTask, "--input", "still", "--frames", "240", "--audio-out", a, "--json"});
   const auto rb = run_pourlab({"play", kTask, "--input", "still", "--frames", "240", "--audio-out", b, "--json"});
   const auto rn = run_pourlab({"play", kTask, "--input", "still", "--frames", "240", "--json"});
+  // --mute takes away the device, not the file: the same bytes again.
+  const std::string m = temp_wav("m.wav");
+  EXPECT_EQ(run_pourlab({"play", kTask, "--input", "still", "--frames", "240", "--audio-out", m, "--mute"}).exit_code, 0);
+  EXPECT_TRUE(slurp(m) == slurp(a)) << "--mute changed the WAV";
+  std::filesystem::remove(m);
   ASSERT_EQ(ra.exit_code, 0) << ra.err;
   const std::string wa = slurp(a);
   EXPECT_EQ(wa.size(), 44u + 2u * 4u * kSampleRate);  // 240 frames of 1/60 s
@@ -112,8 +117,9 @@ TEST(AudioOut, APathThatCannotTakeTheFileIsExitTwoNamingIt) {
     EXPECT_NE(r.err.find("--audio-out '" + bad + "'"), std::string::npos) << r.err;
     EXPECT_LT(r.seconds, 2.0);
   }
-  const auto m = run_pourlab({"play", kTask, "--input", "still", "--audio-out", temp_wav("m.wav"), "--mute"});
-  EXPECT_EQ(m.exit_code, 2) << m.err;
+  const auto w = run_pourlab({"play", kTask, "--input", "still", "--audio-out", temp_wav("w.wav"), "--watch"});
+  EXPECT_EQ(w.exit_code, 2) << w.err;
+  EXPECT_NE(w.err.find("--audio-out"), std::string::npos) << w.err;
 }
 
 }  // namespace
