@@ -7,7 +7,9 @@
 //   20 cc/s, and 5 cc/s landing on the floor);
 // * BM_SoundOfAPour: the whole frame's work: the cues read from a world with a tap filling a
 //   cylinder (its ledger recounted every frame), the synthesis and the 16-bit conversion;
-//   the world's steps are not timed.
+//   the world's steps are not timed;
+// * BM_CueRead/N: the cues alone with N particles in flight (the ledger's recount is a pass
+//   over them: what the sound costs a frame at the liquid's large counts).
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -84,6 +86,22 @@ void BM_SoundOfAPour(benchmark::State& state) {
   report_core_share(state);
 }
 BENCHMARK(BM_SoundOfAPour)->Unit(benchmark::kMillisecond);
+
+void BM_CueRead(benchmark::State& state) {
+  liquid::WorldDef def = liquid::default_world_def();
+  def.kill_height = -1e6;  // nothing leaves while the benchmark reads
+  liquid::World world(def);
+  liquid::VesselDef v = liquid::default_vessel_def();
+  v.shape = geometry::parse_shape("cylinder:r=4,h=14");
+  world.add_vessel(v);
+  for (std::int64_t i = 0; i < state.range(0); ++i)
+    world.emit_particle({static_cast<double>(i % 300) * 0.1 + 20.0, 500.0, static_cast<double>(i / 300) * 0.1}, {0, 0, 0});
+  world.step();
+  audio::CueReader reader;
+  for (auto _ : state) benchmark::DoNotOptimize(reader.read(world));
+  state.counters["particles"] = static_cast<double>(world.particles().size());
+}
+BENCHMARK(BM_CueRead)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
