@@ -12,3 +12,13 @@ target_compile_definitions(audio_cli_tests PRIVATE POURLAB_BIN="$<TARGET_FILE:po
   POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 add_dependencies(audio_cli_tests pourlab)
 gtest_discover_tests(audio_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "audio;app")
+
+# The window's sound device (SDL2 audio) under a virtual X server: no sound system, one line
+# and silence; SDL's dummy driver, the device opens.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME app.audio_window_under_xvfb
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/window_audio_under_xvfb.sh
+                   $<TARGET_FILE:pourlab> ${CMAKE_CURRENT_SOURCE_DIR}/fill_cylinder.lua)
+  set_tests_properties(app.audio_window_under_xvfb PROPERTIES LABELS "app;audio" TIMEOUT 120 RUN_SERIAL TRUE)
+endif()

@@ -40,6 +40,17 @@ TEST(Cues, AirColumnOfAnUprightCylinderIsRimMinusLevel) {
   EXPECT_NEAR(l, 6.0 - level, 1e-9);
 }
 
+TEST(Cues, ABoxsMouthIsTheCircleOfItsArea) {
+  liquid::World w;
+  liquid::VesselDef v = liquid::default_vessel_def();
+  v.shape = geometry::parse_shape("box:w=6,h=10,d=4");
+  w.add_vessel(v);
+  double l = 0, r = 0;
+  ASSERT_TRUE(air_column(w, w.vessel_id(0), &l, &r));
+  EXPECT_NEAR(r, std::sqrt(24.0 / kPi), 1e-9);
+  EXPECT_NEAR(l, 10.0, 1e-9);
+}
+
 TEST(Cues, CatchRateFollowsTheTapAndReadingChangesNothing) {
   liquid::World read = cylinder_under_tap(0, false), unread = cylinder_under_tap(0, false);
   CueReader reader;
