@@ -24,12 +24,13 @@ if(POURLAB_CLANGXX)
   set(fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/record_parser_fuzz.cpp ${tracker_src}/record_parser.cpp
     ${tracker_src}/record_format.cpp)
   add_custom_command(OUTPUT ${fuzz_bin}
-    COMMAND ${POURLAB_CLANGXX} -std=c++20 -O1 -g -ffp-contract=off
+    COMMAND ${POURLAB_CLANGXX} -std=c++20 -O1 -g -ffp-contract=off -DEIGEN_DONT_VECTORIZE
       -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
       -I${CMAKE_BINARY_DIR}/include/pourlab_core -I${CMAKE_BINARY_DIR}/include/pourlab_geometry
       -I${CMAKE_BINARY_DIR}/include/pourlab_tracker -I${CMAKE_BINARY_DIR}/include-private/pourlab_tracker
       -I${EIGEN3_INCLUDE_DIR} ${fuzz_sources} -o ${fuzz_bin}
     DEPENDS ${fuzz_sources} ${tracker_src}/tracker.hpp ${tracker_src}/record_layout.hpp
+      ${CMAKE_SOURCE_DIR}/engine/geometry/geometry.hpp
     COMMENT "Building the tracker parser's libFuzzer target with clang"
     VERBATIM)
   add_custom_target(tracker_parser_fuzz ALL DEPENDS ${fuzz_bin})
