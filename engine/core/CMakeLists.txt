@@ -1,9 +1,10 @@
-# What every part shares: errors, hashing, progress, strict numbers, quoting, UTF-8 decoding, safe file
+# What every part shares: errors, hashing, progress, frame pacing, strict numbers, quoting, UTF-8 decoding, safe file
 # reading and writing, digests. Depends on nothing of the project; every header is public.
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 add_library(pourlab_core STATIC
   digest.cpp
   file_io.cpp
+  frame_pacer.cpp
   strict_number.cpp
   text_quote.cpp
   utf8.cpp
@@ -13,6 +14,7 @@ pourlab_part_headers(pourlab_core PUBLIC
   digest.hpp
   errors.hpp
   file_io.hpp
+  frame_pacer.hpp
   hash.hpp
   progress.hpp
   random.hpp

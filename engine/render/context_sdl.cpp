@@ -1,5 +1,6 @@
-// The SDL2 window: resizable, OpenGL 3.3 core, vsync off (the task runtime paces frames and
-// drops them rather than simulation steps). SDL loads libGL itself at run time; GL is
+// The SDL2 window: resizable, OpenGL 3.3 core, vsync off until the Display asks for it
+// (set_vsync: the frame cap of --max-fps; the task runtime steps by recorded time and drops
+// frames rather than simulation steps, so vsync never changes a result). SDL loads libGL itself at run time; GL is
 // reached only through SDL_GL_GetProcAddress. The view polls the window's events.
 #include <SDL2/SDL.h>
 
@@ -63,6 +64,19 @@ class SdlWindowContext final : public Context {
     SDL_GL_GetDrawableSize(window_, &width, &height);
   }
   void swap() override { SDL_GL_SwapWindow(window_); }
+  bool set_vsync(bool on) override {
+    if (!on) {
+      SDL_GL_SetSwapInterval(0);
+      return false;
+    }
+    return SDL_GL_SetSwapInterval(1) == 0 && SDL_GL_GetSwapInterval() == 1;
+  }
+  int refresh_hz() const override {
+    SDL_DisplayMode mode;
+    const int index = SDL_GetWindowDisplayIndex(window_);
+    if (index < 0 || SDL_GetCurrentDisplayMode(index, &mode) != 0) return 0;
+    return mode.refresh_rate;  // 0 when SDL does not know it
+  }
 
  private:
   SDL_Window* window_ = nullptr;

@@ -244,6 +244,11 @@ class Context {
   virtual void drawable_size(int& width, int& height) const = 0;
   /// Shows the default framebuffer (window only; a no-op offscreen).
   virtual void swap() = 0;
+  /// Asks that swap() wait for the display's vertical refresh (vsync); true when the driver
+  /// gives it. Offscreen there is nothing to wait for: false.
+  virtual bool set_vsync(bool /*on*/) { return false; }
+  /// The display's refresh rate in Hz when known (a window), else 0.
+  virtual int refresh_hz() const { return 0; }
 };
 
 std::unique_ptr<Context> make_osmesa_context();   // throws RenderError when unavailable

@@ -154,7 +154,7 @@ class Game {
         }
         return chosen_;
       }
-      std::this_thread::sleep_for(o_.screen_frame);
+      nap();
     }
   }
 
@@ -173,11 +173,17 @@ class Game {
       if (c.quit) left_ = true;
       if (c.quit || (!o_.menu && (c.back || c.select || c.click))) left_ = true;
       if (c.quit || c.back || c.select || c.click) return;
-      std::this_thread::sleep_for(o_.screen_frame);
+      nap();
     }
   }
   void locked_screen(const MenuEntry& e, render::Card card) {
     locked_screen(e.title, e.preview ? e.preview->world() : blank_, std::move(card));
+  }
+
+  // Between two frames of a still screen: a window that paces its frames (--max-fps, vsync)
+  // already waits in present(); an unpaced one naps, so a fast machine does not spin.
+  void nap() const {
+    if (!display_.paces()) std::this_thread::sleep_for(o_.screen_frame);
   }
 
   // Attempts at `file` so far: the records' (with a trainee) or this game's.
@@ -248,7 +254,7 @@ class Game {
         say("go");
         return true;
       }
-      std::this_thread::sleep_for(o_.screen_frame);
+      nap();
     }
   }
 
@@ -356,7 +362,7 @@ class Game {
         if (!o_.menu) left_ = true;
         return false;
       }
-      std::this_thread::sleep_for(o_.screen_frame);
+      nap();
     }
   }
 
@@ -400,7 +406,7 @@ class Game {
         tracker_->set_calibration(step.result());
         return;
       }
-      std::this_thread::sleep_for(o_.screen_frame);
+      nap();
     }
   }
 
@@ -427,7 +433,7 @@ class Game {
         display_.begin_scene();
         return;
       }
-      std::this_thread::sleep_for(o_.screen_frame);
+      nap();
     }
   }
 

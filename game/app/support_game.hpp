@@ -39,7 +39,8 @@ struct GameOptions {
   std::filesystem::path scripts_dir;  // empty = the task's default (SessionOptions)
   /// The language of the game's words and of the tasks' tables of languages (--lang).
   std::string language = "en";
-  /// The menu, result and error screens step nothing: one frame per this is plenty.
+  /// The menu, result and error screens step nothing: one frame per this is plenty (a
+  /// window that paces itself, --max-fps, waits in present() instead).
   std::chrono::milliseconds screen_frame{16};
   /// Where the in-game tracker calibration (c, with a tracker:PORT input) is saved; empty =
   /// the user's file (tracker::user_calibration_path), which the tracker input loads.

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "core/errors.hpp"
+#include "core/frame_pacer.hpp"
 #include "core/text_quote.hpp"
 #include "task/data_dir.hpp"
 #include "task/input_replay.hpp"
@@ -89,6 +90,9 @@ view::Overlay WallClockFrames::frame(task::Session& session, const view::Display
   return overlay;
 }
 
+// Headless, a frame is two fixed steps: 1/60 s of simulation.
+constexpr double kHeadlessFramesPerSecond = 60;
+
 PlayOutcome run_session(task::Session& session, view::Display* display, long max_frames) {
   PlayOutcome out;
   const bool drawing = display != nullptr && display->wants_frame();
@@ -96,13 +100,14 @@ PlayOutcome run_session(task::Session& session, view::Display* display, long max
   bool paused = false;
   // A live device (tracker:PORT, opentrack) streams in real time: headless, such a session
   // keeps to one frame per 1/60 s of wall time instead of asking for poses faster than they
-  // come (it would run its frames out before the first record arrived).
+  // come (it would run its frames out before the first record arrived). The same pacer as
+  // the window's frame cap (view::Display, --max-fps).
   const bool live = session.input() != nullptr && task::is_tracker_spec(session.input()->name());
-  const auto started = std::chrono::steady_clock::now();
+  FramePacer live_pace(!drawing && live ? kHeadlessFramesPerSecond : 0);
   while (!session.finished() && (max_frames <= 0 || out.frames < max_frames)) {
     if (!drawing) {
       session.run_steps(2);  // headless: 1/60 s of simulation per frame
-      if (live) std::this_thread::sleep_until(started + std::chrono::microseconds(16667 * (out.frames + 1)));
+      live_pace.wait();
     } else {
       const auto c = display->present(session.world(), pace.frame(session, *display, paused));
       if (c.pause_toggled) paused = !paused;

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/errors.hpp"
+#include "core/frame_pacer.hpp"
 #include "core/text_quote.hpp"
 #include "view/scene_builder.hpp"
 #include "view/video_writer.hpp"
@@ -71,6 +72,7 @@ class GlDisplay final : public Display {
     }
     if (!o.video.empty()) video_ = std::make_unique<VideoWriter>(o.video, o.width, o.height, kVideoFps);
     hand_ = std::make_shared<HandState>();
+    if (window_) choose_pacing();
     if (window_) {
       // Controllers already plugged in announce themselves as SDL_CONTROLLERDEVICEADDED.
       SDL_GameControllerEventState(SDL_ENABLE);
@@ -88,12 +90,25 @@ class GlDisplay final : public Display {
     return window_ ? "window" : "offscreen (" + context_->name() + ")";
   }
 
+  std::string pacing() const override {
+    char text[64];
+    if (vsync_) std::snprintf(text, sizeof text, "vsync at %d Hz", refresh_hz_);
+    else if (pacer_.hz() > 0) std::snprintf(text, sizeof text, "capped at %.0f frames/s", pacer_.hz());
+    else return "uncapped";
+    return text;
+  }
+
+  bool paces() const override { return vsync_ || pacer_.hz() > 0; }
+
   bool wants_frame() const override {
     return window_ || !opts_.frames_dir.empty() || video_ != nullptr;
   }
 
   Controls present(const liquid::World& world, const Overlay& overlay) override {
     Controls c;
+    // The frame cap: every screen's loop (menu, cards, play) goes through here, so one
+    // wait serves them all (vsync instead waits in the swap).
+    if (window_) pacer_.wait();
     if (window_) poll(c);
     if (c.help_toggled) toggles_.help = !toggles_.help;
     if (c.debug_toggled) toggles_.debug = !toggles_.debug;
@@ -160,6 +175,23 @@ class GlDisplay final : public Display {
   }
 
  private:
+  // vsync when the driver gives it and the display refreshes no faster than --max-fps (the
+  // swap then waits for the display); otherwise the sleep-based cap at --max-fps. A display
+  // whose rate SDL does not know gets the cap, not vsync: its swap may not wait at all.
+  void choose_pacing() {
+    if (opts_.max_fps <= 0) {
+      context_->set_vsync(false);
+      return;
+    }
+    refresh_hz_ = context_->refresh_hz();
+    if (refresh_hz_ > 0 && refresh_hz_ <= opts_.max_fps && context_->set_vsync(true)) {
+      vsync_ = true;
+      return;
+    }
+    context_->set_vsync(false);
+    pacer_.set_hz(opts_.max_fps);
+  }
+
   void poll(Controls& c) {
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
@@ -183,6 +215,7 @@ class GlDisplay final : public Display {
     h = std::max(h, 16);
     render::Scene scene = build_scene(world, overlay, *camera_, floor_, drawing_ms_, toggles_);
     scene.set = set_;
+    if (window_ && toggles_.debug) scene.hud_right.push_back("frames: " + pacing());  // F3
     renderer_->draw(scene, w, h);
     drawing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -203,6 +236,9 @@ class GlDisplay final : public Display {
   std::shared_ptr<HandState> hand_;
   HandGains gains_;
   bool window_ = false;
+  bool vsync_ = false;
+  int refresh_hz_ = 0;
+  FramePacer pacer_;  // the cap when vsync does not pace (hz 0: uncapped)
   bool closed_ = false;
   long frame_ = 0, written_ = 0;
   double drawing_ms_ = 0;

@@ -66,6 +66,11 @@ void add_display_options(CLI::App& command, DisplayOptions& options) {
   command.add_flag("--antialias", options.antialias,
                    "smooth every edge (4x multisampling; about 3x the drawing time, so off by default: rims "
                    "and marks are smooth without it)");
+  command.add_option("--max-fps", options.max_fps,
+                     "a window's frames per second at most: vsync when the driver gives it, else a sleep-based cap; "
+                     "0 = uncapped (tests). Never changes a result")
+      ->check(CLI::Range(0, 1000))
+      ->default_val(60);
 }
 
 }  // namespace pourlab::view

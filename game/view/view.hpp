@@ -52,12 +52,16 @@ struct DisplayOptions {
   int height = 720;
   std::string video;       // --video FILE.mp4: raw frames piped to ffmpeg; empty = none
   bool antialias = false;  // --antialias: 4x multisampling of every edge (docs/rendering.md)
+  /// --max-fps N: a window's frames per second at most (0 = uncapped, no vsync). The window
+  /// asks for vsync and, unless it is given at a refresh rate of N or less, sleeps to keep
+  /// to N (core/frame_pacer.hpp). Never changes a result: steps follow the recorded time.
+  int max_fps = 60;
 
   /// True when something asks for pictures offscreen (a snapshot, frames or a video).
   bool wants_pictures() const { return !snapshot.empty() || !frames_dir.empty() || !video.empty(); }
 };
 
-/// Adds --display, --snapshot, --frames-dir, --every, --size and --video to `command`, all
+/// Adds --display, --snapshot, --frames-dir, --every, --size, --video, --antialias and --max-fps to `command`, all
 /// validated by CLI11 (a bad value is a one-line message and exit code 2).
 void add_display_options(CLI::App& command, DisplayOptions& options);
 
@@ -170,6 +174,13 @@ class Display {
 
   /// "window", "offscreen (OSMesa)", "offscreen (EGL surfaceless)", "headless".
   virtual std::string describe() const = 0;
+
+  /// How a window's frames are paced: "vsync at 60 Hz", "capped at 60 frames/s" (no vsync,
+  /// or a display faster than --max-fps), "uncapped" (--max-fps 0, or not a window).
+  virtual std::string pacing() const { return "uncapped"; }
+  /// Whether present() waits for the frame's time itself (vsync or the cap): callers then
+  /// need no nap of their own between frames.
+  virtual bool paces() const { return false; }
 
   /// Whether the next present() will draw (window, frames, video); false when headless or
   /// when only a snapshot is asked for (close() draws that). Lets the runtime skip the HUD.

@@ -21,7 +21,7 @@ return task
 LUA
 printf 'local task = {}\n\nreturn task.nothing.here\n' >"$work/b_broken.lua"
 
-"$pourlab" play --display window --size 640x480 --tasks "$work" --input mouse >"$work/out" 2>"$work/log" &
+"$pourlab" play --display window --max-fps 0 --size 640x480 --tasks "$work" --input mouse >"$work/out" 2>"$work/log" &
 pid=$!
 # shellcheck source=game_window.sh
 source "$(dirname "$0")/game_window.sh"

@@ -29,7 +29,7 @@ done
 mkdir "$work/replays"
 export POURLAB_KEY_FILE="$work/key"
 
-"$pourlab" play --display window --size 640x480 --tasks "$work" --input mouse --record "$work/replays" \
+"$pourlab" play --display window --max-fps 0 --size 640x480 --tasks "$work" --input mouse --record "$work/replays" \
   --trainee "Ann" --records "$work/records.sqlite" >"$work/out" 2>"$work/log" &
 pid=$!
 # shellcheck source=game_window.sh

@@ -26,7 +26,7 @@ end
 return task
 LUA
 
-"$pourlab" play --display window --size 640x480 --tasks "$work" --frames-dir "$work/frames" --every 20 \
+"$pourlab" play --display window --max-fps 0 --size 640x480 --tasks "$work" --frames-dir "$work/frames" --every 20 \
   >"$work/out" 2>"$work/log" &
 pid=$!
 # shellcheck source=game_window.sh

@@ -2,6 +2,7 @@
 add_executable(core_tests
   digest_test.cpp
   file_io_test.cpp
+  frame_pacer_test.cpp
   strict_number_test.cpp
   text_quote_test.cpp
   utf8_test.cpp

@@ -5,6 +5,9 @@
 
 #include <SDL2/SDL.h>
 
+#include <chrono>
+#include <cstdio>
+
 #include "image_compare.hpp"
 #include "liquid/liquid.hpp"
 #include "render/render.hpp"
@@ -63,8 +66,11 @@ TEST(WindowPath, DisplayTakesScriptedInputAndCloses) {
   o.mode = view::DisplayMode::window;
   o.width = 320;
   o.height = 240;
+  o.max_fps = 0;  // the tests' windows are uncapped (--max-fps 0): they must not wait for frames
   auto display = view::Display::open(o);
   EXPECT_EQ(display->describe(), "window");
+  EXPECT_EQ(display->pacing(), "uncapped");
+  EXPECT_FALSE(display->paces());
   EXPECT_TRUE(display->wants_frame());
   auto mouse = display->make_input("mouse");
   auto pad = display->make_input("gamepad");
@@ -115,6 +121,40 @@ TEST(WindowPath, DisplayTakesScriptedInputAndCloses) {
   EXPECT_TRUE(c.back);
   EXPECT_FALSE(c.quit);
   display->close(world, hud);
+}
+
+// --max-fps: a window keeps to its cap (vsync at a display no faster than it, else the
+// sleep-based cap) and 0 lets it run as fast as it draws.
+TEST(WindowPath, TheFrameCapPacesPresentAndZeroLetsItRun) {
+  liquid::World world;
+  view::Overlay hud;
+  const auto seconds_for = [&](int max_fps, int frames, std::string& pacing) {
+    view::DisplayOptions o;
+    o.mode = view::DisplayMode::window;
+    o.width = 160;
+    o.height = 120;
+    o.max_fps = max_fps;
+    auto display = view::Display::open(o);
+    pacing = display->pacing();
+    EXPECT_EQ(display->paces(), max_fps > 0) << pacing;
+    display->present(world, hud);  // the first frame starts the schedule
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < frames; ++i) display->present(world, hud);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    display->close(world, hud);
+    return s;
+  };
+  std::string capped, uncapped;
+  const double at_20 = seconds_for(20, 10, capped);
+  EXPECT_NE(capped.find("20"), std::string::npos) << capped;  // "capped at 20 frames/s" (Xvfb: no vsync at 20 Hz)
+  EXPECT_GE(at_20, (10 - 1) / 20.0) << capped;  // 10 ticks after the first frame, which may have drawn into the first
+  const double free_run = seconds_for(0, 10, uncapped);
+  EXPECT_EQ(uncapped, "uncapped");
+  EXPECT_LT(free_run, at_20) << "uncapped is not held back";
+  std::string usual;
+  seconds_for(60, 0, usual);  // what --max-fps's default gives on this display
+  std::printf("10 frames: %s %.3f s, %s %.3f s; the default: %s\n", capped.c_str(), at_20, uncapped.c_str(), free_run,
+              usual.c_str());
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ rc=0
 # 3000 frames: a frame with no step due waits 1 ms, so the session lasts some seconds however
 # fast this machine draws (240 frames took 4 s under load and 0.5 s alone, ending before the
 # drag began).
-"$pourlab" play "$task" --input mouse --display window --size 640x480 --frames 3000 \
+"$pourlab" play "$task" --input mouse --display window --max-fps 0 --size 640x480 --frames 3000 \
   --record "$work/m.replay" --json >"$work/play.json" &
 pid=$!
 # Drag the cup about while the session runs: press, then move in steps.
