@@ -127,6 +127,19 @@ void add_marks(const Scene& scene, const Eigen::Vector3d& eye,
     if (!segs.empty() && !m.label.empty()) f.labels.push_back({best_x, best_y, m.label});
   }
   f.marks = append(f.triangles, part);
+  // The next tap's cue at its mouth on the screen (in front of the eye only).
+  const TapCue& cue = scene.tap_cue;
+  if (cue.tap >= 0 && static_cast<std::size_t>(cue.tap) < scene.taps.size()) {
+    const Eigen::Vector3d& p = scene.taps[cue.tap].position;
+    const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                                                  static_cast<float>(p.z()), 1.0f);
+    if (c.w() > 0) {
+      ScreenLabel l{(c.x() / c.w() * 0.5f + 0.5f) * w, (0.5f - c.y() / c.w() * 0.5f) * h, cue.label};
+      l.cue = true;
+      l.phase = static_cast<float>(cue.phase);
+      f.labels.push_back(std::move(l));
+    }
+  }
 }
 
 // Graduations: on each vessel's front (+z in its own frame, within kArc of it) a tick of the

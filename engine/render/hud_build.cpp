@@ -66,6 +66,23 @@ std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, cons
     const float fg[4] = {0.55f, 0.08f, 0.05f, 1.0f};
     const float tw = font.width(l.text, 0);
     const float lh = font.line_height(0);
+    if (l.cue) {
+      // A ring that grows from the mouth and fades, over a steady one: the eye finds it in
+      // the corner of vision while it follows the running stream.
+      const float amber[4] = {1.0f, 0.80f, 0.30f, 0.95f};
+      const float fade[4] = {1.0f, 0.80f, 0.30f, 0.85f * (1 - l.phase)};
+      const float r0 = std::clamp(H * 0.022f, 10.0f, 24.0f);
+      p.ring(l.x, l.y, r0, 2.5f, amber);
+      p.ring(l.x, l.y, r0 * (1 + 1.2f * l.phase), 2.0f, fade);
+      if (!l.text.empty()) {
+        const float pill[4] = {0.07f, 0.08f, 0.11f, 0.85f};
+        const float x0 = l.x + r0 * 2.3f + 6, y0 = l.y - lh * 0.5f - 3;
+        p.rect(x0, y0, x0 + tw + 16, y0 + lh + 6, pill);
+        p.rect(x0, y0, x0 + 3, y0 + lh + 6, amber);
+        font.add_text(l.text, x0 + 9, y0 + 3, 0, amber, out);
+      }
+      continue;
+    }
     if (l.printed) {  // white with a dark halo, like enamel print read against any background
       const float halo[4] = {0.0f, 0.0f, 0.0f, 0.55f}, ink[4] = {0.97f, 0.97f, 0.95f, 1.0f};
       font.add_text(l.text, l.x + 5, l.y - lh * 0.5f + 1, 0, halo, out);
@@ -152,6 +169,26 @@ std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, cons
   }
   if (const ScreenBox card = build_screens(scene, width, height, font, out, keep_clear); !card.empty())
     drawn.push_back(card);
+  if (scene.alert) {
+    // Over everything (nothing matters more while the input is gone), at the top below the
+    // tag ("DEMO"); moved down under the task's panels when it would cover their text,
+    // unless that covers more of the panels, the vessels or runs off the screen.
+    const float top = scene.tag.empty() ? 10 : 10 + font.line_height(1) + 14;
+    std::vector<Vertex2D> trial;
+    const ScreenBox at_top = build_alert(*scene.alert, width, height, font, trial, top);
+    float below = top;
+    for (const auto& d : drawn)
+      if (d.x1 > at_top.x0 && d.x0 < at_top.x1 && d.y0 < at_top.y1) below = std::max(below, d.y1 + 8);
+    const auto cost = [&](float y) {
+      const ScreenBox b = moved(at_top, at_top.x0, y);
+      float c = std::max(0.0f, b.y1 - bottom) * (b.x1 - b.x0) * 4;
+      for (const auto& d : drawn) c += 2 * b.overlap(d);  // covered text is lost text
+      for (const auto& k : keep_clear) c += b.overlap(k);
+      return c;
+    };
+    const float y = below > top && cost(below) < cost(top) ? below : top;
+    drawn.push_back(build_alert(*scene.alert, width, height, font, out, y));
+  }
   return drawn;
 }
 

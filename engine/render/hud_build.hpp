@@ -17,6 +17,8 @@ struct ScreenLabel {
   float x = 0, y = 0;
   std::string text;
   bool printed = false;  // a graduation's number, printed on the glass: no box, quieter
+  bool cue = false;      // the next tap's cue: a pulsing ring at (x, y) and the text beside it
+  float phase = 0;       // the cue's pulse, 0..1
 };
 
 /// Appends the whole 2D layer for `scene` at width x height. The task's panel and the bubble

@@ -172,6 +172,23 @@ struct SetDraw {
   Sink sink;
 };
 
+/// A cue on the tap that runs next (catch: "which tap now?"): a ring pulsing round its
+/// mouth on the screen and a label beside it.
+struct TapCue {
+  int tap = -1;        // index into Scene::taps; -1 = no cue
+  std::string label;   // e.g. "next in 1.2 s"
+  double phase = 0;    // 0..1: where the pulse is (the ring grows and fades over one period)
+};
+
+/// A banner at the top centre over whatever screen is up, for what stops the exercise
+/// without the trainee asking (a lost tracker, an unplugged gamepad): a warning sign, the
+/// headline in large type ("Tracker lost"), the device's reason, what happens next.
+struct Alert {
+  std::string headline;
+  std::string reason;  // the input's own message, wrapped to the banner
+  std::string note;    // e.g. "The exercise waits, and goes on by itself when it is back."
+};
+
 /// A whole frame, as plain data.
 struct Scene {
   std::vector<VesselDraw> vessels;
@@ -198,6 +215,9 @@ struct Scene {
   std::vector<std::string> hud_left;
   std::vector<std::string> hud_right;
   std::string banner;
+  TapCue tap_cue;
+  /// A lost input's banner (drawn over the card and the menu too); none = nothing lost.
+  std::optional<Alert> alert;
   /// The screen card (start, result), drawn centred over the dimmed scene; none = play.
   std::optional<Card> card;
   /// The keys of this screen, one line along the bottom edge ("space: pause   esc: ...").

@@ -342,4 +342,43 @@ ScreenBox build_screens(const Scene& scene, int width, int height, const Font& f
   return box;
 }
 
+ScreenBox build_alert(const Alert& alert, int width, int /*height*/, const Font& font, std::vector<Vertex2D>& out,
+                      float top) {
+  Painter p(font, out);
+  const float W = static_cast<float>(width);
+  const float ls = font.line_height(0), ll = font.line_height(1);
+  const float w = std::min(W - 24, 640.0f), pad = 20;
+  const float sign = ll * 1.1f;  // the warning sign's side, beside the text
+  const float tx_off = pad + sign + 18, tw = w - tx_off - pad;
+  std::vector<std::string> reason = wrap_pixels(font, alert.reason, 0, tw);
+  std::vector<std::string> note = wrap_pixels(font, alert.note, 0, tw);
+  const float h = pad + ll + 6 + ls * static_cast<float>(reason.size() + note.size()) + (note.empty() ? 0 : 6) + pad;
+  const float x = std::floor((W - w) * 0.5f), y = std::floor(top);
+  const ScreenBox box{x, y, x + w, y + h};
+  p.rect(box.x0, box.y0, box.x1, box.y1, kCardBg);
+  p.rect(box.x0, box.y0, box.x1, box.y0 + 4, kAccent);
+  const float edge[4] = {1, 1, 1, 0.12f};
+  p.line(box.x0, box.y1, box.x1, box.y1, 1, edge);
+  // The warning sign: an amber triangle with a dark "!" drawn as a bar and a dot.
+  const float sx = x + pad, sy = y + pad + 2, cx = sx + sign * 0.5f;
+  p.tri(cx, sy, sx + sign, sy + sign * 0.9f, sx, sy + sign * 0.9f, kAccent);
+  const float ink[4] = {0.07f, 0.08f, 0.11f, 1.0f};
+  p.rect(cx - sign * 0.05f, sy + sign * 0.3f, cx + sign * 0.05f, sy + sign * 0.62f, ink);
+  p.disc(cx, sy + sign * 0.75f, sign * 0.06f, ink);
+  const float tx = x + tx_off;
+  float ty = y + pad;
+  p.text(alert.headline, tx, ty, 1, kAccent);
+  ty += ll + 6;
+  for (const auto& l : reason) {
+    p.text(l, tx, ty, 0, kText);
+    ty += ls;
+  }
+  if (!note.empty()) ty += 6;
+  for (const auto& l : note) {
+    p.text(l, tx, ty, 0, kMuted);
+    ty += ls;
+  }
+  return box;
+}
+
 }  // namespace pourlab::render

@@ -16,4 +16,10 @@ namespace pourlab::render {
 ScreenBox build_screens(const Scene& scene, int width, int height, const Font& font, std::vector<Vertex2D>& out,
                         const std::vector<ScreenBox>& keep_clear = {});
 
+/// Appends the lost input's banner at `top`: a panel centred across the screen with an
+/// amber stripe and warning sign, the headline large, the reason and the note wrapped.
+/// Returns its box. (build_hud places it: at the top, below the tag and clear of the panels.)
+ScreenBox build_alert(const Alert& alert, int width, int height, const Font& font, std::vector<Vertex2D>& out,
+                      float top = 10);
+
 }  // namespace pourlab::render

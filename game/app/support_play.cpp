@@ -74,6 +74,9 @@ view::Overlay overlay_for(const task::Session& s) {
   o.times.script = s.last_script_ms();
   if (const auto* t = dynamic_cast<const task::TrackerInput*>(s.input())) o.times.pose_age = t->last_latency() * 1e3;
   o.input_message = s.input_message();
+  const auto next = s.next_tap();
+  o.next_tap = next.tap;
+  o.next_tap_in = next.in;
   if (s.input() != nullptr) o.input_kind = input_kind(s.input()->name());
   o.task_controls = s.controls();
   return o;

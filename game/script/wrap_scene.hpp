@@ -51,7 +51,32 @@ struct TapSchedule {
       if (t >= iv[0] && t < iv[1]) return true;
     return false;
   }
+  /// The start of the first interval after `t` (s); a negative number when none is left.
+  double next_start(double t) const {
+    for (const auto& iv : intervals)
+      if (iv[0] > t) return iv[0];
+    return -1;
+  }
 };
+
+/// Which tap runs next and when: the scheduled tap whose next interval starts soonest after
+/// `t` (the first of them on a tie); tap -1 when no schedule has one left. What the HUD cues
+/// (catch's "next" ring), read from the schedules the task set.
+struct NextTap {
+  int tap = -1;
+  double in = 0;  // seconds from t to its start
+};
+inline NextTap next_tap(const std::vector<TapSchedule>& schedules, double t) {
+  NextTap n;
+  for (std::size_t i = 0; i < schedules.size(); ++i) {
+    const double s = schedules[i].next_start(t);
+    if (s >= 0 && (n.tap < 0 || s - t < n.in)) {
+      n.tap = static_cast<int>(i);
+      n.in = s - t;
+    }
+  }
+  return n;
+}
 
 /// A control the task table declares (`controls = {valve = "analog", drop = "button"}`).
 struct ControlSpec {

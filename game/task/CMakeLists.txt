@@ -21,8 +21,8 @@ add_library(pourlab_input INTERFACE)
 pourlab_part_headers(pourlab_input PUBLIC input.hpp input_still.hpp input_speed_check.hpp)
 target_link_libraries(pourlab_input INTERFACE pourlab_geometry)
 
-add_library(pourlab_input_tracker STATIC input_tracker.cpp)
-pourlab_part_headers(pourlab_input_tracker PUBLIC input_tracker.hpp)
+add_library(pourlab_input_tracker STATIC input_tracker.cpp pose_ease.cpp)
+pourlab_part_headers(pourlab_input_tracker PUBLIC input_tracker.hpp pose_ease.hpp)
 target_link_libraries(pourlab_input_tracker PUBLIC pourlab_input pourlab_tracker pourlab_core)
 
 add_library(pourlab_replay STATIC

@@ -31,7 +31,7 @@ std::string TrackerInput::name() const {
   return tracker::is_opentrack_spec(where) ? where : "tracker:" + where;
 }
 
-InputSample TrackerInput::sample(double, const geometry::Pose& current) {
+InputSample TrackerInput::sample(double sim_t, const geometry::Pose& current) {
   InputSample out;
   const auto newest = source_->latest();
   if (!newest || source_->state() != tracker::LinkState::streaming) {
@@ -42,6 +42,7 @@ InputSample TrackerInput::sample(double, const geometry::Pose& current) {
     out.message = (tracker::is_opentrack_spec(where) ? where : "tracker " + where) + ": " + source_->status().message;
     if (filter_) filter_->reset();  // a stream that comes back starts afresh, not from before the gap
     filtered_sequence_ = 0;
+    lost_ = true;
     return out;
   }
   const auto now = tracker::Clock::now();
@@ -66,6 +67,12 @@ InputSample TrackerInput::sample(double, const geometry::Pose& current) {
     anchor_.reset();
   }
   out.pose.position += offset_;
+  // Back after a loss: ease from where the vessel stood (the world did not move it while
+  // the input was invalid) to the hand, in simulation time, so a replay sees the same.
+  if (lost_ && streamed_) ease_.start(current, sim_t);
+  lost_ = false;
+  streamed_ = true;
+  out.pose = ease_.apply(out.pose, sim_t);
   return out;
 }
 

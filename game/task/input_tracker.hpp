@@ -5,13 +5,15 @@
 // over the input's latency (tracker::PoseFilter, unless `raw`), maps it through the
 // calibration to the vessel's pose in the scene, and while the device is lost says so
 // (valid = false), so the game pauses with the message and resumes by itself when the
-// stream is back. What the world is given is what a recording keeps, so replays stay bit
-// for bit whatever the filter did.
+// stream is back; after a loss the vessel eases from where it stood to the hand over
+// kReconnectEaseSeconds (pose_ease.hpp) rather than jumping. What the world is given is
+// what a recording keeps, so replays stay bit for bit whatever the filter and the ease did.
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "task/input.hpp"
+#include "task/pose_ease.hpp"
 #include "tracker/pose_filter.hpp"
 #include "tracker/tracker.hpp"
 
@@ -29,7 +31,10 @@ class TrackerInput : public PoseInput {
   /// The next streaming record is taken as the hand at `pose`'s position: from then on the
   /// vessel is offset by the difference, so a hand-over does not jump (the real cup's tilt
   /// stays absolute: it is the hand's).
-  void re_anchor(const geometry::Pose& pose) override { anchor_ = pose; }
+  void re_anchor(const geometry::Pose& pose) override {
+    anchor_ = pose;
+    ease_.cancel();  // the new vessel starts where it stands: nothing to ease from
+  }
   const tracker::PoseSource& device() const { return *source_; }
   const tracker::Calibration& calibration() const { return calibration_; }
   /// A new calibration (the in-game step's), used from the next sample on.
@@ -48,6 +53,11 @@ class TrackerInput : public PoseInput {
   geometry::Orientation previous_;  // keeps theta, psi continuous through singular poses
   std::optional<geometry::Pose> anchor_;           // a hand-over waiting for the next record
   geometry::Vec3 offset_ = geometry::Vec3::Zero();  // added to the calibrated position
+  // Whether a valid pose was ever given: the first connection places the vessel at once
+  // (nothing has been poured yet); a reconnection after that eases.
+  bool streamed_ = false;
+  bool lost_ = false;  // the last sample was invalid
+  PoseEase ease_;
 };
 
 /// "tracker:PORT[,baud=B][,format=ascii|binary][,raw]" or "opentrack[:PORT][,bind=ADDR][,raw]"

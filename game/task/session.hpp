@@ -113,6 +113,8 @@ class Session {
 
   // --- what the trainee sees --------------------------------------------------------------
   double time() const;
+  /// The tap that runs next by the task's schedules, and in how long (tap -1: none left).
+  script::NextTap next_tap() const { return script::next_tap(scene_.schedules, time()); }
   long steps() const { return steps_; }
   /// The message of the last invalid sample while the input is invalid, else empty.
   const std::string& input_message() const { return input_message_; }

@@ -97,6 +97,18 @@ render::GraduationDraw graduation_draw(const geometry::Shape& shape, int vessel,
   return g;
 }
 
+// What is lost, by the input's kind, in the trainee's words; the device's own message is
+// the reason (it names the port and what went wrong).
+static render::Alert lost_input_alert(const Overlay& o) {
+  render::Alert a;
+  const bool tracker = o.input_kind == "tracker" || o.input_kind == "opentrack";
+  const bool pad = o.input_kind == "gamepad" || o.input_kind == "gyro";
+  a.headline = tr(tracker ? Word::lost_tracker : pad ? Word::lost_gamepad : Word::lost_input, o.language);
+  a.reason = o.input_message;
+  a.note = tr(tracker ? Word::lost_note_tracker : Word::lost_note, o.language);
+  return a;
+}
+
 void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, render::Scene& s, ViewToggles toggles) {
   s.card = o.card;
   s.footer = o.keys;
@@ -117,8 +129,14 @@ void hud_lines(const Overlay& o, double drawing_ms, std::size_t particles, rende
     s.hud_right.insert(s.hud_right.end(), o.debug.begin(), o.debug.end());
   }
   // The lost input is a banner with its reason, over any screen: nothing moves until it is back.
-  if (!o.input_message.empty()) s.banner = o.input_message;
+  if (!o.input_message.empty()) s.alert = lost_input_alert(o);
   if (o.card || !o.menu.empty()) return;  // a card or the menu says what the panel would
+  if (o.next_tap >= 0) {
+    // The pulse keeps to the exercise's clock (frozen while paused), at 1.25 pulses a second.
+    s.tap_cue.tap = o.next_tap;
+    s.tap_cue.label = tr(Word::next_tap_in, o.language, {format("%.1f", o.next_tap_in)});
+    s.tap_cue.phase = o.time * 1.25 - std::floor(o.time * 1.25);
+  }
   if (!o.title.empty()) s.hud_left.push_back(o.title);
   for (auto& l : wrap_text(o.instruction, 64)) s.hud_left.push_back(std::move(l));
   if (o.show_time) {

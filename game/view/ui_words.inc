@@ -57,6 +57,13 @@ X(keys_sign_in, "type: your name   up / down: choose a name   Enter: sign in   e
 X(time_of, "time {1} / {2} s", "時間 {1} / {2} 秒")
 X(time_only, "time {1} s", "時間 {1} 秒")
 X(paused, "PAUSED (space to go on)", "一時停止中（スペースで再開）")
+X(next_tap_in, "next in {1} s", "次はこちら（{1} 秒後）")
+X(lost_tracker, "Tracker lost", "トラッカーを見失いました")
+X(lost_gamepad, "No gamepad", "ゲームパッドがありません")
+X(lost_input, "The input is gone", "入力が途切れました")
+X(lost_note, "The exercise waits and goes on by itself when it is back.", "練習は待機し、戻ると自動で再開します。")
+X(lost_note_tracker, "The exercise waits and goes on by itself when the tracker is back; the cup then glides to your hand.",
+  "練習は待機し、トラッカーが戻ると自動で再開します。カップはそのあと手の位置へ滑らかに戻ります。")
 // --- the ? overlay (game/view/controls_help.cpp); a tab splits the key from what it does
 X(input_mouse, "mouse", "マウス")
 X(input_gamepad, "gamepad", "ゲームパッド")

@@ -116,6 +116,10 @@ struct Overlay {
   FrameTimes times;
   bool paused = false;
   std::string input_message;  // e.g. "tracker lost" while the input is invalid
+  /// The tap the task's schedules run next (index among the world's taps; -1 = none) and
+  /// in how many seconds: cued on screen during play (a pulsing ring and "next in 1.2 s").
+  int next_tap = -1;
+  double next_tap_in = 0;
 
   // The screens around the exercise (docs/rendering.md, "Screens").
   std::string screen = "play";  // "menu", "start", "play", "result", "error", "calibrate"

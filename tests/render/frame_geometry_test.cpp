@@ -279,6 +279,28 @@ TEST(FrameGeometry, CameraTargetIsTheCentreOfThePicture) {
   EXPECT_NEAR(f.particle_radius_px, sc.particle_radius * p11 * kH / 2, 1e-3);
 }
 
+TEST(FrameGeometry, TheNextTapsCueSitsAtItsMouthOnTheScreen) {
+  Shapes s;
+  Scene sc = testing::catch_scene(s, 0);
+  ASSERT_FALSE(sc.taps.empty());
+  const FrameGeometry plain = frame_geometry(sc, kW, kH);
+  for (const auto& l : plain.labels) EXPECT_FALSE(l.cue) << "no cue unless asked";
+  sc.tap_cue = {0, "next in 1.0 s", 0.25};
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  ASSERT_EQ(f.labels.size(), plain.labels.size() + 1);
+  const ScreenLabel& cue = f.labels.back();
+  EXPECT_TRUE(cue.cue);
+  EXPECT_EQ(cue.text, "next in 1.0 s");
+  EXPECT_FLOAT_EQ(cue.phase, 0.25f);
+  const Eigen::Vector3d& p = sc.taps[0].position;
+  const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                                                static_cast<float>(p.z()), 1);
+  EXPECT_NEAR(cue.x, (c.x() / c.w() * 0.5f + 0.5f) * kW, 0.01);
+  EXPECT_NEAR(cue.y, (0.5f - c.y() / c.w() * 0.5f) * kH, 0.01);
+  sc.tap_cue.tap = static_cast<int>(sc.taps.size());  // no such tap: no cue, no crash
+  EXPECT_EQ(frame_geometry(sc, kW, kH).labels.size(), plain.labels.size());
+}
+
 TEST(FrameGeometry, MarkLabelSitsAtTheRingsRightmostPoint) {
   Shapes s;
   const Scene sc = testing::catch_scene(s, 0);

@@ -202,3 +202,80 @@ TEST_F(ScreenLayout, TheChosenMenuCardIsAlwaysOnScreen) {
 
 }  // namespace
 }  // namespace pourlab::render
+
+namespace pourlab::render {
+namespace {
+
+Alert lost_tracker() {
+  return {"Tracker lost", "tracker /dev/ttyUSB0: lost: no record for 0.5 s (is it plugged in and switched on?)",
+          "The exercise waits and goes on by itself when the tracker is back; the cup then glides to your hand."};
+}
+
+TEST_F(ScreenLayout, ALostInputIsABannerPanelAtTheTopWhileLostAndNothingAfter) {
+  Scene s;
+  s.alert = lost_tracker();
+  std::vector<Vertex2D> out;
+  const std::vector<ScreenBox> drawn = build_hud(s, 1280, 720, font, {}, out);
+  ASSERT_EQ(drawn.size(), 1u) << "the alert's panel, and nothing else here";
+  const ScreenBox b = drawn[0];
+  EXPECT_NEAR(b.x0 + b.x1, 1280, 2) << "centred";
+  EXPECT_LE(b.y0, 12) << "at the top";
+  EXPECT_GT(b.y1 - b.y0, font.line_height(1) + 2 * font.line_height(0)) << "a headline and the reason, not one line";
+  for (const auto& v : out) {
+    EXPECT_GE(v.x, b.x0 - 0.5f);
+    EXPECT_LE(v.x, b.x1 + 0.5f);
+    EXPECT_GE(v.y, b.y0 - 0.5f);
+    EXPECT_LE(v.y, b.y1 + 1.5f);
+  }
+  // A long reason wraps inside the panel rather than widening it.
+  Alert longer = *s.alert;
+  longer.reason += " " + longer.reason + " " + longer.reason;
+  std::vector<Vertex2D> more;
+  const ScreenBox c = build_alert(longer, 1280, 720, font, more);
+  EXPECT_EQ(c.x1 - c.x0, b.x1 - b.x0);
+  EXPECT_GT(c.y1 - c.y0, b.y1 - b.y0);
+  // Below a tag (DEMO), and below the task's panel rather than over its text.
+  s.tag = "DEMO";
+  s.hud_left = {"Catch the stream", "Two taps take turns: keep the cup under the running one, a long instruction line",
+                "time 3.0 / 14 s"};
+  std::vector<Vertex2D> busy;
+  const std::vector<ScreenBox> placed = build_hud(s, 1280, 720, font, {}, busy);
+  ASSERT_EQ(placed.size(), 2u);
+  EXPECT_GE(placed[1].y0, 10 + font.line_height(1) + 6) << "under the tag";
+  EXPECT_EQ(placed[1].overlap(placed[0]), 0) << "the task's panel stays readable";
+  // The input back: no alert, nothing drawn.
+  s.alert.reset();
+  s.tag.clear();
+  s.hud_left.clear();
+  std::vector<Vertex2D> none;
+  EXPECT_TRUE(build_hud(s, 1280, 720, font, {}, none).empty());
+  EXPECT_TRUE(none.empty());
+}
+
+TEST(GoldenAlert, TheNextTapsCueOverPlay) {
+  testing::Shapes shapes;
+  auto ctx = make_offscreen_context();
+  Renderer r(*ctx);
+  Scene scene = testing::catch_scene(shapes, 300);
+  // A second tap over the basin, the one that runs next (the stream's own tap is above the picture).
+  TapDraw second;
+  second.position = {18, 16, -2};
+  second.radius = 0.6;
+  scene.taps.push_back(second);
+  scene.tap_cue = {static_cast<int>(scene.taps.size()) - 1, "next in 1.2 s", 0.4};
+  r.draw(scene, 960, 720);
+  testing::expect_golden(r.read(), "tap_cue_960x720");
+}
+
+TEST(GoldenAlert, TheLostTrackerBannerOverPlay) {
+  testing::Shapes shapes;
+  auto ctx = make_offscreen_context();
+  Renderer r(*ctx);
+  Scene scene = testing::catch_scene(shapes, 300);
+  scene.alert = lost_tracker();
+  r.draw(scene, 960, 720);
+  testing::expect_golden(r.read(), "lost_tracker_960x720");
+}
+
+}  // namespace
+}  // namespace pourlab::render

@@ -486,10 +486,57 @@ TEST(SceneBuilderTest, TheDemoIsTaggedACardReplacesThePanelAndALostInputIsABanne
 
   Overlay lost;
   lost.title = "Catch";
+  lost.input_kind = "tracker";
+  lost.paused = true;
   lost.input_message = "tracker lost: no record for 0.5 s (is it plugged in?)";
   render::Scene l;
   hud_lines(lost, 0, 0, l);
-  EXPECT_EQ(l.banner, lost.input_message);
+  ASSERT_TRUE(l.alert.has_value()) << "a lost tracker is the alert banner";
+  EXPECT_EQ(l.alert->headline, "Tracker lost");
+  EXPECT_EQ(l.alert->reason, lost.input_message);
+  EXPECT_NE(l.alert->note.find("glides"), std::string::npos) << l.alert->note;
+  EXPECT_TRUE(l.banner.empty()) << "not one technical line, and not PAUSED under it";
+  // In Japanese, and for a gamepad its own headline.
+  lost.language = "ja";
+  lost.input_kind = "gamepad";
+  render::Scene j;
+  hud_lines(lost, 0, 0, j);
+  ASSERT_TRUE(j.alert.has_value());
+  EXPECT_EQ(j.alert->headline, "ゲームパッドがありません");
+  // Back: no banner.
+  lost.input_message.clear();
+  lost.paused = false;
+  render::Scene back;
+  hud_lines(lost, 0, 0, back);
+  EXPECT_FALSE(back.alert.has_value());
+  EXPECT_TRUE(back.banner.empty());
+}
+
+TEST(SceneBuilderTest, TheNextTapIsCuedDuringPlayOnly) {
+  Overlay o;
+  o.title = "Catch";
+  o.next_tap = 1;
+  o.next_tap_in = 2.6;
+  o.time = 2.0;
+  render::Scene s;
+  hud_lines(o, 0, 0, s);
+  EXPECT_EQ(s.tap_cue.tap, 1);
+  EXPECT_EQ(s.tap_cue.label, "next in 2.6 s");
+  EXPECT_GE(s.tap_cue.phase, 0);
+  EXPECT_LT(s.tap_cue.phase, 1);
+  o.language = "ja";
+  render::Scene j;
+  hud_lines(o, 0, 0, j);
+  EXPECT_EQ(j.tap_cue.label, "次はこちら（2.6 秒後）");
+  o.card = render::Card{};  // the start card or the result: no cue over it
+  render::Scene c;
+  hud_lines(o, 0, 0, c);
+  EXPECT_EQ(c.tap_cue.tap, -1);
+  o.card.reset();
+  o.next_tap = -1;
+  render::Scene none;
+  hud_lines(o, 0, 0, none);
+  EXPECT_EQ(none.tap_cue.tap, -1);
 }
 
 TEST(SceneBuilderTest, TheConsoleShowsThePrintedLinesOnlyWithF2) {

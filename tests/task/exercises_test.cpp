@@ -73,5 +73,40 @@ TEST(Exercise, CatchFailsWithAStillCup) {
   EXPECT_LT(score.score, 90);
 }
 
+// Which tap runs next, from catch's schedules (left 1.0-3.0 and 8.4-10.8 s, right 4.6-7.0 s):
+// what the HUD cues. While a tap runs, the next is the other one.
+TEST(Exercise, CatchSaysWhichTapRunsNext) {
+  SessionOptions o;
+  o.task = testing::scripts_dir() / "tasks" / "catch.lua";
+  o.scripts_dir = testing::scripts_dir();
+  Session s(o);
+  const auto at_start = s.next_tap();
+  EXPECT_EQ(at_start.tap, 0);  // the left tap, first made
+  EXPECT_NEAR(at_start.in, 1.0, 1e-9);
+  while (s.time() < 2.0 - 1e-9) s.run_steps(2);  // the left one is running
+  const auto running_left = s.next_tap();
+  EXPECT_EQ(running_left.tap, 1);
+  EXPECT_NEAR(running_left.in, 2.6, 1e-6);
+  while (s.time() < 5.0 - 1e-9) s.run_steps(2);
+  EXPECT_EQ(s.next_tap().tap, 0);
+  EXPECT_NEAR(s.next_tap().in, 3.4, 1e-6);
+  while (s.time() < 9.0 - 1e-9) s.run_steps(2);
+  EXPECT_EQ(s.next_tap().tap, -1) << "the last pour has started: nothing to cue";
+}
+
+TEST(NextTap, TheSoonestStartAfterNowFirstOnATie) {
+  std::vector<script::TapSchedule> s(3);
+  s[0].intervals = {{1, 2}, {5, 6}};
+  s[1].intervals = {{3, 4}};
+  s[2].intervals = {};  // the script drives it: never cued
+  EXPECT_EQ(script::next_tap(s, 0).tap, 0);
+  EXPECT_EQ(script::next_tap(s, 1).tap, 1) << "a start at now is running, not next";
+  EXPECT_DOUBLE_EQ(script::next_tap(s, 1).in, 2);
+  EXPECT_EQ(script::next_tap(s, 3.5).tap, 0);
+  EXPECT_EQ(script::next_tap(s, 6).tap, -1);
+  s[1].intervals = {{5, 7}};
+  EXPECT_EQ(script::next_tap(s, 4).tap, 0) << "a tie goes to the first tap";
+}
+
 }  // namespace
 }  // namespace pourlab::task

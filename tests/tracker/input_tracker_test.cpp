@@ -45,6 +45,34 @@ TEST(TrackerInput, GivesCalibratedPosesAndPausesWhileLost) {
   ASSERT_TRUE(eventually([&] { return input.sample(0, current).valid; }));
 }
 
+TEST(TrackerInput, AReconnectionEasesFromWhereTheVesselStoodToTheHand) {
+  const DevicePose pose{{25, 2, 0}, {0, 0, 0}};
+  ConstantMotion motion(pose);
+  FakeIsotrakConfig dc = fast_device();
+  dc.motion_file = motion.path();
+  FakeIsotrak device(dc);
+  task::TrackerInput input(fast_config(device.path()), Calibration{});
+  const geometry::Pose current;
+  // The first connection places the vessel at once: nothing to ease from.
+  ASSERT_TRUE(eventually([&] { return input.sample(0, current).valid; })) << input.device().status().message;
+  const geometry::Pose hand = input.sample(0, current).pose;
+  EXPECT_NEAR(hand.position.x(), 2.0, 0.01);
+
+  device.set_dead(true);
+  ASSERT_TRUE(eventually([&] { return !input.sample(1, current).valid; }));
+  device.set_dead(false);
+  geometry::Pose stood;  // where the vessel was left, 2 cm left of the hand and lower
+  stood.position = hand.position + geometry::Vec3(-2, -3, 0);
+  task::InputSample back;
+  ASSERT_TRUE(eventually([&] { return (back = input.sample(1, stood)).valid; }));
+  EXPECT_TRUE(back.pose.position.isApprox(stood.position)) << back.pose.position.transpose();
+  const task::InputSample mid = input.sample(1 + task::kReconnectEaseSeconds / 2, stood);
+  EXPECT_NEAR(mid.pose.position.x(), hand.position.x() - 1, 0.02);  // halfway (smoothstep(1/2) = 1/2)
+  const task::InputSample end = input.sample(1 + task::kReconnectEaseSeconds, stood);
+  EXPECT_NEAR(end.pose.position.x(), hand.position.x(), 1e-9);
+  EXPECT_NEAR(end.pose.position.y(), hand.position.y(), 1e-9);
+}
+
 TEST(TrackerInput, BadSpecsAreInputErrors) {
   const std::string root = POURLAB_SOURCE_ROOT;
   EXPECT_THROW(task::make_tracker_input("tracker:", "", root), InputError);
