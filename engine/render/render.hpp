@@ -115,6 +115,7 @@ struct CardPlot {
   std::vector<double> t, value;  // seconds, cc (same length)
   double mark = 0;               // drawn as a dashed line; 0 = none
   std::string label;             // e.g. "beaker (cc) against time (s)"
+  bool hide_scale = false;       // no volume figure on the axis (hidden volumes): the mark only
 };
 
 /// A screen drawn over the dimmed scene -- the start card, the result -- as plain text the

@@ -124,7 +124,7 @@ float lay_out_card(const Card& c, Painter& p, float x, float w) {
     p.line(left, top, left, bottom, 1.5f, kRule);
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.0f", vmax);
-    p.text(buf, left - 6 - f.width(buf, 0), top - 4, 0, kMuted);
+    if (!pl.hide_scale) p.text(buf, left - 6 - f.width(buf, 0), top - 4, 0, kMuted);
     p.text("0", left - 6 - f.width("0", 0), bottom - ls + 2, 0, kMuted);
     std::snprintf(buf, sizeof buf, "%.1f s", tmax);
     p.text(buf, right - f.width(buf, 0), bottom + 2, 0, kMuted);

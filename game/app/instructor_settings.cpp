@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/file_io.hpp"
 #include "core/text_quote.hpp"
+#include "view/ui_words.hpp"
 
 namespace pourlab::app {
 
@@ -71,6 +72,15 @@ std::vector<std::string> hide_volumes(const std::vector<std::string>& lines, con
     out.push_back(std::move(o));
   }
   return out;
+}
+
+void hide_card_volumes(render::Card& card, const std::vector<view::Mark>& marks, const std::string& language) {
+  card.paragraphs = hide_volumes(card.paragraphs, marks);
+  for (auto& row : card.table) row = hide_volumes(row, marks);
+  card.hints = hide_volumes(card.hints, marks);
+  card.notes = hide_volumes(card.notes, marks);
+  if (card.plot) card.plot->hide_scale = true;
+  card.notes.push_back(view::tr(view::Word::volumes_hidden, language));
 }
 
 }  // namespace pourlab::app

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "render/render.hpp"
 #include "view/view.hpp"
 
 namespace pourlab::app {
@@ -33,5 +34,11 @@ InstructorSettings parse_settings(const std::string& text, const std::string& na
 /// HUD lines with every volume figure ("153 cc", "40.5 ml") shown as "-- cc" except the
 /// marks' own volumes: what real glassware shows.
 std::vector<std::string> hide_volumes(const std::vector<std::string>& lines, const std::vector<view::Mark>& marks);
+
+/// The result card under hidden volumes: every cc/ml figure of its paragraphs, table, hints
+/// and notes shown as "--" except the marks' own ("-- cc over the 200 cc mark" keeps how far
+/// in words and the mark); the pour curve keeps its mark but loses its volume scale; a note
+/// says why, in `language`.
+void hide_card_volumes(render::Card& card, const std::vector<view::Mark>& marks, const std::string& language);
 
 }  // namespace pourlab::app

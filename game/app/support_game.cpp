@@ -167,7 +167,8 @@ class Game {
     hud.screen = "locked";
     hud.input_kind = input_kind(o_.input);
     hud.card = std::move(card);
-    hud.keys = o_.menu ? "Enter or esc: menu" : "Enter or esc: quit";
+    hud.language = o_.language;
+    hud.keys = tr(o_.menu ? Word::keys_error_menu : Word::keys_error_quit, o_.language);
     while (true) {
       const auto c = display_.present(backdrop, hud);
       if (c.quit) left_ = true;
@@ -208,10 +209,10 @@ class Game {
         say("no attempts left " + file.string());
         render::Card card;
         card.kicker = session->title();
-        card.headline = "No attempts left";
-        card.paragraphs = {"The instructor allows " + std::to_string(o_.settings.max_attempts) +
-                           (o_.settings.max_attempts == 1 ? " attempt" : " attempts") +
-                           " at this exercise, and all have been used. Ask the instructor for more."};
+        card.headline = tr(Word::no_attempts_left, o_.language);
+        const int n = o_.settings.max_attempts;
+        card.paragraphs = {n == 1 ? tr(Word::no_attempts_one, o_.language)
+                                  : tr(Word::no_attempts_many, o_.language, {std::to_string(n)})};
         locked_screen(session->title(), session->world(), std::move(card));
         return false;
       }
@@ -349,6 +350,7 @@ class Game {
     hud.score = banner;
     hud.input_kind = input_kind(o_.input);
     hud.card = result_card(s, out, history);
+    if (o_.settings.hide_volumes) hide_card_volumes(*hud.card, hud.marks, o_.language);
     // The developer's figures (frames, steps, ms per step, the ledger) only on F3.
     std::istringstream report(task::session_report(s, out.score, out.frames));
     for (std::string line; std::getline(report, line);)

@@ -47,6 +47,13 @@ X(script_error_title, "The exercise stopped: an error in its script", "練習が
 X(script_error_note, "Give this message to the exercise's author; the game goes on.", "このメッセージを練習の作者に伝えてください。ゲームは続きます。")
 X(keys_error_menu, "Enter or esc: menu", "Enter または esc: メニュー")
 X(keys_error_quit, "Enter or esc: quit", "Enter または esc: 終了")
+X(no_attempts_left, "No attempts left", "挑戦回数が残っていません")
+X(no_attempts_one, "The instructor allows 1 attempt at this exercise, and it has been used. Ask the instructor for more.",
+  "指導者がこの練習に認めている挑戦は 1 回で、すでに使いました。追加は指導者に相談してください。")
+X(no_attempts_many, "The instructor allows {1} attempts at this exercise, and all have been used. Ask the instructor for more.",
+  "指導者がこの練習に認めている挑戦は {1} 回で、すべて使いました。追加は指導者に相談してください。")
+X(volumes_hidden, "Exact volumes are hidden at this station: read the level against the marks.",
+  "この練習台では正確な量は表示しません: 液面を印と比べて読んでください。")
 // --- sign-in (game/app/screen_sign_in.cpp)
 X(who_is_training, "Who is training?", "研修するのは誰ですか？")
 X(new_trainee, "New trainee: {1}_", "新しい研修生: {1}_")

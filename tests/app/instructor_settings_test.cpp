@@ -55,16 +55,40 @@ TEST(InstructorSettings, HiddenVolumesKeepOnlyTheMarks) {
   EXPECT_EQ(out, (std::vector<std::string>{"Beaker: -- cc (mark 200 cc)", "Cup: -- ml", "3 taps, 12 s left", "spilled --cc"}));
 }
 
-// The game with the settings on: the HUD hides the volume, space does not pause, and the
-// second attempt of a one-attempt exercise is refused with a card (r is not offered).
-TEST(InstructorSettings, TheGameHidesVolumesRefusesPauseAndCountsAttempts) {
-  const fs::path dir = fs::temp_directory_path() / "pourlab_settings_game_test";
+TEST(InstructorSettings, HiddenVolumesHoldOnTheResultCard) {
+  const std::vector<view::Mark> marks = {{0, 200, "200 cc"}};
+  render::Card c;
+  c.paragraphs = {"The time ran out (20 s).", "To pass: end within 10 cc of the 200 cc mark."};
+  c.table = {{"distance from the mark (12 cc over the 200 cc mark)", "12.0 cc", "13 / 20"}, {"spilled", "0.0 cc", "40 / 40"}};
+  c.hints = {"12 cc over the 200 cc mark: lost 7 of 20"};
+  c.plot = render::CardPlot{{0, 1}, {0, 212}, 200, "Your pour"};
+  hide_card_volumes(c, marks, "en");
+  EXPECT_EQ(c.paragraphs[1], "To pass: end within -- cc of the 200 cc mark.");
+  EXPECT_EQ(c.table[0], (std::vector<std::string>{"distance from the mark (-- cc over the 200 cc mark)", "-- cc", "13 / 20"}));
+  EXPECT_EQ(c.table[1][1], "-- cc");
+  EXPECT_EQ(c.hints[0], "-- cc over the 200 cc mark: lost 7 of 20") << "how far in words, against the mark";
+  EXPECT_TRUE(c.plot->hide_scale);
+  ASSERT_FALSE(c.notes.empty());
+  EXPECT_NE(c.notes.back().find("hidden"), std::string::npos) << c.notes.back();
+  render::Card j;
+  hide_card_volumes(j, marks, "ja");
+  EXPECT_EQ(j.notes.back().rfind("この練習台では", 0), 0u) << j.notes.back();
+}
+
+// The game with the settings on, as a trainee meets it: what each screen showed.
+std::vector<view::Overlay> play_with_settings(const std::string& language) {
+  const fs::path dir = fs::temp_directory_path() / ("pourlab_settings_game_test_" + language);
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "a.lua") << R"(local task = { title = "Settings", brief = "b", time_limit = 0.3 }
-function task.setup(scene) scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = { 0, 0, 0 }, held = true } end
+function task.setup(scene)
+  local cup = scene:add_vessel { name = "cup", shape = "cylinder:r=4,h=10", position = { 0, 0, 0 }, held = true }
+  cup:add_mark(200, "200 cc")
+end
 function task.update(scene, dt) scene:hud("Cup: 12.5 cc") end
-function task.score(scene) return { score = 10, passed = false, breakdown = {} } end
+function task.score(scene) return { score = 10, passed = false, breakdown = {
+  { what = "distance from the mark", note = "187.5 cc under the 200 cc mark", value = 187.5, unit = "cc", points = 0, max = 60,
+    hint = "you stopped 187.5 cc under the 200 cc mark: pour on" } } } end
 return task
 )";
   std::ostringstream log;
@@ -72,6 +96,7 @@ return task
   g.tasks = {dir / "a.lua"};
   g.scripts_dir = fs::path(POURLAB_SOURCE_ROOT) / "scripts";
   g.log = &log;
+  g.language = language;
   g.screen_frame = std::chrono::milliseconds(0);
   g.settings.hide_volumes = true;
   g.settings.allow_pause = false;
@@ -107,8 +132,19 @@ return task
     void close(const liquid::World&, const view::Overlay&) override {}
   } d;
   run_game(g, d);
-  bool hidden = false, locked = false;
-  for (const auto& o : d.seen) {
+  std::vector<std::string> words;
+  std::istringstream in(log.str());
+  for (std::string l; std::getline(in, l);) words.push_back(l.substr(0, l.find(' ')));
+  EXPECT_EQ(words, (std::vector<std::string>{"menu", "play", "card", "go", "result", "play", "no", "menu", "quit"}));
+  fs::remove_all(dir);
+  return d.seen;
+}
+
+// The HUD hides the volume, space does not pause, the result card shows no exact cc, and
+// the second attempt of a one-attempt exercise is refused with a card (r is not offered).
+TEST(InstructorSettings, TheGameHidesVolumesRefusesPauseAndCountsAttempts) {
+  bool hidden = false, result = false, locked = false;
+  for (const auto& o : play_with_settings("en")) {
     if (o.screen == "play") {
       EXPECT_FALSE(o.paused);
       EXPECT_EQ(o.keys.find("space: pause"), std::string::npos) << o.keys;
@@ -118,19 +154,43 @@ return task
         hidden = hidden || l == "Cup: -- cc";
       }
     }
+    if (o.screen == "result") {
+      result = true;
+      ASSERT_TRUE(o.card.has_value());
+      ASSERT_EQ(o.card->table.size(), 1u);
+      EXPECT_EQ(o.card->table[0][0], "distance from the mark (-- cc under the 200 cc mark)");
+      EXPECT_EQ(o.card->table[0][1], "-- cc");
+      ASSERT_EQ(o.card->hints.size(), 1u);
+      EXPECT_EQ(o.card->hints[0], "you stopped -- cc under the 200 cc mark: pour on");
+      for (const auto& text : {o.card->paragraphs, o.card->notes, o.card->hints})
+        for (const auto& l : text) EXPECT_EQ(l.find("187.5"), std::string::npos) << l;
+    }
     if (o.screen == "locked") {
       locked = true;
       ASSERT_TRUE(o.card.has_value());
       EXPECT_EQ(o.card->headline, "No attempts left");
+      ASSERT_EQ(o.card->paragraphs.size(), 1u);
+      EXPECT_NE(o.card->paragraphs[0].find("1 attempt"), std::string::npos) << o.card->paragraphs[0];
+      EXPECT_EQ(o.keys, "Enter or esc: menu");
     }
   }
   EXPECT_TRUE(hidden);
+  EXPECT_TRUE(result);
   EXPECT_TRUE(locked);
-  std::vector<std::string> words;
-  std::istringstream in(log.str());
-  for (std::string l; std::getline(in, l);) words.push_back(l.substr(0, l.find(' ')));
-  EXPECT_EQ(words, (std::vector<std::string>{"menu", "play", "card", "go", "result", "play", "no", "menu", "quit"}));
-  fs::remove_all(dir);
+}
+
+TEST(InstructorSettings, TheNoAttemptsLeftCardSpeaksJapanese) {
+  bool locked = false;
+  for (const auto& o : play_with_settings("ja")) {
+    if (o.screen != "locked") continue;
+    locked = true;
+    ASSERT_TRUE(o.card.has_value());
+    EXPECT_EQ(o.card->headline, "挑戦回数が残っていません");
+    ASSERT_EQ(o.card->paragraphs.size(), 1u);
+    EXPECT_NE(o.card->paragraphs[0].find("1 回"), std::string::npos) << o.card->paragraphs[0];
+    EXPECT_EQ(o.keys, "Enter または esc: メニュー");
+  }
+  EXPECT_TRUE(locked);
 }
 
 }  // namespace
