@@ -44,6 +44,11 @@ ScreenBox moved(const ScreenBox& b, float x0, float y0) { return {x0, y0, x0 + b
 
 }  // namespace
 
+ScreenBox mark_label_box(const ScreenLabel& l, const Font& font) {
+  const float tw = font.width(l.text, 0), lh = font.line_height(0);
+  return {l.x + 4, l.y - lh * 0.5f - 2, l.x + tw + 12, l.y + lh * 0.5f + 2};
+}
+
 std::vector<ScreenBox> keep_clear_boxes(const Scene& scene, const std::vector<ScreenBox>& vessel_boxes) {
   std::vector<ScreenBox> out;
   for (std::size_t i = 0; i < scene.vessels.size() && i < vessel_boxes.size(); ++i) {
@@ -56,8 +61,14 @@ std::vector<ScreenBox> keep_clear_boxes(const Scene& scene, const std::vector<Sc
 
 std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, const Font& font,
                                  const std::vector<ScreenLabel>& labels, std::vector<Vertex2D>& out,
-                                 const std::vector<ScreenBox>& keep_clear) {
+                                 const std::vector<ScreenBox>& vessels_clear) {
   std::vector<ScreenBox> drawn;
+  // The panels keep off the marks' labels too (the "200 cc" is what the trainee pours to);
+  // a card, which has nowhere else to go at 1280 x 720 beside pour_to_mark's label, keeps
+  // off the vessels only (vessels_clear).
+  std::vector<ScreenBox> keep_clear = vessels_clear;
+  for (const auto& l : labels)
+    if (!l.printed && !l.cue && !l.text.empty()) keep_clear.push_back(mark_label_box(l, font));
   Painter p(font, out);
   const float W = static_cast<float>(width), H = static_cast<float>(height);
 
@@ -89,7 +100,8 @@ std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, cons
       font.add_text(l.text, l.x + 4, l.y - lh * 0.5f, 0, ink, out);
       continue;
     }
-    p.rect(l.x + 4, l.y - lh * 0.5f - 2, l.x + tw + 12, l.y + lh * 0.5f + 2, bg);
+    const ScreenBox b = mark_label_box(l, font);
+    p.rect(b.x0, b.y0, b.x1, b.y1, bg);
     font.add_text(l.text, l.x + 8, l.y - lh * 0.5f, 0, fg, out);
   }
 
@@ -167,7 +179,7 @@ std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, cons
     p.rect(x - 16, y - 10, x + tw + 16, y + lh + 10, bg);
     font.add_text(scene.banner, x, y, 1, fg, out);
   }
-  if (const ScreenBox card = build_screens(scene, width, height, font, out, keep_clear); !card.empty())
+  if (const ScreenBox card = build_screens(scene, width, height, font, out, vessels_clear); !card.empty())
     drawn.push_back(card);
   if (scene.alert) {
     // Over everything (nothing matters more while the input is gone), at the top below the

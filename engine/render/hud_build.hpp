@@ -23,15 +23,21 @@ struct ScreenLabel {
 
 /// Appends the whole 2D layer for `scene` at width x height. The task's panel and the bubble
 /// level go to the first of their places (a corner) that covers none of `keep_clear` (the
-/// vessels' screen boxes; the held and marked ones count most); returns the boxes of the
-/// panels drawn (the task's panel, the bubble level, the frame times), for tests.
+/// vessels' screen boxes; the held and marked ones count most) nor a mark's label among
+/// `labels`; the card keeps off `keep_clear` only. Returns the boxes drawn (the task's panel,
+/// the frame times, the console, the bubble level, then a card and a lost input's banner),
+/// for tests.
 std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, const Font& font,
                                  const std::vector<ScreenLabel>& labels, std::vector<Vertex2D>& out,
                                  const std::vector<ScreenBox>& keep_clear = {});
 
 /// What the HUD keeps its panels off: the screen boxes of the held vessel and of every vessel
 /// with a mark (the target), from the frame's boxes of all vessels (same order as the scene's).
+/// build_hud adds the marks' labels (mark_label_box) for its panels.
 std::vector<ScreenBox> keep_clear_boxes(const Scene& scene, const std::vector<ScreenBox>& vessel_boxes);
+
+/// The box a mark's label fills on the screen (its white tag), as build_hud draws it.
+ScreenBox mark_label_box(const ScreenLabel& label, const Font& font);
 
 /// Where the bubble sits, as a fraction of the indicator's radius (x right, y down on the
 /// screen): opposite the lean of the vessel's up axis, i.e. towards the rim's high side,

@@ -3,7 +3,8 @@
 // sizes (the default window and a larger one; at 1024 px wide and less there is no room
 // beside pour_to_mark's two vessels for a card, which then goes where it covers least):
 // neither the task's panel, the bubble level nor the card covers the held vessel or
-// the target (a vessel with a mark), by their projected screen boxes. CPU only: the frame
+// the target (a vessel with a mark), by their projected screen boxes, and during play no
+// panel covers a mark's label. CPU only: the frame
 // geometry and the 2D layer the renderer would draw, without a GL context.
 #include <gtest/gtest.h>
 
@@ -41,6 +42,21 @@ void expect_clear(const task::Session& s, const view::Overlay& overlay, Size siz
       EXPECT_EQ(p.overlap(k), 0.0f) << what << " at " << size.w << "x" << size.h << ": a panel (" << p.x0 << ", " << p.y0
                                     << ")-(" << p.x1 << ", " << p.y1 << ") covers a vessel (" << k.x0 << ", " << k.y0
                                     << ")-(" << k.x1 << ", " << k.y1 << ")";
+  // The panels of play (not a card: at 1280 x 720 pour_to_mark's and dilution's start cards
+  // have no room beside the label) keep off the marks' labels too.
+  if (overlay.card) return;
+  int labels = 0;
+  for (const auto& l : frame.labels) {
+    if (l.printed || l.cue || l.text.empty()) continue;
+    ++labels;
+    const render::ScreenBox k = render::mark_label_box(l, font);
+    for (const auto& p : panels)
+      EXPECT_EQ(p.overlap(k), 0.0f) << what << " at " << size.w << "x" << size.h << ": a panel (" << p.x0 << ", " << p.y0
+                                    << ")-(" << p.x1 << ", " << p.y1 << ") covers the label " << l.text;
+  }
+  if (!scene.marks.empty()) {
+    EXPECT_GT(labels, 0) << what << ": its mark's label is on the screen";
+  }
 }
 
 class HudClearance : public ::testing::TestWithParam<std::string> {};

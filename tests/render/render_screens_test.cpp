@@ -252,6 +252,28 @@ TEST_F(ScreenLayout, ALostInputIsABannerPanelAtTheTopWhileLostAndNothingAfter) {
   EXPECT_TRUE(none.empty());
 }
 
+TEST_F(ScreenLayout, TheTaskPanelKeepsOffAMarksLabel) {
+  Scene s;
+  s.hud_left = {"Pour to the mark", "time 3.0 / 20 s"};
+  std::vector<Vertex2D> out;
+  const std::vector<ScreenBox> free = build_hud(s, 1280, 720, font, {}, out);
+  ASSERT_EQ(free.size(), 1u);
+  EXPECT_EQ(free[0].x0, 10) << "top left, where it always was";
+  EXPECT_EQ(free[0].y0, 10);
+  // A mark's label where the panel would be: the panel goes to its next place.
+  const ScreenLabel label{60, 30, "200 cc"};
+  out.clear();
+  const std::vector<ScreenBox> moved = build_hud(s, 1280, 720, font, {label}, out);
+  ASSERT_EQ(moved.size(), 1u);
+  EXPECT_EQ(moved[0].overlap(mark_label_box(label, font)), 0.0f);
+  EXPECT_GT(moved[0].y0, 100) << "bottom left, below the label";
+  // A graduation's printed number is not a mark's label: nothing moves for it.
+  ScreenLabel printed = label;
+  printed.printed = true;
+  out.clear();
+  EXPECT_EQ(build_hud(s, 1280, 720, font, {printed}, out)[0].y0, 10);
+}
+
 TEST(GoldenAlert, TheNextTapsCueOverPlay) {
   testing::Shapes shapes;
   auto ctx = make_offscreen_context();
