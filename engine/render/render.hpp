@@ -115,6 +115,7 @@ struct CardPlot {
   std::vector<double> t, value;  // seconds, cc (same length)
   double mark = 0;               // drawn as a dashed line; 0 = none
   std::string label;             // e.g. "beaker (cc) against time (s)"
+  bool hide_scale = false;       // no volume figure on the axis (hidden volumes): the mark only
 };
 
 /// A screen drawn over the dimmed scene -- the start card, the result -- as plain text the
@@ -172,6 +173,23 @@ struct SetDraw {
   Sink sink;
 };
 
+/// A cue on the tap that runs next (catch: "which tap now?"): a ring pulsing round its
+/// mouth on the screen and a label beside it.
+struct TapCue {
+  int tap = -1;        // index into Scene::taps; -1 = no cue
+  std::string label;   // e.g. "next in 1.2 s"
+  double phase = 0;    // 0..1: where the pulse is (the ring grows and fades over one period)
+};
+
+/// A banner at the top centre over whatever screen is up, for what stops the exercise
+/// without the trainee asking (a lost tracker, an unplugged gamepad): a warning sign, the
+/// headline in large type ("Tracker lost"), the device's reason, what happens next.
+struct Alert {
+  std::string headline;
+  std::string reason;  // the input's own message, wrapped to the banner
+  std::string note;    // e.g. "The exercise waits, and goes on by itself when it is back."
+};
+
 /// A whole frame, as plain data.
 struct Scene {
   std::vector<VesselDraw> vessels;
@@ -198,6 +216,9 @@ struct Scene {
   std::vector<std::string> hud_left;
   std::vector<std::string> hud_right;
   std::string banner;
+  TapCue tap_cue;
+  /// A lost input's banner (drawn over the card and the menu too); none = nothing lost.
+  std::optional<Alert> alert;
   /// The screen card (start, result), drawn centred over the dimmed scene; none = play.
   std::optional<Card> card;
   /// The keys of this screen, one line along the bottom edge ("space: pause   esc: ...").
@@ -244,6 +265,11 @@ class Context {
   virtual void drawable_size(int& width, int& height) const = 0;
   /// Shows the default framebuffer (window only; a no-op offscreen).
   virtual void swap() = 0;
+  /// Asks that swap() wait for the display's vertical refresh (vsync); true when the driver
+  /// gives it. Offscreen there is nothing to wait for: false.
+  virtual bool set_vsync(bool /*on*/) { return false; }
+  /// The display's refresh rate in Hz when known (a window), else 0.
+  virtual int refresh_hz() const { return 0; }
 };
 
 std::unique_ptr<Context> make_osmesa_context();   // throws RenderError when unavailable

@@ -158,7 +158,7 @@ class Game {
         }
         return chosen_;
       }
-      std::this_thread::sleep_for(o_.screen_frame);
+      nap();
     }
   }
 
@@ -171,17 +171,24 @@ class Game {
     hud.screen = "locked";
     hud.input_kind = input_kind(o_.input);
     hud.card = std::move(card);
-    hud.keys = o_.menu ? "Enter or esc: menu" : "Enter or esc: quit";
+    hud.language = o_.language;
+    hud.keys = tr(o_.menu ? Word::keys_error_menu : Word::keys_error_quit, o_.language);
     while (true) {
       const auto c = display_.present(backdrop, hud);
       if (c.quit) left_ = true;
       if (c.quit || (!o_.menu && (c.back || c.select || c.click))) left_ = true;
       if (c.quit || c.back || c.select || c.click) return;
-      std::this_thread::sleep_for(o_.screen_frame);
+      nap();
     }
   }
   void locked_screen(const MenuEntry& e, render::Card card) {
     locked_screen(e.title, e.preview ? e.preview->world() : blank_, std::move(card));
+  }
+
+  // Between two frames of a still screen: a window that paces its frames (--max-fps, vsync)
+  // already waits in present(); an unpaced one naps, so a fast machine does not spin.
+  void nap() const {
+    if (!display_.paces()) std::this_thread::sleep_for(o_.screen_frame);
   }
 
   // Attempts at `file` so far: the records' (with a trainee) or this game's.
@@ -206,10 +213,10 @@ class Game {
         say("no attempts left " + file.string());
         render::Card card;
         card.kicker = session->title();
-        card.headline = "No attempts left";
-        card.paragraphs = {"The instructor allows " + std::to_string(o_.settings.max_attempts) +
-                           (o_.settings.max_attempts == 1 ? " attempt" : " attempts") +
-                           " at this exercise, and all have been used. Ask the instructor for more."};
+        card.headline = tr(Word::no_attempts_left, o_.language);
+        const int n = o_.settings.max_attempts;
+        card.paragraphs = {n == 1 ? tr(Word::no_attempts_one, o_.language)
+                                  : tr(Word::no_attempts_many, o_.language, {std::to_string(n)})};
         locked_screen(session->title(), session->world(), std::move(card));
         return false;
       }
@@ -252,7 +259,7 @@ class Game {
         say("go");
         return true;
       }
-      std::this_thread::sleep_for(o_.screen_frame);
+      nap();
     }
   }
 
@@ -375,6 +382,7 @@ class Game {
     hud.score = banner;
     hud.input_kind = input_kind(o_.input);
     hud.card = result_card(s, out, history);
+    if (o_.settings.hide_volumes) hide_card_volumes(*hud.card, hud.marks, o_.language);
     // The developer's figures (frames, steps, ms per step, the ledger) only on F3.
     std::istringstream report(task::session_report(s, out.score, out.frames));
     for (std::string line; std::getline(report, line);)
@@ -388,7 +396,7 @@ class Game {
         if (!o_.menu) left_ = true;
         return false;
       }
-      std::this_thread::sleep_for(o_.screen_frame);
+      nap();
     }
   }
 
@@ -432,7 +440,7 @@ class Game {
         tracker_->set_calibration(step.result());
         return;
       }
-      std::this_thread::sleep_for(o_.screen_frame);
+      nap();
     }
   }
 
@@ -459,7 +467,7 @@ class Game {
         display_.begin_scene();
         return;
       }
-      std::this_thread::sleep_for(o_.screen_frame);
+      nap();
     }
   }
 

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "core/errors.hpp"
+#include "core/frame_pacer.hpp"
 #include "core/text_quote.hpp"
 #include "task/data_dir.hpp"
 #include "task/input_replay.hpp"
@@ -74,6 +75,9 @@ view::Overlay overlay_for(const task::Session& s) {
   o.times.script = s.last_script_ms();
   if (const auto* t = dynamic_cast<const task::TrackerInput*>(s.input())) o.times.pose_age = t->last_latency() * 1e3;
   o.input_message = s.input_message();
+  const auto next = s.next_tap();
+  o.next_tap = next.tap;
+  o.next_tap_in = next.in;
   if (s.input() != nullptr) o.input_kind = input_kind(s.input()->name());
   o.task_controls = s.controls();
   return o;
@@ -90,6 +94,9 @@ view::Overlay WallClockFrames::frame(task::Session& session, const view::Display
   return overlay;
 }
 
+// Headless, a frame is two fixed steps: 1/60 s of simulation.
+constexpr double kHeadlessFramesPerSecond = 60;
+
 PlayOutcome run_session(task::Session& session, view::Display* display, long max_frames,
                         const std::function<void(const task::Session&)>& on_frame) {
   PlayOutcome out;
@@ -98,13 +105,14 @@ PlayOutcome run_session(task::Session& session, view::Display* display, long max
   bool paused = false;
   // A live device (tracker:PORT, opentrack) streams in real time: headless, such a session
   // keeps to one frame per 1/60 s of wall time instead of asking for poses faster than they
-  // come (it would run its frames out before the first record arrived).
+  // come (it would run its frames out before the first record arrived). The same pacer as
+  // the window's frame cap (view::Display, --max-fps).
   const bool live = session.input() != nullptr && task::is_tracker_spec(session.input()->name());
-  const auto started = std::chrono::steady_clock::now();
+  FramePacer live_pace(!drawing && live ? kHeadlessFramesPerSecond : 0);
   while (!session.finished() && (max_frames <= 0 || out.frames < max_frames)) {
     if (!drawing) {
       session.run_steps(2);  // headless: 1/60 s of simulation per frame
-      if (live) std::this_thread::sleep_until(started + std::chrono::microseconds(16667 * (out.frames + 1)));
+      live_pace.wait();
     } else {
       const auto c = display->present(session.world(), pace.frame(session, *display, paused));
       if (c.pause_toggled) paused = !paused;
