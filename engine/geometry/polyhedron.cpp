@@ -216,7 +216,7 @@ bool ConvexPolyhedron::lid_moment(const Vec3& u, double H, Vec3& moment) const {
   moment = Vec3::Zero();
   for (const Face& f : faces_) {
     const int* idx = loops_.data() + f.first;
-    Vec3 entry, exit;
+    Vec3 entry = Vec3::Zero(), exit = Vec3::Zero();  // set below before use (have_entry, have_exit)
     bool have_entry = false, have_exit = false;
     Vec3 a = vertices_[idx[f.count - 1]];
     double ha = u.dot(a) - H;
