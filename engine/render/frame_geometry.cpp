@@ -97,6 +97,9 @@ void add_vessels(const Scene& scene, const Eigen::Vector3d& eye,
   }
 }
 
+// The width of a mark's ring on vessel of bounding radius `radius` (cm).
+double mark_ribbon_width(double radius) { return std::clamp(radius * 0.018, 0.12, 0.45); }
+
 // Marks: rings on the cavity wall at their height, labels beside the ring's rightmost point.
 void add_marks(const Scene& scene, const Eigen::Vector3d& eye,
                const std::function<double(const Eigen::Vector3d&)>& pixel_at, Triangles& part,
@@ -109,7 +112,7 @@ void add_marks(const Scene& scene, const Eigen::Vector3d& eye,
       continue;
     const auto& v = scene.vessels[m.vessel];
     const auto segs = slice_vessel(v.shape->cavity_mesh(), v.pose, m.height);
-    const double mr = std::clamp(v.shape->radius() * 0.018, 0.12, 0.45);
+    const double mr = mark_ribbon_width(v.shape->radius());
     float best_x = -1e30f, best_y = 0;
     for (const auto& s : segs) {
       add_ribbon(s[0], s[1], mr, eye, pixel_at, part);
@@ -155,7 +158,16 @@ void add_graduations(const Scene& scene, const Eigen::Vector3d& eye,
     const auto& v = scene.vessels[g.vessel];
     const geometry::Mat3 r = geometry::rotation(v.pose.orientation);
     const double tr = std::clamp(v.shape->radius() * 0.01, 0.06, 0.25);
+    // A tick that a mark's ring overlaps draws no ribbon (its number stays): the two lie on
+    // the same wall at the same depth and fought there, speckles across the ring.
+    const double mr = mark_ribbon_width(v.shape->radius());
+    const auto under_a_mark = [&](double height) {
+      for (const auto& m : scene.marks)
+        if (m.vessel == g.vessel && std::abs(m.height - height) < mr + tr) return true;
+      return false;
+    };
     for (std::size_t i = 0; i < g.heights.size(); ++i) {
+      const bool ribbon = !under_a_mark(g.heights[i]);
       const bool major = i < g.labels.size() && !g.labels[i].empty();
       // Half the arc's angle as its sine: about 17 degrees for a labelled tick, 9 for a minor.
       const double arc = major ? 0.3 : 0.15;
@@ -164,7 +176,7 @@ void add_graduations(const Scene& scene, const Eigen::Vector3d& eye,
         const Eigen::Vector3d m = r.transpose() * (0.5 * (s[0] + s[1]) - v.pose.position);
         const double around = std::hypot(m.x(), m.z());
         if (!(m.z() > 0 && std::abs(m.x()) < arc * around)) continue;
-        add_ribbon(s[0], s[1], tr, eye, pixel_at, part);
+        if (ribbon) add_ribbon(s[0], s[1], tr, eye, pixel_at, part);
         for (const auto& p : s) {
           const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(static_cast<float>(p.x()), static_cast<float>(p.y()),
                                                                          static_cast<float>(p.z()), 1.0f);

@@ -23,7 +23,8 @@ target_link_libraries(render_window_test PRIVATE PkgConfig::WINDOW_TEST_SDL2)
 if(XVFB_RUN)
   add_test(NAME render_window_under_xvfb
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:render_window_test>)
-  set_tests_properties(render_window_under_xvfb PROPERTIES LABELS render TIMEOUT 120)
+  # RUN_SERIAL like the other Xvfb tests: under ctest -j2 beside them it failed once (timing).
+  set_tests_properties(render_window_under_xvfb PROPERTIES LABELS render TIMEOUT 120 RUN_SERIAL TRUE)
 endif()
 
 # --video end to end (needs ffmpeg, which tools/packages.txt lists; skipped without it).

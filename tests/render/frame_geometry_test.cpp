@@ -198,6 +198,31 @@ TEST(Graduations, TicksOnTheVesselsFrontAtTheirHeightsTurningWithIt) {
   }
 }
 
+// A tick where a mark's ring runs is left out (its number is not): the two ribbons on the
+// same wall at the same depth fought, speckles across the ring.
+TEST(Graduations, NoTickUnderAMarksRingButItsNumber) {
+  Shapes s;
+  Scene sc = testing::catch_scene(s, 0);
+  sc.marks.clear();
+  const double h[3] = {s.cup.level({}, 100), s.cup.level({}, 200), s.cup.level({}, 300)};
+  sc.graduations.push_back({0, {h[0], h[1], h[2]}, {"", "200", ""}});
+  sc.marks.push_back({0, h[1], "200 cc"});
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  const auto& pose = sc.vessels[0].pose;
+  int at[3] = {0, 0, 0};
+  for (int k = f.graduations.first; k < f.graduations.first + f.graduations.count; ++k) {
+    const auto& t = f.triangles[k];
+    for (int i = 0; i < 3; ++i) at[i] += std::abs(t.py - pose.position.y() - h[i]) < 0.5 ? 1 : 0;
+  }
+  EXPECT_GT(at[0], 0);
+  EXPECT_EQ(at[1], 0) << "a tick under the mark's ring";
+  EXPECT_GT(at[2], 0);
+  EXPECT_GT(f.marks.count, 0);
+  int printed = 0;
+  for (const auto& l : f.labels) printed += l.printed ? 1 : 0;
+  EXPECT_EQ(printed, 1) << "the tick's number stays";
+}
+
 TEST(FrameGeometry, DrawsMatchTheScene) {
   Shapes s;
   Scene sc = testing::catch_scene(s, 2000);
