@@ -290,6 +290,9 @@ class Game {
     };
     std::string keys = keys_line();
     while (!s.finished()) {
+      // The cap's wait comes before the steps, not between them and the swap: the frame then
+      // shows the pose sampled just before it is drawn (a frame's time less latency).
+      display_.wait_for_frame();
       const long steps_before = s.steps();
       auto hud = pace.frame(s, display_, paused);
       const auto stepped = std::chrono::steady_clock::now();  // the frame's pose was taken by now

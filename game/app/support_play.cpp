@@ -114,6 +114,7 @@ PlayOutcome run_session(task::Session& session, view::Display* display, long max
       session.run_steps(2);  // headless: 1/60 s of simulation per frame
       live_pace.wait();
     } else {
+      display->wait_for_frame();  // the cap before the steps: the frame shows the freshest pose
       const auto c = display->present(session.world(), pace.frame(session, *display, paused));
       if (c.pause_toggled) paused = !paused;
       if (c.quit || c.back) {

@@ -100,6 +100,12 @@ class GlDisplay final : public Display {
 
   bool paces() const override { return vsync_ || pacer_.hz() > 0; }
 
+  void wait_for_frame() override {
+    if (!window_ || waited_) return;
+    pacer_.wait();
+    waited_ = true;
+  }
+
   bool wants_frame() const override {
     return window_ || !opts_.frames_dir.empty() || video_ != nullptr;
   }
@@ -108,7 +114,8 @@ class GlDisplay final : public Display {
     Controls c;
     // The frame cap: every screen's loop (menu, cards, play) goes through here, so one
     // wait serves them all (vsync instead waits in the swap).
-    if (window_) pacer_.wait();
+    if (window_ && !waited_) pacer_.wait();
+    waited_ = false;
     if (window_) poll(c);
     if (c.help_toggled) toggles_.help = !toggles_.help;
     if (c.debug_toggled) toggles_.debug = !toggles_.debug;
@@ -239,6 +246,7 @@ class GlDisplay final : public Display {
   bool vsync_ = false;
   int refresh_hz_ = 0;
   FramePacer pacer_;  // the cap when vsync does not pace (hz 0: uncapped)
+  bool waited_ = false;  // wait_for_frame() has waited for the coming present()
   bool closed_ = false;
   long frame_ = 0, written_ = 0;
   double drawing_ms_ = 0;

@@ -188,6 +188,10 @@ class Display {
   /// Whether present() waits for the frame's time itself (vsync or the cap): callers then
   /// need no nap of their own between frames.
   virtual bool paces() const { return false; }
+  /// Waits now for the next frame's time (the cap), so that a caller can step after it and
+  /// draw the freshest pose; the next present() then does not wait again. Without a cap
+  /// (or vsync, which waits in the swap) it returns at once.
+  virtual void wait_for_frame() {}
 
   /// Whether the next present() will draw (window, frames, video); false when headless or
   /// when only a snapshot is asked for (close() draws that). Lets the runtime skip the HUD.

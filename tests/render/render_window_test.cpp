@@ -128,7 +128,7 @@ TEST(WindowPath, DisplayTakesScriptedInputAndCloses) {
 TEST(WindowPath, TheFrameCapPacesPresentAndZeroLetsItRun) {
   liquid::World world;
   view::Overlay hud;
-  const auto seconds_for = [&](int max_fps, int frames, std::string& pacing) {
+  const auto seconds_for = [&](int max_fps, int frames, std::string& pacing, bool wait_first = false) {
     view::DisplayOptions o;
     o.mode = view::DisplayMode::window;
     o.width = 160;
@@ -139,7 +139,10 @@ TEST(WindowPath, TheFrameCapPacesPresentAndZeroLetsItRun) {
     EXPECT_EQ(display->paces(), max_fps > 0) << pacing;
     display->present(world, hud);  // the first frame starts the schedule
     const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < frames; ++i) display->present(world, hud);
+    for (int i = 0; i < frames; ++i) {
+      if (wait_first) display->wait_for_frame();  // the game's order: wait, step, present
+      display->present(world, hud);
+    }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     display->close(world, hud);
     return s;
@@ -148,6 +151,11 @@ TEST(WindowPath, TheFrameCapPacesPresentAndZeroLetsItRun) {
   const double at_20 = seconds_for(20, 10, capped);
   EXPECT_NE(capped.find("20"), std::string::npos) << capped;  // "capped at 20 frames/s" (Xvfb: no vsync at 20 Hz)
   EXPECT_GE(at_20, (10 - 1) / 20.0) << capped;  // 10 ticks after the first frame, which may have drawn into the first
+  // wait_for_frame() takes the frame's wait: present() does not wait a second time.
+  std::string waited;
+  const double waiting_first = seconds_for(20, 10, waited, true);
+  EXPECT_GE(waiting_first, (10 - 1) / 20.0);
+  EXPECT_LT(waiting_first, 15 / 20.0) << "one wait a frame, not two";
   const double free_run = seconds_for(0, 10, uncapped);
   EXPECT_EQ(uncapped, "uncapped");
   EXPECT_LT(free_run, at_20) << "uncapped is not held back";
