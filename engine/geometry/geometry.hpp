@@ -55,6 +55,11 @@ struct Pose {
 /// R = Rz(theta) Rx(phi) Ry(psi): maps vessel coordinates to world axes.
 Mat3 rotation(const Orientation& o);
 
+/// The pose a fraction `f` of the way from `a` to `b`: the position along the segment, each
+/// angle along its shorter way round (179 deg to -179 deg turns 2 degrees); exactly `b` for
+/// f >= 1. A vessel moved by move_to (liquid) and the reconnect ease (task) both go this way.
+Pose interpolate(const Pose& a, const Pose& b, double f);
+
 /// Angle between the vessel's up axis and world up, in [0, pi].
 double tilt_angle(const Orientation& o);
 

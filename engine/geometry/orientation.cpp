@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angles.hpp"
 #include "geometry/geometry.hpp"
 
 namespace pourlab::geometry {
@@ -15,6 +16,20 @@ Mat3 rotation(const Orientation& o) {
   rx << 1, 0, 0, 0, cp, -sp, 0, sp, cp;
   ry << cs, 0, ss, 0, 1, 0, -ss, 0, cs;
   return rz * rx * ry;
+}
+
+namespace {
+double angle_towards(double a, double b, double f) { return a + f * std::remainder(b - a, 2.0 * kPi); }
+}  // namespace
+
+Pose interpolate(const Pose& a, const Pose& b, double f) {
+  if (f >= 1.0) return b;
+  Pose p;
+  p.position = a.position + f * (b.position - a.position);
+  p.orientation.theta = angle_towards(a.orientation.theta, b.orientation.theta, f);
+  p.orientation.phi = angle_towards(a.orientation.phi, b.orientation.phi, f);
+  p.orientation.psi = angle_towards(a.orientation.psi, b.orientation.psi, f);
+  return p;
 }
 
 double tilt_angle(const Orientation& o) {

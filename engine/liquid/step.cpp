@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/angles.hpp"
 #include "liquid/liquid.hpp"
 #include "liquid/vessel_cache.hpp"
 #include "liquid/world_data.hpp"
@@ -13,22 +12,6 @@
 namespace pourlab::liquid {
 
 namespace {
-
-/// Shortest way from angle a to b, so interpolating 179 deg -> -179 deg turns 2 degrees.
-double angle_lerp(double a, double b, double f) {
-  double d = std::remainder(b - a, 2.0 * kPi);
-  return a + f * d;
-}
-
-Pose lerp(const Pose& a, const Pose& b, double f) {
-  if (f >= 1.0) return b;
-  Pose p;
-  p.position = a.position + f * (b.position - a.position);
-  p.orientation.theta = angle_lerp(a.orientation.theta, b.orientation.theta, f);
-  p.orientation.phi = angle_lerp(a.orientation.phi, b.orientation.phi, f);
-  p.orientation.psi = angle_lerp(a.orientation.psi, b.orientation.psi, f);
-  return p;
-}
 
 /// Moves every vessel to its pose for this step: a fraction `f` of the way from where its
 /// pending target was set to the target (f = 1 reaches it). Only the vessels in `moving` can
@@ -45,7 +28,7 @@ void place_vessels(WorldData& w, double f) {
     VesselSlot& v = w.vessels[i];
     v.prev_pose = v.pose;
     if (v.has_target) {
-      v.pose = lerp(v.frame_start, v.target, f);
+      v.pose = geometry::interpolate(v.frame_start, v.target, f);
       if (f >= 1.0) v.has_target = false;
     }
     refresh_cache(w, v);
