@@ -75,19 +75,18 @@ void slosh_vessel(WorldData& w, std::uint32_t index) {
   c.liquid_step = w.steps + 1;  // the step about to run (run_step counts it first)
   const double g = w.def.gravity.norm();
   const SloshMode* mode = nullptr;
-  if (!s.active && s.ref_velocity == Vec3::Zero() && same_pose_bits(v.pose, v.prev_pose)) {
-    // A still surface in a vessel that did not move this step nor the last: every
-    // vessel-fixed point's velocity is exactly 0 now and was before, so there is no drive
-    // and nothing to step, whatever the mode. The mode is not derived (it is a pure
-    // function of its key, so deriving it later gives the same): a cup held still under a
-    // tap changes its volume's key every few steps and used to re-derive it for nothing.
-    s.ref_velocity = Vec3::Zero();
-  } else if (v.total > 0 && g > 0) {
+  // A still surface in a vessel that did not move this step nor the last: every
+  // vessel-fixed point's velocity is exactly 0 now and was before, so there is no drive and
+  // nothing to step, whatever the mode. The mode is not derived (it is a pure function of
+  // its key, so deriving it later gives the same): a cup held still under a tap changes its
+  // volume's key every few steps and used to re-derive it for nothing.
+  const bool unmoved_and_still = !s.active && s.ref_velocity == Vec3::Zero() && same_pose_bits(v.pose, v.prev_pose);
+  if (!unmoved_and_still && v.total > 0 && g > 0) {
     mode = &mode_for(w, v, g);
     if (!mode->valid) mode = nullptr;
   }
   if (!mode) {
-    // (also the still vessel above: its surface is level already, so this changes nothing)
+    // (also the unmoved, still vessel: its surface is level already, so this changes nothing)
     still(v);
     s.ref_velocity = Vec3::Zero();
   } else {
