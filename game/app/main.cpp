@@ -24,6 +24,21 @@ void print_error_json(const pourlab::app::Selected& selected, const std::string&
   std::cout << nlohmann::json{{"error", e}}.dump(2) << "\n" << std::flush;
 }
 
+// The first option (or argument) of the parsed subcommands given an empty value, as
+// "play: --record ''", else empty. No option of pourlab means anything by an empty string,
+// and read as not given, `--record "$DIR"` with DIR unset would silently record nothing.
+std::string empty_value(const CLI::App& app) {
+  for (const CLI::App* sub : app.get_subcommands()) {
+    for (const CLI::Option* o : sub->get_options()) {
+      if (o->count() == 0 || o->get_items_expected_min() == 0) continue;  // not given, or a flag
+      for (const auto& r : o->results())
+        if (r.empty()) return sub->get_name() + ": " + o->get_name() + " ''";
+    }
+    if (std::string inner = empty_value(*sub); !inner.empty()) return inner;
+  }
+  return {};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -51,6 +66,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (!selected.run) return 2;
+  if (const std::string empty = empty_value(app); !empty.empty()) {
+    const std::string message = empty + ": an empty value; give one, or leave the option out";
+    std::fprintf(stderr, "pourlab: %s\n", message.c_str());
+    print_error_json(selected, "", 0, message);
+    return 2;
+  }
   try {
     return selected.run();
   } catch (const script::ScriptError& e) {

@@ -13,6 +13,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -259,6 +261,29 @@ TEST_F(Cli, MessagesQuoteWhatTheyEchoOnOneLine) {
 }
 
 // ---- finding 9: signed replays -------------------------------------------------------------
+
+// An empty value (a variable that expanded to nothing) is refused, naming the option, for
+// every command: read as not given, `--record ""` recorded nothing and said nothing.
+TEST_F(Cli, AnEmptyValueIsRefusedNamingItsOption) {
+  const std::string cup = task_path("catch");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"play", cup, "--record", "", "--frames", "2"}, "play: --record ''"},
+      {{"play", cup, "--audio-out", "", "--frames", "2"}, "play: --audio-out ''"},
+      {{"play", cup, "--settings", "", "--frames", "2"}, "play: --settings ''"},
+      {{"play", cup, "--trainee", "", "--frames", "2"}, "play: --trainee ''"},
+      {{"play", ""}, "play: task ''"},
+      {{"replay", recording().string(), "--snapshot", ""}, "replay: --snapshot ''"},
+      {{"records", "export", "--xapi", ""}, "export: --xapi ''"},
+  };
+  for (const auto& [args, named] : cases) {
+    const auto r = run_pourlab(args);
+    EXPECT_EQ(r.exit_code, 2) << named << ": " << r.err;
+    EXPECT_TRUE(one_line(r.err)) << r.err;
+    EXPECT_NE(r.err.find(named + ": an empty value"), std::string::npos) << r.err;
+  }
+  // A flag has no value to be empty, and an option given a value is untouched.
+  EXPECT_LE(run_pourlab({"play", cup, "--frames", "2", "--mute"}).exit_code, 1);
+}
 
 TEST_F(Cli, ARecordingIsSignedAndAnEditIsSeen) {
   const fs::path rec = recording();
