@@ -77,13 +77,23 @@ void in_transaction(Db& db, Body&& body) {
 // transaction was killed).
 int check_existing(Db& db, const fs::path& path) {
   std::int64_t app = 0, version = 0, tables = 0;
+  // The three in one read transaction, so one snapshot: another process may be creating
+  // the file's schema meanwhile, and reads apart could see its id from before that
+  // transaction and its version from after ("another program's", and the attempt lost).
+  const auto rollback = [&] {
+    if (!sqlite3_get_autocommit(db.handle())) sqlite3_exec(db.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+  };
   try {
+    db.exec("BEGIN");
     app = db.integer("PRAGMA application_id");
     version = db.integer("PRAGMA user_version");
     tables = db.integer("SELECT count(*) FROM sqlite_master");
+    db.exec("COMMIT");
   } catch (const BusyError&) {
+    rollback();
     throw;
   } catch (const InputError&) {
+    rollback();
     refuse(path, "is corrupt: SQLite cannot read its schema");
   }
   if (app == 0 && version == 0 && tables == 0) return 0;
