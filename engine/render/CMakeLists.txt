@@ -19,6 +19,7 @@ add_library(pourlab_render STATIC
   gpu_resources.cpp
   hud_build.cpp
   image_io.cpp
+  image_scale.cpp
   mesh_build.cpp
   painter.cpp
   renderer.cpp

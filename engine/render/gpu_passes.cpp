@@ -263,15 +263,29 @@ void mark_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   gl.Disable(GL_BLEND);
 }
 
-void hud_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f, int vertices) {
+void hud_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f, int vertices,
+              const std::vector<HudPictureRun>& pictures) {
   gl.Disable(GL_DEPTH_TEST);
   blend_over(gl);
   gl.UseProgram(r.programs.hud.id);
   gl.Uniform2f(r.programs.hud.size, static_cast<float>(f.width), static_cast<float>(f.height));
+  gl.Uniform1i(r.programs.hud.picture, 0);
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_2D, r.atlas);
   gl.BindVertexArray(r.vao_hud);
-  if (vertices > 0) gl.DrawArrays(GL_TRIANGLES, 0, vertices);
+  // In the layer's order: what is painted after a picture (the help overlay, a banner) covers it.
+  int at = 0;
+  for (const HudPictureRun& p : pictures) {
+    if (p.first < at || p.first + 6 > vertices) continue;
+    if (p.first > at) gl.DrawArrays(GL_TRIANGLES, at, p.first - at);
+    gl.BindTexture(GL_TEXTURE_2D, p.texture);
+    gl.Uniform1i(r.programs.hud.picture, 1);
+    gl.DrawArrays(GL_TRIANGLES, p.first, 6);
+    gl.Uniform1i(r.programs.hud.picture, 0);
+    gl.BindTexture(GL_TEXTURE_2D, r.atlas);
+    at = p.first + 6;
+  }
+  if (vertices > at) gl.DrawArrays(GL_TRIANGLES, at, vertices - at);
   gl.Disable(GL_BLEND);
   gl.BindVertexArray(0);
 }

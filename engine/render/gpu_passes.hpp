@@ -14,6 +14,8 @@
 //   hud_pass          the 2D layer
 // Each pass sets the GL state it relies on and draws only what FrameGeometry holds (already
 // uploaded into the resources' buffers). Private to engine/render.
+#include <vector>
+
 #include "render/frame_geometry.hpp"
 #include "render/gl_api.hpp"
 #include "render/gpu_resources.hpp"
@@ -41,7 +43,14 @@ void begin_frame_from(const Gl& gl, GLuint still, GLuint framebuffer, const Fram
 void rim_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 void glass_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 void mark_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
-/// `vertices` of the HUD buffer (Vertex2D, window pixels).
-void hud_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f, int vertices);
+/// A picture's quad in the HUD buffer: the six vertices from `first`, textured from `texture`.
+struct HudPictureRun {
+  int first = 0;
+  GLuint texture = 0;
+};
+/// `vertices` of the HUD buffer (Vertex2D, window pixels), in order; the `pictures` (by
+/// `first`, ascending) from their own textures, the rest from the font atlas.
+void hud_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f, int vertices,
+              const std::vector<HudPictureRun>& pictures = {});
 
 }  // namespace pourlab::render

@@ -104,6 +104,7 @@ Programs build_programs(const Gl& gl) {
   HudProgram& h = ps.hud;
   h.id = build_program(gl, "hud", kHudVertex, kHudFragment, {"a_pos", "a_uv", "a_color"});
   h.size = uniform(gl, h.id, "hud", "u_size");
+  h.picture = uniform(gl, h.id, "hud", "u_picture");
   gl.UseProgram(h.id);
   gl.Uniform1i(uniform(gl, h.id, "hud", "u_atlas"), 0);
   gl.UseProgram(0);

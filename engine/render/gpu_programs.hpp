@@ -42,10 +42,11 @@ struct ParticleProgram {
   GLuint id = 0;
   GLint viewproj = -1, radius_px = -1;
 };
-/// The HUD in window pixels, textured from the font atlas.
+/// The HUD in window pixels, textured from the font atlas (or from a picture's texture).
 struct HudProgram {
   GLuint id = 0;
   GLint size = -1;
+  GLint picture = -1;
 };
 
 struct Programs {

@@ -99,6 +99,13 @@ void upload(const Gl& gl, StreamBuffer& b, const void* data, std::size_t bytes) 
   if (n > 0) gl.BufferSubData(GL_ARRAY_BUFFER, 0, n, data);
 }
 
+GLuint picture_texture(const Gl& gl, const Image& image) {
+  const GLuint t = texture(gl, GL_LINEAR);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  return t;
+}
+
 void upload_kind_table(const Gl& gl, GpuResources& r, const std::vector<float>& table) {
   if (table == r.kind_table_uploaded) return;
   gl.BindTexture(GL_TEXTURE_2D, r.kind_table);

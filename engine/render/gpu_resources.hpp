@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/font.hpp"
+#include "render/render.hpp"
 #include "render/gl_api.hpp"
 #include "render/gpu_programs.hpp"
 
@@ -40,6 +41,9 @@ void delete_gpu_resources(const Gl& gl, GpuResources& r);
 
 /// Uploads `bytes` from `data` into `buffer`, growing its store when too small.
 void upload(const Gl& gl, StreamBuffer& buffer, const void* data, std::size_t bytes);
+/// A texture holding `image` (RGBA, rows top first: uv (0, 0) is its top-left corner),
+/// linearly filtered, for a picture in the HUD. The caller deletes it.
+GLuint picture_texture(const Gl& gl, const Image& image);
 /// Uploads the kinds' colour table (kKindTableSize RGB triples) when it differs from the
 /// one the texture holds.
 void upload_kind_table(const Gl& gl, GpuResources& r, const std::vector<float>& table);

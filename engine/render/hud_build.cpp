@@ -61,7 +61,7 @@ std::vector<ScreenBox> keep_clear_boxes(const Scene& scene, const std::vector<Sc
 
 std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, const Font& font,
                                  const std::vector<ScreenLabel>& labels, std::vector<Vertex2D>& out,
-                                 const std::vector<ScreenBox>& vessels_clear) {
+                                 const std::vector<ScreenBox>& vessels_clear, std::vector<PictureRun>* pictures) {
   std::vector<ScreenBox> drawn;
   // The panels keep off the marks' labels too (the "200 cc" is what the trainee pours to);
   // a card, which has nowhere else to go at 1280 x 720 beside pour_to_mark's label, keeps
@@ -179,7 +179,7 @@ std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, cons
     p.rect(x - 16, y - 10, x + tw + 16, y + lh + 10, bg);
     font.add_text(scene.banner, x, y, 1, fg, out);
   }
-  if (const ScreenBox card = build_screens(scene, width, height, font, out, vessels_clear); !card.empty())
+  if (const ScreenBox card = build_screens(scene, width, height, font, out, vessels_clear, pictures); !card.empty())
     drawn.push_back(card);
   if (scene.alert) {
     // Over everything (nothing matters more while the input is gone), at the top below the

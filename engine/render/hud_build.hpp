@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/font.hpp"
+#include "render/painter.hpp"
 #include "render/render.hpp"
 #include "render/screen_box.hpp"
 
@@ -26,10 +27,11 @@ struct ScreenLabel {
 /// vessels' screen boxes; the held and marked ones count most) nor a mark's label among
 /// `labels`; the card keeps off `keep_clear` only. Returns the boxes drawn (the task's panel,
 /// the frame times, the console, the bubble level, then a card and a lost input's banner),
-/// for tests.
+/// for tests. Pictures (the menu's) go to `pictures` as runs of `out` (null: not drawn).
 std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, const Font& font,
                                  const std::vector<ScreenLabel>& labels, std::vector<Vertex2D>& out,
-                                 const std::vector<ScreenBox>& keep_clear = {});
+                                 const std::vector<ScreenBox>& keep_clear = {},
+                                 std::vector<PictureRun>* pictures = nullptr);
 
 /// What the HUD keeps its panels off: the screen boxes of the held vessel and of every vessel
 /// with a mark (the target), from the frame's boxes of all vessels (same order as the scene's).

@@ -20,6 +20,18 @@ void Painter::rect(float x0, float y0, float x1, float y1, const float c[4]) {
   tri(x0, y0, x1, y1, x0, y1, c);
 }
 
+void Painter::picture(const std::shared_ptr<const Image>& image, float x0, float y0, float x1, float y1) {
+  if (!image || pictures == nullptr) return;
+  pictures->push_back({out.size(), image});
+  const auto corner = [&](float x, float y, float u, float v) { out.push_back({x, y, u, v, 1, 1, 1, 1}); };
+  corner(x0, y0, 0, 0);
+  corner(x1, y0, 1, 0);
+  corner(x1, y1, 1, 1);
+  corner(x0, y0, 0, 0);
+  corner(x1, y1, 1, 1);
+  corner(x0, y1, 0, 1);
+}
+
 void Painter::disc(float cx, float cy, float r, const float c[4]) {
   constexpr int n = 40;
   for (int i = 0; i < n; ++i) {
@@ -146,6 +158,13 @@ std::vector<std::string> wrap_pixels(const Font& font, const std::string& text, 
   }
   if (!line.empty()) out.push_back(line);
   return out;
+}
+
+std::string fit_line(const Font& font, const std::string& text, int size, float width) {
+  if (font.width(text, size) <= width) return text;
+  const std::string dots = "\u2026";
+  const auto lines = wrap_pixels(font, text, size, std::max(1.0f, width - font.width(dots, size)));
+  return (lines.empty() ? std::string() : lines.front()) + dots;
 }
 
 }  // namespace pourlab::render

@@ -138,6 +138,8 @@ struct Card {
   std::vector<std::string> notes;       // small lines at the card's foot ("previous best ...")
 };
 
+struct Image;
+
 /// One exercise of the menu, drawn as a card in a column at the left (the chosen one's scene
 /// is the picture behind them).
 struct MenuItem {
@@ -148,6 +150,9 @@ struct MenuItem {
   bool broken = false;  // the task does not load: drawn in red
   bool passed = false;  // passed in its course: a tick at the card's right
   bool locked = false;  // locked in its course: drawn muted
+  /// The exercise's scene as it starts (Display::picture), drawn at the card's left; none =
+  /// an empty slot when another card has a picture (the column stays aligned), else no slot.
+  std::shared_ptr<const Image> picture;
 };
 
 /// The room around the exercise (docs/rendering.md, "Scene sets"): none is the grey floor
@@ -245,6 +250,10 @@ struct Image {
     return {p[0], p[1], p[2], p[3]};
   }
 };
+
+/// The picture at half its width and height (rounded down, at least 1 x 1), each pixel the
+/// mean of the 2 x 2 it covers: a picture drawn at twice the size it is shown at, antialiased.
+Image half_size(const Image& image);
 
 /// Writes PNG; throws RenderError naming the file when it cannot be written.
 void write_png(const std::string& path, const Image& image);

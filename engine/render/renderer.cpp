@@ -73,6 +73,17 @@ struct Renderer::Impl {
   FrameGeometry frame;
   std::vector<Vertex2D> hud;
   unsigned atlas_revision = 0;  // the font's revision the GPU atlas holds
+  // The 2D layer's pictures (the menu's) this frame, and a texture for each picture shown:
+  // kept while frames show it (the entry holds the picture, so its address is not reused),
+  // dropped the first frame that does not.
+  std::vector<PictureRun> pictures;
+  std::vector<HudPictureRun> picture_runs;
+  struct PictureTexture {
+    std::shared_ptr<const Image> image;
+    GLuint texture = 0;
+    bool used = false;
+  };
+  std::vector<PictureTexture> picture_textures;
 
   explicit Impl(Context& c) : ctx(c), active(c.can_draw()) {
     if (!active) return;
@@ -87,7 +98,31 @@ struct Renderer::Impl {
     if (!active) return;
     ctx.make_current();
     delete_gpu_resources(gl, gpu);
+    for (auto& t : picture_textures) gl.DeleteTextures(1, &t.texture);
     release_fbo();
+  }
+
+  // A texture for each of this frame's pictures (made for a picture not shown before), in
+  // the runs hud_pass draws; the textures of pictures no longer shown deleted.
+  void upload_pictures() {
+    picture_runs.clear();
+    for (auto& t : picture_textures) t.used = false;
+    for (const PictureRun& run : pictures) {
+      if (!run.image || run.image->width <= 0 || run.image->height <= 0 ||
+          run.image->rgba.size() != static_cast<std::size_t>(run.image->width) * run.image->height * 4)
+        continue;
+      auto it = std::find_if(picture_textures.begin(), picture_textures.end(),
+                             [&](const PictureTexture& t) { return t.image == run.image; });
+      if (it == picture_textures.end()) {
+        picture_textures.push_back({run.image, picture_texture(gl, *run.image), false});
+        it = picture_textures.end() - 1;
+      }
+      it->used = true;
+      picture_runs.push_back({static_cast<int>(run.first), it->texture});
+    }
+    for (auto& t : picture_textures)
+      if (!t.used) gl.DeleteTextures(1, &t.texture);
+    std::erase_if(picture_textures, [](const PictureTexture& t) { return !t.used; });
   }
 
   void release_fbo() {
@@ -138,7 +173,8 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   const auto t0 = Clock::now();
   build_frame_geometry(scene, w, h, frame);
   hud.clear();
-  build_hud(scene, w, h, *font, frame.labels, hud, keep_clear_boxes(scene, frame.vessel_boxes));
+  pictures.clear();
+  build_hud(scene, w, h, *font, frame.labels, hud, keep_clear_boxes(scene, frame.vessel_boxes), &pictures);
   stats.geometry_ms = ms_since(t0);
 
   const auto t1 = Clock::now();
@@ -155,6 +191,7 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
     atlas_revision = font->revision();
   }
   upload_kind_table(gl, gpu, frame.kind_table);
+  upload_pictures();
 
   shadow_mask_pass(gl, gpu, frame);
   blur_pass(gl, gpu, frame);
@@ -179,7 +216,7 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   rim_pass(gl, gpu, frame);
   glass_pass(gl, gpu, frame);
   mark_pass(gl, gpu, frame);
-  hud_pass(gl, gpu, frame, static_cast<int>(hud.size()));
+  hud_pass(gl, gpu, frame, static_cast<int>(hud.size()), picture_runs);
   if (ms_fbo != 0) {
     // Resolve: each pixel becomes the mean of its samples.
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);

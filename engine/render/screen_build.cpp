@@ -148,11 +148,17 @@ float lay_out_card(const Card& c, Painter& p, float x, float w) {
   return y + pad - 6;
 }
 
-// The menu's column of cards at the left, each title, brief (three lines at most) and stats.
+// The menu's column of cards at the left, each title, brief (three lines at most) and stats,
+// and the exercise's picture at the card's left when the menu has pictures (an empty slot for
+// a card without one, so the text of every card starts at the same x).
 void lay_out_menu(const Scene& scene, Painter& p, float W, float footer_top) {
   const Font& f = p.font;
   const float ls = f.line_height(0);
   const float x = 16, w = std::clamp(W * 0.34f, std::min(260.0f, W - 32), 460.0f);
+  const bool pictures = std::any_of(scene.menu.begin(), scene.menu.end(), [](const MenuItem& m) { return m.picture != nullptr; });
+  // 16:9 like the window, about a third of the card: large enough to tell a bench from a tap.
+  const float pic_w = pictures ? std::clamp(w * 0.3f, 72.0f, 150.0f) : 0, pic_h = pic_w * 9 / 16;
+  const float tx = x + 16 + (pictures ? pic_w + 12 : 0);  // where a card's text starts
   float y = 16;
   if (!scene.menu_heading.empty()) {
     const float bg[4] = {0.05f, 0.06f, 0.08f, 0.8f};
@@ -168,12 +174,13 @@ void lay_out_menu(const Scene& scene, Painter& p, float W, float footer_top) {
   std::size_t chosen = 0;
   for (std::size_t i = 0; i < scene.menu.size(); ++i) {
     const auto& item = scene.menu[i];
-    auto brief = wrap_pixels(f, item.brief, 0, w - 28);
+    auto brief = wrap_pixels(f, item.brief, 0, x + w - 12 - tx);
     if (brief.size() > 3) {
+      brief[2] = fit_line(f, brief[2] + " " + brief[3], 0, x + w - 12 - tx);
       brief.resize(3);
-      brief.back() += " ...";
     }
-    heights.push_back(14 + ls * static_cast<float>(1 + brief.size() + (item.stats.empty() ? 0 : 1)) + 10);
+    const float text_h = 14 + ls * static_cast<float>(1 + brief.size() + (item.stats.empty() ? 0 : 1)) + 10;
+    heights.push_back(std::max(text_h, pictures ? pic_h + 20 : 0.0f));
     briefs.push_back(std::move(brief));
     if (item.chosen) chosen = i;
   }
@@ -192,18 +199,30 @@ void lay_out_menu(const Scene& scene, Painter& p, float W, float footer_top) {
     const float bg[4] = {0.06f, 0.07f, 0.1f, item.chosen ? 0.95f : 0.72f};
     p.rect(x, y, x + w, y + h, bg);
     if (item.chosen) p.rect(x, y, x + 5, y + h, kAccent);
+    if (pictures) {
+      const float px = x + 16, py = y + 10;
+      const float slot[4] = {0.02f, 0.02f, 0.03f, 1.0f};
+      p.rect(px - 1, py - 1, px + pic_w + 1, py + pic_h + 1, item.chosen ? kAccent : slot);
+      p.rect(px, py, px + pic_w, py + pic_h, slot);
+      p.picture(item.picture, px, py, px + pic_w, py + pic_h);
+      if (item.locked && item.picture) {  // muted like its title
+        const float veil[4] = {0.06f, 0.07f, 0.1f, 0.6f};
+        p.rect(px, py, px + pic_w, py + pic_h, veil);
+      }
+    }
     float ty = y + 10;
-    p.text(item.title, x + 16, ty, 0, item.broken ? kBad : item.locked ? kMuted : item.chosen ? kAccent : kText);
+    // One line each, cut to the card (a long file name, stats in another language).
+    p.text(fit_line(f, item.title, 0, x + w - (item.passed ? 36 : 12) - tx), tx, ty, 0, item.broken ? kBad : item.locked ? kMuted : item.chosen ? kAccent : kText);
     if (item.passed) {  // a tick, drawn: the HUD font has no check-mark glyph
       p.line(x + w - 30, ty + ls * 0.5f, x + w - 24, ty + ls * 0.8f, 3, kGood);
       p.line(x + w - 24, ty + ls * 0.8f, x + w - 12, ty + ls * 0.15f, 3, kGood);
     }
     ty += ls;
     for (const auto& l : brief) {
-      p.text(l, x + 16, ty, 0, kMuted);
+      p.text(l, tx, ty, 0, kMuted);
       ty += ls;
     }
-    if (!item.stats.empty()) p.text(item.stats, x + 16, ty, 0, item.locked ? kMuted : kGood);
+    if (!item.stats.empty()) p.text(fit_line(f, item.stats, 0, x + w - 12 - tx), tx, ty, 0, item.locked ? kMuted : kGood);
     y += h + 8;
   }
 }
@@ -211,8 +230,8 @@ void lay_out_menu(const Scene& scene, Painter& p, float W, float footer_top) {
 }  // namespace
 
 ScreenBox build_screens(const Scene& scene, int width, int height, const Font& font, std::vector<Vertex2D>& out,
-                        const std::vector<ScreenBox>& keep_clear) {
-  Painter p(font, out);
+                        const std::vector<ScreenBox>& keep_clear, std::vector<PictureRun>* pictures) {
+  Painter p(font, out, pictures);
   const float W = static_cast<float>(width), H = static_cast<float>(height);
   const float ls = font.line_height(0);
   ScreenBox box;

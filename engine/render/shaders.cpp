@@ -307,8 +307,12 @@ const char* const kHudFragment = R"(#version 330 core
 in vec2 v_uv;
 in vec4 v_color;
 uniform sampler2D u_atlas;
+uniform bool u_picture;  // the texture bound is a picture (RGB), not the font atlas (coverage)
 out vec4 o_color;
-void main() { o_color = vec4(v_color.rgb, v_color.a * texture(u_atlas, v_uv).r); }
+void main() {
+  o_color = u_picture ? vec4(texture(u_atlas, v_uv).rgb * v_color.rgb, v_color.a)
+                      : vec4(v_color.rgb, v_color.a * texture(u_atlas, v_uv).r);
+}
 )";
 
 }  // namespace pourlab::render

@@ -34,7 +34,12 @@ struct MenuEntry {
   std::string brief;
   std::string error;   // why it does not load; empty when it does
   std::unique_ptr<task::Session> preview;  // its scene as set up, the menu's backdrop
+  std::shared_ptr<const render::Image> picture;  // that scene on its card; null headless
 };
+
+// A menu card's picture, 16:9 like the window: the size it is shown at in a 1280-wide
+// window (the card lays it out at up to 150 px), so it is hardly scaled.
+constexpr int kMenuPictureWidth = 160, kMenuPictureHeight = 90;
 
 class Game {
  public:
@@ -79,6 +84,8 @@ class Game {
         e.preview = std::make_unique<task::Session>(session_options(file));
         e.title = e.preview->title();
         e.brief = e.preview->brief();
+        // Drawn once, when the menu is loaded: the scene as set up does not change.
+        e.picture = display_.picture(e.preview->world(), overlay_for(*e.preview), kMenuPictureWidth, kMenuPictureHeight);
       } catch (const std::exception& ex) {  // ScriptError or InputError: shown, not thrown
         e.title = file.filename().string() + " (does not load: Enter shows why)";
         e.error = ex.what();
@@ -117,6 +124,7 @@ class Game {
         item.brief = entries_[i].error.empty() ? entries_[i].brief : tr(Word::does_not_load_why, o_.language);
         item.chosen = static_cast<int>(i) == chosen_;
         item.broken = !entries_[i].error.empty();
+        item.picture = entries_[i].picture;
         if (i < course.size()) {
           item.stats = course[i].stats;
           item.passed = course[i].passed;

@@ -141,6 +141,15 @@ class GlDisplay final : public Display {
 
   double last_drawing_ms() const override { return drawing_ms_; }
 
+  std::shared_ptr<const render::Image> picture(const liquid::World& world, const Overlay& overlay, int width,
+                                               int height) override {
+    if (!renderer_ || width < 1 || height < 1) return nullptr;
+    // The renderer's framebuffer follows the size of each draw, so the next present() draws
+    // at its own size again; the picture's draw counts in no frame's time.
+    renderer_->draw(picture_scene(world, overlay), 2 * width, 2 * height);
+    return std::make_shared<const render::Image>(render::half_size(renderer_->read()));
+  }
+
   std::string preferred_input() const override {
     if (!window_) return "demo";
     for (int i = 0; i < SDL_NumJoysticks(); ++i)

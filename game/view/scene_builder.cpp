@@ -210,4 +210,34 @@ render::Scene build_scene(const liquid::World& world, const Overlay& overlay,
   return s;
 }
 
+render::Scene picture_scene(const liquid::World& world, const Overlay& overlay) {
+  Overlay o;
+  o.language = overlay.language;
+  o.held = overlay.held;
+  o.show_time = false;
+  o.marks = overlay.marks;
+  for (auto& m : o.marks) m.label.clear();
+  o.graduations = overlay.graduations;
+  const render::Floor floor = frame_floor(world);
+  render::Scene s = build_scene(world, o, frame_camera(world), floor, 0);
+  s.set = fit_set(world, overlay.set, floor);
+  for (auto& g : s.graduations)
+    for (auto& l : g.labels) l.clear();
+  // Nothing of the 2D layer: a picture is the scene.
+  s.level.shown = false;
+  s.hud_left.clear();
+  s.hud_right.clear();
+  s.banner.clear();
+  s.tap_cue = {};
+  s.alert.reset();
+  s.card.reset();
+  s.footer.clear();
+  s.tag.clear();
+  s.menu_heading.clear();
+  s.menu.clear();
+  s.help.clear();
+  s.console.clear();
+  return s;
+}
+
 }  // namespace pourlab::view

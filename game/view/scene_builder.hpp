@@ -43,6 +43,11 @@ render::Scene build_scene(const liquid::World& world, const Overlay& overlay,
                           const render::Camera& camera, const render::Floor& floor,
                           double drawing_ms, ViewToggles toggles = {});
 
+/// The scene of `world` alone, for a picture of it (Display::picture): the camera, floor and
+/// set a session would frame, the overlay's marks and graduations without their labels (at a
+/// thumbnail's size text would cover the glass), and nothing of the 2D layer.
+render::Scene picture_scene(const liquid::World& world, const Overlay& overlay);
+
 /// The HUD's text (left panel, right panel, banner) and screens (card, keys, tag, help) for
 /// an overlay. A card replaces the left panel and the banner: it says all they would.
 void hud_lines(const Overlay& overlay, double drawing_ms, std::size_t particles,

@@ -209,6 +209,15 @@ class Display {
   /// plugged in, else "mouse"; "demo" without a window (headless runs keep the demo).
   virtual std::string preferred_input() const { return describe() == "window" ? "mouse" : "demo"; }
 
+  /// A picture of `world` for a menu card: the scene a session of it would show (its camera,
+  /// floor, set and the overlay's marks and graduations, without labels or any HUD), drawn
+  /// at twice width x height and halved (antialiased edges). Null when nothing can be drawn
+  /// (headless). Leaves the next present() as it would have been.
+  virtual std::shared_ptr<const render::Image> picture(const liquid::World& /*world*/, const Overlay& /*overlay*/,
+                                                       int /*width*/, int /*height*/) {
+    return nullptr;
+  }
+
   /// The wall-clock time of the last draw (ms), for the HUD's frame-time split.
   virtual double last_drawing_ms() const = 0;
 

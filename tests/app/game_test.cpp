@@ -71,8 +71,17 @@ class ScriptedDisplay final : public view::Display {
   double last_drawing_ms() const override { return 0; }
   std::unique_ptr<task::PoseInput> make_input(std::string_view) override { return std::make_unique<StillInput>(); }
   void close(const liquid::World&, const view::Overlay&) override {}
+  std::shared_ptr<const render::Image> picture(const liquid::World&, const view::Overlay& o, int w, int h) override {
+    pictures_asked.push_back(o.title);
+    auto img = std::make_shared<render::Image>();
+    img->width = w;
+    img->height = h;
+    img->rgba.assign(static_cast<std::size_t>(w) * h * 4, 200);
+    return img;
+  }
 
   std::vector<view::Overlay> seen;
+  std::vector<std::string> pictures_asked;  // the overlay's title of each picture() call
   std::function<void(const liquid::World&)> on_present;
   long frames = 0;
   int scenes = 0;
@@ -177,6 +186,28 @@ TEST(Game, TheMenuAsksTheRecordsOncePerShowing) {
   EXPECT_EQ(d.seen.back().menu[0].stats, "best of a_good.lua");
   EXPECT_TRUE(d.seen.back().menu[1].stats.empty());
   EXPECT_EQ(d.seen.back().menu[2].stats, "best of c_fails_later.lua");
+}
+
+// Each card's picture of its exercise's scene is drawn once, when the menu is loaded (the
+// scene as set up does not change), 16:9, and goes with its card every frame; a task that
+// does not load has none.
+TEST(Game, TheMenuDrawsEachExercisesPictureOnceAndShowsItOnItsCard) {
+  TaskFolder f;
+  std::ostringstream log;
+  int frames = 0;
+  ScriptedDisplay d({{[&](const view::Overlay&) { return ++frames > 20; }, key(&view::Controls::back)}});
+  run_game(f.options(log), d);
+  EXPECT_EQ(d.pictures_asked, (std::vector<std::string>{"Good task", "Fails later"}));
+  ASSERT_GT(d.seen.size(), 20u);
+  for (const auto& o : {d.seen.front(), d.seen.back()}) {
+    ASSERT_EQ(o.menu.size(), 3u);
+    ASSERT_NE(o.menu[0].picture, nullptr);
+    EXPECT_EQ(o.menu[0].picture->width * 9, o.menu[0].picture->height * 16);
+    EXPECT_EQ(o.menu[1].picture, nullptr) << "a task that does not load has no picture";
+    ASSERT_NE(o.menu[2].picture, nullptr);
+    EXPECT_NE(o.menu[0].picture, o.menu[2].picture);
+  }
+  EXPECT_EQ(d.seen.front().menu[0].picture, d.seen.back().menu[0].picture) << "drawn once, not per frame";
 }
 
 TEST(Game, ABrokenTaskShowsItsErrorOnScreenAndTheGameGoesBackToTheMenu) {

@@ -19,9 +19,12 @@ LUA
 }
 # Waits until FILE has at least N lines matching PATTERN (30 s at most: CI's two cores may
 # be building or testing beside it).
+# A file not made yet counts 0 (grep -c then prints nothing: `[` would call the empty count
+# an illegal number and end the wait at once, before the watch had played).
+count() { n=$(grep -c -- "$2" "$1" 2>/dev/null) || true; echo "${n:-0}"; }
 await() {
   i=0
-  while [ "$(grep -c -- "$3" "$1" 2>/dev/null || true)" -lt "$2" ]; do
+  while [ "$(count "$1" "$3")" -lt "$2" ]; do
     i=$((i + 1)); [ $i -lt 300 ] || fail "no $2 lines like '$3' in $1: $(cat "$1")"; sleep 0.1
   done
 }

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <memory>
 #include <string>
 
 #include "golden_check.hpp"
@@ -182,7 +185,7 @@ TEST_F(ScreenLayout, TheChosenMenuCardIsAlwaysOnScreen) {
   // Eight exercises do not fit 480 rows: choosing the last scrolls the column to it.
   Scene s;
   s.menu_heading = "Choose an exercise";
-  for (int i = 0; i < 8; ++i) s.menu.push_back({"Exercise " + std::to_string(i), "A brief that takes a line.", "not tried yet", i == 7, false});
+  for (int i = 0; i < 8; ++i) s.menu.push_back({"Exercise " + std::to_string(i), "A brief that takes a line.", "not tried yet", i == 7, false, false, false, nullptr});
   std::vector<Vertex2D> top, bottom;
   build_screens(s, 640, 480, font, bottom);
   s.menu.back().chosen = false;
@@ -297,6 +300,113 @@ TEST(GoldenAlert, TheLostTrackerBannerOverPlay) {
   scene.alert = lost_tracker();
   r.draw(scene, 960, 720);
   testing::expect_golden(r.read(), "lost_tracker_960x720");
+}
+
+}  // namespace
+}  // namespace pourlab::render
+
+namespace pourlab::render {
+namespace {
+
+// A picture drawn at twice its size and halved, as the menu's are (Display::picture).
+std::shared_ptr<const Image> picture_of(Renderer& r, Scene scene, int w, int h) {
+  for (auto& m : scene.marks) m.label.clear();  // as view::picture_scene: no labels at this size
+  scene.hud_left.clear();
+  scene.hud_right.clear();
+  scene.level.shown = false;
+  r.draw(scene, 2 * w, 2 * h);
+  return std::make_shared<const Image>(half_size(r.read()));
+}
+
+std::shared_ptr<const Image> solid(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  auto img = std::make_shared<Image>();
+  img->width = w;
+  img->height = h;
+  for (int i = 0; i < w * h; ++i) img->rgba.insert(img->rgba.end(), {r, g, b, 255});
+  return img;
+}
+
+Scene menu_over_catch(testing::Shapes& shapes) {
+  Scene s = testing::catch_scene(shapes, 300);
+  s.hud_left.clear();
+  s.hud_right.clear();
+  s.level.shown = false;
+  s.menu_heading = "Choose an exercise";
+  s.footer = "up/down: choose   Enter: start   esc: quit   ?: all controls";
+  return s;
+}
+
+// The menu: cards with the picture of each exercise's scene at their left (one broken task
+// without a picture keeps the column aligned), the chosen card lit, a passed one ticked, a
+// locked one muted.
+TEST(GoldenMenu, CardsWithTheirExercisesPictures) {
+  testing::Shapes shapes;
+  auto ctx = make_offscreen_context();
+  Renderer r(*ctx);
+  const auto catch_pic = picture_of(r, testing::catch_scene(shapes, 300), 160, 90);
+  const auto lab_pic = picture_of(r, testing::set_scene(shapes, SetKind::lab, 500), 160, 90);
+  const auto kitchen_pic = picture_of(r, testing::set_scene(shapes, SetKind::kitchen, 0), 160, 90);
+  Scene s = menu_over_catch(shapes);
+  s.menu = {{"Catch the stream", "Two taps take turns: keep the cup under the running one.", "best 82 / 100 in 3 attempts", true, false, true, false, catch_pic},
+            {"Pour to the mark", "Fill the beaker to the 200 cc mark without spilling.", "not tried yet", false, false, false, false, lab_pic},
+            {"broken.lua (does not load: Enter shows why)", "It does not load: Enter shows why.", "", false, true, false, false, nullptr},
+            {"Carry the soup", "Carry the full bowl from the stove to the table.", "pass Pour to the mark first", false, false, false, true, kitchen_pic}};
+  r.draw(s, 960, 720);
+  testing::expect_golden(r.read(), "menu_960x720");
+}
+
+// A card's picture is drawn from its own texture inside its slot, and whatever the layer
+// paints after it (the controls overlay) covers it.
+TEST(MenuPictures, AreDrawnInTheirSlotUnderWhatIsPaintedAfterThem) {
+  testing::Shapes shapes;
+  auto ctx = make_offscreen_context();
+  Renderer r(*ctx);
+  Scene s = menu_over_catch(shapes);
+  s.menu = {{"Magenta", "A card whose picture is all magenta.", "", true, false, false, false, solid(16, 9, 255, 0, 255)},
+            {"Green", "A card whose picture is all green.", "", false, false, false, false, solid(16, 9, 0, 255, 0)}};
+  const auto count = [](const Image& img, std::array<std::uint8_t, 3> c) {
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const auto p = img.at(x, y);
+        if (p[0] == c[0] && p[1] == c[1] && p[2] == c[2]) ++n;
+      }
+    return n;
+  };
+  r.draw(s, 640, 480);
+  const Image plain = r.read();
+  // The slot at 640 wide: 0.3 of the 260-px card, 16:9: about 78 x 44 pixels each.
+  EXPECT_GT(count(plain, {255, 0, 255}), 3000);
+  EXPECT_GT(count(plain, {0, 255, 0}), 3000);
+  // Both inside the card column at the left.
+  for (int y = 0; y < plain.height; ++y)
+    for (int x = 280; x < plain.width; ++x) ASSERT_NE(plain.at(x, y), (std::array<std::uint8_t, 4>{255, 0, 255, 255}));
+  // Lines as wide as the window: the overlay spans it, over the card column.
+  s.help = std::vector<std::string>(18, "a line of the controls overlay as wide as the window, over every card");
+  r.draw(s, 640, 480);
+  const Image covered = r.read();
+  EXPECT_LT(count(covered, {255, 0, 255}) + count(covered, {0, 255, 0}),
+            count(plain, {255, 0, 255}) + count(plain, {0, 255, 0}))
+      << "the overlay is painted after the cards and must cover their pictures";
+}
+
+TEST(HalfSize, EachPixelIsTheMeanOfItsTwoByTwo) {
+  Image in;
+  in.width = 5;  // odd: the last column's block is clamped to the edge
+  in.height = 2;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 5; ++x) in.rgba.insert(in.rgba.end(), {static_cast<std::uint8_t>(10 * x + 100 * y), 0, 255, 255});
+  const Image out = half_size(in);
+  ASSERT_EQ(out.width, 2);
+  ASSERT_EQ(out.height, 1);
+  EXPECT_EQ(out.at(0, 0)[0], 55);  // (0 + 10 + 100 + 110) / 4
+  EXPECT_EQ(out.at(1, 0)[0], 75);  // (20 + 30 + 120 + 130) / 4
+  EXPECT_EQ(out.at(1, 0)[2], 255);
+  Image one;
+  one.width = one.height = 1;
+  one.rgba = {9, 9, 9, 9};
+  EXPECT_EQ(half_size(one).width, 1);
+  EXPECT_EQ(half_size(one).at(0, 0)[0], 9);
 }
 
 }  // namespace

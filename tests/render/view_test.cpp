@@ -128,6 +128,72 @@ TEST(DisplayTest, SnapshotIsTheFinalFrameAtTheRequestedSize) {
   EXPECT_GT(blue, 300) << "the cup's liquid and the stream should be in the picture";
 }
 
+// A menu card's picture (Display::picture): the world alone at the size asked for, drawn
+// offscreen whatever the display shows; nothing headless. The snapshot after it is the same
+// as without it (the picture leaves the display's own frame alone).
+TEST(DisplayTest, APictureIsTheWorldAloneAtItsSizeAndLeavesTheFramesAlone) {
+  const auto w = cup_world();
+  Overlay hud;
+  hud.title = "Catch";
+  hud.held = 0;
+  hud.marks.push_back({0, 300, "300 ml"});
+  DisplayOptions headless;
+  headless.mode = DisplayMode::offscreen;
+  EXPECT_EQ(Display::open(headless)->picture(w, hud, 160, 90), nullptr);
+
+  DisplayOptions o = headless;
+  o.width = 320;
+  o.height = 240;
+  o.snapshot = ::testing::TempDir() + "/view_picture_after.png";
+  auto d = Display::open(o);
+  const auto pic = d->picture(w, hud, 160, 90);
+  ASSERT_NE(pic, nullptr);
+  EXPECT_EQ(pic->width, 160);
+  EXPECT_EQ(pic->height, 90);
+  int blue = 0;
+  for (int y = 0; y < pic->height; ++y)
+    for (int x = 0; x < pic->width; ++x) {
+      const auto p = pic->at(x, y);
+      blue += p[2] > 120 && p[2] > p[0] + 60;
+    }
+  EXPECT_GT(blue, 40) << "the cup's liquid and the stream should be in the picture";
+  d->close(w, hud);
+  const auto after = render::read_png(o.snapshot);
+
+  o.snapshot = ::testing::TempDir() + "/view_picture_none.png";
+  auto plain = Display::open(o);
+  plain->close(w, hud);
+  const auto before = render::read_png(o.snapshot);
+  ASSERT_EQ(after.width, 320);
+  EXPECT_EQ(after.rgba, before.rgba);
+}
+
+TEST(SceneBuilderTest, APicturesSceneHasNoTwoDLayerAndNoLabels) {
+  const auto w = cup_world();
+  Overlay o;
+  o.title = "Catch";
+  o.instruction = "Catch it.";
+  o.held = 0;
+  o.bubble_level = true;
+  o.marks.push_back({0, 150, "150 ml"});
+  o.graduations.push_back({0, 50});
+  o.keys = "esc: menu";
+  o.input_kind = "demo";
+  o.set = "lab";
+  const render::Scene s = picture_scene(w, o);
+  EXPECT_EQ(s.vessels.size(), 1u);
+  EXPECT_FALSE(s.particles.empty());
+  ASSERT_EQ(s.marks.size(), 1u);
+  EXPECT_TRUE(s.marks[0].label.empty());
+  ASSERT_EQ(s.graduations.size(), 1u);
+  for (const auto& l : s.graduations[0].labels) EXPECT_TRUE(l.empty());
+  EXPECT_EQ(s.set.kind, render::SetKind::lab);
+  EXPECT_TRUE(s.hud_left.empty() && s.hud_right.empty() && s.banner.empty() && s.footer.empty() && s.tag.empty());
+  EXPECT_FALSE(s.level.shown);
+  EXPECT_FALSE(s.card.has_value());
+  EXPECT_EQ(s.camera.eye, frame_camera(w).eye);
+}
+
 // --antialias multisamples every edge: the same frame, drawn with it, has the same content
 // but softer silhouettes -- more pixels between the floor and the glass' colours.
 TEST(DisplayTest, AntialiasSoftensEdgesOfTheSameFrame) {
