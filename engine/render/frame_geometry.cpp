@@ -129,6 +129,30 @@ void add_marks(const Scene& scene, const Eigen::Vector3d& eye,
     }
     if (!segs.empty() && !m.label.empty()) f.labels.push_back({best_x, best_y, m.label});
   }
+  // Places: a ring lying on the floor or counter, drawn and labelled like a mark. The tube
+  // rests on the surface (lifted by its own radius), so the counter does not cut it.
+  for (const auto& pl : scene.places) {
+    if (!(pl.radius > 0) || !pl.position.allFinite()) continue;
+    const double tube = std::clamp(pl.radius * 0.03, 0.15, 0.6);
+    constexpr int kSegments = 64;
+    float best_x = -1e30f, best_y = 0;
+    Eigen::Vector3d prev;
+    for (int i = 0; i <= kSegments; ++i) {
+      const double a = 2 * std::numbers::pi * i / kSegments;
+      const Eigen::Vector3d p = pl.position + Eigen::Vector3d(pl.radius * std::cos(a), tube + 0.05, pl.radius * std::sin(a));
+      if (i > 0) add_ribbon(prev, p, tube, eye, pixel_at, part);
+      prev = p;
+      const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                                                    static_cast<float>(p.z()), 1.0f);
+      if (!(c.w() > 0)) continue;
+      const float sx = (c.x() / c.w() * 0.5f + 0.5f) * w;
+      if (sx > best_x) {
+        best_x = sx;
+        best_y = (0.5f - c.y() / c.w() * 0.5f) * h;
+      }
+    }
+    if (!pl.label.empty() && best_x > -1e29f) f.labels.push_back({best_x, best_y, pl.label});
+  }
   f.marks = append(f.triangles, part);
   // The next tap's cue at its mouth on the screen (in front of the eye only).
   const TapCue& cue = scene.tap_cue;

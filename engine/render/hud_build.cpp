@@ -64,11 +64,12 @@ std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, cons
                                  const std::vector<ScreenBox>& vessels_clear, std::vector<PictureRun>* pictures) {
   std::vector<ScreenBox> drawn;
   // The panels keep off the marks' labels too (the "200 cc" is what the trainee pours to);
-  // a card, which has nowhere else to go at 1280 x 720 beside pour_to_mark's label, keeps
-  // off the vessels only (vessels_clear).
-  std::vector<ScreenBox> keep_clear = vessels_clear;
+  // a card keeps off the vessels first and off the labels where it can (a large card may
+  // have no place clear of both).
+  std::vector<ScreenBox> keep_clear = vessels_clear, label_boxes;
   for (const auto& l : labels)
-    if (!l.printed && !l.cue && !l.text.empty()) keep_clear.push_back(mark_label_box(l, font));
+    if (!l.printed && !l.cue && !l.text.empty()) label_boxes.push_back(mark_label_box(l, font));
+  keep_clear.insert(keep_clear.end(), label_boxes.begin(), label_boxes.end());
   Painter p(font, out);
   const float W = static_cast<float>(width), H = static_cast<float>(height);
 
@@ -179,7 +180,7 @@ std::vector<ScreenBox> build_hud(const Scene& scene, int width, int height, cons
     p.rect(x - 16, y - 10, x + tw + 16, y + lh + 10, bg);
     font.add_text(scene.banner, x, y, 1, fg, out);
   }
-  if (const ScreenBox card = build_screens(scene, width, height, font, out, vessels_clear, pictures); !card.empty())
+  if (const ScreenBox card = build_screens(scene, width, height, font, out, vessels_clear, pictures, label_boxes); !card.empty())
     drawn.push_back(card);
   if (scene.alert) {
     // Over everything (nothing matters more while the input is gone), at the top below the

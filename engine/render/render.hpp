@@ -82,6 +82,14 @@ struct GraduationDraw {
   std::vector<std::string> labels;  // as long as heights
 };
 
+/// A spot on the floor or counter where a vessel is to go: a ring lying at `position` (its
+/// centre, world) of `radius`, drawn like a mark, its label beside it like a mark's.
+struct PlaceDraw {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double radius = 6;
+  std::string label;
+};
+
 struct TapDraw {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();   // the nozzle's mouth
   Eigen::Vector3d direction = -Eigen::Vector3d::UnitY();  // initial velocity direction
@@ -206,6 +214,7 @@ struct Scene {
   std::vector<TapDraw> taps;
   std::vector<MarkDraw> marks;
   std::vector<GraduationDraw> graduations;
+  std::vector<PlaceDraw> places;
   /// Colour of each liquid kind (index = the kind, as in `kinds` and VesselDraw::mix): any
   /// number of them; a particle whose kind has no entry here is drawn grey.
   std::vector<Rgb> kind_colours = std::vector<Rgb>(1, kDefaultLiquidColour);

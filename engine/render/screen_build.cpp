@@ -230,7 +230,8 @@ void lay_out_menu(const Scene& scene, Painter& p, float W, float footer_top) {
 }  // namespace
 
 ScreenBox build_screens(const Scene& scene, int width, int height, const Font& font, std::vector<Vertex2D>& out,
-                        const std::vector<ScreenBox>& keep_clear, std::vector<PictureRun>* pictures) {
+                        const std::vector<ScreenBox>& keep_clear, std::vector<PictureRun>* pictures,
+                        const std::vector<ScreenBox>& avoid) {
   Painter p(font, out, pictures);
   const float W = static_cast<float>(width), H = static_cast<float>(height);
   const float ls = font.line_height(0);
@@ -284,9 +285,11 @@ ScreenBox build_screens(const Scene& scene, int width, int height, const Font& f
     const float dim[4] = {0.02f, 0.03f, 0.05f, 0.4f};
     p.rect(0, 0, W, footer_top, dim);
     // Centred and wide where that covers neither the held vessel nor the target; else to a
-    // side and narrower (down to 460 px, which still holds the table's three columns), so the trainee sees the cup and the mark beside the result; else
-    // wherever it covers them least. Centred in the height above the footer; a card taller
-    // than that starts at the top.
+    // side and narrower (down to 460 px, which still holds the table's three columns), so the
+    // trainee sees the cup and the mark beside the result; else wherever it covers them least.
+    // Centred in the height above the footer, else at the top or the bottom of it; a card
+    // taller than that starts at the top. A mark's label (`avoid`) is kept clear too where
+    // some place covers no vessel and no label; a vessel always counts for more.
     std::vector<Vertex2D> body, trial;
     float least = 1e30f;
     for (const float want : {820.0f, 620.0f, 520.0f, 500.0f, 480.0f, 460.0f}) {
@@ -295,15 +298,20 @@ ScreenBox build_screens(const Scene& scene, int width, int height, const Font& f
         trial.clear();
         Painter tp(font, trial);
         const float h = lay_out_card(*scene.card, tp, x, cw);
-        const float y = std::floor(std::max(12.0f, (footer_top - h) * 0.5f));
-        const ScreenBox b{x, y, x + cw, y + h};
-        // What runs past the keys' bar is as bad as what covers a vessel: it cannot be read.
-        float covered = std::max(0.0f, b.y1 - footer_top) * cw;
-        for (const auto& k : keep_clear) covered += b.overlap(k);
-        if (covered < least) {
-          least = covered;
-          box = b;
-          body.swap(trial);
+        const float centred = std::floor(std::max(12.0f, (footer_top - h) * 0.5f));
+        for (const float y : {centred, 12.0f, std::floor(std::max(12.0f, footer_top - 12 - h))}) {
+          const ScreenBox b{x, y, x + cw, y + h};
+          // What runs past the keys' bar is as bad as what covers a vessel: it cannot be read.
+          float covered = std::max(0.0f, b.y1 - footer_top) * cw;
+          for (const auto& k : keep_clear) covered += b.overlap(k);
+          covered *= 1000;  // a pixel of a vessel outweighs any label
+          for (const auto& a : avoid) covered += b.overlap(a);
+          if (covered < least) {
+            least = covered;
+            box = b;
+            body = trial;
+          }
+          if (least <= 0) break;
         }
         if (least <= 0) break;
       }

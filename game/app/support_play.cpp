@@ -69,6 +69,7 @@ view::Overlay overlay_for(const task::Session& s) {
   o.lines = scene.hud;
   for (const auto& m : scene.marks) o.marks.push_back({m.vessel, m.volume_cc, m.label});
   for (const auto& g : scene.graduations) o.graduations.push_back({g.vessel, g.step_cc});
+  for (const auto& p : scene.places) o.places.push_back({p.label, p.position, p.radius});
   o.held = scene.held;
   o.times.input = s.last_input_ms();
   o.times.simulation = s.last_sim_ms();

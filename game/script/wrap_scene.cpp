@@ -365,6 +365,49 @@ int l_add_tap(lua_State* L) {
   });
 }
 
+// --- scene:add_place{name, position = {x, y, z}, radius = 6, label = name}: a spot on the
+//     floor or counter drawn as a ring with its label (where to carry or set a vessel down).
+//     Drawing only: it changes nothing in the world, and the camera frames it. ------------
+int l_add_place(lua_State* L) {
+  const char* fn = "scene:add_place";
+  return bound(L, fn, [&] {
+    SceneBinding& s = self(L, fn);
+    require_setup(L, s, fn);
+    check_table(L, fn, 2, "place");
+    check_fields(L, fn, 2, {"name", "position", "radius", "label"});
+    PlaceSpec place;
+    place.name = field_string(L, fn, 2, "name");
+    if (place.name.empty()) raise(L, fn, "field 'name' must not be empty");
+    if (place.name.size() > 60) raise(L, fn, "field 'name' must be at most 60 bytes");
+    for (const auto& p : s.places)
+      if (p.name == place.name) raise(L, fn, "a place named '" + place.name + "' exists already");
+    if (s.places.size() >= 16) raise(L, fn, "at most 16 places");
+    if (push_field(L, 2, "position") == LUA_TNIL) raise(L, fn, "field 'position' is missing: {x, y, z} in cm");
+    lua_pop(L, 1);
+    place.position = field_vec3(L, fn, 2, "position", place.position);
+    for (int i = 0; i < 3; ++i)
+      if (!(std::abs(place.position[i]) <= kMaxMoveCm))
+        raise(L, fn, "field 'position' must lie within " + std::to_string(static_cast<int>(kMaxMoveCm)) +
+                         " cm of the origin on each axis");
+    place.radius = field_number(L, fn, 2, "radius", 6);
+    if (!(place.radius >= 0.5 && place.radius <= 100)) raise(L, fn, "field 'radius' must be between 0.5 and 100 cm");
+    place.label = place.name;
+    if (push_field(L, 2, "label") != LUA_TNIL) {  // Stack: label
+      std::string problem;
+      auto text = language_text(L, lua_gettop(L), s.language, problem);
+      if (!problem.empty()) raise(L, fn, "field 'label' " + problem);
+      if (!text)
+        raise(L, fn, std::string("field 'label' must be a string or a table of languages (it is a ") +
+                         luaL_typename(L, -1) + ")");
+      place.label = std::move(*text);
+    }
+    lua_pop(L, 1);  // Stack: as on entry
+    if (place.label.size() > 60) place.label.resize(60);
+    s.places.push_back(std::move(place));
+    return 0;  // Stack: unchanged
+  });
+}
+
 // --- scene:vessel(name) -> vessel; scene:tap(name) -> tap; scene:held() -> vessel|nil ------
 int l_vessel(lua_State* L) {
   const char* fn = "scene:vessel";
@@ -553,7 +596,7 @@ int l_tostring(lua_State* L) {
 void open_scene_bindings(lua_State* L) {
   static const luaL_Reg methods[] = {
       {"settings", l_settings}, {"add_kind", l_add_kind}, {"add_vessel", l_add_vessel},
-      {"add_tap", l_add_tap},   {"vessel", l_vessel},     {"tap", l_tap},
+      {"add_tap", l_add_tap},   {"add_place", l_add_place}, {"vessel", l_vessel},     {"tap", l_tap},
       {"held", l_held},         {"hold", l_hold},         {"time", l_time},
       {"ledger", l_ledger},     {"hud", l_hud},           {"message", l_message},
       {"finish", l_finish},     {"control", l_control},   {"pressed", l_pressed},

@@ -38,6 +38,15 @@ struct GraduationSpec {
   double step_cc = 0;
 };
 
+/// scene:add_place: a spot on the floor or counter drawn as a ring with its label, where the
+/// task wants a vessel carried or set down (drawing only, like marks; the camera frames it).
+struct PlaceSpec {
+  std::string name;
+  std::string label;             // in the session's language; the name when the task gives none
+  liquid::Vec3 position{0, 0, 0};  // the ring's centre (world, cm)
+  double radius = 0;             // cm
+};
+
 /// A vessel's graduations are at most this many marks: a finer step is refused (it would
 /// print a smear, not a scale).
 constexpr int kMaxGraduations = 40;
@@ -115,6 +124,7 @@ struct SceneBinding {
   std::vector<ScriptLine> tap_lines, vessel_lines;
   std::vector<MarkSpec> marks;
   std::vector<GraduationSpec> graduations;
+  std::vector<PlaceSpec> places;
   int held = -1;                          // index of the held vessel; -1 = none
   bool held_changed = false;              // scene:hold since the session last re-anchored
   std::vector<ControlSpec> controls;      // the task's controls, by name (sorted)

@@ -220,9 +220,9 @@ class GlDisplay final : public Display {
   void draw(const liquid::World& world, const Overlay& overlay) {
     const auto t0 = std::chrono::steady_clock::now();
     if (!camera_) {
-      camera_ = frame_camera(world);
-      floor_ = frame_floor(world);
-      set_ = fit_set(world, overlay.set, floor_);
+      camera_ = frame_camera(world, overlay.places);
+      floor_ = frame_floor(world, overlay.places);
+      set_ = fit_set(world, overlay.set, floor_, overlay.places);
     }
     int w = opts_.width, h = opts_.height;
     // In a window without frames or video to keep at --size, draw at the window's size.

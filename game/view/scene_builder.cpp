@@ -28,8 +28,9 @@ struct Bounds {
   bool empty() const { return lo.x() > hi.x(); }
 };
 
-Bounds scene_bounds(const liquid::World& world) {
+Bounds scene_bounds(const liquid::World& world, const std::vector<Place>& places) {
   Bounds b;
+  for (const auto& p : places) b.add(p.position, p.radius);
   for (std::size_t i = 0; i < world.vessel_count(); ++i) {
     const auto id = world.vessel_id(i);
     b.add(world.vessel(id).pose.position, world.shape(id).radius());
@@ -46,8 +47,8 @@ Bounds scene_bounds(const liquid::World& world) {
 
 }  // namespace
 
-render::Camera frame_camera(const liquid::World& world) {
-  const Bounds b = scene_bounds(world);
+render::Camera frame_camera(const liquid::World& world, const std::vector<Place>& places) {
+  const Bounds b = scene_bounds(world, places);
   const Eigen::Vector3d centre = 0.5 * (b.lo + b.hi);
   const double radius = std::max(5.0, 0.5 * (b.hi - b.lo).norm());
   render::Camera cam;
@@ -61,8 +62,8 @@ render::Camera frame_camera(const liquid::World& world) {
   return cam;
 }
 
-render::Floor frame_floor(const liquid::World& world) {
-  const Bounds b = scene_bounds(world);
+render::Floor frame_floor(const liquid::World& world, const std::vector<Place>& places) {
+  const Bounds b = scene_bounds(world, places);
   render::Floor f;
   if (world.def().has_floor) {
     f.y = world.def().floor_height;
@@ -205,6 +206,7 @@ render::Scene build_scene(const liquid::World& world, const Overlay& overlay,
     if (g.vessel < 0 || static_cast<std::size_t>(g.vessel) >= n) continue;
     s.graduations.push_back(graduation_draw(*s.vessels[g.vessel].shape, g.vessel, g.step));
   }
+  for (const auto& pl : overlay.places) s.places.push_back({pl.position, pl.radius, pl.label});
   hud_lines(overlay, drawing_ms, p.size(), s, toggles);
   if (s.card || !s.menu.empty()) s.level.shown = false;  // no cup in hand on a card or the menu
   return s;
@@ -218,9 +220,11 @@ render::Scene picture_scene(const liquid::World& world, const Overlay& overlay) 
   o.marks = overlay.marks;
   for (auto& m : o.marks) m.label.clear();
   o.graduations = overlay.graduations;
-  const render::Floor floor = frame_floor(world);
-  render::Scene s = build_scene(world, o, frame_camera(world), floor, 0);
-  s.set = fit_set(world, overlay.set, floor);
+  o.places = overlay.places;
+  for (auto& p : o.places) p.label.clear();
+  const render::Floor floor = frame_floor(world, overlay.places);
+  render::Scene s = build_scene(world, o, frame_camera(world, overlay.places), floor, 0);
+  s.set = fit_set(world, overlay.set, floor, overlay.places);
   for (auto& g : s.graduations)
     for (auto& l : g.labels) l.clear();
   // Nothing of the 2D layer: a picture is the scene.

@@ -7,13 +7,13 @@
 
 namespace pourlab::view {
 
-/// A camera that frames every vessel and tap from the front and above. Computed once per
-/// session (the picture must not swim as the held vessel moves).
-render::Camera frame_camera(const liquid::World& world);
+/// A camera that frames every vessel, tap and place from the front and above. Computed once
+/// per session (the picture must not swim as the held vessel moves).
+render::Camera frame_camera(const liquid::World& world, const std::vector<Place>& places = {});
 
 /// The floor under the scene: the world's floor when it has one, else just under the lowest
-/// vessel; wide enough to catch the shadows.
-render::Floor frame_floor(const liquid::World& world);
+/// vessel; wide enough to catch the shadows, centred on the vessels, taps and places.
+render::Floor frame_floor(const liquid::World& world, const std::vector<Place>& places = {});
 
 /// The set an exercise names (Overlay::set): "lab", "kitchen"; anything else is none (the
 /// task runtime refuses other names before they get here).
@@ -21,7 +21,8 @@ render::SetKind set_kind(std::string_view name);
 /// The set fitted around the world: the counter top is the floor plane, its front edge just
 /// in front of every vessel and tap, the splashback behind the taps' risers, a sink under
 /// the taps. Computed once per session with the camera (it must not move with the cup).
-render::SetDraw fit_set(const liquid::World& world, std::string_view name, const render::Floor& floor);
+render::SetDraw fit_set(const liquid::World& world, std::string_view name, const render::Floor& floor,
+                        const std::vector<Place>& places = {});
 
 /// The mark's height on its vessel's wall: the level that holds `volume` upright.
 double mark_height(const geometry::Shape& shape, double volume);

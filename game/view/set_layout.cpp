@@ -21,7 +21,8 @@ render::SetKind set_kind(std::string_view name) {
   return render::SetKind::none;
 }
 
-render::SetDraw fit_set(const liquid::World& world, std::string_view name, const render::Floor& floor) {
+render::SetDraw fit_set(const liquid::World& world, std::string_view name, const render::Floor& floor,
+                        const std::vector<Place>& places) {
   render::SetDraw s;
   s.kind = set_kind(name);
   if (s.kind == render::SetKind::none) return s;
@@ -31,6 +32,10 @@ render::SetDraw fit_set(const liquid::World& world, std::string_view name, const
     const double z = world.vessel(id).pose.position.z(), r = world.shape(id).radius();
     front = std::max(front, z + r);
     back = std::min(back, z - r - kBackMarginCm);
+  }
+  for (const auto& p : places) {  // a place lies on the counter: it reaches in front of it
+    front = std::max(front, p.position.z() + p.radius);
+    back = std::min(back, p.position.z() - p.radius - kBackMarginCm);
   }
   double sx0 = 1e30, sz0 = 1e30, sx1 = -1e30, sz1 = -1e30;
   for (std::size_t i = 0; i < world.tap_count(); ++i) {

@@ -100,6 +100,14 @@ struct FrameTimes {
   double pose_age = -1;
 };
 
+/// A spot on the floor or counter (scene:add_place) drawn as a ring with its label: where the
+/// task wants a vessel carried or set down. The camera frames it with the vessels.
+struct Place {
+  std::string label;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // the ring's centre (world, cm)
+  double radius = 6;
+};
+
 /// What the task runtime tells the trainee this frame.
 struct Overlay {
   std::string title;        // task title
@@ -111,6 +119,7 @@ struct Overlay {
   std::vector<std::string> lines;     // extra HUD lines (volumes, hints)
   std::vector<Mark> marks;
   std::vector<Graduation> graduations;
+  std::vector<Place> places;
   std::string score;        // shown large when non-empty (the end of the task)
   int held = -1;            // index of the held vessel in the world; -1 = none
   FrameTimes times;

@@ -45,6 +45,11 @@ function task.setup(scene)
     name = "bowl", shape = "frustum:r0=5,r1=7,h=5,wall=0.3", position = { STOVE, 0, 0 },
     held = true, contents = { soup = SOUP }, pour_model = "weir",
   }
+  -- Where the bowl starts and where it goes, drawn on the counter (drawing only): the
+  -- camera frames both, so the whole carry stays on the screen. The bowl stands over the
+  -- stove's ring at the start, so that one needs no words (and a card keeps clear of it).
+  scene:add_place { name = "stove", position = { STOVE, -6, 0 }, radius = 9, label = "" }
+  scene:add_place { name = "table", position = { TABLE, -6, 0 }, radius = NEAR + 7, label = "table: set it here" }
 end
 
 function task.update(scene, dt)

@@ -70,6 +70,12 @@
 ---@field on? boolean
 ---@field schedule? number[][] {{start, stop}, ...} s
 
+---@class PlaceDef
+---@field name string
+---@field position number[] {x, y, z} cm: the ring's centre, on the floor or counter
+---@field radius? number cm (default 6)
+---@field label? string|table<string, string> the words beside the ring (default the name; "" none)
+
 ---@class Settings
 ---@field gravity? number cm/s^2
 ---@field particles_per_cc? number
@@ -95,6 +101,8 @@ function Scene:add_vessel(v) end
 ---@param t TapDef
 ---@return Tap
 function Scene:add_tap(t) end
+---@param p PlaceDef
+function Scene:add_place(p) end
 ---@param name string
 ---@return Vessel
 function Scene:vessel(name) end

@@ -28,8 +28,9 @@ struct Size {
 
 // The boxes the 2D layer drew for `overlay` over the session's world, against what it keeps clear.
 void expect_clear(const task::Session& s, const view::Overlay& overlay, Size size, const std::string& what) {
-  const auto camera = view::frame_camera(s.world());
-  const render::Scene scene = view::build_scene(s.world(), overlay, camera, view::frame_floor(s.world()), 0);
+  const auto camera = view::frame_camera(s.world(), overlay.places);
+  const render::Scene scene =
+      view::build_scene(s.world(), overlay, camera, view::frame_floor(s.world(), overlay.places), 0);
   const render::FrameGeometry frame = render::frame_geometry(scene, size.w, size.h);
   const auto keep = render::keep_clear_boxes(scene, frame.vessel_boxes);
   ASSERT_FALSE(keep.empty()) << what << ": no held or target vessel on screen";
@@ -42,9 +43,7 @@ void expect_clear(const task::Session& s, const view::Overlay& overlay, Size siz
       EXPECT_EQ(p.overlap(k), 0.0f) << what << " at " << size.w << "x" << size.h << ": a panel (" << p.x0 << ", " << p.y0
                                     << ")-(" << p.x1 << ", " << p.y1 << ") covers a vessel (" << k.x0 << ", " << k.y0
                                     << ")-(" << k.x1 << ", " << k.y1 << ")";
-  // The panels of play (not a card: at 1280 x 720 pour_to_mark's and dilution's start cards
-  // have no room beside the label) keep off the marks' labels too.
-  if (overlay.card) return;
+  // The panels and the cards keep off the marks' labels too.
   int labels = 0;
   for (const auto& l : frame.labels) {
     if (l.printed || l.cue || l.text.empty()) continue;
@@ -86,8 +85,39 @@ TEST_P(HudClearance, PanelsAndCardsCoverNeitherTheHeldVesselNorTheTarget) {
   }
 }
 
+// carry_soup's places (scene:add_place): the table's ring is labelled, the stove's is not,
+// and the camera frames both with the bowl, so the whole carry stays on the screen.
+TEST(Places, TheCarryKeepsTheStoveAndTheTableOnTheScreen) {
+  task::SessionOptions o;
+  o.task = fs::path(POURLAB_SOURCE_ROOT) / "scripts" / "tasks" / "carry_soup.lua";
+  task::Session s(o);
+  const view::Overlay overlay = overlay_for(s);
+  ASSERT_EQ(overlay.places.size(), 2u);
+  EXPECT_EQ(overlay.places[0].label, "");
+  EXPECT_EQ(overlay.places[1].label, "table: set it here");
+  const render::Scene scene = view::build_scene(s.world(), overlay, view::frame_camera(s.world(), overlay.places),
+                                                view::frame_floor(s.world(), overlay.places), 0);
+  ASSERT_EQ(scene.places.size(), 2u);
+  const render::FrameGeometry frame = render::frame_geometry(scene, 1280, 720);
+  int table_labels = 0;
+  for (const auto& l : frame.labels) {
+    if (l.text != "table: set it here") continue;
+    ++table_labels;
+    EXPECT_GT(l.x, 0);
+    EXPECT_LT(l.x, 1280 - 150) << "the label beside the table's ring must fit on the screen";
+    EXPECT_GT(l.y, 0);
+    EXPECT_LT(l.y, 720);
+  }
+  EXPECT_EQ(table_labels, 1);
+  // Framed on the bowl alone, the table's ring (60 cm to the right) is off the screen.
+  const render::Scene bowl_only = view::build_scene(s.world(), overlay, view::frame_camera(s.world()),
+                                                    view::frame_floor(s.world()), 0);
+  for (const auto& l : render::frame_geometry(bowl_only, 1280, 720).labels)
+    if (l.text == "table: set it here") EXPECT_GT(l.x, 1280);
+}
+
 INSTANTIATE_TEST_SUITE_P(Exercises, HudClearance,
-                         ::testing::Values("catch", "dilution", "pour_to_mark", "share_stock", "skim"),
+                         ::testing::Values("carry_soup", "catch", "dilution", "fill_line", "pour_to_mark", "share_stock", "skim"),
                          [](const auto& test) { return test.param; });
 
 }  // namespace

@@ -47,6 +47,19 @@ const BadCall kBadCalls[] = {
     {"scene:settings { gravity = 'down' }", "field 'gravity'", true},
     {"scene:settings { gravty = 981 }", "unknown field 'gravty'", true},
     {"scene:settings { gravity = 500 }", "scene:settings: must come before the first add_vessel", true},
+    {"scene:add_place('table')", "scene:add_place: argument 2 'place'", true},
+    {"scene:add_place { position = { 0, 0, 0 } }", "field 'name'", true},
+    {"scene:add_place { name = '', position = { 0, 0, 0 } }", "field 'name' must not be empty", true},
+    {"scene:add_place { name = 't' }", "field 'position' is missing", true},
+    {"scene:add_place { name = 't', position = { 0, 0 } }", "'position' must hold 3 numbers", true},
+    {"scene:add_place { name = 't', position = { 1e9, 0, 0 } }", "field 'position' must lie within", true},
+    {"scene:add_place { name = 't', position = { 0, 0, 0 }, radius = 0 }", "field 'radius' must be between", true},
+    {"scene:add_place { name = 't', position = { 0, 0, 0 }, radius = 0/0 }", "field 'radius' of argument 2 must be a finite number", true},
+    {"scene:add_place { name = 't', position = { 0, 0, 0 }, label = 5 }", "field 'label' must be a string", true},
+    {"scene:add_place { name = 't', position = { 0, 0, 0 }, lable = 'x' }", "unknown field 'lable'", true},
+    {"scene:add_place { name = 't', position = { 0, 0, 0 } } scene:add_place { name = 't', position = { 1, 0, 0 } }",
+     "a place named 't' exists already", true},
+    {"scene:add_place { name = 't', position = { 0, 0, 0 } }", "scene:add_place: only in setup", false},
     {"scene:add_kind('acid')", "scene:add_kind: argument 2 'kind'", true},
     {"scene:add_kind { name = 'acid', colour = 'red' }", "scene:add_kind", true},
     {"scene:add_kind { name = 'acid', viscosity = 0 }", "field 'viscosity' must be in (0, 1e9]", true},
@@ -136,6 +149,8 @@ function task.setup(scene)
   local cup = scene:add_vessel { name = 'cup', shape = 'cylinder:r=4,h=10', held = true,
                                  contents = { water = 100, acid = 20 }, pour_model = 'weir' }
   cup:add_mark(100, '100 cc')
+  scene:add_place { name = 'table', position = { 30, -10, 0 }, radius = 8, label = { en = 'table', ja = 'テーブル' } }
+  scene:add_place { name = 'stove', position = { -30, -10, 0 } }
   scene:add_tap { name = 'tap', schedule = { { 0, 0.5 } }, kind = 'acid' }
 end
 function task.update(scene, dt)
