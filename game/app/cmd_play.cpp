@@ -429,10 +429,7 @@ void register_play(CLI::App& app, Selected& selected) {
   cmd->add_option("--lang", args->lang,
                   "The language of the game's words and of the tasks' tables of languages: en or ja (a task may "
                   "give others); default from LC_ALL, LC_MESSAGES or LANG (ja_JP.UTF-8: ja), else en");
-  cmd->add_option("--audio-out", args->audio_out,
-                  "Write the session's sound to FILE.wav (16-bit PCM, 48 kHz, mono; the same inputs give the same bytes; "
-                  "docs/audio.md)");
-  cmd->add_flag("--mute", args->mute, "In a window: no sound device is opened (--audio-out still writes its file)");
+  add_sound_options(*cmd, args->audio_out, args->mute);
   view::add_display_options(*cmd, args->display);
   cmd->callback([args, &selected] {
     selected.run = [args] {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -15,7 +16,9 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/session_sound.hpp"
 #include "app/support_play.hpp"
+#include "audio/audio.hpp"
 #include "core/errors.hpp"
 #include "core/file_io.hpp"
 #include "core/progress.hpp"
@@ -36,6 +39,8 @@ struct ReplayArgs {
   bool bless = false;    // --bless: rewrite --expected with this result
   bool json = false;
   view::DisplayOptions display;
+  std::string audio_out;  // --audio-out FILE.wav: the replayed session's sound (docs/audio.md)
+  bool mute = false;
 };
 
 // The expected result of a suite entry, or an InputError naming the file. Read under a cap
@@ -128,12 +133,16 @@ std::string pose_ages_text(const std::vector<task::ReplayPoseAge>& ages) {
 // they lasted ("paused here by the trainee" on screen). The result does not depend on which:
 // the replay hands out one sample per slot, in order, whatever the frame rate. Returns the
 // frames (paused ones not counted, as play counts them).
+// With `on_frame` (the sound), headless too goes a frame (two slots) at a time, calling it
+// after each, as play does headless: the replay's WAV is the recorded play's, byte for byte.
 long play_replay(task::Session& session, const task::ReplayInput& input, view::Display* display,
-                 const std::string& end_reason, const std::vector<task::ReplayPause>& pauses) {
+                 const std::string& end_reason, const std::vector<task::ReplayPause>& pauses,
+                 const std::function<void(const task::Session&)>& on_frame) {
   if (display == nullptr || !display->wants_frame()) {
     Progress progress("replay", input.size());
     while (!session.finished() && !input.finished()) {
-      task::run_replay_slots(session, input, 600, end_reason);
+      task::run_replay_slots(session, input, on_frame ? 2 : 600, end_reason);
+      if (on_frame) on_frame(session);
       progress.update(input.position());
     }
     task::run_replay_slots(session, input, 0, end_reason);  // ends a session the samples outlast
@@ -177,6 +186,7 @@ long play_replay(task::Session& session, const task::ReplayInput& input, view::D
     if (held_until) overlay.messages.push_back(held_note);
     overlay.times.drawing = display->last_drawing_ms();
     const auto c = display->present(session.world(), overlay);
+    if (on_frame && !still) on_frame(session);
     if (!still) ++frames;
     if (c.pause_toggled) paused = !paused;
     if (c.quit || c.back) {
@@ -224,11 +234,20 @@ int run_replay(const ReplayArgs& a) {
   if (a.display.mode == view::DisplayMode::window || a.display.wants_pictures())
     display = view::Display::open(a.display);
   session.set_input(std::move(input));
+  // The sound: a WAV with --audio-out (the recorded seed, so the recorded play's bytes); in a
+  // window the device too, unless --mute.
+  const bool window = display && display->describe() == "window";
+  std::unique_ptr<SessionSound> sound;
+  if (!a.audio_out.empty() || (window && !a.mute))
+    sound = std::make_unique<SessionSound>(SoundOptions{a.audio_out, window && !a.mute, head.seed});
+  std::function<void(const task::Session&)> on_frame;
+  if (sound) on_frame = [&sound](const task::Session& s) { sound->frame(s.world()); };
 
   // A recording stopped before the task's end (--frames, the window closed) stops there.
   const std::string recorded_end = head.result.value("finished", std::string());
   const std::string end_reason = recorded_end == "quit" ? "quit" : "frames";
-  const long frames = play_replay(session, in, display.get(), end_reason, recording.pauses);
+  const long frames = play_replay(session, in, display.get(), end_reason, recording.pauses, on_frame);
+  if (sound) sound->finish();
   const task::TaskScore score = session.score();
   if (display) {
     auto overlay = overlay_for(session);
@@ -324,8 +343,12 @@ void register_replay(CLI::App& app, Selected& selected) {
                 "Print one JSON object: what pourlab play --json prints, plus recorded (the recording's "
                 "result) and matches");
   view::add_display_options(*cmd, args->display);
+  add_sound_options(*cmd, args->audio_out, args->mute);
   cmd->callback([args, &selected] {
-    selected.run = [args] { return run_replay(*args); };
+    selected.run = [args] {
+      if (!args->audio_out.empty()) audio::check_wav_path(args->audio_out, "--audio-out");
+      return run_replay(*args);
+    };
     selected.json = &args->json;
   });
 }

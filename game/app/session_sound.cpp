@@ -3,10 +3,19 @@
 
 #include <cmath>
 
+#include <CLI/CLI.hpp>
+
 #include "app/audio_device.hpp"
 #include "core/file_io.hpp"
 
 namespace pourlab::app {
+
+void add_sound_options(CLI::App& command, std::string& audio_out, bool& mute) {
+  command.add_option("--audio-out", audio_out,
+                     "Write the session's sound to FILE.wav (16-bit PCM, 48 kHz, mono; the same inputs give the same "
+                     "bytes; docs/audio.md)");
+  command.add_flag("--mute", mute, "In a window: no sound device is opened (--audio-out still writes its file)");
+}
 
 SessionSound::SessionSound(SoundOptions options)
     : options_(std::move(options)), synth_(audio::SynthOptions{audio::kSampleRate, options_.seed, 30}) {

@@ -12,9 +12,16 @@
 #include "audio/audio.hpp"
 #include "liquid/liquid.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace pourlab::app {
 
 class AudioDevice;
+
+/// Adds --audio-out FILE.wav and --mute to `command` (play and replay say the same).
+void add_sound_options(CLI::App& command, std::string& audio_out, bool& mute);
 
 struct SoundOptions {
   std::string wav_path;  // --audio-out: checked at construction (InputError, exit 2), written by finish()

@@ -47,6 +47,10 @@ class PoseInput {
   /// it as where the hand now is, so the vessel does not jump on the next sample. A source
   /// that gives absolute poses (demo, replay) ignores it.
   virtual void re_anchor(const geometry::Pose& pose) { (void)pose; }
+  /// A step slot went by without a sample asked (no vessel held and no controls): the
+  /// recorder still wrote one for it, so a recording's source steps past it and its n-th
+  /// sample stays the n-th slot's. A live source ignores it.
+  virtual void skip() {}
 };
 
 }  // namespace pourlab::task

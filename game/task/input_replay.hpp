@@ -26,6 +26,10 @@ class ReplayInput : public PoseInput {
   /// A recorded control feeds the declared one of the same name; one the recording lacks
   /// reads 0 (a task revised to declare a new control, replayed with --task).
   void declare_controls(const std::vector<ControlDecl>& controls) override;
+  /// Steps past the slot's sample (the session asked for none: no vessel was held).
+  void skip() override {
+    if (next_ < samples_.size()) ++next_;
+  }
 
   /// Samples handed out so far, and whether all have been.
   long position() const { return static_cast<long>(next_); }

@@ -147,6 +147,8 @@ bool Session::one_slot() {
     if (scene_.held_changed && input_ && held.valid()) input_->re_anchor(sample.pose);
     scene_.held_changed = false;
     if (input_) sample = input_->sample(w.time() + dt, sample.pose);
+  } else if (input_) {
+    input_->skip();  // the recorder writes this slot's sample all the same: a replay steps past it
   }
   normalise_controls(sample);
   last_input_ms_ += ms_since(t0);

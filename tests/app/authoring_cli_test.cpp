@@ -135,6 +135,37 @@ TEST(StillInput, KeepsTheCupWhereTheScenePutItAndReplays) {
   std::filesystem::remove(rec);
 }
 
+// A recording writes a sample for every step slot, also while no vessel is held; the replay
+// steps past those (PoseInput::skip), so a cup taken up only later gets the recorded poses
+// from then on, not the recording's first ones -- and a recording stopped by --frames stops
+// its replay at the same slot.
+TEST(Replay, AVesselTakenUpLaterReplaysTheRecordedPoses) {
+  const auto file = write_temp_task("later", R"(
+local task = { title = 'Later', brief = 'b', time_limit = 2 }
+function task.setup(scene)
+  scene:add_vessel { name = 'cup', shape = 'cylinder:r=4,h=10', position = { 0, 0, 0 } }
+  scene:add_tap { name = 'tap', position = { 0, 25, 0 }, rate = 30 }
+end
+function task.update(scene, dt)
+  if scene:time() > 0.5 and not scene:held() then scene:hold(scene:vessel('cup')) end
+end
+function task.demo(scene, t) return { x = 6 * math.sin(3 * t), y = 0, z = 0 } end
+function task.score(scene) return { score = scene:vessel('cup'):volume() / 10, passed = true } end
+return task
+)");
+  const auto rec = (std::filesystem::temp_directory_path() / "pourlab_later_test.replay").string();
+  for (const char* frames : {"0", "90"}) {
+    const auto r = run_pourlab({"play", file, "--input", "demo", "--frames", frames, "--json", "--record", rec});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto replay = run_pourlab({"replay", rec, "--json"});
+    EXPECT_EQ(replay.exit_code, 0) << replay.err << replay.out;
+    const auto j = nlohmann::json::parse(replay.out);
+    EXPECT_TRUE(j["matches"].get<bool>()) << "--frames " << frames << ": " << j["differences"].dump();
+    EXPECT_EQ(j["state_hash"], nlohmann::json::parse(r.out)["state_hash"]);
+  }
+  std::filesystem::remove(rec);
+}
+
 TEST(New, WritesAStartingTaskThatPassesTheCheckAndNeverOverwrites) {
   const auto dir = std::filesystem::temp_directory_path() / "pourlab_new_test";
   std::filesystem::remove_all(dir);

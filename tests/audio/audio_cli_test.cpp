@@ -110,6 +110,33 @@ TEST(AudioOut, TwoRunsSameBytesAndTheSoundChangesNoResult) {
   std::filesystem::remove(b);
 }
 
+// pourlab replay --audio-out: a recorded session's sound is the recorded play's, byte for
+// byte -- for a task that holds no vessel (the cylinder under the tap reads no sample: a slot
+// is still a step) and for one whose held cup the demo moves (catch).
+TEST(AudioOut, AReplaysSoundIsTheRecordedPlaysByteForByte) {
+  struct Case {
+    std::string task, input;
+  };
+  for (const Case& c : {Case{kTask, "still"}, Case{"catch", "demo"}}) {
+    const std::string rec = temp_wav("r.replay"), played = temp_wav("played.wav"), replayed = temp_wav("replayed.wav");
+    const auto p = run_pourlab({"play", c.task, "--input", c.input, "--frames", "300", "--record", rec, "--audio-out", played});
+    ASSERT_NE(p.exit_code, 2) << p.err;
+    const auto r = run_pourlab({"replay", rec, "--audio-out", replayed, "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(nlohmann::json::parse(r.out)["matches"].get<bool>());
+    const std::string a = slurp(played), b = slurp(replayed);
+    EXPECT_EQ(a.size(), 44u + 2u * 5u * kSampleRate) << c.task;  // 300 frames of 1/60 s
+    EXPECT_TRUE(a == b) << c.task << ": the replay's WAV differs from the play's";
+    bool sound = false;
+    for (float x : read_wav(b)) sound = sound || std::abs(x) > 0.01f;
+    EXPECT_TRUE(sound) << c.task << ": the replay is silent";
+    for (const auto& f : {rec, played, replayed}) std::filesystem::remove(f);
+  }
+  const auto bad = run_pourlab({"replay", "/nonexistent.replay", "--audio-out", "/no/such/folder/x.wav"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--audio-out '/no/such/folder/x.wav'"), std::string::npos) << bad.err;
+}
+
 TEST(AudioOut, APathThatCannotTakeTheFileIsExitTwoNamingIt) {
   for (const std::string bad : {"/no/such/folder/x.wav", "/tmp"}) {
     const auto r = run_pourlab({"play", kTask, "--input", "still", "--audio-out", bad});

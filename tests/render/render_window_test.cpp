@@ -137,7 +137,11 @@ TEST(WindowPath, TheFrameCapPacesPresentAndZeroLetsItRun) {
     auto display = view::Display::open(o);
     pacing = display->pacing();
     EXPECT_EQ(display->paces(), max_fps > 0) << pacing;
-    display->present(world, hud);  // the first frame starts the schedule
+    // The first frame starts the schedule and the second waits for its first tick, so t0 is
+    // on the schedule even when the first draw was slow (a loaded machine: the 10 ticks then
+    // counted from a t0 late by more than a period came out short, 0.43 s of 0.45).
+    display->present(world, hud);
+    display->present(world, hud);
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < frames; ++i) {
       if (wait_first) display->wait_for_frame();  // the game's order: wait, step, present
