@@ -162,22 +162,31 @@ TaskScript::TaskScript(const TaskSource& source, script::SandboxOptions options,
   has_demo_ = function_field("demo", false);
 }
 
+// An optional field of the task table: false (nothing pushed) when it is absent; its value
+// pushed when it has `type`; else the task's error, naming the field, what it must be
+// (`what`) and what it is.
+bool TaskScript::push_optional_field(const char* key, int type, const char* what) {
+  lua_State* L = box_->state();
+  push_field(key);
+  const int got = lua_type(L, -1);
+  if (got == LUA_TNIL) {
+    lua_pop(L, 1);
+    return false;
+  }
+  if (got != type) {
+    const std::string tname = luaL_typename(L, -1);
+    lua_pop(L, 1);
+    api_error(nullptr, std::string("'") + key + "' in the task table must be " + what + " (it is a " + tname + ")");
+  }
+  return true;
+}
+
 // The scene set to draw the exercise in (docs/rendering.md, "Scene sets"): drawing only,
 // so it changes no result; a name that is not a set is refused rather than drawn bare.
 void TaskScript::read_set() {
   lua_State* L = box_->state();
   static constexpr std::array<std::string_view, 2> kSets = {"lab", "kitchen"};
-  push_field("set");
-  const int type = lua_type(L, -1);
-  if (type == LUA_TNIL) {
-    lua_pop(L, 1);
-    return;
-  }
-  if (type != LUA_TSTRING) {
-    const std::string tname = luaL_typename(L, -1);
-    lua_pop(L, 1);
-    api_error(nullptr, "'set' in the task table must be a string, \"lab\" or \"kitchen\" (it is a " + tname + ")");
-  }
+  if (!push_optional_field("set", LUA_TSTRING, "a string, \"lab\" or \"kitchen\"")) return;
   std::string name = lua_tostring(L, -1);
   lua_pop(L, 1);
   if (std::find(kSets.begin(), kSets.end(), name) == kSets.end())
@@ -191,17 +200,7 @@ void TaskScript::read_set() {
 // trainee tilts on purpose and the dial would only nag. Drawing only, like `set`.
 void TaskScript::read_bubble_level() {
   lua_State* L = box_->state();
-  push_field("bubble_level");
-  const int type = lua_type(L, -1);
-  if (type == LUA_TNIL) {
-    lua_pop(L, 1);
-    return;
-  }
-  if (type != LUA_TBOOLEAN) {
-    const std::string tname = luaL_typename(L, -1);
-    lua_pop(L, 1);
-    api_error(nullptr, "'bubble_level' in the task table must be true or false (it is a " + tname + ")");
-  }
+  if (!push_optional_field("bubble_level", LUA_TBOOLEAN, "true or false")) return;
   bubble_level_ = lua_toboolean(L, -1) != 0;
   lua_pop(L, 1);
 }

@@ -94,6 +94,7 @@ class TaskScript {
   void demo_controls(int pose, std::vector<double>& out, std::string& problem);
   /// Pushes the task's field `name` (raw get: no metamethods). Stack: +1.
   void push_field(const char* name);
+  bool push_optional_field(const char* key, int type, const char* what);
   /// "file:line" of the function in field `name` (where it was defined), for task-API errors.
   int line_of(const char* name);
   [[noreturn]] void api_error(const char* function, const std::string& message);
