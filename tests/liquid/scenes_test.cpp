@@ -2,6 +2,7 @@
 // (catch, hold, pour into the cube, skim), rain balances, and both are deterministic.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,40 @@ TEST(Scenes, AtAFixedAccelerationTimeTheSpillGrowsSmoothlyWithTheAcceleration) {
     SCOPED_TRACE(accels[i]);
     EXPECT_GE(spill[i], spill[i - 1]);
     EXPECT_LT(spill[i] - spill[i - 1], 0.4 * spill.back()) << "no jump";
+  }
+}
+
+/// What the pour scene's cup holds (cc) `seconds` into its schedule.
+double pour_holds(const std::string& rate, const std::string& to, const std::string& slosh, double seconds) {
+  auto s = make("pour", 1, {{"rate", rate}, {"to", to}, {"until", "6"}, {"pour", "weir"}, {"slosh", slosh}});
+  liquid::World& w = s->world();
+  run(*s, static_cast<std::uint64_t>(std::llround(seconds * 120)));
+  liquid::testing::expect_exact_ledger(w);
+  return w.vessel(s->held()).volume_cc;
+}
+
+// The cup of the reference pour (cylinder r = 4, h = 10, 300 cc, turned about its rim) holds
+// its 300 cc upright up to 45.2 degrees. Turned there slowly it loses nothing; turned there
+// quickly, its surface lags and washes over the lip (issue 17: real water loses several cc;
+// the level surface of the paper's model, nothing).
+TEST(Scenes, AQuickTiltThatStopsBelowTheSpillAngleWashesOverTheLip) {
+  EXPECT_EQ(pour_holds("10", "44", "1", 6.0), 300.0) << "a slow tilt keeps it all";
+  EXPECT_EQ(pour_holds("120", "44", "0", 6.0), 300.0) << "the level surface keeps it all";
+  const double quick = 300.0 - pour_holds("120", "44", "1", 6.0);
+  EXPECT_GT(quick, 2.0);
+  EXPECT_LT(quick, 30.0);
+  EXPECT_GT(300.0 - pour_holds("240", "44", "1", 6.0), quick) << "quicker, more";
+}
+
+// After a quick tilt past it, the water's own momentum keeps it running over the lip: seconds
+// after the tilt stops at 70 degrees the sloshing cup holds several cc less than the level
+// surface's, which has almost stopped pouring (issue 17).
+TEST(Scenes, AfterAQuickTiltPastTheSpillAngleTheMomentumKeepsItPouring) {
+  for (const double t : {2.0, 3.5, 5.0}) {
+    SCOPED_TRACE(t);
+    const double level = pour_holds("240", "70", "0", t), sloshing = pour_holds("240", "70", "1", t);
+    EXPECT_LT(sloshing, level - 5.0);
+    EXPECT_GT(sloshing, level - 40.0);
   }
 }
 
