@@ -32,13 +32,14 @@ float up(double v) {
 /// Bit for bit the same bounds (then build() would make the same grid). The sphere's centre
 /// and radius count only for a sphere: a box's were once left unset, and the garbage in
 /// them rebuilt the grid (and re-sorted every column) at random steps.
+bool same_bound(const VesselBounds& x, const VesselBounds& y) {
+  return x.lo == y.lo && x.hi == y.hi && x.sphere == y.sphere &&
+         (!x.sphere || (x.centre == y.centre && x.radius == y.radius));
+}
 bool same_bounds(const std::vector<VesselBounds>& a, const std::vector<VesselBounds>& b) {
   if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const VesselBounds &x = a[i], &y = b[i];
-    if (x.lo != y.lo || x.hi != y.hi || x.sphere != y.sphere) return false;
-    if (x.sphere && (x.centre != y.centre || x.radius != y.radius)) return false;
-  }
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!same_bound(a[i], b[i])) return false;
   return true;
 }
 
@@ -50,51 +51,61 @@ void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
   if (same_bounds(bounds, bounds_)) return;
   ++generation_;
   bounds_ = bounds;
-  items_.clear();
-  boxes_.clear();
-  if (bounds.empty()) {
-    cells_.clear();
-    used_.clear();
-    ymin_ = 1.0f;
-    ymax_ = -1.0f;
-    nx_ = nz_ = 0;
-    return;
-  }
-  std::vector<Box> fbox(bounds.size());
+  fill(bounds, layout_of(bounds));
+}
+
+BroadPhase::Layout BroadPhase::layout_of(const std::vector<VesselBounds>& bounds) {
+  Layout l;
+  if (bounds.empty()) return l;
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  std::vector<double> widths;
-  widths.reserve(bounds.size());
-  for (std::size_t v = 0; v < bounds.size(); ++v) {
-    const auto& b = bounds[v];
+  widths_.clear();
+  for (const VesselBounds& b : bounds) {
     lo = lo.cwiseMin(b.lo);
     hi = hi.cwiseMax(b.hi);
-    widths.push_back(std::max(b.hi.x() - b.lo.x(), b.hi.z() - b.lo.z()));
-    for (int a = 0; a < 3; ++a) {
-      fbox[v].lo[a] = down(b.lo[a]);
-      fbox[v].hi[a] = up(b.hi[a]);
-    }
+    widths_.push_back(std::max(b.hi.x() - b.lo.x(), b.hi.z() - b.lo.z()));
   }
-  ymin_ = down(lo.y());
-  ymax_ = up(hi.y());
+  l.ymin = down(lo.y());
+  l.ymax = up(hi.y());
   // Cells a quarter of a typical vessel across: a cup covers some 5 x 5 cells and the floor
   // between cups standing a little apart is in cells of its own. At most 256 x 256 cells.
-  std::nth_element(widths.begin(), widths.begin() + static_cast<long>(widths.size() / 2), widths.end());
-  const double cell_size = std::max({0.25 * widths[widths.size() / 2], (hi.x() - lo.x()) / 256.0,
+  std::nth_element(widths_.begin(), widths_.begin() + static_cast<long>(widths_.size() / 2), widths_.end());
+  const double cell_size = std::max({0.25 * widths_[widths_.size() / 2], (hi.x() - lo.x()) / 256.0,
                                      (hi.z() - lo.z()) / 256.0, 1e-3});
   // Two empty cells beyond the boxes on every side: a particle outside the grid is clamped
   // into them, so it is dropped there too (clamped into a border cell holding a cup, every
   // particle falling beyond the cups had to be looked at more closely).
-  inv_cell_ = static_cast<float>(1.0 / cell_size);
-  x0_ = down(lo.x() - 2.0 * cell_size);
-  z0_ = down(lo.z() - 2.0 * cell_size);
-  nx_ = std::clamp(static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_size)) + 5, 1, 262);
-  nz_ = std::clamp(static_cast<int>(std::ceil((hi.z() - lo.z()) / cell_size)) + 5, 1, 262);
-  const auto cell_range = [&](const Box& b, int& i0, int& i1, int& k0, int& k1) {
-    i0 = cell(b.lo[0], x0_, nx_);
-    i1 = cell(b.hi[0], x0_, nx_);
-    k0 = cell(b.lo[2], z0_, nz_);
-    k1 = cell(b.hi[2], z0_, nz_);
-  };
+  l.inv_cell = static_cast<float>(1.0 / cell_size);
+  l.x0 = down(lo.x() - 2.0 * cell_size);
+  l.z0 = down(lo.z() - 2.0 * cell_size);
+  l.nx = std::clamp(static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_size)) + 5, 1, 262);
+  l.nz = std::clamp(static_cast<int>(std::ceil((hi.z() - lo.z()) / cell_size)) + 5, 1, 262);
+  return l;
+}
+
+void BroadPhase::fill(const std::vector<VesselBounds>& bounds, const Layout& layout) {
+  items_.clear();
+  boxes_.clear();
+  live_ = 0;
+  ymin_ = layout.ymin;
+  ymax_ = layout.ymax;
+  if (bounds.empty()) {
+    cells_.clear();
+    used_.clear();
+    in_used_.clear();
+    nx_ = nz_ = 0;
+    return;
+  }
+  std::vector<Box> fbox(bounds.size());
+  for (std::size_t v = 0; v < bounds.size(); ++v)
+    for (int a = 0; a < 3; ++a) {
+      fbox[v].lo[a] = down(bounds[v].lo[a]);
+      fbox[v].hi[a] = up(bounds[v].hi[a]);
+    }
+  inv_cell_ = layout.inv_cell;
+  x0_ = layout.x0;
+  z0_ = layout.z0;
+  nx_ = layout.nx;
+  nz_ = layout.nz;
   // Counting sort into compressed rows, two passes over the boxes' cells. Only the cells
   // some box covers are visited (and cleared again at the next build): cells number up to
   // 262 x 262, and clearing and summing all of them every step was most of a step in a
@@ -103,8 +114,12 @@ void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
   const std::size_t ncells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(nz_);
   if (cells_.size() != ncells) {
     cells_.assign(ncells, Cell{});
+    in_used_.assign(ncells, 0);
   } else {
-    for (std::uint32_t c : used_) cells_[c] = Cell{};
+    for (std::uint32_t c : used_) {
+      cells_[c] = Cell{};
+      in_used_[c] = 0;
+    }
   }
   used_.clear();
   for (const Box& b : fbox) {
@@ -114,7 +129,10 @@ void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
       for (int i = i0; i <= i1; ++i) {
         const auto c = static_cast<std::size_t>(k * nx_ + i);
         Cell& cell = cells_[c];
-        if (cell.end++ == 0) used_.push_back(static_cast<std::uint32_t>(c));  // end counts, for now
+        if (cell.end++ == 0) {  // end counts, for now
+          used_.push_back(static_cast<std::uint32_t>(c));
+          in_used_[c] = 1;
+        }
         for (int a = 0; a < 3; ++a) {
           cell.box.lo[a] = std::min(cell.box.lo[a], b.lo[a]);
           cell.box.hi[a] = std::max(cell.box.hi[a], b.hi[a]);
@@ -130,6 +148,7 @@ void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
   }
   items_.assign(next, 0);
   boxes_.assign(next, Box{});
+  live_ = next;
   for (std::size_t v = 0; v < fbox.size(); ++v) {
     int i0, i1, k0, k1;
     cell_range(fbox[v], i0, i1, k0, k1);
@@ -140,6 +159,137 @@ void BroadPhase::build(const std::vector<VesselBounds>& bounds) {
         boxes_[e] = fbox[v];
       }
   }
+}
+
+void BroadPhase::update(const std::vector<VesselBounds>& bounds, const std::vector<std::uint32_t>& may_differ) {
+  if (bounds.size() != bounds_.size() || nx_ == 0) {
+    build(bounds);
+    return;
+  }
+  changed_.clear();
+  for (std::uint32_t v : may_differ)
+    if (!same_bound(bounds[v], bounds_[v])) changed_.push_back(v);
+  if (changed_.empty()) return;  // what build() would keep
+  std::sort(changed_.begin(), changed_.end());
+  ++generation_;
+  // The layout depends on every vessel's bounds (their extent and median width); when it
+  // moves, every cell moves, and so does a grid whose lists have been rewritten at the end
+  // of items_ until as many entries lie unused as in use.
+  const Layout layout = layout_of(bounds);
+  if (layout.x0 != x0_ || layout.z0 != z0_ || layout.inv_cell != inv_cell_ || layout.nx != nx_ ||
+      layout.nz != nz_ || items_.size() > 2 * live_ + 4096) {
+    for (std::uint32_t v : changed_) bounds_[v] = bounds[v];
+    fill(bounds, layout);
+    return;
+  }
+  ymin_ = layout.ymin;  // the slab alone does not move the cells
+  ymax_ = layout.ymax;
+  // The cells a changed vessel's old or new box covers are the only ones whose list or box
+  // can differ from build()'s: made again, each as build() makes it (ascending vessels, the
+  // box around their boxes, which min and max give whatever the order).
+  is_changed_.resize(bounds.size(), 0);
+  in_redo_.resize(cells_.size(), 0);
+  changed_box_.resize(changed_.size());
+  redo_.clear();
+  const auto mark = [&](const Box& b) {
+    int i0, i1, k0, k1;
+    cell_range(b, i0, i1, k0, k1);
+    for (int k = k0; k <= k1; ++k)
+      for (int i = i0; i <= i1; ++i) {
+        const auto c = static_cast<std::uint32_t>(k * nx_ + i);
+        if (!in_redo_[c]) {
+          in_redo_[c] = 1;
+          redo_.push_back(c);
+        }
+      }
+  };
+  for (std::size_t j = 0; j < changed_.size(); ++j) {
+    const std::uint32_t v = changed_[j];
+    is_changed_[v] = 1;
+    Box old, now;
+    for (int a = 0; a < 3; ++a) {
+      old.lo[a] = down(bounds_[v].lo[a]);
+      old.hi[a] = up(bounds_[v].hi[a]);
+      now.lo[a] = down(bounds[v].lo[a]);
+      now.hi[a] = up(bounds[v].hi[a]);
+    }
+    changed_box_[j] = now;
+    mark(old);
+    mark(now);
+    bounds_[v] = bounds[v];
+  }
+  for (std::uint32_t c : redo_) {
+    in_redo_[c] = 0;
+    Cell& cell = cells_[c];
+    const int ci = static_cast<int>(c % static_cast<std::uint32_t>(nx_)), ck = static_cast<int>(c / static_cast<std::uint32_t>(nx_));
+    const auto covers = [&](const Box& b) {
+      int i0, i1, k0, k1;
+      cell_range(b, i0, i1, k0, k1);
+      return i0 <= ci && ci <= i1 && k0 <= ck && ck <= k1;
+    };
+    // The unchanged vessels of the old list, with the changed ones whose new box covers the
+    // cell merged in at their places.
+    row_items_.clear();
+    row_boxes_.clear();
+    std::size_t j = 0;
+    const auto insert_changed_below = [&](std::uint64_t limit) {
+      for (; j < changed_.size() && changed_[j] < limit; ++j)
+        if (covers(changed_box_[j])) {
+          row_items_.push_back(static_cast<int>(changed_[j]));
+          row_boxes_.push_back(changed_box_[j]);
+        }
+    };
+    for (std::uint32_t e = cell.begin; e < cell.end; ++e) {
+      const auto v = static_cast<std::uint32_t>(items_[e]);
+      insert_changed_below(static_cast<std::uint64_t>(v) + 1);
+      if (is_changed_[v]) continue;
+      row_items_.push_back(items_[e]);
+      row_boxes_.push_back(boxes_[e]);
+    }
+    insert_changed_below(~std::uint64_t{0});
+    const std::size_t n = row_items_.size(), old_n = cell.end - cell.begin;
+    if (n > old_n) {  // no room where it was: after everything
+      cell.begin = static_cast<std::uint32_t>(items_.size());
+      items_.resize(items_.size() + n);
+      boxes_.resize(boxes_.size() + n);
+    }
+    cell.end = cell.begin + static_cast<std::uint32_t>(n);
+    live_ = live_ + n - old_n;
+    cell.box = Box{};
+    for (std::size_t k = 0; k < n; ++k) {
+      items_[cell.begin + k] = row_items_[k];
+      boxes_[cell.begin + k] = row_boxes_[k];
+      for (int a = 0; a < 3; ++a) {
+        cell.box.lo[a] = std::min(cell.box.lo[a], row_boxes_[k].lo[a]);
+        cell.box.hi[a] = std::max(cell.box.hi[a], row_boxes_[k].hi[a]);
+      }
+    }
+    if (n > 0 && !in_used_[c]) {
+      in_used_[c] = 1;
+      used_.push_back(c);
+    }
+  }
+  for (std::uint32_t v : changed_) is_changed_[v] = 0;
+}
+
+bool BroadPhase::same_grid(const BroadPhase& o) const {
+  if (!same_bounds(bounds_, o.bounds_)) return false;
+  if (ymin_ != o.ymin_ || ymax_ != o.ymax_ || nx_ != o.nx_ || nz_ != o.nz_) return false;
+  if (nx_ == 0) return true;
+  if (x0_ != o.x0_ || z0_ != o.z0_ || inv_cell_ != o.inv_cell_) return false;
+  const auto same_box = [](const Box& a, const Box& b) {
+    for (int k = 0; k < 3; ++k)
+      if (a.lo[k] != b.lo[k] || a.hi[k] != b.hi[k]) return false;
+    return true;
+  };
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    const Cell &a = cells_[c], &b = o.cells_[c];
+    if (!same_box(a.box, b.box) || a.end - a.begin != b.end - b.begin) return false;
+    for (std::uint32_t k = 0; k < a.end - a.begin; ++k)
+      if (items_[a.begin + k] != o.items_[b.begin + k] || !same_box(boxes_[a.begin + k], o.boxes_[b.begin + k]))
+        return false;
+  }
+  return true;
 }
 
 void BroadPhase::query(const Vec3& p0, const Vec3& p1, std::vector<int>& out) const {

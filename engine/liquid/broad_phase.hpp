@@ -36,7 +36,16 @@ struct VesselBounds {
 
 class BroadPhase {
  public:
+  /// The grid of these bounds (kept as it is when they are the ones it was built from).
   void build(const std::vector<VesselBounds>& bounds);
+  /// The same grid as build(bounds), cell for cell, when only the vessels in `may_differ`
+  /// (ascending) can have bounds other than those of the last build or update: only the
+  /// cells their old and new boxes cover are made again (a bench of still glasses with one
+  /// held jug moving rebuilt every cup's cells every step, a third of its step). The grid
+  /// is laid out again from scratch when its cells' size or origin change with the bounds.
+  void update(const std::vector<VesselBounds>& bounds, const std::vector<std::uint32_t>& may_differ);
+  /// For tests: the same grid as `other` (layout, slab, and every cell's box and list).
+  bool same_grid(const BroadPhase& other) const;
   /// True when no vessel's box reaches the heights [min(y0,y1), max(y0,y1)].
   bool reject(float y0, float y1) const {
     return ((y0 > ymax_) & (y1 > ymax_)) | ((y0 < ymin_) & (y1 < ymin_));  // no branches
@@ -196,6 +205,21 @@ class BroadPhase {
 #endif
     return static_cast<int>(c);
   }
+  /// Where the cells lie for a set of bounds: what build() derives from all of them.
+  struct Layout {
+    float ymin = 1.0f, ymax = -1.0f;
+    float x0 = 0, z0 = 0, inv_cell = 1;
+    int nx = 0, nz = 0;
+  };
+  Layout layout_of(const std::vector<VesselBounds>& bounds);
+  void fill(const std::vector<VesselBounds>& bounds, const Layout& layout);
+  /// The cells [i0, i1] x [k0, k1] a float box covers.
+  void cell_range(const Box& b, int& i0, int& i1, int& k0, int& k1) const {
+    i0 = cell(b.lo[0], x0_, nx_);
+    i1 = cell(b.hi[0], x0_, nx_);
+    k0 = cell(b.lo[2], z0_, nz_);
+    k1 = cell(b.hi[2], z0_, nz_);
+  }
   std::vector<VesselBounds> bounds_;
   std::uint64_t generation_ = 0;
   float ymin_ = 1.0f, ymax_ = -1.0f;  // empty: rejects everything
@@ -203,8 +227,21 @@ class BroadPhase {
   int nx_ = 0, nz_ = 0;
   std::vector<Cell> cells_;
   std::vector<std::uint32_t> used_;  // the cells some box covers (build() clears only them)
+  std::vector<std::uint8_t> in_used_;  // per cell: listed in used_
   std::vector<int> items_;   // vessel indices, ascending within a cell
   std::vector<Box> boxes_;   // their boxes, beside them
+  std::size_t live_ = 0;     // entries of items_ some cell's range holds (update() leaves
+                             //   the rest behind, and lays out afresh when they pile up)
+  // update()'s scratch: the vessels whose bounds changed (ascending), a flag per vessel,
+  // their new boxes, the cells to make again (and a flag per cell), a cell's new list.
+  std::vector<std::uint32_t> changed_;
+  std::vector<std::uint8_t> is_changed_;
+  std::vector<Box> changed_box_;
+  std::vector<std::uint32_t> redo_;
+  std::vector<std::uint8_t> in_redo_;
+  std::vector<int> row_items_;
+  std::vector<Box> row_boxes_;
+  std::vector<double> widths_;
 };
 
 /// Squared distance from point c to the segment p0 -> p1.

@@ -197,7 +197,14 @@ void prepare_catch(WorldData& w) {
   } else {
     for (std::uint32_t i : w.placed.sorted()) w.catch_bounds[i] = catch_bounds(w.vessels[i]);
   }
-  if (fresh || !w.placed.empty()) w.broad.build(w.catch_bounds);
+  // Only the visited vessels' cells are made again; a world whose stages visit every
+  // vessel builds the whole grid whenever one changed, as before (tests/liquid/sleep_test.cpp
+  // steps the two side by side).
+  if (fresh || !w.def.sleep_still_vessels) {
+    w.broad.build(w.catch_bounds);
+  } else if (!w.placed.empty()) {
+    w.broad.update(w.catch_bounds, w.placed.sorted());
+  }
   const float kill = static_cast<float>(w.def.kill_height);
   w.catch_floor = w.def.has_floor ? static_cast<float>(w.def.floor_height)
                                   : -std::numeric_limits<float>::infinity();

@@ -2,6 +2,7 @@
 # and the built-in scenes of `pourlab sim`.
 # White-box: the tests of the world's stages include the part's private headers.
 add_executable(liquid_tests
+  broad_phase_test.cpp
   catch_test.cpp
   column_particles_test.cpp
   determinism_test.cpp

@@ -119,6 +119,41 @@ TEST(Sleep, ABenchStepsBitForBitAsOneWhoseStagesVisitEveryVessel) {
   testing::expect_exact_ledger(asleep.world);
 }
 
+/// Rain over a bench of cups with a held jug carried slowly through it, low among the cups:
+/// only the jug's cells of the catch grid are made again each step (BroadPhase::update), and
+/// the rain beside the jug's old and new places must be sorted into the columns exactly as
+/// against a grid built afresh (the never-sleeping world builds it whole).
+TEST(Sleep, AJugCarriedThroughRainAmongStillCupsStepsBitForBit) {
+  const auto make = [](bool sleep) {
+    World w(def(sleep));
+    for (int i = 0; i < 36; ++i)
+      testing::add_vessel(w, "cylinder:r=3,h=6,wall=0.2", at(10.0 * (i % 6), 3, 10.0 * (i / 6)), "cup" + std::to_string(i));
+    VesselDef j = testing::vessel_def("cylinder:r=4,h=10,wall=0.3", at(-10, 14, 25), "jug", {100});
+    j.held = true;
+    w.add_vessel(j);
+    testing::add_tap(w, Vec3(25, 40, 25), 400.0, 30.0);  // rain over the whole bench
+    return w;
+  };
+  World asleep = make(true), awake = make(false);
+  const VesselId jug = asleep.find_vessel("jug");
+  std::size_t columns = 0;
+  for (int s = 0; s < 300; ++s) {
+    // 0.8 cm a step along the rows, between them and over the cups, now and then standing.
+    const double x = -10.0 + 0.8 * (s % 100), z = 25.0 + 12.0 * std::sin(0.05 * s);
+    if (s % 50 < 40) {
+      asleep.set_pose(jug, at(x, 14, z));
+      awake.set_pose(jug, at(x, 14, z));
+    }
+    asleep.step();
+    awake.step();
+    ASSERT_EQ(asleep.state_hash(), awake.state_hash()) << "step " << s;
+    expect_same_events(asleep.take_events(), awake.take_events(), s);
+    columns += asleep.last_step_stats().columns;
+  }
+  EXPECT_GT(columns, 1000u);  // the rain beside the cups falls as columns
+  testing::expect_exact_ledger(asleep);
+}
+
 /// A cup left alone for 200 steps (asleep), then something happens to it; the same in a
 /// world that never sleeps. Returns the two worlds after `after` more steps.
 struct Pair {
