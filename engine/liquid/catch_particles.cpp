@@ -216,42 +216,36 @@ void prepare_catch(WorldData& w) {
 }
 
 bool catch_particle(WorldData& w, const ParticleRef& p) {
-  // Above catch_low the pass sends a particle here only when needs_catch_test's broad test
-  // said it may touch a vessel, so that test is not asked twice; below it (landing, most of
-  // what comes here) it is the filter. Either way query() decides exactly.
-  const bool low = p.y < w.catch_low;
-  if (!low || (!w.broad.reject(p.py, p.y) && w.broad.may_touch(p.px, p.py, p.pz, p.x, p.y, p.z))) {
-    const Vec3 p0(p.px, p.py, p.pz);
-    const Vec3 p1(p.x, p.y, p.z);
-    std::vector<int>& candidates = w.scratch_candidates;
-    w.broad.query(p0, p1, candidates);
-    w.stats.broad_candidates += candidates.size();
-    Hit best;
-    int best_vessel = -1;
-    for (int c : candidates) {
-      const Hit h = test_vessel(w, w.vessels[static_cast<std::size_t>(c)], p0, p1);
-      if (h.outcome != Outcome::none && h.t < best.t) {
-        best = h;
-        best_vessel = c;
-      }
+  const Vec3 p0(p.px, p.py, p.pz);
+  const Vec3 p1(p.x, p.y, p.z);
+  std::vector<int>& candidates = w.scratch_candidates;
+  w.broad.query(p0, p1, candidates);
+  w.stats.broad_candidates += candidates.size();
+  Hit best;
+  int best_vessel = -1;
+  for (int c : candidates) {
+    const Hit h = test_vessel(w, w.vessels[static_cast<std::size_t>(c)], p0, p1);
+    if (h.outcome != Outcome::none && h.t < best.t) {
+      best = h;
+      best_vessel = c;
     }
-    if (best.outcome == Outcome::caught) {
-      // Handed to the vessel by the catch stage (settle_catches): the pass only counts.
-      w.step_catch[static_cast<std::size_t>(best_vessel) * w.def.kinds.size() + p.kind] += p.quanta;
-      w.caught_into.add(static_cast<std::size_t>(best_vessel));
-      ++w.stats.caught;
-      ++w.stats.removed;
-      return true;
-    }
-    if (best.outcome == Outcome::ran_off || best.outcome == Outcome::pushed_out) {
-      p.x = static_cast<float>(best.position.x());
-      p.y = static_cast<float>(best.position.y());
-      p.z = static_cast<float>(best.position.z());
-      p.px = static_cast<float>(best.prev.x());
-      p.py = static_cast<float>(best.prev.y());
-      p.pz = static_cast<float>(best.prev.z());
-      ++w.stats.ran_off;
-    }
+  }
+  if (best.outcome == Outcome::caught) {
+    // Handed to the vessel by the catch stage (settle_catches): the pass only counts.
+    w.step_catch[static_cast<std::size_t>(best_vessel) * w.def.kinds.size() + p.kind] += p.quanta;
+    w.caught_into.add(static_cast<std::size_t>(best_vessel));
+    ++w.stats.caught;
+    ++w.stats.removed;
+    return true;
+  }
+  if (best.outcome == Outcome::ran_off || best.outcome == Outcome::pushed_out) {
+    p.x = static_cast<float>(best.position.x());
+    p.y = static_cast<float>(best.position.y());
+    p.z = static_cast<float>(best.position.z());
+    p.px = static_cast<float>(best.prev.x());
+    p.py = static_cast<float>(best.prev.y());
+    p.pz = static_cast<float>(best.prev.z());
+    ++w.stats.ran_off;
   }
   return remove_below(w, p);
 }

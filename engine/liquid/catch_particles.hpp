@@ -18,15 +18,12 @@ struct ParticleRef {
 /// poses, the removal heights, and zeroed per-vessel catch counts.
 void prepare_catch(WorldData& w);
 
-/// Does the moved particle need the catch test at all? Its path may touch some vessel's
-/// bounds, or it is below the floor or the kill height.
-inline bool needs_catch_test(const WorldData& w, const ParticleRef& p) {
-  if (p.y < w.catch_low) return true;
-  return !w.broad.reject(p.py, p.y) && w.broad.may_touch(p.px, p.py, p.pz, p.x, p.y, p.z);
-}
-
 /// The catch test of one moved particle: caught (counted for its vessel), run off a wall
-/// (moved), drained or spilled. Returns true when the particle leaves the flight.
+/// (moved), drained or spilled. Returns true when the particle leaves the flight. The pass
+/// sends it the particles its filter found may touch a vessel's cell (BroadPhase::
+/// cell_may_touch4); the broad phase's query then decides exactly which vessels it tests
+/// (one that can touch none gets none, so a second, coarser look first -- may_touch -- only
+/// repeated the query's own cell walk for every particle that went on to be tested).
 bool catch_particle(WorldData& w, const ParticleRef& p);
 
 /// The end of catch_particle on its own, for a particle that can touch no vessel: drained

@@ -103,8 +103,7 @@ void move_and_catch(WorldData& w) {
     for (std::size_t c = count; c-- > 0;) {
       const std::size_t i = s + (candidate[c] & kSlot);
       const ParticleRef one{p.x[i], p.y[i], p.z[i], p.px[i], p.py[i], p.pz[i], p.kind_of(i), p.quanta_of(i)};
-      const bool gone = (candidate[c] & kTouch) != 0 ? needs_catch_test(w, one) && catch_particle(w, one)
-                                                     : remove_below(w, one);
+      const bool gone = (candidate[c] & kTouch) != 0 ? catch_particle(w, one) : remove_below(w, one);
       if (!gone) continue;
       if (i != --top) p.copy(top, i);
       if (--end != top) p.copy_column(end, top);  // the columns start one slot lower
