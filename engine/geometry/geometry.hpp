@@ -122,6 +122,21 @@ class Shape {
   /// 0 for dz <= 0. Used by the weir pour model (flow over the lip).
   virtual double lip_width(const Orientation& o, double dz) const = 0;
 
+  /// capacity(o), pour_point(o) and, when `with_lowest_outer`, lowest_outer(o) (else 0), bit
+  /// for bit, in one call; `rot` must be rotation(o). The liquid world asks for them
+  /// together at every new orientation of a vessel and of its sloshing surface, and each
+  /// call computed u = up_in_vessel(o) again (and pour_point the rotation): a third of the
+  /// sines and cosines of a step while a surface sloshes. The default asks the three.
+  struct AtOrientation {
+    double capacity = 0;
+    Vec3 pour_point = Vec3::Zero();
+    double lowest_outer = 0;
+  };
+  virtual AtOrientation at_orientation(const Orientation& o, const Mat3& rot, bool with_lowest_outer) const {
+    (void)rot;
+    return {capacity(o), pour_point(o), with_lowest_outer ? lowest_outer(o) : 0.0};
+  }
+
   /// The same functions keyed by u = up_in_vessel(o) instead of the orientation: a caller
   /// that asks several questions per step computes u (six sines and cosines) once. The
   /// defaults forward to the orientation forms; the engine's shapes implement them directly.

@@ -172,13 +172,30 @@ double Vessel::lowest(const Orientation& o) const {
   return lowest_up(up_in_vessel(o));
 }
 
+namespace {
+/// F at up vector u and rotation r of one orientation. Its height is the very value level()
+/// and capacity() use, so level(o, Vm) == F.y.
+Vec3 pour_point_at(const Mouth& mouth, const Vec3& u, const Mat3& r) {
+  Vec3 F = r * mouth.lowest_point(u);
+  F.y() = mouth.lowest_height(u);
+  return F;
+}
+}  // namespace
+
 Vec3 Vessel::pour_point(const Orientation& o) const {
   check_finite(o, "pour_point");
-  // Its height is the very value level() and capacity() use, so level(o, Vm) == F.y.
+  return pour_point_at(mouth_, up_in_vessel(o), rotation(o));
+}
+
+Shape::AtOrientation Vessel::at_orientation(const Orientation& o, const Mat3& rot, bool with_lowest_outer) const {
+  check_finite(o, "capacity");
+  // The same operations as capacity(o), pour_point(o) and lowest_outer(o), u computed once.
   const Vec3 u = up_in_vessel(o);
-  Vec3 F = rotation(o) * mouth_.lowest_point(u);
-  F.y() = mouth_.lowest_height(u);
-  return F;
+  AtOrientation a;
+  a.capacity = capacity_up(u);
+  a.pour_point = pour_point_at(mouth_, u, rot);
+  if (with_lowest_outer) a.lowest_outer = lowest_outer_up(u);
+  return a;
 }
 
 double Vessel::volume_outer(const Orientation& o, double H) const {
@@ -202,7 +219,10 @@ double Vessel::capacity_outer(const Orientation& o) const {
 
 double Vessel::lowest_outer(const Orientation& o) const {
   check_finite(o, "lowest_outer");
-  const Vec3 u = up_in_vessel(o);
+  return lowest_outer_up(up_in_vessel(o));
+}
+
+double Vessel::lowest_outer_up(const Vec3& u) const {
   if (outer_.empty()) return cavity_lowest(u);
   double m = std::numeric_limits<double>::infinity();
   for (const auto& p : outer_) m = std::min(m, p->lowest(u));

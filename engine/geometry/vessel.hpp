@@ -41,6 +41,7 @@ class Vessel final : public Shape {
   double capacity_outer(const Orientation& o) const override;
   double lowest_outer(const Orientation& o) const override;
   double lip_width(const Orientation& o, double dz) const override;
+  AtOrientation at_orientation(const Orientation& o, const Mat3& rot, bool with_lowest_outer) const override;
   const std::vector<Vec3>& rim() const override { return rim_; }
   bool inside_cavity(const Vec3& p) const override;
   bool inside_outer(const Vec3& p) const override;
@@ -52,6 +53,7 @@ class Vessel final : public Shape {
   double capacity_up(const Vec3& u) const override;
   double lowest_up(const Vec3& u) const override;
   double surface_area_up(const Vec3& u, double H) const override;
+  double lowest_outer_up(const Vec3& u) const;
 
   // For the tables (tabled.cpp): the cavity as a closed body, not clamped at the mouth.
   Cut cut_closed(const Vec3& u, double H) const { return cut_cavity(u, H); }

@@ -134,10 +134,12 @@ void slosh_vessel(WorldData& w, std::uint32_t index) {
     const geometry::Shape& shape = *v.def.shape;
     const Vec3 n = (Vec3::UnitY() + s.slope).normalized();
     c.liquid = liquid_orientation(c.rot, n);
-    c.liquid_capacity = shape.capacity(c.liquid);
+    const geometry::Mat3 r = geometry::rotation(c.liquid);
+    const geometry::Shape::AtOrientation at = shape.at_orientation(c.liquid, r, false);
+    c.liquid_capacity = at.capacity;
     // F at the liquid orientation is in the frame where the plane is level; the same point of
     // the vessel in world axes.
-    const Vec3 f_local = geometry::rotation(c.liquid).transpose() * shape.pour_point(c.liquid);
+    const Vec3 f_local = r.transpose() * at.pour_point;
     c.liquid_pour_point = c.rot * f_local;
   }
   if (!same_bits(before, c.liquid)) w.touched.add(index);

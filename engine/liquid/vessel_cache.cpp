@@ -18,9 +18,10 @@ void refresh_cache(const WorldData& w, VesselSlot& v) {
   c.prev_rot = c.derived_for == v.prev_pose.orientation ? c.rot : geometry::rotation(v.prev_pose.orientation);
   if (c.derived_for != o) {
     c.rot = geometry::rotation(o);
-    c.capacity = s.capacity(o);
-    c.pour_point = s.pour_point(o);
-    c.lowest_outer = s.lowest_outer(o);
+    const geometry::Shape::AtOrientation at = s.at_orientation(o, c.rot, true);
+    c.capacity = at.capacity;
+    c.pour_point = at.pour_point;
+    c.lowest_outer = at.lowest_outer;
     c.derived_for = o;
   }
 }

@@ -107,3 +107,24 @@ TEST(Properties, MirrorSymmetricShapesGiveMirroredResults) {
   for (double t : {0.1, 0.5, 0.785, 1.2})
     EXPECT_NEAR(cube->capacity({t, 0, 0}), cube->capacity({0, t, 0}), 1e-12 * 8);
 }
+
+TEST(Properties, AtOrientationIsCapacityPourPointAndLowestOuterBitForBit) {
+  // The liquid world takes the three from at_orientation (one u for all): each must be what
+  // its own function gives, to the last bit, or a replay would move. A (coarse) tabled shape
+  // too, for the default that forwards.
+  std::mt19937_64 rng(17);
+  for (const std::string& spec : kShapes) {
+    const auto exact = parse_shape(spec);
+    const auto both = {exact, spec == kShapes[0] ? tabled_at(exact, 8, 16) : exact};
+    for (const auto& shape : both) {
+      for (int i = 0; i < 200; ++i) {
+        const Orientation o = i == 0 ? Orientation{} : random_orientation(rng);
+        const Shape::AtOrientation a = shape->at_orientation(o, rotation(o), true);
+        EXPECT_EQ(a.capacity, shape->capacity(o)) << spec;
+        EXPECT_EQ(a.pour_point, shape->pour_point(o)) << spec;
+        EXPECT_EQ(a.lowest_outer, shape->lowest_outer(o)) << spec;
+        EXPECT_EQ(shape->at_orientation(o, rotation(o), false).lowest_outer, 0.0);
+      }
+    }
+  }
+}
