@@ -122,20 +122,29 @@ class Shape {
   /// 0 for dz <= 0. Used by the weir pour model (flow over the lip).
   virtual double lip_width(const Orientation& o, double dz) const = 0;
 
-  /// capacity(o), pour_point(o) and, when `with_lowest_outer`, lowest_outer(o) (else 0), bit
-  /// for bit, in one call; `rot` must be rotation(o). The liquid world asks for them
-  /// together at every new orientation of a vessel and of its sloshing surface, and each
-  /// call computed u = up_in_vessel(o) again (and pour_point the rotation): a third of the
-  /// sines and cosines of a step while a surface sloshes. The default asks the three.
+  /// pour_point(o), and capacity(o) and lowest_outer(o) when asked for (`parts`; else 0),
+  /// bit for bit, in one call, with u = up_in_vessel(o); `rot` must be rotation(o). The
+  /// liquid world asks for them together at every new orientation of a vessel and of its
+  /// sloshing surface, and each call computed u again (and pour_point the rotation). The
+  /// default asks the functions.
+  static constexpr unsigned kWithCapacity = 1, kWithLowestOuter = 2;
   struct AtOrientation {
+    Vec3 up = Vec3::UnitY();
     double capacity = 0;
     Vec3 pour_point = Vec3::Zero();
     double lowest_outer = 0;
   };
-  virtual AtOrientation at_orientation(const Orientation& o, const Mat3& rot, bool with_lowest_outer) const {
+  virtual AtOrientation at_orientation(const Orientation& o, const Mat3& rot, unsigned parts) const {
     (void)rot;
-    return {capacity(o), pour_point(o), with_lowest_outer ? lowest_outer(o) : 0.0};
+    return {up_in_vessel(o), (parts & kWithCapacity) ? capacity(o) : 0.0, pour_point(o),
+            (parts & kWithLowestOuter) ? lowest_outer(o) : 0.0};
   }
+  /// capacity_up(u) for the sloshing plane (docs/slosh.md, "Cost"), whose orientation is
+  /// new every step its surface moves: a shape round about its axis, whose capacity depends
+  /// on the tilt acos(u.y) alone, interpolates a table over the tilt (kTiltNodes intervals,
+  /// made at the first call) instead of cutting its cavity; any other shape cuts it.
+  static constexpr int kTiltNodes = 2048;
+  virtual double capacity_tilted(const Vec3& u) const { return capacity_up(u); }
 
   /// The same functions keyed by u = up_in_vessel(o) instead of the orientation: a caller
   /// that asks several questions per step computes u (six sines and cosines) once. The

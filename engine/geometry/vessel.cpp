@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/angles.hpp"
 #include "geometry/level_solver.hpp"
 
 namespace pourlab::geometry {
@@ -187,15 +188,35 @@ Vec3 Vessel::pour_point(const Orientation& o) const {
   return pour_point_at(mouth_, up_in_vessel(o), rotation(o));
 }
 
-Shape::AtOrientation Vessel::at_orientation(const Orientation& o, const Mat3& rot, bool with_lowest_outer) const {
+Shape::AtOrientation Vessel::at_orientation(const Orientation& o, const Mat3& rot, unsigned parts) const {
   check_finite(o, "capacity");
   // The same operations as capacity(o), pour_point(o) and lowest_outer(o), u computed once.
-  const Vec3 u = up_in_vessel(o);
   AtOrientation a;
-  a.capacity = capacity_up(u);
-  a.pour_point = pour_point_at(mouth_, u, rot);
-  if (with_lowest_outer) a.lowest_outer = lowest_outer_up(u);
+  a.up = up_in_vessel(o);
+  if (parts & kWithCapacity) a.capacity = capacity_up(a.up);
+  a.pour_point = pour_point_at(mouth_, a.up, rot);
+  if (parts & kWithLowestOuter) a.lowest_outer = lowest_outer_up(a.up);
   return a;
+}
+
+double Vessel::capacity_tilted(const Vec3& u) const {
+  if (!axisymmetric_) return capacity_up(u);
+  // Round about y: capacity_up depends on u.y = cos(tilt) alone, so the tilt about z stands
+  // for every direction. Linear between nodes pi / kTiltNodes apart (0.09 degrees): within
+  // 1.4e-4 cc of the cut on a hemisphere r = 5 and 7e-3 cc (1.1e-5 of its capacity) on a
+  // cylinder r = 4, h = 12, whose capacity has a kink where the surface reaches the bottom's
+  // edge (Properties.CapacityTiltedIsTheCutWithinItsTable: below 2e-5 of the capacity).
+  std::call_once(tilt_once_, [this] {
+    tilt_capacity_.resize(kTiltNodes + 1);
+    for (int k = 0; k <= kTiltNodes; ++k) {
+      const double a = kPi * k / kTiltNodes;
+      tilt_capacity_[static_cast<std::size_t>(k)] = capacity_up(Vec3(std::sin(a), std::cos(a), 0.0));
+    }
+  });
+  const double f = std::acos(std::clamp(u.y(), -1.0, 1.0)) * (kTiltNodes / kPi);
+  const int k = std::clamp(static_cast<int>(f), 0, kTiltNodes - 1);
+  const double t = f - k, c0 = tilt_capacity_[static_cast<std::size_t>(k)];
+  return c0 + t * (tilt_capacity_[static_cast<std::size_t>(k) + 1] - c0);
 }
 
 double Vessel::volume_outer(const Orientation& o, double H) const {

@@ -4,6 +4,7 @@
 // made the same way, and a mouth. Every function reduces to cutting the parts with the
 // horizontal plane at the vessel's orientation.
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "geometry/convex_part.hpp"
@@ -41,7 +42,8 @@ class Vessel final : public Shape {
   double capacity_outer(const Orientation& o) const override;
   double lowest_outer(const Orientation& o) const override;
   double lip_width(const Orientation& o, double dz) const override;
-  AtOrientation at_orientation(const Orientation& o, const Mat3& rot, bool with_lowest_outer) const override;
+  AtOrientation at_orientation(const Orientation& o, const Mat3& rot, unsigned parts) const override;
+  double capacity_tilted(const Vec3& u) const override;
   const std::vector<Vec3>& rim() const override { return rim_; }
   bool inside_cavity(const Vec3& p) const override;
   bool inside_outer(const Vec3& p) const override;
@@ -84,6 +86,11 @@ class Vessel final : public Shape {
   std::vector<Vec3> rim_;
   bool axisymmetric_ = false;
   Mesh cavity_mesh_, outer_mesh_;
+  // capacity_tilted's table (round shapes): capacity_up at tilts pi k / kTiltNodes, made
+  // once, at the first call (a shape is immutable and shared; the table is a pure function
+  // of it).
+  mutable std::once_flag tilt_once_;
+  mutable std::vector<double> tilt_capacity_;
 };
 
 }  // namespace pourlab::geometry

@@ -135,8 +135,10 @@ void slosh_vessel(WorldData& w, std::uint32_t index) {
     const Vec3 n = (Vec3::UnitY() + s.slope).normalized();
     c.liquid = liquid_orientation(c.rot, n);
     const geometry::Mat3 r = geometry::rotation(c.liquid);
-    const geometry::Shape::AtOrientation at = shape.at_orientation(c.liquid, r, false);
-    c.liquid_capacity = at.capacity;
+    const geometry::Shape::AtOrientation at = shape.at_orientation(c.liquid, r, 0);
+    // From the shape's table over the tilt where it has one (docs/slosh.md, "Cost"): the
+    // plane's orientation is new every step, and its volume cut was most of the slosh's cost.
+    c.liquid_capacity = shape.capacity_tilted(at.up);
     // F at the liquid orientation is in the frame where the plane is level; the same point of
     // the vessel in world axes.
     const Vec3 f_local = r.transpose() * at.pour_point;

@@ -18,7 +18,7 @@ void refresh_cache(const WorldData& w, VesselSlot& v) {
   c.prev_rot = c.derived_for == v.prev_pose.orientation ? c.rot : geometry::rotation(v.prev_pose.orientation);
   if (c.derived_for != o) {
     c.rot = geometry::rotation(o);
-    const geometry::Shape::AtOrientation at = s.at_orientation(o, c.rot, true);
+    const geometry::Shape::AtOrientation at = s.at_orientation(o, c.rot, geometry::Shape::kWithCapacity | geometry::Shape::kWithLowestOuter);
     c.capacity = at.capacity;
     c.pour_point = at.pour_point;
     c.lowest_outer = at.lowest_outer;

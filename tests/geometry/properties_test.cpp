@@ -2,6 +2,8 @@
 // tilt, psi changes nothing for round shapes, mirror-symmetric shapes give mirrored results.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -119,12 +121,37 @@ TEST(Properties, AtOrientationIsCapacityPourPointAndLowestOuterBitForBit) {
     for (const auto& shape : both) {
       for (int i = 0; i < 200; ++i) {
         const Orientation o = i == 0 ? Orientation{} : random_orientation(rng);
-        const Shape::AtOrientation a = shape->at_orientation(o, rotation(o), true);
+        const Shape::AtOrientation a = shape->at_orientation(o, rotation(o), Shape::kWithCapacity | Shape::kWithLowestOuter);
         EXPECT_EQ(a.capacity, shape->capacity(o)) << spec;
         EXPECT_EQ(a.pour_point, shape->pour_point(o)) << spec;
         EXPECT_EQ(a.lowest_outer, shape->lowest_outer(o)) << spec;
-        EXPECT_EQ(shape->at_orientation(o, rotation(o), false).lowest_outer, 0.0);
+        EXPECT_EQ(a.up, up_in_vessel(o)) << spec;
+        EXPECT_EQ(shape->at_orientation(o, rotation(o), 0).lowest_outer, 0.0);
+        EXPECT_EQ(shape->at_orientation(o, rotation(o), 0).capacity, 0.0);
       }
     }
+  }
+}
+
+TEST(Properties, CapacityTiltedIsTheCutWithinItsTable) {
+  // Round shapes interpolate their table over the tilt; the error bound quoted in
+  // geometry.hpp and docs/slosh.md ("Cost"). Any other shape gives the cut itself.
+  std::mt19937_64 rng(24);
+  for (const std::string& spec : kShapes) {
+    const auto s = parse_shape(spec);
+    double worst = 0;
+    for (int i = 0; i < 3000; ++i) {
+      const Vec3 u = up_in_vessel(random_orientation(rng));
+      const double exact = s->capacity_up(u), tilted = s->capacity_tilted(u);
+      worst = std::max(worst, std::abs(tilted - exact));
+      ASSERT_TRUE(std::isfinite(tilted)) << spec;
+    }
+    const bool round = spec.rfind("hemisphere", 0) == 0 || spec.rfind("cylinder", 0) == 0 ||
+                       spec.rfind("frustum", 0) == 0 || spec.rfind("stack", 0) == 0;
+    if (!round && spec.find(".obj") == std::string::npos) {
+      EXPECT_EQ(worst, 0.0) << spec;
+    }
+    EXPECT_LT(worst, 2e-5 * s->capacity({})) << spec;  // cc
+    std::printf("%-50s capacity_tilted: largest error %.2e cc of %.1f\n", spec.c_str(), worst, s->capacity({}));
   }
 }
