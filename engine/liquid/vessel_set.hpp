@@ -31,7 +31,16 @@ class VesselSet {
   /// The members, ascending.
   const std::vector<std::uint32_t>& sorted() {
     if (!sorted_) {
-      std::sort(list_.begin(), list_.end());
+      // Many members of few vessels (the cups a rain fills, caught into in the order the
+      // particles came): reading the flags in order is cheaper than sorting, and gives the
+      // same list. (A sort of 60 cups' indices a step was 2.6 % of the rain step at 1e4 x 100.)
+      if (list_.size() * 8 >= member_.size()) {
+        list_.clear();
+        for (std::size_t i = 0; i < member_.size(); ++i)
+          if (member_[i]) list_.push_back(static_cast<std::uint32_t>(i));
+      } else {
+        std::sort(list_.begin(), list_.end());
+      }
       sorted_ = true;
     }
     return list_;

@@ -5,12 +5,16 @@
 // it, a tilt that makes it pour.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "geometry/geometry.hpp"
 #include "liquid/liquid.hpp"
+#include "liquid/random.hpp"
+#include "liquid/vessel_set.hpp"
 #include "world_helpers.hpp"
 
 namespace pourlab::liquid {
@@ -117,6 +121,39 @@ TEST(Sleep, ABenchStepsBitForBitAsOneWhoseStagesVisitEveryVessel) {
   EXPECT_GT(inflow, 0u);
   EXPECT_GT(asleep.world.vessel(asleep.ladle).volume_cc, 50.0);
   testing::expect_exact_ledger(asleep.world);
+}
+
+/// The stages walk these sets in index order, so that a vessel left out is the only
+/// difference from a pass over every vessel: sorted() is the members ascending, whether it
+/// sorts them or reads its flags (many members of few vessels), through adds in any order,
+/// keep_if and clear.
+TEST(Sleep, AVesselSetWalksItsMembersAscending) {
+  Rng rng(3);
+  for (std::size_t n : {1u, 7u, 100u, 1000u}) {
+    VesselSet set;
+    set.resize(n);
+    std::set<std::uint32_t> model;
+    for (int round = 0; round < 300; ++round) {
+      const double r = rng.uniform();
+      const int adds = r < 0.3 ? 1 : r < 0.6 ? static_cast<int>(n / 4 + 1) : static_cast<int>(n);
+      for (int a = 0; a < adds; ++a) {
+        const auto i = static_cast<std::uint32_t>(std::min<double>(rng.uniform() * static_cast<double>(n), static_cast<double>(n - 1)));
+        set.add(i);
+        model.insert(i);
+      }
+      if (rng.uniform() < 0.3) {
+        set.keep_if([](std::uint32_t i) { return i % 3 != 0; });
+        std::erase_if(model, [](std::uint32_t i) { return i % 3 == 0; });
+      }
+      const std::vector<std::uint32_t> want(model.begin(), model.end());
+      ASSERT_EQ(set.sorted(), want) << n << " vessels, round " << round;
+      for (std::uint32_t i = 0; i < n; ++i) ASSERT_EQ(set.contains(i), model.count(i) == 1);
+      if (rng.uniform() < 0.2) {
+        set.clear();
+        model.clear();
+      }
+    }
+  }
 }
 
 /// Rain over a bench of cups with a held jug carried slowly through it, low among the cups:
