@@ -134,10 +134,14 @@ void slosh_vessel(WorldData& w, std::uint32_t index) {
     const geometry::Shape& shape = *v.def.shape;
     const Vec3 n = (Vec3::UnitY() + s.slope).normalized();
     c.liquid = liquid_orientation(c.rot, n);
-    c.liquid_capacity = shape.capacity(c.liquid);
+    const geometry::Mat3 r = geometry::rotation(c.liquid);
+    const geometry::Shape::AtOrientation at = shape.at_orientation(c.liquid, r, 0);
+    // From the shape's table over the tilt where it has one (docs/slosh.md, "Cost"): the
+    // plane's orientation is new every step, and its volume cut was most of the slosh's cost.
+    c.liquid_capacity = shape.capacity_tilted(at.up);
     // F at the liquid orientation is in the frame where the plane is level; the same point of
     // the vessel in world axes.
-    const Vec3 f_local = geometry::rotation(c.liquid).transpose() * shape.pour_point(c.liquid);
+    const Vec3 f_local = r.transpose() * at.pour_point;
     c.liquid_pour_point = c.rot * f_local;
   }
   if (!same_bits(before, c.liquid)) w.touched.add(index);
