@@ -26,6 +26,8 @@ add_library(pourlab_render STATIC
   set_build.cpp
   set_shaders.cpp
   shaders.cpp
+  stereo_compose.cpp
+  stereo_view.cpp
 )
 pourlab_part_headers(pourlab_render
   PUBLIC
@@ -44,6 +46,8 @@ pourlab_part_headers(pourlab_render
     screen_build.hpp
     set_build.hpp
     shaders.hpp
+    stereo_compose.hpp
+    stereo_view.hpp
 )
 target_link_libraries(pourlab_render PUBLIC pourlab_core pourlab_geometry
                       PRIVATE PkgConfig::SDL2 ${CMAKE_DL_LIBS})

@@ -385,17 +385,31 @@ void build_frame_geometry(const Scene& scene, int w, int h, FrameGeometry& f) {
   f.labels.clear();
   Triangles& part = f.scratch;
 
-  const Eigen::Vector3d eye_d = scene.camera.eye;
-  f.eye = eye_d.cast<float>();
-  f.view = look_at(f.eye, scene.camera.target.cast<float>());
-  const float fov = static_cast<float>(scene.camera.fov_y_deg * std::numbers::pi / 180.0);
-  f.projection = perspective(fov, static_cast<float>(w) / h, 0.5f, 2000.0f);
-  f.view_projection = f.projection * f.view;
-
+  Eigen::Vector3d eye_d = scene.camera.eye;
   // One pixel's width in world units at p (for the ribbons' antialiased edges): the view
   // depth of p times the frustum's height per unit depth, 2 tan(fov / 2), over h pixels.
+  double pixel_per_depth = 2.0 * std::tan(scene.camera.fov_y_deg * std::numbers::pi / 360.0) / h;
+  f.stereo = scene.stereo.mode;
+  if (scene.stereo.active()) {
+    // The centre eye (the head's midpoint) through the screen's rectangle (stereo_view.hpp);
+    // the frustum's height per unit depth is then 2 / P11.
+    const EyeCamera centre = eye_camera(scene.camera, scene.stereo, Eye::centre, 0.5f, 2000.0f);
+    f.eye = centre.eye;
+    f.view = centre.view;
+    f.projection = centre.projection;
+    eye_d = centre.eye.cast<double>();
+    pixel_per_depth = 2.0 / (static_cast<double>(centre.projection(1, 1)) * h);
+    f.eyes[0] = eye_camera(scene.camera, scene.stereo, Eye::left, 0.5f, 2000.0f);
+    f.eyes[1] = eye_camera(scene.camera, scene.stereo, Eye::right, 0.5f, 2000.0f);
+    if (f.stereo == StereoMode::off) f.eyes[0] = f.eyes[1] = centre;
+  } else {
+    f.eye = eye_d.cast<float>();
+    f.view = look_at(f.eye, scene.camera.target.cast<float>());
+    const float fov = static_cast<float>(scene.camera.fov_y_deg * std::numbers::pi / 180.0);
+    f.projection = perspective(fov, static_cast<float>(w) / h, 0.5f, 2000.0f);
+  }
+  f.view_projection = f.projection * f.view;
   const Eigen::Vector3d forward = (scene.camera.target - scene.camera.eye).normalized();
-  const double pixel_per_depth = 2.0 * std::tan(scene.camera.fov_y_deg * std::numbers::pi / 360.0) / h;
   const std::function<double(const Eigen::Vector3d&)> pixel_at = [&](const Eigen::Vector3d& p) {
     return std::max(0.0, forward.dot(p - eye_d)) * pixel_per_depth;
   };

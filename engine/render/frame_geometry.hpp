@@ -15,6 +15,7 @@
 #include "render/mesh_build.hpp"
 #include "render/render.hpp"
 #include "render/set_build.hpp"
+#include "render/stereo_view.hpp"
 
 namespace pourlab::render {
 
@@ -98,6 +99,11 @@ struct FrameGeometry {
   Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f view_projection = Eigen::Matrix4f::Identity();
+  /// Stereo (Scene::stereo): the mode, and the left and right eyes' cameras; eye, view and
+  /// projection above are then the centre eye's (the HUD's labels and boxes, the ribbons'
+  /// facing), and the renderer swaps each eye's in for its pictures.
+  StereoMode stereo = StereoMode::off;
+  std::array<EyeCamera, 2> eyes{};
   ShadowGeometry shadow;
   std::vector<ScreenLabel> labels;  // beside the marks (window pixels)
   /// Where each vessel's outer mesh lands on the screen (window pixels; empty when it is

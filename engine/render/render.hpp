@@ -190,6 +190,34 @@ struct Alert {
   std::string note;    // e.g. "The exercise waits, and goes on by itself when it is back."
 };
 
+/// How the two eyes' pictures make one frame (docs/rendering.md, "Stereo").
+enum class StereoMode {
+  off,           // one picture from Scene::camera, exactly as without stereo
+  anaglyph,      // red/cyan: the left eye's red channel, the right eye's green and blue
+  side_by_side,  // the left eye in the left half, the right in the right half (half width each)
+};
+
+/// The viewer in front of the physical screen, for stereo and head-coupled perspective.
+/// The screen is a window into the scene: its rectangle stands at Scene::camera.target,
+/// facing the camera, as large as the mono picture is at the target's depth; the viewer's
+/// eyes stand in front of it as the real eyes stand in front of the real screen (scaled by
+/// the ratio of the two rectangles), and each eye looks through it with an off-axis
+/// frustum (Bourke's parallel axis asymmetric frustum): a point on the screen's plane has
+/// no parallax. Lengths in cm of the real world.
+struct StereoView {
+  StereoMode mode = StereoMode::off;
+  double eye_separation_cm = 6.3;   // between the pupils (an adult's mean)
+  double screen_width_cm = 53.1;    // the picture as it is shown (a 24-inch 16:9 monitor)
+  double screen_height_cm = 29.9;
+  double viewing_distance_cm = 60;  // from the eyes to the screen
+  /// Head-coupled perspective ("fish tank"): the midpoint between the eyes in the screen's
+  /// frame (cm; origin the screen's centre, x right, y up, z towards the viewer), from a
+  /// tracker station on the head; none = (0, 0, viewing_distance_cm).
+  std::optional<Eigen::Vector3d> head;
+  /// True when the picture is not the plain camera's (a stereo mode, or a tracked head).
+  bool active() const { return mode != StereoMode::off || head.has_value(); }
+};
+
 /// A whole frame, as plain data.
 struct Scene {
   std::vector<VesselDraw> vessels;
@@ -207,6 +235,8 @@ struct Scene {
   Floor floor;
   SetDraw set;  // the room around it: none = the bare floor
   Camera camera;
+  /// Stereo and head-coupled viewing; off = the camera's one picture (as before).
+  StereoView stereo;
   /// Direction the light travels (towards the floor); shadows fall along it. Any length; one
   /// whose y is not below -0.05 (its shadows would not reach the floor) is replaced by
   /// default_light_direction().

@@ -14,6 +14,7 @@
 #include "render/gpu_resources.hpp"
 #include "render/hud_build.hpp"
 #include "render/render.hpp"
+#include "render/stereo_compose.hpp"
 
 namespace pourlab::render {
 
@@ -71,6 +72,7 @@ struct Renderer::Impl {
   // Kept between frames: a fresh multi-megabyte vector each frame costs its page faults
   // again, which at 1e5 particles took more time than everything else on the CPU side.
   FrameGeometry frame;
+  StereoTargets eyes;  // a stereo frame's two eyes (stereo_compose.hpp); made on first use
   std::vector<Vertex2D> hud;
   unsigned atlas_revision = 0;  // the font's revision the GPU atlas holds
 
@@ -87,6 +89,7 @@ struct Renderer::Impl {
     if (!active) return;
     ctx.make_current();
     delete_gpu_resources(gl, gpu);
+    delete_stereo_targets(gl, eyes);
     release_fbo();
   }
 
@@ -132,6 +135,7 @@ struct Renderer::Impl {
   }
 
   void draw(const Scene& scene, int w, int h);
+  void draw_stereo(int w, int h);
 };
 
 void Renderer::Impl::draw(const Scene& scene, int w, int h) {
@@ -158,6 +162,12 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
 
   shadow_mask_pass(gl, gpu, frame);
   blur_pass(gl, gpu, frame);
+  if (frame.stereo != StereoMode::off) {
+    draw_stereo(w, h);
+    gl.Finish();
+    stats.gpu_ms = ms_since(t1);
+    return;
+  }
   const bool still = frame.set != SetKind::none && ms_fbo == 0;
   if (still) {
     if (still_fbo == 0) make_fbo(w, h, 1, still_fbo, still_color, still_depth);
@@ -189,6 +199,55 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   }
   gl.Finish();
   stats.gpu_ms = ms_since(t1);
+}
+
+// Each eye is a whole frame of its own, drawn by the same passes with that eye's camera (the
+// shadow mask, which does not depend on the eye, is shared), then the two are composed
+// (stereo_compose.hpp). A set's still picture is not used: it holds one eye's view.
+void Renderer::Impl::draw_stereo(int w, int h) {
+  const bool side_by_side = frame.stereo == StereoMode::side_by_side;
+  const int widths[2] = {side_by_side ? w / 2 : w, side_by_side ? w - w / 2 : w};
+  ensure_stereo_targets(gl, eyes, widths[0], widths[1], h);
+  const EyeCamera centre{frame.eye, frame.view, frame.projection};
+  auto use = [this](const EyeCamera& c) {
+    frame.eye = c.eye;
+    frame.view = c.view;
+    frame.projection = c.projection;
+    frame.view_projection = c.projection * c.view;
+  };
+  for (int i = 0; i < 2; ++i) {
+    use(frame.eyes[static_cast<std::size_t>(i)]);
+    frame.width = widths[i];
+    const GLuint target = ms_fbo != 0 ? ms_fbo : eyes.fbo[i];
+    begin_frame(gl, target, frame);
+    set_pass(gl, gpu, frame);
+    liquid_pass(gl, gpu, frame);
+    particle_pass(gl, gpu, frame);
+    floor_pass(gl, gpu, frame, FloorCells::all);
+    rim_pass(gl, gpu, frame);
+    glass_pass(gl, gpu, frame);
+    mark_pass(gl, gpu, frame);
+    if (side_by_side) {
+      // The HUD laid out for the whole picture, squeezed into the half as the eye's scene
+      // is (a side-by-side display stretches each half back to the full width).
+      frame.width = w;
+      hud_pass(gl, gpu, frame, static_cast<int>(hud.size()));
+    }
+    if (ms_fbo != 0) {
+      gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
+      gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, eyes.fbo[i]);
+      gl.BlitFramebuffer(0, 0, widths[i], h, 0, 0, widths[i], h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+  }
+  use(centre);
+  frame.width = w;
+  if (side_by_side) {
+    compose_side_by_side(gl, eyes, fbo);
+  } else {
+    // The HUD over the composed picture, the same in both eyes: on the screen's plane.
+    compose_anaglyph(gl, eyes, gpu.vao_empty, fbo, w, h);
+    hud_pass(gl, gpu, frame, static_cast<int>(hud.size()));
+  }
 }
 
 Renderer::Renderer(Context& context) : impl_(std::make_unique<Impl>(context)) {}
