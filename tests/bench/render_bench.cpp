@@ -23,10 +23,12 @@ double process_cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
-void frame(benchmark::State& state, bool readback, int samples = 1, SetKind set = SetKind::none) {
+void frame(benchmark::State& state, bool readback, int samples = 1, SetKind set = SetKind::none,
+           StereoMode stereo = StereoMode::off) {
   const int particles = static_cast<int>(state.range(0));
   testing::Shapes shapes;
-  const Scene scene = set == SetKind::none ? testing::catch_scene(shapes, particles) : testing::set_scene(shapes, set, particles);
+  Scene scene = set == SetKind::none ? testing::catch_scene(shapes, particles) : testing::set_scene(shapes, set, particles);
+  scene.stereo.mode = stereo;
   auto ctx = make_offscreen_context();
   Renderer r(*ctx);
   r.set_samples(samples);
@@ -62,12 +64,18 @@ void BM_FrameMsaa4(benchmark::State& state) { frame(state, false, 4); }
 // steel taps and computed textures cost against BM_Frame.
 void BM_FrameLab(benchmark::State& state) { frame(state, false, 1, SetKind::lab); }
 void BM_FrameKitchen(benchmark::State& state) { frame(state, false, 1, SetKind::kitchen); }
+// Stereo (docs/rendering.md, "Stereo"): both eyes and their composition against BM_Frame
+// (the budget: an anaglyph frame at most 2.1 times a mono one).
+void BM_FrameAnaglyph(benchmark::State& state) { frame(state, false, 1, SetKind::none, StereoMode::anaglyph); }
+void BM_FrameSideBySide(benchmark::State& state) { frame(state, false, 1, SetKind::none, StereoMode::side_by_side); }
 
 BENCHMARK(BM_Frame)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameWithReadback)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameMsaa4)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameLab)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameKitchen)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameAnaglyph)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameSideBySide)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
