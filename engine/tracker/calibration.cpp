@@ -86,6 +86,13 @@ void validate_at(const Calibration& c, const std::string& where) {
     throw InputError(at(where, "origins must be finite numbers"));
   if (!finite(c.receiver_offset) || c.receiver_offset.norm() > 1000)
     throw InputError(at(where, "'receiver_offset_cm' must be finite numbers within 10 m"));
+  // A screen from a phone's (5 cm) to a wall's (10 m), eyes 10 cm to 10 m away.
+  const auto within = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  if (!within(c.screen_width_cm, 5, 1000) || !within(c.screen_height_cm, 5, 1000))
+    throw InputError(at(where, "'screen_size_cm' must be [width, height] of the picture as shown, each 5..1000 cm"));
+  if (!within(c.viewing_distance_cm, 10, 1000))
+    throw InputError(at(where, "'viewing_distance_cm' must be the eyes' distance from the screen, 10..1000 cm"));
+  if (c.head_rest && !c.head_rest->allFinite()) throw InputError(at(where, "'head_rest_cm' must be 3 finite numbers"));
   if (!c.level.coeffs().allFinite() || std::abs(c.level.norm() - 1) > 1e-3)
     throw InputError(at(where, "'level_quaternion' must be a unit quaternion [w, x, y, z]"));
 }

@@ -29,6 +29,9 @@ std::string to_json(const Calibration& c) {
   j["scene_origin_cm"] = {c.scene_origin.x(), c.scene_origin.y(), c.scene_origin.z()};
   j["receiver_offset_cm"] = {c.receiver_offset.x(), c.receiver_offset.y(), c.receiver_offset.z()};
   j["level_quaternion"] = {c.level.w(), c.level.x(), c.level.y(), c.level.z()};
+  j["screen_size_cm"] = {c.screen_width_cm, c.screen_height_cm};
+  j["viewing_distance_cm"] = c.viewing_distance_cm;
+  if (c.head_rest) j["head_rest_cm"] = {c.head_rest->x(), c.head_rest->y(), c.head_rest->z()};
   return j.dump(2) + "\n";
 }
 
@@ -75,6 +78,17 @@ Calibration calibration_from_json(std::string_view text, const std::string& wher
   if (j.contains("receiver_offset_cm")) {  // optional: files from before it mean zero
     const auto o = vector("receiver_offset_cm", 3);
     c.receiver_offset = {o[0], o[1], o[2]};
+  }
+  // Optional, for stereo and the head-coupled view: files from before them mean the defaults.
+  if (j.contains("screen_size_cm")) {
+    const auto sz = vector("screen_size_cm", 2);
+    c.screen_width_cm = sz[0];
+    c.screen_height_cm = sz[1];
+  }
+  if (j.contains("viewing_distance_cm")) c.viewing_distance_cm = number(j.at("viewing_distance_cm"), "viewing_distance_cm");
+  if (j.contains("head_rest_cm")) {
+    const auto h = vector("head_rest_cm", 3);
+    c.head_rest = Eigen::Vector3d(h[0], h[1], h[2]);
   }
   try {
     validate(c);

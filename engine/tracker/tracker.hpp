@@ -291,6 +291,15 @@ struct Calibration {
   /// cup's side or handle makes the cup turn about the receiver unless this is set: the
   /// vessel is at scene_position(p) + R * receiver_offset. Zero: the receiver is at C.
   Eigen::Vector3d receiver_offset = Eigen::Vector3d::Zero();
+  /// The station's screen and where the trainee's eyes are, for stereo viewing and the
+  /// head-coupled perspective (docs/rendering.md, "Stereo"): the picture's size as shown
+  /// (cm) and the eyes' distance from it (cm). Files without the keys mean these defaults
+  /// (a 24-inch 16:9 monitor at 60 cm).
+  double screen_width_cm = 53.1, screen_height_cm = 29.9;
+  double viewing_distance_cm = 60;
+  /// Where the head's receiver reads (tracker frame, cm) when the eyes are centred in front
+  /// of the screen at the viewing distance; none = where it reads first in a session.
+  std::optional<Eigen::Vector3d> head_rest;
 
   /// S = Ry(yaw) * axes: tracker axes to scene axes.
   Eigen::Matrix3d to_scene() const;

@@ -16,6 +16,7 @@
 
 #include "app/commands.hpp"
 #include "app/support_numbers.hpp"
+#include "app/support_stereo.hpp"
 #include "app/support_tracker.hpp"
 #include "core/angles.hpp"
 #include "core/errors.hpp"
@@ -38,6 +39,9 @@ struct CalibrateArgs {
   std::optional<double> gain;  // absent: the marks' distance ratio
   double measure = 0.5;
   double silence = 3.0;  // as `pourlab tracker`: give up when no record comes for this long
+  // The station's screen and viewing distance, saved for stereo (docs/rendering.md, "Stereo").
+  double screen_width_cm = tracker::Calibration{}.screen_width_cm, screen_height_cm = tracker::Calibration{}.screen_height_cm;
+  double viewing_distance_cm = tracker::Calibration{}.viewing_distance_cm;
   bool json = false;
 };
 
@@ -130,7 +134,10 @@ int run_calibrate(const CalibrateArgs& a) {
   }
   // Each device's own frame: the ISOTRAK's source (z down), opentrack's (y up, z towards the trainee).
   const Eigen::Matrix3d axes = opentrack ? Eigen::Matrix3d::Identity() : tracker::Calibration{}.axes;
-  const tracker::Calibration c = tracker::calibrate(marks, axes, a.gain.value_or(0));
+  tracker::Calibration c = tracker::calibrate(marks, axes, a.gain.value_or(0));
+  c.screen_width_cm = a.screen_width_cm;
+  c.screen_height_cm = a.screen_height_cm;
+  c.viewing_distance_cm = a.viewing_distance_cm;
   tracker::save_calibration(c, out);
   if (a.json) {
     nlohmann::json j = nlohmann::json::parse(tracker::to_json(c));
@@ -163,6 +170,12 @@ void register_calibrate(CLI::App& app, Selected& selected) {
   add_number_option(*cmd, "--gain", args->gain, "fixed gain (> 0) instead of the marks' distance ratio", 0, 1000);
   add_number_option(*cmd, "--measure", args->measure, "seconds of records averaged per step", 0, 10);
   add_number_option(*cmd, "--silence", args->silence, "seconds without a valid record before giving up", 0, 3600);
+  add_read_option(
+      *cmd, "--screen-size",
+      [args](const std::string& s) { parse_screen_size(s, "--screen-size", args->screen_width_cm, args->screen_height_cm); },
+      "the picture's size as shown on this station's screen, WxH cm, saved for --stereo", "WxH", "53.1x29.9");
+  add_number_option(*cmd, "--viewing-distance", args->viewing_distance_cm,
+                    "the trainee's eyes' distance from the screen, cm, saved for --stereo", 10, 1000);
   cmd->add_flag("--json", args->json, "print the calibration as one JSON object");
   cmd->callback([args, &selected] { selected.run = [args] { return run_calibrate(*args); }; });
 }

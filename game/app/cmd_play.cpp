@@ -24,6 +24,7 @@
 #include "app/support_game.hpp"
 #include "app/support_numbers.hpp"
 #include "app/support_play.hpp"
+#include "app/support_stereo.hpp"
 #include "app/task_watch.hpp"
 #include "core/errors.hpp"
 #include "core/text_quote.hpp"
@@ -51,6 +52,7 @@ constexpr std::int64_t kMaxFrames = 1'000'000'000;
 
 struct PlayArgs {
   std::string task;
+  StereoArgs stereo;  // --stereo, --eye-separation, --screen-size, --viewing-distance, --head-station
   std::string input;  // --input; empty = default_input(): the mouse in a window, else demo
   bool raw_pose = false;  // --raw-pose: a tracker input without smoothing and prediction
   long frames = 0;
@@ -434,9 +436,11 @@ void register_play(CLI::App& app, Selected& selected) {
                   "docs/audio.md)");
   cmd->add_flag("--mute", args->mute, "In a window: no sound device is opened (--audio-out still writes its file)");
   view::add_display_options(*cmd, args->display);
+  add_stereo_options(*cmd, args->stereo);
   cmd->callback([args, &selected] {
     selected.run = [args] {
       PlayArgs a = *args;
+      a.display.stereo = resolve_stereo(a.stereo, task::data_dir().string());
       if (a.lang.empty()) a.lang = view::language_from_environment();
       if (a.watch && (!a.record.empty() || !a.trainee.empty() || !a.records.empty()))
         throw InputError("play: --watch is for authors: it records nothing (no --record, --trainee or --records)");

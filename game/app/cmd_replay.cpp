@@ -16,11 +16,13 @@
 
 #include "app/commands.hpp"
 #include "app/support_play.hpp"
+#include "app/support_stereo.hpp"
 #include "core/errors.hpp"
 #include "core/file_io.hpp"
 #include "core/progress.hpp"
 #include "core/text_quote.hpp"
 #include "liquid/liquid.hpp"
+#include "task/data_dir.hpp"
 #include "task/replay_outcome.hpp"
 #include "task/replay_session.hpp"
 #include "task/session_result.hpp"
@@ -36,6 +38,7 @@ struct ReplayArgs {
   bool bless = false;    // --bless: rewrite --expected with this result
   bool json = false;
   view::DisplayOptions display;
+  StereoArgs stereo;
 };
 
 // The expected result of a suite entry, or an InputError naming the file. Read under a cap
@@ -324,8 +327,15 @@ void register_replay(CLI::App& app, Selected& selected) {
                 "Print one JSON object: what pourlab play --json prints, plus recorded (the recording's "
                 "result) and matches");
   view::add_display_options(*cmd, args->display);
+  add_stereo_options(*cmd, args->stereo);
   cmd->callback([args, &selected] {
-    selected.run = [args] { return run_replay(*args); };
+    selected.run = [args] {
+      if (args->stereo.head_station != 0)
+        throw InputError("replay: --head-station needs a live tracker (pourlab play --input tracker:PORT); a replay "
+                         "keeps no head");
+      args->display.stereo = resolve_stereo(args->stereo, task::data_dir().string());
+      return run_replay(*args);
+    };
     selected.json = &args->json;
   });
 }

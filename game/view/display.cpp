@@ -222,6 +222,8 @@ class GlDisplay final : public Display {
     h = std::max(h, 16);
     render::Scene scene = build_scene(world, overlay, *camera_, floor_, drawing_ms_, toggles_);
     scene.set = set_;
+    scene.stereo = opts_.stereo;
+    if (overlay.viewer_head) scene.stereo.head = overlay.viewer_head;
     if (window_ && toggles_.debug) scene.hud_right.push_back("frames: " + pacing());  // F3
     renderer_->draw(scene, w, h);
     drawing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

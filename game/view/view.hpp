@@ -56,6 +56,9 @@ struct DisplayOptions {
   /// asks for vsync and, unless it is given at a refresh rate of N or less, sleeps to keep
   /// to N (core/frame_pacer.hpp). Never changes a result: steps follow the recorded time.
   int max_fps = 60;
+  /// Stereo and the viewer's screen (--stereo, --eye-separation, the calibration's screen and
+  /// distance: game/app/support_stereo.hpp); off = the one picture, as before.
+  render::StereoView stereo;
 
   /// True when something asks for pictures offscreen (a snapshot, frames or a video).
   bool wants_pictures() const { return !snapshot.empty() || !frames_dir.empty() || !video.empty(); }
@@ -142,6 +145,10 @@ struct Overlay {
   std::vector<std::string> console;
   /// The language of the HUD's own words (time, PAUSED, the `?` overlay): view/ui_words.hpp.
   std::string language = "en";
+  /// The trainee's head (the midpoint of the eyes, cm in the screen's frame: render.hpp,
+  /// StereoView::head) from a tracker station on it; none = the eyes at the viewing
+  /// distance in front of the screen's centre. Drawing only: never recorded.
+  std::optional<Eigen::Vector3d> viewer_head;
 };
 
 /// The lines of the `?` overlay for an input kind (as Overlay::input_kind): its controls,

@@ -7,6 +7,7 @@ add_executable(app_tests
   hardened_inputs_test.cpp
   cli_hardening_test.cpp
   replay_suite_test.cpp
+  stereo_cli_test.cpp
   run_command.cpp
 )
 target_link_libraries(app_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)

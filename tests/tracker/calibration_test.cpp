@@ -3,6 +3,8 @@
 // marks, and the JSON file.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -215,15 +217,21 @@ TEST(CalibrationFile, RoundTripsAndTheDefaultIsTheBuiltIn) {
   std::filesystem::remove(path);
 }
 
+namespace {
+
+// What calibration_from_json says of `text` read as "cal.json" ("no error" when it takes it).
+std::string message(const std::string& text) {
+  try {
+    calibration_from_json(text, "cal.json");
+  } catch (const pourlab::InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
+}  // namespace
+
 TEST(CalibrationFile, BadFilesNameTheProblem) {
-  const auto message = [](const std::string& text) {
-    try {
-      calibration_from_json(text, "cal.json");
-    } catch (const pourlab::InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   const std::string good = to_json(Calibration{});
   EXPECT_NE(message("{").find("cal.json: not valid JSON"), std::string::npos);
   EXPECT_NE(message("[]").find("not a calibration file"), std::string::npos);
@@ -241,4 +249,37 @@ TEST(CalibrationFile, BadFilesNameTheProblem) {
   EXPECT_NE(message(edit("\"level_quaternion\": [\n    1.0", "\"level_quaternion\": [\n    3.0")).find("unit quaternion"),
             std::string::npos);
   EXPECT_THROW(load_calibration("/nonexistent/cal.json"), pourlab::InputError);
+}
+
+TEST(CalibrationFile, KeepsTheScreenAndViewingDistanceAndRefusesABadScreen) {
+  // Saved with the calibration for stereo (docs/rendering.md, "Stereo"); a file without
+  // them (every file from before) means the defaults.
+  Calibration c;
+  c.screen_width_cm = 60.2;
+  c.screen_height_cm = 33.9;
+  c.viewing_distance_cm = 75;
+  c.head_rest = Vector3d(-30, 2, -40);
+  const Calibration back = calibration_from_json(to_json(c), "mem");
+  EXPECT_DOUBLE_EQ(back.screen_width_cm, 60.2);
+  EXPECT_DOUBLE_EQ(back.screen_height_cm, 33.9);
+  EXPECT_DOUBLE_EQ(back.viewing_distance_cm, 75);
+  ASSERT_TRUE(back.head_rest.has_value());
+  EXPECT_TRUE(back.head_rest->isApprox(*c.head_rest));
+  const Calibration d = load_calibration(std::string(POURLAB_SOURCE_ROOT) + "/assets/calibration/default.json");
+  EXPECT_DOUBLE_EQ(d.screen_width_cm, Calibration{}.screen_width_cm);
+  EXPECT_DOUBLE_EQ(d.viewing_distance_cm, 60);
+  EXPECT_FALSE(d.head_rest.has_value());
+
+  const std::string good = to_json(Calibration{});
+  auto with = [&](const std::string& key, const std::string& value) {
+    nlohmann::json j = nlohmann::json::parse(good);
+    j[key] = nlohmann::json::parse(value);
+    return j.dump();
+  };
+  EXPECT_EQ(message(with("screen_size_cm", "[-3, 20]")),
+            "cal.json: 'screen_size_cm' must be [width, height] of the picture as shown, each 5..1000 cm");
+  EXPECT_NE(message(with("screen_size_cm", "[53]")).find("cal.json: 'screen_size_cm' must be an array of 2 numbers"),
+            std::string::npos);
+  EXPECT_NE(message(with("screen_size_cm", "\"big\"")).find("'screen_size_cm'"), std::string::npos);
+  EXPECT_NE(message(with("viewing_distance_cm", "0")).find("cal.json: 'viewing_distance_cm' must be"), std::string::npos);
 }
