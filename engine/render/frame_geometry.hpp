@@ -104,6 +104,10 @@ struct FrameGeometry {
   /// facing), and the renderer swaps each eye's in for its pictures.
   StereoMode stereo = StereoMode::off;
   std::array<EyeCamera, 2> eyes{};
+  /// The colour channels (r, g, b, a) the passes draw into: all of them, except while an
+  /// anaglyph's eye is drawn (the left eye red, the right eye green and blue). A pass that
+  /// masks colour off for a while restores this, not all four.
+  std::array<bool, 4> colour_mask{true, true, true, true};
   ShadowGeometry shadow;
   std::vector<ScreenLabel> labels;  // beside the marks (window pixels)
   /// Where each vessel's outer mesh lands on the screen (window pixels; empty when it is

@@ -149,7 +149,7 @@ void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
       gl.DepthMask(GL_FALSE);
       gl.Disable(GL_DEPTH_TEST);
       draw(gl, GL_TRIANGLES, v.cut);
-      gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      gl.ColorMask(f.colour_mask[0], f.colour_mask[1], f.colour_mask[2], f.colour_mask[3]);
       gl.DepthMask(GL_TRUE);
       gl.Enable(GL_DEPTH_TEST);
       gl.StencilFunc(GL_NOTEQUAL, 1, 0xff);

@@ -201,13 +201,16 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   stats.gpu_ms = ms_since(t1);
 }
 
-// Each eye is a whole frame of its own, drawn by the same passes with that eye's camera (the
-// shadow mask, which does not depend on the eye, is shared), then the two are composed
-// (stereo_compose.hpp). A set's still picture is not used: it holds one eye's view.
+// Each eye is drawn whole by the same passes with its own camera (the shadow mask, which
+// does not depend on the eye, is shared). Anaglyph: both eyes into the frame's own buffer,
+// the right one through a colour mask (plain masks: the left eye's red, the right eye's
+// green and blue; its clear clears only those, and the depth and stencil again). Side by side: each
+// eye into a framebuffer of half the width, blitted into its half (stereo_compose.hpp).
+// A set's still picture is not used: it holds one eye's view.
 void Renderer::Impl::draw_stereo(int w, int h) {
   const bool side_by_side = frame.stereo == StereoMode::side_by_side;
   const int widths[2] = {side_by_side ? w / 2 : w, side_by_side ? w - w / 2 : w};
-  ensure_stereo_targets(gl, eyes, widths[0], widths[1], h);
+  if (side_by_side) ensure_stereo_targets(gl, eyes, widths[0], widths[1], h);
   const EyeCamera centre{frame.eye, frame.view, frame.projection};
   auto use = [this](const EyeCamera& c) {
     frame.eye = c.eye;
@@ -215,11 +218,18 @@ void Renderer::Impl::draw_stereo(int w, int h) {
     frame.projection = c.projection;
     frame.view_projection = c.projection * c.view;
   };
+  // The left eye writes every channel (an unmasked write costs llvmpipe less than a masked
+  // one, which must read the pixel back), then the right eye's clear and draws replace
+  // green and blue everywhere: what is left of the left eye is its red.
+  constexpr std::array<std::array<bool, 4>, 2> kAnaglyphMasks{{{true, true, true, true}, {false, true, true, false}}};
+  const GLuint whole = ms_fbo != 0 ? ms_fbo : fbo;
   for (int i = 0; i < 2; ++i) {
     use(frame.eyes[static_cast<std::size_t>(i)]);
     frame.width = widths[i];
-    const GLuint target = ms_fbo != 0 ? ms_fbo : eyes.fbo[i];
-    begin_frame(gl, target, frame);
+    if (!side_by_side) frame.colour_mask = kAnaglyphMasks[static_cast<std::size_t>(i)];
+    const auto& m = frame.colour_mask;
+    gl.ColorMask(m[0], m[1], m[2], m[3]);
+    begin_frame(gl, side_by_side && ms_fbo == 0 ? eyes.fbo[i] : whole, frame);
     set_pass(gl, gpu, frame);
     liquid_pass(gl, gpu, frame);
     particle_pass(gl, gpu, frame);
@@ -232,21 +242,28 @@ void Renderer::Impl::draw_stereo(int w, int h) {
       // is (a side-by-side display stretches each half back to the full width).
       frame.width = w;
       hud_pass(gl, gpu, frame, static_cast<int>(hud.size()));
-    }
-    if (ms_fbo != 0) {
-      gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
-      gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, eyes.fbo[i]);
-      gl.BlitFramebuffer(0, 0, widths[i], h, 0, 0, widths[i], h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      if (ms_fbo != 0) {
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
+        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, eyes.fbo[i]);
+        gl.BlitFramebuffer(0, 0, widths[i], h, 0, 0, widths[i], h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      }
     }
   }
+  frame.colour_mask = {true, true, true, true};
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   use(centre);
   frame.width = w;
   if (side_by_side) {
     compose_side_by_side(gl, eyes, fbo);
-  } else {
-    // The HUD over the composed picture, the same in both eyes: on the screen's plane.
-    compose_anaglyph(gl, eyes, gpu.vao_empty, fbo, w, h);
-    hud_pass(gl, gpu, frame, static_cast<int>(hud.size()));
+    return;
+  }
+  // The HUD over both eyes, the same in each: on the screen's plane.
+  hud_pass(gl, gpu, frame, static_cast<int>(hud.size()));
+  if (ms_fbo != 0) {
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+    gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
   }
 }
 

@@ -4,24 +4,10 @@
 #include <string>
 
 #include "render/render.hpp"
-#include "render/shaders.hpp"
 
 namespace pourlab::render {
 
 namespace {
-
-// Plain channel masks: the red filter passes the left eye's red, the cyan filter the right
-// eye's green and blue. (A Dubois-style matrix would mix all six channels to cut ghosting
-// and keep more colour; it costs the same pass and is left for a measured need.)
-const char* const kAnaglyphFragment = R"(#version 330 core
-in vec2 v_uv;
-uniform sampler2D u_left;
-uniform sampler2D u_right;
-out vec4 o_color;
-void main() {
-  o_color = vec4(texture(u_left, v_uv).r, texture(u_right, v_uv).gb, 1.0);
-}
-)";
 
 void release_eye(const Gl& gl, StereoTargets& t, int i) {
   if (t.fbo[i] != 0) gl.DeleteFramebuffers(1, &t.fbo[i]);
@@ -57,13 +43,6 @@ void make_eye(const Gl& gl, StereoTargets& t, int i, int w, int h) {
 }  // namespace
 
 void ensure_stereo_targets(const Gl& gl, StereoTargets& t, int left_w, int right_w, int h) {
-  if (t.anaglyph == 0) {
-    // The blur's full-screen triangle (shaders.cpp) with its v_uv.
-    t.anaglyph = build_program(gl, "anaglyph", kBlurVertex, kAnaglyphFragment, {});
-    gl.UseProgram(t.anaglyph);
-    gl.Uniform1i(gl.GetUniformLocation(t.anaglyph, "u_left"), 0);
-    gl.Uniform1i(gl.GetUniformLocation(t.anaglyph, "u_right"), 1);
-  }
   const int widths[2] = {left_w, right_w};
   for (int i = 0; i < 2; ++i) {
     if (t.fbo[i] != 0 && t.width[i] == widths[i] && t.height == h) continue;
@@ -75,27 +54,7 @@ void ensure_stereo_targets(const Gl& gl, StereoTargets& t, int left_w, int right
 
 void delete_stereo_targets(const Gl& gl, StereoTargets& t) {
   for (int i = 0; i < 2; ++i) release_eye(gl, t, i);
-  if (t.anaglyph != 0) gl.DeleteProgram(t.anaglyph);
-  t.anaglyph = 0;
   t.height = 0;
-}
-
-void compose_anaglyph(const Gl& gl, const StereoTargets& t, GLuint vao_empty, GLuint framebuffer, int w, int h) {
-  gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  gl.Viewport(0, 0, w, h);
-  gl.Disable(GL_DEPTH_TEST);
-  gl.Disable(GL_BLEND);
-  gl.Disable(GL_STENCIL_TEST);
-  gl.UseProgram(t.anaglyph);
-  for (int i = 0; i < 2; ++i) {
-    gl.ActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(i));
-    gl.BindTexture(GL_TEXTURE_2D, t.colour[i]);
-  }
-  gl.BindVertexArray(vao_empty);
-  gl.DrawArrays(GL_TRIANGLES, 0, 3);
-  gl.ActiveTexture(GL_TEXTURE1);
-  gl.BindTexture(GL_TEXTURE_2D, 0);
-  gl.ActiveTexture(GL_TEXTURE0);
 }
 
 void compose_side_by_side(const Gl& gl, const StereoTargets& t, GLuint framebuffer) {
