@@ -136,6 +136,15 @@ struct Renderer::Impl {
 
   void draw(const Scene& scene, int w, int h);
   void draw_stereo(int w, int h);
+
+  // Multisampling's resolve of the w x h corner of ms_fbo into `target`: each pixel becomes
+  // the mean of its samples.
+  void resolve_into(GLuint target, int w, int h) {
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, target);
+  }
 };
 
 void Renderer::Impl::draw(const Scene& scene, int w, int h) {
@@ -190,13 +199,7 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   glass_pass(gl, gpu, frame);
   mark_pass(gl, gpu, frame);
   hud_pass(gl, gpu, frame, static_cast<int>(hud.size()));
-  if (ms_fbo != 0) {
-    // Resolve: each pixel becomes the mean of its samples.
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
-    gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  }
+  if (ms_fbo != 0) resolve_into(fbo, w, h);
   gl.Finish();
   stats.gpu_ms = ms_since(t1);
 }
@@ -242,11 +245,7 @@ void Renderer::Impl::draw_stereo(int w, int h) {
       // is (a side-by-side display stretches each half back to the full width).
       frame.width = w;
       hud_pass(gl, gpu, frame, static_cast<int>(hud.size()));
-      if (ms_fbo != 0) {
-        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
-        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, eyes.fbo[i]);
-        gl.BlitFramebuffer(0, 0, widths[i], h, 0, 0, widths[i], h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      }
+      if (ms_fbo != 0) resolve_into(eyes.fbo[i], widths[i], h);
     }
   }
   frame.colour_mask = {true, true, true, true};
@@ -259,12 +258,7 @@ void Renderer::Impl::draw_stereo(int w, int h) {
   }
   // The HUD over both eyes, the same in each: on the screen's plane.
   hud_pass(gl, gpu, frame, static_cast<int>(hud.size()));
-  if (ms_fbo != 0) {
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
-    gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  }
+  if (ms_fbo != 0) resolve_into(fbo, w, h);
 }
 
 Renderer::Renderer(Context& context) : impl_(std::make_unique<Impl>(context)) {}
