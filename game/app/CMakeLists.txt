@@ -33,15 +33,17 @@ add_library(pourlab_app_support STATIC
   screen_cards.cpp
   screen_sign_in.cpp
   session_sound.cpp
+  session_touch.cpp
   support_game.cpp
   support_numbers.cpp
   support_play.cpp
   support_stereo.cpp
   support_tracker.cpp
   task_watch.cpp
+  touch_plan.cpp
 )
 pourlab_part_headers(pourlab_app_support PUBLIC attempt_replay_path.hpp course_menu.hpp instructor_settings.hpp
-  screen_cards.hpp screen_sign_in.hpp session_sound.hpp support_game.hpp support_numbers.hpp support_play.hpp support_stereo.hpp support_tracker.hpp task_watch.hpp
+  screen_cards.hpp screen_sign_in.hpp session_sound.hpp session_touch.hpp support_game.hpp support_numbers.hpp support_play.hpp support_stereo.hpp support_tracker.hpp task_watch.hpp touch_plan.hpp
   PRIVATE audio_device.hpp)
 # The window's sound (audio_device.cpp): SDL2 audio, beside the view's SDL2 video.
 pkg_check_modules(APP_SDL2 REQUIRED IMPORTED_TARGET sdl2)

@@ -21,6 +21,7 @@
 #include "app/screen_cards.hpp"
 #include "app/screen_sign_in.hpp"
 #include "app/session_sound.hpp"
+#include "app/session_touch.hpp"
 #include "app/support_game.hpp"
 #include "app/support_numbers.hpp"
 #include "app/support_play.hpp"
@@ -71,6 +72,7 @@ struct PlayArgs {
   long watch_count = 0;   // --watch-count N: end after N plays (0 = at SIGINT / SIGTERM)
   std::string audio_out;  // --audio-out FILE.wav: the session's sound (docs/audio.md)
   bool mute = false;      // --mute: no sound device in the window
+  bool no_rumble = false; // --no-rumble: the gamepad's motors stay still (docs/rendering.md, "Touch")
   std::string lang;     // --lang CODE (default from LC_ALL / LC_MESSAGES / LANG, view/ui_words.hpp)
   view::DisplayOptions display;
 };
@@ -124,8 +126,12 @@ Recording start_recording(const PlayArgs& a, task::Session& session, const std::
 // records (with --trainee), and its result shown on the terminal (human or --json). Returns
 // play's exit code for it.
 int finish_session(const PlayArgs& a, const task::Session& session, const PlayOutcome& out, const Recording& rec,
-                   records::RecordsStore* store, const task::SigningKey* key, std::optional<records::Attempt>* added = nullptr) {
-  const nlohmann::json result = task::session_json(session, out.score, out.frames);
+                   records::RecordsStore* store, const task::SigningKey* key, std::optional<records::Attempt>* added = nullptr,
+                   const std::optional<nlohmann::json>& touch = std::nullopt) {
+  nlohmann::json result = task::session_json(session, out.score, out.frames);
+  // What the gamepad's motors were sent: in the result (and so the replay) only when
+  // something was, so every other result and replay is as it was.
+  if (touch) result["touch"] = *touch;
   if (rec.replay && !a.record.empty()) {
     const bool folder = is_record_folder(a.record);
     const std::string file =
@@ -238,9 +244,10 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   };
   int code = 0;
   std::optional<records::Attempt> recorded;  // the attempt just added, for the result screen
+  SessionTouch touch([&display](const Rumble& r) { return display.rumble(r.low, r.high, r.ms); }, !a.no_rumble);
   g.on_end = [&](task::Session& s, const PlayOutcome& out) {
     recorded.reset();
-    code = finish_session(a, s, out, recording, store.get(), key ? &*key : nullptr, &recorded);
+    code = finish_session(a, s, out, recording, store.get(), key ? &*key : nullptr, &recorded, touch.stats_json());
   };
   if (store) g.menu_stats = [&](const std::filesystem::path& task) { return menu_stats(*store, a.trainee, task, a.lang); };
   if (store) {
@@ -264,9 +271,13 @@ int run_windowed_game(const PlayArgs& a, view::Display& display) {
   SessionSound sound(SoundOptions{a.audio_out, !a.mute, a.seed});
   g.on_start = [&, recorder = g.on_start](task::Session& s) {
     sound.start();
+    touch.start();
     recorder(s);
   };
-  g.on_frame = [&](const task::Session& s) { sound.frame(s.world()); };
+  g.on_frame = [&](const task::Session& s) {
+    sound.frame(s.world());
+    touch.frame(s);
+  };
   const auto last = run_game(g, display);
   sound.finish();
   // A trainee leaving the menu ends a game, not a failed test; one exercise keeps play's codes.
@@ -368,11 +379,14 @@ int run_play(const PlayArgs& a) {
   std::unique_ptr<SessionSound> sound;
   if (!a.audio_out.empty() || (window && !a.mute))
     sound = std::make_unique<SessionSound>(SoundOptions{a.audio_out, window && !a.mute, a.seed});
-  const PlayOutcome out = run_session(session, display.get(), a.frames, [&sound](const task::Session& s) {
+  view::Display* shown = display.get();
+  SessionTouch touch([shown](const Rumble& r) { return shown && shown->rumble(r.low, r.high, r.ms); }, !a.no_rumble);
+  const PlayOutcome out = run_session(session, display.get(), a.frames, [&sound, &touch](const task::Session& s) {
     if (sound) sound->frame(s.world());
+    touch.frame(s);
   });
   if (sound) sound->finish();
-  return finish_session(a, session, out, recording, store.get(), key ? &*key : nullptr);
+  return finish_session(a, session, out, recording, store.get(), key ? &*key : nullptr, nullptr, touch.stats_json());
 }
 
 }  // namespace
@@ -435,6 +449,9 @@ void register_play(CLI::App& app, Selected& selected) {
                   "Write the session's sound to FILE.wav (16-bit PCM, 48 kHz, mono; the same inputs give the same bytes; "
                   "docs/audio.md)");
   cmd->add_flag("--mute", args->mute, "In a window: no sound device is opened (--audio-out still writes its file)");
+  cmd->add_flag("--no-rumble", args->no_rumble,
+                "With a gamepad: no rumble (by default a pulse for each caught burst, a low rumble while pouring; "
+                "docs/rendering.md, \"Touch\")");
   view::add_display_options(*cmd, args->display);
   add_stereo_options(*cmd, args->stereo);
   cmd->callback([args, &selected] {

@@ -112,6 +112,20 @@ std::string pauses_text(const std::vector<task::ReplayPause>& pauses, double dt)
   return out;
 }
 
+// The recorded result's "touch" (what the gamepad's motors were sent), or null without one.
+const nlohmann::json* touch_of(const nlohmann::json& recorded) {
+  if (!recorded.is_object() || !recorded.contains("touch") || !recorded["touch"].is_object()) return nullptr;
+  return &recorded["touch"];
+}
+
+// "touch: 14 pulses, 2.35 s of rumble, peak 0.62 (sent to the gamepad while it was played)".
+std::string touch_text(const nlohmann::json& t) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "touch: %ld pulses, %.2f s of rumble, peak %.2f (sent to the gamepad while it was played)",
+                t.value("pulses", 0L), t.value("on_s", 0.0), t.value("peak", 0.0));
+  return buf;
+}
+
 // The pose ages (docs/replay-format.md, "Pose ages") for --json and in words.
 nlohmann::json pose_ages_json(const std::vector<task::ReplayPoseAge>& ages) {
   const auto s = task::summarize_pose_ages(ages);
@@ -268,6 +282,9 @@ int run_replay(const ReplayArgs& a) {
   const bool recording_moved = !differences.empty() || session.task_hash() != head.task_hash;
   if (a.bless && recording_moved) rebless_recording(a.file, recording, session.task_hash(), replayed);
 
+  // What the gamepad's motors were sent while it was played (docs/replay-format.md, "Touch"):
+  // the recording's own, since a replay has no gamepad to send to.
+  if (const auto* t = touch_of(head.result)) result["touch"] = *t;
   if (a.json) {
     std::cout << result.dump(2) << "\n";
   } else {
@@ -276,6 +293,7 @@ int run_replay(const ReplayArgs& a) {
               << task::signed_text(signature) << "\n";
     if (!recording.pauses.empty()) std::cout << pauses_text(recording.pauses, head.dt) << "\n";
     if (!recording.pose_ages.empty()) std::cout << pose_ages_text(recording.pose_ages) << "\n";
+    if (const auto* t = touch_of(head.result)) std::cout << touch_text(*t) << "\n";
     if (rescore) {
       std::cout << "rescored under " << session.task_file() << " (hash " << task::hex64(session.task_hash())
                 << "); the recording was of " << head.task_file << " (hash " << task::hex64(head.task_hash)

@@ -85,6 +85,8 @@ class GlDisplay final : public Display {
     context_.reset();
   }
 
+  bool rumble(double low, double high, int ms) override { return window_ && pads_->rumble(low, high, ms); }
+
   std::string describe() const override {
     if (!context_) return "headless";
     return window_ ? "window" : "offscreen (" + context_->name() + ")";

@@ -216,6 +216,11 @@ class Display {
   /// plugged in, else "mouse"; "demo" without a window (headless runs keep the demo).
   virtual std::string preferred_input() const { return describe() == "window" ? "mouse" : "demo"; }
 
+  /// The gamepad's rumble (the thin seam of touch, game/app/touch_plan.hpp): both motors'
+  /// strengths 0..1 for `ms` milliseconds, to every plugged-in controller that rumbles
+  /// (SDL_GameControllerRumble). True when one took it; false without a window or a pad.
+  virtual bool rumble(double /*low*/, double /*high*/, int /*ms*/) { return false; }
+
   /// The wall-clock time of the last draw (ms), for the HUD's frame-time split.
   virtual double last_drawing_ms() const = 0;
 

@@ -157,6 +157,14 @@ void Gamepads::on_event(const SDL_Event& e) {
   }
 }
 
+bool Gamepads::rumble(double low, double high, int ms) {
+  const auto level = [](double v) { return static_cast<Uint16>(std::clamp(v, 0.0, 1.0) * 65535.0 + 0.5); };
+  bool taken = false;
+  for (auto* p : pads_)
+    taken = SDL_GameControllerRumble(p, level(low), level(high), static_cast<Uint32>(std::max(0, ms))) == 0 || taken;
+  return taken;
+}
+
 void Gamepads::read(HandState& hand) {
   // A stick at rest reads a few hundred counts off zero; ignore the inner 15 %.
   auto axis = [](SDL_GameController* p, SDL_GameControllerAxis a) {

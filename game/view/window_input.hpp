@@ -84,6 +84,8 @@ class Gamepads {
   Gamepads& operator=(const Gamepads&) = delete;
   void on_event(const SDL_Event& event);
   void read(HandState& hand);
+  /// SDL_GameControllerRumble on every pad (strengths 0..1); true when one took it.
+  bool rumble(double low, double high, int ms);
 
  private:
   std::vector<SDL_GameController*> pads_;

@@ -22,7 +22,8 @@ set_tests_properties(app.watch PROPERTIES LABELS app TIMEOUT 120)
 
 # The game's screens (menu, error screen, restart, result) against a scripted display.
 add_executable(game_tests game_test.cpp screen_cards_test.cpp hud_clearance_test.cpp languages_test.cpp
-  attempt_replay_path_test.cpp course_menu_test.cpp instructor_settings_test.cpp task_watch_test.cpp)
+  attempt_replay_path_test.cpp course_menu_test.cpp instructor_settings_test.cpp task_watch_test.cpp
+  touch_plan_test.cpp)
 target_link_libraries(game_tests PRIVATE pourlab_app_support pourlab_task pourlab_tracker
                       pourlab_liquid pourlab_records pourlab_script pourlab_view_internals
                       pourlab_render_internals pourlab_version GTest::gtest_main)
