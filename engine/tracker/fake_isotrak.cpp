@@ -107,6 +107,7 @@ struct FakeIsotrak::Impl {
   bool wrong_baud = false;
   LineNoise noise;
   std::optional<DevicePose> held;  // hold(): still at this pose, whatever the motion
+  std::optional<DevicePose> held_station[3];  // hold(pose, station): one receiver only (1, 2)
   std::optional<Eigen::Vector3d> hemisphere;  // set by H: reports are mirrored into it
   steady_clock::time_point revive_at = steady_clock::time_point::max();
   steady_clock::time_point reinit_until{};
@@ -174,8 +175,10 @@ struct FakeIsotrak::Impl {
     }
   }
 
-  DevicePose pose_of(long n) {
-    DevicePose p = held ? *held
+  DevicePose pose_of(long n, int station) {
+    const std::optional<DevicePose>& own = held_station[station >= 1 && station <= 2 ? station : 0];
+    DevicePose p = own ? *own
+                   : held ? *held
                    : motion.empty() ? built_in_motion(n, config.rate_hz)
                                     : motion[static_cast<std::size_t>(n) % motion.size()];
     if (noise.jitter_cm > 0) {
@@ -198,7 +201,7 @@ struct FakeIsotrak::Impl {
     const long n = stats.records;
     for (int station = 1; station <= config.stations; ++station) {
       const bool bad_station = chance(noise.bad_station);
-      std::string rec = encode_record(stats.format, bad_station ? 7 : station, ' ', pose_of(n));
+      std::string rec = encode_record(stats.format, bad_station ? 7 : station, ' ', pose_of(n, station));
       if (chance(noise.corrupt)) {
         const std::size_t i = std::uniform_int_distribution<std::size_t>(1, rec.size() - 1)(rng);
         rec[i] = stats.format.encoding == Encoding::binary ? static_cast<char>(rec[i] | 0x80) : 'x';
@@ -355,6 +358,12 @@ void FakeIsotrak::set_dead(bool dead) {
 void FakeIsotrak::hold(const DevicePose& pose) {
   std::lock_guard lock(impl_->mutex);
   impl_->held = pose;
+}
+
+void FakeIsotrak::hold(const DevicePose& pose, int station) {
+  if (station < 1 || station > 2) throw InputError("fake-isotrak: hold: station must be 1 or 2");
+  std::lock_guard lock(impl_->mutex);
+  impl_->held_station[station] = pose;
 }
 
 void FakeIsotrak::set_wrong_baud(bool wrong) {

@@ -85,6 +85,9 @@ class FakeIsotrak {
   /// The receiver holds still at `pose` from the next record on (instead of its motion), as
   /// a trainee holding the cup on a mark does; the in-game calibration's tests use it.
   void hold(const DevicePose& pose);
+  /// The same for one station's receiver only (1 or 2: the cup's and the head's), which then
+  /// holds still while the other keeps its motion or its own hold.
+  void hold(const DevicePose& pose, int station);
   FakeIsotrakStats stats() const;
 
   /// Record n of the built-in motion at `rate_hz`: the receiver circling 25 cm in front

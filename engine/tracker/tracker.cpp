@@ -25,6 +25,10 @@ void validate(const TrackerConfig& c) {
                                    "; expected one of 1200, 2400, 4800, 9600, 19200, 38400, 57600, 115200, 230400"));
   validate(c.format);
   if (c.station < 0 || c.station > 4) throw InputError(at(where, "station must be 0 (any) or 1-4"));
+  if (c.head_station < 0 || c.head_station > 4) throw InputError(at(where, "the head's station must be 0 (none) or 1-4"));
+  if (c.head_station != 0 && (c.station == 0 || c.station == c.head_station))
+    throw InputError(at(where, "the head's station " + std::to_string(c.head_station) + " must differ from the cup's (" +
+                                   std::to_string(c.station) + ", which must be 1-4)"));
   if (!c.hemisphere.allFinite() || c.hemisphere.norm() > 1e6)
     throw InputError(at(where, "the hemisphere must be a finite vector (0, 0, 0 = the device's own)"));
   if (c.watchdog.count() <= 0 || c.status_timeout.count() <= 0)
@@ -32,9 +36,11 @@ void validate(const TrackerConfig& c) {
 }
 
 struct Tracker::Impl {
-  explicit Impl(TrackerConfig c) : config(std::move(c)), handoff(config.queue_capacity, "connecting") {}
+  explicit Impl(TrackerConfig c)
+      : config(std::move(c)), handoff(config.queue_capacity, "connecting"), head_handoff(0, "connecting") {}
   TrackerConfig config;
   SampleHandoff handoff;
+  SampleHandoff head_handoff;  // the head station's records (only latest() is used)
   std::atomic<bool> stop{false};
   std::atomic<std::uint64_t> bytes{0};
   std::atomic<std::uint64_t> rejected{0};
@@ -69,9 +75,14 @@ struct Tracker::Impl {
       if (n) parser.push(buffer, n);
       bool any = false;
       while (auto r = parser.next()) {
-        if (config.station != 0 && r->station != config.station) continue;
+        const bool head = config.head_station != 0 && r->station == config.head_station;
+        if (!head && config.station != 0 && r->station != config.station) continue;
         const Eigen::Vector3d p = sides[static_cast<std::size_t>(r->station) % sides.size()].unfold(r->position_cm());
         r->position = {p.x(), p.y(), p.z()};
+        if (head) {  // the head's records go aside; the cup's alone keep the link alive
+          head_handoff.publish(*r, arrival);
+          continue;
+        }
         handoff.publish(*r, arrival);
         any = true;
       }
@@ -135,6 +146,8 @@ Tracker::~Tracker() {
 }
 
 std::optional<Sample> Tracker::latest() const { return impl_->handoff.latest(); }
+
+std::optional<Sample> Tracker::latest_head() const { return impl_->head_handoff.latest(); }
 
 std::size_t Tracker::take_all(std::vector<Sample>& out) { return impl_->handoff.take_all(out); }
 

@@ -176,6 +176,10 @@ struct TrackerConfig {
   RecordFormat format = quaternion_ascii();
   bool continuous = true;           // false: polled, one `P` per record
   int station = 1;                  // records of other stations are ignored; 0 = any
+  /// A second receiver on the trainee's head (the head-coupled view, docs/rendering.md,
+  /// "Stereo"): its records are kept apart, for latest_head(); 0 = none. Not `station`,
+  /// and `station` must then name one (not 0 = any).
+  int head_station = 0;
   bool boresight = false;           // send `B<station>` (the device's own boresight)
   /// The half-space the receiver works in, sent as `H<station>,x,y,z` (the ISOTRAK cannot
   /// tell p from -p and reports the point on this side). Default: forward (+x, where the
@@ -236,6 +240,9 @@ class PoseSource {
   /// the baud rate; a UDP datagram's is negligible): the part of the input's latency that
   /// the arrival time cannot show (docs/tracker.md, "Smoothing and prediction").
   virtual double transfer_seconds() const = 0;
+  /// The newest record of the head's station (TrackerConfig::head_station), or nothing:
+  /// none configured, none yet, or a device with one station.
+  virtual std::optional<Sample> latest_head() const { return std::nullopt; }
 };
 
 class Tracker : public PoseSource {
@@ -252,6 +259,7 @@ class Tracker : public PoseSource {
   LinkState state() const override;
   std::string where() const override { return config().port; }
   double transfer_seconds() const override;
+  std::optional<Sample> latest_head() const override;
   const TrackerConfig& config() const;
 
  private:

@@ -458,6 +458,13 @@ void register_play(CLI::App& app, Selected& selected) {
     selected.run = [args] {
       PlayArgs a = *args;
       a.display.stereo = resolve_stereo(a.stereo, task::data_dir().string());
+      if (a.stereo.head_station != 0) {
+        // The head rides on the cup's tracker as its second station (tracker:PORT,head=N).
+        if (a.input.rfind("tracker:", 0) != 0)
+          throw InputError("play: --head-station needs --input tracker:PORT (the head's receiver is a second "
+                           "station of the cup's tracker)");
+        a.input += ",head=" + std::to_string(a.stereo.head_station);
+      }
       if (a.lang.empty()) a.lang = view::language_from_environment();
       if (a.watch && (!a.record.empty() || !a.trainee.empty() || !a.records.empty()))
         throw InputError("play: --watch is for authors: it records nothing (no --record, --trainee or --records)");

@@ -79,6 +79,7 @@ view::Overlay overlay_for(const task::Session& s) {
   o.next_tap = next.tap;
   o.next_tap_in = next.in;
   if (s.input() != nullptr) o.input_kind = input_kind(s.input()->name());
+  if (s.input() != nullptr) o.head_offset = s.input()->head_offset();  // the head-coupled view
   o.task_controls = s.controls();
   return o;
 }

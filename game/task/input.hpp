@@ -4,6 +4,7 @@
 // driver), replay:FILE (a recorded pose stream) -- so the task runtime neither knows nor
 // cares who is at the controls, and a recording captures any of them the same way.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,11 @@ class PoseInput {
   /// it as where the hand now is, so the vessel does not jump on the next sample. A source
   /// that gives absolute poses (demo, replay) ignores it.
   virtual void re_anchor(const geometry::Pose& pose) { (void)pose; }
+  /// Where the trainee's head is against where it sat at rest (centred in front of the
+  /// screen at the viewing distance), cm in the screen's frame (x right, y up, z towards
+  /// the viewer), from a tracker station on the head: the head-coupled view's (drawing
+  /// only, never recorded). None: no head is tracked.
+  virtual std::optional<Eigen::Vector3d> head_offset() const { return std::nullopt; }
 };
 
 }  // namespace pourlab::task

@@ -31,6 +31,16 @@ std::string TrackerInput::name() const {
   return tracker::is_opentrack_spec(where) ? where : "tracker:" + where;
 }
 
+std::optional<Eigen::Vector3d> TrackerInput::head_offset() const {
+  const auto head = source_->latest_head();
+  if (!head) return std::nullopt;
+  const Eigen::Vector3d p = head->record.position_cm();
+  if (!head_rest_) head_rest_ = calibration_.head_rest.value_or(p);
+  // The screen faces the trainee as the scene does: its axes are the scene's (the
+  // calibration's axes without the yaw, which turns the table's marks, not the screen).
+  return Eigen::Vector3d(calibration_.axes * (p - *head_rest_));
+}
+
 InputSample TrackerInput::sample(double sim_t, const geometry::Pose& current) {
   InputSample out;
   const auto newest = source_->latest();
@@ -126,11 +136,13 @@ std::unique_ptr<PoseInput> make_tracker_input(const std::string& given, const st
     if (key == "baud") {
       // Strict: std::stoi read "96x" as 96 and "1e9" as 1.
       config.baud = static_cast<int>(parse_int(value, "--input " + quote(given) + ": baud", 1, std::numeric_limits<int>::max()));
+    } else if (key == "head") {
+      config.head_station = static_cast<int>(parse_int(value, "--input " + quote(given) + ": head", 1, 4));
     } else if (key == "format" && (value == "ascii" || value == "binary")) {
       config.format = value == "ascii" ? tracker::quaternion_ascii() : tracker::quaternion_binary();
     } else {
       throw InputError("--input " + quote(given) + ": unknown option " + quote(option) +
-                       ", expected baud=B, format=ascii|binary or raw");
+                       ", expected baud=B, format=ascii|binary, head=N or raw");
     }
   }
   tracker::validate(config);

@@ -43,6 +43,10 @@ class TrackerInput : public PoseInput {
   /// its time on the wire) to the sample: the input's latency, for the HUD.
   double last_latency() const { return last_latency_; }
   bool filtered() const { return filter_.has_value(); }
+  /// The head station's newest position (TrackerConfig::head_station) mapped into the
+  /// screen's frame by the calibration's axes, less its rest (the calibration's head_rest,
+  /// else the first head record of the session).
+  std::optional<Eigen::Vector3d> head_offset() const override;
 
  private:
   std::unique_ptr<tracker::PoseSource> source_;
@@ -58,9 +62,11 @@ class TrackerInput : public PoseInput {
   bool streamed_ = false;
   bool lost_ = false;  // the last sample was invalid
   PoseEase ease_;
+  mutable std::optional<Eigen::Vector3d> head_rest_;  // tracker frame: the calibration's, else the first record
 };
 
-/// "tracker:PORT[,baud=B][,format=ascii|binary][,raw]" or "opentrack[:PORT][,bind=ADDR][,raw]"
+/// "tracker:PORT[,baud=B][,format=ascii|binary][,head=N][,raw]" (head=N: the station on the
+/// trainee's head, for the head-coupled view) or "opentrack[:PORT][,bind=ADDR][,raw]"
 /// -> a TrackerInput with the calibration at `calibration_path` (empty: the user's from
 /// `pourlab calibrate` for that device, else the shipped default under `root`). `raw` turns
 /// the smoothing and prediction off. Throws InputError naming a bad spec or calibration file.

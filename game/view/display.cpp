@@ -225,7 +225,8 @@ class GlDisplay final : public Display {
     render::Scene scene = build_scene(world, overlay, *camera_, floor_, drawing_ms_, toggles_);
     scene.set = set_;
     scene.stereo = opts_.stereo;
-    if (overlay.viewer_head) scene.stereo.head = overlay.viewer_head;
+    if (overlay.head_offset)
+      scene.stereo.head = Eigen::Vector3d(0, 0, opts_.stereo.viewing_distance_cm) + *overlay.head_offset;
     if (window_ && toggles_.debug) scene.hud_right.push_back("frames: " + pacing());  // F3
     renderer_->draw(scene, w, h);
     drawing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -145,10 +145,11 @@ struct Overlay {
   std::vector<std::string> console;
   /// The language of the HUD's own words (time, PAUSED, the `?` overlay): view/ui_words.hpp.
   std::string language = "en";
-  /// The trainee's head (the midpoint of the eyes, cm in the screen's frame: render.hpp,
-  /// StereoView::head) from a tracker station on it; none = the eyes at the viewing
-  /// distance in front of the screen's centre. Drawing only: never recorded.
-  std::optional<Eigen::Vector3d> viewer_head;
+  /// The trainee's head against its rest (cm in the screen's frame: task::PoseInput::
+  /// head_offset) from a tracker station on it: the eyes' midpoint is then this plus the
+  /// viewing distance in front of the screen's centre (render.hpp, StereoView::head); none =
+  /// at rest. Drawing only: never recorded.
+  std::optional<Eigen::Vector3d> head_offset;
 };
 
 /// The lines of the `?` overlay for an input kind (as Overlay::input_kind): its controls,

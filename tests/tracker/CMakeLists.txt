@@ -45,7 +45,9 @@ endif()
 # The tracker:PORT input lives in game/task, a library of its own (pourlab_input_tracker) so
 # its test needs neither Lua nor the task runtime.
 add_executable(tracker_input_tests input_tracker_test.cpp pose_ease_test.cpp)
-target_link_libraries(tracker_input_tests PRIVATE pourlab_input_tracker pourlab_tracker_internals GTest::gtest_main)
+# render's internals for the head-coupled view's geometry (render/stereo_view.hpp).
+target_link_libraries(tracker_input_tests PRIVATE pourlab_input_tracker pourlab_tracker_internals pourlab_render_internals
+                      GTest::gtest_main)
 target_compile_definitions(tracker_input_tests PRIVATE POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tracker_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracker)
 

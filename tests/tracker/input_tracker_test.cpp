@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "core/errors.hpp"
+#include "render/stereo_view.hpp"
 #include "task/input_tracker.hpp"
 #include "tracker/opentrack.hpp"
 #include "test_support.hpp"
@@ -124,4 +125,58 @@ TEST(TrackerInput, OpentrackThroughItsShippedCalibrationSmoothedOrRaw) {
   }
   EXPECT_THROW(task::make_tracker_input("opentrack:0", "", root), InputError);
   EXPECT_THROW(task::make_tracker_input("opentrack:4242,baud=9600", "", root), InputError);
+}
+
+// The head-coupled view (docs/rendering.md, "Stereo"): the fake tracker's second station on
+// the head, held at rest and then moved; the input's offset in the screen's frame, and the
+// view it makes: a point on the screen stays, one behind it follows the head part of the way
+// (x = h + (p - h) z / (z + d)), one in front moves the other way.
+TEST(TrackerInput, AHeadMovedLeftShiftsTheViewAsTheGeometrySays) {
+  FakeIsotrakConfig dc = fast_device();
+  dc.stations = 2;
+  FakeIsotrak device(dc);
+  // Both in the source's working half-space (+x, TrackerConfig::hemisphere): the head sits
+  // above and beyond the cup from the source.
+  const DevicePose cup{{25, 2, 0}, {0, 0, 0}}, rest{{45, 0, -30}, {0, 0, 0}};
+  device.hold(cup, 1);
+  device.hold(rest, 2);
+  TrackerConfig c = fast_config(device.path());
+  c.head_station = 2;
+  task::TrackerInput input(c, Calibration{});
+  const geometry::Pose current;
+  ASSERT_TRUE(eventually([&] { return input.sample(0, current).valid && input.head_offset().has_value(); }))
+      << input.device().status().message;
+  EXPECT_NEAR(input.sample(0, current).pose.position.x(), 2.0, 0.01) << "the cup is station 1's, not the head's";
+  EXPECT_TRUE(input.head_offset()->isZero(1e-6)) << "the first head record is the rest";
+
+  // 10 cm to the trainee's left: the source's y points right.
+  device.hold({{45, -10, -30}, {0, 0, 0}}, 2);
+  ASSERT_TRUE(eventually([&] { return input.head_offset()->x() < -9.99; }));
+  const Eigen::Vector3d offset = *input.head_offset();
+  EXPECT_NEAR(offset.x(), -10, 1e-6);
+  EXPECT_NEAR(offset.y(), 0, 1e-6);
+  EXPECT_NEAR(offset.z(), 0, 1e-6);
+  EXPECT_NEAR(input.sample(0, current).pose.position.x(), 2.0, 0.01) << "the cup did not move";
+
+  render::StereoView v;
+  v.head = Eigen::Vector3d(0, 0, v.viewing_distance_cm) + offset;
+  const render::Camera cam{{0, 0, 60}, {0, 0, 0}, 40};
+  const double s = render::stereo_scale(cam, v);
+  const render::EyeCamera eye = render::eye_camera(cam, v, render::Eye::centre, 0.5f, 2000.0f);
+  for (double d : {0.0, 30.0, -20.0}) {
+    const Eigen::Vector4f q = eye.projection * eye.view * Eigen::Vector4f(float(5 * s), 0.0f, float(-d * s), 1.0f);
+    const double x = 0.5 * v.screen_width_cm * q.x() / q.w();
+    EXPECT_NEAR(x, -10 + (5 + 10) * 60 / (60 + d), 1e-3) << "depth " << d;
+  }
+}
+
+TEST(TrackerInput, TheHeadsStationMustBeAnotherOne) {
+  TrackerConfig c;
+  c.port = "/dev/null";
+  c.head_station = 1;  // the cup's too
+  EXPECT_THROW(validate(c), InputError);
+  c.station = 0;  // any: the head's records would be the cup's
+  c.head_station = 2;
+  EXPECT_THROW(validate(c), InputError);
+  EXPECT_THROW(task::make_tracker_input("tracker:/dev/x,head=7", "", POURLAB_SOURCE_ROOT), InputError);
 }
