@@ -15,6 +15,7 @@
 #include "render/mesh_build.hpp"
 #include "render/render.hpp"
 #include "render/set_build.hpp"
+#include "render/stereo_view.hpp"
 
 namespace pourlab::render {
 
@@ -98,6 +99,15 @@ struct FrameGeometry {
   Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f view_projection = Eigen::Matrix4f::Identity();
+  /// Stereo (Scene::stereo): the mode, and the left and right eyes' cameras; eye, view and
+  /// projection above are then the centre eye's (the HUD's labels and boxes, the ribbons'
+  /// facing), and the renderer swaps each eye's in for its pictures.
+  StereoMode stereo = StereoMode::off;
+  std::array<EyeCamera, 2> eyes{};
+  /// The colour channels (r, g, b, a) the passes draw into: all of them, except while an
+  /// anaglyph's eye is drawn (the left eye red, the right eye green and blue). A pass that
+  /// masks colour off for a while restores this, not all four.
+  std::array<bool, 4> colour_mask{true, true, true, true};
   ShadowGeometry shadow;
   std::vector<ScreenLabel> labels;  // beside the marks (window pixels)
   /// Where each vessel's outer mesh lands on the screen (window pixels; empty when it is

@@ -14,6 +14,7 @@
 #include "render/gpu_resources.hpp"
 #include "render/hud_build.hpp"
 #include "render/render.hpp"
+#include "render/stereo_compose.hpp"
 
 namespace pourlab::render {
 
@@ -71,6 +72,7 @@ struct Renderer::Impl {
   // Kept between frames: a fresh multi-megabyte vector each frame costs its page faults
   // again, which at 1e5 particles took more time than everything else on the CPU side.
   FrameGeometry frame;
+  StereoTargets eyes;  // a stereo frame's two eyes (stereo_compose.hpp); made on first use
   std::vector<Vertex2D> hud;
   unsigned atlas_revision = 0;  // the font's revision the GPU atlas holds
   // The 2D layer's pictures (the menu's) this frame, and a texture for each picture shown:
@@ -99,6 +101,7 @@ struct Renderer::Impl {
     ctx.make_current();
     delete_gpu_resources(gl, gpu);
     for (auto& t : picture_textures) gl.DeleteTextures(1, &t.texture);
+    delete_stereo_targets(gl, eyes);
     release_fbo();
   }
 
@@ -167,6 +170,16 @@ struct Renderer::Impl {
   }
 
   void draw(const Scene& scene, int w, int h);
+  void draw_stereo(int w, int h);
+
+  // Multisampling's resolve of the w x h corner of ms_fbo into `target`: each pixel becomes
+  // the mean of its samples.
+  void resolve_into(GLuint target, int w, int h) {
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, target);
+  }
 };
 
 void Renderer::Impl::draw(const Scene& scene, int w, int h) {
@@ -195,6 +208,12 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
 
   shadow_mask_pass(gl, gpu, frame);
   blur_pass(gl, gpu, frame);
+  if (frame.stereo != StereoMode::off) {
+    draw_stereo(w, h);
+    gl.Finish();
+    stats.gpu_ms = ms_since(t1);
+    return;
+  }
   const bool still = frame.set != SetKind::none && ms_fbo == 0;
   if (still) {
     if (still_fbo == 0) make_fbo(w, h, 1, still_fbo, still_color, still_depth);
@@ -217,15 +236,66 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
   glass_pass(gl, gpu, frame);
   mark_pass(gl, gpu, frame);
   hud_pass(gl, gpu, frame, static_cast<int>(hud.size()), picture_runs);
-  if (ms_fbo != 0) {
-    // Resolve: each pixel becomes the mean of its samples.
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
-    gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  }
+  if (ms_fbo != 0) resolve_into(fbo, w, h);
   gl.Finish();
   stats.gpu_ms = ms_since(t1);
+}
+
+// Each eye is drawn whole by the same passes with its own camera (the shadow mask, which
+// does not depend on the eye, is shared). Anaglyph: both eyes into the frame's own buffer,
+// the right one through a colour mask (plain masks: the left eye's red, the right eye's
+// green and blue; its clear clears only those, and the depth and stencil again). Side by side: each
+// eye into a framebuffer of half the width, blitted into its half (stereo_compose.hpp).
+// A set's still picture is not used: it holds one eye's view.
+void Renderer::Impl::draw_stereo(int w, int h) {
+  const bool side_by_side = frame.stereo == StereoMode::side_by_side;
+  const int widths[2] = {side_by_side ? w / 2 : w, side_by_side ? w - w / 2 : w};
+  if (side_by_side) ensure_stereo_targets(gl, eyes, widths[0], widths[1], h);
+  const EyeCamera centre{frame.eye, frame.view, frame.projection};
+  auto use = [this](const EyeCamera& c) {
+    frame.eye = c.eye;
+    frame.view = c.view;
+    frame.projection = c.projection;
+    frame.view_projection = c.projection * c.view;
+  };
+  // The left eye writes every channel (an unmasked write costs llvmpipe less than a masked
+  // one, which must read the pixel back), then the right eye's clear and draws replace
+  // green and blue everywhere: what is left of the left eye is its red.
+  constexpr std::array<std::array<bool, 4>, 2> kAnaglyphMasks{{{true, true, true, true}, {false, true, true, false}}};
+  const GLuint whole = ms_fbo != 0 ? ms_fbo : fbo;
+  for (int i = 0; i < 2; ++i) {
+    use(frame.eyes[static_cast<std::size_t>(i)]);
+    frame.width = widths[i];
+    if (!side_by_side) frame.colour_mask = kAnaglyphMasks[static_cast<std::size_t>(i)];
+    const auto& m = frame.colour_mask;
+    gl.ColorMask(m[0], m[1], m[2], m[3]);
+    begin_frame(gl, side_by_side && ms_fbo == 0 ? eyes.fbo[i] : whole, frame);
+    set_pass(gl, gpu, frame);
+    liquid_pass(gl, gpu, frame);
+    particle_pass(gl, gpu, frame);
+    floor_pass(gl, gpu, frame, FloorCells::all);
+    rim_pass(gl, gpu, frame);
+    glass_pass(gl, gpu, frame);
+    mark_pass(gl, gpu, frame);
+    if (side_by_side) {
+      // The HUD laid out for the whole picture, squeezed into the half as the eye's scene
+      // is (a side-by-side display stretches each half back to the full width).
+      frame.width = w;
+      hud_pass(gl, gpu, frame, static_cast<int>(hud.size()), picture_runs);
+      if (ms_fbo != 0) resolve_into(eyes.fbo[i], widths[i], h);
+    }
+  }
+  frame.colour_mask = {true, true, true, true};
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  use(centre);
+  frame.width = w;
+  if (side_by_side) {
+    compose_side_by_side(gl, eyes, fbo);
+    return;
+  }
+  // The HUD over both eyes, the same in each: on the screen's plane.
+  hud_pass(gl, gpu, frame, static_cast<int>(hud.size()), picture_runs);
+  if (ms_fbo != 0) resolve_into(fbo, w, h);
 }
 
 Renderer::Renderer(Context& context) : impl_(std::make_unique<Impl>(context)) {}

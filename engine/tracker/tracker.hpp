@@ -176,6 +176,10 @@ struct TrackerConfig {
   RecordFormat format = quaternion_ascii();
   bool continuous = true;           // false: polled, one `P` per record
   int station = 1;                  // records of other stations are ignored; 0 = any
+  /// A second receiver on the trainee's head (the head-coupled view, docs/rendering.md,
+  /// "Stereo"): its records are kept apart, for latest_head(); 0 = none. Not `station`,
+  /// and `station` must then name one (not 0 = any).
+  int head_station = 0;
   bool boresight = false;           // send `B<station>` (the device's own boresight)
   /// The half-space the receiver works in, sent as `H<station>,x,y,z` (the ISOTRAK cannot
   /// tell p from -p and reports the point on this side). Default: forward (+x, where the
@@ -236,6 +240,9 @@ class PoseSource {
   /// the baud rate; a UDP datagram's is negligible): the part of the input's latency that
   /// the arrival time cannot show (docs/tracker.md, "Smoothing and prediction").
   virtual double transfer_seconds() const = 0;
+  /// The newest record of the head's station (TrackerConfig::head_station), or nothing:
+  /// none configured, none yet, or a device with one station.
+  virtual std::optional<Sample> latest_head() const { return std::nullopt; }
 };
 
 class Tracker : public PoseSource {
@@ -252,6 +259,7 @@ class Tracker : public PoseSource {
   LinkState state() const override;
   std::string where() const override { return config().port; }
   double transfer_seconds() const override;
+  std::optional<Sample> latest_head() const override;
   const TrackerConfig& config() const;
 
  private:
@@ -291,6 +299,15 @@ struct Calibration {
   /// cup's side or handle makes the cup turn about the receiver unless this is set: the
   /// vessel is at scene_position(p) + R * receiver_offset. Zero: the receiver is at C.
   Eigen::Vector3d receiver_offset = Eigen::Vector3d::Zero();
+  /// The station's screen and where the trainee's eyes are, for stereo viewing and the
+  /// head-coupled perspective (docs/rendering.md, "Stereo"): the picture's size as shown
+  /// (cm) and the eyes' distance from it (cm). Files without the keys mean these defaults
+  /// (a 24-inch 16:9 monitor at 60 cm).
+  double screen_width_cm = 53.1, screen_height_cm = 29.9;
+  double viewing_distance_cm = 60;
+  /// Where the head's receiver reads (tracker frame, cm) when the eyes are centred in front
+  /// of the screen at the viewing distance; none = where it reads first in a session.
+  std::optional<Eigen::Vector3d> head_rest;
 
   /// S = Ry(yaw) * axes: tracker axes to scene axes.
   Eigen::Matrix3d to_scene() const;

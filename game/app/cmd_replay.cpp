@@ -19,11 +19,13 @@
 #include "app/session_sound.hpp"
 #include "app/support_play.hpp"
 #include "audio/audio.hpp"
+#include "app/support_stereo.hpp"
 #include "core/errors.hpp"
 #include "core/file_io.hpp"
 #include "core/progress.hpp"
 #include "core/text_quote.hpp"
 #include "liquid/liquid.hpp"
+#include "task/data_dir.hpp"
 #include "task/replay_outcome.hpp"
 #include "task/replay_session.hpp"
 #include "task/session_result.hpp"
@@ -41,6 +43,7 @@ struct ReplayArgs {
   view::DisplayOptions display;
   std::string audio_out;  // --audio-out FILE.wav: the replayed session's sound (docs/audio.md)
   bool mute = false;
+  StereoArgs stereo;
 };
 
 // The expected result of a suite entry, or an InputError naming the file. Read under a cap
@@ -112,6 +115,20 @@ std::string pauses_text(const std::vector<task::ReplayPause>& pauses, double dt)
   }
   if (pauses.size() > 5) out += ", ...";
   return out;
+}
+
+// The recorded result's "touch" (what the gamepad's motors were sent), or null without one.
+const nlohmann::json* touch_of(const nlohmann::json& recorded) {
+  if (!recorded.is_object() || !recorded.contains("touch") || !recorded["touch"].is_object()) return nullptr;
+  return &recorded["touch"];
+}
+
+// "touch: 14 pulses, 2.35 s of rumble, peak 0.62 (sent to the gamepad while it was played)".
+std::string touch_text(const nlohmann::json& t) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "touch: %ld pulses, %.2f s of rumble, peak %.2f (sent to the gamepad while it was played)",
+                t.value("pulses", 0L), t.value("on_s", 0.0), t.value("peak", 0.0));
+  return buf;
 }
 
 // The pose ages (docs/replay-format.md, "Pose ages") for --json and in words.
@@ -284,6 +301,9 @@ int run_replay(const ReplayArgs& a) {
   const bool recording_moved = !differences.empty() || session.task_hash() != head.task_hash;
   if (a.bless && recording_moved) rebless_recording(a.file, recording, session.task_hash(), replayed);
 
+  // What the gamepad's motors were sent while it was played (docs/replay-format.md, "Touch"):
+  // the recording's own, since a replay has no gamepad to send to.
+  if (const auto* t = touch_of(head.result)) result["touch"] = *t;
   if (a.json) {
     std::cout << result.dump(2) << "\n";
   } else {
@@ -292,6 +312,7 @@ int run_replay(const ReplayArgs& a) {
               << task::signed_text(signature) << "\n";
     if (!recording.pauses.empty()) std::cout << pauses_text(recording.pauses, head.dt) << "\n";
     if (!recording.pose_ages.empty()) std::cout << pose_ages_text(recording.pose_ages) << "\n";
+    if (const auto* t = touch_of(head.result)) std::cout << touch_text(*t) << "\n";
     if (rescore) {
       std::cout << "rescored under " << session.task_file() << " (hash " << task::hex64(session.task_hash())
                 << "); the recording was of " << head.task_file << " (hash " << task::hex64(head.task_hash)
@@ -344,9 +365,14 @@ void register_replay(CLI::App& app, Selected& selected) {
                 "result) and matches");
   view::add_display_options(*cmd, args->display);
   add_sound_options(*cmd, args->audio_out, args->mute);
+  add_stereo_options(*cmd, args->stereo);
   cmd->callback([args, &selected] {
     selected.run = [args] {
       if (!args->audio_out.empty()) audio::check_wav_path(args->audio_out, "--audio-out");
+      if (args->stereo.head_station != 0)
+        throw InputError("replay: --head-station needs a live tracker (pourlab play --input tracker:PORT); a replay "
+                         "keeps no head");
+      args->display.stereo = resolve_stereo(args->stereo, task::data_dir().string());
       return run_replay(*args);
     };
     selected.json = &args->json;

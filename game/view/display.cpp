@@ -85,6 +85,8 @@ class GlDisplay final : public Display {
     context_.reset();
   }
 
+  bool rumble(double low, double high, int ms) override { return window_ && pads_->rumble(low, high, ms); }
+
   std::string describe() const override {
     if (!context_) return "headless";
     return window_ ? "window" : "offscreen (" + context_->name() + ")";
@@ -231,6 +233,9 @@ class GlDisplay final : public Display {
     h = std::max(h, 16);
     render::Scene scene = build_scene(world, overlay, *camera_, floor_, drawing_ms_, toggles_);
     scene.set = set_;
+    scene.stereo = opts_.stereo;
+    if (overlay.head_offset)
+      scene.stereo.head = Eigen::Vector3d(0, 0, opts_.stereo.viewing_distance_cm) + *overlay.head_offset;
     if (window_ && toggles_.debug) scene.hud_right.push_back("frames: " + pacing());  // F3
     renderer_->draw(scene, w, h);
     drawing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -56,6 +56,9 @@ struct DisplayOptions {
   /// asks for vsync and, unless it is given at a refresh rate of N or less, sleeps to keep
   /// to N (core/frame_pacer.hpp). Never changes a result: steps follow the recorded time.
   int max_fps = 60;
+  /// Stereo and the viewer's screen (--stereo, --eye-separation, the calibration's screen and
+  /// distance: game/app/support_stereo.hpp); off = the one picture, as before.
+  render::StereoView stereo;
 
   /// True when something asks for pictures offscreen (a snapshot, frames or a video).
   bool wants_pictures() const { return !snapshot.empty() || !frames_dir.empty() || !video.empty(); }
@@ -151,6 +154,11 @@ struct Overlay {
   std::vector<std::string> console;
   /// The language of the HUD's own words (time, PAUSED, the `?` overlay): view/ui_words.hpp.
   std::string language = "en";
+  /// The trainee's head against its rest (cm in the screen's frame: task::PoseInput::
+  /// head_offset) from a tracker station on it: the eyes' midpoint is then this plus the
+  /// viewing distance in front of the screen's centre (render.hpp, StereoView::head); none =
+  /// at rest. Drawing only: never recorded.
+  std::optional<Eigen::Vector3d> head_offset;
 };
 
 /// The lines of the `?` overlay for an input kind (as Overlay::input_kind): its controls,
@@ -226,6 +234,11 @@ class Display {
                                                        int /*width*/, int /*height*/) {
     return nullptr;
   }
+
+  /// The gamepad's rumble (the thin seam of touch, game/app/touch_plan.hpp): both motors'
+  /// strengths 0..1 for `ms` milliseconds, to every plugged-in controller that rumbles
+  /// (SDL_GameControllerRumble). True when one took it; false without a window or a pad.
+  virtual bool rumble(double /*low*/, double /*high*/, int /*ms*/) { return false; }
 
   /// The wall-clock time of the last draw (ms), for the HUD's frame-time split.
   virtual double last_drawing_ms() const = 0;
