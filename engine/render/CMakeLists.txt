@@ -11,6 +11,8 @@ add_library(pourlab_render STATIC
   context_egl.cpp
   context_osmesa.cpp
   context_sdl.cpp
+  fluid_pass.cpp
+  fluid_shaders.cpp
   font.cpp
   frame_geometry.cpp
   gl_api.cpp
@@ -31,6 +33,8 @@ pourlab_part_headers(pourlab_render
   PUBLIC
     render.hpp
   PRIVATE
+    fluid_pass.hpp
+    fluid_shaders.hpp
     font.hpp
     frame_geometry.hpp
     gl_api.hpp

@@ -72,6 +72,7 @@ void add_vessels(const Scene& scene, const Eigen::Vector3d& eye,
     g.rim = append(f.triangles, part);
     if (!(v.volume > 0)) continue;
     const Rgb c = liquid_colour(v, scene.kind_colours);
+    g.colour = c;
     // Liquid glows a little (a high ambient, in the liquid pass) so its sides read through
     // the glass; its surface is a little lighter than its body.
     g.body_colour = {c.r * 0.9f, c.g * 0.9f, c.b * 0.9f};
@@ -85,6 +86,8 @@ void add_vessels(const Scene& scene, const Eigen::Vector3d& eye,
       add_clipped_below_plane(v.shape->cavity_mesh(), v.pose, v.pose.position + Eigen::Vector3d(0, v.level, 0),
                               v.surface_normal.normalized(), body, cap);
     g.body = append(f.triangles, body);
+    g.bottom_y = static_cast<float>(y);
+    for (const Vertex& b : body) g.bottom_y = std::min(g.bottom_y, b.py);
     if (!v.submerged) g.cap = append(f.triangles, cap);
     // Footprints of the vessels dipped into this liquid, cut out of its surface.
     part.clear();
@@ -323,6 +326,35 @@ void add_particles(const Scene& scene, FrameGeometry& f) {
   }
 }
 
+// The fluid look's splats: their box on the screen (each particle's sprite, grown by two
+// pixels for the composite's bilinear reads of the half-resolution targets) and the thinned
+// set the thickness pass draws.
+void find_fluid(const Scene& scene, FrameGeometry& f) {
+  FluidGeometry& g = f.fluid;
+  g.radius = static_cast<float>(scene.particle_radius) * kFluidSplatScale;
+  g.radius_px = g.radius * f.projection(1, 1) * 0.5f * f.height;
+  g.thin_stride = std::max(1, (f.particle_count + kFluidThicknessSplats - 1) / kFluidThicknessSplats);
+  g.thin_count = (f.particle_count + g.thin_stride - 1) / g.thin_stride;
+  float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+  for (const auto& p : scene.particles) {
+    const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+    if (!(c.w() > 0.5f)) continue;  // behind the near plane
+    const float sx = (c.x() / c.w() * 0.5f + 0.5f) * static_cast<float>(f.width);
+    const float sy = (c.y() / c.w() * 0.5f + 0.5f) * static_cast<float>(f.height);
+    const float r = std::min(64.0f, g.radius_px / c.w()) + 4.0f;  // the sprite's cap, and a margin
+    x0 = std::min(x0, sx - r);
+    x1 = std::max(x1, sx + r);
+    y0 = std::min(y0, sy - r);
+    y1 = std::max(y1, sy + r);
+  }
+  g.x0 = g.y0 = g.x1 = g.y1 = 0;
+  if (!(x0 < x1)) return;
+  g.x0 = static_cast<int>(std::clamp(std::floor(x0), 0.0f, static_cast<float>(f.width)));
+  g.x1 = static_cast<int>(std::clamp(std::ceil(x1), 0.0f, static_cast<float>(f.width)));
+  g.y0 = static_cast<int>(std::clamp(std::floor(y0), 0.0f, static_cast<float>(f.height)));
+  g.y1 = static_cast<int>(std::clamp(std::ceil(y1), 0.0f, static_cast<float>(f.height)));
+}
+
 }  // namespace
 
 Eigen::Vector3f light_direction(const Scene& scene) {
@@ -416,6 +448,7 @@ void build_frame_geometry(const Scene& scene, int w, int h, FrameGeometry& f) {
   add_marks(scene, eye_d, pixel_at, part, f);
   add_graduations(scene, eye_d, pixel_at, part, f);
   add_particles(scene, f);
+  find_fluid(scene, f);
   find_shadow(scene, f);
   add_floor(scene, part, f);
 }

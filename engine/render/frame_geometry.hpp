@@ -53,6 +53,8 @@ struct VesselGeometry {
   Range cap;   // the liquid's surface
   Range cut;   // footprints of the vessels dipped into it, stencilled out of the cap
   Rgb body_colour, cap_colour;  // the mix's colour as the body and the surface are lit
+  Rgb colour;                   // the mix's colour itself (the fluid look's surface material)
+  float bottom_y = 0;           // the lowest point of the liquid's body (world y)
   bool held = false;            // drawn in the held vessel's colours
 };
 
@@ -71,6 +73,26 @@ struct ShadowGeometry {
   /// Every k-th droplet goes into the mask (at most kMaskDroplets of them): k and how many.
   int droplet_stride = 1;
   int droplets = 0;
+};
+
+/// A falling droplet is splatted this much larger than its own radius in the fluid look, so
+/// that droplets a stream holds a radius or two apart merge into one surface (and a lone
+/// drop stays a round drop, a little larger than its bead).
+constexpr float kFluidSplatScale = 1.6f;
+/// The most particles the fluid look's thickness pass splats (every k-th, each standing for
+/// k): thickness is a soft quantity, and llvmpipe pays per point.
+constexpr int kFluidThicknessSplats = 5000;
+
+/// The fluid look's part of the frame (fluid_pass.hpp).
+struct FluidGeometry {
+  /// The splats' box in frame pixels, GL's rows (bottom up), [x0, x1) x [y0, y1); empty when
+  /// no particle is in front of the eye. Every pass of the fluid look draws only inside it.
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  float radius = 0;     // a splat's radius (cm): the droplet's times kFluidSplatScale
+  float radius_px = 0;  // ... in frame pixels at clip depth w = 1
+  /// The thickness pass splats every thin_stride-th particle, thin_count of them.
+  int thin_stride = 1, thin_count = 0;
+  bool empty() const { return !(x0 < x1 && y0 < y1); }
 };
 
 struct FrameGeometry {
@@ -94,6 +116,7 @@ struct FrameGeometry {
   /// The particles' colour table: kKindTableSize RGB triples, Scene::kind_colours and then
   /// kUnknownKindColour.
   std::vector<float> kind_table;
+  FluidGeometry fluid;
   Eigen::Vector3f eye = Eigen::Vector3f::Zero();
   Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection = Eigen::Matrix4f::Identity();

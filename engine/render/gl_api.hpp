@@ -65,11 +65,13 @@ namespace pourlab::render {
   X(PFNGLUSEPROGRAMPROC, UseProgram)                               \
   X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)               \
   X(PFNGLUNIFORM1IPROC, Uniform1i)                                 \
+  X(PFNGLUNIFORM2IPROC, Uniform2i)                                 \
   X(PFNGLUNIFORM1FPROC, Uniform1f)                                 \
   X(PFNGLUNIFORM2FPROC, Uniform2f)                                 \
   X(PFNGLUNIFORM3FPROC, Uniform3f)                                 \
   X(PFNGLUNIFORM4FPROC, Uniform4f)                                 \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                   \
+  X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                   \
   X(PFNGLGENTEXTURESPROC, GenTextures)                             \
   X(PFNGLBINDTEXTUREPROC, BindTexture)                             \
   X(PFNGLTEXIMAGE2DPROC, TexImage2D)                               \

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "render/fluid_pass.hpp"
+
 namespace pourlab::render {
 
 namespace {
@@ -127,7 +129,7 @@ void set_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   }
 }
 
-void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
+void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f, const FluidGpu* surface) {
   const LitProgram& p = r.programs.lit;
   gl.Disable(GL_BLEND);
   use_lit(gl, p, r, f);
@@ -155,8 +157,13 @@ void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
       gl.StencilFunc(GL_NOTEQUAL, 1, 0xff);
       gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     }
-    set_material(gl, p, v.cap_colour, 0.6f, 0.55f);
-    draw(gl, GL_TRIANGLES, v.cap);
+    if (surface != nullptr) {
+      liquid_surface_draw(gl, r, *surface, f, v);
+      use_lit(gl, p, r, f);
+    } else {
+      set_material(gl, p, v.cap_colour, 0.6f, 0.55f);
+      draw(gl, GL_TRIANGLES, v.cap);
+    }
     gl.Disable(GL_STENCIL_TEST);
   }
 }
@@ -236,6 +243,13 @@ void glass_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
   blend_over(gl);
   gl.DepthMask(GL_FALSE);
   gl.Enable(GL_CULL_FACE);
+  // A vessel standing on the floor has its outer bottom in the floor's plane: drawn at the
+  // same depth as the floor, its pixels passed the depth test or not by rounding, a speckled
+  // starburst of the bottom's triangle fan. Pulled a few depth units towards the eye (more
+  // than the shadowed floor cell's pull over a set's still picture, floor_pass), the glass
+  // wins every such tie: the bottom is drawn as the glass it is (Look.AnEmptyGlassOnTheFloorHasACleanBottom).
+  gl.Enable(GL_POLYGON_OFFSET_FILL);
+  gl.PolygonOffset(-1.0f, -4.0f);
   for (GLenum face : {GL_FRONT, GL_BACK}) {
     gl.CullFace(face);
     gl.Uniform1f(p.facing, face == GL_FRONT ? -1.0f : 1.0f);
@@ -245,6 +259,7 @@ void glass_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
       draw(gl, GL_TRIANGLES, v.wall);
     }
   }
+  gl.Disable(GL_POLYGON_OFFSET_FILL);
   gl.Disable(GL_CULL_FACE);
   gl.DepthMask(GL_TRUE);
   gl.Disable(GL_BLEND);

@@ -6,8 +6,9 @@
 //   begin_frame       the frame's framebuffer cleared
 //   set_pass          a scene set's boxes and steel taps (opaque; nothing without a set)
 //   liquid_pass       taps, liquid bodies, surfaces (dipped vessels stencilled out)
-//   particle_pass     droplets as sphere sprites
 //   floor_pass        the floor, after the opaque things so depth rejects what they cover
+//   (falling liquid)  fluid_pass.hpp: the fluid look, or particle_pass's droplets as sphere
+//                     sprites (the beads look)
 //   rim_pass          rims, blended over what is behind them (antialiased ribbons)
 //   glass_pass        translucent walls, back faces then front faces, no depth writes
 //   mark_pass         marks over the glass
@@ -19,13 +20,19 @@
 #include "render/gpu_resources.hpp"
 
 namespace pourlab::render {
+struct FluidGpu;
+}
+
+namespace pourlab::render {
 
 void shadow_mask_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 void blur_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 /// Binds `framebuffer` at the frame's size and clears colour, depth and stencil.
 void begin_frame(const Gl& gl, GLuint framebuffer, const FrameGeometry& f);
 void set_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
-void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
+/// `surface`: the fluid look's programs, whose material the resting surfaces take; nullptr =
+/// the beads look's plainly lit surface.
+void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f, const FluidGpu* surface = nullptr);
 void particle_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f);
 /// Which of the floor's cells a floor pass draws.
 enum class FloorCells {

@@ -17,12 +17,8 @@ constexpr float kShadowStrength = 0.6f;
 // trainees need to see where it will land.
 constexpr float kStreamShadowGain = 2.0f;
 
-// The location of a uniform the program's shaders use; -1 would make every later set of it
-// silently do nothing.
 GLint uniform(const Gl& gl, GLuint program, const char* program_name, const char* name) {
-  const GLint at = gl.GetUniformLocation(program, name);
-  if (at < 0) throw RenderError(std::string("program ") + program_name + " has no uniform " + name);
-  return at;
+  return uniform_location(gl, program, program_name, name);
 }
 
 // `with_colour`: the set's program takes its colours from its materials, not u_color.
@@ -59,6 +55,12 @@ FloorProgram floor_program(const Gl& gl, bool shadowed) {
 }
 
 }  // namespace
+
+GLint uniform_location(const Gl& gl, GLuint program, const char* program_name, const char* name) {
+  const GLint at = gl.GetUniformLocation(program, name);
+  if (at < 0) throw RenderError(std::string("program ") + program_name + " has no uniform " + name);
+  return at;
+}
 
 Programs build_programs(const Gl& gl) {
   Programs ps;

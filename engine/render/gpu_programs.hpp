@@ -59,6 +59,10 @@ struct Programs {
   HudProgram hud;
 };
 
+/// The location of a uniform `program` uses; throws RenderError naming the program and the
+/// uniform when it has none (-1 would make every later set of it silently do nothing).
+GLint uniform_location(const Gl& gl, GLuint program, const char* program_name, const char* name);
+
 /// Builds and links every program and caches its uniforms' locations; throws RenderError
 /// with the driver's log when one does not build, or naming a uniform a program lacks (a
 /// shader and its cache out of step).

@@ -28,7 +28,9 @@ GLuint float_attributes(const Gl& gl, GLuint buffer, std::initializer_list<int> 
   return vao;
 }
 
-GLuint texture(const Gl& gl, GLenum filter) {
+}  // namespace
+
+GLuint make_texture(const Gl& gl, GLenum filter) {
   GLuint t = 0;
   gl.GenTextures(1, &t);
   gl.BindTexture(GL_TEXTURE_2D, t);
@@ -38,8 +40,6 @@ GLuint texture(const Gl& gl, GLenum filter) {
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   return t;
 }
-
-}  // namespace
 
 GpuResources make_gpu_resources(const Gl& gl, const Font& font) {
   GpuResources r;
@@ -56,7 +56,7 @@ GpuResources make_gpu_resources(const Gl& gl, const Font& font) {
   gl.BindVertexArray(0);
 
   for (int i = 0; i < 2; ++i) {
-    r.mask_tex[i] = texture(gl, GL_LINEAR);
+    r.mask_tex[i] = make_texture(gl, GL_LINEAR);
     gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RG8, kShadowMaskTexels, kShadowMaskTexels, 0, GL_RG,
                   GL_UNSIGNED_BYTE, nullptr);
     gl.GenFramebuffers(1, &r.mask_fbo[i]);
@@ -68,12 +68,12 @@ GpuResources make_gpu_resources(const Gl& gl, const Font& font) {
   }
   gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
 
-  r.atlas = texture(gl, GL_LINEAR);
+  r.atlas = make_texture(gl, GL_LINEAR);
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, font.atlas_width(), font.atlas_height(), 0, GL_RED,
                 GL_UNSIGNED_BYTE, font.atlas().data());
   // Read with texelFetch only; NEAREST keeps the texture complete without mipmaps.
-  r.kind_table = texture(gl, GL_NEAREST);
+  r.kind_table = make_texture(gl, GL_NEAREST);
   return r;
 }
 

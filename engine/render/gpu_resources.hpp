@@ -38,6 +38,10 @@ struct GpuResources {
 GpuResources make_gpu_resources(const Gl& gl, const Font& font);
 void delete_gpu_resources(const Gl& gl, GpuResources& r);
 
+/// A 2D texture with `filter` for both minifying and magnifying, clamped at its edges,
+/// bound to GL_TEXTURE_2D (its storage is the caller's).
+GLuint make_texture(const Gl& gl, GLenum filter);
+
 /// Uploads `bytes` from `data` into `buffer`, growing its store when too small.
 void upload(const Gl& gl, StreamBuffer& buffer, const void* data, std::size_t bytes);
 /// Uploads the kinds' colour table (kKindTableSize RGB triples) when it differs from the

@@ -282,6 +282,15 @@ std::unique_ptr<Context> make_null_context();
 /// True when the EGL backend was built (the headers existed).
 bool egl_built();
 
+/// How falling liquid (the particles) and the resting liquid's surface are drawn
+/// (docs/rendering.md, "The liquid's look"):
+///   fluid -- screen-space fluid: the particles' sphere depths smoothed into one surface,
+///            shaded with Fresnel reflection, refraction of what lies behind and absorption
+///            by thickness in the kind's colour; the resting surface in the same material
+///   beads -- each particle a shaded sphere sprite, the surface plainly lit (the look before)
+/// Drawing only: neither changes anything the world computes.
+enum class LiquidLook { fluid, beads };
+
 /// Where the time of one draw went (ms, wall clock).
 struct DrawStats {
   double geometry_ms = 0;  // CPU: clipping, meshes, uploads
@@ -312,6 +321,9 @@ class Renderer {
   void set_samples(int samples);
   /// The samples per pixel in use (1 = no antialiasing).
   int samples() const;
+  /// How the liquid is drawn from the next draw on (default LiquidLook::fluid).
+  void set_liquid_look(LiquidLook look);
+  LiquidLook liquid_look() const;
   /// Copies the last draw to the context's default framebuffer (scaled to fit) and swaps.
   void present_to_window();
   const DrawStats& stats() const;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "render/fluid_pass.hpp"
 #include "render/font.hpp"
 #include "render/frame_geometry.hpp"
 #include "render/gl_api.hpp"
@@ -54,6 +55,8 @@ struct Renderer::Impl {
   Gl gl;
   std::unique_ptr<Font> font;
   GpuResources gpu;
+  FluidGpu fluid;
+  LiquidLook look = LiquidLook::fluid;
   GLuint fbo = 0, rb_color = 0, rb_depth = 0;
   // With antialiasing: the frame is drawn into these multisampled buffers and resolved
   // into fbo (which read and present_to_window use) by a blit.
@@ -80,6 +83,7 @@ struct Renderer::Impl {
     gl = load_gl([this](const char* n) { return ctx.proc(n); });
     font = std::make_unique<Font>(default_font_paths(), 18.0f, 40.0f);
     gpu = make_gpu_resources(gl, *font);
+    fluid = make_fluid_gpu(gl);
     atlas_revision = font->revision();
   }
 
@@ -87,6 +91,7 @@ struct Renderer::Impl {
     if (!active) return;
     ctx.make_current();
     delete_gpu_resources(gl, gpu);
+    delete_fluid_gpu(gl, fluid);
     release_fbo();
   }
 
@@ -173,9 +178,10 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
     begin_frame(gl, ms_fbo != 0 ? ms_fbo : fbo, frame);
     set_pass(gl, gpu, frame);
   }
-  liquid_pass(gl, gpu, frame);
-  particle_pass(gl, gpu, frame);
+  liquid_pass(gl, gpu, frame, look == LiquidLook::fluid ? &fluid : nullptr);
   floor_pass(gl, gpu, frame, still ? FloorCells::shaded_only : FloorCells::all);
+  // The falling liquid, after everything opaque (the fluid look refracts it): one call.
+  falling_liquid_pass(gl, gpu, fluid, frame, look, ms_fbo != 0 ? ms_fbo : fbo, ms_fbo != 0 ? fbo : 0);
   rim_pass(gl, gpu, frame);
   glass_pass(gl, gpu, frame);
   mark_pass(gl, gpu, frame);
@@ -265,6 +271,9 @@ void Renderer::set_samples(int n) {
 }
 
 int Renderer::samples() const { return impl_->samples; }
+
+void Renderer::set_liquid_look(LiquidLook look) { impl_->look = look; }
+LiquidLook Renderer::liquid_look() const { return impl_->look; }
 
 const DrawStats& Renderer::stats() const { return impl_->stats; }
 

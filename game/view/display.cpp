@@ -67,6 +67,7 @@ class GlDisplay final : public Display {
       if (!window_ && o.wants_pictures()) context_ = render::make_offscreen_context();
       if (context_) renderer_ = std::make_unique<render::Renderer>(*context_);
       if (renderer_ && o.antialias) renderer_->set_samples(4);
+      if (renderer_) renderer_->set_liquid_look(o.liquid_look);
     } catch (const render::RenderError& e) {
       throw InputError(std::string("display: ") + e.what());
     }

@@ -66,6 +66,19 @@ void add_display_options(CLI::App& command, DisplayOptions& options) {
   command.add_flag("--antialias", options.antialias,
                    "smooth every edge (4x multisampling; about 3x the drawing time, so off by default: rims "
                    "and marks are smooth without it)");
+  // A callback over the name, not CLI11's CheckedTransformer: that would take "1" (the
+  // enum's number) too.
+  command
+      .add_option_function<std::string>(
+          "--liquid-look",
+          [&options](const std::string& s) {
+            if (s == "fluid") options.liquid_look = render::LiquidLook::fluid;
+            else if (s == "beads") options.liquid_look = render::LiquidLook::beads;
+            else throw CLI::ValidationError("--liquid-look: " + quote(s) + " is not fluid or beads");
+          },
+          "how falling liquid is drawn: fluid (one glossy surface, the default) | beads (a sphere per particle). "
+          "Never changes a result")
+      ->type_name("fluid|beads");
   command.add_option("--max-fps", options.max_fps,
                      "a window's frames per second at most: vsync when the driver gives it, else a sleep-based cap; "
                      "0 = uncapped (tests). Never changes a result")

@@ -52,6 +52,9 @@ struct DisplayOptions {
   int height = 720;
   std::string video;       // --video FILE.mp4: raw frames piped to ffmpeg; empty = none
   bool antialias = false;  // --antialias: 4x multisampling of every edge (docs/rendering.md)
+  /// --liquid-look fluid|beads: the falling liquid as one smoothed, glossy surface (the
+  /// default) or as shaded spheres (docs/rendering.md, "The liquid's look"). Drawing only.
+  render::LiquidLook liquid_look = render::LiquidLook::fluid;
   /// --max-fps N: a window's frames per second at most (0 = uncapped, no vsync). The window
   /// asks for vsync and, unless it is given at a refresh rate of N or less, sleeps to keep
   /// to N (core/frame_pacer.hpp). Never changes a result: steps follow the recorded time.
@@ -61,7 +64,7 @@ struct DisplayOptions {
   bool wants_pictures() const { return !snapshot.empty() || !frames_dir.empty() || !video.empty(); }
 };
 
-/// Adds --display, --snapshot, --frames-dir, --every, --size, --video, --antialias and --max-fps to `command`, all
+/// Adds --display, --snapshot, --frames-dir, --every, --size, --video, --antialias, --liquid-look and --max-fps to `command`, all
 /// validated by CLI11 (a bad value is a one-line message and exit code 2).
 void add_display_options(CLI::App& command, DisplayOptions& options);
 

@@ -3,7 +3,8 @@
 // geometry (CPU: clipping, meshes, uploads), gpu (GL until glFinish) and readback
 // (glReadPixels, paid only for --snapshot/--frames-dir/--video). Target: 60 frames/s at 1e4
 // particles on the 2-core CI machine (docs/rendering.md has the numbers and the command).
-// BM_FrameLab and BM_FrameKitchen: the same scene in each scene set.
+// BM_FrameLab and BM_FrameKitchen: the same scene in each scene set. Every frame in the
+// default liquid look (fluid); BM_FrameBeads in the beads look, for the ratio of the two.
 #include <benchmark/benchmark.h>
 
 #include <ctime>
@@ -23,13 +24,15 @@ double process_cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
-void frame(benchmark::State& state, bool readback, int samples = 1, SetKind set = SetKind::none) {
+void frame(benchmark::State& state, bool readback, int samples = 1, SetKind set = SetKind::none,
+           LiquidLook look = LiquidLook::fluid) {
   const int particles = static_cast<int>(state.range(0));
   testing::Shapes shapes;
   const Scene scene = set == SetKind::none ? testing::catch_scene(shapes, particles) : testing::set_scene(shapes, set, particles);
   auto ctx = make_offscreen_context();
   Renderer r(*ctx);
   r.set_samples(samples);
+  r.set_liquid_look(look);
   r.draw(scene, 1280, 720);  // warm up: framebuffer, shader variants
   double geometry = 0, gpu = 0, read = 0;
   Image picture;
@@ -51,11 +54,14 @@ void frame(benchmark::State& state, bool readback, int samples = 1, SetKind set 
   state.counters["geometry_ms"] = geometry / n;
   state.counters["gpu_ms"] = gpu / n;
   state.counters["readback_ms"] = read / n;
-  state.SetLabel(ctx->name() + (r.samples() > 1 ? " MSAA x" + std::to_string(r.samples()) : ""));
+  state.SetLabel(ctx->name() + (r.samples() > 1 ? " MSAA x" + std::to_string(r.samples()) : "") +
+                 (look == LiquidLook::beads ? " beads" : " fluid"));
 }
 
 void BM_Frame(benchmark::State& state) { frame(state, false); }
 void BM_FrameWithReadback(benchmark::State& state) { frame(state, true); }
+// The beads look (--liquid-look beads): the fluid look's cost is BM_Frame against this.
+void BM_FrameBeads(benchmark::State& state) { frame(state, false, 1, SetKind::none, LiquidLook::beads); }
 // Multisample antialiasing (Renderer::set_samples(4)), the option docs/rendering.md weighs.
 void BM_FrameMsaa4(benchmark::State& state) { frame(state, false, 4); }
 // The same scene in each scene set (docs/rendering.md, "Scene sets"): what the set's boxes,
@@ -64,6 +70,7 @@ void BM_FrameLab(benchmark::State& state) { frame(state, false, 1, SetKind::lab)
 void BM_FrameKitchen(benchmark::State& state) { frame(state, false, 1, SetKind::kitchen); }
 
 BENCHMARK(BM_Frame)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameBeads)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameWithReadback)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameMsaa4)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameLab)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -5,7 +5,8 @@ add_executable(render_demo render_demo_main.cpp)
 target_link_libraries(render_demo PRIVATE pourlab_render)
 
 add_executable(render_test render_probe_test.cpp render_golden_test.cpp render_set_test.cpp render_context_test.cpp
-               frame_geometry_test.cpp render_kinds_test.cpp render_screens_test.cpp font_test.cpp)
+               frame_geometry_test.cpp render_kinds_test.cpp render_screens_test.cpp font_test.cpp
+               render_look_test.cpp)
 target_link_libraries(render_test PRIVATE pourlab_render_internals GTest::gtest_main)
 target_compile_definitions(render_test PRIVATE POURLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gtest_discover_tests(render_test PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,6 @@
 // render_demo: draws the catch scene offscreen to a PNG (a quick look for developers and
 // the source of the committed golden images).
-// Usage: render_demo OUT.png [particles] [WxH] [samples]   (samples 4 = MSAA x4)
+// Usage: render_demo OUT.png [particles] [WxH] [samples] [fluid|beads]   (samples 4 = MSAA x4)
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -11,7 +11,7 @@
 int main(int argc, char** argv) {
   using namespace pourlab::render;
   if (argc < 2) {
-    std::fprintf(stderr, "usage: render_demo OUT.png [particles] [WIDTHxHEIGHT] [samples]\n");
+    std::fprintf(stderr, "usage: render_demo OUT.png [particles] [WIDTHxHEIGHT] [samples] [fluid|beads]\n");
     return 2;
   }
   const int n = argc > 2 ? std::atoi(argv[2]) : 2000;
@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     auto ctx = make_offscreen_context();
     Renderer r(*ctx);
     if (argc > 4) r.set_samples(std::atoi(argv[4]));
+    if (argc > 5) r.set_liquid_look(std::string(argv[5]) == "beads" ? LiquidLook::beads : LiquidLook::fluid);
     r.draw(testing::catch_scene(shapes, n), w, h);
     write_png(argv[1], r.read());
     std::printf("%s: %dx%d via %s, %d sample(s) per pixel\n", argv[1], w, h, ctx->name().c_str(),

@@ -87,6 +87,21 @@ TEST(DisplayOptionsTest, RejectsBadValuesWithAClearMessage) {
   }
 }
 
+// --liquid-look: fluid by default, beads on request, anything else refused naming the option.
+TEST(DisplayOptionsTest, LiquidLookIsFluidOrBeads) {
+  EXPECT_EQ(parse({}).liquid_look, render::LiquidLook::fluid);
+  EXPECT_EQ(parse({"--liquid-look", "beads"}).liquid_look, render::LiquidLook::beads);
+  EXPECT_EQ(parse({"--liquid-look", "fluid"}).liquid_look, render::LiquidLook::fluid);
+  for (const char* bad : {"water", "Beads ", "1"}) {
+    try {
+      parse({"--liquid-look", bad});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const CLI::ParseError& e) {
+      EXPECT_NE(std::string(e.what()).find("--liquid-look"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(DisplayTest, HeadlessDrawsNothingAndHasNoInputs) {
   DisplayOptions o;
   o.mode = DisplayMode::offscreen;
