@@ -71,7 +71,7 @@ void ensure_targets(const Gl& gl, FluidGpu& g, int w, int h) {
   release_targets(gl, g);
   for (int i = 0; i < 2; ++i) g.depth_tex[i] = target(gl, GL_R32F, GL_NEAREST, w, h, g.depth_fbo[i]);
   g.thickness_tex = target(gl, GL_RGBA16F, GL_LINEAR, w, h, g.thickness_fbo);
-  g.surface_tex = target(gl, GL_RGBA32F, GL_LINEAR, w, h, g.surface_fbo);
+  g.surface_tex = target(gl, GL_RGBA16F, GL_LINEAR, w, h, g.surface_fbo);
   g.scene_tex = target(gl, GL_RGBA8, GL_LINEAR, w, h, g.scene_fbo);
   g.width = w;
   g.height = h;
@@ -112,6 +112,7 @@ FluidGpu make_fluid_gpu(const Gl& gl) {
   s.dir = uniform(gl, s.id, "fluid_smooth", "u_dir");
   s.radius_px = uniform(gl, s.id, "fluid_smooth", "u_radius_px");
   s.sigma_z = uniform(gl, s.id, "fluid_smooth", "u_sigma_z");
+  s.area = uniform(gl, s.id, "fluid_smooth", "u_area");
   gl.UseProgram(s.id);
   gl.Uniform1i(uniform(gl, s.id, "fluid_smooth", "u_depth"), 0);
 
@@ -119,6 +120,7 @@ FluidGpu make_fluid_gpu(const Gl& gl) {
   n.id = build_program(gl, "fluid_normals", kFluidScreenVertex, kFluidNormalFragment, {});
   n.focal = uniform(gl, n.id, "fluid_normals", "u_focal");
   n.size = uniform(gl, n.id, "fluid_normals", "u_size");
+  n.area = uniform(gl, n.id, "fluid_normals", "u_area");
   gl.UseProgram(n.id);
   gl.Uniform1i(uniform(gl, n.id, "fluid_normals", "u_depth"), 0);
 
@@ -188,8 +190,13 @@ void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& g, const
   gl.Disable(GL_CULL_FACE);
   gl.DepthMask(GL_FALSE);
   gl.Viewport(0, 0, w, h);
-  // Whole targets cleared (cheap), so a filter tap outside the box reads "nothing here".
-  gl.Disable(GL_SCISSOR_TEST);
+  // The targets are cleared only around the box, two texels out (clearing whole float targets
+  // every frame cost more than the filter), and every pass reads only inside that margin
+  // (u_area), so a filter tap beside the box reads "nothing here", never an older frame.
+  const int ax0 = std::max(0, bx0 - 2), ay0 = std::max(0, by0 - 2);
+  const int ax1 = std::min(w, bx1 + 2), ay1 = std::min(h, by1 + 2);
+  gl.Enable(GL_SCISSOR_TEST);
+  gl.Scissor(ax0, ay0, ax1 - ax0, ay1 - ay0);
   gl.ClearColor(kFluidFar, kFluidFar, kFluidFar, kFluidFar);
   for (GLuint fb : {g.depth_fbo[0], g.depth_fbo[1]}) {
     gl.BindFramebuffer(GL_FRAMEBUFFER, fb);
@@ -200,7 +207,6 @@ void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& g, const
     gl.BindFramebuffer(GL_FRAMEBUFFER, fb);
     gl.Clear(GL_COLOR_BUFFER_BIT);
   }
-  gl.Enable(GL_SCISSOR_TEST);
   gl.Scissor(bx0, by0, bx1 - bx0, by1 - by0);
 
   // Depth: every particle, the nearest sphere front kept by GL_MIN.
@@ -230,6 +236,7 @@ void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& g, const
 
   // Smoothing: horizontal into depth 1, vertical back into depth 0.
   gl.UseProgram(g.smooth.id);
+  gl.Uniform4i(g.smooth.area, ax0, ay0, ax1 - 1, ay1 - 1);
   gl.Uniform1f(g.smooth.radius_px, radius_px);
   gl.Uniform1f(g.smooth.sigma_z, kSmoothDepthRadii * box.radius);
   for (int pass = 0; pass < 2; ++pass) {
@@ -244,6 +251,7 @@ void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& g, const
   gl.UseProgram(g.normals.id);
   gl.Uniform2f(g.normals.focal, f.projection(0, 0), f.projection(1, 1));
   gl.Uniform2f(g.normals.size, static_cast<float>(w), static_cast<float>(h));
+  gl.Uniform4i(g.normals.area, ax0, ay0, ax1 - 1, ay1 - 1);
   gl.BindTexture(GL_TEXTURE_2D, g.depth_tex[0]);
   screen_triangle(gl, r);
 

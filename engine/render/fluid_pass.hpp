@@ -7,7 +7,7 @@
 //   depth      the particles as sphere splats, nearest eye depth (R32F, GL_MIN blending)
 //   thickness  every k-th particle's chord, additive, weighted by its kind's colour (RGBA16F)
 //   smooth     a separable bilateral filter of the depth, horizontal then vertical
-//   normals    normals and depth from the smoothed depth (RGBA32F, premultiplied coverage)
+//   normals    normals and depth from the smoothed depth (RGBA16F, premultiplied coverage)
 //   scene      a copy of the frame drawn so far (what refraction looks through)
 //   composite  at full resolution: Fresnel, reflection, refraction, absorption; the depth
 //              written, so the frame's depth test places the stream among the vessels
@@ -27,11 +27,11 @@ struct FluidSplatProgram {
 };
 struct FluidSmoothProgram {
   GLuint id = 0;
-  GLint dir = -1, radius_px = -1, sigma_z = -1;
+  GLint dir = -1, radius_px = -1, sigma_z = -1, area = -1;
 };
 struct FluidNormalProgram {
   GLuint id = 0;
-  GLint focal = -1, size = -1;
+  GLint focal = -1, size = -1, area = -1;
 };
 struct FluidCompositeProgram {
   GLuint id = 0;

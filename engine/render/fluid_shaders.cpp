@@ -129,6 +129,7 @@ void main() {
 // the splats', which is what keeps drops round and a stream's edge sharp.
 const char* const kFluidSmoothFragment = R"(#version 330 core
 uniform sampler2D u_depth;
+uniform ivec4 u_area;  // the texels cleared this frame: x0, y0, x1, y1 (inclusive)
 uniform ivec2 u_dir;
 uniform float u_radius_px;
 uniform float u_sigma_z;
@@ -141,14 +142,13 @@ void main() {
   float sigma = clamp(u_radius_px / z, 0.6, 8.0);
   float spacing = max(1.0, sigma * 0.4);
   float a = 0.5 / (sigma * sigma), b = 0.5 / (u_sigma_z * u_sigma_z);
-  ivec2 top = textureSize(u_depth, 0) - 1;
   float sum = z, weights = 1.0;
   for (int i = 1; i <= 7; ++i) {
     float x = float(i) * spacing;
     float wx = exp(-x * x * a);
     ivec2 off = u_dir * int(x + 0.5);
     for (int side = -1; side <= 1; side += 2) {
-      float d = texelFetch(u_depth, clamp(p + side * off, ivec2(0), top), 0).r;
+      float d = texelFetch(u_depth, clamp(p + side * off, u_area.xy, u_area.zw), 0).r;
       float w = d < kFar ? wx * exp(-(d - z) * (d - z) * b) : 0.0;
       sum += w * min(d, kFar);
       weights += w;
@@ -160,7 +160,8 @@ void main() {
 
 // Normals from the smoothed depth: each texel's eye-space point, and of the two one-sided
 // differences along x (and y) the one with the smaller depth step (van der Laan et al.: the
-// other may cross a silhouette). Written as (n.x, n.y, depth, 1), premultiplied by the
+// other may cross a silhouette). Written as (n.x, n.y, depth, 1) in half floats (depth to
+// 0.03 cm at 50 cm, far finer than a splat), premultiplied by the
 // coverage 1, 0 where no splat is: bilinear filtering in the composite then gives a smooth
 // normal, depth and coverage across the target's half-resolution texels, and the silhouette
 // a soft two-pixel edge. n.z >= 0 (the surface faces the eye) follows from n.x, n.y.
@@ -168,13 +169,14 @@ const char* const kFluidNormalFragment = R"(#version 330 core
 uniform sampler2D u_depth;
 uniform vec2 u_focal;   // P00, P11
 uniform vec2 u_size;    // the target's texels
+uniform ivec4 u_area;   // the texels cleared this frame: x0, y0, x1, y1 (inclusive)
 out vec4 o_surface;
 const float kFar = 5000.0;
 vec3 eye_point(ivec2 q, float z) {
   vec2 ndc = (vec2(q) + 0.5) / u_size * 2.0 - 1.0;
   return vec3(ndc * z / u_focal, -z);
 }
-float depth_at(ivec2 q) { return texelFetch(u_depth, clamp(q, ivec2(0), ivec2(u_size) - 1), 0).r; }
+float depth_at(ivec2 q) { return texelFetch(u_depth, clamp(q, u_area.xy, u_area.zw), 0).r; }
 vec3 along(ivec2 p, float z, vec3 c, ivec2 step) {
   float zf = depth_at(p + step), zb = depth_at(p - step);
   bool f = zf < kFar, b = zb < kFar;
