@@ -1,5 +1,7 @@
 // pourlab play and pourlab check on the real exercises: exit codes and the --json shape.
 #include <gtest/gtest.h>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -55,6 +57,31 @@ TEST(Play, SameSeedSameStateHash) {
   const auto b = nlohmann::json::parse(run_pourlab({"play", task_path("skim"), "--seed", "3", "--json"}).out);
   EXPECT_EQ(a["state_hash"], b["state_hash"]);
   EXPECT_EQ(a["score"], b["score"]);
+}
+
+// --liquid-look changes the picture, never the session: the same state hash and score with
+// either look, a different snapshot; a bad look exits 2 naming the option.
+TEST(Play, TheLiquidLookChangesThePictureNotTheResult) {
+  const std::string dir = ::testing::TempDir();
+  auto play = [&](const std::string& look) {
+    const auto r = run_pourlab({"play", task_path("catch"), "--frames", "120", "--json", "--display", "offscreen",
+                                "--size", "640x360", "--liquid-look", look, "--snapshot", dir + "/look_" + look + ".png"});
+    EXPECT_EQ(r.exit_code, 1) << r.err;  // 120 frames: stopped before the end
+    return nlohmann::json::parse(r.out);
+  };
+  const auto fluid = play("fluid"), beads = play("beads");
+  EXPECT_EQ(fluid["state_hash"], beads["state_hash"]);
+  EXPECT_EQ(fluid["score"], beads["score"]);
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string a = bytes(dir + "/look_fluid.png"), b = bytes(dir + "/look_beads.png");
+  EXPECT_FALSE(a.empty());
+  EXPECT_NE(a, b) << "the two looks drew the same picture";
+  const auto bad = run_pourlab({"play", task_path("catch"), "--liquid-look", "water"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--liquid-look"), std::string::npos) << bad.err;
 }
 
 TEST(Play, BadArgumentsExitTwo) {
