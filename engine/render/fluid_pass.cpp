@@ -128,6 +128,7 @@ FluidGpu make_fluid_gpu(const Gl& gl) {
   const std::string composite = fluid_composite_fragment();
   c.id = build_program(gl, "fluid_composite", kFluidScreenVertex, composite.c_str(), {});
   c.inv_size = uniform(gl, c.id, "fluid_composite", "u_inv_size");
+  c.origin = uniform(gl, c.id, "fluid_composite", "u_origin");
   c.projection = uniform(gl, c.id, "fluid_composite", "u_projection");
   c.eye_to_world = uniform(gl, c.id, "fluid_composite", "u_eye_to_world");
   c.to_light = uniform(gl, c.id, "fluid_composite", "u_to_light");
@@ -178,6 +179,11 @@ void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& g, const
   }
   const FluidGeometry& box = f.fluid;
   if (box.empty()) return;
+  // Where the frame lies in `framebuffer`: the caller's viewport (all of it, or one eye's
+  // half of a stereo pair); the composite and the copy of what lies behind keep to it.
+  GLint frame[4] = {0, 0, f.width, f.height};
+  gl.GetIntegerv(GL_VIEWPORT, frame);
+  const int ox = frame[0], oy = frame[1];
   const int w = (f.width + 1) / 2, h = (f.height + 1) / 2;
   ensure_targets(gl, g, w, h);
   const float to_target = static_cast<float>(h) / static_cast<float>(f.height);
@@ -261,7 +267,8 @@ void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& g, const
     gl.Disable(GL_SCISSOR_TEST);
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved);
-    gl.BlitFramebuffer(0, 0, f.width, f.height, 0, 0, f.width, f.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.BlitFramebuffer(ox, oy, ox + f.width, oy + f.height, ox, oy, ox + f.width, oy + f.height, GL_COLOR_BUFFER_BIT,
+                       GL_NEAREST);
     gl.Enable(GL_SCISSOR_TEST);
   }
   const int mx = w / 16 + 2, my = h / 16 + 2;
@@ -269,12 +276,12 @@ void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& g, const
              std::min(h, by1 + my) - std::max(0, by0 - my));
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolved != 0 ? resolved : framebuffer);
   gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, g.scene_fbo);
-  gl.BlitFramebuffer(0, 0, f.width, f.height, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  gl.BlitFramebuffer(ox, oy, ox + f.width, oy + f.height, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
 
   // The composite over the frame.
   gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  gl.Viewport(0, 0, f.width, f.height);
-  gl.Scissor(box.x0, box.y0, box.x1 - box.x0, box.y1 - box.y0);
+  gl.Viewport(ox, oy, f.width, f.height);
+  gl.Scissor(ox + box.x0, oy + box.y0, box.x1 - box.x0, box.y1 - box.y0);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LEQUAL);
   gl.DepthMask(GL_TRUE);
@@ -283,6 +290,7 @@ void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& g, const
   const FluidCompositeProgram& c = g.composite;
   gl.UseProgram(c.id);
   gl.Uniform2f(c.inv_size, 1.0f / static_cast<float>(f.width), 1.0f / static_cast<float>(f.height));
+  gl.Uniform2f(c.origin, static_cast<float>(ox), static_cast<float>(oy));
   gl.Uniform4f(c.projection, f.projection(0, 0), f.projection(1, 1), f.projection(2, 2), f.projection(2, 3));
   const Eigen::Matrix3f eye_to_world = f.view.block<3, 3>(0, 0).transpose();
   gl.UniformMatrix3fv(c.eye_to_world, 1, GL_FALSE, eye_to_world.data());

@@ -35,7 +35,7 @@ struct FluidNormalProgram {
 };
 struct FluidCompositeProgram {
   GLuint id = 0;
-  GLint inv_size = -1, projection = -1, eye_to_world = -1, to_light = -1, key = -1, fallback = -1, min_path = -1;
+  GLint inv_size = -1, origin = -1, projection = -1, eye_to_world = -1, to_light = -1, key = -1, fallback = -1, min_path = -1;
 };
 /// The resting surface in the liquid's material.
 struct LiquidSurfaceProgram {
@@ -63,10 +63,12 @@ struct FluidGpu {
 FluidGpu make_fluid_gpu(const Gl& gl);
 void delete_fluid_gpu(const Gl& gl, FluidGpu& fluid);
 
-/// Draws the falling liquid into `framebuffer` (the frame's, bound with its depth) in the
-/// given look, after everything opaque is drawn (the refraction sees it). `resolved` is the
-/// single-sample framebuffer of the same size to copy from when `framebuffer` is
-/// multisampled (0 when it is not). Leaves `framebuffer` bound with the frame's viewport.
+/// Draws the falling liquid into `framebuffer` (the frame's, bound with its depth, the
+/// frame's f.width x f.height at the current viewport's origin: all of it, or one eye's half
+/// of a stereo pair) in the given look, after everything opaque is drawn (the refraction
+/// sees it). `resolved` is the single-sample framebuffer of the same size to copy from when
+/// `framebuffer` is multisampled (0 when it is not). Leaves `framebuffer` bound with that
+/// viewport.
 void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& fluid, const FrameGeometry& f,
                          LiquidLook look, GLuint framebuffer, GLuint resolved);
 

@@ -206,13 +206,14 @@ uniform sampler2D u_surface;
 uniform sampler2D u_thickness;
 uniform sampler2D u_scene;
 uniform vec2 u_inv_size;
+uniform vec2 u_origin;       // the frame's corner in the framebuffer (the viewport's)
 uniform vec4 u_projection;   // P00, P11, P22, P23
 uniform mat3 u_eye_to_world;
 uniform vec3 u_fallback;     // the colour where no thinned thickness splat landed
 uniform float u_min_path;
 out vec4 o_color;
 void main() {
-  vec2 uv = gl_FragCoord.xy * u_inv_size;
+  vec2 uv = (gl_FragCoord.xy - u_origin) * u_inv_size;
   vec4 s = texture(u_surface, uv);
   if (s.a < 0.25) discard;
   vec2 nxy = s.rg / s.a;
