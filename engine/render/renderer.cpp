@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "render/fluid_pass.hpp"
 #include "render/font.hpp"
 #include "render/frame_geometry.hpp"
 #include "render/gl_api.hpp"
@@ -55,6 +56,8 @@ struct Renderer::Impl {
   Gl gl;
   std::unique_ptr<Font> font;
   GpuResources gpu;
+  FluidGpu fluid;
+  LiquidLook look = LiquidLook::fluid;
   GLuint fbo = 0, rb_color = 0, rb_depth = 0;
   // With antialiasing: the frame is drawn into these multisampled buffers and resolved
   // into fbo (which read and present_to_window use) by a blit.
@@ -93,6 +96,7 @@ struct Renderer::Impl {
     gl = load_gl([this](const char* n) { return ctx.proc(n); });
     font = std::make_unique<Font>(default_font_paths(), 18.0f, 40.0f);
     gpu = make_gpu_resources(gl, *font);
+    fluid = make_fluid_gpu(gl);
     atlas_revision = font->revision();
   }
 
@@ -102,6 +106,7 @@ struct Renderer::Impl {
     delete_gpu_resources(gl, gpu);
     for (auto& t : picture_textures) gl.DeleteTextures(1, &t.texture);
     delete_stereo_targets(gl, eyes);
+    delete_fluid_gpu(gl, fluid);
     release_fbo();
   }
 
@@ -229,9 +234,10 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
     begin_frame(gl, ms_fbo != 0 ? ms_fbo : fbo, frame);
     set_pass(gl, gpu, frame);
   }
-  liquid_pass(gl, gpu, frame);
-  particle_pass(gl, gpu, frame);
+  liquid_pass(gl, gpu, frame, look == LiquidLook::fluid ? &fluid : nullptr);
   floor_pass(gl, gpu, frame, still ? FloorCells::shaded_only : FloorCells::all);
+  // The falling liquid, after everything opaque (the fluid look refracts it): one call.
+  falling_liquid_pass(gl, gpu, fluid, frame, look, ms_fbo != 0 ? ms_fbo : fbo, ms_fbo != 0 ? fbo : 0);
   rim_pass(gl, gpu, frame);
   glass_pass(gl, gpu, frame);
   mark_pass(gl, gpu, frame);
@@ -271,6 +277,9 @@ void Renderer::Impl::draw_stereo(int w, int h) {
     gl.ColorMask(m[0], m[1], m[2], m[3]);
     begin_frame(gl, side_by_side && ms_fbo == 0 ? eyes.fbo[i] : whole, frame);
     set_pass(gl, gpu, frame);
+    // Each eye draws the falling liquid as beads and the surfaces in their plain material:
+    // the fluid look's screen box and half-size targets are made for the centre view, and
+    // its passes do not keep the anaglyph's colour mask (docs/rendering.md, "Stereo").
     liquid_pass(gl, gpu, frame);
     particle_pass(gl, gpu, frame);
     floor_pass(gl, gpu, frame, FloorCells::all);
@@ -372,6 +381,9 @@ void Renderer::set_samples(int n) {
 }
 
 int Renderer::samples() const { return impl_->samples; }
+
+void Renderer::set_liquid_look(LiquidLook look) { impl_->look = look; }
+LiquidLook Renderer::liquid_look() const { return impl_->look; }
 
 const DrawStats& Renderer::stats() const { return impl_->stats; }
 

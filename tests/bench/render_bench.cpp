@@ -3,7 +3,8 @@
 // geometry (CPU: clipping, meshes, uploads), gpu (GL until glFinish) and readback
 // (glReadPixels, paid only for --snapshot/--frames-dir/--video). Target: 60 frames/s at 1e4
 // particles on the 2-core CI machine (docs/rendering.md has the numbers and the command).
-// BM_FrameLab and BM_FrameKitchen: the same scene in each scene set.
+// BM_FrameLab and BM_FrameKitchen: the same scene in each scene set. Every frame in the
+// default liquid look (fluid); BM_FrameBeads in the beads look, for the ratio of the two.
 #include <benchmark/benchmark.h>
 
 #include <ctime>
@@ -24,7 +25,7 @@ double process_cpu_ms() {
 }
 
 void frame(benchmark::State& state, bool readback, int samples = 1, SetKind set = SetKind::none,
-           StereoMode stereo = StereoMode::off) {
+           StereoMode stereo = StereoMode::off, LiquidLook look = LiquidLook::fluid) {
   const int particles = static_cast<int>(state.range(0));
   testing::Shapes shapes;
   Scene scene = set == SetKind::none ? testing::catch_scene(shapes, particles) : testing::set_scene(shapes, set, particles);
@@ -32,6 +33,7 @@ void frame(benchmark::State& state, bool readback, int samples = 1, SetKind set 
   auto ctx = make_offscreen_context();
   Renderer r(*ctx);
   r.set_samples(samples);
+  r.set_liquid_look(look);
   r.draw(scene, 1280, 720);  // warm up: framebuffer, shader variants
   double geometry = 0, gpu = 0, read = 0;
   Image picture;
@@ -53,11 +55,14 @@ void frame(benchmark::State& state, bool readback, int samples = 1, SetKind set 
   state.counters["geometry_ms"] = geometry / n;
   state.counters["gpu_ms"] = gpu / n;
   state.counters["readback_ms"] = read / n;
-  state.SetLabel(ctx->name() + (r.samples() > 1 ? " MSAA x" + std::to_string(r.samples()) : ""));
+  state.SetLabel(ctx->name() + (r.samples() > 1 ? " MSAA x" + std::to_string(r.samples()) : "") +
+                 (look == LiquidLook::beads ? " beads" : " fluid"));
 }
 
 void BM_Frame(benchmark::State& state) { frame(state, false); }
 void BM_FrameWithReadback(benchmark::State& state) { frame(state, true); }
+// The beads look (--liquid-look beads): the fluid look's cost is BM_Frame against this.
+void BM_FrameBeads(benchmark::State& state) { frame(state, false, 1, SetKind::none, StereoMode::off, LiquidLook::beads); }
 // Multisample antialiasing (Renderer::set_samples(4)), the option docs/rendering.md weighs.
 void BM_FrameMsaa4(benchmark::State& state) { frame(state, false, 4); }
 // The same scene in each scene set (docs/rendering.md, "Scene sets"): what the set's boxes,
@@ -70,6 +75,7 @@ void BM_FrameAnaglyph(benchmark::State& state) { frame(state, false, 1, SetKind:
 void BM_FrameSideBySide(benchmark::State& state) { frame(state, false, 1, SetKind::none, StereoMode::side_by_side); }
 
 BENCHMARK(BM_Frame)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameBeads)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameWithReadback)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameMsaa4)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameLab)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
