@@ -7,6 +7,8 @@ add_library(pourlab_liquid STATIC
   column_particles.cpp
   dip_solver.cpp
   dip_vessels.cpp
+  flow_bodies.cpp
+  flow_body.cpp
   move_particles.cpp
   overflow_vessels.cpp
   particle_pass.cpp
@@ -28,6 +30,7 @@ pourlab_part_headers(pourlab_liquid
     catch_particles.hpp
     catch_shape.hpp
     dip_solver.hpp
+    flow_body.hpp
     lip_flow.hpp
     move_particles.hpp
     particles.hpp

@@ -8,7 +8,7 @@
 // * Exact ledger. Every amount of liquid is an integer number of quanta (1 quantum =
 //   1e-9 cc); particles carry quanta, vessels hold quanta per liquid kind, and every
 //   transfer moves quanta from one account to another. So
-//     initial + emitted == in_vessels + in_flight + drained + spilled
+//     initial + emitted == in_vessels + in_flight + in_bodies + drained + spilled
 //   holds exactly, per kind, after every step. Fractional particles are carried (a tap or a
 //   vessel keeps the sub-particle remainder until it makes a whole particle).
 // * Determinism. Nothing here reads a clock, a file or a device; random numbers come from the
@@ -82,6 +82,13 @@ struct TapId {
   std::uint32_t index = kNone;
   bool valid() const { return index != kNone; }
   friend bool operator==(TapId, TapId) = default;
+};
+/// A flowing body (BodyDef below), like a vessel's id.
+struct BodyId {
+  static constexpr std::uint32_t kNone = 0xffffffffU;
+  std::uint32_t index = kNone;
+  bool valid() const { return index != kNone; }
+  friend bool operator==(BodyId, BodyId) = default;
 };
 /// Liquid kinds are small indices in the order they were added (0 = the first kind).
 using KindId = std::uint8_t;
@@ -181,6 +188,72 @@ struct TapDef {
 };
 TapDef default_tap_def();
 
+// --- flowing bodies (issue 19; docs/flow.md) ------------------------------------------------
+// The third state of liquid: water that moves on its own (a channel, a sink basin, a round
+// pot) as a height field over a regular grid, the shallow-water equations solved by a
+// finite-volume scheme (docs/flow.md derives it and its stability condition). Its liquid is
+// quanta per cell and kind, so the ledger stays exact; a world without a body is exactly
+// the world before issue 19.
+
+/// The cells of a body whose centres lie in [x0, x1] x [z0, z1] (world cm).
+struct BodyRegion {
+  double x0 = 0, x1 = 0, z0 = 0, z1 = 0;
+};
+/// Initial liquid: the cells of `where` filled to a surface `level` cm above the basin's
+/// floor (origin.y); cells whose bed is at or above it stay dry.
+struct BodyFill {
+  BodyRegion where;
+  double level = 0;
+  KindId kind = 0;
+};
+/// A spring: `rate_cc_s` of kind `kind` appears at rest in the cells of `where`, split evenly
+/// (counted as emitted, like a tap's).
+struct BodyInflow {
+  std::string name = "inflow";
+  BodyRegion where;
+  double rate_cc_s = 0;
+  KindId kind = 0;
+  bool on = true;
+};
+/// A free overfall: liquid leaves over every open edge face of the basin on `side` (a brink
+/// where the flow turns critical, docs/flow.md); what leaves is drained. A weir is a raised
+/// bed (BodyDef::bed) before it.
+enum class BodySide { x_min, x_max, z_min, z_max };
+struct BodyOutflow {
+  BodySide side = BodySide::x_max;
+};
+struct BodyDef {
+  std::string name = "body";
+  Vec3 origin{0.0, 0.0, 0.0};  // the basin's corner at its lowest x and z; y = its floor
+  int nx = 32, nz = 8;         // cells along x and z (1..1024 each)
+  double cell = 1.0;           // cell size (cm), square cells
+  bool round = false;          // a round pot: only the cells whose centres lie in the
+                               //   ellipse inscribed in the rectangle (others are wall)
+  std::vector<double> bed;     // bed height above the floor per cell (cm), index i + nx * j;
+                               //   empty: a flat floor
+  std::vector<BodyFill> contents;
+  std::vector<BodyInflow> inflows;
+  std::vector<BodyOutflow> outflows;
+};
+/// A body's liquid at a point (world x, z): zero depth and velocity outside it or where dry.
+struct BodySample {
+  bool inside = false;          // over a cell of the body
+  double depth = 0;             // cm of liquid above the bed
+  double surface = 0;           // world y of its surface (the bed's where dry)
+  double u = 0, w = 0;          // depth-averaged velocity along x and z (cm/s)
+  std::vector<double> fractions;  // per kind (index = KindId); all 0 where dry
+};
+struct BodyState {
+  std::string name;
+  int nx = 0, nz = 0;
+  double cell = 0;
+  Vec3 origin = Vec3::Zero();
+  double volume_cc = 0;
+  std::vector<double> volume_by_kind_cc;
+  double max_depth = 0;        // over its cells (cm)
+  int substeps = 0;            // the last step's sub-steps (its stability condition)
+};
+
 /// What happened during one step, aggregated per vessel and kind of event.
 enum class EventType {
   caught,      // vessel caught volume_cc from falling particles
@@ -240,10 +313,12 @@ struct LedgerAccount {
   Quanta emitted = 0;     // by taps
   Quanta in_vessels = 0;
   Quanta in_flight = 0;   // in particles
-  Quanta drained = 0;
+  Quanta in_bodies = 0;   // in flowing bodies (zero in a world without one)
+  Quanta drained = 0;     // below the kill height, and out of a body's outflows
   Quanta spilled = 0;
-  /// (initial + emitted) - (in_vessels + in_flight + drained + spilled): zero by construction.
-  Quanta error() const { return initial + emitted - (in_vessels + in_flight + drained + spilled); }
+  /// (initial + emitted) - (in_vessels + in_flight + in_bodies + drained + spilled): zero by
+  /// construction.
+  Quanta error() const { return initial + emitted - (in_vessels + in_flight + in_bodies + drained + spilled); }
   /// |error| / max(1, initial + emitted).
   double relative_error() const;
 };
@@ -256,18 +331,27 @@ struct VesselFlow {
   std::vector<Quanta> caught_by_kind, poured_out_by_kind, inflow_by_kind;
 };
 
-/// Recounted from the particles and vessels themselves (not from running totals), so a
-/// drift would show.
+/// A flowing body's flows over the world's life: what its inflows brought (emitted) and
+/// what left over its outflows (drained), per kind, and their sums.
+struct BodyFlow {
+  Quanta inflow = 0, outflow = 0;
+  std::vector<Quanta> inflow_by_kind, outflow_by_kind;
+};
+
+/// Recounted from the particles, vessels and bodies themselves (not from running totals),
+/// so a drift would show.
 struct Ledger {
   std::vector<LedgerAccount> kinds;  // index = KindId
   LedgerAccount total;
   std::vector<VesselFlow> vessels;   // index = VesselId::index
+  std::vector<BodyFlow> bodies;      // index = BodyId::index
 };
 
-/// The named stages of one step, in order (docs/architecture.md, "One step").
-enum class Stage { move, catch_particles, dip, overflow, taps };
-inline constexpr int kStageCount = 5;
-const char* stage_name(Stage s);  // "move", "catch", "dip", "overflow", "taps"
+/// The named stages of one step, in order (docs/architecture.md, "One step"). `flow` runs
+/// (and is observed) only in a world with a flowing body.
+enum class Stage { move, catch_particles, dip, overflow, taps, flow };
+inline constexpr int kStageCount = 6;
+const char* stage_name(Stage s);  // "move", "catch", "dip", "overflow", "taps", "flow"
 
 /// Timing hook: the world calls begin/end around each stage; the caller reads its clock
 /// (the world never does).
@@ -303,6 +387,9 @@ class World {
   KindId add_kind(const LiquidKind& kind);
   VesselId add_vessel(const VesselDef& def);
   TapId add_tap(const TapDef& def);
+  /// A flowing body; checks the definition (grid, regions inside it, kinds, rates) and
+  /// throws LiquidError naming the body and the field. Needs gravity along -y.
+  BodyId add_body(const BodyDef& def);
   /// Id by name; invalid id if there is none.
   VesselId find_vessel(const std::string& name) const;
   TapId find_tap(const std::string& name) const;
@@ -314,6 +401,8 @@ class World {
   void set_tap(TapId t, bool on);
   void set_tap_rate(TapId t, double rate_cc_s);
   void set_pour_model(VesselId v, PourModel m);
+  /// A body's inflow on or off, and its rate (cc/s, in [0, 1e7]).
+  void set_body_inflow(BodyId b, std::size_t inflow, bool on, double rate_cc_s);
   /// Emits one particle (one particle's worth of quanta) now, counted as emitted like a
   /// tap's: scenes and tests use it to start with liquid already in flight.
   void emit_particle(const Vec3& position, const Vec3& velocity, KindId kind = 0);
@@ -338,6 +427,16 @@ class World {
   const geometry::Shape& shape(VesselId v) const;
   TapDef tap(TapId t) const;
   Quanta vessel_quanta(VesselId v, KindId k) const;
+  std::size_t body_count() const;
+  BodyId body_id(std::size_t index) const;
+  BodyId find_body(const std::string& name) const;
+  BodyState body(BodyId b) const;
+  /// The body's liquid over world (x, z) (the cell there; bilinear would smooth a dam's
+  /// front that the scheme keeps sharp).
+  BodySample sample_body(BodyId b, double x, double z) const;
+  /// Depth (cm) of every cell, index i + nx * j (0 for wall cells).
+  std::vector<double> body_depths(BodyId b) const;
+  Quanta body_quanta(BodyId b, KindId k) const;
   const std::vector<LiquidKind>& kinds() const;
   ParticleView particles() const;
   Ledger ledger() const;

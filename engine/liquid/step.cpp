@@ -94,6 +94,8 @@ void run_step(World& world, WorldData& w, StageObserver* obs) {
   timed(obs, Stage::dip, [&] { dip_vessels(w); });
   timed(obs, Stage::overflow, [&] { overflow_vessels(w); });
   timed(obs, Stage::taps, [&] { run_taps(w); });
+  // Only a world with a flowing body has the stage, so one without is observed as before.
+  if (!w.bodies.empty()) timed(obs, Stage::flow, [&] { flow_bodies(w); });
   // Amounts are reported once per vessel and step, after the events of state changes. Only
   // a touched vessel has any.
   for (std::uint32_t i : w.touched.sorted()) {
@@ -152,6 +154,7 @@ const char* stage_name(Stage s) {
     case Stage::dip: return "dip";
     case Stage::overflow: return "overflow";
     case Stage::taps: return "taps";
+    case Stage::flow: return "flow";
   }
   return "?";
 }

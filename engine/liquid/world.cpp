@@ -91,6 +91,7 @@ KindId World::add_kind(const LiquidKind& kind) {
     v.flow.resize(v.contents.size());
     v.pour_owed.assign(v.contents.size(), 0);
   }
+  for (auto& b : d_->bodies) b.add_kind();
   return static_cast<KindId>(d_->def.kinds.size() - 1);
 }
 
@@ -288,11 +289,13 @@ Ledger World::ledger() const {
   }
   const auto& p = d_->particles;
   for (std::size_t i = 0; i < p.size(); ++i) l.kinds[p.kind[i]].in_flight += p.quanta[i];
+  count_bodies(*d_, l);
   for (const auto& a : l.kinds) {
     l.total.initial += a.initial;
     l.total.emitted += a.emitted;
     l.total.in_vessels += a.in_vessels;
     l.total.in_flight += a.in_flight;
+    l.total.in_bodies += a.in_bodies;
     l.total.drained += a.drained;
     l.total.spilled += a.spilled;
   }
@@ -358,6 +361,8 @@ std::uint64_t World::state_hash() const {
   for (const auto& f : d_->flows) {
     h.add(f.initial); h.add(f.emitted); h.add(f.drained); h.add(f.spilled);
   }
+  // Last, and only where there are any: a world without a body hashes as before issue 19.
+  hash_bodies(*d_, h);
   return h.value();
 }
 

@@ -9,8 +9,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/hash.hpp"
 #include "liquid/broad_phase.hpp"
 #include "liquid/catch_shape.hpp"
+#include "liquid/flow_body.hpp"
 #include "liquid/liquid.hpp"
 #include "liquid/particles.hpp"
 #include "liquid/random.hpp"
@@ -192,6 +194,11 @@ struct WorldData {
   VesselSet sloshing;     // their surface moves (SloshSlot::active): place_vessels visits them
   std::vector<VesselBounds> catch_bounds;  // per vessel, for its last step's motion
   DipState dip;
+  // Flowing bodies (issue 19, flow_bodies.cpp): none in most worlds, and then no stage,
+  // ledger column or hash byte of theirs.
+  std::vector<FlowBody> bodies;
+  std::unordered_map<std::string, std::uint32_t> body_names;
+  std::vector<Quanta> scratch_emitted, scratch_drained;  // per kind, one body's step
 };
 
 // The stages. The first two are one pass over the particles (particle_pass.cpp): each block
@@ -209,6 +216,12 @@ void settle_catches(WorldData& w);
 void dip_vessels(WorldData& w);
 void overflow_vessels(WorldData& w);
 void run_taps(WorldData& w);
+/// Stage "flow": steps every flowing body (flow_bodies.cpp).
+void flow_bodies(WorldData& w);
+/// The bodies' part of World::ledger() (in_bodies per kind, Ledger::bodies) and of
+/// World::state_hash() (nothing without a body).
+void count_bodies(const WorldData& w, Ledger& l);
+void hash_bodies(const WorldData& w, Hasher& h);
 /// After a vessel's pose for the step is set (place_vessels): advances its sloshing surface
 /// one step and derives its liquid orientation (slosh_vessels.cpp).
 void slosh_vessel(WorldData& w, std::uint32_t index);

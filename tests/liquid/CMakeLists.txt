@@ -7,6 +7,7 @@ add_executable(liquid_tests
   determinism_test.cpp
   dip_solver_test.cpp
   dip_test.cpp
+  flow_body_test.cpp
   hard_cases_test.cpp
   ledger_test.cpp
   lip_flow_test.cpp

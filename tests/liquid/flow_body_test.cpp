@@ -1,0 +1,307 @@
+// Flowing bodies as a model (issue 19; docs/flow.md): the ledger exact to the quantum with a
+// body, depths never negative and never NaN on the hard cases (a dry basin, a dam break, a
+// front wetting and drying cells, a step at the stability limit), a lake at rest over a step
+// stays at rest, walls and round pots hold, kinds keep their own accounts, bad definitions
+// are refused by name, and a world without a body is the world before issue 19.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "liquid/flow_body.hpp"
+#include "liquid/liquid.hpp"
+#include "world_helpers.hpp"
+
+namespace pourlab::liquid {
+namespace {
+
+/// A channel nx x nz cells of `cell` cm from the origin, liquid to `level` cm over x < dam.
+BodyDef dam_def(int nx, int nz, double cell, double level, double dam_x) {
+  BodyDef d;
+  d.name = "dam";
+  d.nx = nx;
+  d.nz = nz;
+  d.cell = cell;
+  d.contents.push_back({{0.0, dam_x, 0.0, nz * cell}, level, 0});
+  return d;
+}
+
+/// Every cell's depth finite and >= 0, every sampled velocity finite, the ledger exact.
+void expect_sane(const World& w, BodyId b, const std::string& where) {
+  const BodyState s = w.body(b);
+  for (double h : w.body_depths(b)) {
+    ASSERT_TRUE(std::isfinite(h)) << where;
+    ASSERT_GE(h, 0.0) << where;
+  }
+  for (int j = 0; j < s.nz; ++j)
+    for (int i = 0; i < s.nx; ++i) {
+      const BodySample p = w.sample_body(b, s.origin.x() + (i + 0.5) * s.cell, s.origin.z() + (j + 0.5) * s.cell);
+      ASSERT_TRUE(std::isfinite(p.u) && std::isfinite(p.w)) << where;
+      ASSERT_LE(std::hypot(p.u, p.w), kBodyMaxSpeed * (1 + 1e-12)) << where;
+    }
+  const Ledger l = w.ledger();
+  for (const LedgerAccount& a : l.kinds) ASSERT_EQ(a.error(), 0) << where;
+}
+
+/// sum over cells of h (u^2 + w^2) / 2 + g h^2 / 2 + g h b: the body's energy per unit
+/// density and cell area (cm^4/s^2... per cm^2).
+double energy(const World& w, BodyId b, const std::vector<double>& bed, double g) {
+  const BodyState s = w.body(b);
+  const std::vector<double> h = w.body_depths(b);
+  double e = 0;
+  for (int j = 0; j < s.nz; ++j)
+    for (int i = 0; i < s.nx; ++i) {
+      const std::size_t c = static_cast<std::size_t>(i + s.nx * j);
+      const BodySample p = w.sample_body(b, s.origin.x() + (i + 0.5) * s.cell, s.origin.z() + (j + 0.5) * s.cell);
+      const double bc = bed.empty() ? 0.0 : bed[c];
+      e += 0.5 * h[c] * (p.u * p.u + p.w * p.w) + 0.5 * g * h[c] * h[c] + g * h[c] * bc;
+    }
+  return e;
+}
+
+TEST(FlowBody, ADryBasinStaysDryInOneSubStep) {
+  World w(testing::audited());
+  BodyDef d;
+  d.nx = 16;
+  d.nz = 4;
+  const BodyId b = w.add_body(d);
+  for (int i = 0; i < 100; ++i) {
+    w.step();
+    EXPECT_EQ(w.body(b).substeps, 1);
+  }
+  expect_sane(w, b, "dry");
+  EXPECT_EQ(w.body(b).volume_cc, 0.0);
+  EXPECT_EQ(w.ledger().total.in_bodies, 0);
+}
+
+TEST(FlowBody, ADamBreakKeepsEveryQuantumAndNoDepthGoesNegative) {
+  World w(testing::audited());
+  const BodyId b = w.add_body(dam_def(100, 4, 1.0, 10.0, 30.0));
+  const Quanta start = w.ledger().total.in_bodies;
+  EXPECT_EQ(start, to_quanta(30 * 4 * 10.0));
+  for (int i = 0; i < 120; ++i) {
+    w.step();
+    expect_sane(w, b, "step " + std::to_string(i));
+    ASSERT_EQ(w.ledger().total.in_bodies, start) << i;  // closed basin: nothing leaves
+  }
+  // Half a second on, the front has run far beyond the dam (Ritter: 2 sqrt(g h0) t = 99 cm
+  // at the tip; a first-order scheme's tip is thinner and behind it, docs/flow.md).
+  EXPECT_GT(w.sample_body(b, 60.5, 2.0).depth, 0.1);
+  // The water is a body in the ledger's new column, not in a vessel.
+  EXPECT_EQ(w.ledger().total.in_vessels, 0);
+}
+
+TEST(FlowBody, ALakeAtRestOverAStepStaysAtRest) {
+  // The hydrostatic reconstruction's promise: a level surface over an uneven bed (a step of
+  // 3 cm and a bump of 5 cm that sticks out of the water) has no velocity to make.
+  World w(testing::audited());
+  BodyDef d;
+  d.nx = 40;
+  d.nz = 6;
+  d.bed.assign(240, 0.0);
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 40; ++i) d.bed[i + 40 * j] = (i >= 20 ? 3.0 : 0.0) + (i == 10 && j == 2 ? 5.0 : 0.0);
+  d.contents.push_back({{0, 40, 0, 6}, 4.0, 0});
+  const BodyId b = w.add_body(d);
+  for (int i = 0; i < 240; ++i) w.step();
+  expect_sane(w, b, "lake");
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 40; ++i) {
+      const BodySample p = w.sample_body(b, i + 0.5, j + 0.5);
+      if (i == 10 && j == 2) {
+        EXPECT_EQ(p.depth, 0.0);  // the bump stays dry
+        continue;
+      }
+      EXPECT_NEAR(p.surface, 4.0, 1e-8) << i << "," << j;
+      EXPECT_LT(std::hypot(p.u, p.w), 1e-6) << i << "," << j;
+    }
+}
+
+TEST(FlowBody, AFrontOverABumpWetsAndDriesCellsAndStaysSane) {
+  // A surge over a one-cell bump that stands 1 cm out of a 0.5 cm layer: the bump's cell is
+  // dry, wets when the surge and its reflections pass, and dries as its film runs off both
+  // sides; every step stays exact and sane.
+  World w(testing::audited());
+  BodyDef d;
+  d.nx = 60;
+  d.nz = 1;
+  d.bed.assign(60, 0.0);
+  d.bed[40] = 1.5;
+  d.contents.push_back({{0, 20, 0, 1}, 3.0, 0});
+  d.contents.push_back({{20, 60, 0, 1}, 0.5, 0});
+  const BodyId b = w.add_body(d);
+  int changes = 0;
+  bool wet = w.sample_body(b, 40.5, 0.5).depth >= kBodyDryDepth;
+  EXPECT_FALSE(wet);
+  for (int i = 0; i < 2400; ++i) {
+    w.step();
+    expect_sane(w, b, "step " + std::to_string(i));
+    const bool now = w.sample_body(b, 40.5, 0.5).depth >= kBodyDryDepth;
+    changes += now != wet;
+    wet = now;
+  }
+  std::printf("wet/dry changes %d\n", changes);
+  EXPECT_GE(changes, 2);
+}
+
+TEST(FlowBody, SubStepsKeepTheStabilityConditionAndEnergyNeverGrows) {
+  // A 1/30 s world step over 50 cm of water in 0.5 cm cells asks for many sub-steps
+  // (sqrt(g h) = 221 cm/s: dt (a_x + a_z) / dx = 29 at one sub-step); taken at the limit
+  // kBodyCourant, the Rusanov scheme only dissipates: the energy of a dam break in a closed
+  // basin never rises, and nothing is NaN.
+  WorldDef def = testing::audited();
+  def.dt = 1.0 / 30.0;
+  World w(def);
+  BodyDef d = dam_def(64, 8, 0.5, 50.0, 16.0);
+  d.contents.push_back({{0, 32, 0, 4}, 20.0, 0});
+  const BodyId b = w.add_body(d);
+  double e = energy(w, b, {}, 981.0);
+  for (int i = 0; i < 60; ++i) {
+    w.step();
+    expect_sane(w, b, "step " + std::to_string(i));
+    const double now = energy(w, b, {}, 981.0);
+    EXPECT_LE(now, e * (1 + 1e-9)) << i;
+    e = now;
+    const double c = std::sqrt(981.0 * w.body(b).max_depth);
+    EXPECT_GE(w.body(b).substeps, static_cast<int>(def.dt * 2 * c / (kBodyCourant * 0.5) * 0.5)) << i;
+  }
+  EXPECT_GT(w.body(b).substeps, 20);
+}
+
+TEST(FlowBody, ARoundPotsWallsHoldAndItsCornersStayEmpty) {
+  World w(testing::audited());
+  BodyDef d;
+  d.nx = d.nz = 20;
+  d.round = true;
+  d.contents.push_back({{0, 10, 0, 20}, 6.0, 0});
+  const BodyId b = w.add_body(d);
+  const Quanta start = w.ledger().total.in_bodies;
+  for (int i = 0; i < 240; ++i) w.step();
+  expect_sane(w, b, "pot");
+  EXPECT_EQ(w.ledger().total.in_bodies, start);
+  EXPECT_FALSE(w.sample_body(b, 0.5, 0.5).inside);  // a corner is wall
+  EXPECT_EQ(w.body_depths(b)[0], 0.0);
+  EXPECT_GT(w.sample_body(b, 15.5, 10.5).depth, 1.0);  // it spread to the far side
+}
+
+TEST(FlowBody, KindsKeepTheirOwnAccountsExactly) {
+  World w(testing::audited());
+  const KindId dye = w.add_kind(LiquidKind{"dye"});
+  BodyDef d = dam_def(50, 3, 1.0, 8.0, 20.0);
+  d.contents.push_back({{0, 5, 0, 3}, 9.0, dye});  // tops the first cells up with dye
+  d.outflows.push_back({BodySide::x_max});
+  const BodyId b = w.add_body(d);
+  const Ledger l0 = w.ledger();
+  EXPECT_GT(l0.kinds[dye].in_bodies, 0);
+  for (int i = 0; i < 600; ++i) w.step();
+  const Ledger l = w.ledger();
+  for (KindId k : {KindId{0}, dye}) {
+    EXPECT_EQ(l.kinds[k].error(), 0);
+    EXPECT_EQ(l.kinds[k].in_bodies + l.bodies[0].outflow_by_kind[k], l0.kinds[k].in_bodies);
+  }
+  EXPECT_GT(l.bodies[0].outflow_by_kind[dye], 0);  // the dye reached the brink
+  EXPECT_EQ(l.kinds[dye].drained, l.bodies[0].outflow_by_kind[dye]);
+  expect_sane(w, b, "kinds");
+}
+
+TEST(FlowBody, AnInflowAndABrinkBalanceInTheLedger) {
+  World w(testing::audited());
+  BodyDef d;
+  d.nx = 40;
+  d.nz = 2;
+  d.inflows.push_back({"spring", {0, 2, 0, 2}, 50.0, 0, true});
+  d.outflows.push_back({BodySide::x_max});
+  const BodyId b = w.add_body(d);
+  for (int i = 0; i < 1200; ++i) w.step();
+  const Ledger l = w.ledger();
+  EXPECT_EQ(l.total.emitted, l.bodies[0].inflow);
+  EXPECT_EQ(l.bodies[0].inflow, 1200 * to_quanta(50.0 / 120.0));
+  EXPECT_GT(l.bodies[0].outflow, 0);
+  EXPECT_EQ(l.total.in_bodies + l.total.drained, l.total.emitted);
+  w.set_body_inflow(b, 0, false, 50.0);
+  const Quanta before = w.ledger().total.emitted;
+  w.step();
+  EXPECT_EQ(w.ledger().total.emitted, before);
+  expect_sane(w, b, "spring");
+}
+
+TEST(FlowBody, AWorldWithoutABodyIsObservedAndHashedAsBefore) {
+  struct Recorder : StageObserver {
+    std::vector<std::string> seen;
+    void begin(Stage s) override { seen.push_back(stage_name(s)); }
+    void end(Stage) override {}
+  } without, with;
+  World a;
+  a.step(&without);
+  EXPECT_EQ(without.seen, (std::vector<std::string>{"move", "catch", "dip", "overflow", "taps"}));
+  World b;
+  b.add_body(dam_def(8, 2, 1.0, 2.0, 4.0));
+  b.step(&with);
+  EXPECT_EQ(with.seen.back(), "flow");
+  EXPECT_NE(a.state_hash(), b.state_hash());
+  EXPECT_EQ(a.ledger().bodies.size(), 0u);
+}
+
+TEST(FlowBody, SameBodySameHashAndACopyContinuesIdentically) {
+  World a(testing::audited());
+  a.add_body(dam_def(40, 4, 1.0, 5.0, 10.0));
+  for (int i = 0; i < 30; ++i) a.step();
+  World b = a;
+  EXPECT_EQ(a.state_hash(), b.state_hash());
+  for (int i = 0; i < 30; ++i) {
+    a.step();
+    b.step();
+  }
+  EXPECT_EQ(a.state_hash(), b.state_hash());
+  World c(testing::audited());
+  c.add_body(dam_def(40, 4, 1.0, 5.0, 10.0));
+  for (int i = 0; i < 59; ++i) c.step();
+  EXPECT_NE(a.state_hash(), c.state_hash());  // one step behind
+}
+
+TEST(FlowBody, BadDefinitionsAreRefusedByName) {
+  World w;
+  const auto refused = [&](BodyDef d, const std::string& part) {
+    try {
+      w.add_body(d);
+      ADD_FAILURE() << "accepted: " << part;
+    } catch (const LiquidError& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  BodyDef d;
+  d.name = "basin";
+  BodyDef g = d;
+  g.nx = 0;
+  refused(g, "basin': grid must be 1..1024");
+  g = d;
+  g.cell = std::nan("");
+  refused(g, "cell must be");
+  g = d;
+  g.bed = {1.0, 2.0};
+  refused(g, "bed has 2 heights for 256 cells");
+  g = d;
+  g.contents.push_back({{0, 1, 0, 1}, -1.0, 0});
+  refused(g, "contents[1]: level");
+  g = d;
+  g.contents.push_back({{0, 1, 0, 1}, 1.0, 7});
+  refused(g, "no liquid kind 7");
+  g = d;
+  g.inflows.push_back({"tap", {2, 1, 0, 1}, 1.0, 0, true});
+  refused(g, "inflow 'tap': region needs x0 <= x1");
+  g = d;
+  g.inflows.push_back({"tap", {0, 1, 0, 1}, 1e9, 0, true});
+  refused(g, "rate must be in");
+  w.add_body(d);
+  refused(d, "exists already");
+  EXPECT_THROW(w.set_body_inflow(w.find_body("basin"), 0, true, 1.0), LiquidError);
+  EXPECT_THROW(w.body(BodyId{9}), LiquidError);
+  WorldDef sideways;
+  sideways.gravity = Vec3(100.0, -981.0, 0.0);
+  World s(sideways);
+  EXPECT_THROW(s.add_body(d), LiquidError);
+}
+
+}  // namespace
+}  // namespace pourlab::liquid
