@@ -24,13 +24,17 @@ struct Side {
   double h, b, un, ut, c;
 };
 
-/// The Rusanov flux between l and r with the hydrostatic reconstruction (Audusse et al.
-/// 2004): both depths are cut to the higher bed, h* = max(0, h + b - max(bl, br)), the flux
-/// is taken between the cut states, and each side's normal flux gets back the pressure of
-/// the part cut off, g (h^2 - h*^2) / 2, which is what keeps a lake at rest over a step at
-/// rest and makes a dry bed higher than the water a wall. The tangential velocity is carried
+/// The HLL flux (Harten, Lax and van Leer 1983) between l and r with the hydrostatic
+/// reconstruction (Audusse et al. 2004): both depths are cut to the higher bed,
+/// h* = max(0, h + b - max(bl, br)), the flux is taken between the cut states, and each
+/// side's normal flux gets back the pressure of the part cut off, g (h^2 - h*^2) / 2, which is
+/// what keeps a lake at rest over a step at rest and makes a dry bed higher than the water a
+/// wall. The wave speeds are Toro's two-rarefaction estimates ("Shock-Capturing Methods for
+/// Free-Surface Shallow Flows", 2001), and against a dry side the exact front speed u + 2c:
+/// with Rusanov's single speed max(|u| + c) the front of a dam break on a dry bed lagged
+/// Ritter's by 13-16 % at every grid size (docs/flow.md). The tangential velocity is carried
 /// upwind by the mass flux.
-FaceFlux rusanov(const Side& l, const Side& r, double g) {
+[[gnu::always_inline]] inline FaceFlux hll(const Side& l, const Side& r, double g) {
   FaceFlux f;
   double hl = l.h, hr = r.h, cl = l.c, cr = r.c;
   if (l.b != r.b) {
@@ -45,10 +49,33 @@ FaceFlux rusanov(const Side& l, const Side& r, double g) {
     f.normal_r = 0.5 * g * r.h * r.h;
     return f;
   }
-  const double a = std::max(std::abs(l.un) + cl, std::abs(r.un) + cr);
+  double sl, sr;
+  if (hr == 0.0) {
+    sl = l.un - cl;
+    sr = l.un + 2.0 * cl;
+  } else if (hl == 0.0) {
+    sl = r.un - 2.0 * cr;
+    sr = r.un + cr;
+  } else {
+    const double us = 0.5 * (l.un + r.un) + cl - cr;
+    const double cs = 0.5 * (cl + cr) + 0.25 * (l.un - r.un);
+    sl = std::min(l.un - cl, us - cs);
+    sr = std::max(r.un + cr, us + cs);
+  }
   const double ql = hl * l.un, qr = hr * r.un;
-  f.mass = 0.5 * (ql + qr) - 0.5 * a * (hr - hl);
-  const double n = 0.5 * (ql * l.un + 0.5 * g * hl * hl + qr * r.un + 0.5 * g * hr * hr) - 0.5 * a * (qr - ql);
+  const double nl = ql * l.un + 0.5 * g * hl * hl, nr = qr * r.un + 0.5 * g * hr * hr;
+  double n;
+  if (sl >= 0.0) {
+    f.mass = ql;
+    n = nl;
+  } else if (sr <= 0.0) {
+    f.mass = qr;
+    n = nr;
+  } else {
+    const double k = 1.0 / (sr - sl);
+    f.mass = (sr * ql - sl * qr + sl * sr * (hr - hl)) * k;
+    n = (sr * nl - sl * nr + sl * sr * (qr - ql)) * k;
+  }
   f.normal_l = n + 0.5 * g * (l.h * l.h - hl * hl);
   f.normal_r = n + 0.5 * g * (r.h * r.h - hr * hr);
   f.tangential = f.mass > 0.0 ? f.mass * l.ut : f.mass * r.ut;
@@ -60,7 +87,7 @@ FaceFlux rusanov(const Side& l, const Side& r, double g) {
 /// `outward` is +1 for a wall beyond the cell along the axis, -1 before it.
 FaceFlux wall(const Side& s, double g, double outward) {
   const Side m{s.h, s.b, -s.un, s.ut, s.c};
-  FaceFlux f = outward > 0 ? rusanov(s, m, g) : rusanov(m, s, g);
+  FaceFlux f = outward > 0 ? hll(s, m, g) : hll(m, s, g);
   f.mass = 0.0;
   f.tangential = 0.0;
   f.normal_l = f.normal_r = outward > 0 ? f.normal_l : f.normal_r;
@@ -96,7 +123,9 @@ FaceFlux brink(const Side& s, double g, double outward) {
 }
 
 Quanta to_face_quanta(double mass, double width_dt) {
-  return static_cast<Quanta>(std::llround(mass * width_dt * static_cast<double>(kQuantaPerCc)));
+  // Rounded half up (floor, not llround: a call per face at 128 x 128); any fixed rule
+  // keeps the ledger exact, since each face's quanta leave one cell for the other.
+  return static_cast<Quanta>(std::floor(mass * width_dt * static_cast<double>(kQuantaPerCc) + 0.5));
 }
 
 /// floor(a * b / c) for 0 <= a, b and c > 0, without overflow.
@@ -113,15 +142,16 @@ class SubStep {
     const std::size_t n = b_.total.size();
     double ax = 0, az = 0;
     for (std::size_t c = 0; c < n; ++c) {
-      const double h = b_.depth(c);
+      const double h = b_.depth(c), cw = std::sqrt(g_ * h);
       b_.h[c] = h;
+      b_.c[c] = cw;
       if (h < kBodyDryDepth) {
         b_.u[c] = b_.w[c] = 0.0;
-        ax = std::max(ax, std::sqrt(g_ * h));
-        az = std::max(az, std::sqrt(g_ * h));
+        ax = std::max(ax, cw);
+        az = std::max(az, cw);
         continue;
       }
-      const double u = b_.hu[c] / h, w = b_.hw[c] / h, cw = std::sqrt(g_ * h);
+      const double u = b_.hu[c] / h, w = b_.hw[c] / h;
       b_.u[c] = u;
       b_.w[c] = w;
       ax = std::max(ax, std::abs(u) + cw);
@@ -137,8 +167,8 @@ class SubStep {
   }
 
  private:
-  Side x_side(std::size_t c) const { return {b_.h[c], b_.bed[c], b_.u[c], b_.w[c], std::sqrt(g_ * b_.h[c])}; }
-  Side z_side(std::size_t c) const { return {b_.h[c], b_.bed[c], b_.w[c], b_.u[c], std::sqrt(g_ * b_.h[c])}; }
+  Side x_side(std::size_t c) const { return {b_.h[c], b_.bed[c], b_.u[c], b_.w[c], b_.c[c]}; }
+  Side z_side(std::size_t c) const { return {b_.h[c], b_.bed[c], b_.w[c], b_.u[c], b_.c[c]}; }
   void store(std::vector<double>& to, std::size_t f, const FaceFlux& x) {
     double* p = &to[4 * f];
     p[0] = x.mass;
@@ -153,11 +183,15 @@ class SubStep {
     for (int j = 0; j < nz; ++j) {
       for (int i = 0; i <= nx; ++i) {
         const std::size_t f = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx + 1) * j;
+        if (b_.all_open && i > 0 && i < nx) {  // the usual face: between two cells of the basin
+          store(b_.fx, f, hll(x_side(b_.cell_index(i - 1, j)), x_side(b_.cell_index(i, j)), g_));
+          continue;
+        }
         const bool l_open = i > 0 && b_.open[b_.cell_index(i - 1, j)];
         const bool r_open = i < nx && b_.open[b_.cell_index(i, j)];
         FaceFlux x;
         if (l_open && r_open) {
-          x = rusanov(x_side(b_.cell_index(i - 1, j)), x_side(b_.cell_index(i, j)), g_);
+          x = hll(x_side(b_.cell_index(i - 1, j)), x_side(b_.cell_index(i, j)), g_);
         } else if (l_open) {
           const Side s = x_side(b_.cell_index(i - 1, j));
           x = (i == nx && b_.outflow[static_cast<int>(BodySide::x_max)]) ? brink(s, g_, 1.0) : wall(s, g_, 1.0);
@@ -171,11 +205,15 @@ class SubStep {
     for (int j = 0; j <= nz; ++j) {
       for (int i = 0; i < nx; ++i) {
         const std::size_t f = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
+        if (b_.all_open && j > 0 && j < nz) {
+          store(b_.fz, f, hll(z_side(b_.cell_index(i, j - 1)), z_side(b_.cell_index(i, j)), g_));
+          continue;
+        }
         const bool l_open = j > 0 && b_.open[b_.cell_index(i, j - 1)];
         const bool r_open = j < nz && b_.open[b_.cell_index(i, j)];
         FaceFlux z;
         if (l_open && r_open) {
-          z = rusanov(z_side(b_.cell_index(i, j - 1)), z_side(b_.cell_index(i, j)), g_);
+          z = hll(z_side(b_.cell_index(i, j - 1)), z_side(b_.cell_index(i, j)), g_);
         } else if (l_open) {
           const Side s = z_side(b_.cell_index(i, j - 1));
           z = (j == nz && b_.outflow[static_cast<int>(BodySide::z_max)]) ? brink(s, g_, 1.0) : wall(s, g_, 1.0);
@@ -196,22 +234,37 @@ class SubStep {
     const int nx = b_.nx, nz = b_.nz;
     const double width_dt = b_.cell * dt;
     std::fill(b_.out.begin(), b_.out.end(), 0);
-    for (std::size_t f = 0; f < b_.mx.size(); ++f) b_.mx[f] = to_face_quanta(b_.fx[4 * f], width_dt);
-    for (std::size_t f = 0; f < b_.mz.size(); ++f) b_.mz[f] = to_face_quanta(b_.fz[4 * f], width_dt);
-    // Each face's donor: the cell on the side the mass leaves (none for a brink's outside).
+    // Each face's quanta, and its donor's sum: the cell on the side the mass leaves (none
+    // for a brink's outside).
     for (int j = 0; j < nz; ++j)
       for (int i = 0; i <= nx; ++i) {
-        const Quanta m = b_.mx[static_cast<std::size_t>(i) + static_cast<std::size_t>(nx + 1) * j];
+        const std::size_t f = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx + 1) * j;
+        const Quanta m = to_face_quanta(b_.fx[4 * f], width_dt);
+        b_.mx[f] = m;
         if (m > 0 && i > 0) b_.out[b_.cell_index(i - 1, j)] += m;
         if (m < 0 && i < nx) b_.out[b_.cell_index(i, j)] -= m;
       }
     for (int j = 0; j <= nz; ++j)
       for (int i = 0; i < nx; ++i) {
-        const Quanta m = b_.mz[static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j];
+        const std::size_t f = static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j;
+        const Quanta m = to_face_quanta(b_.fz[4 * f], width_dt);
+        b_.mz[f] = m;
         if (m > 0 && j > 0) b_.out[b_.cell_index(i, j - 1)] += m;
         if (m < 0 && j < nz) b_.out[b_.cell_index(i, j)] -= m;
       }
     // Scale where a donor would go below zero (a front or a draining cell).
+    bool short_of = false;
+    for (std::size_t c = 0; c < b_.out.size(); ++c) short_of |= b_.out[c] > b_.total[c];
+    if (short_of) scale_faces();
+    if (b_.kinds == 1) {
+      move_one_kind();
+    } else {
+      move_kinds();
+    }
+  }
+
+  void scale_faces() {
+    const int nx = b_.nx, nz = b_.nz;
     const auto scale = [&](Quanta& m, std::size_t donor) {
       const Quanta want = b_.out[donor], have = b_.total[donor];
       if (want <= have) return;
@@ -229,11 +282,6 @@ class SubStep {
         if (m > 0 && j > 0) scale(m, b_.cell_index(i, j - 1));
         if (m < 0 && j < nz) scale(m, b_.cell_index(i, j));
       }
-    if (b_.kinds == 1) {
-      move_one_kind();
-    } else {
-      move_kinds();
-    }
   }
 
   /// The faces of cell (i, j) in a fixed order -- left, right, below, above -- as
@@ -251,26 +299,42 @@ class SubStep {
   }
 
   void move_one_kind() {
-    // Each cell gives what leaves through its faces; a neighbour receives it, or, beyond
-    // the grid's edge (only a brink lets mass through there), it is drained.
+    // Signed face by face: a positive face's quanta go from the cell before it to the one
+    // after, a negative one's back. Beyond the grid's edge (only a brink lets mass through
+    // there) they are drained. No cell passes below zero even between two faces: all it
+    // gives is at most what it holds (the scaling above).
     std::vector<Quanta>& total = b_.total;
-    for (int j = 0; j < b_.nz; ++j)
-      for (int i = 0; i < b_.nx; ++i) {
-        const std::size_t c = b_.cell_index(i, j);
-        if (!b_.open[c]) continue;
-        for_faces(i, j, [&](Quanta m, int sign, long other) {
-          const Quanta leaving = sign * m;
-          if (leaving <= 0) return;
-          total[c] -= leaving;
-          if (other >= 0) {
-            total[static_cast<std::size_t>(other)] += leaving;
-          } else {
-            drained_[0] += leaving;
-            b_.outflow_by_kind[0] += leaving;
-          }
-        });
+    const int nx = b_.nx, nz = b_.nz;
+    Quanta out = 0;
+    for (int j = 0; j < nz; ++j) {
+      const std::size_t row = static_cast<std::size_t>(nx + 1) * j;
+      const std::size_t first = b_.cell_index(0, j);
+      for (int i = 1; i < nx; ++i) {
+        const Quanta m = b_.mx[row + static_cast<std::size_t>(i)];
+        total[first + static_cast<std::size_t>(i) - 1] -= m;
+        total[first + static_cast<std::size_t>(i)] += m;
       }
-    b_.q = total;
+      const Quanta lo = b_.mx[row], hi = b_.mx[row + static_cast<std::size_t>(nx)];
+      total[first] += lo;  // lo <= 0: only a brink passes mass, outwards
+      total[first + static_cast<std::size_t>(nx) - 1] -= hi;
+      out += hi - lo;
+    }
+    for (int j = 1; j < nz; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const Quanta m = b_.mz[static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * j];
+        total[b_.cell_index(i, j - 1)] -= m;
+        total[b_.cell_index(i, j)] += m;
+      }
+    for (int i = 0; i < nx; ++i) {
+      const Quanta lo = b_.mz[static_cast<std::size_t>(i)];
+      const Quanta hi = b_.mz[static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * nz];
+      total[b_.cell_index(i, 0)] += lo;
+      total[b_.cell_index(i, nz - 1)] -= hi;
+      out += hi - lo;
+    }
+    drained_[0] += out;
+    b_.outflow_by_kind[0] += out;
+    // q is total with one kind: step_flow_body copies it back once a step.
   }
 
   void move_kinds() {
@@ -462,6 +526,8 @@ FlowBody make_flow_body(const BodyDef& def, std::size_t kinds, double dt, std::v
   b.inflow_by_kind.assign(kinds, 0);
   b.outflow_by_kind.assign(kinds, 0);
   b.h.assign(n, 0.0);
+  b.c.assign(n, 0.0);
+  b.all_open = std::all_of(b.open.begin(), b.open.end(), [](std::uint8_t o) { return o != 0; });
   b.u.assign(n, 0.0);
   b.w.assign(n, 0.0);
   b.fx.assign(4 * static_cast<std::size_t>(def.nx + 1) * def.nz, 0.0);
@@ -492,6 +558,7 @@ void step_flow_body(FlowBody& b, double dt, double g, std::vector<Quanta>& emitt
     if (last) break;
     left -= sub;
   }
+  if (b.kinds == 1) b.q = b.total;
 }
 
 }  // namespace pourlab::liquid

@@ -1,7 +1,7 @@
 #pragma once
 // A flowing body (issue 19; docs/flow.md): the shallow-water equations over a regular grid
-// of square cells, solved by a first-order finite-volume scheme -- the Rusanov (local
-// Lax-Friedrichs) flux with the hydrostatic reconstruction of Audusse et al. (2004, "A fast
+// of square cells, solved by a first-order finite-volume scheme -- the HLL flux (Harten,
+// Lax and van Leer 1983) with the hydrostatic reconstruction of Audusse et al. (2004, "A fast
 // and stable well-balanced scheme with hydrostatic reconstruction for shallow water flows")
 // at each face, so a lake at rest over an uneven bed stays at rest and a dry bed higher
 // than the water is a wall. Private to engine/liquid; the world owns its bodies by value.
@@ -27,7 +27,7 @@ inline constexpr double kBodyDryDepth = 1e-4;
 inline constexpr double kBodyMaxSpeed = 1000.0;
 /// Courant number of the sub-steps: dt_sub (a_x + a_z) / dx <= this, a = |u| + sqrt(g h)
 /// over the cells (docs/flow.md, "Stability").
-inline constexpr double kBodyCourant = 0.45;
+inline constexpr double kBodyCourant = 0.9;
 
 struct FlowBody {
   BodyDef def;        // as given, checked by World::add_body
@@ -35,6 +35,7 @@ struct FlowBody {
   double cell = 1.0, area = 1.0;  // cm, cm^2
   std::size_t kinds = 1;
   std::vector<std::uint8_t> open;  // per cell: 1 a cell of the basin, 0 a wall (round pots)
+  bool all_open = true;            // no wall cells: every inner face is between two cells
   std::vector<double> bed;         // per cell: bed height above the floor (cm)
   std::vector<Quanta> q;           // [cell * kinds + kind]; invariant: sums to total per cell
   std::vector<Quanta> total;       // per cell
@@ -50,7 +51,7 @@ struct FlowBody {
   int substeps = 0;                                      // the last step's
 
   // Scratch of a sub-step (not state: rebuilt every sub-step, left out of the hash).
-  std::vector<double> h, u, w;            // per cell
+  std::vector<double> h, c, u, w;         // per cell (c = sqrt(g h))
   std::vector<double> fx, fz;             // per face: 5 doubles (mass, normal and tangential
                                           //   momentum seen from each side)
   std::vector<Quanta> mx, mz;             // per face: quanta moved (+ along the axis)

@@ -14,6 +14,7 @@
 //  * DipSolver/tolerance and PaperIteration/ratio: evaluations to converge.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <vector>
@@ -182,6 +183,32 @@ void BM_Slosh(benchmark::State& state) {
   scene_steps(state, names[state.range(0)], {{"slosh", std::to_string(state.range(1))}});
 }
 BENCHMARK(BM_Slosh)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
+
+/// A flowing body's step (issue 19; docs/flow.md, "Cost"): an n x n basin of 1 cm cells,
+/// 5 cm of water over one half and 1 cm over the other released at once (a dam break that
+/// keeps sloshing), 60 steps of warm-up, one core. Counters: the step's and the sub-step's
+/// time, and the sub-steps a step takes (its stability condition).
+void BM_FlowBody(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  liquid::World w;
+  liquid::BodyDef d;
+  d.nx = d.nz = n;
+  d.cell = 1.0;
+  d.contents.push_back({{0.0, 0.5 * n, 0.0, 1.0 * n}, 5.0, 0});
+  d.contents.push_back({{0.5 * n, 1.0 * n, 0.0, 1.0 * n}, 1.0, 0});
+  const liquid::BodyId b = w.add_body(d);
+  for (int i = 0; i < 60; ++i) w.step();
+  double steps = 0, substeps = 0;
+  for (auto _ : state) {
+    w.step();
+    steps += 1;
+    substeps += w.body(b).substeps;
+  }
+  state.counters["us_per_step"] = benchmark::Counter(steps * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_substep"] = benchmark::Counter(substeps * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["substeps"] = substeps / std::max(1.0, steps);
+}
+BENCHMARK(BM_FlowBody)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
 
 /// The speed rows, size by size: the bare loop, the pass's move and the steps of one size
 /// run one after another, so the ratios the report reads come from the same minute (the

@@ -8,6 +8,7 @@ add_executable(liquid_tests
   dip_solver_test.cpp
   dip_test.cpp
   flow_body_test.cpp
+  flow_closed_forms_test.cpp
   hard_cases_test.cpp
   ledger_test.cpp
   lip_flow_test.cpp

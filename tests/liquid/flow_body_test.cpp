@@ -148,7 +148,7 @@ TEST(FlowBody, AFrontOverABumpWetsAndDriesCellsAndStaysSane) {
 TEST(FlowBody, SubStepsKeepTheStabilityConditionAndEnergyNeverGrows) {
   // A 1/30 s world step over 50 cm of water in 0.5 cm cells asks for many sub-steps
   // (sqrt(g h) = 221 cm/s: dt (a_x + a_z) / dx = 29 at one sub-step); taken at the limit
-  // kBodyCourant, the Rusanov scheme only dissipates: the energy of a dam break in a closed
+  // kBodyCourant, the HLL scheme only dissipates: the energy of a dam break in a closed
   // basin never rises, and nothing is NaN.
   WorldDef def = testing::audited();
   def.dt = 1.0 / 30.0;
