@@ -51,6 +51,11 @@ class Trace {
     } else {
       for (std::size_t i = 0; i < w.vessel_count(); ++i) buffer_ += "," + w.vessel(w.vessel_id(i)).name + "_cc";
     }
+    // A flowing body's volume and deepest cell (docs/flow.md); none without one.
+    for (std::size_t i = 0; i < w.body_count(); ++i) {
+      const std::string name = w.body(w.body_id(i)).name;
+      buffer_ += "," + name + "_cc," + name + "_max_depth_cm";
+    }
     buffer_ += "\n";
     row();
   }
@@ -82,6 +87,11 @@ class Trace {
     buffer_ += buf;
     for (std::size_t i = 0; i < world_.vessel_count(); ++i) {
       std::snprintf(buf, sizeof buf, ",%.9f", world_.vessel(world_.vessel_id(i)).volume_cc);
+      buffer_ += buf;
+    }
+    for (std::size_t i = 0; i < world_.body_count(); ++i) {
+      const liquid::BodyState b = world_.body(world_.body_id(i));
+      std::snprintf(buf, sizeof buf, ",%.9f,%.6f", b.volume_cc, b.max_depth);
       buffer_ += buf;
     }
     buffer_ += "\n";
@@ -145,6 +155,19 @@ int run_sim(const SimArgs& a) {
       j["vessels"].push_back({{"name", v.name}, {"volume", v.volume_cc}, {"level", v.level},
                               {"capacity", v.capacity_cc}, {"submerged", v.submerged}});
     }
+    // Flowing bodies (docs/flow.md) only where there are any: the JSON of a scene without
+    // one is as before issue 19.
+    if (world.body_count() > 0) {
+      j["ledger"]["in_bodies"] = liquid::to_cc(t.in_bodies);
+      j["bodies"] = nlohmann::json::array();
+      for (std::size_t i = 0; i < world.body_count(); ++i) {
+        const liquid::BodyState b = world.body(world.body_id(i));
+        const liquid::BodyFlow& f = l.bodies[i];
+        j["bodies"].push_back({{"name", b.name}, {"volume", b.volume_cc}, {"max_depth", b.max_depth},
+                               {"substeps", b.substeps}, {"inflow", liquid::to_cc(f.inflow)},
+                               {"outflow", liquid::to_cc(f.outflow)}});
+      }
+    }
     j["state_hash"] = hex(hash);
     j["ms_per_step"] = ms_per_step;
     std::printf("%s\n", j.dump().c_str());
@@ -164,6 +187,13 @@ int run_sim(const SimArgs& a) {
                   v.submerged ? "  (submerged)" : "");
     }
     if (shown < world.vessel_count()) std::printf("vessel       ... %zu more (--json lists all)\n", world.vessel_count() - shown);
+    if (world.body_count() > 0) std::printf("in_bodies    %.6f cc\n", liquid::to_cc(t.in_bodies));
+    for (std::size_t i = 0; i < world.body_count(); ++i) {
+      const liquid::BodyState b = world.body(world.body_id(i));
+      const liquid::BodyFlow& f = l.bodies[i];
+      std::printf("body         %-12s volume %.6f cc  max depth %.6f cm  inflow %.6f cc  outflow %.6f cc  %d sub-steps\n",
+                  b.name.c_str(), b.volume_cc, b.max_depth, liquid::to_cc(f.inflow), liquid::to_cc(f.outflow), b.substeps);
+    }
     std::printf("state_hash   %s\n", hex(hash).c_str());
     std::printf("ms_per_step  %.6f\n", ms_per_step);
   }
@@ -178,7 +208,8 @@ void register_sim(CLI::App& app, Selected& selected) {
   for (const auto& s : scenes::scene_registry())
     scenes_help += "  " + s.name + ": " + s.summary + "\n    --set keys: " + s.keys + "\n";
   scenes_help +=
-      "Prints steps, the ledger (cc), each vessel's volume (cc) and level (cm above its C), the\n"
+      "Prints steps, the ledger (cc), each vessel's volume (cc) and level (cm above its C), each\n"
+      "flowing body's volume, deepest cell, inflow and outflow (channel, dam; docs/flow.md), the\n"
       "state hash and ms_per_step (mean wall time of one step). Exit 1 if the ledger does not\n"
       "balance. --trace FILE.csv writes t_s, tilt_deg, slosh_deg of the held vessel and each vessel's volume\n"
       "(volume_cc, or NAME_cc with several vessels) at 60 frames per simulated second.";

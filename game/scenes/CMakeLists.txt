@@ -3,10 +3,12 @@
 add_library(pourlab_scenes STATIC
   bench_scene.cpp
   carry_scene.cpp
+  channel_scene.cpp
+  dam_scene.cpp
   paper_scene.cpp
   pour_scene.cpp
   rain_scene.cpp
   registry.cpp
 )
-pourlab_part_headers(pourlab_scenes PUBLIC scene.hpp PRIVATE held_cup.hpp rim_pivot.hpp scene_list.inc)
+pourlab_part_headers(pourlab_scenes PUBLIC scene.hpp PRIVATE basin_grid.hpp held_cup.hpp rim_pivot.hpp scene_list.inc)
 target_link_libraries(pourlab_scenes PUBLIC pourlab_core pourlab_liquid pourlab_geometry)

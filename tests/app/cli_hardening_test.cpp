@@ -328,3 +328,26 @@ TEST_F(Cli, ABadKeyFileIsRefusedBeforeThePlay) {
 
 }  // namespace
 }  // namespace pourlab
+
+namespace pourlab::app {
+namespace {
+
+TEST(SimFlow, AFlowSceneReportsItsBodyAndASceneWithoutOneIsAsBefore) {
+  const auto dam = testing::run_pourlab({"sim", "dam", "--steps", "12", "--json"});
+  ASSERT_EQ(dam.exit_code, 0) << dam.err;
+  const auto j = nlohmann::json::parse(dam.out);
+  EXPECT_EQ(j["bodies"][0]["name"], "basin");
+  EXPECT_DOUBLE_EQ(j["ledger"]["in_bodies"].get<double>(), 20000.0);
+  EXPECT_EQ(j["ledger"]["error_quanta"].get<long>(), 0);
+  const auto paper = testing::run_pourlab({"sim", "paper", "--steps", "12", "--json"});
+  ASSERT_EQ(paper.exit_code, 0) << paper.err;
+  const auto p = nlohmann::json::parse(paper.out);
+  EXPECT_FALSE(p.contains("bodies"));
+  EXPECT_FALSE(p["ledger"].contains("in_bodies"));
+  const auto bad = testing::run_pourlab({"sim", "channel", "--set", "crest=-1"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--set crest"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace pourlab::app

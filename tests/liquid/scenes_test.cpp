@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -135,6 +136,68 @@ TEST(Scenes, BadOptionsNameTheProblem) {
     make("rain", 1, {{"vessles", "5"}});
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("vessels"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pourlab::scenes
+
+namespace pourlab::scenes {
+namespace {
+
+TEST(Scenes, TheChannelRunsSteadyOverItsCrestAndItsDyeArrivesDownstreamLater) {
+  // 1000 cc/s into a 10 cm wide channel: after 20 s the brink passes what the spring brings
+  // (steady), and the dye let in at 1-1.5 s reaches x = 60 cm before x = 140 cm.
+  auto s = make("channel", 1, {{"dye", "50"}});
+  liquid::World& w = s->world();
+  const liquid::BodyId b = w.find_body("channel");
+  ASSERT_TRUE(b.valid());
+  const liquid::KindId dye = 1;
+  double first_near = -1, first_far = -1;
+  for (std::uint64_t i = 0; i < s->default_steps(); ++i) {
+    run(*s, 1);
+    const double t = w.time();
+    if (first_near < 0 && w.sample_body(b, 60.5, 5.5).fractions[dye] > 1e-3) first_near = t;
+    if (first_far < 0 && w.sample_body(b, 140.5, 5.5).fractions[dye] > 1e-3) first_far = t;
+  }
+  EXPECT_GT(first_near, 1.0);
+  EXPECT_GT(first_far, first_near + 0.2);
+  const liquid::Ledger l = w.ledger();
+  liquid::testing::expect_exact_ledger(w);
+  EXPECT_NEAR(liquid::to_cc(l.bodies[0].inflow_by_kind[dye]), 50.0, 1e-6);
+  // Steady: the next second's outflow is the spring's 1000 cc/s within 2 %.
+  const liquid::Quanta before = l.bodies[0].outflow;
+  run(*s, 120);
+  EXPECT_NEAR(liquid::to_cc(w.ledger().bodies[0].outflow - before), 1000.0, 20.0);
+  std::printf("dye at x = 60 cm after %.3f s, at x = 140 cm after %.3f s\n", first_near, first_far);
+}
+
+TEST(Scenes, TheDamBreaksExactlyAndTheSameEveryTime) {
+  auto a = make("dam", 1);
+  auto b = make("dam", 1);
+  const liquid::Quanta start = a->world().ledger().total.in_bodies;
+  EXPECT_EQ(start, liquid::to_quanta(100.0 * 20.0 * 10.0));
+  EXPECT_EQ(run(*a, a->default_steps()), run(*b, b->default_steps()));
+  liquid::testing::expect_exact_ledger(a->world());
+  EXPECT_EQ(a->world().ledger().total.in_bodies, start);  // a closed basin
+  // Two seconds on, the surge has crossed the dry half, hit the far wall and come back.
+  EXPECT_GT(a->world().sample_body(a->world().body_id(0), 199.5, 10.5).depth, 1.0);
+  auto round = make("dam", 1, {{"round", "1"}, {"width", "200"}, {"cell", "4"}});
+  run(*round, 60);
+  liquid::testing::expect_exact_ledger(round->world());
+}
+
+TEST(Scenes, TheFlowScenesRefuseBadOptionsByName) {
+  for (const auto& [scene, key, value] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"dam", "cell", "0"}, {"dam", "depth", "-1"}, {"dam", "round", "2"}, {"channel", "rate", "nan"},
+           {"channel", "length", "5000"}, {"channel", "colour", "red"}, {"dam", "cell", "0.05"}}) {
+    try {
+      make(scene, 1, {{key, value}});
+      ADD_FAILURE() << scene << " " << key << "=" << value << " accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_TRUE(what.find(key) != std::string::npos || what.find("1024 cells") != std::string::npos) << what;
+    }
   }
 }
 
