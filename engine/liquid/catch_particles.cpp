@@ -202,6 +202,15 @@ void prepare_catch(WorldData& w) {
   w.catch_floor = w.def.has_floor ? static_cast<float>(w.def.floor_height)
                                   : -std::numeric_limits<float>::infinity();
   w.catch_low = std::max(kill, w.catch_floor);
+  // Flowing bodies (docs/flow.md): a particle that goes under one's surface joins it, so
+  // below the highest surface every particle is asked (none of this without a body).
+  if (!w.bodies.empty()) {
+    double top = -1e300;
+    for (const FlowBody& b : w.bodies) top = std::max(top, b.top);
+    // Rounded up, so a particle just under the surface in double is under it in float too.
+    w.bodies_top = std::nextafter(static_cast<float>(top), std::numeric_limits<float>::infinity());
+    w.catch_low = std::max(w.catch_low, w.bodies_top);
+  }
   // Zero between steps (settle_catches clears what it used): only its size can change.
   const std::size_t cells = n * w.def.kinds.size();
   if (w.step_catch.size() != cells) w.step_catch.assign(cells, 0);
@@ -250,6 +259,10 @@ bool catch_particle(WorldData& w, const ParticleRef& p) {
 }
 
 bool remove_below(WorldData& w, const ParticleRef& p) {
+  if (!w.bodies.empty() && p.y < w.bodies_top && join_body(w, p.x, p.y, p.z, p.x - p.px, p.z - p.pz, p.kind, p.quanta)) {
+    ++w.stats.removed;
+    return true;
+  }
   if (p.y < static_cast<float>(w.def.kill_height)) {
     w.flows[p.kind].drained += p.quanta;
     w.step_drained += p.quanta;

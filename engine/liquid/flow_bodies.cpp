@@ -167,6 +167,25 @@ void flow_bodies(WorldData& w) {
   }
 }
 
+bool join_body(WorldData& w, float x, float y, float z, float dx, float dz, KindId kind, Quanta quanta) {
+  for (FlowBody& b : w.bodies) {
+    const long at = b.cell_at(x, z);
+    if (at < 0) continue;
+    const auto c = static_cast<std::size_t>(at);
+    if (static_cast<double>(y) > b.def.origin.y() + b.bed[c] + b.depth(c)) continue;
+    b.q[c * b.kinds + kind] += quanta;
+    b.total[c] += quanta;
+    b.caught_by_kind[kind] += quanta;
+    // Its horizontal momentum joins the cell's (the vertical is the splash, not modelled):
+    // a stream poured slantwise pushes the water it lands in.
+    const double h = to_cc(quanta) / b.area, dt = w.def.dt;
+    b.hu[c] += h * static_cast<double>(dx) / dt;
+    b.hw[c] += h * static_cast<double>(dz) / dt;
+    return true;
+  }
+  return false;
+}
+
 void count_bodies(const WorldData& w, Ledger& l) {
   for (const FlowBody& b : w.bodies) {
     for (std::size_t c = 0; c < b.total.size(); ++c)
@@ -174,9 +193,11 @@ void count_bodies(const WorldData& w, Ledger& l) {
     BodyFlow f;
     f.inflow_by_kind = b.inflow_by_kind;
     f.outflow_by_kind = b.outflow_by_kind;
+    f.caught_by_kind = b.caught_by_kind;
     for (std::size_t k = 0; k < b.kinds; ++k) {
       f.inflow += b.inflow_by_kind[k];
       f.outflow += b.outflow_by_kind[k];
+      f.caught += b.caught_by_kind[k];
     }
     l.bodies.push_back(std::move(f));
   }
@@ -195,6 +216,7 @@ void hash_bodies(const WorldData& w, Hasher& h) {
     }
     for (Quanta q : b.inflow_by_kind) h.add(q);
     for (Quanta q : b.outflow_by_kind) h.add(q);
+    for (Quanta q : b.caught_by_kind) h.add(q);
   }
 }
 

@@ -465,6 +465,14 @@ void FlowBody::add_kind() {
   ++kinds;
   inflow_by_kind.push_back(0);
   outflow_by_kind.push_back(0);
+  caught_by_kind.push_back(0);
+}
+
+void FlowBody::find_top() {
+  double t = -1e300;
+  for (std::size_t c = 0; c < total.size(); ++c)
+    if (open[c]) t = std::max(t, bed[c] + depth(c));
+  top = def.origin.y() + t;
 }
 
 FlowBody make_flow_body(const BodyDef& def, std::size_t kinds, double dt, std::vector<Quanta>& initial) {
@@ -525,6 +533,7 @@ FlowBody make_flow_body(const BodyDef& def, std::size_t kinds, double dt, std::v
   }
   b.inflow_by_kind.assign(kinds, 0);
   b.outflow_by_kind.assign(kinds, 0);
+  b.caught_by_kind.assign(kinds, 0);
   b.h.assign(n, 0.0);
   b.c.assign(n, 0.0);
   b.all_open = std::all_of(b.open.begin(), b.open.end(), [](std::uint8_t o) { return o != 0; });
@@ -535,6 +544,7 @@ FlowBody make_flow_body(const BodyDef& def, std::size_t kinds, double dt, std::v
   b.mx.assign(static_cast<std::size_t>(def.nx + 1) * def.nz, 0);
   b.mz.assign(static_cast<std::size_t>(def.nx) * (def.nz + 1), 0);
   b.out.assign(n, 0);
+  b.find_top();
   return b;
 }
 
@@ -559,6 +569,7 @@ void step_flow_body(FlowBody& b, double dt, double g, std::vector<Quanta>& emitt
     left -= sub;
   }
   if (b.kinds == 1) b.q = b.total;
+  b.find_top();
 }
 
 }  // namespace pourlab::liquid

@@ -48,7 +48,9 @@ struct FlowBody {
   };
   std::vector<Inflow> inflows;
   std::vector<Quanta> inflow_by_kind, outflow_by_kind;  // over the world's life
+  std::vector<Quanta> caught_by_kind;                    // particles that joined it, ditto
   int substeps = 0;                                      // the last step's
+  double top = 0;  // world y of its highest surface (or bed where dry), after the last step
 
   // Scratch of a sub-step (not state: rebuilt every sub-step, left out of the hash).
   std::vector<double> h, c, u, w;         // per cell (c = sqrt(g h))
@@ -62,6 +64,8 @@ struct FlowBody {
   /// The cell over world (x, z), or -1 outside the grid or on a wall cell.
   long cell_at(double x, double z) const;
   void add_kind();
+  /// Sets `top` from the cells (after a step, and when made).
+  void find_top();
 };
 
 /// Builds a body from a checked definition: the mask, the bed and the initial contents

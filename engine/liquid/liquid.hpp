@@ -334,8 +334,8 @@ struct VesselFlow {
 /// A flowing body's flows over the world's life: what its inflows brought (emitted) and
 /// what left over its outflows (drained), per kind, and their sums.
 struct BodyFlow {
-  Quanta inflow = 0, outflow = 0;
-  std::vector<Quanta> inflow_by_kind, outflow_by_kind;
+  Quanta inflow = 0, outflow = 0, caught = 0;  // caught: falling particles that joined it
+  std::vector<Quanta> inflow_by_kind, outflow_by_kind, caught_by_kind;
 };
 
 /// Recounted from the particles, vessels and bodies themselves (not from running totals),

@@ -199,6 +199,7 @@ struct WorldData {
   std::vector<FlowBody> bodies;
   std::unordered_map<std::string, std::uint32_t> body_names;
   std::vector<Quanta> scratch_emitted, scratch_drained;  // per kind, one body's step
+  float bodies_top = 0;  // the highest body surface (prepare_catch): below it a particle may join one
 };
 
 // The stages. The first two are one pass over the particles (particle_pass.cpp): each block
@@ -221,6 +222,10 @@ void flow_bodies(WorldData& w);
 /// The bodies' part of World::ledger() (in_bodies per kind, Ledger::bodies) and of
 /// World::state_hash() (nothing without a body).
 void count_bodies(const WorldData& w, Ledger& l);
+/// A falling particle at (x, y, z) that moved by (dx, dz) this step, over a body's cell and
+/// at or below its surface, joins that cell (its quanta, and its horizontal momentum); true
+/// if it did. The particle pass asks only below bodies_top.
+bool join_body(WorldData& w, float x, float y, float z, float dx, float dz, KindId kind, Quanta quanta);
 void hash_bodies(const WorldData& w, Hasher& h);
 /// After a vessel's pose for the step is set (place_vessels): advances its sloshing surface
 /// one step and derives its liquid orientation (slosh_vessels.cpp).

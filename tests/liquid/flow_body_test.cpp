@@ -305,3 +305,59 @@ TEST(FlowBody, BadDefinitionsAreRefusedByName) {
 
 }  // namespace
 }  // namespace pourlab::liquid
+
+namespace pourlab::liquid {
+namespace {
+
+TEST(FlowBodyInteraction, AStreamLandingInABodyJoinsItAtItsCell) {
+  // A tap 20 cm over a 40 x 4 cm basin holding 1 cm of water, aimed down at x = 10 cm and
+  // slanted along +x: all it pours joins the body (nothing spilled, none drained), first
+  // at the cells under it, and its horizontal momentum drives the water along +x.
+  WorldDef def = testing::audited();
+  def.has_floor = true;
+  World w(def);
+  BodyDef d;
+  d.nx = 40;
+  d.nz = 4;
+  d.origin = Vec3(0.0, 1.0, 0.0);  // the basin's floor 1 cm above the table
+  d.contents.push_back({{0, 40, 0, 4}, 1.0, 0});
+  const BodyId b = w.add_body(d);
+  TapDef t = testing::tap_def(Vec3(10.0, 21.0, 2.0), 100.0, 0.3);
+  t.direction = Vec3(1.0, -1.0, 0.0);
+  t.speed = 50.0;
+  w.add_tap(t);
+  const Quanta start = w.ledger().total.in_bodies;
+  double push = 0;
+  for (int i = 0; i < 240; ++i) {
+    w.step();
+    if (i == 60) push = w.sample_body(b, 16.5, 2.0).u;
+  }
+  const Ledger l = w.ledger();
+  EXPECT_EQ(l.total.error(), 0);
+  EXPECT_EQ(l.total.spilled, 0);
+  EXPECT_EQ(l.total.drained, 0);
+  EXPECT_GT(l.bodies[0].caught, to_quanta(150.0));
+  EXPECT_EQ(l.total.in_bodies, start + l.bodies[0].caught);
+  EXPECT_EQ(l.total.emitted, l.bodies[0].caught + l.total.in_flight);
+  EXPECT_GT(push, 0.0);  // pushed along +x, downstream of where the stream lands
+  expect_sane(w, b, "stream");
+}
+
+TEST(FlowBodyInteraction, ParticlesBesideABodyFallPastIt) {
+  WorldDef def = testing::audited();
+  def.has_floor = true;
+  World w(def);
+  BodyDef d;
+  d.nx = 10;
+  d.nz = 10;
+  d.origin = Vec3(0.0, 1.0, 0.0);
+  w.add_body(d);
+  for (int i = 0; i < 20; ++i) w.emit_particle(Vec3(-2.0, 5.0 + i, 5.0), Vec3::Zero());
+  for (int i = 0; i < 120; ++i) w.step();
+  const Ledger l = w.ledger();
+  EXPECT_EQ(l.bodies[0].caught, 0);
+  EXPECT_EQ(l.total.spilled, 20 * w.quanta_per_particle());
+}
+
+}  // namespace
+}  // namespace pourlab::liquid
