@@ -7,6 +7,7 @@ add_library(pourlab_liquid STATIC
   column_particles.cpp
   dip_solver.cpp
   dip_vessels.cpp
+  draw_from_bodies.cpp
   flow_bodies.cpp
   flow_body.cpp
   move_particles.cpp

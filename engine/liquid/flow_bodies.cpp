@@ -165,6 +165,8 @@ void flow_bodies(WorldData& w) {
       w.step_drained += w.scratch_drained[k];
     }
   }
+  // After the bodies moved: the vessels dipped in them draw from where the liquid now is.
+  if (!w.vessels.empty()) draw_from_bodies(w);
 }
 
 bool join_body(WorldData& w, float x, float y, float z, float dx, float dz, KindId kind, Quanta quanta) {
@@ -194,10 +196,12 @@ void count_bodies(const WorldData& w, Ledger& l) {
     f.inflow_by_kind = b.inflow_by_kind;
     f.outflow_by_kind = b.outflow_by_kind;
     f.caught_by_kind = b.caught_by_kind;
+    f.drawn_by_kind = b.drawn_by_kind;
     for (std::size_t k = 0; k < b.kinds; ++k) {
       f.inflow += b.inflow_by_kind[k];
       f.outflow += b.outflow_by_kind[k];
       f.caught += b.caught_by_kind[k];
+      f.drawn += b.drawn_by_kind[k];
     }
     l.bodies.push_back(std::move(f));
   }
@@ -217,6 +221,7 @@ void hash_bodies(const WorldData& w, Hasher& h) {
     for (Quanta q : b.inflow_by_kind) h.add(q);
     for (Quanta q : b.outflow_by_kind) h.add(q);
     for (Quanta q : b.caught_by_kind) h.add(q);
+    for (Quanta q : b.drawn_by_kind) h.add(q);
   }
 }
 

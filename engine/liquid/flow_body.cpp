@@ -466,6 +466,7 @@ void FlowBody::add_kind() {
   inflow_by_kind.push_back(0);
   outflow_by_kind.push_back(0);
   caught_by_kind.push_back(0);
+  drawn_by_kind.push_back(0);
 }
 
 void FlowBody::find_top() {
@@ -534,6 +535,7 @@ FlowBody make_flow_body(const BodyDef& def, std::size_t kinds, double dt, std::v
   b.inflow_by_kind.assign(kinds, 0);
   b.outflow_by_kind.assign(kinds, 0);
   b.caught_by_kind.assign(kinds, 0);
+  b.drawn_by_kind.assign(kinds, 0);
   b.h.assign(n, 0.0);
   b.c.assign(n, 0.0);
   b.all_open = std::all_of(b.open.begin(), b.open.end(), [](std::uint8_t o) { return o != 0; });

@@ -49,6 +49,7 @@ struct FlowBody {
   std::vector<Inflow> inflows;
   std::vector<Quanta> inflow_by_kind, outflow_by_kind;  // over the world's life
   std::vector<Quanta> caught_by_kind;                    // particles that joined it, ditto
+  std::vector<Quanta> drawn_by_kind;                     // taken by vessels dipped in it, ditto
   int substeps = 0;                                      // the last step's
   double top = 0;  // world y of its highest surface (or bed where dry), after the last step
 

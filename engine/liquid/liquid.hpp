@@ -326,7 +326,7 @@ struct LedgerAccount {
 struct VesselFlow {
   Quanta caught = 0;      // from particles, over the world's life
   Quanta poured_out = 0;  // as particles at the pour point
-  Quanta inflow = 0;      // from the vessel it was dipped into
+  Quanta inflow = 0;      // from the vessel or flowing body it was dipped into
   // The same per liquid kind (index = KindId); the totals above are their sums.
   std::vector<Quanta> caught_by_kind, poured_out_by_kind, inflow_by_kind;
 };
@@ -334,8 +334,10 @@ struct VesselFlow {
 /// A flowing body's flows over the world's life: what its inflows brought (emitted) and
 /// what left over its outflows (drained), per kind, and their sums.
 struct BodyFlow {
-  Quanta inflow = 0, outflow = 0, caught = 0;  // caught: falling particles that joined it
-  std::vector<Quanta> inflow_by_kind, outflow_by_kind, caught_by_kind;
+  Quanta inflow = 0, outflow = 0;
+  Quanta caught = 0;  // falling particles that joined it
+  Quanta drawn = 0;   // taken in by vessels dipped in it (their VesselFlow::inflow)
+  std::vector<Quanta> inflow_by_kind, outflow_by_kind, caught_by_kind, drawn_by_kind;
 };
 
 /// Recounted from the particles, vessels and bodies themselves (not from running totals),

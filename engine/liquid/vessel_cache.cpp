@@ -38,11 +38,11 @@ void update_level(VesselSlot& v) {
   c.level_for = in;
 }
 
-std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount) {
-  const std::size_t nk = v.contents.size();
+std::vector<Quanta> proportional_split(std::span<const Quanta> contents, Quanta total, Quanta amount) {
+  const std::size_t nk = contents.size();
   std::vector<Quanta> share(nk, 0);
-  if (amount <= 0 || v.total <= 0) return share;
-  amount = std::min(amount, v.total);
+  if (amount <= 0 || total <= 0) return share;
+  amount = std::min(amount, total);
   if (nk == 1) {
     share[0] = amount;
     return share;
@@ -52,19 +52,23 @@ std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount) {
   std::vector<std::pair<__int128, std::size_t>> rem;
   Quanta given = 0;
   for (std::size_t k = 0; k < nk; ++k) {
-    const __int128 num = static_cast<__int128>(amount) * v.contents[k];
-    share[k] = static_cast<Quanta>(num / v.total);
+    const __int128 num = static_cast<__int128>(amount) * contents[k];
+    share[k] = static_cast<Quanta>(num / total);
     given += share[k];
-    rem.emplace_back(num % v.total, k);
+    rem.emplace_back(num % total, k);
   }
   std::stable_sort(rem.begin(), rem.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   for (std::size_t i = 0; given < amount && i < rem.size(); ++i) {
-    if (share[rem[i].second] < v.contents[rem[i].second]) {
+    if (share[rem[i].second] < contents[rem[i].second]) {
       ++share[rem[i].second];
       ++given;
     }
   }
   return share;
+}
+
+std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount) {
+  return proportional_split(std::span<const Quanta>(v.contents), v.total, amount);
 }
 
 double mixture_viscosity(const WorldData& w, const VesselSlot& v) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -217,8 +218,10 @@ void settle_catches(WorldData& w);
 void dip_vessels(WorldData& w);
 void overflow_vessels(WorldData& w);
 void run_taps(WorldData& w);
-/// Stage "flow": steps every flowing body (flow_bodies.cpp).
+/// Stage "flow": steps every flowing body (flow_bodies.cpp), then lets the vessels dipped in
+/// one draw from it (draw_from_bodies.cpp).
 void flow_bodies(WorldData& w);
+void draw_from_bodies(WorldData& w);
 /// The bodies' part of World::ledger() (in_bodies per kind, Ledger::bodies) and of
 /// World::state_hash() (nothing without a body).
 void count_bodies(const WorldData& w, Ledger& l);
@@ -241,6 +244,8 @@ inline void vessel_add(VesselSlot& v, KindId k, Quanta q) {
 /// exactly: floor shares, then the remainder quanta to the largest remainders (ties to the
 /// lower kind). With one kind this is just {amount}.
 std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount);
+/// The same over any account's per-kind contents summing to `total` (a body's cell).
+std::vector<Quanta> proportional_split(std::span<const Quanta> contents, Quanta total, Quanta amount);
 
 /// Where a particle at `pos` moving at `vel` was one step ago under gravity: the exact
 /// parabola, x(t - dt) = x - v dt + g dt^2 / 2. Position Verlet (1) started from that pair

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/angles.hpp"
 #include "liquid/flow_body.hpp"
 #include "liquid/liquid.hpp"
 #include "world_helpers.hpp"
@@ -357,6 +358,82 @@ TEST(FlowBodyInteraction, ParticlesBesideABodyFallPastIt) {
   const Ledger l = w.ledger();
   EXPECT_EQ(l.bodies[0].caught, 0);
   EXPECT_EQ(l.total.spilled, 20 * w.quanta_per_particle());
+}
+
+}  // namespace
+}  // namespace pourlab::liquid
+
+namespace pourlab::liquid {
+namespace {
+
+/// A channel 100 x 6 cells of 1 cm, fed 2000 cc/s at x < 5 over a flat bed to a brink at
+/// x = 100 (critical flow: about 4.8 cm deep at 70 cm/s), run for 5 s; and a small jug
+/// (r = 1, 4 long) tilted 60 degrees in it at x = 60, its mouth facing upstream (theta =
+/// +60 degrees turns its mouth towards -x) or downstream. (Lying on its side it would hold
+/// nothing: the model's capacity is what lies below the rim's lowest point.)
+struct JugInAChannel {
+  explicit JugInAChannel(double theta) : w(testing::audited()) {
+    BodyDef d;
+    d.nx = 100;
+    d.nz = 6;
+    d.contents.push_back({{0, 100, 0, 6}, 5.0, 0});
+    d.inflows.push_back({"spring", {0, 5, 0, 6}, 2000.0, 0, true});
+    d.outflows.push_back({BodySide::x_max});
+    body = w.add_body(d);
+    for (int i = 0; i < 600; ++i) w.step();
+    jug = testing::add_vessel(w, "cylinder:r=1,h=4", testing::at(60.0, 2.0, 3.0, theta), "jug");
+  }
+  World w;
+  BodyId body;
+  VesselId jug;
+};
+
+TEST(FlowBodyInteraction, AJugHeldAgainstTheCurrentFillsFasterThanOneHeldWithIt) {
+  JugInAChannel against(60 * kDegree), with(-60 * kDegree);
+  const double u = against.w.sample_body(against.body, 60.5, 3.5).u;
+  EXPECT_GT(u, 30.0);  // the channel runs along +x
+  double a = 0, b = 0;
+  // Two steps: the jug (7.1 cc at this tilt) is full within 0.1 s either way.
+  for (int i = 0; i < 2; ++i) {
+    against.w.step();
+    with.w.step();
+  }
+  a = against.w.vessel(against.jug).volume_cc;
+  b = with.w.vessel(with.jug).volume_cc;
+  std::printf("after 2 steps: against the current %.3f cc, with it %.3f cc (flow %.1f cm/s)\n", a, b, u);
+  EXPECT_GT(a, 0.0);
+  EXPECT_GT(b, 0.0);
+  EXPECT_GT(a, 1.2 * b);
+  // Exact: what the jug holds is what the body gave.
+  for (World* w : {&against.w, &with.w}) {
+    const Ledger l = w->ledger();
+    EXPECT_EQ(l.total.error(), 0);
+    EXPECT_EQ(l.bodies[0].drawn, l.vessels[0].inflow);
+    EXPECT_EQ(l.total.in_vessels, l.bodies[0].drawn);
+  }
+  // Lifted out, it keeps what it holds (tilted it holds less than its upright 12.6 cc, and
+  // never took more than that).
+  for (int i = 0; i < 240; ++i) against.w.step();
+  const double full = against.w.vessel(against.jug).volume_cc;
+  EXPECT_LE(full, against.w.vessel(against.jug).capacity_cc + 1e-9);
+  against.w.set_pose(against.jug, testing::at(60.0, 30.0, 3.0, 60 * kDegree));
+  for (int i = 0; i < 60; ++i) against.w.step();
+  EXPECT_EQ(against.w.vessel(against.jug).volume_cc, full);
+}
+
+TEST(FlowBodyInteraction, ACupPushedUnderAStillSurfaceFillsToItsCapacity) {
+  World w(testing::audited());
+  BodyDef d;
+  d.nx = d.nz = 20;
+  d.contents.push_back({{0, 20, 0, 20}, 10.0, 0});
+  w.add_body(d);
+  const VesselId cup = testing::add_vessel(w, "cylinder:r=2,h=4", testing::at(10.0, 30.0, 10.0), "cup");
+  for (int i = 0; i < 30; ++i) w.step();
+  EXPECT_EQ(w.vessel(cup).volume_cc, 0.0);  // held above: nothing
+  w.set_pose(cup, testing::at(10.0, 6.0, 10.0));  // its rim at y = 8, under the surface at 10
+  for (int i = 0; i < 240; ++i) w.step();
+  EXPECT_NEAR(w.vessel(cup).volume_cc, w.vessel(cup).capacity_cc, 1e-6);
+  EXPECT_EQ(w.ledger().total.error(), 0);
 }
 
 }  // namespace
