@@ -13,6 +13,9 @@ namespace {
 
 constexpr int kMaxBodyCells = 1024;  // along each axis
 constexpr std::size_t kMaxBodies = 64;
+// All bodies' cells together (docs/sandbox.md, "Limits"): some 150 bytes each with a sub-
+// step's scratch, so 40 MB and about 10 ms a step on one core at the cap.
+constexpr std::size_t kMaxWorldBodyCells = std::size_t{1} << 18;
 
 void check_region(const BodyRegion& r, const std::string& where) {
   if (!(std::isfinite(r.x0) && std::isfinite(r.x1) && std::isfinite(r.z0) && std::isfinite(r.z1)))
@@ -65,6 +68,12 @@ BodyId World::add_body(const BodyDef& def) {
   if (d_->bodies.size() >= kMaxBodies)
     throw LimitError("body '" + def.name + "': a world holds at most " + std::to_string(kMaxBodies) + " bodies (the limit)",
                      LimitError::Source::none, 0);
+  std::size_t cells = static_cast<std::size_t>(def.nx) * static_cast<std::size_t>(def.nz);
+  for (const FlowBody& o : d_->bodies) cells += o.total.size();
+  if (cells > kMaxWorldBodyCells)
+    throw LimitError("body '" + def.name + "': a world's bodies hold at most " + std::to_string(kMaxWorldBodyCells) +
+                         " cells together (the limit; this one would make " + std::to_string(cells) + ")",
+                     LimitError::Source::none, 0);
   std::vector<Quanta> initial(d_->def.kinds.size(), 0);
   FlowBody b = make_flow_body(def, d_->def.kinds.size(), d_->def.dt, initial);
   for (std::size_t k = 0; k < initial.size(); ++k) d_->flows[k].initial += initial[k];
@@ -114,6 +123,13 @@ BodyState World::body(BodyId id) const {
   for (Quanta q : by_kind) s.volume_by_kind_cc.push_back(to_cc(q));
   s.substeps = b.substeps;
   return s;
+}
+
+BodyDef World::body_def(BodyId id) const {
+  const FlowBody& b = body_slot(*d_, id);
+  BodyDef d = b.def;
+  for (std::size_t i = 0; i < b.inflows.size(); ++i) d.inflows[i] = b.inflows[i].def;
+  return d;
 }
 
 BodySample World::sample_body(BodyId id, double x, double z) const {

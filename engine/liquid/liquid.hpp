@@ -433,6 +433,8 @@ class World {
   BodyId body_id(std::size_t index) const;
   BodyId find_body(const std::string& name) const;
   BodyState body(BodyId b) const;
+  /// The definition it was made from (inflows as last set).
+  BodyDef body_def(BodyId b) const;
   /// The body's liquid over world (x, z) (the cell there; bilinear would smooth a dam's
   /// front that the scheme keeps sharp).
   BodySample sample_body(BodyId b, double x, double z) const;

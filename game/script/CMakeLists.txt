@@ -50,6 +50,7 @@ pourlab_part_headers(pourlab_script_sandbox
 target_link_libraries(pourlab_script_sandbox PUBLIC pourlab_core PkgConfig::LUA)
 
 add_library(pourlab_script STATIC
+  wrap_body.cpp
   wrap_ledger.cpp
   wrap_scene.cpp
   wrap_tap.cpp

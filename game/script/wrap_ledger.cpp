@@ -27,6 +27,9 @@ void push_ledger(lua_State* L, const SceneBinding& scene, std::optional<liquid::
   set_field(L, t, "error", liquid::to_cc(a.error()));
   set_field(L, t, "caught", liquid::to_cc(caught));
   set_field(L, t, "poured", liquid::to_cc(poured));
+  // A scene with a flowing body (docs/flow.md) has its column; one without, the table as
+  // before issue 19.
+  if (!led.bodies.empty()) set_field(L, t, "in_bodies", liquid::to_cc(a.in_bodies));
   // Stack: +1 (the ledger table)
 }
 

@@ -557,11 +557,13 @@ void open_scene_bindings(lua_State* L) {
       {"held", l_held},         {"hold", l_hold},         {"time", l_time},
       {"ledger", l_ledger},     {"hud", l_hud},           {"message", l_message},
       {"finish", l_finish},     {"control", l_control},   {"pressed", l_pressed},
+      {"add_body", scene_add_body}, {"body", scene_body},
       {nullptr, nullptr}};
   static const luaL_Reg meta[] = {{"__tostring", l_tostring}, {nullptr, nullptr}};
   register_type<SceneHandle>(L, kSceneType, methods, meta);
   register_vessel_type(L);
   register_tap_type(L);
+  register_body_type(L);
 }
 
 void push_scene(lua_State* L, SceneBinding& scene) { push_new<SceneHandle>(L, kSceneType, SceneHandle{&scene}); }

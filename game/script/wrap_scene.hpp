@@ -159,6 +159,10 @@ struct TapHandle {
   SceneBinding* scene;
   int index;
 };
+struct BodyHandle {  // a flowing body (wrap_body.cpp; docs/flow.md)
+  SceneBinding* scene;
+  int index;
+};
 /// Limits of a task's scene beyond the world's own (liquid.hpp's kMax*; docs/sandbox.md,
 /// "Limits"): the kill height within 10 m of the origin, the time limit at most an hour.
 inline constexpr double kMaxKillDepthCm = 1000;
@@ -167,6 +171,7 @@ inline constexpr double kMaxTimeLimitSeconds = 3600;
 inline constexpr const char* kSceneType = "Scene";
 inline constexpr const char* kVesselType = "Vessel";
 inline constexpr const char* kTapType = "Tap";
+inline constexpr const char* kBodyType = "Body";
 
 /// Fails on a key of the table at `arg` that is not in `known` (with a "did you mean"): a
 /// typo ("postion") must not silently leave a default in place.
@@ -184,6 +189,7 @@ void push_scene(lua_State* L, SceneBinding& scene);
 /// Pushes a vessel value (by world index) and a tap value. Stack: +1 each.
 void push_vessel(lua_State* L, SceneBinding& scene, int index);
 void push_tap(lua_State* L, SceneBinding& scene, int index);
+void push_body(lua_State* L, SceneBinding& scene, int index);
 /// Pushes the ledger table (cc): emitted, initial, in_vessels, in_flight, drained, spilled,
 /// caught, poured, error -- of one kind, or of all when kind is nullopt. Stack: +1.
 void push_ledger(lua_State* L, const SceneBinding& scene, std::optional<liquid::KindId> kind);
@@ -192,6 +198,10 @@ void push_ledger(lua_State* L, const SceneBinding& scene, std::optional<liquid::
 // calls them.
 void register_vessel_type(lua_State* L);
 void register_tap_type(lua_State* L);
+void register_body_type(lua_State* L);
+/// scene:add_body{...} and scene:body(name), methods of the scene kept in wrap_body.cpp.
+int scene_add_body(lua_State* L);
+int scene_body(lua_State* L);
 
 /// Every binding's body runs through this: guarded() (a C++ exception becomes a Lua error
 /// at the script's line) plus the stack-balance guard -- the body returns how many results

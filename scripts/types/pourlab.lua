@@ -70,6 +70,29 @@
 ---@field on? boolean
 ---@field schedule? number[][] {{start, stop}, ...} s
 
+---@class BodyFill
+---@field region number[] {x0, x1, z0, z1} cm: the cells whose centres lie in it
+---@field level number cm: the surface above the basin's floor
+---@field kind? string
+
+---@class BodyInflow
+---@field name? string
+---@field region number[] {x0, x1, z0, z1} cm
+---@field rate number cc/s, at rest over the region's cells
+---@field kind? string
+---@field on? boolean
+
+---@class BodyDef a flowing body (docs/flow.md)
+---@field name string
+---@field shape? "channel"|"basin"|"pot" a pot is round (the ellipse inscribed in the grid)
+---@field origin? number[] {x, y, z}: the corner at the lowest x and z; y is the floor
+---@field grid number[] {nx, nz} cells, 1..1024 each
+---@field cell? number cm (default 1)
+---@field crest? number[] {height, from, to}: the bed rises smoothly from x = from to x = to, then stays up (a weir)
+---@field contents? BodyFill[]
+---@field inflows? BodyInflow[]
+---@field outflows? ("x_min"|"x_max"|"z_min"|"z_max")[] sides that are free overfalls (what leaves is drained)
+
 ---@class Settings
 ---@field gravity? number cm/s^2
 ---@field particles_per_cc? number
@@ -101,6 +124,12 @@ function Scene:vessel(name) end
 ---@param name string
 ---@return Tap
 function Scene:tap(name) end
+---@param b BodyDef
+---@return Body
+function Scene:add_body(b) end
+---@param name string
+---@return Body
+function Scene:body(name) end
 ---@return Vessel|nil
 function Scene:held() end
 ---@param v Vessel
@@ -179,6 +208,26 @@ function Tap:turn_on() end
 function Tap:turn_off() end
 ---@param cc_s number
 function Tap:set_rate(cc_s) end
+
+---@class Body a flowing body: its liquid at a point (x, z world cm)
+local Body = {}
+---@return string
+function Body:name() end
+---@param kind? string
+---@return number cc
+function Body:volume(kind) end
+---@return number cm of liquid (0 outside the body or where dry)
+function Body:depth(x, z) end
+---@return number|nil world y of the surface, nil outside the body
+function Body:surface(x, z) end
+---@return number u cm/s along x
+---@return number w cm/s along z
+function Body:velocity(x, z) end
+---@return table<string, number> each kind's fraction there (empty where dry)
+function Body:fractions(x, z) end
+---@param name string an inflow's name
+---@param rate number cc/s (0 stops it)
+function Body:set_inflow(name, rate) end
 
 ---@class Task
 ---@field title string

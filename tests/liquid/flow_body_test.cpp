@@ -297,6 +297,10 @@ TEST(FlowBody, BadDefinitionsAreRefusedByName) {
   w.add_body(d);
   refused(d, "exists already");
   EXPECT_THROW(w.set_body_inflow(w.find_body("basin"), 0, true, 1.0), LiquidError);
+  g = d;
+  g.name = "sea";
+  g.nx = g.nz = 1024;
+  refused(g, "hold at most 262144 cells together");
   EXPECT_THROW(w.body(BodyId{9}), LiquidError);
   WorldDef sideways;
   sideways.gravity = Vec3(100.0, -981.0, 0.0);

@@ -6,6 +6,7 @@ add_executable(task_tests
   session_test.cpp
   task_api_errors_test.cpp
   bindings_errors_test.cpp
+  body_bindings_test.cpp
   script_random_test.cpp
   kind_flows_test.cpp
   task_test_support.cpp

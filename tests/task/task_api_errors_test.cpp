@@ -121,7 +121,7 @@ TEST(TaskApi, UnknownDefinitionFieldsAndMethodsSuggestTheNearest) {
                                        "'box:w=3,h=3,d=3' }\n  v:volumee()\nend\n" + kOkScore + kTail,
                ":4:", "a vessel has no method or field 'volumee' (did you mean 'volume'?); its methods are add_mark,");
   expect_error("typo_scene", head() + "function task.setup(scene)\n  scene:add_vesel {}\nend\n" + kOkScore + kTail, ":3:",
-               "a scene has no method or field 'add_vesel' (did you mean 'add_vessel'?); its methods are add_kind, add_tap,");
+               "a scene has no method or field 'add_vesel' (did you mean 'add_vessel'?); its methods are add_body, add_kind, add_tap,");
   expect_error("typo_tap_method", head() + "function task.setup(scene)\n  scene:add_tap { name = 't' }:turn_of()\nend\n" +
                                       kOkScore + kTail,
                ":3:", "a tap has no method or field 'turn_of' (did you mean 'turn_off'?)");

@@ -1,5 +1,5 @@
 // scripts/types/pourlab.lua, the editors' description of the task API, against the API
-// itself: every method bound on Scene, Vessel and Tap (read from a live Lua state's
+// itself: every method bound on Scene, Vessel, Tap and Body (read from a live Lua state's
 // metatables), every function of scripts/lib, and every task key and handler the runtime
 // accepts must be described, and nothing described may be missing from them.
 #include <gtest/gtest.h>
@@ -61,7 +61,7 @@ TEST(TypesFile, DescribesEveryBoundMethodAndNothingElse) {
   lua_State* L = box.state();
   script::open_scene_bindings(L);
   const Names d = described();
-  for (const char* type : {script::kSceneType, script::kVesselType, script::kTapType}) {
+  for (const char* type : {script::kSceneType, script::kVesselType, script::kTapType, script::kBodyType}) {
     luaL_getmetatable(L, type);
     lua_pushliteral(L, "__index");
     lua_rawget(L, -2);
