@@ -7,6 +7,7 @@ find_path(STB_INCLUDE_DIR stb/stb_truetype.h REQUIRED)
 find_path(GLCOREARB_INCLUDE_DIR GL/glcorearb.h REQUIRED)
 
 add_library(pourlab_render STATIC
+  body_mesh.cpp
   context_choice.cpp
   context_egl.cpp
   context_osmesa.cpp

@@ -336,11 +336,13 @@ Eigen::Vector2f shadow_on_floor(const Eigen::Vector3f& p, const Eigen::Vector3f&
   return {p.x() - light.x() * above / light.y(), p.z() - light.z() * above / light.y()};
 }
 
-Rgb liquid_colour(const VesselDraw& v, const std::vector<Rgb>& kinds) {
+Rgb liquid_colour(const VesselDraw& v, const std::vector<Rgb>& kinds) { return mix_colour(v.mix, kinds); }
+
+Rgb mix_colour(const std::vector<double>& mix, const std::vector<Rgb>& kinds) {
   // Mixes blend by proportion: sum_k p_k c_k / sum_k p_k.
   double r = 0, g = 0, b = 0, total = 0;
-  for (std::size_t k = 0; k < v.mix.size() && k < kinds.size(); ++k) {
-    const double p = std::max(0.0, v.mix[k]);
+  for (std::size_t k = 0; k < mix.size() && k < kinds.size(); ++k) {
+    const double p = std::max(0.0, mix[k]);
     r += p * kinds[k].r;
     g += p * kinds[k].g;
     b += p * kinds[k].b;
@@ -402,6 +404,16 @@ void build_frame_geometry(const Scene& scene, int w, int h, FrameGeometry& f) {
 
   add_vessels(scene, eye_d, pixel_at, part, f);
   find_vessel_boxes(f);
+  // Flowing bodies (docs/flow.md): none in most scenes, which then draw exactly as before.
+  f.bodies.assign(scene.bodies.size(), BodyGeometry{});
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    part.clear();
+    add_body_surface(scene.bodies[i], part);
+    f.bodies[i].surface = append(f.triangles, part);
+    const Rgb c = mix_colour(scene.bodies[i].mix, scene.kind_colours);
+    f.bodies[i].colour = {std::min(1.0f, c.r * 1.05f + 0.05f), std::min(1.0f, c.g * 1.05f + 0.05f),
+                          std::min(1.0f, c.b * 1.05f + 0.05f)};
+  }
   part.clear();
   for (const auto& t : scene.taps) {
     if (scene.set.kind != SetKind::none) {

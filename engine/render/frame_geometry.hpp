@@ -73,10 +73,18 @@ struct ShadowGeometry {
   int droplets = 0;
 };
 
+/// A flowing body's surface (one per Scene::bodies): its wet cells' height field, and the
+/// liquid's sides along the basin's edges, in one colour.
+struct BodyGeometry {
+  Range surface;
+  Rgb colour;
+};
+
 struct FrameGeometry {
   int width = 0, height = 0;
   Triangles triangles;  // every triangle of the frame, world coordinates
   std::vector<VesselGeometry> vessels;  // one per Scene::vessels, same order
+  std::vector<BodyGeometry> bodies;     // one per Scene::bodies
   Range taps, marks;
   Range graduations;  // the printed graduations' ticks (drawn with the marks, in white)
   /// The scene set (none: all empty): one range per SetPart, and the sink laid into the
@@ -124,6 +132,8 @@ Eigen::Vector2f shadow_on_floor(const Eigen::Vector3f& p, const Eigen::Vector3f&
 /// A mix's colour: sum_k p_k c_k / sum_k p_k over the kinds that have a colour; the first
 /// kind's colour when nothing is mixed.
 Rgb liquid_colour(const VesselDraw& vessel, const std::vector<Rgb>& kind_colours);
+/// The same for a mix alone.
+Rgb mix_colour(const std::vector<double>& mix, const std::vector<Rgb>& kind_colours);
 
 Eigen::Matrix4f look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& target);
 Eigen::Matrix4f perspective(float fov_y, float aspect, float znear, float zfar);

@@ -159,6 +159,12 @@ void liquid_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {
     draw(gl, GL_TRIANGLES, v.cap);
     gl.Disable(GL_STENCIL_TEST);
   }
+  // Flowing bodies' surfaces, lit like a vessel's surface.
+  for (const auto& b : f.bodies) {
+    if (b.surface.count == 0) continue;
+    set_material(gl, p, b.colour, 0.6f, 0.55f);
+    draw(gl, GL_TRIANGLES, b.surface);
+  }
 }
 
 void particle_pass(const Gl& gl, const GpuResources& r, const FrameGeometry& f) {

@@ -11,6 +11,8 @@
 
 namespace pourlab::render {
 
+struct BodyDraw;  // render.hpp
+
 /// One vertex as uploaded: world position and normal (float; GL wants floats).
 struct Vertex {
   float px, py, pz;
@@ -34,6 +36,9 @@ void add_clipped_below(const geometry::Mesh& mesh, const geometry::Pose& pose, d
 /// still surface is drawn exactly as before.
 void add_clipped_below_plane(const geometry::Mesh& mesh, const geometry::Pose& pose, const Eigen::Vector3d& point,
                              const Eigen::Vector3d& normal, Triangles& body, Triangles& cap);
+
+/// A flowing body's surface and its sides along the basin's edges (body_mesh.cpp).
+void add_body_surface(const BodyDraw& body, Triangles& out);
 
 /// The segments where the posed mesh crosses world y = level.
 std::vector<Segment> slice_world(const geometry::Mesh& mesh, const geometry::Pose& pose,

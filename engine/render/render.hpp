@@ -65,6 +65,17 @@ struct VesselDraw {
   bool held = false;
 };
 
+/// A flowing body (docs/flow.md) as drawn: its grid, and per cell (index i + nx * j) the
+/// world height of its surface, NaN where the cell is dry or a wall; drawn in its mix's
+/// colour as a height-field mesh.
+struct BodyDraw {
+  int nx = 0, nz = 0;
+  double cell = 1;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // lowest x and z; y the floor
+  std::vector<double> surface;
+  std::vector<double> mix;  // cc per kind (index into Scene::kind_colours)
+};
+
 /// A mark on a vessel's wall: a ring at height `height` along the vessel's own y axis
 /// (vessel frame, relative to C) with a label beside it.
 struct MarkDraw {
@@ -193,6 +204,7 @@ struct Alert {
 /// A whole frame, as plain data.
 struct Scene {
   std::vector<VesselDraw> vessels;
+  std::vector<BodyDraw> bodies;  // none in a scene without a flowing body
   /// Falling particles (world, cm) and their kinds; `kinds` is empty or as long as positions.
   std::vector<Eigen::Vector3f> particles;
   std::vector<std::uint8_t> kinds;

@@ -26,6 +26,9 @@ nlohmann::json ledger_json(const liquid::World& world) {
   }
   j["caught"] = liquid::to_cc(caught);
   j["poured"] = liquid::to_cc(poured);
+  // A flowing body's column (docs/flow.md) only where there is one: every other result, and
+  // so every replay's expected JSON, is as before issue 19.
+  if (!led.bodies.empty()) j["in_bodies"] = liquid::to_cc(led.total.in_bodies);
   nlohmann::json kinds = nlohmann::json::object();
   for (std::size_t k = 0; k < led.kinds.size(); ++k) {
     nlohmann::json one = account_json(led.kinds[k]);
@@ -89,6 +92,11 @@ std::string session_report(const Session& s, const TaskScore& score, long frames
                 liquid::to_cc(a.initial), liquid::to_cc(a.emitted), liquid::to_cc(a.in_vessels),
                 liquid::to_cc(a.in_flight), liquid::to_cc(a.spilled), liquid::to_cc(a.drained));
   out += buf;
+  if (!led.bodies.empty()) {
+    // The line above then leaves out the bodies' liquid: say where it is.
+    std::snprintf(buf, sizeof buf, "        + %.1f cc in flowing bodies\n", liquid::to_cc(a.in_bodies));
+    out += buf;
+  }
   std::snprintf(buf, sizeof buf, "%ld frames, %ld steps, %.3f ms per step\n", frames, s.steps(), s.sim_ms_per_step());
   out += buf;
   return out;

@@ -40,6 +40,12 @@ Bounds scene_bounds(const liquid::World& world) {
     b.add(t.position, 1.0);
     b.add(t.position - t.direction.normalized() * std::max(3.0, 2.0 * t.radius), 1.0);
   }
+  for (std::size_t i = 0; i < world.body_count(); ++i) {
+    // A flowing body's basin, corner to corner (docs/flow.md).
+    const auto st = world.body(world.body_id(i));
+    b.add(st.origin, 1.0);
+    b.add(st.origin + Eigen::Vector3d(st.nx * st.cell, st.max_depth, st.nz * st.cell), 1.0);
+  }
   if (b.empty()) b.add(Eigen::Vector3d::Zero(), 10.0);
   return b;
 }
@@ -185,6 +191,28 @@ render::Scene build_scene(const liquid::World& world, const Overlay& overlay,
       s.level.orientation = st.pose.orientation;
     }
     s.vessels.push_back(std::move(v));
+  }
+
+  for (std::size_t i = 0; i < world.body_count(); ++i) {
+    const auto id = world.body_id(i);
+    const auto st = world.body(id);
+    render::BodyDraw d;
+    d.nx = st.nx;
+    d.nz = st.nz;
+    d.cell = st.cell;
+    d.origin = st.origin;
+    d.mix = st.volume_by_kind_cc;
+    const std::vector<double> depth = world.body_depths(id);
+    d.surface.resize(depth.size());
+    for (int j = 0; j < st.nz; ++j)
+      for (int k = 0; k < st.nx; ++k) {
+        const std::size_t c = static_cast<std::size_t>(k) + static_cast<std::size_t>(st.nx) * j;
+        // Dry cells (and walls) are not drawn: the surface ends at the last wet cell.
+        d.surface[c] = depth[c] >= 1e-3 ? world.sample_body(id, st.origin.x() + (k + 0.5) * st.cell,
+                                                          st.origin.z() + (j + 0.5) * st.cell).surface
+                                        : std::nan("");
+      }
+    s.bodies.push_back(std::move(d));
   }
 
   const auto p = world.particles();

@@ -402,3 +402,46 @@ TEST(FrameGeometry, ReusedStorageGivesTheSameFrame) {
 
 }  // namespace
 }  // namespace pourlab::render
+
+namespace pourlab::render {
+namespace {
+
+TEST(FrameGeometry, AFlowingBodyIsItsWetCellsSurfaceAndEdgesAndNothingWithoutOne) {
+  Shapes s;
+  Scene sc = testing::catch_scene(s, 100);
+  const FrameGeometry before = frame_geometry(sc, kW, kH);
+  EXPECT_TRUE(before.bodies.empty());
+  // A 4 x 3 grid of 1 cm cells, level at y = 2 where wet, one corner cell dry.
+  BodyDraw b;
+  b.nx = 4;
+  b.nz = 3;
+  b.origin = Eigen::Vector3d(-2, 0, -1.5);
+  b.surface.assign(12, 2.0);
+  b.surface[0] = std::nan("");
+  b.mix = {1.0};
+  sc.bodies.push_back(b);
+  const FrameGeometry f = frame_geometry(sc, kW, kH);
+  ASSERT_EQ(f.bodies.size(), 1u);
+  const Range r = f.bodies[0].surface;
+  // 11 wet cells of two triangles, and the sides of the wet cells on the grid's edge:
+  // 9 cells there, 2 of them corners with two faces, less the dry corner's two.
+  const int edge_faces = 4 + 4 + 3 + 3 - 2;
+  EXPECT_EQ(r.count, 6 * 11 + 6 * edge_faces);
+  int up = 0;
+  for (int k = r.first; k < r.first + r.count; ++k) {
+    const Vertex& v = f.triangles[static_cast<std::size_t>(k)];
+    ASSERT_TRUE(std::isfinite(v.px) && std::isfinite(v.py) && std::isfinite(v.nx));
+    EXPECT_GE(v.px, -2.0f);
+    EXPECT_LE(v.px, 2.0f);
+    if (v.ny > 0.99f) {
+      ++up;
+      EXPECT_FLOAT_EQ(v.py, 2.0f);  // a level surface: every corner at the level
+    }
+  }
+  EXPECT_EQ(up, 6 * 11);
+  // The body only adds its own range.
+  EXPECT_EQ(f.triangles.size(), before.triangles.size() + static_cast<std::size_t>(r.count));
+}
+
+}  // namespace
+}  // namespace pourlab::render
