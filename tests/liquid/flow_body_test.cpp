@@ -442,3 +442,28 @@ TEST(FlowBodyInteraction, ACupPushedUnderAStillSurfaceFillsToItsCapacity) {
 
 }  // namespace
 }  // namespace pourlab::liquid
+
+namespace pourlab::liquid {
+namespace {
+
+TEST(FlowBodyInteraction, AJugSweptThroughTheBodyAtTenMetresASecondStaysExact) {
+  // The hard case: a jug pushed through the channel at 1000 cm/s, in and out of the
+  // water every few steps, a stream falling into the body meanwhile. No NaN, no negative
+  // depth, no quantum lost, never more in the jug than it holds.
+  JugInAChannel c(60 * kDegree);
+  TapDef t = testing::tap_def(Vec3(30.0, 20.0, 3.0), 200.0, 0.5);
+  c.w.add_tap(t);
+  for (int i = 0; i < 240; ++i) {
+    const double x = 5.0 + std::fmod(1000.0 * i / 120.0, 90.0);
+    c.w.set_pose(c.jug, testing::at(x, 2.0, 3.0, 60 * kDegree));
+    c.w.step();
+    expect_sane(c.w, c.body, "step " + std::to_string(i));
+    const VesselState v = c.w.vessel(c.jug);
+    ASSERT_TRUE(std::isfinite(v.volume_cc));
+    ASSERT_LE(v.volume_cc, v.capacity_cc + 1e-6) << i;
+  }
+  EXPECT_GT(c.w.vessel(c.jug).volume_cc, 0.0);
+}
+
+}  // namespace
+}  // namespace pourlab::liquid
