@@ -4,7 +4,7 @@
 // the surface outside over the liquid inside, plus the flow's velocity head where the mouth
 // faces into the current (a Pitot tube's stagnation head) -- so a jug held against the
 // current fills faster and higher than one held with it. A vessel lifted out keeps what it
-// holds.
+// holds. A vessel moving through a body stirs it (stir, below).
 #include <algorithm>
 #include <cmath>
 #include <span>
@@ -15,6 +15,39 @@
 namespace pourlab::liquid {
 
 namespace {
+
+/// How fast a vessel moving through a body drags the water it passes through towards its own
+/// velocity (s): the relaxation time of the stirring (a ladle's or a paddle's motion).
+constexpr double kStirTime = 0.05;
+
+/// A vessel that reaches under a body's surface stirs it: in the cells within its radius of
+/// its centre (in x, z) whose surface is above the vessel's lowest point, the water's
+/// velocity relaxes towards the vessel's at the rate 1 / kStirTime. Momentum only: no
+/// liquid moves, so the ledger is untouched.
+void stir(const WorldData& w, const VesselSlot& v, FlowBody& b) {
+  const Vec3 vel = (v.pose.position - v.prev_pose.position) / w.def.dt;
+  if (vel.x() == 0.0 && vel.z() == 0.0) return;
+  const double lowest = v.pose.position.y() + v.cache.lowest_outer;
+  const double r = v.catch_shape->radius;
+  const double k = std::min(1.0, w.def.dt / kStirTime);
+  const Vec3& o = b.def.origin;
+  const int i0 = std::max(0, static_cast<int>(std::floor((v.pose.position.x() - r - o.x()) / b.cell)));
+  const int i1 = std::min(b.nx - 1, static_cast<int>(std::floor((v.pose.position.x() + r - o.x()) / b.cell)));
+  const int j0 = std::max(0, static_cast<int>(std::floor((v.pose.position.z() - r - o.z()) / b.cell)));
+  const int j1 = std::min(b.nz - 1, static_cast<int>(std::floor((v.pose.position.z() + r - o.z()) / b.cell)));
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const std::size_t c = b.cell_index(i, j);
+      const double h = b.depth(c);
+      if (!b.open[c] || h < kBodyDryDepth || o.y() + b.bed[c] + h <= lowest) continue;
+      const double dx = o.x() + (i + 0.5) * b.cell - v.pose.position.x(), dz = o.z() + (j + 0.5) * b.cell - v.pose.position.z();
+      if (dx * dx + dz * dz > r * r) continue;
+      double hu = b.hu[c] + k * (h * vel.x() - b.hu[c]), hw = b.hw[c] + k * (h * vel.z() - b.hw[c]);
+      cap_speed(hu, hw, h);  // no faster than any flow of the body
+      b.hu[c] = hu;
+      b.hw[c] = hw;
+    }
+}
 
 /// The orifice's discharge coefficient (a sharp-edged hole: 0.6 in every handbook; the
 /// same default as VesselDef::discharge_coefficient).
@@ -73,6 +106,10 @@ void draw_from_bodies(WorldData& w) {
       if (want <= 0) continue;
       const std::vector<Quanta> part =
           proportional_split(std::span<const Quanta>(b.q.data() + c * b.kinds, b.kinds), b.total[c], want);
+      // The water drawn takes its momentum with it: the cell's velocity stays what it was.
+      const double keep = static_cast<double>(b.total[c] - want) / static_cast<double>(b.total[c]);
+      b.hu[c] *= keep;
+      b.hw[c] *= keep;
       for (std::size_t k = 0; k < nk; ++k) {
         if (part[k] == 0) continue;
         b.q[c * b.kinds + k] -= part[k];
@@ -85,6 +122,8 @@ void draw_from_bodies(WorldData& w) {
       w.touched.add(i);
       break;  // a mouth is over one body
     }
+    // After it drew: the water it stirs is what is left.
+    for (FlowBody& b : w.bodies) stir(w, v, b);
   }
 }
 

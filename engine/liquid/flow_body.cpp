@@ -412,12 +412,7 @@ class SubStep {
         if (h < kBodyDryDepth) {
           hu = hw = 0.0;
         } else {
-          const double s2 = hu * hu + hw * hw, cap = kBodyMaxSpeed * h;
-          if (s2 > cap * cap) {
-            const double f = cap / std::sqrt(s2);
-            hu *= f;
-            hw *= f;
-          }
+          cap_speed(hu, hw, h);
         }
         b_.hu[c] = hu;
         b_.hw[c] = hw;

@@ -12,6 +12,7 @@
 // faces are scaled down together when they would), so no depth is ever negative. The
 // momenta (h u, h w) are doubles: they carry no liquid.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -28,6 +29,16 @@ inline constexpr double kBodyMaxSpeed = 1000.0;
 /// Courant number of the sub-steps: dt_sub (a_x + a_z) / dx <= this, a = |u| + sqrt(g h)
 /// over the cells (docs/flow.md, "Stability").
 inline constexpr double kBodyCourant = 0.9;
+
+/// Scales the momentum (hu, hw) of a cell h deep down to kBodyMaxSpeed if it is faster.
+inline void cap_speed(double& hu, double& hw, double h) {
+  const double s2 = hu * hu + hw * hw, cap = kBodyMaxSpeed * h;
+  if (s2 > cap * cap) {
+    const double f = cap / std::sqrt(s2);
+    hu *= f;
+    hw *= f;
+  }
+}
 
 struct FlowBody {
   BodyDef def;        // as given, checked by World::add_body

@@ -467,3 +467,46 @@ TEST(FlowBodyInteraction, AJugSweptThroughTheBodyAtTenMetresASecondStaysExact) {
 
 }  // namespace
 }  // namespace pourlab::liquid
+
+namespace pourlab::liquid {
+namespace {
+
+TEST(FlowBodyInteraction, ALadleStirredInCirclesSetsThePotTurning) {
+  // A ladle (hemisphere r = 3) moved round a circle of 8 cm at 1 turn a second in a round
+  // pot 30 cm across holding 8 cm of water: after 3 s the water turns the ladle's way (its
+  // angular momentum about the pot's axis has the ladle's sign), and nothing is lost.
+  World w(testing::audited());
+  BodyDef d;
+  d.nx = d.nz = 30;
+  d.round = true;
+  d.origin = Vec3(-15.0, 0.0, -15.0);
+  d.contents.push_back({{-15, 15, -15, 15}, 8.0, 0});
+  const BodyId b = w.add_body(d);
+  const Quanta start = w.ledger().total.in_bodies;
+  const auto at_time = [](double t) { return testing::at(8.0 * std::cos(2 * M_PI * t), 6.0, -8.0 * std::sin(2 * M_PI * t)); };
+  const VesselId ladle = testing::add_vessel(w, "hemisphere:r=3", at_time(0), "ladle");
+  for (int i = 1; i <= 360; ++i) {
+    w.set_pose(ladle, at_time(i / 120.0));
+    w.step();
+  }
+  // L = sum over cells of (x w - z u) h. The ladle at (8 cos, -8 sin) has
+  // x dz/dt - z dx/dt = -64 * 2 pi < 0: the water's must have that sign too.
+  double turning = 0;
+  for (int j = 0; j < 30; ++j)
+    for (int i = 0; i < 30; ++i) {
+      const double x = -15 + i + 0.5, z = -15 + j + 0.5;
+      const BodySample p = w.sample_body(b, x, z);
+      turning += (x * p.w - z * p.u) * p.depth;
+    }
+  std::printf("angular momentum of the pot's water: %.1f cm^4/s\n", turning);
+  EXPECT_LT(turning, -100.0);
+  // The ladle fills through its mouth and, swung round, pours some back over its rim, which
+  // falls back into the pot: every quantum is in the pot, the ladle or the air between.
+  const Ledger l = w.ledger();
+  EXPECT_EQ(l.total.in_bodies + l.total.in_vessels + l.total.in_flight, start);
+  EXPECT_GT(l.bodies[0].caught, 0);
+  expect_sane(w, b, "stirred");
+}
+
+}  // namespace
+}  // namespace pourlab::liquid
