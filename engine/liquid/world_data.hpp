@@ -5,12 +5,15 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "core/hash.hpp"
 #include "liquid/broad_phase.hpp"
 #include "liquid/catch_shape.hpp"
+#include "liquid/flow_body.hpp"
 #include "liquid/liquid.hpp"
 #include "liquid/particles.hpp"
 #include "liquid/random.hpp"
@@ -192,6 +195,12 @@ struct WorldData {
   VesselSet sloshing;     // their surface moves (SloshSlot::active): place_vessels visits them
   std::vector<VesselBounds> catch_bounds;  // per vessel, for its last step's motion
   DipState dip;
+  // Flowing bodies (issue 19, flow_bodies.cpp): none in most worlds, and then no stage,
+  // ledger column or hash byte of theirs.
+  std::vector<FlowBody> bodies;
+  std::unordered_map<std::string, std::uint32_t> body_names;
+  std::vector<Quanta> scratch_emitted, scratch_drained;  // per kind, one body's step
+  float bodies_top = 0;  // the highest body surface (prepare_catch): below it a particle may join one
 };
 
 // The stages. The first two are one pass over the particles (particle_pass.cpp): each block
@@ -209,6 +218,18 @@ void settle_catches(WorldData& w);
 void dip_vessels(WorldData& w);
 void overflow_vessels(WorldData& w);
 void run_taps(WorldData& w);
+/// Stage "flow": steps every flowing body (flow_bodies.cpp), then lets the vessels dipped in
+/// one draw from it (draw_from_bodies.cpp).
+void flow_bodies(WorldData& w);
+void draw_from_bodies(WorldData& w);
+/// The bodies' part of World::ledger() (in_bodies per kind, Ledger::bodies) and of
+/// World::state_hash() (nothing without a body).
+void count_bodies(const WorldData& w, Ledger& l);
+/// A falling particle at (x, y, z) that moved by (dx, dz) this step, over a body's cell and
+/// at or below its surface, joins that cell (its quanta, and its horizontal momentum); true
+/// if it did. The particle pass asks only below bodies_top.
+bool join_body(WorldData& w, float x, float y, float z, float dx, float dz, KindId kind, Quanta quanta);
+void hash_bodies(const WorldData& w, Hasher& h);
 /// After a vessel's pose for the step is set (place_vessels): advances its sloshing surface
 /// one step and derives its liquid orientation (slosh_vessels.cpp).
 void slosh_vessel(WorldData& w, std::uint32_t index);
@@ -223,6 +244,8 @@ inline void vessel_add(VesselSlot& v, KindId k, Quanta q) {
 /// exactly: floor shares, then the remainder quanta to the largest remainders (ties to the
 /// lower kind). With one kind this is just {amount}.
 std::vector<Quanta> proportional_split(const VesselSlot& v, Quanta amount);
+/// The same over any account's per-kind contents summing to `total` (a body's cell).
+std::vector<Quanta> proportional_split(std::span<const Quanta> contents, Quanta total, Quanta amount);
 
 /// Where a particle at `pos` moving at `vel` was one step ago under gravity: the exact
 /// parabola, x(t - dt) = x - v dt + g dt^2 / 2. Position Verlet (1) started from that pair
