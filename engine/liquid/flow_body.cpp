@@ -144,7 +144,7 @@ class SubStep {
     for (std::size_t c = 0; c < n; ++c) {
       const double h = b_.depth(c), cw = std::sqrt(g_ * h);
       b_.h[c] = h;
-      b_.c[c] = cw;
+      b_.celerity[c] = cw;
       if (h < kBodyDryDepth) {
         b_.u[c] = b_.w[c] = 0.0;
         ax = std::max(ax, cw);
@@ -167,8 +167,8 @@ class SubStep {
   }
 
  private:
-  Side x_side(std::size_t c) const { return {b_.h[c], b_.bed[c], b_.u[c], b_.w[c], b_.c[c]}; }
-  Side z_side(std::size_t c) const { return {b_.h[c], b_.bed[c], b_.w[c], b_.u[c], b_.c[c]}; }
+  Side x_side(std::size_t c) const { return {b_.h[c], b_.bed[c], b_.u[c], b_.w[c], b_.celerity[c]}; }
+  Side z_side(std::size_t c) const { return {b_.h[c], b_.bed[c], b_.w[c], b_.u[c], b_.celerity[c]}; }
   void store(std::vector<double>& to, std::size_t f, const FaceFlux& x) {
     double* p = &to[4 * f];
     p[0] = x.mass;
@@ -532,7 +532,7 @@ FlowBody make_flow_body(const BodyDef& def, std::size_t kinds, double dt, std::v
   b.caught_by_kind.assign(kinds, 0);
   b.drawn_by_kind.assign(kinds, 0);
   b.h.assign(n, 0.0);
-  b.c.assign(n, 0.0);
+  b.celerity.assign(n, 0.0);
   b.all_open = std::all_of(b.open.begin(), b.open.end(), [](std::uint8_t o) { return o != 0; });
   b.u.assign(n, 0.0);
   b.w.assign(n, 0.0);

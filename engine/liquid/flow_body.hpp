@@ -65,7 +65,7 @@ struct FlowBody {
   double top = 0;  // world y of its highest surface (or bed where dry), after the last step
 
   // Scratch of a sub-step (not state: rebuilt every sub-step, left out of the hash).
-  std::vector<double> h, c, u, w;         // per cell (c = sqrt(g h))
+  std::vector<double> h, celerity, u, w;  // per cell (celerity = sqrt(g h))
   std::vector<double> fx, fz;             // per face: 5 doubles (mass, normal and tangential
                                           //   momentum seen from each side)
   std::vector<Quanta> mx, mz;             // per face: quanta moved (+ along the axis)

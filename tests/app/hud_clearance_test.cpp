@@ -112,8 +112,11 @@ TEST(Places, TheCarryKeepsTheStoveAndTheTableOnTheScreen) {
   // Framed on the bowl alone, the table's ring (60 cm to the right) is off the screen.
   const render::Scene bowl_only = view::build_scene(s.world(), overlay, view::frame_camera(s.world()),
                                                     view::frame_floor(s.world()), 0);
-  for (const auto& l : render::frame_geometry(bowl_only, 1280, 720).labels)
-    if (l.text == "table: set it here") EXPECT_GT(l.x, 1280);
+  for (const auto& l : render::frame_geometry(bowl_only, 1280, 720).labels) {
+    if (l.text == "table: set it here") {
+      EXPECT_GT(l.x, 1280);
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Exercises, HudClearance,

@@ -143,7 +143,9 @@ TEST(FlowClosedForms, TheFirstStandingWaveFollowsShallowWaterTheory) {
       const double err = std::abs(om - sw) / sw;
       EXPECT_LE(err, previous + 0.002) << h << " " << n;
       previous = err;
-      if (n == 200) EXPECT_LT(err, 0.01) << h;
+      if (n == 200) {
+        EXPECT_LT(err, 0.01) << h;
+      }
     }
   }
 }
@@ -201,7 +203,9 @@ TEST(FlowClosedForms, TheDischargeOverTheWeirFollowsTheBroadCrestedWeirLaw) {
       EXPECT_NEAR(r.outflow, q, 0.01 * q) << "not steady: " << q << " " << n;
       EXPECT_LE(std::abs(err), previous + 0.005);
       previous = std::abs(err);
-      if (n == 200) EXPECT_LT(std::abs(err), 0.05) << q;
+      if (n == 200) {
+        EXPECT_LT(std::abs(err), 0.05) << q;
+      }
     }
   }
 }
