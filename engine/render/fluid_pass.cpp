@@ -119,6 +119,7 @@ FluidGpu make_fluid_gpu(const Gl& gl) {
   FluidNormalProgram& n = g.normals;
   n.id = build_program(gl, "fluid_normals", kFluidScreenVertex, kFluidNormalFragment, {});
   n.focal = uniform(gl, n.id, "fluid_normals", "u_focal");
+  n.skew = uniform(gl, n.id, "fluid_normals", "u_skew");
   n.size = uniform(gl, n.id, "fluid_normals", "u_size");
   n.area = uniform(gl, n.id, "fluid_normals", "u_area");
   gl.UseProgram(n.id);
@@ -130,6 +131,7 @@ FluidGpu make_fluid_gpu(const Gl& gl) {
   c.inv_size = uniform(gl, c.id, "fluid_composite", "u_inv_size");
   c.origin = uniform(gl, c.id, "fluid_composite", "u_origin");
   c.projection = uniform(gl, c.id, "fluid_composite", "u_projection");
+  c.skew = uniform(gl, c.id, "fluid_composite", "u_skew");
   c.eye_to_world = uniform(gl, c.id, "fluid_composite", "u_eye_to_world");
   c.to_light = uniform(gl, c.id, "fluid_composite", "u_to_light");
   c.key = uniform(gl, c.id, "fluid_composite", "u_key");
@@ -195,6 +197,9 @@ void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& g, const
   gl.Disable(GL_STENCIL_TEST);
   gl.Disable(GL_CULL_FACE);
   gl.DepthMask(GL_FALSE);
+  // The targets take every channel (the depth is red alone): an anaglyph's eye masks some
+  // off in the frame, which the composite below puts back.
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl.Viewport(0, 0, w, h);
   // The targets are cleared only around the box, two texels out (clearing whole float targets
   // every frame cost more than the filter), and every pass reads only inside that margin
@@ -256,6 +261,7 @@ void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& g, const
   gl.BindFramebuffer(GL_FRAMEBUFFER, g.surface_fbo);
   gl.UseProgram(g.normals.id);
   gl.Uniform2f(g.normals.focal, f.projection(0, 0), f.projection(1, 1));
+  gl.Uniform2f(g.normals.skew, f.projection(0, 2), f.projection(1, 2));
   gl.Uniform2f(g.normals.size, static_cast<float>(w), static_cast<float>(h));
   gl.Uniform4i(g.normals.area, ax0, ay0, ax1 - 1, ay1 - 1);
   gl.BindTexture(GL_TEXTURE_2D, g.depth_tex[0]);
@@ -281,6 +287,7 @@ void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& g, const
   // The composite over the frame.
   gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   gl.Viewport(ox, oy, f.width, f.height);
+  gl.ColorMask(f.colour_mask[0], f.colour_mask[1], f.colour_mask[2], f.colour_mask[3]);
   gl.Scissor(ox + box.x0, oy + box.y0, box.x1 - box.x0, box.y1 - box.y0);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LEQUAL);
@@ -292,6 +299,7 @@ void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& g, const
   gl.Uniform2f(c.inv_size, 1.0f / static_cast<float>(f.width), 1.0f / static_cast<float>(f.height));
   gl.Uniform2f(c.origin, static_cast<float>(ox), static_cast<float>(oy));
   gl.Uniform4f(c.projection, f.projection(0, 0), f.projection(1, 1), f.projection(2, 2), f.projection(2, 3));
+  gl.Uniform2f(c.skew, f.projection(0, 2), f.projection(1, 2));
   const Eigen::Matrix3f eye_to_world = f.view.block<3, 3>(0, 0).transpose();
   gl.UniformMatrix3fv(c.eye_to_world, 1, GL_FALSE, eye_to_world.data());
   const Eigen::Vector3f to_light = -f.shadow.light;

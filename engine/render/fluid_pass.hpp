@@ -31,11 +31,11 @@ struct FluidSmoothProgram {
 };
 struct FluidNormalProgram {
   GLuint id = 0;
-  GLint focal = -1, size = -1, area = -1;
+  GLint focal = -1, skew = -1, size = -1, area = -1;
 };
 struct FluidCompositeProgram {
   GLuint id = 0;
-  GLint inv_size = -1, origin = -1, projection = -1, eye_to_world = -1, to_light = -1, key = -1, fallback = -1, min_path = -1;
+  GLint inv_size = -1, origin = -1, projection = -1, skew = -1, eye_to_world = -1, to_light = -1, key = -1, fallback = -1, min_path = -1;
 };
 /// The resting surface in the liquid's material.
 struct LiquidSurfaceProgram {
@@ -66,7 +66,9 @@ void delete_fluid_gpu(const Gl& gl, FluidGpu& fluid);
 /// Draws the falling liquid into `framebuffer` (the frame's, bound with its depth, the
 /// frame's f.width x f.height at the current viewport's origin: all of it, or one eye's half
 /// of a stereo pair) in the given look, after everything opaque is drawn (the refraction
-/// sees it). `resolved` is the single-sample framebuffer of the same size to copy from when
+/// sees it), through f's camera and f.fluid's box (a stereo eye's: the renderer swaps them
+/// in). Its own targets are drawn with every colour channel; the frame with f.colour_mask
+/// (an anaglyph's eye), which it leaves set. `resolved` is the single-sample framebuffer of the same size to copy from when
 /// `framebuffer` is multisampled (0 when it is not). Leaves `framebuffer` bound with that
 /// viewport.
 void falling_liquid_pass(const Gl& gl, const GpuResources& r, FluidGpu& fluid, const FrameGeometry& f,

@@ -168,13 +168,14 @@ void main() {
 const char* const kFluidNormalFragment = R"(#version 330 core
 uniform sampler2D u_depth;
 uniform vec2 u_focal;   // P00, P11
+uniform vec2 u_skew;    // P02, P12: an eye's off-axis frustum (0 for the mono camera's)
 uniform vec2 u_size;    // the target's texels
 uniform ivec4 u_area;   // the texels cleared this frame: x0, y0, x1, y1 (inclusive)
 out vec4 o_surface;
 const float kFar = 5000.0;
 vec3 eye_point(ivec2 q, float z) {
   vec2 ndc = (vec2(q) + 0.5) / u_size * 2.0 - 1.0;
-  return vec3(ndc * z / u_focal, -z);
+  return vec3((ndc + u_skew) * z / u_focal, -z);
 }
 float depth_at(ivec2 q) { return texelFetch(u_depth, clamp(q, u_area.xy, u_area.zw), 0).r; }
 vec3 along(ivec2 p, float z, vec3 c, ivec2 step) {
@@ -208,6 +209,7 @@ uniform sampler2D u_scene;
 uniform vec2 u_inv_size;
 uniform vec2 u_origin;       // the frame's corner in the framebuffer (the viewport's)
 uniform vec4 u_projection;   // P00, P11, P22, P23
+uniform vec2 u_skew;         // P02, P12: an eye's off-axis frustum (0 for the mono camera's)
 uniform mat3 u_eye_to_world;
 uniform vec3 u_fallback;     // the colour where no thinned thickness splat landed
 uniform float u_min_path;
@@ -226,7 +228,7 @@ void main() {
   // thin edges keep their thinness.
   const float kPathCm = 2.5;
   float path = kPathCm * (1.0 - exp(-max(th.a, u_min_path) / kPathCm));
-  vec3 p = vec3((uv * 2.0 - 1.0) * z / u_projection.xy, -z);
+  vec3 p = vec3((uv * 2.0 - 1.0 + u_skew) * z / u_projection.xy, -z);
   vec3 to_eye = normalize(-p);
   vec3 behind = texture(u_scene, uv + n.xy * 0.025 * min(path, 2.0)).rgb;
   o_color = vec4(liquid_shade(u_eye_to_world * n, u_eye_to_world * to_eye, colour, behind, path),

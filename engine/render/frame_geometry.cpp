@@ -350,33 +350,48 @@ void add_particles(const Scene& scene, FrameGeometry& f) {
   }
 }
 
-// The fluid look's splats: their box on the screen (each particle's sprite, grown by two
-// pixels for the composite's bilinear reads of the half-resolution targets) and the thinned
-// set the thickness pass draws.
-void find_fluid(const Scene& scene, FrameGeometry& f) {
-  FluidGeometry& g = f.fluid;
+// The fluid look's splats seen through `view_projection` on a picture of width x height:
+// their box on the screen (each particle's sprite, grown by two pixels for the composite's
+// bilinear reads of the half-resolution targets) and the thinned set the thickness pass draws.
+FluidGeometry fluid_geometry(const Scene& scene, int particle_count, const Eigen::Matrix4f& view_projection,
+                             float p11, int width, int height) {
+  FluidGeometry g;
   g.radius = static_cast<float>(scene.particle_radius) * kFluidSplatScale;
-  g.radius_px = g.radius * f.projection(1, 1) * 0.5f * f.height;
-  g.thin_stride = std::max(1, (f.particle_count + kFluidThicknessSplats - 1) / kFluidThicknessSplats);
-  g.thin_count = (f.particle_count + g.thin_stride - 1) / g.thin_stride;
+  g.radius_px = g.radius * p11 * 0.5f * height;
+  g.thin_stride = std::max(1, (particle_count + kFluidThicknessSplats - 1) / kFluidThicknessSplats);
+  g.thin_count = (particle_count + g.thin_stride - 1) / g.thin_stride;
   float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
   for (const auto& p : scene.particles) {
-    const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+    const Eigen::Vector4f c = view_projection * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
     if (!(c.w() > 0.5f)) continue;  // behind the near plane
-    const float sx = (c.x() / c.w() * 0.5f + 0.5f) * static_cast<float>(f.width);
-    const float sy = (c.y() / c.w() * 0.5f + 0.5f) * static_cast<float>(f.height);
+    const float sx = (c.x() / c.w() * 0.5f + 0.5f) * static_cast<float>(width);
+    const float sy = (c.y() / c.w() * 0.5f + 0.5f) * static_cast<float>(height);
     const float r = std::min(64.0f, g.radius_px / c.w()) + 4.0f;  // the sprite's cap, and a margin
     x0 = std::min(x0, sx - r);
     x1 = std::max(x1, sx + r);
     y0 = std::min(y0, sy - r);
     y1 = std::max(y1, sy + r);
   }
-  g.x0 = g.y0 = g.x1 = g.y1 = 0;
-  if (!(x0 < x1)) return;
-  g.x0 = static_cast<int>(std::clamp(std::floor(x0), 0.0f, static_cast<float>(f.width)));
-  g.x1 = static_cast<int>(std::clamp(std::ceil(x1), 0.0f, static_cast<float>(f.width)));
-  g.y0 = static_cast<int>(std::clamp(std::floor(y0), 0.0f, static_cast<float>(f.height)));
-  g.y1 = static_cast<int>(std::clamp(std::ceil(y1), 0.0f, static_cast<float>(f.height)));
+  if (!(x0 < x1)) return g;
+  g.x0 = static_cast<int>(std::clamp(std::floor(x0), 0.0f, static_cast<float>(width)));
+  g.x1 = static_cast<int>(std::clamp(std::ceil(x1), 0.0f, static_cast<float>(width)));
+  g.y0 = static_cast<int>(std::clamp(std::floor(y0), 0.0f, static_cast<float>(height)));
+  g.y1 = static_cast<int>(std::clamp(std::ceil(y1), 0.0f, static_cast<float>(height)));
+  return g;
+}
+
+// The centre view's, and in stereo each eye's on its own picture (side by side: the left
+// eye's half is w / 2 wide, the right eye's the rest, as the renderer draws them).
+void find_fluid(const Scene& scene, FrameGeometry& f) {
+  f.fluid = fluid_geometry(scene, f.particle_count, f.view_projection, f.projection(1, 1), f.width, f.height);
+  if (f.stereo == StereoMode::off) return;
+  const bool side_by_side = f.stereo == StereoMode::side_by_side;
+  const int widths[2] = {side_by_side ? f.width / 2 : f.width, side_by_side ? f.width - f.width / 2 : f.width};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const EyeCamera& e = f.eyes[i];
+    f.eye_fluid[i] = fluid_geometry(scene, f.particle_count, e.projection * e.view, e.projection(1, 1),
+                                    widths[i], f.height);
+  }
 }
 
 }  // namespace

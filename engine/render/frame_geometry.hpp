@@ -118,6 +118,10 @@ struct FrameGeometry {
   /// kUnknownKindColour.
   std::vector<float> kind_table;
   FluidGeometry fluid;
+  /// Stereo (not off): the fluid look's part for each eye, its box from that eye's
+  /// view-projection on that eye's picture (the whole width in an anaglyph, one half side by
+  /// side); the renderer swaps each in for `fluid` while it draws that eye.
+  std::array<FluidGeometry, 2> eye_fluid{};
   Eigen::Vector3f eye = Eigen::Vector3f::Zero();
   Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
   Eigen::Matrix4f projection = Eigen::Matrix4f::Identity();

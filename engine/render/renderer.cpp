@@ -248,16 +248,23 @@ void Renderer::Impl::draw(const Scene& scene, int w, int h) {
 }
 
 // Each eye is drawn whole by the same passes with its own camera (the shadow mask, which
-// does not depend on the eye, is shared). Anaglyph: both eyes into the frame's own buffer,
-// the right one through a colour mask (plain masks: the left eye's red, the right eye's
-// green and blue; its clear clears only those, and the depth and stencil again). Side by side: each
-// eye into a framebuffer of half the width, blitted into its half (stereo_compose.hpp).
-// A set's still picture is not used: it holds one eye's view.
+// does not depend on the eye, is shared), the falling liquid and the resting surfaces in the
+// frame's look: the fluid look's box is that eye's (FrameGeometry::eye_fluid, from its
+// view-projection on its picture) and its passes reconstruct points through that eye's
+// off-axis frustum. Anaglyph: both eyes into the frame's own buffer, the right one through a
+// colour mask (plain masks: the left eye's red, the right eye's green and blue; its clear
+// clears only those, and the depth and stencil again; the fluid look draws its own targets
+// with every channel and puts the eye's mask back for its composite). Side by side: each eye
+// into a framebuffer of half the width, blitted into its half (stereo_compose.hpp); the
+// fluid look keeps to the eye's viewport. A set's still picture is not used: it holds one
+// eye's view.
 void Renderer::Impl::draw_stereo(int w, int h) {
   const bool side_by_side = frame.stereo == StereoMode::side_by_side;
   const int widths[2] = {side_by_side ? w / 2 : w, side_by_side ? w - w / 2 : w};
   if (side_by_side) ensure_stereo_targets(gl, eyes, widths[0], widths[1], h);
   const EyeCamera centre{frame.eye, frame.view, frame.projection};
+  const FluidGeometry centre_fluid = frame.fluid;
+  const FluidGpu* surface = look == LiquidLook::fluid ? &fluid : nullptr;
   auto use = [this](const EyeCamera& c) {
     frame.eye = c.eye;
     frame.view = c.view;
@@ -271,18 +278,18 @@ void Renderer::Impl::draw_stereo(int w, int h) {
   const GLuint whole = ms_fbo != 0 ? ms_fbo : fbo;
   for (int i = 0; i < 2; ++i) {
     use(frame.eyes[static_cast<std::size_t>(i)]);
+    frame.fluid = frame.eye_fluid[static_cast<std::size_t>(i)];
     frame.width = widths[i];
     if (!side_by_side) frame.colour_mask = kAnaglyphMasks[static_cast<std::size_t>(i)];
     const auto& m = frame.colour_mask;
     gl.ColorMask(m[0], m[1], m[2], m[3]);
-    begin_frame(gl, side_by_side && ms_fbo == 0 ? eyes.fbo[i] : whole, frame);
+    const GLuint target = side_by_side && ms_fbo == 0 ? eyes.fbo[i] : whole;
+    begin_frame(gl, target, frame);
     set_pass(gl, gpu, frame);
-    // Each eye draws the falling liquid as beads and the surfaces in their plain material:
-    // the fluid look's screen box and half-size targets are made for the centre view, and
-    // its passes do not keep the anaglyph's colour mask (docs/rendering.md, "Stereo").
-    liquid_pass(gl, gpu, frame);
-    particle_pass(gl, gpu, frame);
+    liquid_pass(gl, gpu, frame, surface);
     floor_pass(gl, gpu, frame, FloorCells::all);
+    // After everything opaque, as in mono (the fluid look refracts it).
+    falling_liquid_pass(gl, gpu, fluid, frame, look, target, ms_fbo != 0 ? fbo : 0);
     rim_pass(gl, gpu, frame);
     glass_pass(gl, gpu, frame);
     mark_pass(gl, gpu, frame);
@@ -297,6 +304,7 @@ void Renderer::Impl::draw_stereo(int w, int h) {
   frame.colour_mask = {true, true, true, true};
   gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   use(centre);
+  frame.fluid = centre_fluid;
   frame.width = w;
   if (side_by_side) {
     compose_side_by_side(gl, eyes, fbo);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "golden_check.hpp"
 #include "render/frame_geometry.hpp"
@@ -131,23 +132,68 @@ TEST(StereoGeometry, OffIsTheCamerasOwnPicture) {
   EXPECT_FALSE(g.eyes[0].eye.isApprox(g.eyes[1].eye));
 }
 
-// --- pictures ---
-
-// One bright droplet (a sphere sprite, which faces each eye the same way) on a dark, empty
-// stage at real depth d behind the screen, 4 cm right of its centre.
-Scene beacon_scene(const StereoView& v, double depth_cm) {
+// Bright droplets (sphere sprites, which face each eye the same way) on a dark, empty stage,
+// 4 cm right of the screen's centre at real depth d behind it, at the given real heights.
+Scene droplets_scene(const StereoView& v, double depth_cm, const std::vector<double>& heights_cm) {
   Scene sc;
   sc.camera = straight_camera();
   sc.stereo = v;
   const double s = stereo_scale(sc.camera, v);
   sc.kind_colours = {{1, 1, 1}};
-  sc.particles.emplace_back(static_cast<float>(4 * s), 0.0f, static_cast<float>(-depth_cm * s));
-  sc.kinds.push_back(0);
+  for (double y : heights_cm) {
+    sc.particles.emplace_back(static_cast<float>(4 * s), static_cast<float>(y * s), static_cast<float>(-depth_cm * s));
+    sc.kinds.push_back(0);
+  }
   sc.particle_radius = 0.6;
   sc.floor = {-2000.0, {0, 0}, 0.01};  // out of sight
   sc.level.shown = false;
   return sc;
 }
+
+// One droplet at the centre's height.
+Scene beacon_scene(const StereoView& v, double depth_cm) { return droplets_scene(v, depth_cm, {0.0}); }
+
+// A column of droplets, each touching the next, from 5 cm below the centre to 5 cm above:
+// the stream the fluid look draws as one rope.
+Scene column_scene(const StereoView& v, double depth_cm) {
+  std::vector<double> heights;
+  for (int k = -20; k <= 20; ++k) heights.push_back(0.25 * k);
+  return droplets_scene(v, depth_cm, heights);
+}
+
+// Where a point 4 cm right of the screen's centre at real depth d behind it lands for the eye
+// at ex (real cm across): ex + (4 - ex) D / (D + d), in pixels of a picture w wide.
+double column_px(const StereoView& v, double ex, double d, int w) {
+  const double x = ex + (4 - ex) * v.viewing_distance_cm / (v.viewing_distance_cm + d);
+  return (x / v.screen_width_cm + 0.5) * w;
+}
+
+TEST(StereoGeometry, EachEyeHasTheFluidBoxOfItsOwnView) {
+  const int w = 1280, h = 720;
+  for (StereoMode mode : {StereoMode::anaglyph, StereoMode::side_by_side}) {
+    const StereoView v = viewer(mode);
+    const double d = 90;
+    const FrameGeometry f = frame_geometry(column_scene(v, d), w, h);
+    const int eye_w = mode == StereoMode::side_by_side ? w / 2 : w;
+    for (int i = 0; i < 2; ++i) {
+      const FluidGeometry& g = f.eye_fluid[static_cast<std::size_t>(i)];
+      ASSERT_FALSE(g.empty()) << "eye " << i;
+      // The box is around that eye's column (the sprite's radius and a margin either side),
+      // on that eye's picture.
+      const double centre = column_px(v, (i == 0 ? -0.5 : 0.5) * v.eye_separation_cm, d, eye_w);
+      EXPECT_NEAR(0.5 * (g.x0 + g.x1), centre, 1.5) << "eye " << i << " mode " << static_cast<int>(mode);
+      EXPECT_LT(g.x1 - g.x0, 40) << "eye " << i;
+      EXPECT_LE(g.x1, eye_w);
+      EXPECT_EQ(g.y0, f.fluid.y0);  // the eyes are apart across, not up
+      EXPECT_EQ(g.thin_count, f.fluid.thin_count);
+    }
+  }
+  // Mono has no eyes' boxes.
+  Scene mono = column_scene(viewer(StereoMode::off), 90);
+  EXPECT_TRUE(frame_geometry(mono, w, h).eye_fluid[0].empty());
+}
+
+// --- pictures ---
 
 // The mean x (pixel centres) of the pixels of [x0, x1) whose channel c is over 100 (the
 // background is 43-59).
@@ -162,9 +208,13 @@ double bright_centre_x(const Image& im, int channel, int x0, int x1) {
   return n > 0 ? sum / n : -1;
 }
 
-TEST(StereoPictures, AnaglyphParallaxIsZeroOnTheScreenAndEDOverDPlusDBehindIt) {
+// The parallax tests run in both looks: each eye draws the droplet in the frame's look.
+class StereoPictures : public ::testing::TestWithParam<LiquidLook> {};
+
+TEST_P(StereoPictures, AnaglyphParallaxIsZeroOnTheScreenAndEDOverDPlusDBehindIt) {
   auto ctx = make_offscreen_context();
   Renderer r(*ctx);
+  r.set_liquid_look(GetParam());
   const StereoView v = viewer(StereoMode::anaglyph);
   const int w = 1280, h = 720;
   for (double d : {0.0, 30.0, 90.0}) {
@@ -179,9 +229,10 @@ TEST(StereoPictures, AnaglyphParallaxIsZeroOnTheScreenAndEDOverDPlusDBehindIt) {
   }
 }
 
-TEST(StereoPictures, SideBySideParallaxInEachHalf) {
+TEST_P(StereoPictures, SideBySideParallaxInEachHalf) {
   auto ctx = make_offscreen_context();
   Renderer r(*ctx);
+  r.set_liquid_look(GetParam());
   const StereoView v = viewer(StereoMode::side_by_side);
   const int w = 1280, h = 720;
   for (double d : {0.0, 30.0}) {
@@ -201,7 +252,66 @@ TEST(StereoPictures, SideBySideParallaxInEachHalf) {
   }
 }
 
-TEST(StereoPictures, AStereoRendererStillDrawsMonoAsBefore) {
+// The fluid look's stream in both eyes of an anaglyph: the left eye's rope in red where that
+// eye sees the column, the right eye's in green and blue where it does, each the column's
+// whole height. A fluid pass that lost the right eye's colour mask would write red there too
+// (the red rope's centre pulled towards the right eye's), one that kept it on its own targets
+// would leave the right eye's depth target red-less (no rope in green at all), and a box made
+// for the centre view would cut each eye's rope off at its side.
+TEST_P(StereoPictures, TheStreamIsDrawnInEachEyeAtItsParallax) {
+  auto ctx = make_offscreen_context();
+  Renderer r(*ctx);
+  r.set_liquid_look(GetParam());
+  const StereoView v = viewer(StereoMode::anaglyph);
+  const int w = 1280, h = 720;
+  const double d = 90;
+  r.draw(column_scene(v, d), w, h);
+  const Image im = r.read();
+  const double left_px = column_px(v, -0.5 * v.eye_separation_cm, d, w);
+  const double right_px = column_px(v, 0.5 * v.eye_separation_cm, d, w);
+  ASSERT_GT(right_px - left_px, 80);  // the ropes apart by far more than their width
+  EXPECT_NEAR(bright_centre_x(im, 0, 0, w), left_px, 1.5);
+  EXPECT_NEAR(bright_centre_x(im, 1, 0, w), right_px, 1.5);
+  EXPECT_NEAR(bright_centre_x(im, 2, 0, w), right_px, 1.5);
+  // Each rope spans the column's height: 10 cm of a 29.9 cm screen, 240 rows, less the
+  // sprites' soft ends.
+  auto rows = [&](int channel, double centre) {
+    int n = 0;
+    for (int y = 0; y < h; ++y) {
+      bool lit = false;
+      for (int x = static_cast<int>(centre) - 12; x <= static_cast<int>(centre) + 12; ++x)
+        lit = lit || im.at(x, y)[static_cast<std::size_t>(channel)] > 100;
+      n += lit ? 1 : 0;
+    }
+    return n;
+  };
+  const double column_rows = 10 / v.screen_height_cm * h * v.viewing_distance_cm / (v.viewing_distance_cm + d);
+  EXPECT_GT(rows(0, left_px), 0.9 * column_rows);
+  EXPECT_GT(rows(1, right_px), 0.9 * column_rows);
+  EXPECT_LT(rows(0, left_px), 1.2 * column_rows);
+  // ...and nothing of the other eye's rope in each eye's channel.
+  EXPECT_EQ(rows(0, right_px), 0);
+  EXPECT_EQ(rows(1, left_px), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Looks, StereoPictures, ::testing::Values(LiquidLook::fluid, LiquidLook::beads),
+                         [](const ::testing::TestParamInfo<LiquidLook>& i) {
+                           return std::string(i.param == LiquidLook::fluid ? "fluid" : "beads");
+                         });
+
+// The two looks draw different stereo pictures (each eye's falling liquid is in the look).
+TEST(StereoLooks, EachEyesStreamIsInTheFramesLook) {
+  auto ctx = make_offscreen_context();
+  Renderer r(*ctx);
+  const Scene sc = column_scene(viewer(StereoMode::anaglyph), 30);
+  r.draw(sc, 640, 360);
+  const Image fluid = r.read();
+  r.set_liquid_look(LiquidLook::beads);
+  r.draw(sc, 640, 360);
+  EXPECT_NE(r.read().rgba, fluid.rgba);
+}
+
+TEST(StereoMono, AStereoRendererStillDrawsMonoAsBefore) {
   testing::Shapes shapes;
   auto ctx = make_offscreen_context();
   Renderer a(*ctx);
