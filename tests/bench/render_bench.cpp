@@ -4,7 +4,8 @@
 // (glReadPixels, paid only for --snapshot/--frames-dir/--video). Target: 60 frames/s at 1e4
 // particles on the 2-core CI machine (docs/rendering.md has the numbers and the command).
 // BM_FrameLab and BM_FrameKitchen: the same scene in each scene set. Every frame in the
-// default liquid look (fluid); BM_FrameBeads in the beads look, for the ratio of the two.
+// default liquid look (fluid); BM_FrameBeads (and BM_FrameAnaglyphBeads) in the beads look,
+// for the ratio of the two.
 #include <benchmark/benchmark.h>
 
 #include <ctime>
@@ -73,6 +74,10 @@ void BM_FrameKitchen(benchmark::State& state) { frame(state, false, 1, SetKind::
 // (the budget: an anaglyph frame at most 2.1 times a mono one).
 void BM_FrameAnaglyph(benchmark::State& state) { frame(state, false, 1, SetKind::none, StereoMode::anaglyph); }
 void BM_FrameSideBySide(benchmark::State& state) { frame(state, false, 1, SetKind::none, StereoMode::side_by_side); }
+// Both eyes in the beads look, against BM_FrameBeads: what the fluid look adds per eye.
+void BM_FrameAnaglyphBeads(benchmark::State& state) {
+  frame(state, false, 1, SetKind::none, StereoMode::anaglyph, LiquidLook::beads);
+}
 
 BENCHMARK(BM_Frame)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameBeads)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -82,6 +87,7 @@ BENCHMARK(BM_FrameLab)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Us
 BENCHMARK(BM_FrameKitchen)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameAnaglyph)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameSideBySide)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameAnaglyphBeads)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
