@@ -81,7 +81,7 @@ function task.score(scene)
   local served = scoring.clamp((math.min(left, TARGET) + math.min(right, TARGET)) / (2 * TARGET), 0, 1)
   local function bowl_item(name, v)
     local item = scoring.graded(name, math.abs(v - TARGET), "cc", 30, 5, 100,
-      scoring.describe_error(v, TARGET) .. string.format(" the %d cc share", TARGET))
+      string.format("%.0f cc in the bowl (%s)", v, scoring.describe_error(v, TARGET)))
     scoring.hint(item, v < TARGET and
       string.format("%.0f cc short: dip the ladle until its rim is under the surface, lift it out full " ..
         "and pour it all over this bowl", TARGET - v) or

@@ -117,7 +117,8 @@ TEST(Places, TheCarryKeepsTheStoveAndTheTableOnTheScreen) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Exercises, HudClearance,
-                         ::testing::Values("carry_soup", "catch", "dilution", "fill_line", "pour_to_mark", "share_stock", "skim"),
+                         ::testing::Values("carry_soup", "catch", "dilution", "fill_line", "ladle_soup", "pour_to_mark", "share_stock",
+                                           "skim"),
                          [](const auto& test) { return test.param; });
 
 }  // namespace

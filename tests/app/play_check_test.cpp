@@ -34,7 +34,7 @@ TEST_P(PlayDemo, PassesWithJsonShape) {
 
 INSTANTIATE_TEST_SUITE_P(Exercises, PlayDemo,
                          ::testing::Values("catch", "pour_to_mark", "skim", "share_stock", "dilution", "titration",
-                                           "fill_line", "carry_soup"));
+                                           "fill_line", "carry_soup", "ladle_soup"));
 
 TEST(Play, FramesCapStopsEarlyAndFailsHonestly) {
   const auto r = run_pourlab({"play", task_path("catch"), "--frames", "30", "--json"});
@@ -103,7 +103,7 @@ TEST(Play, BadArgumentsExitTwo) {
 }
 
 TEST(Check, ExercisesPassTheCheck) {
-  for (const char* t : {"catch", "pour_to_mark", "skim", "share_stock", "dilution", "titration", "fill_line", "carry_soup"}) {
+  for (const char* t : {"catch", "pour_to_mark", "skim", "share_stock", "dilution", "titration", "fill_line", "carry_soup", "ladle_soup"}) {
     const auto r = run_pourlab({"check", task_path(t)});
     EXPECT_EQ(r.exit_code, 0) << t << ": " << r.err;
     EXPECT_NE(r.out.find(std::string("scripts/tasks/") + t + ".lua: ok"), std::string::npos) << r.out;

@@ -27,7 +27,7 @@ foreach(replay IN LISTS suite_replays)
   set_tests_properties(replay.${task}.${case} PROPERTIES LABELS replays TIMEOUT 120)
 endforeach()
 # Record then replay on this binary, for every exercise, and the command's bad input.
-foreach(task catch pour_to_mark skim share_stock dilution titration fill_line carry_soup)
+foreach(task catch pour_to_mark skim share_stock dilution titration fill_line carry_soup ladle_soup)
   add_test(NAME replay.record_then_replay.${task}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/record_then_replay.sh $<TARGET_FILE:pourlab>
                    ${CMAKE_SOURCE_DIR}/scripts/tasks/${task}.lua)

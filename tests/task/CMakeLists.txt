@@ -7,6 +7,7 @@ add_executable(task_tests
   task_api_errors_test.cpp
   bindings_errors_test.cpp
   body_bindings_test.cpp
+  ladle_soup_test.cpp
   script_random_test.cpp
   kind_flows_test.cpp
   task_test_support.cpp

@@ -59,14 +59,14 @@ TEST_P(Exercise, AnIdleTraineeScoresTenOrLessAndGetsHints) {
 
 INSTANTIATE_TEST_SUITE_P(Tasks, Exercise,
                          ::testing::Values("catch", "pour_to_mark", "skim", "share_stock", "dilution", "titration",
-                                           "fill_line", "carry_soup"));
+                                           "fill_line", "carry_soup", "ladle_soup"));
 
 // The bubble level is drawn only where the task asks for it (its `bubble_level`): the
 // exercises whose skill is keeping the vessel level, not the pours (the trainee tilts on
 // purpose there).
 TEST(Exercise, OnlyCatchAndCarrySoupAskForTheBubbleLevel) {
   for (const char* name : {"catch", "pour_to_mark", "skim", "share_stock", "dilution", "titration", "fill_line",
-                           "carry_soup"}) {
+                           "carry_soup", "ladle_soup"}) {
     SessionOptions o;
     o.task = testing::scripts_dir() / "tasks" / (std::string(name) + ".lua");
     o.scripts_dir = testing::scripts_dir();
