@@ -90,8 +90,10 @@ function task.score(scene)
   end
   local spill = scoring.scaled(scoring.graded("spilled", spilled, "cc", 25, 0, 30,
     string.format("%.1f cc fell outside the pot and the bowls", spilled)), served)
-  scoring.hint(spill, spilled > 0.5 and
-    "lift the full ladle out slowly and hold its lip over the bowl before you tip it" or
+  -- Points lost here are either soup beside the bowls or bowls not served (the scale).
+  scoring.hint(spill, (spilled > 0.5 or served >= 1) and
+    string.format("%.1f cc fell outside: lift the full ladle out slowly and hold its lip over the bowl " ..
+      "before you tip it", spilled) or
     "serve both bowls: these points count as much as you served")
   local secs = served_at or scene:time()
   local time = scoring.graded("time", secs, "s", 15, FAST, SLOW,
