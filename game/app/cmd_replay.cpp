@@ -59,6 +59,8 @@ nlohmann::json read_expected(const std::string& path) {
     return j;
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(at(where, "byte " + std::to_string(e.byte) + ": the expected result is not valid JSON"));
+  } catch (const nlohmann::json::out_of_range&) {  // 1e999: valid JSON, but no double
+    throw InputError(at(where, "the expected result holds a number too large for a double (over 1.8e308)"));
   }
 }
 

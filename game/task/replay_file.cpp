@@ -208,6 +208,9 @@ ReplayHeader parse_header(const Line& line, int version, const std::string& name
     // e.byte is 1-based within the line.
     const std::size_t col = e.byte > 0 ? e.byte - 1 : 0;
     throw InputError(at(name, where(line, col) + ": the header is not valid JSON"));
+  } catch (const nlohmann::json::out_of_range&) {
+    // 1e999 is valid JSON but no double: the parser throws out_of_range, not parse_error.
+    throw InputError(at(name, loc + ": the header holds a number too large for a double (over 1.8e308)"));
   }
   if (!j.is_object()) throw InputError(at(name, loc + ": the header is not a JSON object"));
   auto field = [&](const char* key) -> const nlohmann::json& {
@@ -276,6 +279,20 @@ ReplayHeader parse_header(const Line& line, int version, const std::string& name
   if (counts.steps > counts.samples) throw bad("steps", "at most 'samples'");
   const auto& result = field("result");
   if (!result.is_object()) throw bad("result", "an object");
+  // The result's "touch" (docs/replay-format.md, "Touch"): `pourlab replay` prints and echoes
+  // it, so a hand-made one must be what a recording writes, never a string or 1e300 pulses.
+  if (const auto t = result.find("touch"); t != result.end()) {
+    const auto want = "{\"pulses\": N, \"commands\": N, \"on_s\": S, \"peak\": 0..1} (whole N >= 0, S >= 0)";
+    if (!t->is_object()) throw bad("result.touch", want);
+    for (const auto& [key, v] : t->items()) {
+      const bool count = key == "pulses" || key == "commands";
+      const bool ok = count ? v.is_number_unsigned() && v.get<std::uint64_t>() <= (1ULL << 53)
+                      : key == "on_s" ? v.is_number() && v.get<double>() >= 0 && v.get<double>() <= 1e9
+                      : key == "peak" ? v.is_number() && v.get<double>() >= 0 && v.get<double>() <= 1
+                                      : false;
+      if (!ok) throw bad("result.touch", want);
+    }
+  }
   h.result = result;
   return h;
 }
@@ -287,7 +304,7 @@ InputSample parse_sample(const Line& line, std::vector<replay_values::Column>& c
     nlohmann::json msg;
     try {
       msg = nlohmann::json::parse(line.text.substr(2));
-    } catch (const nlohmann::json::parse_error&) {
+    } catch (const nlohmann::json::exception&) {  // not JSON, or a number past a double's (1e999)
     }
     if (!msg.is_string()) {
       throw InputError(at(name, where(line, 2) + ": an invalid sample's message must be one JSON "

@@ -409,6 +409,42 @@ TEST(ReplayFile, BadHeadersAreNamed) {
   EXPECT_NE(error_of(reseal(replace_line(text, 2, "[1,2]"))).find("the header is not a JSON object"), std::string::npos);
 }
 
+// A hand-made header: "touch" in the result is printed and echoed by `pourlab replay`, and a
+// number past a double's is valid JSON that nlohmann refuses with out_of_range, not parse_error.
+// Each was an "internal error" (exit 1), or printed -9223372036854775808 pulses.
+TEST(ReplayFile, HostileTouchAndHugeNumbersInTheHeaderAreNamed) {
+  const std::string text = encode_replay(sample_replay(4, false));
+  std::istringstream in(text);
+  std::string magic, header;
+  std::getline(in, magic);
+  std::getline(in, header);
+  auto header_with_touch = [&](const std::string& touch) {
+    auto j = nlohmann::ordered_json::parse(header);
+    j["result"]["touch"] = nlohmann::ordered_json::parse(touch);
+    return j.dump();
+  };
+  auto with_touch = [&](const std::string& touch) {
+    return error_of(reseal(replace_line(text, 2, header_with_touch(touch))));
+  };
+  const std::string want = "header field 'result.touch' must be {\"pulses\": N";
+  for (const char* bad : {"[1,2]", "{\"pulses\":\"x\"}", "{\"pulses\":null}", "{\"pulses\":-3}", "{\"pulses\":1e300}",
+                          "{\"pulses\":18446744073709551615}", "{\"pulses\":1.5}", "{\"on_s\":\"2\"}", "{\"on_s\":-1}",
+                          "{\"peak\":5}", "{\"x\\n\":1}"}) {
+    const std::string msg = with_touch(bad);
+    EXPECT_NE(msg.find("run.replay: line 2 (byte 17): " + want), std::string::npos) << bad << " -> " << msg;
+  }
+  EXPECT_NO_THROW(decode_replay(
+      reseal(replace_line(text, 2, header_with_touch("{\"pulses\":14,\"commands\":20,\"on_s\":2.345,\"peak\":0.613}"))),
+      kName));
+  // Spliced as text, so 1e999 reaches the reader as written.
+  std::string huge = header_with_touch("{\"pulses\":1}");
+  huge.replace(huge.find("\"pulses\":1}"), 11, "\"pulses\":1e999}");
+  EXPECT_NE(error_of(reseal(replace_line(text, 2, huge))).find("line 2 (byte 17): the header holds a number too large for a double"),
+            std::string::npos);
+  const std::string msg = error_of(reseal(replace_line(text, 6, "! 1e999")));
+  EXPECT_NE(msg.find("an invalid sample's message must be one JSON string"), std::string::npos) << msg;
+}
+
 TEST(ReplayFile, BadCheckLinesAreNamed) {
   const std::string text = encode_replay(sample_replay(4, false));
   EXPECT_NE(error_of(replace_line(text, 3, "check 0 123")).find("run.replay: line 3 (byte "), std::string::npos);
