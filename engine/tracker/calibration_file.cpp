@@ -42,6 +42,8 @@ Calibration calibration_from_json(std::string_view text, const std::string& wher
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(at(where, "not valid JSON (byte " + std::to_string(e.byte) + ")"));
+  } catch (const json::out_of_range&) {  // 1e999: valid JSON, but no double
+    throw InputError(at(where, "holds a number too large for a double (over 1.8e308)"));
   }
   if (!j.is_object() || j.value("format", "") != "pourlab-calibration")
     throw InputError(at(where, "not a calibration file (expected \"format\": \"pourlab-calibration\")"));

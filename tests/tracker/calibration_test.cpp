@@ -249,6 +249,10 @@ TEST(CalibrationFile, BadFilesNameTheProblem) {
   EXPECT_NE(message(edit("\"level_quaternion\": [\n    1.0", "\"level_quaternion\": [\n    3.0")).find("unit quaternion"),
             std::string::npos);
   EXPECT_THROW(load_calibration("/nonexistent/cal.json"), pourlab::InputError);
+  // Valid JSON that nlohmann refuses with out_of_range, not parse_error: was "internal error", exit 1.
+  EXPECT_EQ(message(edit("\"gain\": 1.0", "\"gain\": 1e999")), "cal.json: holds a number too large for a double (over 1.8e308)");
+  EXPECT_EQ(message(edit("\"gain\": 1.0", "\"viewing_distance_cm\": 1e9999, \"gain\": 1.0")),
+            "cal.json: holds a number too large for a double (over 1.8e308)");
 }
 
 TEST(CalibrationFile, KeepsTheScreenAndViewingDistanceAndRefusesABadScreen) {
