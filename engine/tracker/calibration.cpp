@@ -92,7 +92,10 @@ void validate_at(const Calibration& c, const std::string& where) {
     throw InputError(at(where, "'screen_size_cm' must be [width, height] of the picture as shown, each 5..1000 cm"));
   if (!within(c.viewing_distance_cm, 10, 1000))
     throw InputError(at(where, "'viewing_distance_cm' must be the eyes' distance from the screen, 10..1000 cm"));
-  if (c.head_rest && !c.head_rest->allFinite()) throw InputError(at(where, "'head_rest_cm' must be 3 finite numbers"));
+  // Within 100 m as a tracker's records are (opentrack's packet bound): at 1e300 the head's
+  // offset made the eyes' frustum inf - inf = NaN.
+  if (c.head_rest && !(c.head_rest->allFinite() && c.head_rest->cwiseAbs().maxCoeff() <= 1e4))
+    throw InputError(at(where, "'head_rest_cm' must be 3 finite numbers, each within 100 m (10000 cm)"));
   if (!c.level.coeffs().allFinite() || std::abs(c.level.norm() - 1) > 1e-3)
     throw InputError(at(where, "'level_quaternion' must be a unit quaternion [w, x, y, z]"));
 }

@@ -286,4 +286,10 @@ TEST(CalibrationFile, KeepsTheScreenAndViewingDistanceAndRefusesABadScreen) {
             std::string::npos);
   EXPECT_NE(message(with("screen_size_cm", "\"big\"")).find("'screen_size_cm'"), std::string::npos);
   EXPECT_NE(message(with("viewing_distance_cm", "0")).find("cal.json: 'viewing_distance_cm' must be"), std::string::npos);
+  // A rest at 1e300 put the head's offset there, and the eyes' frustum became NaN.
+  EXPECT_EQ(message(with("head_rest_cm", "[1e300, 0, 0]")),
+            "cal.json: 'head_rest_cm' must be 3 finite numbers, each within 100 m (10000 cm)");
+  EXPECT_EQ(message(with("head_rest_cm", "[0, -10001, 0]")),
+            "cal.json: 'head_rest_cm' must be 3 finite numbers, each within 100 m (10000 cm)");
+  EXPECT_EQ(message(with("head_rest_cm", "[-30, 2, -10000]")), "no error");
 }
