@@ -59,7 +59,9 @@ render::StereoView resolve_stereo(const StereoArgs& a, const std::string& data_r
   v.eye_separation_cm = a.eye_separation_cm;
   const bool needs_screen = a.mode != render::StereoMode::off || a.head_station != 0;
   const bool all_given = a.screen_width_cm && a.viewing_distance_cm;
-  if (needs_screen && (!all_given || !a.calibration.empty())) {
+  // A --calibration given is read even when nothing here needs it: a missing or broken file
+  // named on the command line must not pass in silence (the flag would seem to work).
+  if ((needs_screen && !all_given) || !a.calibration.empty()) {
     const tracker::Calibration c = tracker::load_calibration_or_default(a.calibration, data_root);
     v.screen_width_cm = c.screen_width_cm;
     v.screen_height_cm = c.screen_height_cm;

@@ -52,6 +52,12 @@ TEST_F(StereoCli, BadValuesNameWhatAndWhereAndExit2) {
        bad_cal.string() + ": 'screen_size_cm' must be [width, height] of the picture as shown, each 5..1000 cm"},
       {{"replay", "none.replay", "--stereo", "side-by-side", "--head-station", "2"},
        "replay: --head-station needs a live tracker"},
+
+      // Without --stereo the file was never read, so a missing or broken one passed in silence.
+      {{"play", catch_task(), "--frames", "2", "--calibration", bad_cal.string()},
+       bad_cal.string() + ": 'screen_size_cm' must be [width, height]"},
+      {{"play", catch_task(), "--frames", "2", "--calibration", (dir_ / "none.json").string()},
+       "calibration file '" + (dir_ / "none.json").string() + "': cannot open"},
   };
   for (const auto& [args, named] : cases) {
     const auto r = run_pourlab(args);
