@@ -19,6 +19,8 @@ InstructorSettings parse_settings(const std::string& text, const std::string& na
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(at(name, "byte " + std::to_string(e.byte) + ": not valid JSON (the settings are one JSON object)"));
+  } catch (const nlohmann::json::out_of_range&) {  // 1e999: valid JSON, but no double
+    throw InputError(at(name, "holds a number too large for a double (over 1.8e308)"));
   }
   if (!j.is_object()) throw InputError(at(name, "the settings must be one JSON object, e.g. {\"allow_pause\": false}"));
   InstructorSettings s;

@@ -34,6 +34,8 @@ TEST(InstructorSettings, ABadFileIsOneLineNamingTheFileAndTheKey) {
       {R"({"max_attempts": 1001})", "key 'max_attempts': must be a whole number from 0"},
       {R"([1, 2])", "must be one JSON object"},
       {R"({"hide_volumes": tru)", "not valid JSON"},
+      // nlohmann's out_of_range, not parse_error: was "internal error", exit 1.
+      {R"({"max_attempts": 1e999})", "holds a number too large for a double"},
   };
   for (const auto& [text, message] : bad) {
     try {
