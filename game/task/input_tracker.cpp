@@ -1,8 +1,10 @@
 // The tracker inputs (see input_tracker.hpp).
 #include "task/input_tracker.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "core/strict_number.hpp"
@@ -130,9 +132,15 @@ std::unique_ptr<PoseInput> make_tracker_input(const std::string& given, const st
   std::stringstream parts(spec.substr(prefix.size()));
   tracker::TrackerConfig config;
   std::getline(parts, config.port, ',');
+  std::vector<std::string> seen;
   for (std::string option; std::getline(parts, option, ',');) {
     const auto eq = option.find('=');
     const std::string key = option.substr(0, eq), value = eq == std::string::npos ? "" : option.substr(eq + 1);
+    // head=2 with play --head-station 3 (which appends head=3) took the last in silence.
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw InputError("--input " + quote(given) + ": " + quote(key) +
+                       " is given twice (once: head=N or play --head-station N, not both)");
+    seen.push_back(key);
     if (key == "baud") {
       // Strict: std::stoi read "96x" as 96 and "1e9" as 1.
       config.baud = static_cast<int>(parse_int(value, "--input " + quote(given) + ": baud", 1, std::numeric_limits<int>::max()));

@@ -179,4 +179,13 @@ TEST(TrackerInput, TheHeadsStationMustBeAnotherOne) {
   c.head_station = 2;
   EXPECT_THROW(validate(c), InputError);
   EXPECT_THROW(task::make_tracker_input("tracker:/dev/x,head=7", "", POURLAB_SOURCE_ROOT), InputError);
+  // tracker:PORT,head=2 with play --head-station 3 is "head=2,head=3": the last won in silence.
+  for (const char* twice : {"tracker:/dev/x,head=2,head=3", "tracker:/dev/x,baud=9600,baud=19200"}) {
+    try {
+      task::make_tracker_input(twice, "", POURLAB_SOURCE_ROOT);
+      ADD_FAILURE() << twice << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("is given twice"), std::string::npos) << e.what();
+    }
+  }
 }
