@@ -40,4 +40,12 @@ std::size_t previous_code_point_start(std::string_view text, std::size_t i) {
   return i - 1;  // not a whole sequence: step back one byte
 }
 
+std::size_t whole_characters_within(std::string_view text, std::size_t max_bytes) {
+  if (text.size() <= max_bytes) return text.size();
+  std::size_t n = max_bytes;
+  // text[n] is the first byte dropped: back up while it continues the character before it.
+  while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+  return n;
+}
+
 }  // namespace pourlab

@@ -23,4 +23,8 @@ char32_t next_code_point(std::string_view text, std::size_t& i);
 /// The start of the code point before text[i] (0 at the start): where a cut keeps whole characters.
 std::size_t previous_code_point_start(std::string_view text, std::size_t i);
 
+/// How many of text's bytes to keep to cut it to at most `max_bytes` without splitting a
+/// character: a cut inside one left half of it, which the renderer draws as U+FFFD.
+std::size_t whole_characters_within(std::string_view text, std::size_t max_bytes);
+
 }  // namespace pourlab

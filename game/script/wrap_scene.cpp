@@ -12,6 +12,7 @@
 #include <set>
 
 #include "core/text_quote.hpp"
+#include "core/utf8.hpp"
 #include "script/did_you_mean.hpp"
 #include "script/language_text.hpp"
 #include "script/lua_checks.hpp"
@@ -402,7 +403,7 @@ int l_add_place(lua_State* L) {
       place.label = std::move(*text);
     }
     lua_pop(L, 1);  // Stack: as on entry
-    if (place.label.size() > 60) place.label.resize(60);
+    place.label.resize(whole_characters_within(place.label, 60));  // never half a character
     s.places.push_back(std::move(place));
     return 0;  // Stack: unchanged
   });

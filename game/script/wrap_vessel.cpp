@@ -4,6 +4,7 @@
 #include <vector>
 #include <lua.hpp>
 
+#include "core/utf8.hpp"
 #include "script/lua_checks.hpp"
 #include "script/lua_userdata.hpp"
 #include "script/wrap_scene.hpp"
@@ -200,7 +201,7 @@ int l_add_mark(lua_State* L) {
     const double cap = b.world.shape(b.id).capacity(geometry::Orientation{});
     const double volume = check_number_in(L, fn, 2, "volume", 0, cap);
     std::string label = opt_string(L, fn, 3, "label", "");
-    if (label.size() > 60) label.resize(60);
+    label.resize(whole_characters_within(label, 60));  // never half a character
     b.scene.marks.push_back({static_cast<int>(b.id.index), volume, std::move(label)});
     return 0;  // Stack: unchanged
   });

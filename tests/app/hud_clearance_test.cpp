@@ -9,7 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
+
+#include <unistd.h>
 
 #include "app/screen_cards.hpp"
 #include "app/support_game.hpp"
@@ -83,6 +86,33 @@ TEST_P(HudClearance, PanelsAndCardsCoverNeitherTheHeldVesselNorTheTarget) {
     result.keys = "Enter: menu   r: play again   esc: menu   F3: details";
     expect_clear(s, result, size, GetParam() + "'s result");
   }
+}
+
+// A label over 60 bytes is cut to 60; a cut inside a character left half of it, drawn as
+// U+FFFD at the label's end. "a" and thirty e-acutes are 61 bytes: 59 are kept, whole.
+TEST(Places, ALongLabelIsCutBetweenCharacters) {
+  const fs::path dir = fs::temp_directory_path() / ("pourlab-long-label-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::string e30;
+  for (int i = 0; i < 30; ++i) e30 += "\xc3\xa9";
+  std::ofstream(dir / "t.lua") << "local task = { title = 't', brief = 'b', time_limit = 1 }\n"
+                                  "function task.setup(scene)\n"
+                                  "  local cup = scene:add_vessel { name = 'cup', shape = 'cylinder:r=4,h=10', held = true }\n"
+                                  "  cup:add_mark(100, 'a"
+                               << e30 << "')\n  scene:add_place { name = 'p', position = { 0, 0, 0 }, label = 'a" << e30
+                               << "' }\nend\n"
+                                  "function task.score(scene) return { score = 0, passed = false } end\n"
+                                  "return task\n";
+  task::SessionOptions o;
+  o.task = dir / "t.lua";
+  task::Session s(o);
+  const view::Overlay overlay = overlay_for(s);
+  fs::remove_all(dir);
+  const std::string kept = "a" + e30.substr(0, 58);
+  ASSERT_EQ(overlay.places.size(), 1u);
+  EXPECT_EQ(overlay.places[0].label, kept);
+  ASSERT_EQ(overlay.marks.size(), 1u);
+  EXPECT_EQ(overlay.marks[0].label, kept);
 }
 
 // carry_soup's places (scene:add_place): the table's ring is labelled, the stove's is not,
