@@ -210,7 +210,7 @@ int l_add_kind(lua_State* L) {
     check_fields(L, fn, 2, {"name", "colour", "viscosity", "density"});
     const std::string name = field_string(L, fn, 2, "name");
     if (name.empty()) raise(L, fn, "field 'name' must not be empty");
-    if (s.find_kind(name)) raise(L, fn, "kind '" + name + "' exists already");
+    if (s.find_kind(name)) raise(L, fn, "kind " + quote(name) + " exists already");
     liquid::LiquidKind kind = named_kind(name);
     // Physics (docs/slosh.md): mPa s and g/cm^3, the built-in kind's or water's by default.
     kind.viscosity = field_number(L, fn, 2, "viscosity", kind.viscosity);
@@ -246,7 +246,7 @@ int l_add_vessel(lua_State* L) {
     def.name = field_string(L, fn, 2, "name");
     if (def.name.empty()) raise(L, fn, "field 'name' must not be empty");
     liquid::World& w = s.ensure_world();
-    if (w.find_vessel(def.name).valid()) raise(L, fn, "a vessel named '" + def.name + "' exists already");
+    if (w.find_vessel(def.name).valid()) raise(L, fn, "a vessel named " + quote(def.name) + " exists already");
     const std::string spec = field_string(L, fn, 2, "shape");
     try {
       def.shape = shape_from(L, fn, spec);
@@ -326,7 +326,7 @@ int l_add_tap(lua_State* L) {
     def.name = field_string(L, fn, 2, "name");
     if (def.name.empty()) raise(L, fn, "field 'name' must not be empty");
     liquid::World& w = s.ensure_world();
-    if (w.find_tap(def.name).valid()) raise(L, fn, "a tap named '" + def.name + "' exists already");
+    if (w.find_tap(def.name).valid()) raise(L, fn, "a tap named " + quote(def.name) + " exists already");
     def.position = field_vec3(L, fn, 2, "position", def.position);
     def.direction = field_vec3(L, fn, 2, "direction", def.direction);
     if (!(def.direction.norm() > 1e-9)) raise(L, fn, "field 'direction' must not be {0, 0, 0}");
@@ -381,7 +381,7 @@ int l_add_place(lua_State* L) {
     if (place.name.empty()) raise(L, fn, "field 'name' must not be empty");
     if (place.name.size() > 60) raise(L, fn, "field 'name' must be at most 60 bytes");
     for (const auto& p : s.places)
-      if (p.name == place.name) raise(L, fn, "a place named '" + place.name + "' exists already");
+      if (p.name == place.name) raise(L, fn, "a place named " + quote(place.name) + " exists already");
     if (s.places.size() >= 16) raise(L, fn, "at most 16 places");
     if (push_field(L, 2, "position") == LUA_TNIL) raise(L, fn, "field 'position' is missing: {x, y, z} in cm");
     lua_pop(L, 1);

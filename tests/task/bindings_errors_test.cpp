@@ -57,6 +57,11 @@ const BadCall kBadCalls[] = {
     {"scene:add_place { name = 't', position = { 0, 0, 0 }, radius = 0/0 }", "field 'radius' of argument 2 must be a finite number", true},
     {"scene:add_place { name = 't', position = { 0, 0, 0 }, label = 5 }", "field 'label' must be a string", true},
     {"scene:add_place { name = 't', position = { 0, 0, 0 }, lable = 'x' }", "unknown field 'lable'", true},
+    // A name echoed as it was broke the message's one line at its newline.
+    {"scene:add_place { name = 'a\\nb', position = { 0, 0, 0 } } scene:add_place { name = 'a\\nb', position = { 0, 0, 0 } }",
+     "a place named 'a\\nb' exists already", true},
+    {"scene:add_vessel { name = 'c\\r', shape = 'cylinder:r=4,h=10' } scene:add_vessel { name = 'c\\r', shape = 'cylinder:r=4,h=10' }",
+     "a vessel named 'c\\r' exists already", true},
     {"scene:add_place { name = 't', position = { 0, 0, 0 } } scene:add_place { name = 't', position = { 1, 0, 0 } }",
      "a place named 't' exists already", true},
     {"scene:add_place { name = 't', position = { 0, 0, 0 } }", "scene:add_place: only in setup", false},
