@@ -24,7 +24,7 @@ class CarryScene : public Scene {
     accel_ = o.number("accel", 100.0, 1e-3, 1e5);
     distance_ = o.number("distance", 40.0, 0.0, 1e4);
     hold_ = o.number("hold", 3.0, 0.0, 3600.0);
-    cup.pour = liquid::parse_pour_model(o.text("pour", "weir"));
+    cup.pour = o.pour_model("weir");
     cup.discharge_coefficient = liquid::kLipDischargeCoefficient;
     cup.contents_cc = {fill};
     // Its lowest point 20 cm over the table, so what washes over lands there (spilled).

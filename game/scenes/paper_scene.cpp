@@ -47,7 +47,7 @@ class PaperScene : public Scene {
     cup.shape = shape("hemisphere:r=5");
     cup.held = true;
     cup.pose.position = kCatch;
-    cup.pour = liquid::parse_pour_model(o.text("pour", "instant"));
+    cup.pour = o.pour_model("instant");
     cup_ = world_.add_vessel(cup);
     liquid::TapDef tap;
     tap.name = "tap";

@@ -30,7 +30,7 @@ class PourScene : public Scene {
     rate_ = o.number("rate", 30.0, 1e-3, 1e5);
     to_ = o.number("to", 90.0, 0.0, 180.0);
     until_ = o.number("until", 5.5, 0.0, 3600.0);
-    cup.pour = liquid::parse_pour_model(o.text("pour", "weir"));
+    cup.pour = o.pour_model("weir");
     cup.discharge_coefficient = o.number("cd", liquid::kLipDischargeCoefficient, 1e-3, 2.0);
     // The pivot is the centre of the rim, which the reference cup turns about: the centroid
     // of the mouth polygon in the vessel frame, kept 30 cm up so the stream has room to fall.

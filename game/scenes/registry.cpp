@@ -74,6 +74,15 @@ std::string SceneOptions::text(std::string_view key, std::string fallback) {
   return v ? *v : fallback;
 }
 
+liquid::PourModel SceneOptions::pour_model(const std::string& fallback) {
+  const std::string* v = find("pour");
+  try {
+    return liquid::parse_pour_model(v ? *v : fallback);
+  } catch (const InputError& e) {  // "invalid pour model 'x'" alone did not say it came from --set pour
+    throw InputError(where("pour") + ": " + e.what());
+  }
+}
+
 void SceneOptions::check_all_used(std::string_view keys) const {
   for (std::size_t i = 0; i < set_.size(); ++i)
     if (!used_[i])

@@ -27,6 +27,8 @@ class SceneOptions {
   /// A whole number in [lo, hi].
   long integer(std::string_view key, long fallback, long lo, long hi);
   std::string text(std::string_view key, std::string fallback);
+  /// `--set pour=instant|weir`, or `fallback`; a bad name's message names the scene and the key.
+  liquid::PourModel pour_model(const std::string& fallback);
   /// Throws InputError for any --set key no read asked for, listing the scene's keys.
   void check_all_used(std::string_view keys) const;
 

@@ -153,6 +153,9 @@ TEST_F(Cli, NegativeEmptyAndNonFiniteNumbersAreRefused) {
   expect_refused(run_pourlab({"tracker", "/dev/null", "--silence", "inf"}), "--silence: 'inf'");
   expect_refused(run_pourlab({"sim", "paper", "--set", "gravity=nan"}), "--set gravity: 'nan' is not a finite");
   expect_refused(run_pourlab({"sim", "rain", "--set", "particles=1e3"}), "--set particles: '1e3' is not a whole");
+  // The pour model's own message did not say it came from --set pour.
+  expect_refused(run_pourlab({"sim", "carry", "--set", "pour=xx"}), "carry scene: --set pour: invalid pour model 'xx'");
+  expect_refused(run_pourlab({"sim", "paper", "--set", "pour="}), "paper scene: --set pour: invalid pour model ''");
   const auto frames = run_pourlab({"play", task_path("catch"), "--frames", "-1"});
   expect_refused(frames, "--frames: '-1' is out of range");
   EXPECT_LT(frames.err.size(), 200u) << frames.err;  // it printed a 309-digit range
