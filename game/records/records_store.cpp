@@ -159,7 +159,7 @@ std::string select_attempts(int version, bool with_curve) {
 nlohmann::json parse_stored(const std::string& text, const fs::path& path, const std::string& id) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error&) {
+  } catch (const nlohmann::json::exception&) {  // not JSON, or a number past a double's (1e999: out_of_range)
     throw InputError(at(quote(path.string(), 200), "attempt " + id + " holds a field that is not JSON (corrupt)"));
   }
 }

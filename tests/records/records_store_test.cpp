@@ -224,6 +224,22 @@ TEST(RecordsStore, RefusesACorruptFile) {
   expect_refused(file, "corrupt");
 }
 
+// A stored field with 1e999 is valid JSON that nlohmann refuses with out_of_range, not
+// parse_error: pourlab records said "internal error", exit 1. The file is left as it was.
+TEST(RecordsStore, AFieldWithANumberPastADoubleIsCorrupt) {
+  const auto file = fresh_dir("huge-number") / "records.sqlite";
+  fs::copy_file(fs::path(POURLAB_RECORDS_TESTS) / "v2_records.sqlite", file);
+  sql(file, "UPDATE attempts SET breakdown = '[{\"value\": 1e999}]' WHERE rowid = 1;");
+  const std::string before = file_bytes(file);
+  try {
+    RecordsStore::open_for_reading(file).attempts();
+    ADD_FAILURE() << "a field with 1e999 was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds a field that is not JSON (corrupt)"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(file_bytes(file), before);
+}
+
 TEST(RecordsStore, RefusesAReadOnlyFile) {
   const auto file = fresh_dir("readonly") / "records.sqlite";
   fs::copy_file(fs::path(POURLAB_RECORDS_TESTS) / "v1_records.sqlite", file);
