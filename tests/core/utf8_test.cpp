@@ -39,5 +39,15 @@ TEST(Utf8, PreviousCodePointStartKeepsWholeCharacters) {
   EXPECT_EQ(previous_code_point_start("\x80\x80", 2), 1u);  // no lead byte: one byte back
 }
 
+TEST(Utf8, WholeCharactersWithinNeverCutsACharacter) {
+  const std::string s = "a\xE3\x81\x8B" "b";  // a か b
+  EXPECT_EQ(whole_characters_within(s, 9), 5u);  // short enough: all of it
+  EXPECT_EQ(whole_characters_within(s, 5), 5u);
+  EXPECT_EQ(whole_characters_within(s, 4), 4u);  // a か
+  EXPECT_EQ(whole_characters_within(s, 3), 1u);  // inside か: a alone
+  EXPECT_EQ(whole_characters_within(s, 2), 1u);
+  EXPECT_EQ(whole_characters_within(s, 0), 0u);
+}
+
 }  // namespace
 }  // namespace pourlab
