@@ -67,7 +67,7 @@ nlohmann::json post_statements(const std::string& lrs_url, const LrsCredentials&
     throw InputError(at(where, "the LRS answered HTTP " + std::to_string(status) + ": " + quote(answer, 160)));
   try {
     return answer.empty() ? nlohmann::json::array() : nlohmann::json::parse(answer);
-  } catch (const nlohmann::json::parse_error&) {
+  } catch (const nlohmann::json::exception&) {  // not JSON, or a number past a double's (1e999)
     return nlohmann::json::array();  // stored, but the answer is not the ids' list: nothing to add
   }
 }

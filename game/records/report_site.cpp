@@ -282,7 +282,7 @@ ReportSummary write_report(const RecordsStore& store, const ReportOptions& opt) 
       nlohmann::json curve = nlohmann::json::object();
       try {
         curve = nlohmann::json::parse(text);
-      } catch (const nlohmann::json::parse_error&) {
+      } catch (const nlohmann::json::exception&) {  // not JSON, or a number past a double's (1e999)
         throw InputError(at(quote(store.path().string(), 200), "attempt " + id + " holds a pour curve that is not JSON (corrupt)"));
       }
       const Attempt& a = *it->second;

@@ -25,6 +25,7 @@ add_executable(records_cli_tests
 target_include_directories(records_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
 target_link_libraries(records_cli_tests PRIVATE pourlab_records nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(records_cli_tests PRIVATE POURLAB_BIN="$<TARGET_FILE:pourlab>"
+                           POURLAB_RECORDS_TESTS="${CMAKE_CURRENT_SOURCE_DIR}"
                            POURLAB_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 add_dependencies(records_cli_tests pourlab)
 gtest_discover_tests(records_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS records)

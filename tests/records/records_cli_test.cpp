@@ -155,6 +155,20 @@ TEST(RecordsCli, BadNamesAndBadFilesExitTwoInOneLine) {
   EXPECT_EQ(file_bytes(text), "shopping list\n");
 }
 
+// A records file edited by hand: a pour curve holding a number past a double's (1e999) is
+// named as corrupt, exit 2, and the file is left as it was (it was an internal error, exit 1).
+TEST(RecordsCli, AReportOfACurveWithANumberPastADoubleIsExitTwo) {
+  const auto dir = fresh_dir("report-huge");
+  const auto db = dir / "records.sqlite";
+  fs::copy_file(fs::path(POURLAB_RECORDS_TESTS) / "v2_records.sqlite", db);
+  sql(db, "UPDATE attempts SET curve = '{\"t\": [0, 1e999]}';");
+  const std::string before = file_bytes(db);
+  const auto r = run_pourlab({"report", "--records", db.string(), "--out", (dir / "site").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("holds a pour curve that is not JSON (corrupt)"), std::string::npos) << r.err;
+  EXPECT_EQ(file_bytes(db), before);
+}
+
 TEST(RecordsCli, MergeIsIdempotentAndKeepsReplays) {
   const auto here = fresh_dir("cli-merge-here") / "records.sqlite";
   const auto there_dir = fresh_dir("cli-merge-there");
