@@ -100,6 +100,23 @@ void add_vessels(const Scene& scene, const Eigen::Vector3d& eye,
   }
 }
 
+// The rightmost on the screen of the points seen (window pixels, in front of the eye only):
+// where a ring's label goes (marks, places, graduations' numbers).
+struct Rightmost {
+  float x = -1e30f, y = 0;
+  bool found() const { return x > -1e29f; }
+  void see(const FrameGeometry& f, const Eigen::Vector3d& p) {
+    const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                                                  static_cast<float>(p.z()), 1.0f);
+    if (!(c.w() > 0)) return;
+    const float sx = (c.x() / c.w() * 0.5f + 0.5f) * static_cast<float>(f.width);
+    if (sx > x) {
+      x = sx;
+      y = (0.5f - c.y() / c.w() * 0.5f) * static_cast<float>(f.height);
+    }
+  }
+};
+
 // The width of a mark's ring on vessel of bounding radius `radius` (cm).
 double mark_ribbon_width(double radius) { return std::clamp(radius * 0.018, 0.12, 0.45); }
 
@@ -116,21 +133,12 @@ void add_marks(const Scene& scene, const Eigen::Vector3d& eye,
     const auto& v = scene.vessels[m.vessel];
     const auto segs = slice_vessel(v.shape->cavity_mesh(), v.pose, m.height);
     const double mr = mark_ribbon_width(v.shape->radius());
-    float best_x = -1e30f, best_y = 0;
+    Rightmost label;
     for (const auto& s : segs) {
       add_ribbon(s[0], s[1], mr, eye, pixel_at, part);
-      for (const auto& p : s) {
-        const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
-        if (!(c.w() > 0)) continue;
-        const float sx = (c.x() / c.w() * 0.5f + 0.5f) * w;
-        const float sy = (0.5f - c.y() / c.w() * 0.5f) * h;
-        if (sx > best_x) {
-          best_x = sx;
-          best_y = sy;
-        }
-      }
+      for (const auto& p : s) label.see(f, p);
     }
-    if (!segs.empty() && !m.label.empty()) f.labels.push_back({best_x, best_y, m.label});
+    if (!segs.empty() && !m.label.empty()) f.labels.push_back({label.x, label.y, m.label});
   }
   // Places: a ring lying on the floor or counter, drawn and labelled like a mark. The tube
   // rests on the surface (lifted by its own radius), so the counter does not cut it.
@@ -138,23 +146,16 @@ void add_marks(const Scene& scene, const Eigen::Vector3d& eye,
     if (!(pl.radius > 0) || !pl.position.allFinite()) continue;
     const double tube = std::clamp(pl.radius * 0.03, 0.15, 0.6);
     constexpr int kSegments = 64;
-    float best_x = -1e30f, best_y = 0;
+    Rightmost label;
     Eigen::Vector3d prev;
     for (int i = 0; i <= kSegments; ++i) {
       const double a = 2 * std::numbers::pi * i / kSegments;
       const Eigen::Vector3d p = pl.position + Eigen::Vector3d(pl.radius * std::cos(a), tube + 0.05, pl.radius * std::sin(a));
       if (i > 0) add_ribbon(prev, p, tube, eye, pixel_at, part);
       prev = p;
-      const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                                                    static_cast<float>(p.z()), 1.0f);
-      if (!(c.w() > 0)) continue;
-      const float sx = (c.x() / c.w() * 0.5f + 0.5f) * w;
-      if (sx > best_x) {
-        best_x = sx;
-        best_y = (0.5f - c.y() / c.w() * 0.5f) * h;
-      }
+      label.see(f, p);
     }
-    if (!pl.label.empty() && best_x > -1e29f) f.labels.push_back({best_x, best_y, pl.label});
+    if (!pl.label.empty() && label.found()) f.labels.push_back({label.x, label.y, pl.label});
   }
   f.marks = append(f.triangles, part);
   // The next tap's cue at its mouth on the screen (in front of the eye only).
@@ -198,24 +199,15 @@ void add_graduations(const Scene& scene, const Eigen::Vector3d& eye,
       const bool major = i < g.labels.size() && !g.labels[i].empty();
       // Half the arc's angle as its sine: about 17 degrees for a labelled tick, 9 for a minor.
       const double arc = major ? 0.3 : 0.15;
-      float best_x = -1e30f, best_y = 0;
+      Rightmost label;
       for (const auto& s : slice_vessel(v.shape->cavity_mesh(), v.pose, g.heights[i])) {
         const Eigen::Vector3d m = r.transpose() * (0.5 * (s[0] + s[1]) - v.pose.position);
         const double around = std::hypot(m.x(), m.z());
         if (!(m.z() > 0 && std::abs(m.x()) < arc * around)) continue;
         if (ribbon) add_ribbon(s[0], s[1], tr, eye, pixel_at, part);
-        for (const auto& p : s) {
-          const Eigen::Vector4f c = f.view_projection * Eigen::Vector4f(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                                                         static_cast<float>(p.z()), 1.0f);
-          if (!(c.w() > 0)) continue;
-          const float sx = (c.x() / c.w() * 0.5f + 0.5f) * static_cast<float>(f.width);
-          if (sx > best_x) {
-            best_x = sx;
-            best_y = (0.5f - c.y() / c.w() * 0.5f) * static_cast<float>(f.height);
-          }
-        }
+        for (const auto& p : s) label.see(f, p);
       }
-      if (major && best_x > -1e29f) f.labels.push_back({best_x, best_y, g.labels[i], true});
+      if (major && label.found()) f.labels.push_back({label.x, label.y, g.labels[i], true});
     }
   }
   f.graduations = append(f.triangles, part);
