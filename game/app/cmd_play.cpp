@@ -375,10 +375,7 @@ int run_play(const PlayArgs& a) {
   session.set_input(make_input(chosen_input(a, display.get()), session, display.get()));
   const Recording recording = start_recording(a, session);
   // The sound: a WAV with --audio-out; in a window the device too, unless --mute.
-  const bool window = display && display->describe() == "window";
-  std::unique_ptr<SessionSound> sound;
-  if (!a.audio_out.empty() || (window && !a.mute))
-    sound = std::make_unique<SessionSound>(SoundOptions{a.audio_out, window && !a.mute, a.seed});
+  const auto sound = session_sound_for(a.audio_out, display && display->describe() == "window", a.mute, a.seed);
   view::Display* shown = display.get();
   SessionTouch touch([shown](const Rumble& r) { return shown && shown->rumble(r.low, r.high, r.ms); }, !a.no_rumble);
   const PlayOutcome out = run_session(session, display.get(), a.frames, [&sound, &touch](const task::Session& s) {

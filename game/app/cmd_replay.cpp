@@ -255,10 +255,7 @@ int run_replay(const ReplayArgs& a) {
   session.set_input(std::move(input));
   // The sound: a WAV with --audio-out (the recorded seed, so the recorded play's bytes); in a
   // window the device too, unless --mute.
-  const bool window = display && display->describe() == "window";
-  std::unique_ptr<SessionSound> sound;
-  if (!a.audio_out.empty() || (window && !a.mute))
-    sound = std::make_unique<SessionSound>(SoundOptions{a.audio_out, window && !a.mute, head.seed});
+  const auto sound = session_sound_for(a.audio_out, display && display->describe() == "window", a.mute, head.seed);
   std::function<void(const task::Session&)> on_frame;
   if (sound) on_frame = [&sound](const task::Session& s) { sound->frame(s.world()); };
 

@@ -17,6 +17,12 @@ void add_sound_options(CLI::App& command, std::string& audio_out, bool& mute) {
   command.add_flag("--mute", mute, "In a window: no sound device is opened (--audio-out still writes its file)");
 }
 
+std::unique_ptr<SessionSound> session_sound_for(const std::string& wav_path, bool window, bool mute,
+                                                std::uint64_t seed) {
+  if (wav_path.empty() && !(window && !mute)) return nullptr;
+  return std::make_unique<SessionSound>(SoundOptions{wav_path, window && !mute, seed});
+}
+
 SessionSound::SessionSound(SoundOptions options)
     : options_(std::move(options)), synth_(audio::SynthOptions{audio::kSampleRate, options_.seed, 30}) {
   if (!options_.wav_path.empty()) audio::check_wav_path(options_.wav_path, "--audio-out");

@@ -19,6 +19,12 @@ class App;
 namespace pourlab::app {
 
 class AudioDevice;
+class SessionSound;
+
+/// The sound of a session without the game's screens (play TASK, replay): a WAV when
+/// `wav_path` is given, and in a window the device too unless `mute`; null when neither.
+std::unique_ptr<SessionSound> session_sound_for(const std::string& wav_path, bool window, bool mute,
+                                                std::uint64_t seed);
 
 /// Adds --audio-out FILE.wav and --mute to `command` (play and replay say the same).
 void add_sound_options(CLI::App& command, std::string& audio_out, bool& mute);
